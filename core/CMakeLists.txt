@@ -1,0 +1,12 @@
+# mocomp::core: Eigen only. Real-time code: no I/O, no allocation per step.
+mocomp_add_library(core
+  SOURCES
+    src/differential_ik.cc
+    src/displacement_observer.cc
+    src/point_set_fit.cc
+    src/robot_state_history.cc
+    src/se3.cc
+    src/se3_lowpass.cc
+    src/serial_chain.cc
+    src/task_space_controller.cc
+  PUBLIC_DEPS Eigen3::Eigen)

@@ -1,0 +1,114 @@
+#include "mocomp/core/displacement_observer.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "mocomp/core/check.h"
+#include "mocomp/core/se3.h"
+
+namespace mocomp {
+
+bool DisplacementObserverOptions::IsValid(std::string* why) const {
+  auto fail = [why](const char* m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (!(cutoff_hz > 0.0)) return fail("cutoff_hz must be positive");
+  if (!(speed_gain_hz_per_mps >= 0.0)) return fail("speed_gain_hz_per_mps must be >= 0");
+  if (!(max_cutoff_hz >= cutoff_hz)) return fail("max_cutoff_hz must be >= cutoff_hz");
+  if (!(characteristic_length_m >= 0.0)) return fail("characteristic_length_m must be >= 0");
+  if (!(ots_latency_s >= 0.0)) return fail("ots_latency_s must be >= 0");
+  if (!(robot_rate_hz > 0.0)) return fail("robot_rate_hz must be positive");
+  if (!(history_s > ots_latency_s)) return fail("history_s must exceed ots_latency_s");
+  if (!(max_jump_m > 0.0 && max_jump_rad > 0.0)) return fail("max_jump_m/rad must be positive");
+  if (!(hold_after_s > 0.0)) return fail("hold_after_s must be positive");
+  return true;
+}
+
+namespace {
+int HistoryCapacity(const DisplacementObserverOptions& o) {
+  ThrowUnlessValid(o, "DisplacementObserverOptions");
+  return std::max(2, static_cast<int>(std::ceil(o.history_s * o.robot_rate_hz)) + 2);
+}
+}  // namespace
+
+DisplacementObserver::DisplacementObserver(SerialChain nominal, const Pose& W_T_B,
+                                           const Pose& H_T_M,
+                                           const DisplacementObserverOptions& options)
+    : nominal_(std::move(nominal)),
+      W_T_B_(W_T_B),
+      H_T_M_(H_T_M),
+      B_T_W_(Inverse(W_T_B)),
+      M_T_H_(Inverse(H_T_M)),
+      options_(options),
+      history_(HistoryCapacity(options), nominal_.num_joints()),
+      cutoff_hz_(options.cutoff_hz) {}
+
+bool DisplacementObserver::AddRobotState(double t_s, const JointVector& q) {
+  const bool ok = history_.Push(t_s, q);
+  if (!ok) ++counters_.robot_states_rejected;
+  return ok;
+}
+
+ObservationResult DisplacementObserver::AddMarkerFrame(double t_rx_s, const Pose& W_T_M) {
+  if (!std::isfinite(t_rx_s) || !W_T_M.matrix().allFinite()) {
+    ++counters_.not_finite;
+    return ObservationResult::kNotFinite;
+  }
+  // eq. (7): the frame's physical time.
+  double t_phys = t_rx_s - options_.ots_latency_s;
+  // A frame up to one robot cycle newer than the newest state (clock jitter) uses that state.
+  if (!history_.empty() && t_phys > history_.newest_time() &&
+      t_phys <= history_.newest_time() + 1.0 / options_.robot_rate_hz) {
+    t_phys = history_.newest_time();
+  }
+  JointVector q;
+  if (!history_.Interpolate(t_phys, &q)) {
+    ++counters_.outside_history;
+    return ObservationResult::kOutsideHistory;
+  }
+  const Pose Bk_T_H = nominal_.ForwardKinematics(q);
+  // eq. (10): B_T_Bk[i] = W_T_B^-1 * W_T_M[i] * H_T_M^-1 * Bk_T_H(q(phi(i)))^-1.
+  const Pose Z = B_T_W_ * W_T_M * M_T_H_ * Inverse(Bk_T_H);
+  const PoseDistance jump = Distance(lowpass_.value(), Z);
+  if (jump.translation_m > options_.max_jump_m || jump.rotation_rad > options_.max_jump_rad) {
+    ++counters_.implausible_jump;
+    return ObservationResult::kImplausibleJump;
+  }
+  if (has_observation_ && t_phys > last_accept_t_) {
+    const PoseDistance moved = Distance(last_Bk_T_H_, Bk_T_H);
+    const double speed = (moved.translation_m +
+                          options_.characteristic_length_m * moved.rotation_rad) /
+                         (t_phys - last_accept_t_);
+    cutoff_hz_ = std::min(options_.max_cutoff_hz,
+                          options_.cutoff_hz + options_.speed_gain_hz_per_mps * speed);
+  }
+  observation_ = Z;
+  has_observation_ = true;
+  last_accept_t_ = t_phys;
+  last_Bk_T_H_ = Bk_T_H;
+  ++counters_.accepted;
+  return ObservationResult::kAccepted;
+}
+
+void DisplacementObserver::Step(double t_s, double dt_s) {
+  if (!has_observation_ || !(dt_s > 0.0)) return;
+  // Without new frames the scheduled cutoff falls back to the rest value.
+  const double cutoff = Holding(t_s) ? options_.cutoff_hz : cutoff_hz_;
+  lowpass_.Step(observation_, cutoff, dt_s);
+}
+
+Pose DisplacementObserver::HandTarget(const Pose& W_T_M_des) const {
+  return HandTargetFromMarkerTarget(W_T_B_, lowpass_.value(), W_T_M_des, H_T_M_);
+}
+
+bool DisplacementObserver::Holding(double t_s) const {
+  return t_s - options_.ots_latency_s - last_accept_t_ > options_.hold_after_s;
+}
+
+Pose HandTargetFromMarkerTarget(const Pose& W_T_B, const Pose& B_T_Bk, const Pose& W_T_M_des,
+                                const Pose& H_T_M) {
+  return Inverse(B_T_Bk) * Inverse(W_T_B) * W_T_M_des * Inverse(H_T_M);
+}
+
+}  // namespace mocomp

@@ -1,0 +1,23 @@
+#include "mocomp/core/se3_lowpass.h"
+
+#include <cmath>
+
+#include "mocomp/core/se3.h"
+
+namespace mocomp {
+
+double LowPassAlpha(double cutoff_hz, double dt_s) {
+  return 1.0 - std::exp(-2.0 * M_PI * cutoff_hz * dt_s);
+}
+
+const Pose& Se3LowPass::Step(const Pose& Z, double cutoff_hz, double dt_s) {
+  const double alpha = LowPassAlpha(cutoff_hz, dt_s);
+  // eq. (11): X <- X * Exp(alpha * Log(X^-1 * Z)).
+  X_ = X_ * ExpSe3(alpha * LogSe3(Inverse(X_) * Z));
+  // Re-orthonormalise so that rounding does not accumulate over hours at 3 kHz.
+  const Eigen::Quaterniond q(X_.linear());
+  X_.linear() = q.normalized().toRotationMatrix();
+  return X_;
+}
+
+}  // namespace mocomp

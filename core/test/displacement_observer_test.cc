@@ -1,0 +1,138 @@
+#include "mocomp/core/displacement_observer.h"
+
+#include <functional>
+
+#include <gtest/gtest.h>
+
+#include "mocomp/core/se3.h"
+#include "mocomp_testing.h"
+
+namespace mocomp {
+namespace {
+
+constexpr double kDt = 1.0 / 3000.0;
+constexpr int kStepsPerFrame = 50;  // 60 Hz OTS at 3 kHz
+
+struct ObserverRig {
+  SerialChain chain{testing::MiroLikeDh()};
+  Pose W_T_B = MakePose({0.1, 0.5, 1.8}, {-1.6, 0.0, 0.3});
+  Pose H_T_M = MakePose({0.0, 0.0, 0.1});
+  // The true marker pose for the chain at q with a true correction B_T_Bk (eq. 5).
+  Pose TrueMarker(const JointVector& q, const Pose& B_T_Bk) const {
+    return W_T_B * B_T_Bk * chain.ForwardKinematics(q) * H_T_M;
+  }
+};
+
+// Runs the observer for `steps` cycles with q(t) and a constant true correction; OTS frames are
+// taken every 50 cycles and received latency_s later.
+void RunObserver(const ObserverRig& s, DisplacementObserver* obs, const Pose& E, double t0, int steps,
+         double latency_s, const std::function<JointVector(double)>& q_of_t,
+         bool frames = true) {
+  std::vector<std::pair<double, Pose>> pending;
+  for (int k = 0; k < steps; ++k) {
+    const double t = t0 + k * kDt;
+    obs->AddRobotState(t, q_of_t(t));
+    if (frames && k % kStepsPerFrame == 0) pending.push_back({t + latency_s, s.TrueMarker(q_of_t(t), E)});
+    while (!pending.empty() && pending.front().first <= t + 1e-12) {
+      obs->AddMarkerFrame(pending.front().first, pending.front().second);
+      pending.erase(pending.begin());
+    }
+    obs->Step(t, kDt);
+  }
+}
+
+TEST(DisplacementObserver, ConvergesUnderConstantKinematicError) {
+  const ObserverRig s;
+  const Pose E = MakePose({0.8e-3, -0.5e-3, 0.3e-3}, {0.001, -0.002, 0.0015});
+  DisplacementObserverOptions o;
+  DisplacementObserver obs(s.chain, s.W_T_B, s.H_T_M, o);
+  const JointVector q = testing::MidPosture();
+  RunObserver(s, &obs, E, 0.0, 5 * 3000, o.ots_latency_s, [&](double) { return q; });
+  // After 5 s = 15.7 time constants of the 0.5 Hz low-pass the error is below 1e-6 of it.
+  EXPECT_TRUE(testing::IsNearPose(obs.B_T_Bk(), E, 1e-9, 1e-8));
+  // The corrected target puts the true marker where it is wanted.
+  const Pose W_T_M_des = MakePose({0.2, 0.4, 1.5}, {0.3, 0.2, 0.1});
+  const Pose Bk_T_H_des = obs.HandTarget(W_T_M_des);
+  EXPECT_TRUE(testing::IsNearPose(s.W_T_B * E * Bk_T_H_des * s.H_T_M, W_T_M_des, 1e-9, 1e-8));
+}
+
+TEST(DisplacementObserver, LatencyMatchingRemovesTheFakeErrorWhileTheRobotMoves) {
+  const ObserverRig s;
+  const JointVector q0 = testing::MidPosture();
+  auto moving = [&](double t) {
+    JointVector q = q0;
+    q[0] += 0.3 * t;  // 0.3 rad/s on the first joint: about 0.2 m/s at the hand
+    q[3] += 0.2 * t;
+    return q;
+  };
+  DisplacementObserverOptions matched;
+  DisplacementObserver good(s.chain, s.W_T_B, s.H_T_M, matched);
+  RunObserver(s, &good, Pose::Identity(), 0.0, 3000, 0.030, moving);
+  DisplacementObserverOptions unmatched = matched;
+  unmatched.ots_latency_s = 0.0;  // compares each frame with the latest robot state
+  unmatched.max_jump_m = unmatched.max_jump_rad = 1.0;
+  DisplacementObserver bad(s.chain, s.W_T_B, s.H_T_M, unmatched);
+  RunObserver(s, &bad, Pose::Identity(), 0.0, 3000, 0.030, moving);
+  // Perfect kinematics: the matched observer sees no error (q is linear in t, so the
+  // interpolation is exact); the unmatched one sees the 30 ms of motion as an error.
+  EXPECT_LT(Distance(good.last_observation(), Pose::Identity()).translation_m, 1e-9);
+  EXPECT_GT(Distance(bad.last_observation(), Pose::Identity()).translation_m, 3e-3);
+  EXPECT_EQ(good.counters().accepted, bad.counters().accepted);
+}
+
+TEST(DisplacementObserver, HoldsTheLastCorrectionDuringABlackout) {
+  const ObserverRig s;
+  const Pose E = MakePose({1e-3, 0.0, -0.5e-3}, {0.0, 0.002, 0.0});
+  DisplacementObserverOptions o;
+  DisplacementObserver obs(s.chain, s.W_T_B, s.H_T_M, o);
+  const JointVector q = testing::MidPosture();
+  RunObserver(s, &obs, E, 0.0, 5 * 3000, o.ots_latency_s, [&](double) { return q; });
+  ASSERT_FALSE(obs.Holding(5.0 - kDt));
+  const Pose before = obs.B_T_Bk();
+  RunObserver(s, &obs, E, 5.0, 2 * 3000, o.ots_latency_s, [&](double) { return q; }, false);
+  EXPECT_TRUE(obs.Holding(7.0));
+  EXPECT_TRUE(testing::IsNearPose(obs.B_T_Bk(), before, 1e-8, 1e-8));
+}
+
+TEST(DisplacementObserver, RejectsNaNStaleFramesAndImplausibleJumps) {
+  const ObserverRig s;
+  DisplacementObserverOptions o;
+  DisplacementObserver obs(s.chain, s.W_T_B, s.H_T_M, o);
+  const JointVector q = testing::MidPosture();
+  for (int k = 0; k < 1500; ++k) obs.AddRobotState(k * kDt, q);
+  Pose nan_pose = Pose::Identity();
+  nan_pose.translation().x() = std::nan("");
+  EXPECT_EQ(obs.AddMarkerFrame(0.4, nan_pose), ObservationResult::kNotFinite);
+  // 0.5 s of history at 3 kHz keeps 0.25 s: a frame from t = 0.1 is gone.
+  EXPECT_EQ(obs.AddMarkerFrame(0.13, s.TrueMarker(q, Pose::Identity())),
+            ObservationResult::kOutsideHistory);
+  EXPECT_EQ(obs.AddMarkerFrame(0.9, s.TrueMarker(q, Pose::Identity())),
+            ObservationResult::kOutsideHistory);
+  const Pose far = MakePose({0.05, 0.0, 0.0});
+  EXPECT_EQ(obs.AddMarkerFrame(0.4, s.TrueMarker(q, far)), ObservationResult::kImplausibleJump);
+  EXPECT_EQ(obs.AddMarkerFrame(0.4, s.TrueMarker(q, Pose::Identity())),
+            ObservationResult::kAccepted);
+  EXPECT_EQ(obs.counters().not_finite, 1);
+  EXPECT_EQ(obs.counters().outside_history, 2);
+  EXPECT_EQ(obs.counters().implausible_jump, 1);
+  EXPECT_EQ(obs.counters().accepted, 1);
+}
+
+TEST(DisplacementObserver, SpeedSchedulingRaisesTheCutoffOnlyWhileMoving) {
+  const ObserverRig s;
+  DisplacementObserverOptions o;
+  DisplacementObserver obs(s.chain, s.W_T_B, s.H_T_M, o);
+  const JointVector q0 = testing::MidPosture();
+  RunObserver(s, &obs, Pose::Identity(), 0.0, 3000, o.ots_latency_s, [&](double) { return q0; });
+  EXPECT_NEAR(obs.current_cutoff_hz(), o.cutoff_hz, 1e-9);
+  RunObserver(s, &obs, Pose::Identity(), 1.0, 3000, o.ots_latency_s, [&](double t) {
+    JointVector q = q0;
+    q[0] += 0.1 * (t - 1.0);
+    return q;
+  });
+  EXPECT_GT(obs.current_cutoff_hz(), o.cutoff_hz + 0.5);
+  EXPECT_LE(obs.current_cutoff_hz(), o.max_cutoff_hz);
+}
+
+}  // namespace
+}  // namespace mocomp

@@ -1,0 +1,8 @@
+# mocomp::io: the file formats (YAML configs, CSV, JSON summaries) in one place, for the tools
+# and the bindings. Never used by core's real-time code.
+mocomp_add_library(io
+  SOURCES
+    src/csv_writer.cc
+    src/yaml_config.cc
+  PUBLIC_DEPS mocomp::sim mocomp::core
+  PRIVATE_DEPS yaml-cpp)

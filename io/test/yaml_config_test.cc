@@ -1,0 +1,75 @@
+#include "mocomp/io/yaml_config.h"
+
+#include <gtest/gtest.h>
+
+namespace mocomp::io {
+namespace {
+
+std::string ErrorOf(const std::string& yaml) {
+  try {
+    ParseTaskSpaceConfig(yaml, "test.yaml");
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(YamlConfig, ShippedDefaultFileEqualsTheBuiltInDefaults) {
+  const sim::TaskSpaceExperimentOptions defaults;
+  const sim::TaskSpaceExperimentOptions shipped =
+      LoadTaskSpaceConfig(std::string(MOCOMP_SOURCE_DIR) + "/config/task_space.yaml");
+  // Both dumps must agree key by key: the shipped file documents the defaults exactly.
+  EXPECT_EQ(DumpTaskSpaceConfig(shipped), DumpTaskSpaceConfig(defaults));
+}
+
+TEST(YamlConfig, DumpThenParseRoundTrips) {
+  sim::TaskSpaceExperimentOptions o;
+  o.controller.observer.cutoff_hz = 0.7;
+  o.scenario.ots.latency_s = 0.025;
+  o.scenario.nominal_arm.dh[2].d_m = 0.41;
+  o.distance_m = 0.05;
+  const std::string text = DumpTaskSpaceConfig(o);
+  EXPECT_EQ(DumpTaskSpaceConfig(ParseTaskSpaceConfig(text, "dump")), text);
+}
+
+TEST(YamlConfig, PartialFileKeepsTheOtherDefaults) {
+  const auto o = ParseTaskSpaceConfig("observer: {cutoff_hz: 1.5}\nots:\n  latency_s: 0.02\n",
+                                      "partial.yaml");
+  EXPECT_DOUBLE_EQ(o.controller.observer.cutoff_hz, 1.5);
+  EXPECT_DOUBLE_EQ(o.scenario.ots.latency_s, 0.02);
+  EXPECT_DOUBLE_EQ(o.scenario.ots.rate_hz, 60.0);
+  EXPECT_EQ(o.scenario.nominal_arm.num_joints(), 7);
+}
+
+TEST(YamlConfig, UnknownKeyNamesTheFileLineAndKey) {
+  const std::string e = ErrorOf("ots:\n  rate_hz: 60\n  latncy_s: 0.03\n");
+  EXPECT_NE(e.find("test.yaml:3:"), std::string::npos) << e;
+  EXPECT_NE(e.find("latncy_s"), std::string::npos) << e;
+}
+
+TEST(YamlConfig, BadValuesAreClearErrors) {
+  EXPECT_NE(ErrorOf("ots: {rate_hz: fast}").find("rate_hz: a number expected"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("W_T_B: {translation: [0, 0, 0], rotation_xyzw: [0, 0, 0, 2]}")
+                .find("unit quaternion"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("q_start_deg: [0, 0, 0]").find("7 numbers expected, 3 found"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("ots: {rate_hz: -1}").find("rate_hz must be positive"), std::string::npos);
+  EXPECT_NE(ErrorOf("ots: [1, 2").find("test.yaml:"), std::string::npos);
+  EXPECT_NE(ErrorOf("bodies: {robot: {markers: [[0, 0, 0]]}}").find("3 or more"),
+            std::string::npos);
+}
+
+TEST(YamlConfig, MissingFileIsNamed) {
+  try {
+    LoadTaskSpaceConfig("/nonexistent/config.yaml");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/config.yaml: no such file"),
+              std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace mocomp::io

@@ -1,0 +1,11 @@
+# mocomp::sim: core + Bullet (double precision) + OpenCV. The simulated arm, OTS and experiments.
+mocomp_add_library(sim
+  SOURCES
+    src/arm_model.cc
+    src/joint_controller.cc
+    src/kinematic_errors.cc
+    src/ots_model.cc
+    src/sea_arm.cc
+    src/task_space_experiment.cc
+  PUBLIC_DEPS mocomp::core
+  PRIVATE_DEPS mocomp_bullet ${OpenCV_LIBS})

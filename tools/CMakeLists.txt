@@ -1,0 +1,12 @@
+# The `mocomp` command: one executable with subcommands (CLI11).
+add_executable(mocomp
+  src/main.cc
+  src/simulate_command.cc
+  src/task_space_report.cc)
+target_include_directories(mocomp PRIVATE src)
+target_link_libraries(mocomp PRIVATE mocomp::io mocomp::sim mocomp::core CLI11::CLI11
+  nlohmann_json::nlohmann_json mocomp_compile_options)
+target_compile_definitions(mocomp PRIVATE
+  MOCOMP_PYTHON_EXECUTABLE="${Python3_EXECUTABLE}"
+  MOCOMP_PYTHON_DIR="${CMAKE_SOURCE_DIR}/python"
+  MOCOMP_VERSION="${PROJECT_VERSION}")

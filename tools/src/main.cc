@@ -1,0 +1,25 @@
+// The `mocomp` command. Errors become one message on stderr and exit code 2.
+#include <exception>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "simulate_command.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"mocomp: accurate robotic motion compensation (simulation, estimation, "
+               "calibration)"};
+  app.set_version_flag("--version", std::string("mocomp ") + MOCOMP_VERSION);
+  app.require_subcommand(1);
+  mocomp::tools::AddSimulateCommand(app);
+  mocomp::tools::AddConfigCommand(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  } catch (const std::exception& e) {
+    std::cerr << "mocomp: " << e.what() << "\n";
+    return 2;
+  }
+  return 0;
+}

@@ -1,0 +1,61 @@
+#include "simulate_command.h"
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "mocomp/io/yaml_config.h"
+#include "task_space_report.h"
+
+namespace mocomp::tools {
+namespace {
+
+struct SimulateArgs {
+  std::string experiment = "task-space";
+  std::string config;
+  std::string out = "results";
+  uint64_t seed = 1;
+  int seeds = 1;
+  bool plots = true;
+};
+
+sim::TaskSpaceExperimentOptions TaskSpaceOptions(const std::string& config) {
+  return config.empty() ? sim::TaskSpaceExperimentOptions() : io::LoadTaskSpaceConfig(config);
+}
+
+}  // namespace
+
+void AddSimulateCommand(CLI::App& app) {
+  auto args = std::make_shared<SimulateArgs>();
+  CLI::App* cmd = app.add_subcommand("simulate", "Run a simulated experiment");
+  cmd->add_option("--experiment", args->experiment, "Experiment to run")
+      ->check(CLI::IsMember({"task-space"}))
+      ->capture_default_str();
+  cmd->add_option("--config", args->config, "YAML configuration over the defaults")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--out", args->out, "Output folder")->capture_default_str();
+  CLI::Option* seed_option =
+      cmd->add_option("--seed", args->seed, "Seed of the first run (default: the config's, 1)");
+  cmd->add_option("--seeds", args->seeds, "Number of seeds (seed, seed+1, ...): median and worst")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  cmd->add_flag("!--no-plots", args->plots, "Do not write PNG plots");
+  cmd->callback([args, seed_option]() {
+    const sim::TaskSpaceExperimentOptions options = TaskSpaceOptions(args->config);
+    const uint64_t seed = seed_option->count() ? args->seed : options.seed;
+    std::filesystem::create_directories(args->out);
+    RunTaskSpaceCommand(options, seed, args->seeds, args->out, args->plots, std::cout);
+  });
+}
+
+void AddConfigCommand(CLI::App& app) {
+  auto config = std::make_shared<std::string>();
+  CLI::App* cmd =
+      app.add_subcommand("config", "Print the full configuration (the defaults, or a file's)");
+  cmd->add_option("--config", *config, "YAML configuration over the defaults")
+      ->check(CLI::ExistingFile);
+  cmd->callback([config]() { std::cout << io::DumpTaskSpaceConfig(TaskSpaceOptions(*config)); });
+}
+
+}  // namespace mocomp::tools

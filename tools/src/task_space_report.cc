@@ -1,0 +1,179 @@
+#include "task_space_report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "mocomp/io/csv_writer.h"
+
+namespace mocomp::tools {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / M_PI;
+
+struct RunRef {
+  const char* speed;     // "slow" / "fast"
+  const char* observer;  // "no_observer" / "observer"
+  const sim::TaskSpaceRun& run;
+};
+
+std::vector<RunRef> Runs(const sim::TaskSpaceExperimentResult& r) {
+  return {{"slow", "no_observer", r.slow_no_observer},
+          {"slow", "observer", r.slow_observer},
+          {"fast", "no_observer", r.fast_no_observer},
+          {"fast", "observer", r.fast_observer}};
+}
+
+// The figures of one run, in the units of summary.json.
+std::map<std::string, double> Figures(const sim::TaskSpaceRunSummary& s) {
+  return {{"steady_error_mm", 1e3 * s.steady_error_m},
+          {"steady_error_deg", kRadToDeg * s.steady_error_rad},
+          {"settle_time_s", s.settle_time_s},
+          {"max_error_mm", 1e3 * s.max_error_m},
+          {"max_error_deg", kRadToDeg * s.max_error_rad},
+          {"final_correction_mm", 1e3 * s.final_correction_m},
+          {"ots_frames_accepted", static_cast<double>(s.ots_frames_accepted)},
+          {"ots_frames_lost", static_cast<double>(s.ots_frames_lost)},
+          {"stable", s.stable ? 1.0 : 0.0}};
+}
+
+// NaN (never settled, unstable) counts as the worst value.
+double Median(std::vector<double> v) {
+  for (double& x : v) {
+    if (std::isnan(x)) x = std::numeric_limits<double>::infinity();
+  }
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  const double m = n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+  return std::isinf(m) ? std::nan("") : m;
+}
+
+double Worst(const std::vector<double>& v) {
+  double w = -std::numeric_limits<double>::infinity();
+  for (double x : v) {
+    if (std::isnan(x)) return std::nan("");
+    w = std::max(w, x);
+  }
+  return w;
+}
+
+nlohmann::json Number(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
+
+std::string Fmt(double x, int precision) {
+  if (std::isnan(x)) return "never";
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(precision) << x;
+  return os.str();
+}
+
+}  // namespace
+
+bool RunPlotScript(const std::string& kind, const std::string& dir) {
+  const std::string cmd = std::string("PYTHONPATH=\"") + MOCOMP_PYTHON_DIR +
+                          "${PYTHONPATH:+:$PYTHONPATH}\" \"" + MOCOMP_PYTHON_EXECUTABLE +
+                          "\" -m mocomp.plot " + kind + " \"" + dir + "\"";
+  const int rc = std::system(cmd.c_str());
+  if (rc != 0) {
+    std::cerr << "mocomp: plots not written (" << cmd << " exited with " << rc
+              << "); the data files are complete\n";
+    return false;
+  }
+  return true;
+}
+
+void RunTaskSpaceCommand(const sim::TaskSpaceExperimentOptions& base, uint64_t seed,
+                         int num_seeds, const std::string& out_dir, bool plots,
+                         std::ostream& out) {
+  // figures[run][figure] = values over seeds.
+  std::map<std::string, std::map<std::string, std::vector<double>>> figures;
+  nlohmann::json per_seed = nlohmann::json::array();
+  for (int k = 0; k < num_seeds; ++k) {
+    sim::TaskSpaceExperimentOptions o = base;
+    o.seed = seed + static_cast<uint64_t>(k);
+    std::cerr << "\rtask-space: seed " << o.seed << " (" << k + 1 << "/" << num_seeds << ")"
+              << std::flush;
+    const sim::TaskSpaceExperimentResult result = sim::RunTaskSpaceExperiment(o);
+    nlohmann::json js;
+    js["seed"] = o.seed;
+    for (const RunRef& r : Runs(result)) {
+      const std::string name = std::string(r.speed) + "." + r.observer;
+      for (const auto& [key, value] : Figures(r.run.summary)) {
+        figures[name][key].push_back(value);
+        js[r.speed][r.observer][key] = Number(value);
+      }
+      if (k == 0) {
+        io::WriteTaskSpaceRunCsv(out_dir + "/" + r.speed + "_" + r.observer + ".csv", r.run);
+      }
+    }
+    per_seed.push_back(js);
+  }
+  std::cerr << "\n";
+
+  nlohmann::json summary;
+  summary["experiment"] = "task-space";
+  summary["distance_mm"] = 1e3 * base.distance_m;
+  summary["slow_speed_mps"] = base.slow_speed_mps;
+  summary["fast_speed_mps"] = base.fast_speed_mps;
+  summary["settle_threshold_mm"] = 1e3 * base.settle_threshold_m;
+  summary["observer_cutoff_hz"] = base.controller.observer.cutoff_hz;
+  summary["observer_speed_gain_hz_per_mps"] = base.controller.observer.speed_gain_hz_per_mps;
+  summary["seeds"] = nlohmann::json::array();
+  for (int k = 0; k < num_seeds; ++k) summary["seeds"].push_back(seed + k);
+  summary["statistic"] = num_seeds > 1 ? "median over seeds (worst under \"worst\")" : "one seed";
+  for (const auto& [name, keys] : figures) {
+    const std::string speed = name.substr(0, name.find('.'));
+    const std::string obs = name.substr(name.find('.') + 1);
+    for (const auto& [key, values] : keys) {
+      summary[speed][obs][key] = Number(Median(values));
+      summary["worst"][speed][obs][key] = Number(Worst(values));
+    }
+  }
+  summary["per_seed"] = per_seed;
+  {
+    std::ofstream f(out_dir + "/summary.json");
+    f << std::setw(2) << summary << "\n";
+    if (!f) throw std::runtime_error(out_dir + "/summary.json: writing failed");
+  }
+
+  auto cell = [&](const std::string& run, const std::string& key, int prec) {
+    const auto& v = figures[run][key];
+    std::string s = Fmt(Median(v), prec);
+    if (num_seeds > 1) s += " (" + Fmt(Worst(v), prec) + ")";
+    return s;
+  };
+  out << "mocomp task-space experiment (paper V.A, Fig. 4 and 5): " << 1e3 * base.distance_m
+      << " mm along W [" << base.W_direction.transpose() << "], seeds " << seed << ".."
+      << seed + num_seeds - 1 << (num_seeds > 1 ? ", median (worst)" : "") << "\n\n";
+  out << std::left << std::setw(20) << "run" << std::setw(22) << "steady error mm"
+      << std::setw(22) << "steady error deg" << std::setw(20) << "settle s (<0.1 mm)"
+      << "paper\n";
+  const char* paper[4] = {"~1 mm", "< 0.1 mm", "~1 mm", "< 0.1 mm, settles in 0.6 s"};
+  int i = 0;
+  for (const char* speed : {"slow", "fast"}) {
+    for (const char* obs : {"no_observer", "observer"}) {
+      const std::string name = std::string(speed) + "." + obs;
+      std::string label = std::string(speed) + (std::string(obs) == "observer" ? "  observer"
+                                                                              : "  no observer");
+      out << std::setw(20) << label << std::setw(22) << cell(name, "steady_error_mm", 3)
+          << std::setw(22) << cell(name, "steady_error_deg", 4) << std::setw(20)
+          << cell(name, "settle_time_s", 3) << paper[i++] << "\n";
+    }
+  }
+  out << "\nwrote " << out_dir << "/summary.json and the time series of seed " << seed << "\n";
+  if (plots && RunPlotScript("task-space", out_dir)) {
+    out << "wrote " << out_dir << "/fig4_task_space.png, fig5_slow_errors.png, "
+        << "fig5_fast_errors.png\n";
+  }
+}
+
+}  // namespace mocomp::tools
