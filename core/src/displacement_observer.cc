@@ -92,10 +92,10 @@ ObservationResult DisplacementObserver::AddMarkerFrame(double t_rx_s, const Pose
 }
 
 void DisplacementObserver::Step(double t_s, double dt_s) {
-  if (!has_observation_ || !(dt_s > 0.0)) return;
-  // Without new frames the scheduled cutoff falls back to the rest value.
-  const double cutoff = Holding(t_s) ? options_.cutoff_hz : cutoff_hz_;
-  lowpass_.Step(observation_, cutoff, dt_s);
+  // Between frames the low-pass keeps converging to the last observation (eq. 11); in a
+  // blackout it holds: converging further to one noisy frame would not make it better.
+  if (!has_observation_ || !(dt_s > 0.0) || Holding(t_s)) return;
+  lowpass_.Step(observation_, cutoff_hz_, dt_s);
 }
 
 Pose DisplacementObserver::HandTarget(const Pose& W_T_M_des) const {

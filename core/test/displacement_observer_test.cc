@@ -91,7 +91,9 @@ TEST(DisplacementObserver, HoldsTheLastCorrectionDuringABlackout) {
   const Pose before = obs.B_T_Bk();
   RunObserver(s, &obs, E, 5.0, 2 * 3000, o.ots_latency_s, [&](double) { return q; }, false);
   EXPECT_TRUE(obs.Holding(7.0));
-  EXPECT_TRUE(testing::IsNearPose(obs.B_T_Bk(), before, 1e-8, 1e-8));
+  // It converged before the blackout, so holding what it had keeps the true correction.
+  EXPECT_TRUE(testing::IsNearPose(obs.B_T_Bk(), before, 1e-9, 1e-9));
+  EXPECT_TRUE(testing::IsNearPose(obs.B_T_Bk(), E, 1e-9, 1e-8));
 }
 
 TEST(DisplacementObserver, RejectsNaNStaleFramesAndImplausibleJumps) {

@@ -56,7 +56,8 @@ struct DisplacementObserverCounters {
 // link-side joint positions; each OTS frame of the robot's marker body is compared with the
 // nominal kinematics at the frame's physical time (eq. 10), the observed correction B_T_Bk is
 // low-passed at the robot rate (eq. 11) and corrects the IK target (eq. 12, DESIGN.md form).
-// When OTS frames stop, the low-pass converges to, then holds, the last observation.
+// Between OTS frames the low-pass keeps converging to the last observation; when no frame has
+// come for hold_after_s (a marker blackout) it holds the correction it has.
 //
 // AddRobotState, AddMarkerFrame and Step do not allocate and do not throw.
 class DisplacementObserver {

@@ -26,7 +26,7 @@ struct JointControllerGains {
   // for an inertia seen at that joint of motor inertia + a typical link inertia.
   static JointControllerGains Tuned(const ArmModel& arm, double bandwidth_hz = 8.0,
                                     double zeta = 0.9, double torque_gain = 1.0,
-                                    double integral_hz = 0.8);
+                                    double integral_hz = 0.5);
 };
 
 // The robot's own joint controller at the robot rate (the MIRO's full-state feedback, paper

@@ -25,7 +25,7 @@ struct TaskSpaceScenario {
   double joint_bandwidth_hz = 8.0;
   double joint_damping_ratio = 0.9;
   double joint_torque_gain = 1.0;
-  double joint_integral_hz = 0.8;
+  double joint_integral_hz = 0.5;
   double torque_sensor_noise_nm = 0.02;  // 1 sigma per sample
   OtsOptions ots;
   MarkerBody robot_markers;  // geometry of body M, in M
