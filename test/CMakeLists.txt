@@ -12,3 +12,12 @@ mocomp_add_test(sim_test SOURCES ${MOCOMP_SIM_TESTS} DEPS mocomp::sim)
 file(GLOB MOCOMP_IO_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/io/test/*_test.cc)
 mocomp_add_test(io_test SOURCES ${MOCOMP_IO_TESTS} DEPS mocomp::io)
 target_compile_definitions(io_test PRIVATE MOCOMP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# The pytest suite (bindings, plots, end-to-end CLI) runs as one CTest test.
+if(Python3_Interpreter_FOUND)
+  add_test(NAME pytest
+    COMMAND ${Python3_EXECUTABLE} -m pytest -q ${CMAKE_SOURCE_DIR}/test/python)
+  set_tests_properties(pytest PROPERTIES
+    ENVIRONMENT "MOCOMP_BIN=$<TARGET_FILE:mocomp>;MOCOMP_SHARED_DIR=${MOCOMP_SHARED_DIR};PYTHONPATH=${CMAKE_SOURCE_DIR}/python"
+    TIMEOUT 900)
+endif()

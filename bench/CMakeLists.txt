@@ -1,0 +1,4 @@
+# Google Benchmark programs. Speed figures come from here, never from timed unit tests.
+add_executable(closed_loop_bench closed_loop_bench.cc)
+target_link_libraries(closed_loop_bench PRIVATE mocomp::sim mocomp::core benchmark::benchmark
+  mocomp_compile_options)

@@ -1,0 +1,47 @@
+"""End-to-end tests of the `mocomp` command."""
+import json
+
+from conftest import run
+
+
+def test_task_space_experiment_writes_the_contract_files(mocomp_bin, shared_dir, tmp_path):
+    out = tmp_path / "run"
+    r = run([mocomp_bin, "simulate", "--experiment", "task-space", "--seed", "3", "--out", out])
+    assert r.returncode == 0, r.stderr
+    assert "steady error mm" in r.stdout and "fast  observer" in r.stdout
+    c = run(["python3", shared_dir / "tools" / "check_contracts.py", "summary",
+             out / "summary.json", "task-space"])
+    assert c.returncode == 0, c.stdout
+    s = json.loads((out / "summary.json").read_text())
+    # The figures the issue asks for, on this seed.
+    assert 0.5 < s["fast"]["no_observer"]["steady_error_mm"] < 2.0
+    assert s["fast"]["observer"]["steady_error_mm"] < 0.05
+    assert s["fast"]["observer"]["settle_time_s"] < 0.3
+    for name in ("slow_observer.csv", "fast_no_observer.csv", "fig4_task_space.png",
+                 "fig5_fast_errors.png", "fig5_slow_errors.png"):
+        assert (out / name).stat().st_size > 0, name
+
+
+def test_config_round_trips_through_the_command(mocomp_bin, tmp_path):
+    r = run([mocomp_bin, "config"])
+    assert r.returncode == 0, r.stderr
+    f = tmp_path / "c.yaml"
+    f.write_text(r.stdout)
+    again = run([mocomp_bin, "config", "--config", f])
+    assert again.returncode == 0 and again.stdout == r.stdout
+
+
+def test_malformed_config_names_file_and_line_and_exits_2(mocomp_bin, tmp_path):
+    f = tmp_path / "bad.yaml"
+    f.write_text("observer:\n  cutoff_hz: 0.5\n  cutof_hz: 2\n")
+    r = run([mocomp_bin, "simulate", "--config", f, "--out", tmp_path / "o", "--no-plots"])
+    assert r.returncode == 2
+    assert f"{f}:3: unknown key 'cutof_hz'" in r.stderr
+    f.write_text("ots: {latency_s: .nan}\n")
+    r = run([mocomp_bin, "simulate", "--config", f, "--out", tmp_path / "o", "--no-plots"])
+    assert r.returncode == 2 and "finite" in r.stderr
+
+
+def test_unknown_experiment_is_refused(mocomp_bin, tmp_path):
+    r = run([mocomp_bin, "simulate", "--experiment", "nope", "--out", tmp_path])
+    assert r.returncode == 2
