@@ -3,6 +3,7 @@ mocomp_add_library(core
   SOURCES
     src/differential_ik.cc
     src/displacement_observer.cc
+    src/ots_imu_ekf.cc
     src/point_set_fit.cc
     src/robot_state_history.cc
     src/se3.cc

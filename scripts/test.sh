@@ -5,4 +5,9 @@ set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bash "$here/scripts/setup.sh"
 bash "$here/scripts/build.sh"
+shared="${MOCOMP_SHARED_DIR:-$here/../shared}"
+if [ ! -d "$shared/data/real" ]; then
+  echo "note: $shared/data/real not found: the tests that read real recordings or use" \
+       "shared/tools/check_contracts.py are skipped (pytest -rs lists them)"
+fi
 ctest --test-dir "${MOCOMP_BUILD_DIR:-$here/build}" --output-on-failure -j 2

@@ -16,7 +16,7 @@ target_compile_definitions(io_test PRIVATE MOCOMP_SOURCE_DIR="${CMAKE_SOURCE_DIR
 # The pytest suite (bindings, plots, end-to-end CLI) runs as one CTest test.
 if(Python3_Interpreter_FOUND)
   add_test(NAME pytest
-    COMMAND ${Python3_EXECUTABLE} -m pytest -q ${CMAKE_SOURCE_DIR}/test/python)
+    COMMAND ${Python3_EXECUTABLE} -m pytest -q -rs ${CMAKE_SOURCE_DIR}/test/python)
   set_tests_properties(pytest PROPERTIES
     ENVIRONMENT "MOCOMP_BIN=$<TARGET_FILE:mocomp>;MOCOMP_SHARED_DIR=${MOCOMP_SHARED_DIR};PYTHONPATH=${CMAKE_SOURCE_DIR}/python"
     TIMEOUT 900)

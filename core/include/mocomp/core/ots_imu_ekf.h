@@ -1,0 +1,174 @@
+#ifndef MOCOMP_CORE_OTS_IMU_EKF_H_
+#define MOCOMP_CORE_OTS_IMU_EKF_H_
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "mocomp/core/frames.h"
+#include "mocomp/core/point_set_fit.h"
+#include "mocomp/core/sensor_samples.h"
+
+namespace mocomp {
+
+using Matrix15d = Eigen::Matrix<double, 15, 15>;
+using Vector15d = Eigen::Matrix<double, 15, 1>;
+
+// The state of paper eq. (13): pose and velocity of the IMU frame U in the OTS world W and the
+// IMU biases in U. The error state is [dp, dtheta, dv, db_a, db_w] (15), with the orientation
+// error on the right: W_R_U = W_R_U_hat * Exp(dtheta).
+struct EkfState {
+  Eigen::Vector3d W_p_U = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond W_q_U = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d W_v_U = Eigen::Vector3d::Zero();
+  Eigen::Vector3d U_b_a = Eigen::Vector3d::Zero();  // accelerometer bias (m/s^2)
+  Eigen::Vector3d U_b_w = Eigen::Vector3d::Zero();  // gyro bias (rad/s)
+};
+
+// The process model of one IMU interval of length dt: the nominal state x0 moves to x1 with the
+// interval's mean angular rate and specific force (bias corrected inside), gravity W_g. When
+// F_dx1_dx0 is given it receives the error-state transition (right perturbations).
+void PropagateNominal(const EkfState& x0, const Eigen::Vector3d& U_w_mean,
+                      const Eigen::Vector3d& U_a_mean, double dt, const Eigen::Vector3d& W_g,
+                      EkfState* x1, Matrix15d* F_dx1_dx0 = nullptr);
+
+// The measurement model of one marker at U_p (in U): W_p = W_p_U + W_R_U U_p, with its Jacobian
+// J_z_dx = [I, -W_R_U [U_p]x, 0, 0, 0] when requested.
+Eigen::Vector3d PredictMarkerPosition(const EkfState& x, const Eigen::Vector3d& U_p,
+                                      Eigen::Matrix<double, 3, 15>* J_z_dx = nullptr);
+
+// x [+] dx: p + dp, R Exp(dtheta), v + dv, biases + db.
+EkfState BoxPlus(const EkfState& x, const Vector15d& dx);
+
+struct OtsImuEkfOptions {
+  // IMU noise: white noise densities and bias random walks (DESIGN.md section 7).
+  double gyro_noise_density = 8.7e-4;   // rad/s/sqrt(Hz)
+  double accel_noise_density = 2.0e-2;  // m/s^2/sqrt(Hz)
+  double gyro_bias_walk = 3.5e-5;       // rad/s^2/sqrt(Hz)
+  double accel_bias_walk = 2.0e-4;      // m/s^3/sqrt(Hz)
+  double imu_rate_hz = 500.0;           // sizes the buffer only
+  // The OTS: latency, per-marker noise (larger along the line of sight from the cameras) and
+  // the quality below which a marker counts as not seen.
+  double ots_latency_s = 0.030;
+  double noise_lateral_m = 1.0e-4;
+  double noise_along_m = 3.0e-4;
+  double quality_min = 0.5;
+  std::vector<Eigen::Vector3d> W_cameras;  // camera centres; empty: noise_along in every direction
+  // Chi-square gate per marker (3 dof); 16.27 keeps 99.9 % of good markers.
+  double gate_chi2 = 16.27;
+  // How far back (s) delayed frames can be fused; must exceed the latency.
+  double buffer_s = 0.25;
+  // The target: its marker geometry in O, and the IMU pose on it.
+  MarkerBody target;
+  Pose O_T_U = Pose::Identity();
+  Eigen::Vector3d W_g{0.0, 0.0, -9.81};  // gravity in W (the OTS world is not level)
+  // Initial standard deviations (the pose comes from the point-set fit of the first frame).
+  double init_sigma_p_m = 1e-3;
+  double init_sigma_theta_rad = 0.02;
+  double init_sigma_v_mps = 0.5;
+  double init_sigma_ba_mps2 = 0.1;
+  double init_sigma_bw_radps = 0.01;
+
+  bool IsValid(std::string* why) const;
+};
+
+// What became of an OTS frame.
+enum class FrameResult {
+  kFused,          // one or more markers updated the filter
+  kInitialised,    // the filter started from this frame (3+ markers)
+  kNoUsableMarker, // all markers dropped (quality, NaN) or gated
+  kWaitingForInit, // fewer than 3 markers before initialisation
+  kTooOld,         // older than the buffer
+  kOutOfOrder,     // physical time not after the last fused frame (also duplicates)
+  kPending,        // newer than the newest IMU sample: kept until the IMU catches up
+  kNotFinite,
+};
+
+struct OtsImuEkfCounters {
+  int64_t imu_samples = 0;
+  int64_t imu_rejected = 0;  // NaN, time not increasing
+  int64_t frames_fused = 0;
+  int64_t frames_too_old = 0;
+  int64_t frames_out_of_order = 0;
+  int64_t frames_pending_dropped = 0;
+  int64_t frames_without_markers = 0;
+  int64_t markers_used = 0;
+  int64_t markers_dropped = 0;  // quality below the threshold, NaN, unknown index
+  int64_t markers_gated = 0;    // rejected by the chi-square gate (outliers)
+};
+
+// The tightly coupled OTS/IMU error-state Kalman filter of paper IV: IMU samples drive the
+// prediction, every visible marker is a 3-D measurement W_p_j = W_p_U + W_R_U U_p_j, delayed
+// frames are fused at their physical time and the filter re-propagates to the newest IMU
+// sample, so the output is latency compensated at the IMU rate.
+//
+// AddImu and AddOtsFrame do not allocate and do not throw; bad input is counted.
+class OtsImuEkf {
+ public:
+  // Throws std::invalid_argument for invalid options.
+  explicit OtsImuEkf(const OtsImuEkfOptions& options);
+
+  // Predicts to the sample's time. False when the sample is rejected (NaN, time not increasing).
+  bool AddImu(const ImuSample& sample);
+
+  // Fuses (or initialises from) a frame of the target's markers.
+  FrameResult AddOtsFrame(const OtsFrame& frame);
+
+  bool initialised() const { return initialised_; }
+  // Time of the newest state (the newest IMU sample), s.
+  double time_s() const;
+  const EkfState& state() const;
+  const Matrix15d& covariance() const;
+  // The latency-compensated target pose W_T_O = W_T_U * U_T_O at time_s().
+  Pose W_T_O() const;
+  // The NIS of the last fused frame (sum over its markers) and its degrees of freedom.
+  double last_nis() const { return last_nis_; }
+  int last_nis_dof() const { return last_nis_dof_; }
+  double last_fused_time_s() const { return last_fused_t_; }
+  const OtsImuEkfCounters& counters() const { return counters_; }
+  const OtsImuEkfOptions& options() const { return options_; }
+
+  // Marker position predicted for marker j at the newest state (m, in W).
+  Eigen::Vector3d PredictMarker(int j) const;
+
+ private:
+  struct Entry {
+    double t_s = 0.0;
+    Eigen::Vector3d U_w = Eigen::Vector3d::Zero(), U_a = Eigen::Vector3d::Zero();
+    EkfState x;
+    Matrix15d P = Matrix15d::Zero();
+  };
+
+  void Propagate(const Entry& from, const Eigen::Vector3d& U_w, const Eigen::Vector3d& U_a,
+                 double dt, Entry* to) const;
+  Eigen::Matrix3d MarkerCovariance(const Eigen::Vector3d& W_p) const;
+  bool Initialise(const OtsFrame& frame, double t_phys);
+  FrameResult Fuse(const OtsFrame& frame, double t_phys);
+  int FindIndex(double t) const;  // last buffer index with t_s <= t, or -1
+  void RepropagateFrom(int k);
+  Entry& At(int k) { return buffer_[(head_ + k) % capacity_]; }
+  const Entry& At(int k) const { return buffer_[(head_ + k) % capacity_]; }
+  bool InsertAfter(int k, const Entry& e);  // keeps the buffer sorted, drops the oldest if full
+  void ProcessPending();
+
+  OtsImuEkfOptions options_;
+  std::vector<Eigen::Vector3d> U_markers_;  // marker j in U
+  Pose U_T_O_;
+  Eigen::Vector3d W_camera_center_ = Eigen::Vector3d::Zero();
+  bool has_cameras_ = false;
+  std::vector<Entry> buffer_;
+  int capacity_ = 0, head_ = 0, size_ = 0;
+  bool initialised_ = false;
+  double last_fused_t_ = -1e300;
+  double last_nis_ = 0.0;
+  int last_nis_dof_ = 0;
+  std::vector<OtsFrame> pending_;  // reserved, bounded
+  OtsImuEkfCounters counters_;
+};
+
+}  // namespace mocomp
+
+#endif  // MOCOMP_CORE_OTS_IMU_EKF_H_

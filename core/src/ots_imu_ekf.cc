@@ -1,0 +1,387 @@
+#include "mocomp/core/ots_imu_ekf.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "mocomp/core/check.h"
+#include "mocomp/core/se3.h"
+
+namespace mocomp {
+namespace {
+
+// Error-state indices.
+constexpr int kP = 0, kTh = 3, kV = 6, kBa = 9, kBw = 12;
+
+// The non-identity blocks of the error-state transition F = I + N of one IMU step.
+struct Transition {
+  Eigen::Matrix3d F_p_th, F_p_ba, F_p_bw, F_v_th, F_v_ba, F_v_bw, F_th_th, F_th_bw;
+  double dt;
+};
+
+// Y = F X for the block structure of F. X and Y must differ.
+void LeftMultiply(const Transition& f, const Matrix15d& X, Matrix15d* Y) {
+  Y->middleRows<3>(kP) = X.middleRows<3>(kP) + f.dt * X.middleRows<3>(kV) +
+                         f.F_p_th * X.middleRows<3>(kTh) + f.F_p_ba * X.middleRows<3>(kBa) +
+                         f.F_p_bw * X.middleRows<3>(kBw);
+  Y->middleRows<3>(kTh) = f.F_th_th * X.middleRows<3>(kTh) + f.F_th_bw * X.middleRows<3>(kBw);
+  Y->middleRows<3>(kV) = X.middleRows<3>(kV) + f.F_v_th * X.middleRows<3>(kTh) +
+                         f.F_v_ba * X.middleRows<3>(kBa) + f.F_v_bw * X.middleRows<3>(kBw);
+  Y->middleRows<6>(kBa) = X.middleRows<6>(kBa);
+}
+
+Eigen::Quaterniond QuatExp(const Eigen::Vector3d& phi) {
+  const double a = phi.norm();
+  if (a < 1e-12) return Eigen::Quaterniond(1.0, 0.5 * phi.x(), 0.5 * phi.y(), 0.5 * phi.z()).normalized();
+  const Eigen::Vector3d axis = phi / a;
+  return Eigen::Quaterniond(Eigen::AngleAxisd(a, axis));
+}
+
+void PropagateWithTransition(const EkfState& x0, const Eigen::Vector3d& U_w_mean,
+                             const Eigen::Vector3d& U_a_mean, double dt,
+                             const Eigen::Vector3d& W_g, EkfState* x1, Transition* f) {
+  const Eigen::Vector3d w = U_w_mean - x0.U_b_w;
+  const Eigen::Vector3d a = U_a_mean - x0.U_b_a;
+  const Eigen::Matrix3d R0 = x0.W_q_U.toRotationMatrix();
+  const Eigen::Vector3d phi = w * dt;
+  // The specific force acts at the mid-interval attitude.
+  const Eigen::Matrix3d R_mid = R0 * ExpSo3(0.5 * phi);
+  const Eigen::Vector3d W_acc = R_mid * a + W_g;
+  x1->W_p_U = x0.W_p_U + x0.W_v_U * dt + 0.5 * W_acc * dt * dt;
+  x1->W_v_U = x0.W_v_U + W_acc * dt;
+  x1->W_q_U = (x0.W_q_U * QuatExp(phi)).normalized();
+  x1->U_b_a = x0.U_b_a;
+  x1->U_b_w = x0.U_b_w;
+  // R_mid = R0 Exp(phi/2): a perturbation of R0 reaches R_mid as Exp(-phi/2) dtheta0, and the
+  // gyro bias turns the half step by -Jr(phi/2) db_w dt/2.
+  f->dt = dt;
+  const Eigen::Matrix3d Rmid_a = R_mid * Hat(a);
+  const Eigen::Matrix3d F_mid = ExpSo3(-0.5 * phi);  // dtheta0 seen at the mid attitude
+  f->F_v_th = -Rmid_a * F_mid * dt;
+  f->F_v_ba = -R_mid * dt;
+  f->F_p_th = 0.5 * f->F_v_th * dt;
+  f->F_p_ba = 0.5 * f->F_v_ba * dt;
+  f->F_v_bw = Rmid_a * RightJacobianSo3(0.5 * phi) * (0.5 * dt * dt);
+  f->F_p_bw = 0.5 * f->F_v_bw * dt;
+  f->F_th_th = ExpSo3(-phi);
+  f->F_th_bw = -RightJacobianSo3(phi) * dt;
+}
+
+}  // namespace
+
+void PropagateNominal(const EkfState& x0, const Eigen::Vector3d& U_w_mean,
+                      const Eigen::Vector3d& U_a_mean, double dt, const Eigen::Vector3d& W_g,
+                      EkfState* x1, Matrix15d* F_dx1_dx0) {
+  Transition f;
+  PropagateWithTransition(x0, U_w_mean, U_a_mean, dt, W_g, x1, &f);
+  if (F_dx1_dx0) {
+    const Matrix15d I = Matrix15d::Identity();
+    LeftMultiply(f, I, F_dx1_dx0);
+  }
+}
+
+Eigen::Vector3d PredictMarkerPosition(const EkfState& x, const Eigen::Vector3d& U_p,
+                                      Eigen::Matrix<double, 3, 15>* J_z_dx) {
+  const Eigen::Matrix3d R = x.W_q_U.toRotationMatrix();
+  if (J_z_dx) {
+    J_z_dx->setZero();
+    J_z_dx->block<3, 3>(0, kP).setIdentity();
+    J_z_dx->block<3, 3>(0, kTh) = -R * Hat(U_p);
+  }
+  return x.W_p_U + R * U_p;
+}
+
+EkfState BoxPlus(const EkfState& x, const Vector15d& dx) {
+  EkfState y = x;
+  y.W_p_U += dx.segment<3>(kP);
+  y.W_q_U = (x.W_q_U * QuatExp(dx.segment<3>(kTh))).normalized();
+  y.W_v_U += dx.segment<3>(kV);
+  y.U_b_a += dx.segment<3>(kBa);
+  y.U_b_w += dx.segment<3>(kBw);
+  return y;
+}
+
+bool OtsImuEkfOptions::IsValid(std::string* why) const {
+  auto fail = [why](const char* m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (!(gyro_noise_density > 0.0 && accel_noise_density > 0.0 && gyro_bias_walk >= 0.0 &&
+        accel_bias_walk >= 0.0)) {
+    return fail("IMU noise densities must be positive and bias walks >= 0");
+  }
+  if (!(imu_rate_hz > 0.0)) return fail("imu_rate_hz must be positive");
+  if (!(ots_latency_s >= 0.0)) return fail("ots_latency_s must be >= 0");
+  if (!(noise_lateral_m > 0.0 && noise_along_m > 0.0)) return fail("OTS noise must be positive");
+  if (!(quality_min >= 0.0 && quality_min <= 1.0)) return fail("quality_min must be in [0, 1]");
+  if (!(gate_chi2 > 0.0)) return fail("gate_chi2 must be positive");
+  if (!(buffer_s > ots_latency_s)) return fail("buffer_s must exceed ots_latency_s");
+  if (target.markers.size() < 3 || static_cast<int>(target.markers.size()) > OtsFrame::kMaxMarkers) {
+    return fail("the target needs 3 to 16 markers");
+  }
+  for (const auto& m : target.markers) {
+    if (!m.allFinite()) return fail("marker geometry has non-finite entries");
+  }
+  if (!O_T_U.matrix().allFinite() || !W_g.allFinite()) return fail("O_T_U and W_g must be finite");
+  if (!(init_sigma_p_m > 0.0 && init_sigma_theta_rad > 0.0 && init_sigma_v_mps > 0.0 &&
+        init_sigma_ba_mps2 > 0.0 && init_sigma_bw_radps > 0.0)) {
+    return fail("initial sigmas must be positive");
+  }
+  return true;
+}
+
+OtsImuEkf::OtsImuEkf(const OtsImuEkfOptions& options) : options_(options) {
+  ThrowUnlessValid(options_, "OtsImuEkfOptions");
+  U_T_O_ = Inverse(options_.O_T_U);
+  for (const auto& m : options_.target.markers) U_markers_.push_back(U_T_O_ * m);
+  if (!options_.W_cameras.empty()) {
+    for (const auto& c : options_.W_cameras) W_camera_center_ += c;
+    W_camera_center_ /= static_cast<double>(options_.W_cameras.size());
+    has_cameras_ = true;
+  }
+  // IMU samples plus one inserted entry per OTS frame (up to 120 Hz) over the buffer length.
+  capacity_ = static_cast<int>(std::ceil(options_.buffer_s * (options_.imu_rate_hz + 120.0))) + 16;
+  buffer_.resize(capacity_);
+  pending_.reserve(8);
+}
+
+double OtsImuEkf::time_s() const { return size_ ? At(size_ - 1).t_s : std::nan(""); }
+const EkfState& OtsImuEkf::state() const { return At(std::max(0, size_ - 1)).x; }
+const Matrix15d& OtsImuEkf::covariance() const { return At(std::max(0, size_ - 1)).P; }
+
+Pose OtsImuEkf::W_T_O() const {
+  const EkfState& x = state();
+  Pose W_T_U = Pose::Identity();
+  W_T_U.linear() = x.W_q_U.toRotationMatrix();
+  W_T_U.translation() = x.W_p_U;
+  return W_T_U * U_T_O_;
+}
+
+Eigen::Vector3d OtsImuEkf::PredictMarker(int j) const {
+  return PredictMarkerPosition(state(), U_markers_[j]);
+}
+
+Eigen::Matrix3d OtsImuEkf::MarkerCovariance(const Eigen::Vector3d& W_p) const {
+  const double sl2 = options_.noise_lateral_m * options_.noise_lateral_m;
+  const double sa2 = options_.noise_along_m * options_.noise_along_m;
+  if (!has_cameras_) return sa2 * Eigen::Matrix3d::Identity();
+  Eigen::Vector3d u = W_p - W_camera_center_;
+  const double n = u.norm();
+  if (!(n > 1e-9)) return sa2 * Eigen::Matrix3d::Identity();
+  u /= n;
+  return sl2 * Eigen::Matrix3d::Identity() + (sa2 - sl2) * u * u.transpose();
+}
+
+void OtsImuEkf::Propagate(const Entry& from, const Eigen::Vector3d& U_w_next,
+                          const Eigen::Vector3d& U_a_next, double dt, Entry* to) const {
+  Transition f;
+  // Inputs averaged over the interval (trapezoidal).
+  PropagateWithTransition(from.x, 0.5 * (from.U_w + U_w_next), 0.5 * (from.U_a + U_a_next), dt,
+                          options_.W_g, &to->x, &f);
+  Matrix15d A;
+  LeftMultiply(f, from.P, &A);
+  const Matrix15d AT = A.transpose();
+  LeftMultiply(f, AT, &to->P);  // F P F^T = F (F P)^T for symmetric P
+
+  const double qa = options_.accel_noise_density * options_.accel_noise_density;
+  const double qg = options_.gyro_noise_density * options_.gyro_noise_density;
+  const double qba = options_.accel_bias_walk * options_.accel_bias_walk;
+  const double qbw = options_.gyro_bias_walk * options_.gyro_bias_walk;
+  to->P.block<3, 3>(kP, kP).diagonal().array() += qa * dt * dt * dt / 3.0;
+  to->P.block<3, 3>(kP, kV).diagonal().array() += qa * dt * dt / 2.0;
+  to->P.block<3, 3>(kV, kP).diagonal().array() += qa * dt * dt / 2.0;
+  to->P.block<3, 3>(kV, kV).diagonal().array() += qa * dt;
+  to->P.block<3, 3>(kTh, kTh).diagonal().array() += qg * dt;
+  to->P.block<3, 3>(kBa, kBa).diagonal().array() += qba * dt;
+  to->P.block<3, 3>(kBw, kBw).diagonal().array() += qbw * dt;
+  to->t_s = from.t_s + dt;
+  to->U_w = U_w_next;
+  to->U_a = U_a_next;
+}
+
+bool OtsImuEkf::AddImu(const ImuSample& s) {
+  if (!std::isfinite(s.t_s) || !s.U_w.allFinite() || !s.U_a.allFinite() ||
+      (size_ > 0 && !(s.t_s > At(size_ - 1).t_s))) {
+    ++counters_.imu_rejected;
+    return false;
+  }
+  ++counters_.imu_samples;
+  Entry e;
+  if (initialised_) {
+    Propagate(At(size_ - 1), s.U_w, s.U_a, s.t_s - At(size_ - 1).t_s, &e);
+  } else {
+    e.t_s = s.t_s;
+    e.U_w = s.U_w;
+    e.U_a = s.U_a;
+  }
+  InsertAfter(size_ - 1, e);
+  ProcessPending();
+  return true;
+}
+
+bool OtsImuEkf::InsertAfter(int k, const Entry& e) {
+  if (size_ == capacity_) {  // forget the oldest entry
+    head_ = (head_ + 1) % capacity_;
+    --size_;
+    --k;
+    if (k < -1) return false;
+  }
+  for (int i = size_; i > k + 1; --i) At(i) = At(i - 1);
+  At(k + 1) = e;
+  ++size_;
+  return true;
+}
+
+int OtsImuEkf::FindIndex(double t) const {
+  int lo = 0, hi = size_ - 1;
+  if (size_ == 0 || t < At(0).t_s) return -1;
+  while (lo < hi) {
+    const int mid = (lo + hi + 1) / 2;
+    if (At(mid).t_s <= t) {
+      lo = mid;
+    } else {
+      hi = mid - 1;
+    }
+  }
+  return lo;
+}
+
+void OtsImuEkf::RepropagateFrom(int k) {
+  for (int i = k + 1; i < size_; ++i) {
+    Entry& next = At(i);
+    const Eigen::Vector3d w = next.U_w, a = next.U_a;
+    Propagate(At(i - 1), w, a, next.t_s - At(i - 1).t_s, &next);
+  }
+}
+
+void OtsImuEkf::ProcessPending() {
+  while (!pending_.empty() && size_ > 0 &&
+         pending_.front().t_rx_s - options_.ots_latency_s <= At(size_ - 1).t_s) {
+    const OtsFrame f = pending_.front();
+    pending_.erase(pending_.begin());
+    AddOtsFrame(f);
+  }
+}
+
+bool OtsImuEkf::Initialise(const OtsFrame& frame, double t_phys) {
+  const PointSetFitResult fit =
+      FitPointSet(options_.target, frame.markers.data(), frame.num_markers, options_.quality_min);
+  if (!fit.ok) return false;
+  const int k = FindIndex(t_phys);
+  Entry e;
+  const Entry& before = At(k);
+  const bool at_sample = std::abs(t_phys - before.t_s) < 1e-9;
+  const Entry* after = k + 1 < size_ ? &At(k + 1) : nullptr;
+  double s = 0.0;
+  if (after && !at_sample) s = (t_phys - before.t_s) / (after->t_s - before.t_s);
+  e.t_s = at_sample ? before.t_s : t_phys;
+  e.U_w = after ? Eigen::Vector3d(before.U_w + s * (after->U_w - before.U_w)) : before.U_w;
+  e.U_a = after ? Eigen::Vector3d(before.U_a + s * (after->U_a - before.U_a)) : before.U_a;
+  const Pose W_T_U = fit.W_T_body * options_.O_T_U;
+  e.x.W_p_U = W_T_U.translation();
+  e.x.W_q_U = Eigen::Quaterniond(W_T_U.linear()).normalized();
+  Vector15d sig;
+  sig << Eigen::Vector3d::Constant(options_.init_sigma_p_m),
+      Eigen::Vector3d::Constant(options_.init_sigma_theta_rad),
+      Eigen::Vector3d::Constant(options_.init_sigma_v_mps),
+      Eigen::Vector3d::Constant(options_.init_sigma_ba_mps2),
+      Eigen::Vector3d::Constant(options_.init_sigma_bw_radps);
+  e.P = sig.cwiseAbs2().asDiagonal();
+  if (at_sample) {
+    At(k) = e;
+  } else if (!InsertAfter(k, e)) {
+    return false;
+  }
+  const int anchor = FindIndex(t_phys);
+  initialised_ = true;
+  last_fused_t_ = t_phys;
+  RepropagateFrom(anchor);
+  return true;
+}
+
+FrameResult OtsImuEkf::Fuse(const OtsFrame& frame, double t_phys) {
+  // The anchor: the state at the frame's physical time, splitting the IMU interval there.
+  const int k = FindIndex(t_phys);
+  int anchor = k;
+  if (std::abs(t_phys - At(k).t_s) > 1e-9) {
+    const Entry& before = At(k);
+    const Entry& after = At(k + 1);
+    const double s = (t_phys - before.t_s) / (after.t_s - before.t_s);
+    Entry e;
+    Propagate(before, before.U_w + s * (after.U_w - before.U_w),
+              before.U_a + s * (after.U_a - before.U_a), t_phys - before.t_s, &e);
+    if (!InsertAfter(k, e)) return FrameResult::kTooOld;
+    anchor = FindIndex(t_phys);
+  }
+  Entry& a = At(anchor);
+  double nis_sum = 0.0;
+  int used = 0;
+  for (int m = 0; m < frame.num_markers; ++m) {
+    const MarkerObservation& o = frame.markers[m];
+    if (o.marker < 0 || o.marker >= static_cast<int>(U_markers_.size()) || !o.W_p.allFinite() ||
+        !(o.quality >= options_.quality_min)) {
+      ++counters_.markers_dropped;
+      continue;
+    }
+    Eigen::Matrix<double, 3, 15> H;
+    const Eigen::Vector3d r = o.W_p - PredictMarkerPosition(a.x, U_markers_[o.marker], &H);
+    // H = [I, H_th, 0, 0, 0]: only the first six columns are used.
+    const Eigen::Matrix3d H_th = H.block<3, 3>(0, kTh);
+    Eigen::Matrix<double, 15, 3> PHt = a.P.middleCols<3>(kP) + a.P.middleCols<3>(kTh) * H_th.transpose();
+    const Eigen::Matrix3d S = PHt.middleRows<3>(kP) + H_th * PHt.middleRows<3>(kTh) +
+                              MarkerCovariance(o.W_p);
+    const Eigen::Matrix3d S_inv = S.inverse();
+    const double nis = r.dot(S_inv * r);
+    if (!(nis <= options_.gate_chi2)) {
+      ++counters_.markers_gated;
+      continue;
+    }
+    const Eigen::Matrix<double, 15, 3> K = PHt * S_inv;
+    const Vector15d dx = K * r;
+    a.P -= K * PHt.transpose();
+    a.P = 0.5 * (a.P + a.P.transpose()).eval();
+    a.x = BoxPlus(a.x, dx);
+    nis_sum += nis;
+    ++used;
+    ++counters_.markers_used;
+  }
+  if (used == 0) {
+    ++counters_.frames_without_markers;
+    return FrameResult::kNoUsableMarker;
+  }
+  last_nis_ = nis_sum;
+  last_nis_dof_ = 3 * used;
+  last_fused_t_ = t_phys;
+  ++counters_.frames_fused;
+  RepropagateFrom(anchor);
+  return FrameResult::kFused;
+}
+
+FrameResult OtsImuEkf::AddOtsFrame(const OtsFrame& frame) {
+  if (!std::isfinite(frame.t_rx_s) || frame.num_markers < 0 ||
+      frame.num_markers > OtsFrame::kMaxMarkers) {
+    return FrameResult::kNotFinite;
+  }
+  const double t_phys = frame.t_rx_s - options_.ots_latency_s;
+  if (size_ == 0 || t_phys > At(size_ - 1).t_s) {
+    if (pending_.size() == pending_.capacity()) {
+      pending_.erase(pending_.begin());
+      ++counters_.frames_pending_dropped;
+    }
+    pending_.push_back(frame);
+    return FrameResult::kPending;
+  }
+  if (t_phys < At(0).t_s) {
+    ++counters_.frames_too_old;
+    return FrameResult::kTooOld;
+  }
+  if (!initialised_) {
+    return Initialise(frame, t_phys) ? FrameResult::kInitialised : FrameResult::kWaitingForInit;
+  }
+  if (!(t_phys > last_fused_t_)) {
+    ++counters_.frames_out_of_order;
+    return FrameResult::kOutOfOrder;
+  }
+  return Fuse(frame, t_phys);
+}
+
+}  // namespace mocomp

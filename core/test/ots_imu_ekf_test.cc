@@ -1,0 +1,289 @@
+#include "mocomp/core/ots_imu_ekf.h"
+
+#include <random>
+#include <vector>
+
+#include <Eigen/Eigenvalues>
+#include <gtest/gtest.h>
+
+#include "mocomp/core/se3.h"
+#include "mocomp_testing.h"
+
+namespace mocomp {
+namespace {
+
+constexpr double kImuDt = 1.0 / 500.0;
+const Eigen::Vector3d kG(0.3, -9.6, 1.9);  // a tilted OTS world: |g| = 9.81
+
+Vector15d BoxMinus(const EkfState& a, const EkfState& b) {  // a [-] b
+  Vector15d d;
+  d.segment<3>(0) = a.W_p_U - b.W_p_U;
+  d.segment<3>(3) = LogSo3((b.W_q_U.conjugate() * a.W_q_U).toRotationMatrix());
+  d.segment<3>(6) = a.W_v_U - b.W_v_U;
+  d.segment<3>(9) = a.U_b_a - b.U_b_a;
+  d.segment<3>(12) = a.U_b_w - b.U_b_w;
+  return d;
+}
+
+EkfState SomeState() {
+  EkfState x;
+  x.W_p_U = {0.1, -0.2, 1.5};
+  x.W_q_U = Eigen::Quaterniond(ExpSo3({0.4, -1.2, 0.7}));
+  x.W_v_U = {0.3, 0.1, -0.2};
+  x.U_b_a = {0.05, -0.02, 0.01};
+  x.U_b_w = {0.003, 0.001, -0.002};
+  return x;
+}
+
+// A target turning at a constant body rate while its origin moves on sines. The IMU sits at
+// the origin of O (O_T_U = I), so its readings are exact and analytic.
+struct Motion {
+  Eigen::Vector3d w_body{0.4, -0.3, 0.6};
+  Eigen::Vector3d amp{0.05, 0.03, 0.04}, freq{0.7, 1.1, 0.5};
+  Pose W_T_O(double t) const {
+    Pose T = Pose::Identity();
+    T.linear() = ExpSo3({0.2, 0.1, -0.3}) * ExpSo3(w_body * t);
+    for (int i = 0; i < 3; ++i) T.translation()[i] = amp[i] * std::sin(2 * M_PI * freq[i] * t);
+    T.translation() += Eigen::Vector3d(0.1, 0.2, 1.6);
+    return T;
+  }
+  Eigen::Vector3d Velocity(double t) const {
+    Eigen::Vector3d v;
+    for (int i = 0; i < 3; ++i) {
+      const double w = 2 * M_PI * freq[i];
+      v[i] = amp[i] * w * std::cos(w * t);
+    }
+    return v;
+  }
+  ImuSample Imu(double t) const {
+    Eigen::Vector3d acc;
+    for (int i = 0; i < 3; ++i) {
+      const double w = 2 * M_PI * freq[i];
+      acc[i] = -amp[i] * w * w * std::sin(w * t);
+    }
+    ImuSample s;
+    s.t_s = t;
+    s.U_w = w_body;
+    s.U_a = W_T_O(t).linear().transpose() * (acc - kG);
+    return s;
+  }
+};
+
+MarkerBody Target() {
+  return MarkerBody{{{0.04, 0, 0}, {-0.03, 0.05, 0}, {-0.02, -0.05, 0.01}, {0.0, 0.01, 0.06}}};
+}
+
+OtsImuEkfOptions Options() {
+  OtsImuEkfOptions o;
+  o.target = Target();
+  o.W_g = kG;
+  o.W_cameras = {{-0.25, 0, 0}, {0.25, 0, 0}};
+  return o;
+}
+
+OtsFrame Frame(const Motion& m, double t_phys, double latency, const std::vector<int>& visible,
+               std::mt19937_64* rng = nullptr, double sigma = 0.0) {
+  OtsFrame f;
+  f.t_rx_s = t_phys + latency;
+  std::normal_distribution<double> n(0.0, 1.0);
+  const MarkerBody body = Target();
+  for (int j : visible) {
+    Eigen::Vector3d p = m.W_T_O(t_phys) * body.markers[j];
+    if (rng) p += sigma * Eigen::Vector3d(n(*rng), n(*rng), n(*rng));
+    f.Add({j, p, 1.0});
+  }
+  return f;
+}
+
+// Feeds IMU at 500 Hz and frames at 60 Hz (taken at t_phys, delivered latency later) from
+// t0 to t1. `visible(t)` chooses the markers of each frame.
+void Feed(OtsImuEkf* ekf, const Motion& m, double t0, double t1, double latency,
+          const std::function<std::vector<int>(double)>& visible, std::mt19937_64* rng = nullptr,
+          double sigma = 0.0) {
+  std::vector<OtsFrame> queue;
+  const int n_imu = static_cast<int>(std::lround((t1 - t0) / kImuDt));
+  double next_frame = std::ceil(t0 * 60.0) / 60.0;
+  for (int k = 0; k <= n_imu; ++k) {
+    const double t = t0 + k * kImuDt;
+    while (next_frame <= t + 1e-12) {
+      queue.push_back(Frame(m, next_frame, latency, visible(next_frame), rng, sigma));
+      next_frame += 1.0 / 60.0;
+    }
+    ekf->AddImu(m.Imu(t));
+    while (!queue.empty() && queue.front().t_rx_s <= t + 1e-12) {
+      ekf->AddOtsFrame(queue.front());
+      queue.erase(queue.begin());
+    }
+  }
+}
+
+const auto kAll = [](double) { return std::vector<int>{0, 1, 2, 3}; };
+
+TEST(OtsImuEkfModel, PropagationJacobianMatchesFiniteDifferences) {
+  const EkfState x0 = SomeState();
+  const Eigen::Vector3d w(0.5, -1.0, 2.0), a(1.0, 9.0, -2.0);
+  const double dt = 0.01;
+  EkfState x1;
+  Matrix15d F;
+  PropagateNominal(x0, w, a, dt, kG, &x1, &F);
+  const double h = 1e-7;
+  for (int i = 0; i < 15; ++i) {
+    EkfState xp, xm;
+    PropagateNominal(BoxPlus(x0, h * Vector15d::Unit(i)), w, a, dt, kG, &xp);
+    PropagateNominal(BoxPlus(x0, -h * Vector15d::Unit(i)), w, a, dt, kG, &xm);
+    const Vector15d col = (BoxMinus(xp, x1) - BoxMinus(xm, x1)) / (2 * h);
+    EXPECT_LT((col - F.col(i)).norm(), 1e-7) << "column " << i << "\n"
+                                             << col.transpose() << "\n"
+                                             << F.col(i).transpose();
+  }
+}
+
+TEST(OtsImuEkfModel, MarkerJacobianMatchesFiniteDifferences) {
+  const EkfState x = SomeState();
+  const Eigen::Vector3d u(0.03, -0.05, 0.02);
+  Eigen::Matrix<double, 3, 15> J;
+  const Eigen::Vector3d z = PredictMarkerPosition(x, u, &J);
+  const double h = 1e-7;
+  for (int i = 0; i < 15; ++i) {
+    const Eigen::Vector3d zp = PredictMarkerPosition(BoxPlus(x, h * Vector15d::Unit(i)), u);
+    const Eigen::Vector3d zm = PredictMarkerPosition(BoxPlus(x, -h * Vector15d::Unit(i)), u);
+    EXPECT_LT(((zp - zm) / (2 * h) - J.col(i)).norm(), 1e-8) << "column " << i;
+  }
+  EXPECT_LT((z - (x.W_p_U + x.W_q_U * u)).norm(), 1e-15);
+}
+
+TEST(OtsImuEkf, DelayedUpdateMatchesInOrderFilter) {
+  const Motion m;
+  OtsImuEkfOptions delayed_opt = Options();
+  OtsImuEkf delayed(delayed_opt);
+  OtsImuEkfOptions in_order_opt = Options();
+  in_order_opt.ots_latency_s = 0.0;
+  OtsImuEkf in_order(in_order_opt);
+  std::mt19937_64 rng1(5), rng2(5);
+  // Frames stop 0.1 s before the end, so that both filters have received all of them.
+  auto until = [](double t) { return t < 2.9 ? std::vector<int>{0, 1, 2, 3} : std::vector<int>{}; };
+  Feed(&delayed, m, 0.0, 3.0, 0.030, until, &rng1, 2e-4);
+  // The same frames, each arriving at its physical time: no buffer replay needed.
+  Feed(&in_order, m, 0.0, 3.0, 0.0, until, &rng2, 2e-4);
+  ASSERT_TRUE(delayed.initialised() && in_order.initialised());
+  EXPECT_EQ(delayed.counters().frames_fused, in_order.counters().frames_fused);
+  EXPECT_LT(BoxMinus(delayed.state(), in_order.state()).norm(), 1e-12);
+  EXPECT_LT((delayed.covariance() - in_order.covariance()).norm(), 1e-15);
+}
+
+TEST(OtsImuEkf, TracksExactDataWithLatencyCompensated) {
+  const Motion m;
+  OtsImuEkf ekf(Options());
+  Feed(&ekf, m, 0.0, 5.0, 0.030, kAll);
+  ASSERT_TRUE(ekf.initialised());
+  // The output is at the newest IMU time, 30 ms after the newest frame's physical time.
+  const double t = ekf.time_s();
+  EXPECT_NEAR(t, 5.0, 1e-9);
+  const PoseDistance d = Distance(ekf.W_T_O(), m.W_T_O(t));
+  EXPECT_LT(d.translation_m, 2e-5);
+  EXPECT_LT(d.rotation_rad, 1e-4);
+  EXPECT_LT((ekf.state().W_v_U - m.Velocity(t)).norm(), 2e-3);
+  EXPECT_EQ(ekf.counters().markers_gated, 0);
+}
+
+TEST(OtsImuEkf, OneOrTwoMarkersStillConstrainTheState) {
+  const Motion m;
+  std::mt19937_64 rng(9);
+  auto run = [&](const std::vector<int>& later) {
+    OtsImuEkf ekf(Options());
+    Feed(&ekf, m, 0.0, 3.0, 0.030, kAll, &rng, 2e-4);
+    Feed(&ekf, m, 3.0 + kImuDt, 6.0, 0.030, [&](double) { return later; }, &rng, 2e-4);
+    return std::make_pair(Distance(ekf.W_T_O(), m.W_T_O(ekf.time_s())).translation_m,
+                          ekf.covariance().block<3, 3>(0, 0).trace());
+  };
+  const auto [err1, var1] = run({2});
+  const auto [err2, var2] = run({0, 3});
+  const auto [err0, var0] = run({});
+  EXPECT_LT(err1, 0.5e-3);
+  EXPECT_LT(err2, 0.5e-3);
+  EXPECT_LT(var1, var0 / 10.0) << "one marker must constrain the position";
+  EXPECT_LT(var2, var1);
+  (void)err0;
+}
+
+TEST(OtsImuEkf, GatesAReflectionThatLooksLikeAMarker) {
+  const Motion m;
+  std::mt19937_64 rng(3);
+  OtsImuEkf with_outlier(Options()), without(Options());
+  Feed(&with_outlier, m, 0.0, 2.0, 0.030, kAll);
+  Feed(&without, m, 0.0, 2.0, 0.030, kAll);
+  const double t_phys = with_outlier.time_s() - 0.01;
+  OtsFrame good = Frame(m, t_phys, 0.030, {0, 1, 2});
+  OtsFrame bad = good;
+  Eigen::Vector3d reflection = m.W_T_O(t_phys) * Target().markers[3];
+  reflection.x() += 0.020;
+  bad.Add({3, reflection, 1.0});
+  EXPECT_EQ(with_outlier.AddOtsFrame(bad), FrameResult::kFused);
+  EXPECT_EQ(without.AddOtsFrame(good), FrameResult::kFused);
+  EXPECT_EQ(with_outlier.counters().markers_gated, 1);
+  EXPECT_LT(BoxMinus(with_outlier.state(), without.state()).norm(), 1e-15);
+}
+
+TEST(OtsImuEkf, BadInputIsCountedAndNeverFatal) {
+  const Motion m;
+  OtsImuEkf ekf(Options());
+  Feed(&ekf, m, 0.0, 1.0, 0.030, kAll);
+  ASSERT_TRUE(ekf.initialised());
+  const EkfState before = ekf.state();
+  ImuSample nan_imu = m.Imu(ekf.time_s() + kImuDt);
+  nan_imu.U_a.x() = std::nan("");
+  EXPECT_FALSE(ekf.AddImu(nan_imu));
+  EXPECT_FALSE(ekf.AddImu(m.Imu(ekf.time_s() - kImuDt)));  // time going backwards
+  EXPECT_FALSE(ekf.AddImu(m.Imu(ekf.time_s())));           // duplicated sample
+  EXPECT_EQ(ekf.counters().imu_rejected, 3);
+  EXPECT_LT(BoxMinus(ekf.state(), before).norm(), 1e-15);
+
+  const double t_phys = ekf.time_s() - 0.02;
+  OtsFrame f = Frame(m, t_phys, 0.030, {0, 1, 2, 3});
+  EXPECT_EQ(ekf.AddOtsFrame(f), FrameResult::kFused);
+  EXPECT_EQ(ekf.AddOtsFrame(f), FrameResult::kOutOfOrder);  // duplicated frame
+  EXPECT_EQ(ekf.AddOtsFrame(Frame(m, t_phys - 0.01, 0.030, {0, 1})), FrameResult::kOutOfOrder);
+  EXPECT_EQ(ekf.AddOtsFrame(Frame(m, t_phys - 5.0, 0.030, {0, 1})), FrameResult::kTooOld);
+  OtsFrame empty;
+  empty.t_rx_s = ekf.time_s() + 0.025;
+  EXPECT_EQ(ekf.AddOtsFrame(empty), FrameResult::kNoUsableMarker);
+  OtsFrame nan_frame = Frame(m, ekf.time_s() - 0.001, 0.030, {0, 1});
+  nan_frame.markers[0].W_p.y() = std::nan("");
+  nan_frame.markers[1].quality = 0.1;
+  EXPECT_EQ(ekf.AddOtsFrame(nan_frame), FrameResult::kNoUsableMarker);
+  OtsFrame nan_time = f;
+  nan_time.t_rx_s = std::nan("");
+  EXPECT_EQ(ekf.AddOtsFrame(nan_time), FrameResult::kNotFinite);
+  EXPECT_EQ(ekf.counters().frames_out_of_order, 2);
+  EXPECT_EQ(ekf.counters().frames_too_old, 1);
+  EXPECT_EQ(ekf.counters().markers_dropped, 2);
+  EXPECT_TRUE(ekf.state().W_p_U.allFinite());
+  // And it keeps tracking.
+  Feed(&ekf, m, ekf.time_s() + kImuDt, 2.0, 0.030, kAll);
+  EXPECT_LT(Distance(ekf.W_T_O(), m.W_T_O(ekf.time_s())).translation_m, 1e-4);
+}
+
+TEST(OtsImuEkf, CovarianceStaysSymmetricPositiveDefinite) {
+  const Motion m;
+  std::mt19937_64 rng(21);
+  OtsImuEkf ekf(Options());
+  std::uniform_int_distribution<int> count(0, 4);
+  auto random_subset = [&](double) {
+    std::vector<int> v{0, 1, 2, 3};
+    std::shuffle(v.begin(), v.end(), rng);
+    v.resize(count(rng));
+    return v;
+  };
+  for (int chunk = 0; chunk < 6; ++chunk) {
+    Feed(&ekf, m, chunk * 10.0 + (chunk ? kImuDt : 0.0), (chunk + 1) * 10.0, 0.030,
+         chunk == 0 ? std::function<std::vector<int>(double)>(kAll) : random_subset, &rng, 2e-4);
+    const Matrix15d& P = ekf.covariance();
+    EXPECT_LT((P - P.transpose()).norm(), 1e-15 * P.norm());
+    const Eigen::SelfAdjointEigenSolver<Matrix15d> eig(P);
+    EXPECT_GT(eig.eigenvalues().minCoeff(), 0.0) << "after " << (chunk + 1) * 10 << " s";
+  }
+  EXPECT_LT(Distance(ekf.W_T_O(), m.W_T_O(ekf.time_s())).translation_m, 1e-3);
+}
+
+}  // namespace
+}  // namespace mocomp
