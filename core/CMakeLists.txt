@@ -10,4 +10,6 @@ mocomp_add_library(core
     src/se3_lowpass.cc
     src/serial_chain.cc
     src/task_space_controller.cc
+    src/tracking_evaluation.cc
+    src/tracking_replay.cc
   PUBLIC_DEPS Eigen3::Eigen)

@@ -5,7 +5,11 @@ mocomp_add_library(sim
     src/joint_controller.cc
     src/kinematic_errors.cc
     src/ots_model.cc
+    src/imu_model.cc
     src/sea_arm.cc
+    src/stereo_ots.cc
+    src/target_motion.cc
+    src/tracking_experiment.cc
     src/task_space_experiment.cc
   PUBLIC_DEPS mocomp::core
   PRIVATE_DEPS mocomp_bullet ${OpenCV_LIBS})

@@ -2,7 +2,9 @@
 add_executable(mocomp
   src/main.cc
   src/simulate_command.cc
-  src/task_space_report.cc)
+  src/report_util.cc
+  src/task_space_report.cc
+  src/tracking_report.cc)
 target_include_directories(mocomp PRIVATE src)
 target_link_libraries(mocomp PRIVATE mocomp::io mocomp::sim mocomp::core CLI11::CLI11
   nlohmann_json::nlohmann_json mocomp_compile_options)

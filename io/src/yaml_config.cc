@@ -10,120 +10,12 @@
 #include <yaml-cpp/yaml.h>
 
 #include "mocomp/core/check.h"
+#include "yaml_reader.h"
 
 namespace mocomp::io {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
-
-// Reads typed values from YAML nodes and names the file and line of every problem.
-class Reader {
- public:
-  explicit Reader(std::string name) : name_(std::move(name)) {}
-
-  [[noreturn]] void Fail(const YAML::Node& node, const std::string& what) const {
-    std::ostringstream os;
-    os << name_;
-    if (node.Mark().line >= 0) os << ":" << node.Mark().line + 1;
-    os << ": " << what;
-    throw std::invalid_argument(os.str());
-  }
-
-  // Fails on a key of `map` not in `allowed`.
-  void OnlyKeys(const YAML::Node& map, const std::string& section,
-                std::initializer_list<const char*> allowed) const {
-    if (!map.IsMap()) Fail(map, section + " must be a map");
-    std::set<std::string> ok(allowed.begin(), allowed.end());
-    for (const auto& kv : map) {
-      const std::string key = kv.first.as<std::string>();
-      if (!ok.count(key)) {
-        std::string list;
-        for (const auto& k : ok) list += (list.empty() ? "" : ", ") + k;
-        Fail(kv.first, "unknown key '" + key + "' in " + section + " (known: " + list + ")");
-      }
-    }
-  }
-
-  double Number(const YAML::Node& n, const std::string& key) const {
-    double v = 0.0;
-    try {
-      v = n.as<double>();
-    } catch (const YAML::Exception&) {
-      Fail(n, key + ": a number expected");
-    }
-    if (!std::isfinite(v)) Fail(n, key + ": a finite number expected");
-    return v;
-  }
-
-  // Sets *out from map[key] when present, scaled by `scale`.
-  void Get(const YAML::Node& map, const char* key, double* out, double scale = 1.0) const {
-    if (const YAML::Node n = map[key]) *out = Number(n, key) * scale;
-  }
-  void Get(const YAML::Node& map, const char* key, bool* out) const {
-    if (const YAML::Node n = map[key]) {
-      try {
-        *out = n.as<bool>();
-      } catch (const YAML::Exception&) {
-        Fail(n, std::string(key) + ": true or false expected");
-      }
-    }
-  }
-  void Get(const YAML::Node& map, const char* key, int* out) const {
-    if (const YAML::Node n = map[key]) {
-      const double v = Number(n, key);
-      if (v != std::floor(v)) Fail(n, std::string(key) + ": an integer expected");
-      *out = static_cast<int>(v);
-    }
-  }
-
-  std::vector<double> Numbers(const YAML::Node& n, const std::string& key,
-                              size_t expected = 0) const {
-    if (!n.IsSequence()) Fail(n, key + ": a list of numbers expected");
-    if (expected && n.size() != expected) {
-      Fail(n, key + ": " + std::to_string(expected) + " numbers expected, " +
-                  std::to_string(n.size()) + " found");
-    }
-    std::vector<double> v;
-    for (const auto& e : n) v.push_back(Number(e, key));
-    return v;
-  }
-
-  Eigen::Vector3d Vector3(const YAML::Node& n, const std::string& key) const {
-    const auto v = Numbers(n, key, 3);
-    return {v[0], v[1], v[2]};
-  }
-
-  Pose ReadPose(const YAML::Node& n, const std::string& key) const {
-    OnlyKeys(n, key, {"translation", "rotation_xyzw"});
-    if (!n["translation"] || !n["rotation_xyzw"]) {
-      Fail(n, key + ": a pose is {translation: [x, y, z], rotation_xyzw: [x, y, z, w]}");
-    }
-    const auto q = Numbers(n["rotation_xyzw"], key + ".rotation_xyzw", 4);
-    Eigen::Quaterniond quat(q[3], q[0], q[1], q[2]);
-    if (std::abs(quat.norm() - 1.0) > 1e-6) {
-      Fail(n["rotation_xyzw"], key + ".rotation_xyzw: a unit quaternion expected (norm " +
-                                   std::to_string(quat.norm()) + ")");
-    }
-    Pose T = Pose::Identity();
-    T.linear() = quat.normalized().toRotationMatrix();
-    T.translation() = Vector3(n["translation"], key + ".translation");
-    return T;
-  }
-
-  const std::string& name() const { return name_; }
-
- private:
-  std::string name_;
-};
-
-YAML::Node LoadFile(const std::string& path) {
-  MOCOMP_THROW_UNLESS(std::filesystem::is_regular_file(path), path << ": no such file");
-  try {
-    return YAML::LoadFile(path);
-  } catch (const YAML::ParserException& e) {
-    throw std::invalid_argument(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
-  }
-}
 
 void ReadArm(const Reader& r, const YAML::Node& n, sim::ArmModel* arm) {
   r.OnlyKeys(n, "arm", {"dh", "links", "stiffness_nm_per_rad", "spring_damping_nms_per_rad",

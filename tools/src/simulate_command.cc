@@ -7,6 +7,7 @@
 
 #include "mocomp/io/yaml_config.h"
 #include "task_space_report.h"
+#include "tracking_report.h"
 
 namespace mocomp::tools {
 namespace {
@@ -30,7 +31,7 @@ void AddSimulateCommand(CLI::App& app) {
   auto args = std::make_shared<SimulateArgs>();
   CLI::App* cmd = app.add_subcommand("simulate", "Run a simulated experiment");
   cmd->add_option("--experiment", args->experiment, "Experiment to run")
-      ->check(CLI::IsMember({"task-space"}))
+      ->check(CLI::IsMember({"task-space", "tracking"}))
       ->capture_default_str();
   cmd->add_option("--config", args->config, "YAML configuration over the defaults")
       ->check(CLI::ExistingFile);
@@ -42,9 +43,15 @@ void AddSimulateCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("!--no-plots", args->plots, "Do not write PNG plots");
   cmd->callback([args, seed_option]() {
+    std::filesystem::create_directories(args->out);
+    if (args->experiment == "tracking") {
+      const sim::TrackingScenario scenario = sim::TrackingScenario::Default();
+      const uint64_t seed = seed_option->count() ? args->seed : scenario.seed;
+      RunTrackingCommand(scenario, seed, args->seeds, args->out, args->plots, std::cout);
+      return;
+    }
     const sim::TaskSpaceExperimentOptions options = TaskSpaceOptions(args->config);
     const uint64_t seed = seed_option->count() ? args->seed : options.seed;
-    std::filesystem::create_directories(args->out);
     RunTaskSpaceCommand(options, seed, args->seeds, args->out, args->plots, std::cout);
   });
 }

@@ -1,20 +1,18 @@
 #include "task_space_report.h"
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
-#include <limits>
 #include <map>
-#include <sstream>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "mocomp/io/csv_writer.h"
+#include "report_util.h"
 
 namespace mocomp::tools {
 namespace {
@@ -47,35 +45,6 @@ std::map<std::string, double> Figures(const sim::TaskSpaceRunSummary& s) {
           {"stable", s.stable ? 1.0 : 0.0}};
 }
 
-// NaN (never settled, unstable) counts as the worst value.
-double Median(std::vector<double> v) {
-  for (double& x : v) {
-    if (std::isnan(x)) x = std::numeric_limits<double>::infinity();
-  }
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  const double m = n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-  return std::isinf(m) ? std::nan("") : m;
-}
-
-double Worst(const std::vector<double>& v) {
-  double w = -std::numeric_limits<double>::infinity();
-  for (double x : v) {
-    if (std::isnan(x)) return std::nan("");
-    w = std::max(w, x);
-  }
-  return w;
-}
-
-nlohmann::json Number(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
-
-std::string Fmt(double x, int precision) {
-  if (std::isnan(x)) return "never";
-  std::ostringstream os;
-  os << std::fixed << std::setprecision(precision) << x;
-  return os.str();
-}
-
 }  // namespace
 
 bool RunPlotScript(const std::string& kind, const std::string& dir) {
@@ -94,8 +63,7 @@ bool RunPlotScript(const std::string& kind, const std::string& dir) {
 void RunTaskSpaceCommand(const sim::TaskSpaceExperimentOptions& base, uint64_t seed,
                          int num_seeds, const std::string& out_dir, bool plots,
                          std::ostream& out) {
-  // figures[run][figure] = values over seeds.
-  std::map<std::string, std::map<std::string, std::vector<double>>> figures;
+  SeedStatistics stats;
   nlohmann::json per_seed = nlohmann::json::array();
   for (int k = 0; k < num_seeds; ++k) {
     sim::TaskSpaceExperimentOptions o = base;
@@ -106,10 +74,9 @@ void RunTaskSpaceCommand(const sim::TaskSpaceExperimentOptions& base, uint64_t s
     nlohmann::json js;
     js["seed"] = o.seed;
     for (const RunRef& r : Runs(result)) {
-      const std::string name = std::string(r.speed) + "." + r.observer;
       for (const auto& [key, value] : Figures(r.run.summary)) {
-        figures[name][key].push_back(value);
-        js[r.speed][r.observer][key] = Number(value);
+        stats.Add(std::string(r.speed) + "." + r.observer + "." + key, value);
+        js[r.speed][r.observer][key] = JsonNumber(value);
       }
       if (k == 0) {
         io::WriteTaskSpaceRunCsv(out_dir + "/" + r.speed + "_" + r.observer + ".csv", r.run);
@@ -119,7 +86,7 @@ void RunTaskSpaceCommand(const sim::TaskSpaceExperimentOptions& base, uint64_t s
   }
   std::cerr << "\n";
 
-  nlohmann::json summary;
+  nlohmann::json summary = stats.ToJson();
   summary["experiment"] = "task-space";
   summary["distance_mm"] = 1e3 * base.distance_m;
   summary["slow_speed_mps"] = base.slow_speed_mps;
@@ -130,27 +97,9 @@ void RunTaskSpaceCommand(const sim::TaskSpaceExperimentOptions& base, uint64_t s
   summary["seeds"] = nlohmann::json::array();
   for (int k = 0; k < num_seeds; ++k) summary["seeds"].push_back(seed + k);
   summary["statistic"] = num_seeds > 1 ? "median over seeds (worst under \"worst\")" : "one seed";
-  for (const auto& [name, keys] : figures) {
-    const std::string speed = name.substr(0, name.find('.'));
-    const std::string obs = name.substr(name.find('.') + 1);
-    for (const auto& [key, values] : keys) {
-      summary[speed][obs][key] = Number(Median(values));
-      summary["worst"][speed][obs][key] = Number(Worst(values));
-    }
-  }
   summary["per_seed"] = per_seed;
-  {
-    std::ofstream f(out_dir + "/summary.json");
-    f << std::setw(2) << summary << "\n";
-    if (!f) throw std::runtime_error(out_dir + "/summary.json: writing failed");
-  }
+  WriteJson(out_dir + "/summary.json", summary);
 
-  auto cell = [&](const std::string& run, const std::string& key, int prec) {
-    const auto& v = figures[run][key];
-    std::string s = Fmt(Median(v), prec);
-    if (num_seeds > 1) s += " (" + Fmt(Worst(v), prec) + ")";
-    return s;
-  };
   out << "mocomp task-space experiment (paper V.A, Fig. 4 and 5): " << 1e3 * base.distance_m
       << " mm along W [" << base.W_direction.transpose() << "], seeds " << seed << ".."
       << seed + num_seeds - 1 << (num_seeds > 1 ? ", median (worst)" : "") << "\n\n";
@@ -161,12 +110,12 @@ void RunTaskSpaceCommand(const sim::TaskSpaceExperimentOptions& base, uint64_t s
   int i = 0;
   for (const char* speed : {"slow", "fast"}) {
     for (const char* obs : {"no_observer", "observer"}) {
-      const std::string name = std::string(speed) + "." + obs;
-      std::string label = std::string(speed) + (std::string(obs) == "observer" ? "  observer"
-                                                                              : "  no observer");
-      out << std::setw(20) << label << std::setw(22) << cell(name, "steady_error_mm", 3)
-          << std::setw(22) << cell(name, "steady_error_deg", 4) << std::setw(20)
-          << cell(name, "settle_time_s", 3) << paper[i++] << "\n";
+      const std::string name = std::string(speed) + "." + obs + ".";
+      const std::string label =
+          std::string(speed) + (std::string(obs) == "observer" ? "  observer" : "  no observer");
+      out << std::setw(20) << label << std::setw(22) << stats.Cell(name + "steady_error_mm", 3)
+          << std::setw(22) << stats.Cell(name + "steady_error_deg", 4) << std::setw(20)
+          << stats.Cell(name + "settle_time_s", 3) << paper[i++] << "\n";
     }
   }
   out << "\nwrote " << out_dir << "/summary.json and the time series of seed " << seed << "\n";

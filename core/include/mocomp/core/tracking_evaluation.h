@@ -1,0 +1,64 @@
+#ifndef MOCOMP_CORE_TRACKING_EVALUATION_H_
+#define MOCOMP_CORE_TRACKING_EVALUATION_H_
+
+#include <cstdint>
+#include <vector>
+
+#include "mocomp/core/tracking_replay.h"
+#include "mocomp/core/tracking_session.h"
+
+namespace mocomp {
+
+// The p-quantile of the chi-square distribution with dof degrees of freedom, by the
+// Wilson-Hilferty approximation (relative error below 1 % for dof >= 3 at the 2.5 and 97.5 %
+// points used here).
+double ChiSquareQuantile(double p, int dof);
+
+struct PoseErrorStats {
+  int64_t n = 0;
+  double rms_m = 0.0, max_m = 0.0;
+  double rms_rad = 0.0, max_rad = 0.0;
+};
+
+struct TrackingEvaluationOptions {
+  double startup_s = 2.0;           // ignored at the start of the run
+  double recovery_threshold_m = 0.2e-3;
+  // Samples this long after a total blackout are kept out of the 3+ and 1-2 statistics: they
+  // are the recovery, judged by recovery_s.
+  double recovery_window_s = 0.2;
+};
+
+// Errors of an estimate against the session's truth, split by what the estimator has seen (the
+// markers of the newest frame received), and the filter's consistency.
+struct TrackingEvaluation {
+  PoseErrorStats outside_blackout;  // after start-up, every sample not in a total blackout
+  PoseErrorStats three_plus;        // 3 or more markers seen
+  PoseErrorStats one_two;           // 1 or 2 markers seen
+  PoseErrorStats blackout;          // no marker seen
+  PoseErrorStats after_blackout;    // within recovery_window_s after a blackout
+  // Largest |error_i| / (3 sigma_i) over the blackout samples, per position axis (<= 1: inside
+  // the filter's own 3-sigma bound). NaN without covariance or blackout.
+  double blackout_sigma_ratio = 0.0;
+  // Time after each blackout until the position error stays below the threshold (the worst).
+  double recovery_s = 0.0;
+  // Time shift (s) of the estimate that fits the truth best while 3+ markers are seen (within
+  // +-0.1 s): the remaining lag.
+  double lag_s = 0.0;
+  // Fraction of samples whose NEES (6-dof pose of U) / frames whose NIS lie inside the 95 %
+  // two-sided chi-square bounds.
+  double nees_in_bounds = 0.0;
+  double nis_in_bounds = 0.0;
+  double nees_mean = 0.0;  // expected 6
+  double nis_mean_per_dof = 0.0;  // expected 1
+};
+
+// Throws std::invalid_argument when the session has no truth or the estimate is empty.
+TrackingEvaluation EvaluateTracking(const TrackingSession& session, const TrackingEstimate& est,
+                                    const TrackingEvaluationOptions& options = {});
+
+// The truth at time t (interpolated on SE(3)); false outside the truth's time range.
+bool TruthAt(const std::vector<StampedPose>& truth, double t_s, Pose* W_T_O);
+
+}  // namespace mocomp
+
+#endif  // MOCOMP_CORE_TRACKING_EVALUATION_H_

@@ -1,0 +1,212 @@
+#include "mocomp/core/tracking_evaluation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "mocomp/core/check.h"
+#include "mocomp/core/se3.h"
+
+namespace mocomp {
+namespace {
+
+// The standard normal quantile (Acklam's rational approximation, |error| < 1.2e-9).
+double NormalQuantile(double p) {
+  static const double a[] = {-3.969683028665376e+01, 2.209460984245205e+02, -2.759285104469687e+02,
+                             1.383577518672690e+02, -3.066479806614716e+01, 2.506628277459239e+00};
+  static const double b[] = {-5.447609879822406e+01, 1.615858368580409e+02, -1.556989798598866e+02,
+                             6.680131188771972e+01, -1.328068155288572e+01};
+  static const double c[] = {-7.784894002430293e-03, -3.223964580411365e-01, -2.400758277161838e+00,
+                             -2.549732539343734e+00, 4.374664141464968e+00, 2.938163982698783e+00};
+  static const double d[] = {7.784695709041462e-03, 3.224671290700398e-01, 2.445134137142996e+00,
+                             3.754408661907416e+00};
+  const double lo = 0.02425;
+  if (p < lo) {
+    const double q = std::sqrt(-2 * std::log(p));
+    return (((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
+           ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1);
+  }
+  if (p > 1 - lo) return -NormalQuantile(1 - p);
+  const double q = p - 0.5, r = q * q;
+  return (((((a[0] * r + a[1]) * r + a[2]) * r + a[3]) * r + a[4]) * r + a[5]) * q /
+         (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1);
+}
+
+struct Accumulator {
+  PoseErrorStats s;
+  double sum_m2 = 0.0, sum_rad2 = 0.0;
+  void Add(double e_m, double e_rad) {
+    ++s.n;
+    sum_m2 += e_m * e_m;
+    sum_rad2 += e_rad * e_rad;
+    s.max_m = std::max(s.max_m, e_m);
+    s.max_rad = std::max(s.max_rad, e_rad);
+  }
+  PoseErrorStats Get() const {
+    PoseErrorStats r = s;
+    if (s.n) {
+      r.rms_m = std::sqrt(sum_m2 / s.n);
+      r.rms_rad = std::sqrt(sum_rad2 / s.n);
+    }
+    return r;
+  }
+};
+
+int UsableMarkers(const OtsFrame& f, const OtsImuEkfOptions& o) {
+  int n = 0;
+  for (int k = 0; k < f.num_markers; ++k) {
+    const MarkerObservation& m = f.markers[k];
+    if (m.W_p.allFinite() && m.quality >= o.quality_min && m.marker >= 0 &&
+        m.marker < static_cast<int>(o.target.markers.size())) {
+      ++n;
+    }
+  }
+  return n;
+}
+
+}  // namespace
+
+double ChiSquareQuantile(double p, int dof) {
+  MOCOMP_THROW_UNLESS(p > 0.0 && p < 1.0 && dof >= 1, "ChiSquareQuantile: 0 < p < 1, dof >= 1");
+  const double k = dof;
+  const double z = NormalQuantile(p);
+  const double h = 2.0 / (9.0 * k);
+  const double c = 1.0 - h + z * std::sqrt(h);
+  return k * std::max(0.0, c * c * c);
+}
+
+bool TruthAt(const std::vector<StampedPose>& truth, double t, Pose* T) {
+  if (truth.empty() || t < truth.front().t_s || t > truth.back().t_s) return false;
+  auto it = std::lower_bound(truth.begin(), truth.end(), t,
+                             [](const StampedPose& a, double x) { return a.t_s < x; });
+  if (it == truth.begin()) {
+    *T = it->T;
+    return true;
+  }
+  const StampedPose& b = *it;
+  const StampedPose& a = *(it - 1);
+  if (std::abs(b.t_s - t) < 1e-12) {
+    *T = b.T;
+    return true;
+  }
+  *T = Interpolate(a.T, b.T, (t - a.t_s) / (b.t_s - a.t_s));
+  return true;
+}
+
+TrackingEvaluation EvaluateTracking(const TrackingSession& session, const TrackingEstimate& est,
+                                    const TrackingEvaluationOptions& opt) {
+  MOCOMP_THROW_UNLESS(!session.truth_W_T_O.empty(), "evaluation needs the session's truth");
+  MOCOMP_THROW_UNLESS(!est.t_s.empty(), "the estimate is empty");
+  const OtsImuEkfOptions& fo = session.filter;
+  TrackingEvaluation ev;
+
+  // Visible markers over time, as the estimator knows them: each frame's count holds from the
+  // time it is received.
+  std::vector<std::pair<double, int>> seen;
+  for (const OtsFrame& f : session.ots) seen.push_back({f.t_rx_s, UsableMarkers(f, fo)});
+  std::sort(seen.begin(), seen.end());
+  // Strictly before t: a frame received at t is fused after the IMU sample of that time.
+  auto visible_at = [&](double t) {
+    auto it = std::lower_bound(seen.begin(), seen.end(), std::make_pair(t, -1));
+    return it == seen.begin() ? 0 : (it - 1)->second;
+  };
+
+  Accumulator all, three, onetwo, black, after;
+  double worst_ratio = 0.0;
+  bool any_cov = !est.P_pose.empty();
+  int64_t nees_in = 0, nees_n = 0;
+  double nees_sum = 0.0;
+  const double nees_lo = ChiSquareQuantile(0.025, 6), nees_hi = ChiSquareQuantile(0.975, 6);
+  double blackout_end = -1.0, last_bad = -1.0, recovery = 0.0;
+  bool in_blackout = false;
+  for (size_t k = 0; k < est.t_s.size(); ++k) {
+    const double t = est.t_s[k];
+    Pose truth;
+    if (t < opt.startup_s || !TruthAt(session.truth_W_T_O, t, &truth)) continue;
+    const PoseDistance d = Distance(truth, est.W_T_O[k]);
+    const int n = visible_at(t);
+    if (n == 0) {
+      black.Add(d.translation_m, d.rotation_rad);
+      in_blackout = true;
+    } else {
+      if (in_blackout) {
+        blackout_end = t;
+        last_bad = t;
+        in_blackout = false;
+      }
+      all.Add(d.translation_m, d.rotation_rad);
+      if (blackout_end >= 0.0 && t - blackout_end < opt.recovery_window_s) {
+        after.Add(d.translation_m, d.rotation_rad);
+      } else {
+        (n >= 3 ? three : onetwo).Add(d.translation_m, d.rotation_rad);
+      }
+      if (blackout_end >= 0.0 && d.translation_m >= opt.recovery_threshold_m) last_bad = t;
+      if (blackout_end >= 0.0 && t - last_bad > 0.5) {  // settled for 0.5 s: close this blackout
+        recovery = std::max(recovery, last_bad - blackout_end);
+        blackout_end = -1.0;
+      }
+    }
+    if (any_cov) {
+      const Pose W_T_U_true = truth * fo.O_T_U;
+      const Pose W_T_U_est = est.W_T_O[k] * fo.O_T_U;
+      Vector6d e;
+      e.head<3>() = W_T_U_true.translation() - W_T_U_est.translation();
+      e.tail<3>() = LogSo3(W_T_U_est.linear().transpose() * W_T_U_true.linear());
+      const Matrix6d& P = est.P_pose[k];
+      const double nees = e.dot(P.ldlt().solve(e));
+      nees_sum += nees;
+      ++nees_n;
+      if (nees >= nees_lo && nees <= nees_hi) ++nees_in;
+      if (n == 0) {
+        for (int a = 0; a < 3; ++a) {
+          worst_ratio = std::max(worst_ratio, std::abs(e[a]) / (3.0 * std::sqrt(P(a, a))));
+        }
+      }
+    }
+  }
+  if (blackout_end >= 0.0) recovery = std::max(recovery, last_bad - blackout_end);
+  ev.outside_blackout = all.Get();
+  ev.three_plus = three.Get();
+  ev.one_two = onetwo.Get();
+  ev.blackout = black.Get();
+  ev.after_blackout = after.Get();
+  ev.recovery_s = recovery;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  ev.blackout_sigma_ratio = (any_cov && black.s.n) ? worst_ratio : nan;
+  ev.nees_in_bounds = nees_n ? static_cast<double>(nees_in) / nees_n : nan;
+  ev.nees_mean = nees_n ? nees_sum / nees_n : nan;
+
+  int64_t nis_in = 0;
+  double nis_per_dof = 0.0;
+  for (const NisSample& s : est.nis) {
+    if (s.dof <= 0) continue;
+    nis_per_dof += s.nis / s.dof;
+    if (s.nis >= ChiSquareQuantile(0.025, s.dof) && s.nis <= ChiSquareQuantile(0.975, s.dof)) ++nis_in;
+  }
+  ev.nis_in_bounds = est.nis.empty() ? nan : static_cast<double>(nis_in) / est.nis.size();
+  ev.nis_mean_per_dof = est.nis.empty() ? nan : nis_per_dof / est.nis.size();
+
+  // The lag: the shift of the estimate's time stamps that minimises the position RMS.
+  double best = std::numeric_limits<double>::infinity();
+  for (int ms = -100; ms <= 100; ++ms) {
+    double sum = 0.0;
+    int64_t n = 0;
+    for (size_t k = 0; k < est.t_s.size(); k += 10) {
+      Pose truth;
+      const double t = est.t_s[k] - 1e-3 * ms;
+      if (est.t_s[k] < opt.startup_s || visible_at(est.t_s[k]) < 3 ||
+          !TruthAt(session.truth_W_T_O, t, &truth)) {
+        continue;
+      }
+      sum += (truth.translation() - est.W_T_O[k].translation()).squaredNorm();
+      ++n;
+    }
+    if (n && sum / n < best) {
+      best = sum / n;
+      ev.lag_s = 1e-3 * ms;
+    }
+  }
+  return ev;
+}
+
+}  // namespace mocomp

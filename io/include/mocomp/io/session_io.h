@@ -1,0 +1,37 @@
+#ifndef MOCOMP_IO_SESSION_IO_H_
+#define MOCOMP_IO_SESSION_IO_H_
+
+#include <string>
+#include <vector>
+
+#include "mocomp/core/tracking_replay.h"
+#include "mocomp/core/tracking_session.h"
+
+namespace mocomp::io {
+
+// Session folders (DESIGN.md section 5): config.yaml, imu.csv (t_ns,wx,wy,wz,ax,ay,az),
+// ots.csv (t_ns,body,marker,x,y,z,quality; receive time, one row per seen marker) and, from the
+// simulator, truth/target.tum (W_T_O).
+//
+// Reading: a malformed file (missing, wrong header, wrong column count, a value that is not a
+// number) throws std::invalid_argument naming the file, the line and the problem. NaN values and
+// time stamps out of order are passed on: the estimator counts and drops them. Rows of other
+// bodies than `target` in ots.csv are skipped.
+TrackingSession ReadSession(const std::string& dir);
+void WriteSession(const std::string& dir, const TrackingSession& session);
+
+// The filter setup of a session from its config.yaml (also used on its own by converters).
+OtsImuEkfOptions ReadSessionConfig(const std::string& path, double* ots_rate_hz = nullptr);
+
+// TUM trajectories: "t x y z qx qy qz qw" per line, seconds, '#' comments.
+void WriteTum(const std::string& path, const std::vector<double>& t_s, const std::vector<Pose>& T);
+std::vector<StampedPose> ReadTum(const std::string& path);
+
+// The estimate as CSV: time, pose of O, velocity and biases of U, position and orientation
+// standard deviations (mm, deg); and beside it FILE_nis.csv (time, NIS, dof) and a line of
+// counters in FILE_counters.csv.
+void WriteEstimateCsv(const std::string& path, const TrackingEstimate& est);
+
+}  // namespace mocomp::io
+
+#endif  // MOCOMP_IO_SESSION_IO_H_

@@ -1,0 +1,346 @@
+#include "mocomp/io/session_io.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+#include <yaml-cpp/yaml.h>
+
+#include "mocomp/core/check.h"
+#include "mocomp/io/csv_writer.h"
+#include "yaml_reader.h"
+
+namespace mocomp::io {
+namespace {
+
+int64_t ToNs(double t_s) { return static_cast<int64_t>(std::llround(t_s * 1e9)); }
+
+// Reads a CSV file with the given header line; calls row(fields, line) for every data row.
+template <typename RowFn>
+void ReadCsv(const std::string& path, const std::vector<std::string>& header, RowFn row) {
+  std::ifstream f(path);
+  MOCOMP_THROW_UNLESS(f.is_open(), path << ": cannot open (missing?)");
+  std::string line;
+  int n = 0;
+  std::vector<std::string> fields;
+  while (std::getline(f, line)) {
+    ++n;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    fields.clear();
+    std::stringstream ss(line);
+    std::string field;
+    while (std::getline(ss, field, ',')) fields.push_back(field);
+    if (!line.empty() && line.back() == ',') fields.push_back("");
+    if (n == 1) {
+      for (auto& h : fields) h.erase(0, h.find_first_not_of(" #"));
+      MOCOMP_THROW_UNLESS(fields == header, path << ":1: header must be " << [&] {
+        std::string s;
+        for (const auto& h : header) s += (s.empty() ? "" : ",") + h;
+        return s;
+      }());
+      continue;
+    }
+    if (line.empty()) continue;
+    MOCOMP_THROW_UNLESS(fields.size() == header.size(), path << ":" << n << ": " << header.size()
+                                                             << " columns expected, "
+                                                             << fields.size() << " found");
+    row(fields, n);
+  }
+  MOCOMP_THROW_UNLESS(n >= 1, path << ": empty file (a header line is needed)");
+}
+
+double ParseNumber(const std::string& s, const std::string& path, int line, const char* column) {
+  size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(s, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  // "nan" parses and is passed on; anything else must be a whole number field.
+  MOCOMP_THROW_UNLESS(used > 0 && s.find_first_not_of(" \t", used) == std::string::npos,
+                      path << ":" << line << ": " << column << ": '" << s << "' is not a number");
+  return v;
+}
+
+int64_t ParseNs(const std::string& s, const std::string& path, int line) {
+  size_t used = 0;
+  long long v = 0;
+  try {
+    v = std::stoll(s, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  MOCOMP_THROW_UNLESS(used > 0 && used == s.size(),
+                      path << ":" << line << ": t_ns: '" << s << "' is not an integer of nanoseconds");
+  return v;
+}
+
+void EmitVector(YAML::Emitter& e, const Eigen::Vector3d& v) {
+  e << YAML::Flow << std::vector<double>{v.x(), v.y(), v.z()};
+}
+
+void EmitPose(YAML::Emitter& e, const Pose& T) {
+  const Eigen::Quaterniond q(T.linear());
+  e << YAML::Flow << YAML::BeginMap << YAML::Key << "translation" << YAML::Value;
+  EmitVector(e, T.translation());
+  e << YAML::Key << "rotation_xyzw" << YAML::Value << YAML::Flow
+    << std::vector<double>{q.x(), q.y(), q.z(), q.w()} << YAML::EndMap;
+}
+
+}  // namespace
+
+OtsImuEkfOptions ReadSessionConfig(const std::string& path, double* ots_rate_hz) {
+  const YAML::Node root = LoadFile(path);
+  const Reader r(path);
+  r.OnlyKeys(root, "config.yaml", {"robot", "bodies", "ots", "imu", "W_g", "O_T_U", "W_T_B",
+                                   "H_T_M", "filter", "source"});
+  OtsImuEkfOptions o;
+  const YAML::Node bodies = root["bodies"];
+  if (!bodies || !bodies["target"] || !bodies["target"]["markers"]) {
+    r.Fail(root, "bodies.target.markers is needed: the target's marker geometry in O");
+  }
+  for (const auto& m : bodies["target"]["markers"]) o.target.markers.push_back(r.Vector3(m, "markers[]"));
+  if (const YAML::Node ots = root["ots"]) {
+    r.OnlyKeys(ots, "ots", {"rate_hz", "latency_s", "quality_min", "noise_lateral", "noise_along",
+                            "cameras"});
+    double rate = 60.0;
+    r.Get(ots, "rate_hz", &rate);
+    if (ots_rate_hz) *ots_rate_hz = rate;
+    r.Get(ots, "latency_s", &o.ots_latency_s);
+    r.Get(ots, "quality_min", &o.quality_min);
+    r.Get(ots, "noise_lateral", &o.noise_lateral_m);
+    r.Get(ots, "noise_along", &o.noise_along_m);
+    if (const YAML::Node c = ots["cameras"]) {
+      for (const auto& p : c) o.W_cameras.push_back(r.Vector3(p, "ots.cameras[]"));
+    }
+  }
+  if (const YAML::Node imu = root["imu"]) {
+    r.OnlyKeys(imu, "imu", {"rate_hz", "gyro_noise_density", "accel_noise_density",
+                            "gyro_bias_walk", "accel_bias_walk"});
+    r.Get(imu, "rate_hz", &o.imu_rate_hz);
+    r.Get(imu, "gyro_noise_density", &o.gyro_noise_density);
+    r.Get(imu, "accel_noise_density", &o.accel_noise_density);
+    r.Get(imu, "gyro_bias_walk", &o.gyro_bias_walk);
+    r.Get(imu, "accel_bias_walk", &o.accel_bias_walk);
+  }
+  if (root["W_g"]) o.W_g = r.Vector3(root["W_g"], "W_g");
+  if (root["O_T_U"]) o.O_T_U = r.ReadPose(root["O_T_U"], "O_T_U");
+  if (const YAML::Node f = root["filter"]) {
+    r.OnlyKeys(f, "filter", {"gate_chi2", "buffer_s", "init_sigma_p_m", "init_sigma_theta_rad",
+                             "init_sigma_v_mps", "init_sigma_ba_mps2", "init_sigma_bw_radps"});
+    r.Get(f, "gate_chi2", &o.gate_chi2);
+    r.Get(f, "buffer_s", &o.buffer_s);
+    r.Get(f, "init_sigma_p_m", &o.init_sigma_p_m);
+    r.Get(f, "init_sigma_theta_rad", &o.init_sigma_theta_rad);
+    r.Get(f, "init_sigma_v_mps", &o.init_sigma_v_mps);
+    r.Get(f, "init_sigma_ba_mps2", &o.init_sigma_ba_mps2);
+    r.Get(f, "init_sigma_bw_radps", &o.init_sigma_bw_radps);
+  }
+  std::string why;
+  if (!o.IsValid(&why)) r.Fail(root, why);
+  return o;
+}
+
+TrackingSession ReadSession(const std::string& dir) {
+  MOCOMP_THROW_UNLESS(std::filesystem::is_directory(dir), dir << ": not a session folder");
+  TrackingSession s;
+  s.filter = ReadSessionConfig(dir + "/config.yaml", &s.ots_rate_hz);
+  const std::string imu_path = dir + "/imu.csv";
+  ReadCsv(imu_path, {"t_ns", "wx", "wy", "wz", "ax", "ay", "az"},
+          [&](const std::vector<std::string>& f, int line) {
+            ImuSample x;
+            x.t_s = 1e-9 * static_cast<double>(ParseNs(f[0], imu_path, line));
+            const char* names[] = {"wx", "wy", "wz", "ax", "ay", "az"};
+            for (int k = 0; k < 3; ++k) x.U_w[k] = ParseNumber(f[1 + k], imu_path, line, names[k]);
+            for (int k = 0; k < 3; ++k) x.U_a[k] = ParseNumber(f[4 + k], imu_path, line, names[3 + k]);
+            s.imu.push_back(x);
+          });
+  const std::string ots_path = dir + "/ots.csv";
+  int64_t current_ns = 0;
+  bool open = false;
+  ReadCsv(ots_path, {"t_ns", "body", "marker", "x", "y", "z", "quality"},
+          [&](const std::vector<std::string>& f, int line) {
+            const int64_t t_ns = ParseNs(f[0], ots_path, line);
+            if (f[1] != "target") return;
+            if (!open || t_ns != current_ns) {
+              s.ots.emplace_back();
+              s.ots.back().t_rx_s = 1e-9 * static_cast<double>(t_ns);
+              current_ns = t_ns;
+              open = true;
+            }
+            MarkerObservation m;
+            const double idx = ParseNumber(f[2], ots_path, line, "marker");
+            MOCOMP_THROW_UNLESS(idx >= 0 && idx == std::floor(idx),
+                                ots_path << ":" << line << ": marker must be an index >= 0");
+            m.marker = static_cast<int>(idx);
+            m.W_p << ParseNumber(f[3], ots_path, line, "x"), ParseNumber(f[4], ots_path, line, "y"),
+                ParseNumber(f[5], ots_path, line, "z");
+            m.quality = ParseNumber(f[6], ots_path, line, "quality");
+            MOCOMP_THROW_UNLESS(s.ots.back().Add(m), ots_path << ":" << line << ": more than "
+                                                             << OtsFrame::kMaxMarkers
+                                                             << " markers in one frame");
+          });
+  const std::string truth = dir + "/truth/target.tum";
+  if (std::filesystem::is_regular_file(truth)) s.truth_W_T_O = ReadTum(truth);
+  return s;
+}
+
+void WriteSession(const std::string& dir, const TrackingSession& s) {
+  std::filesystem::create_directories(dir + "/truth");
+  const OtsImuEkfOptions& o = s.filter;
+  YAML::Emitter e;
+  e.SetDoublePrecision(12);
+  e << YAML::BeginMap;
+  e << YAML::Key << "bodies" << YAML::Value << YAML::BeginMap << YAML::Key << "target"
+    << YAML::Value << YAML::BeginMap << YAML::Key << "markers" << YAML::Value << YAML::BeginSeq;
+  for (const auto& m : o.target.markers) EmitVector(e, m);
+  e << YAML::EndSeq << YAML::EndMap << YAML::EndMap;
+  e << YAML::Key << "ots" << YAML::Value << YAML::BeginMap << YAML::Key << "rate_hz"
+    << YAML::Value << s.ots_rate_hz << YAML::Key << "latency_s" << YAML::Value << o.ots_latency_s
+    << YAML::Key << "quality_min" << YAML::Value << o.quality_min << YAML::Key
+    << "noise_lateral" << YAML::Value << o.noise_lateral_m << YAML::Key << "noise_along"
+    << YAML::Value << o.noise_along_m;
+  if (!o.W_cameras.empty()) {
+    e << YAML::Key << "cameras" << YAML::Value << YAML::BeginSeq;
+    for (const auto& c : o.W_cameras) EmitVector(e, c);
+    e << YAML::EndSeq;
+  }
+  e << YAML::EndMap;
+  e << YAML::Key << "imu" << YAML::Value << YAML::BeginMap << YAML::Key << "rate_hz"
+    << YAML::Value << o.imu_rate_hz << YAML::Key << "gyro_noise_density" << YAML::Value
+    << o.gyro_noise_density << YAML::Key << "accel_noise_density" << YAML::Value
+    << o.accel_noise_density << YAML::Key << "gyro_bias_walk" << YAML::Value << o.gyro_bias_walk
+    << YAML::Key << "accel_bias_walk" << YAML::Value << o.accel_bias_walk << YAML::EndMap;
+  e << YAML::Key << "W_g" << YAML::Value;
+  EmitVector(e, o.W_g);
+  e << YAML::Key << "O_T_U" << YAML::Value;
+  EmitPose(e, o.O_T_U);
+  e << YAML::EndMap;
+  {
+    std::ofstream f(dir + "/config.yaml");
+    f << e.c_str() << "\n";
+    MOCOMP_THROW_UNLESS(f.good(), dir << "/config.yaml: writing failed");
+  }
+  {
+    std::ofstream f(dir + "/imu.csv");
+    f << "t_ns,wx,wy,wz,ax,ay,az\n" << std::setprecision(12);
+    for (const ImuSample& x : s.imu) {
+      f << ToNs(x.t_s) << "," << x.U_w.x() << "," << x.U_w.y() << "," << x.U_w.z() << ","
+        << x.U_a.x() << "," << x.U_a.y() << "," << x.U_a.z() << "\n";
+    }
+    MOCOMP_THROW_UNLESS(f.good(), dir << "/imu.csv: writing failed");
+  }
+  {
+    std::ofstream f(dir + "/ots.csv");
+    f << "t_ns,body,marker,x,y,z,quality\n" << std::setprecision(12);
+    for (const OtsFrame& fr : s.ots) {
+      for (int k = 0; k < fr.num_markers; ++k) {
+        const MarkerObservation& m = fr.markers[k];
+        f << ToNs(fr.t_rx_s) << ",target," << m.marker << "," << m.W_p.x() << "," << m.W_p.y()
+          << "," << m.W_p.z() << "," << m.quality << "\n";
+      }
+    }
+    MOCOMP_THROW_UNLESS(f.good(), dir << "/ots.csv: writing failed");
+  }
+  if (!s.truth_W_T_O.empty()) {
+    std::vector<double> t;
+    std::vector<Pose> T;
+    for (const StampedPose& p : s.truth_W_T_O) {
+      t.push_back(p.t_s);
+      T.push_back(p.T);
+    }
+    WriteTum(dir + "/truth/target.tum", t, T);
+  }
+}
+
+void WriteTum(const std::string& path, const std::vector<double>& t, const std::vector<Pose>& T) {
+  MOCOMP_THROW_UNLESS(t.size() == T.size(), "WriteTum: as many times as poses needed");
+  std::ofstream f(path);
+  MOCOMP_THROW_UNLESS(f.is_open(), path << ": cannot open for writing");
+  f << "# t x y z qx qy qz qw\n" << std::setprecision(12);
+  for (size_t i = 0; i < t.size(); ++i) {
+    const Eigen::Quaterniond q = Eigen::Quaterniond(T[i].linear()).normalized();
+    f << std::fixed << std::setprecision(9) << t[i] << std::defaultfloat << std::setprecision(12)
+      << " " << T[i].translation().x() << " " << T[i].translation().y() << " "
+      << T[i].translation().z() << " " << q.x() << " " << q.y() << " " << q.z() << " " << q.w()
+      << "\n";
+  }
+  MOCOMP_THROW_UNLESS(f.good(), path << ": writing failed");
+}
+
+std::vector<StampedPose> ReadTum(const std::string& path) {
+  std::ifstream f(path);
+  MOCOMP_THROW_UNLESS(f.is_open(), path << ": cannot open (missing?)");
+  std::vector<StampedPose> out;
+  std::string line;
+  int n = 0;
+  while (std::getline(f, line)) {
+    ++n;
+    if (line.empty() || line[0] == '#') continue;
+    std::stringstream ss(line);
+    double v[8];
+    int k = 0;
+    while (k < 8 && ss >> v[k]) ++k;
+    std::string rest;
+    MOCOMP_THROW_UNLESS(k == 8 && !(ss >> rest),
+                        path << ":" << n << ": TUM rows are 't x y z qx qy qz qw'");
+    Eigen::Quaterniond q(v[7], v[4], v[5], v[6]);
+    MOCOMP_THROW_UNLESS(std::abs(q.norm() - 1.0) < 1e-3,
+                        path << ":" << n << ": quaternion is not of unit norm");
+    StampedPose p;
+    p.t_s = v[0];
+    p.T.linear() = q.normalized().toRotationMatrix();
+    p.T.translation() << v[1], v[2], v[3];
+    out.push_back(p);
+  }
+  return out;
+}
+
+void WriteEstimateCsv(const std::string& path, const TrackingEstimate& est) {
+  constexpr double kDeg = 180.0 / M_PI;
+  const bool filter = !est.P_pose.empty();
+  std::vector<std::string> header{"t_s", "x_m", "y_m", "z_m", "qx", "qy", "qz", "qw"};
+  if (filter) {
+    for (const char* h : {"vx_mps", "vy_mps", "vz_mps", "bax_mps2", "bay_mps2", "baz_mps2",
+                          "bwx_radps", "bwy_radps", "bwz_radps", "sigma_x_mm", "sigma_y_mm",
+                          "sigma_z_mm", "sigma_rx_deg", "sigma_ry_deg", "sigma_rz_deg"}) {
+      header.push_back(h);
+    }
+  }
+  CsvWriter csv(path, header);
+  for (size_t i = 0; i < est.t_s.size(); ++i) {
+    const Eigen::Quaterniond q = Eigen::Quaterniond(est.W_T_O[i].linear()).normalized();
+    const Eigen::Vector3d& p = est.W_T_O[i].translation();
+    std::vector<double> row{est.t_s[i], p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), q.w()};
+    if (filter) {
+      for (const Eigen::Vector3d* v : {&est.W_v_U[i], &est.U_b_a[i], &est.U_b_w[i]}) {
+        row.insert(row.end(), {v->x(), v->y(), v->z()});
+      }
+      for (int k = 0; k < 3; ++k) row.push_back(1e3 * std::sqrt(est.P_pose[i](k, k)));
+      for (int k = 3; k < 6; ++k) row.push_back(kDeg * std::sqrt(est.P_pose[i](k, k)));
+    }
+    csv.Row(row);
+  }
+  csv.Close();
+  const std::string stem = path.substr(0, path.size() - (path.size() > 4 && path.substr(path.size() - 4) == ".csv" ? 4 : 0));
+  CsvWriter nis(stem + "_nis.csv", {"t_s", "nis", "dof"});
+  for (const NisSample& s : est.nis) nis.Row({s.t_s, s.nis, static_cast<double>(s.dof)});
+  nis.Close();
+  const OtsImuEkfCounters& c = est.counters;
+  CsvWriter counters(stem + "_counters.csv",
+                     {"imu_samples", "imu_rejected", "frames_fused", "frames_too_old",
+                      "frames_out_of_order", "frames_pending_dropped", "frames_without_markers",
+                      "markers_used", "markers_dropped", "markers_gated"});
+  counters.Row({static_cast<double>(c.imu_samples), static_cast<double>(c.imu_rejected),
+                static_cast<double>(c.frames_fused), static_cast<double>(c.frames_too_old),
+                static_cast<double>(c.frames_out_of_order),
+                static_cast<double>(c.frames_pending_dropped),
+                static_cast<double>(c.frames_without_markers), static_cast<double>(c.markers_used),
+                static_cast<double>(c.markers_dropped), static_cast<double>(c.markers_gated)});
+  counters.Close();
+}
+
+}  // namespace mocomp::io

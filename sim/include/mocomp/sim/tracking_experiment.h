@@ -1,0 +1,55 @@
+#ifndef MOCOMP_SIM_TRACKING_EXPERIMENT_H_
+#define MOCOMP_SIM_TRACKING_EXPERIMENT_H_
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "mocomp/core/point_set_fit.h"
+#include "mocomp/core/tracking_session.h"
+#include "mocomp/sim/imu_model.h"
+#include "mocomp/sim/stereo_ots.h"
+#include "mocomp/sim/target_motion.h"
+
+namespace mocomp::sim {
+
+// In [start_s, end_s) only the markers in `visible` can be seen: the others are hidden by small
+// obstacles on their lines of sight (ray tests in Bullet).
+struct OcclusionPhase {
+  double start_s = 0.0;
+  double end_s = 0.0;
+  std::vector<int> visible;
+};
+
+// A simulated target-tracking session (paper IV): the target platform with 4 markers and an
+// IMU, moved by hand or by breathing, seen by a stereo OTS with latency and occlusions.
+struct TrackingScenario {
+  double duration_s = 30.0;
+  bool breathing = false;  // false: hand-held motion
+  HandHeldMotionOptions hand_held;
+  BreathingMotionOptions breathing_motion;
+  MarkerBody target;              // in O
+  Pose O_T_U = Pose::Identity();  // the IMU on the platform
+  Eigen::Vector3d W_g{0.0, 0.0, -9.81};
+  ImuModelOptions imu;
+  StereoOtsOptions ots = StereoOtsOptions::Default();
+  double ots_rate_hz = 60.0;
+  double ots_latency_s = 0.030;
+  double quality_min = 0.5;
+  std::vector<OcclusionPhase> phases;
+  uint64_t seed = 1;
+
+  // 30 s of hand-held motion 1.9 m in front of the OTS in a tilted world, with phases of two
+  // markers (8-12 s), one marker (15-18 s), a total blackout (21.0-21.4 s) and two markers
+  // again (25-27 s).
+  static TrackingScenario Default();
+  bool IsValid(std::string* why) const;
+};
+
+// The session the sensors record, with the truth at the IMU rate, and the filter setup that a
+// config.yaml would carry (noise from the stereo geometry at the centre of the motion).
+TrackingSession SimulateTrackingSession(const TrackingScenario& scenario);
+
+}  // namespace mocomp::sim
+
+#endif  // MOCOMP_SIM_TRACKING_EXPERIMENT_H_

@@ -1,0 +1,89 @@
+#include "report_util.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace mocomp::tools {
+namespace {
+
+nlohmann::json::json_pointer Pointer(const std::string& prefix, const std::string& key) {
+  std::string p = prefix;
+  std::stringstream ss(key);
+  std::string part;
+  while (std::getline(ss, part, '.')) p += "/" + part;
+  return nlohmann::json::json_pointer(p);
+}
+
+std::string Format(double x, int precision) {
+  if (std::isnan(x)) return "n/a";
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(precision) << x;
+  return os.str();
+}
+
+}  // namespace
+
+nlohmann::json JsonNumber(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
+
+void WriteJson(const std::string& path, const nlohmann::json& j) {
+  std::ofstream f(path);
+  f << std::setw(2) << j << "\n";
+  if (!f) throw std::runtime_error(path + ": writing failed");
+}
+
+void SeedStatistics::Add(const std::string& key, double value, bool higher_is_better) {
+  Values& v = values_[key];
+  v.v.push_back(value);
+  v.higher_is_better = higher_is_better;
+}
+
+size_t SeedStatistics::Count(const std::string& key) const {
+  const auto it = values_.find(key);
+  return it == values_.end() ? 0 : it->second.v.size();
+}
+
+double SeedStatistics::Median(const std::string& key) const {
+  const auto it = values_.find(key);
+  if (it == values_.end() || it->second.v.empty()) return std::nan("");
+  const double bad = it->second.higher_is_better ? -std::numeric_limits<double>::infinity()
+                                                 : std::numeric_limits<double>::infinity();
+  std::vector<double> v = it->second.v;
+  for (double& x : v) {
+    if (std::isnan(x)) x = bad;
+  }
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  const double m = n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+  return std::isinf(m) ? std::nan("") : m;
+}
+
+double SeedStatistics::Worst(const std::string& key) const {
+  const auto it = values_.find(key);
+  if (it == values_.end() || it->second.v.empty()) return std::nan("");
+  const std::vector<double>& v = it->second.v;
+  if (std::any_of(v.begin(), v.end(), [](double x) { return std::isnan(x); })) return std::nan("");
+  return it->second.higher_is_better ? *std::min_element(v.begin(), v.end())
+                                     : *std::max_element(v.begin(), v.end());
+}
+
+std::string SeedStatistics::Cell(const std::string& key, int precision) const {
+  std::string s = Format(Median(key), precision);
+  if (Count(key) > 1) s += " (" + Format(Worst(key), precision) + ")";
+  return s;
+}
+
+nlohmann::json SeedStatistics::ToJson() const {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [key, v] : values_) {
+    j[Pointer("", key)] = JsonNumber(Median(key));
+    j[Pointer("/worst", key)] = JsonNumber(Worst(key));
+  }
+  return j;
+}
+
+}  // namespace mocomp::tools

@@ -1,0 +1,42 @@
+#ifndef MOCOMP_TOOLS_REPORT_UTIL_H_
+#define MOCOMP_TOOLS_REPORT_UTIL_H_
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace mocomp::tools {
+
+// A finite number, or JSON null for NaN and infinities.
+nlohmann::json JsonNumber(double x);
+
+// Writes JSON to a file; throws std::runtime_error when writing fails.
+void WriteJson(const std::string& path, const nlohmann::json& j);
+
+// Figures of several seeded runs: the median and the worst value of each, by dotted key
+// ("fast.observer.settle_time_s"). NaN counts as the worst value.
+class SeedStatistics {
+ public:
+  // higher_is_better: the worst value is the smallest (a fraction inside bounds, say).
+  void Add(const std::string& key, double value, bool higher_is_better = false);
+  double Median(const std::string& key) const;
+  double Worst(const std::string& key) const;
+  size_t Count(const std::string& key) const;
+  // "median" or, with more than one seed, "median (worst)".
+  std::string Cell(const std::string& key, int precision) const;
+  // {a: {b: median}} for every key "a.b", and the same under "worst".
+  nlohmann::json ToJson() const;
+
+ private:
+  struct Values {
+    std::vector<double> v;
+    bool higher_is_better = false;
+  };
+  std::map<std::string, Values> values_;
+};
+
+}  // namespace mocomp::tools
+
+#endif  // MOCOMP_TOOLS_REPORT_UTIL_H_

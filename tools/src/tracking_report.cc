@@ -1,0 +1,111 @@
+#include "tracking_report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "mocomp/core/tracking_evaluation.h"
+#include "mocomp/core/tracking_replay.h"
+#include "mocomp/io/session_io.h"
+#include "report_util.h"
+#include "task_space_report.h"
+
+namespace mocomp::tools {
+namespace {
+
+constexpr double kDeg = 180.0 / M_PI;
+
+std::map<std::string, double> Figures(const TrackingEvaluation& e) {
+  return {{"rms_mm", 1e3 * e.outside_blackout.rms_m},
+          {"max_mm", 1e3 * e.outside_blackout.max_m},
+          {"rms_deg", kDeg * e.outside_blackout.rms_rad},
+          {"max_deg", kDeg * e.outside_blackout.max_rad},
+          {"three_plus_max_mm", 1e3 * e.three_plus.max_m},
+          {"three_plus_rms_mm", 1e3 * e.three_plus.rms_m},
+          {"one_two_max_mm", 1e3 * e.one_two.max_m},
+          {"one_two_rms_mm", 1e3 * e.one_two.rms_m},
+          {"blackout_max_mm", 1e3 * e.blackout.max_m},
+          {"after_blackout_max_mm", 1e3 * e.after_blackout.max_m},
+          {"blackout_sigma_ratio", e.blackout_sigma_ratio},
+          {"recovery_s", e.recovery_s},
+          {"lag_ms", 1e3 * e.lag_s},
+          {"nees_in_bounds", e.nees_in_bounds},
+          {"nis_in_bounds", e.nis_in_bounds},
+          {"nees_mean", e.nees_mean},
+          {"nis_mean_per_dof", e.nis_mean_per_dof}};
+}
+
+}  // namespace
+
+void RunTrackingCommand(const sim::TrackingScenario& base, uint64_t seed, int num_seeds,
+                        const std::string& out_dir, bool plots, std::ostream& out) {
+  const TrackingMode modes[] = {TrackingMode::kTight, TrackingMode::kLoose, TrackingMode::kOtsOnly};
+  SeedStatistics stats;
+  nlohmann::json per_seed = nlohmann::json::array();
+  for (int k = 0; k < num_seeds; ++k) {
+    sim::TrackingScenario sc = base;
+    sc.seed = seed + static_cast<uint64_t>(k);
+    std::cerr << "\rtracking: seed " << sc.seed << " (" << k + 1 << "/" << num_seeds << ")"
+              << std::flush;
+    const TrackingSession session = sim::SimulateTrackingSession(sc);
+    if (k == 0) io::WriteSession(out_dir + "/session", session);
+    nlohmann::json js;
+    js["seed"] = sc.seed;
+    for (TrackingMode mode : modes) {
+      const TrackingEstimate est = ReplayTracking(session, mode);
+      const TrackingEvaluation ev = EvaluateTracking(session, est);
+      for (const auto& [key, value] : Figures(ev)) {
+        stats.Add(std::string(TrackingModeName(mode)) + "." + key, value);
+        js[TrackingModeName(mode)][key] = JsonNumber(value);
+      }
+      if (k == 0) {
+        const std::string base_name = out_dir + "/estimate_" + TrackingModeName(mode);
+        io::WriteTum(base_name + ".tum", est.t_s, est.W_T_O);
+        io::WriteEstimateCsv(base_name + ".csv", est);
+      }
+    }
+    per_seed.push_back(js);
+  }
+  std::cerr << "\n";
+
+  nlohmann::json summary = stats.ToJson();
+  summary["experiment"] = "tracking";
+  summary["seeds"] = nlohmann::json::array();
+  for (int k = 0; k < num_seeds; ++k) summary["seeds"].push_back(seed + k);
+  summary["per_seed"] = per_seed;
+  WriteJson(out_dir + "/summary.json", summary);
+
+  out << "mocomp tracking experiment (paper IV): " << base.duration_s << " s, "
+      << (base.breathing ? "breathing" : "hand-held") << " motion, seeds " << seed << ".."
+      << seed + num_seeds - 1 << (num_seeds > 1 ? ", median (worst)" : "") << "\n";
+  out << "errors after a 2 s start-up outside total blackouts; 3+ / 1-2: by markers seen\n\n";
+  out << std::left << std::setw(10) << "mode" << std::setw(18) << "RMS mm" << std::setw(18)
+      << "max mm" << std::setw(18) << "max 3+ mm" << std::setw(18) << "max 1-2 mm"
+      << std::setw(18) << "RMS deg" << std::setw(14) << "lag ms" << "\n";
+  for (TrackingMode mode : modes) {
+    const std::string m = TrackingModeName(mode);
+    out << std::setw(10) << m << std::setw(18) << stats.Cell(m + ".rms_mm", 3) << std::setw(18)
+        << stats.Cell(m + ".max_mm", 3) << std::setw(18) << stats.Cell(m + ".three_plus_max_mm", 3)
+        << std::setw(18) << stats.Cell(m + ".one_two_max_mm", 3) << std::setw(18)
+        << stats.Cell(m + ".rms_deg", 4) << std::setw(14) << stats.Cell("" + m + ".lag_ms", 1)
+        << "\n";
+  }
+  out << "\ntight: blackout error / own 3 sigma " << stats.Cell("tight.blackout_sigma_ratio", 2)
+      << ", back below 0.2 mm after " << stats.Cell("tight.recovery_s", 3) << " s"
+      << "; NEES in 95% bounds " << stats.Cell("tight.nees_in_bounds", 3) << " (mean "
+      << stats.Cell("tight.nees_mean", 2) << ", expected 6), NIS in bounds "
+      << stats.Cell("tight.nis_in_bounds", 3) << " (mean/dof " << stats.Cell("tight.nis_mean_per_dof", 2)
+      << ")\n";
+  out << "\nwrote " << out_dir << "/summary.json, " << out_dir << "/session (seed " << seed
+      << ") and estimate_{tight,loose,ots-only}.{tum,csv}\n";
+  if (plots && RunPlotScript("tracking", out_dir)) out << "wrote " << out_dir << "/tracking.png\n";
+}
+
+}  // namespace mocomp::tools
