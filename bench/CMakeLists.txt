@@ -2,3 +2,7 @@
 add_executable(closed_loop_bench closed_loop_bench.cc)
 target_link_libraries(closed_loop_bench PRIVATE mocomp::sim mocomp::core benchmark::benchmark
   mocomp_compile_options)
+
+add_executable(ots_imu_ekf_bench ots_imu_ekf_bench.cc)
+target_link_libraries(ots_imu_ekf_bench PRIVATE mocomp::io mocomp::sim mocomp::core
+  benchmark::benchmark mocomp_compile_options)

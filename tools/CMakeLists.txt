@@ -4,6 +4,7 @@ add_executable(mocomp
   src/simulate_command.cc
   src/report_util.cc
   src/task_space_report.cc
+  src/tracking_commands.cc
   src/tracking_report.cc)
 target_include_directories(mocomp PRIVATE src)
 target_link_libraries(mocomp PRIVATE mocomp::io mocomp::sim mocomp::core CLI11::CLI11

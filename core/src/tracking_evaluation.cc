@@ -105,10 +105,14 @@ TrackingEvaluation EvaluateTracking(const TrackingSession& session, const Tracki
   std::vector<std::pair<double, int>> seen;
   for (const OtsFrame& f : session.ots) seen.push_back({f.t_rx_s, UsableMarkers(f, fo)});
   std::sort(seen.begin(), seen.end());
-  // Strictly before t: a frame received at t is fused after the IMU sample of that time.
+  // Strictly before t: a frame received at t is fused after the IMU sample of that time. A
+  // session file has no rows for a frame without markers, so a gap of more than 1.5 frame
+  // periods counts as a blackout too.
+  const double gap_s = 1.5 / session.ots_rate_hz;
   auto visible_at = [&](double t) {
     auto it = std::lower_bound(seen.begin(), seen.end(), std::make_pair(t, -1));
-    return it == seen.begin() ? 0 : (it - 1)->second;
+    if (it == seen.begin() || t - (it - 1)->first > gap_s) return 0;
+    return (it - 1)->second;
   };
 
   Accumulator all, three, onetwo, black, after;

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include "simulate_command.h"
+#include "tracking_commands.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"mocomp: accurate robotic motion compensation (simulation, estimation, "
@@ -13,6 +14,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   mocomp::tools::AddSimulateCommand(app);
   mocomp::tools::AddConfigCommand(app);
+  mocomp::tools::AddEstimateCommand(app);
+  mocomp::tools::AddEvaluateCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,116 @@
+// Cost of the OTS/IMU EKF (issue 3 targets: prediction < 2 us, 4-marker update < 10 us, a
+// delayed update that re-propagates 30 ms < 40 us) and of `mocomp estimate` on one hour of
+// 500 Hz IMU + 60 Hz OTS data, file reading included (< 10 s).
+//
+//   build/bench/ots_imu_ekf_bench
+#include <filesystem>
+
+#include <benchmark/benchmark.h>
+
+#include "mocomp/core/ots_imu_ekf.h"
+#include "mocomp/core/tracking_replay.h"
+#include "mocomp/io/session_io.h"
+#include "mocomp/sim/tracking_experiment.h"
+
+namespace mocomp {
+namespace {
+
+// A filter that has run on 3 s of the default simulated session, and that session.
+struct Warm {
+  TrackingSession session;
+  std::unique_ptr<OtsImuEkf> ekf;
+  size_t next_imu = 0, next_ots = 0;
+
+  Warm() {
+    sim::TrackingScenario sc = sim::TrackingScenario::Default();
+    sc.duration_s = 20.0;
+    sc.phases.clear();
+    session = sim::SimulateTrackingSession(sc);
+    // The benchmarks feed frames that do not fit the state; the gate must not skip the work.
+    session.filter.gate_chi2 = 1e12;
+    ekf = std::make_unique<OtsImuEkf>(session.filter);
+    while (next_imu < session.imu.size() && session.imu[next_imu].t_s < 3.0) Step();
+  }
+  void Step() {
+    while (next_ots < session.ots.size() &&
+           session.ots[next_ots].t_rx_s <= session.imu[next_imu].t_s) {
+      ekf->AddOtsFrame(session.ots[next_ots++]);
+    }
+    ekf->AddImu(session.imu[next_imu++]);
+  }
+};
+
+void BM_EkfImuPrediction(benchmark::State& state) {
+  Warm w;
+  ImuSample s = w.session.imu[w.next_imu];
+  for (auto _ : state) {
+    s.t_s += 0.002;
+    benchmark::DoNotOptimize(w.ekf->AddImu(s));
+  }
+}
+BENCHMARK(BM_EkfImuPrediction);
+
+// A frame at the newest IMU time (no latency): the update of 4 markers alone.
+void BM_EkfFourMarkerUpdate(benchmark::State& state) {
+  Warm w;
+  OtsImuEkfOptions o = w.session.filter;
+  o.ots_latency_s = 0.0;
+  OtsImuEkf ekf(o);
+  ImuSample s = w.session.imu[0];
+  OtsFrame f = w.session.ots[0];
+  ekf.AddImu(s);
+  f.t_rx_s = s.t_s;
+  ekf.AddOtsFrame(f);
+  for (auto _ : state) {
+    state.PauseTiming();
+    s.t_s += 0.002;
+    ekf.AddImu(s);
+    f.t_rx_s = s.t_s;
+    state.ResumeTiming();
+    if (ekf.AddOtsFrame(f) != FrameResult::kFused) state.SkipWithError("frame not fused");
+  }
+}
+BENCHMARK(BM_EkfFourMarkerUpdate);
+
+// A frame 30 ms old: split the IMU interval, update, re-propagate 15 IMU steps.
+void BM_EkfDelayedUpdate30ms(benchmark::State& state) {
+  Warm w;
+  ImuSample s = w.session.imu[w.next_imu];
+  OtsFrame f = w.session.ots[w.next_ots];
+  for (int k = 0; k < 20; ++k) {
+    s.t_s += 0.002;
+    w.ekf->AddImu(s);
+  }
+  for (auto _ : state) {
+    state.PauseTiming();
+    s.t_s += 1.0 / 60.0;  // keep the frames in order and 30 ms old
+    for (double t = s.t_s - 1.0 / 60.0 + 0.002; t <= s.t_s + 1e-9; t += 0.002) {
+      ImuSample x = s;
+      x.t_s = t;
+      w.ekf->AddImu(x);
+    }
+    f.t_rx_s = w.ekf->time_s();  // physical time = now - 30 ms
+    state.ResumeTiming();
+    if (w.ekf->AddOtsFrame(f) != FrameResult::kFused) state.SkipWithError("frame not fused");
+  }
+}
+BENCHMARK(BM_EkfDelayedUpdate30ms);
+
+void BM_EstimateOneHourFromFiles(benchmark::State& state) {
+  const std::string dir = (std::filesystem::temp_directory_path() / "mocomp_bench_hour").string();
+  if (!std::filesystem::exists(dir + "/imu.csv")) {
+    sim::TrackingScenario sc = sim::TrackingScenario::Default();
+    sc.duration_s = 3600.0;
+    io::WriteSession(dir, sim::SimulateTrackingSession(sc));
+  }
+  for (auto _ : state) {
+    const TrackingSession s = io::ReadSession(dir);
+    benchmark::DoNotOptimize(ReplayTracking(s, TrackingMode::kTight).t_s.size());
+  }
+}
+BENCHMARK(BM_EstimateOneHourFromFiles)->Unit(benchmark::kSecond)->Iterations(1);
+
+}  // namespace
+}  // namespace mocomp
+
+BENCHMARK_MAIN();

@@ -1,0 +1,113 @@
+#include "mocomp/io/session_io.h"
+
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "mocomp/sim/tracking_experiment.h"
+
+namespace mocomp::io {
+namespace {
+
+std::string TempDir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("mocomp_io_test_" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir.string();
+}
+
+TrackingSession SmallSession() {
+  sim::TrackingScenario s = sim::TrackingScenario::Default();
+  s.duration_s = 1.0;
+  s.phases.clear();
+  return sim::SimulateTrackingSession(s);
+}
+
+void WriteFile(const std::string& path, const std::string& text) {
+  std::ofstream f(path);
+  f << text;
+}
+
+std::string ErrorOf(const std::string& dir) {
+  try {
+    ReadSession(dir);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(SessionIo, WriteThenReadGivesTheSameSession) {
+  const std::string dir = TempDir("roundtrip");
+  const TrackingSession a = SmallSession();
+  WriteSession(dir, a);
+  const TrackingSession b = ReadSession(dir);
+  ASSERT_EQ(a.imu.size(), b.imu.size());
+  ASSERT_EQ(a.ots.size(), b.ots.size());
+  ASSERT_EQ(a.truth_W_T_O.size(), b.truth_W_T_O.size());
+  for (size_t i = 0; i < a.imu.size(); ++i) {
+    EXPECT_NEAR(a.imu[i].t_s, b.imu[i].t_s, 1e-9);
+    EXPECT_LT((a.imu[i].U_a - b.imu[i].U_a).norm(), 1e-9);
+  }
+  for (size_t i = 0; i < a.ots.size(); ++i) {
+    ASSERT_EQ(a.ots[i].num_markers, b.ots[i].num_markers);
+    for (int k = 0; k < a.ots[i].num_markers; ++k) {
+      EXPECT_LT((a.ots[i].markers[k].W_p - b.ots[i].markers[k].W_p).norm(), 1e-11);
+    }
+  }
+  EXPECT_NEAR(a.filter.noise_along_m, b.filter.noise_along_m, 1e-15);
+  EXPECT_LT((a.filter.W_g - b.filter.W_g).norm(), 1e-9);
+  EXPECT_TRUE(a.filter.O_T_U.isApprox(b.filter.O_T_U, 1e-11));
+  EXPECT_EQ(a.filter.W_cameras.size(), b.filter.W_cameras.size());
+}
+
+TEST(SessionIo, MalformedFilesNameFileLineAndProblem) {
+  const std::string dir = TempDir("malformed");
+  WriteSession(dir, SmallSession());
+  WriteFile(dir + "/imu.csv", "t_ns,wx,wy,wz,ax,ay,az\n1000,0,0,0,0,0,9.8\n2000,0,0,0\n");
+  EXPECT_NE(ErrorOf(dir).find("imu.csv:3: 7 columns expected, 4 found"), std::string::npos)
+      << ErrorOf(dir);
+  WriteFile(dir + "/imu.csv", "t_ns,wx,wy,wz,ax,ay,az\n1000,0,0,zero,0,0,9.8\n");
+  EXPECT_NE(ErrorOf(dir).find("imu.csv:2: wz: 'zero' is not a number"), std::string::npos)
+      << ErrorOf(dir);
+  WriteFile(dir + "/imu.csv", "t,wx,wy,wz,ax,ay,az\n");
+  EXPECT_NE(ErrorOf(dir).find("imu.csv:1: header must be t_ns,wx,wy,wz,ax,ay,az"),
+            std::string::npos);
+  WriteFile(dir + "/imu.csv", "");
+  EXPECT_NE(ErrorOf(dir).find("imu.csv: empty file"), std::string::npos) << ErrorOf(dir);
+  WriteFile(dir + "/imu.csv", "t_ns,wx,wy,wz,ax,ay,az\n1.5e9,0,0,0,0,0,9.8\n");
+  EXPECT_NE(ErrorOf(dir).find("imu.csv:2: t_ns: '1.5e9' is not an integer of nanoseconds"),
+            std::string::npos);
+  std::filesystem::remove(dir + "/imu.csv");
+  EXPECT_NE(ErrorOf(dir).find("imu.csv: cannot open"), std::string::npos);
+  WriteFile(dir + "/config.yaml", "bodies: {target: {markers: [[0, 0, 0], [1, 0, 0]]}}\n");
+  EXPECT_NE(ErrorOf(dir).find("config.yaml"), std::string::npos);
+  EXPECT_NE(ErrorOf(dir).find("3 to 16 markers"), std::string::npos) << ErrorOf(dir);
+}
+
+TEST(SessionIo, NaNAndTimeGoingBackwardsArePassedOnToTheEstimator) {
+  const std::string dir = TempDir("nan");
+  WriteSession(dir, SmallSession());
+  WriteFile(dir + "/imu.csv",
+            "t_ns,wx,wy,wz,ax,ay,az\n1000000,0,0,0,0,0,9.8\n3000000,nan,0,0,0,0,9.8\n"
+            "2000000,0,0,0,0,0,9.8\n");
+  const TrackingSession s = ReadSession(dir);
+  ASSERT_EQ(s.imu.size(), 3u);
+  EXPECT_TRUE(std::isnan(s.imu[1].U_w.x()));
+  EXPECT_LT(s.imu[2].t_s, s.imu[1].t_s);
+}
+
+TEST(Tum, MalformedRowsAreNamed) {
+  const std::string dir = TempDir("tum");
+  WriteFile(dir + "/a.tum", "# t x y z qx qy qz qw\n0 0 0 0 0 0 0 1\n1 0 0 0 0 0 1\n");
+  try {
+    ReadTum(dir + "/a.tum");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("a.tum:3: TUM rows are"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace mocomp::io

@@ -1,0 +1,125 @@
+#include "tracking_commands.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "mocomp/core/tracking_evaluation.h"
+#include "mocomp/core/tracking_replay.h"
+#include "mocomp/io/session_io.h"
+#include "mocomp/core/check.h"
+#include "report_util.h"
+#include "task_space_report.h"
+
+namespace mocomp::tools {
+namespace {
+
+std::string Stem(const std::string& path) {
+  const std::filesystem::path p(path);
+  return (p.parent_path() / p.stem()).string();
+}
+
+void PrintStats(std::ostream& out, const char* name, const PoseErrorStats& s) {
+  constexpr double kDeg = 180.0 / M_PI;
+  out << "  " << std::left << std::setw(22) << name;
+  if (s.n == 0) {
+    out << "no samples\n";
+    return;
+  }
+  out << std::fixed << std::setprecision(3) << "RMS " << 1e3 * s.rms_m << " mm, max "
+      << 1e3 * s.max_m << " mm; RMS " << std::setprecision(4) << kDeg * s.rms_rad << " deg, max "
+      << kDeg * s.max_rad << " deg (" << s.n << " samples)\n";
+}
+
+}  // namespace
+
+void AddEstimateCommand(CLI::App& app) {
+  struct Args {
+    std::string session, out, mode = "tight";
+  };
+  auto a = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand("estimate", "Run the target-tracking filter on a session folder");
+  cmd->add_option("--session", a->session, "Session folder (config.yaml, imu.csv, ots.csv)")
+      ->required();
+  cmd->add_option("--out", a->out, "Trajectory W_T_O (TUM); FILE.csv gets the states")->required();
+  cmd->add_option("--mode", a->mode, "tight (the paper's EKF), loose, ots-only")
+      ->check(CLI::IsMember({"tight", "loose", "ots-only"}))
+      ->capture_default_str();
+  cmd->callback([a]() {
+    const TrackingSession session = io::ReadSession(a->session);
+    const TrackingEstimate est = ReplayTracking(session, ParseTrackingMode(a->mode));
+    MOCOMP_THROW_UNLESS(!est.t_s.empty(), a->session << ": the filter never started (no frame "
+                                                     "with 3 or more usable target markers)");
+    const std::filesystem::path out(a->out);
+    if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
+    io::WriteTum(a->out, est.t_s, est.W_T_O);
+    io::WriteEstimateCsv(Stem(a->out) + ".csv", est);
+    const OtsImuEkfCounters& c = est.counters;
+    std::cout << "mocomp estimate (" << a->mode << "): " << est.t_s.size() << " poses from "
+              << std::fixed << std::setprecision(3) << est.t_s.front() << " to " << est.t_s.back()
+              << " s\n  IMU samples " << c.imu_samples << " (rejected " << c.imu_rejected
+              << "), frames fused " << c.frames_fused << ", too old " << c.frames_too_old
+              << ", out of order " << c.frames_out_of_order << ", without markers "
+              << c.frames_without_markers << "\n  markers used " << c.markers_used
+              << ", dropped " << c.markers_dropped << ", gated as outliers " << c.markers_gated
+              << "\nwrote " << a->out << ", " << Stem(a->out) << ".csv, " << Stem(a->out)
+              << "_nis.csv, " << Stem(a->out) << "_counters.csv\n";
+  });
+}
+
+void AddEvaluateCommand(CLI::App& app) {
+  struct Args {
+    std::string session, estimate, out;
+    bool plots = true;
+  };
+  auto a = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand("evaluate", "Score a trajectory against a session's truth");
+  cmd->add_option("--session", a->session, "Session folder with truth/target.tum")->required();
+  cmd->add_option("--estimate", a->estimate, "Trajectory W_T_O (TUM)")->required();
+  cmd->add_option("--out", a->out, "Folder for evaluation.json and plots (default: beside FILE)");
+  cmd->add_flag("!--no-plots", a->plots, "Do not write PNG plots");
+  cmd->callback([a]() {
+    const TrackingSession session = io::ReadSession(a->session);
+    MOCOMP_THROW_UNLESS(!session.truth_W_T_O.empty(),
+                        a->session << "/truth/target.tum: missing; scoring without truth (by "
+                                      "hidden markers) is not implemented yet");
+    TrackingEstimate est;
+    for (const StampedPose& p : io::ReadTum(a->estimate)) {
+      est.t_s.push_back(p.t_s);
+      est.W_T_O.push_back(p.T);
+    }
+    const TrackingEvaluation ev = EvaluateTracking(session, est);
+    std::cout << "mocomp evaluate: " << a->estimate << " against " << a->session
+              << "/truth (after a 2 s start-up)\n";
+    PrintStats(std::cout, "outside blackouts", ev.outside_blackout);
+    PrintStats(std::cout, "3+ markers", ev.three_plus);
+    PrintStats(std::cout, "1-2 markers", ev.one_two);
+    PrintStats(std::cout, "total blackout", ev.blackout);
+    PrintStats(std::cout, "0.2 s after blackout", ev.after_blackout);
+    std::cout << "  lag " << std::setprecision(1) << 1e3 * ev.lag_s << " ms\n";
+    const std::string dir =
+        a->out.empty() ? std::filesystem::path(a->estimate).parent_path().string() : a->out;
+    if (!dir.empty()) std::filesystem::create_directories(dir);
+    nlohmann::json j;
+    auto stats = [](const PoseErrorStats& s) {
+      return nlohmann::json{{"rms_mm", 1e3 * s.rms_m}, {"max_mm", 1e3 * s.max_m},
+                            {"rms_deg", s.rms_rad * 180 / M_PI},
+                            {"max_deg", s.max_rad * 180 / M_PI}, {"samples", s.n}};
+    };
+    j["outside_blackout"] = stats(ev.outside_blackout);
+    j["three_plus"] = stats(ev.three_plus);
+    j["one_two"] = stats(ev.one_two);
+    j["blackout"] = stats(ev.blackout);
+    j["after_blackout"] = stats(ev.after_blackout);
+    j["lag_ms"] = 1e3 * ev.lag_s;
+    const std::string json_path = (dir.empty() ? std::string(".") : dir) + "/evaluation.json";
+    WriteJson(json_path, j);
+    std::cout << "wrote " << json_path << "\n";
+  });
+}
+
+}  // namespace mocomp::tools

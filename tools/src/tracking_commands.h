@@ -1,0 +1,16 @@
+#ifndef MOCOMP_TOOLS_TRACKING_COMMANDS_H_
+#define MOCOMP_TOOLS_TRACKING_COMMANDS_H_
+
+#include <CLI/CLI.hpp>
+
+namespace mocomp::tools {
+
+// `mocomp estimate --session DIR --out FILE.tum [--mode tight|loose|ots-only]`
+void AddEstimateCommand(CLI::App& app);
+
+// `mocomp evaluate --session DIR --estimate FILE.tum [--out DIR] [--no-plots]`
+void AddEvaluateCommand(CLI::App& app);
+
+}  // namespace mocomp::tools
+
+#endif  // MOCOMP_TOOLS_TRACKING_COMMANDS_H_
