@@ -104,11 +104,18 @@ void BM_EstimateOneHourFromFiles(benchmark::State& state) {
     io::WriteSession(dir, sim::SimulateTrackingSession(sc));
   }
   for (auto _ : state) {
-    const TrackingSession s = io::ReadSession(dir);
+    const TrackingSession s = io::ReadSession(dir, /*read_truth=*/false);
     benchmark::DoNotOptimize(ReplayTracking(s, TrackingMode::kTight).t_s.size());
   }
 }
 BENCHMARK(BM_EstimateOneHourFromFiles)->Unit(benchmark::kSecond)->Iterations(1);
+
+void BM_ReadOneHourSession(benchmark::State& state) {
+  const std::string dir = (std::filesystem::temp_directory_path() / "mocomp_bench_hour").string();
+  if (!std::filesystem::exists(dir + "/imu.csv")) state.SkipWithError("run BM_EstimateOneHour first");
+  for (auto _ : state) benchmark::DoNotOptimize(io::ReadSession(dir, false).imu.size());
+}
+BENCHMARK(BM_ReadOneHourSession)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace
 }  // namespace mocomp

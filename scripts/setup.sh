@@ -8,7 +8,7 @@ apt_packages=(
   build-essential cmake ninja-build pkg-config git
   libeigen3-dev libceres-dev libbullet-dev libbullet-extras-dev
   libopencv-dev
-  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libbenchmark-dev libgtest-dev libgmock-dev
+  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfast-float-dev libbenchmark-dev libgtest-dev libgmock-dev
   pybind11-dev python3-dev python3-venv
 )
 

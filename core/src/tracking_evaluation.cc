@@ -121,8 +121,8 @@ TrackingEvaluation EvaluateTracking(const TrackingSession& session, const Tracki
   int64_t nees_in = 0, nees_n = 0;
   double nees_sum = 0.0;
   const double nees_lo = ChiSquareQuantile(0.025, 6), nees_hi = ChiSquareQuantile(0.975, 6);
-  double blackout_end = -1.0, last_bad = -1.0, recovery = 0.0;
-  bool in_blackout = false;
+  double blackout_end = -1.0, recovery = 0.0;
+  bool in_blackout = false, recovering = false;
   for (size_t k = 0; k < est.t_s.size(); ++k) {
     const double t = est.t_s[k];
     Pose truth;
@@ -135,8 +135,8 @@ TrackingEvaluation EvaluateTracking(const TrackingSession& session, const Tracki
     } else {
       if (in_blackout) {
         blackout_end = t;
-        last_bad = t;
         in_blackout = false;
+        recovering = true;
       }
       all.Add(d.translation_m, d.rotation_rad);
       if (blackout_end >= 0.0 && t - blackout_end < opt.recovery_window_s) {
@@ -144,10 +144,9 @@ TrackingEvaluation EvaluateTracking(const TrackingSession& session, const Tracki
       } else {
         (n >= 3 ? three : onetwo).Add(d.translation_m, d.rotation_rad);
       }
-      if (blackout_end >= 0.0 && d.translation_m >= opt.recovery_threshold_m) last_bad = t;
-      if (blackout_end >= 0.0 && t - last_bad > 0.5) {  // settled for 0.5 s: close this blackout
-        recovery = std::max(recovery, last_bad - blackout_end);
-        blackout_end = -1.0;
+      if (recovering && d.translation_m < opt.recovery_threshold_m) {
+        recovery = std::max(recovery, t - blackout_end);
+        recovering = false;
       }
     }
     if (any_cov) {
@@ -168,7 +167,7 @@ TrackingEvaluation EvaluateTracking(const TrackingSession& session, const Tracki
       }
     }
   }
-  if (blackout_end >= 0.0) recovery = std::max(recovery, last_bad - blackout_end);
+  if (recovering) recovery = std::numeric_limits<double>::quiet_NaN();  // never back below
   ev.outside_blackout = all.Get();
   ev.three_plus = three.Get();
   ev.one_two = onetwo.Get();

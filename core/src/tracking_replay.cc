@@ -44,6 +44,16 @@ TrackingEstimate ReplayTracking(const TrackingSession& session, TrackingMode mod
   est.mode = mode;
   const OtsImuEkfOptions& options = session.filter;
   OtsImuEkf ekf(options);
+  const size_t n = session.imu.size();
+  est.t_s.reserve(n);
+  est.W_T_O.reserve(n);
+  if (mode != TrackingMode::kOtsOnly) {
+    est.W_v_U.reserve(n);
+    est.U_b_a.reserve(n);
+    est.U_b_w.reserve(n);
+    est.P_pose.reserve(n);
+    est.nis.reserve(session.ots.size());
+  }
   bool have_ots_pose = false;
   Pose ots_pose = Pose::Identity();
   size_t i = 0, j = 0;

@@ -1,11 +1,14 @@
 #include "mocomp/io/session_io.h"
 
+#include <charconv>
 #include <cmath>
+#include <string_view>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
 
+#include <fast_float/fast_float.h>
 #include <yaml-cpp/yaml.h>
 
 #include "mocomp/core/check.h"
@@ -18,62 +21,72 @@ namespace {
 int64_t ToNs(double t_s) { return static_cast<int64_t>(std::llround(t_s * 1e9)); }
 
 // Reads a CSV file with the given header line; calls row(fields, line) for every data row.
+// The whole file is read at once and split in place: an hour of 500 Hz IMU data is 1.8 M rows.
 template <typename RowFn>
 void ReadCsv(const std::string& path, const std::vector<std::string>& header, RowFn row) {
-  std::ifstream f(path);
+  std::ifstream f(path, std::ios::binary);
   MOCOMP_THROW_UNLESS(f.is_open(), path << ": cannot open (missing?)");
-  std::string line;
+  f.seekg(0, std::ios::end);
+  std::string text(static_cast<size_t>(f.tellg()), '\0');
+  f.seekg(0, std::ios::beg);
+  f.read(text.data(), static_cast<std::streamsize>(text.size()));
+  MOCOMP_THROW_UNLESS(!text.empty(), path << ": empty file (a header line is needed)");
+  std::vector<std::string_view> fields;
+  size_t pos = 0;
   int n = 0;
-  std::vector<std::string> fields;
-  while (std::getline(f, line)) {
+  while (pos < text.size()) {
+    size_t end = text.find('\n', pos);
+    if (end == std::string::npos) end = text.size();
+    std::string_view line(text.data() + pos, end - pos);
+    pos = end + 1;
     ++n;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    if (line.empty() && n > 1) continue;
     fields.clear();
-    std::stringstream ss(line);
-    std::string field;
-    while (std::getline(ss, field, ',')) fields.push_back(field);
-    if (!line.empty() && line.back() == ',') fields.push_back("");
+    size_t start = 0;
+    while (true) {
+      const size_t comma = line.find(',', start);
+      fields.push_back(line.substr(start, comma == std::string_view::npos ? std::string_view::npos
+                                                                         : comma - start));
+      if (comma == std::string_view::npos) break;
+      start = comma + 1;
+    }
     if (n == 1) {
-      for (auto& h : fields) h.erase(0, h.find_first_not_of(" #"));
-      MOCOMP_THROW_UNLESS(fields == header, path << ":1: header must be " << [&] {
+      bool same = fields.size() == header.size();
+      for (size_t k = 0; same && k < header.size(); ++k) {
+        std::string_view h = fields[k];
+        while (!h.empty() && (h.front() == ' ' || h.front() == '#')) h.remove_prefix(1);
+        same = h == header[k];
+      }
+      MOCOMP_THROW_UNLESS(same, path << ":1: header must be " << [&] {
         std::string s;
         for (const auto& h : header) s += (s.empty() ? "" : ",") + h;
         return s;
       }());
       continue;
     }
-    if (line.empty()) continue;
     MOCOMP_THROW_UNLESS(fields.size() == header.size(), path << ":" << n << ": " << header.size()
                                                              << " columns expected, "
                                                              << fields.size() << " found");
     row(fields, n);
   }
-  MOCOMP_THROW_UNLESS(n >= 1, path << ": empty file (a header line is needed)");
 }
 
-double ParseNumber(const std::string& s, const std::string& path, int line, const char* column) {
-  size_t used = 0;
+double ParseNumber(std::string_view s, const std::string& path, int line, const char* column) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
   double v = 0.0;
-  try {
-    v = std::stod(s, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
+  const auto [end, ec] = fast_float::from_chars(s.data(), s.data() + s.size(), v);
   // "nan" parses and is passed on; anything else must be a whole number field.
-  MOCOMP_THROW_UNLESS(used > 0 && s.find_first_not_of(" \t", used) == std::string::npos,
+  MOCOMP_THROW_UNLESS(!s.empty() && ec == std::errc() && end == s.data() + s.size(),
                       path << ":" << line << ": " << column << ": '" << s << "' is not a number");
   return v;
 }
 
-int64_t ParseNs(const std::string& s, const std::string& path, int line) {
-  size_t used = 0;
-  long long v = 0;
-  try {
-    v = std::stoll(s, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  MOCOMP_THROW_UNLESS(used > 0 && used == s.size(),
+int64_t ParseNs(std::string_view s, const std::string& path, int line) {
+  int64_t v = 0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  MOCOMP_THROW_UNLESS(!s.empty() && ec == std::errc() && end == s.data() + s.size(),
                       path << ":" << line << ": t_ns: '" << s << "' is not an integer of nanoseconds");
   return v;
 }
@@ -144,13 +157,13 @@ OtsImuEkfOptions ReadSessionConfig(const std::string& path, double* ots_rate_hz)
   return o;
 }
 
-TrackingSession ReadSession(const std::string& dir) {
+TrackingSession ReadSession(const std::string& dir, bool read_truth) {
   MOCOMP_THROW_UNLESS(std::filesystem::is_directory(dir), dir << ": not a session folder");
   TrackingSession s;
   s.filter = ReadSessionConfig(dir + "/config.yaml", &s.ots_rate_hz);
   const std::string imu_path = dir + "/imu.csv";
   ReadCsv(imu_path, {"t_ns", "wx", "wy", "wz", "ax", "ay", "az"},
-          [&](const std::vector<std::string>& f, int line) {
+          [&](const std::vector<std::string_view>& f, int line) {
             ImuSample x;
             x.t_s = 1e-9 * static_cast<double>(ParseNs(f[0], imu_path, line));
             const char* names[] = {"wx", "wy", "wz", "ax", "ay", "az"};
@@ -162,7 +175,7 @@ TrackingSession ReadSession(const std::string& dir) {
   int64_t current_ns = 0;
   bool open = false;
   ReadCsv(ots_path, {"t_ns", "body", "marker", "x", "y", "z", "quality"},
-          [&](const std::vector<std::string>& f, int line) {
+          [&](const std::vector<std::string_view>& f, int line) {
             const int64_t t_ns = ParseNs(f[0], ots_path, line);
             if (f[1] != "target") return;
             if (!open || t_ns != current_ns) {
@@ -184,7 +197,7 @@ TrackingSession ReadSession(const std::string& dir) {
                                                              << " markers in one frame");
           });
   const std::string truth = dir + "/truth/target.tum";
-  if (std::filesystem::is_regular_file(truth)) s.truth_W_T_O = ReadTum(truth);
+  if (read_truth && std::filesystem::is_regular_file(truth)) s.truth_W_T_O = ReadTum(truth);
   return s;
 }
 
@@ -272,29 +285,43 @@ void WriteTum(const std::string& path, const std::vector<double>& t, const std::
 }
 
 std::vector<StampedPose> ReadTum(const std::string& path) {
-  std::ifstream f(path);
+  std::ifstream f(path, std::ios::binary);
   MOCOMP_THROW_UNLESS(f.is_open(), path << ": cannot open (missing?)");
+  f.seekg(0, std::ios::end);
+  std::string text(static_cast<size_t>(f.tellg()), '\0');
+  f.seekg(0, std::ios::beg);
+  f.read(text.data(), static_cast<std::streamsize>(text.size()));
   std::vector<StampedPose> out;
-  std::string line;
+  size_t pos = 0;
   int n = 0;
-  while (std::getline(f, line)) {
+  while (pos < text.size()) {
+    size_t end = text.find('\n', pos);
+    if (end == std::string::npos) end = text.size();
+    const char* p = text.data() + pos;
+    const char* line_end = text.data() + end;
+    pos = end + 1;
     ++n;
-    if (line.empty() || line[0] == '#') continue;
-    std::stringstream ss(line);
+    while (p < line_end && (*p == ' ' || *p == '\t' || *p == '\r')) ++p;
+    if (p == line_end || *p == '#') continue;
     double v[8];
     int k = 0;
-    while (k < 8 && ss >> v[k]) ++k;
-    std::string rest;
-    MOCOMP_THROW_UNLESS(k == 8 && !(ss >> rest),
+    while (k < 8 && p < line_end) {
+      const auto [next, ec] = fast_float::from_chars(p, line_end, v[k]);
+      if (ec != std::errc()) break;
+      ++k;
+      p = next;
+      while (p < line_end && (*p == ' ' || *p == '\t' || *p == '\r')) ++p;
+    }
+    MOCOMP_THROW_UNLESS(k == 8 && p == line_end,
                         path << ":" << n << ": TUM rows are 't x y z qx qy qz qw'");
     Eigen::Quaterniond q(v[7], v[4], v[5], v[6]);
     MOCOMP_THROW_UNLESS(std::abs(q.norm() - 1.0) < 1e-3,
                         path << ":" << n << ": quaternion is not of unit norm");
-    StampedPose p;
-    p.t_s = v[0];
-    p.T.linear() = q.normalized().toRotationMatrix();
-    p.T.translation() << v[1], v[2], v[3];
-    out.push_back(p);
+    StampedPose sp;
+    sp.t_s = v[0];
+    sp.T.linear() = q.normalized().toRotationMatrix();
+    sp.T.translation() << v[1], v[2], v[3];
+    out.push_back(sp);
   }
   return out;
 }

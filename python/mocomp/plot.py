@@ -1,6 +1,7 @@
 """Figures in the style of the paper (Tobergte et al.), as PNG files.
 
     python -m mocomp.plot task-space RUN_DIR
+    python -m mocomp.plot tracking RUN_DIR
 
 reads the time series that `mocomp simulate --experiment task-space` wrote into RUN_DIR and
 writes fig4_task_space.png (the response to the commanded move, Fig. 4) and
@@ -119,14 +120,89 @@ def task_space(run_dir):
         plt.close(fig)
 
 
+def read_tum(path):
+    """Reads a TUM trajectory (t x y z qx qy qz qw) into an N x 8 array."""
+    rows = []
+    with open(path) as f:
+        for i, line in enumerate(f, start=1):
+            if not line.strip() or line.startswith("#"):
+                continue
+            v = line.split()
+            if len(v) != 8:
+                raise ValueError(f"{path}:{i}: TUM rows are 't x y z qx qy qz qw'")
+            rows.append([float(x) for x in v])
+    if not rows:
+        raise ValueError(f"{path}: no poses")
+    return np.array(rows)
+
+
+def _quat_angle_deg(q1, q2):
+    d = np.abs(np.sum(q1 * q2, axis=1)).clip(0, 1)
+    return np.degrees(2 * np.arccos(d))
+
+
+def tracking(run_dir):
+    """Error over time of the three estimators of `mocomp simulate --experiment tracking`,
+    with the number of markers the OTS saw (tracking.png)."""
+    truth = read_tum(os.path.join(run_dir, "session", "truth", "target.tum"))
+    fig, axes = plt.subplots(3, 1, figsize=(11, 8), sharex=True)
+    for mode, style in (("ots-only", ":"), ("loose", "--"), ("tight", "-")):
+        path = os.path.join(run_dir, f"estimate_{mode}.tum")
+        if not os.path.exists(path):
+            continue
+        est = read_tum(path)
+        idx = np.clip(np.searchsorted(truth[:, 0], est[:, 0]), 0, len(truth) - 1)
+        e_mm = 1e3 * np.linalg.norm(est[:, 1:4] - truth[idx, 1:4], axis=1)
+        e_deg = _quat_angle_deg(est[:, 4:8], truth[idx, 4:8])
+        axes[0].semilogy(est[:, 0], np.maximum(e_mm, 1e-4), style, lw=0.8, label=mode)
+        axes[1].semilogy(est[:, 0], np.maximum(e_deg, 1e-5), style, lw=0.8, label=mode)
+    axes[0].set_ylabel("position error [mm]")
+    axes[0].set_ylim(1e-2, 1e3)
+    axes[1].set_ylabel("orientation error [deg]")
+    axes[1].set_ylim(1e-3, 1e2)
+    axes[0].legend(loc="upper left")
+    ots = read_csv_ots(os.path.join(run_dir, "session", "ots.csv"))
+    axes[2].step(ots[0], ots[1], where="post", color="k", lw=0.8)
+    axes[2].set_ylabel("markers seen")
+    axes[2].set_xlabel("receive time [s]")
+    for ax in axes:
+        ax.grid(alpha=0.3, which="both")
+    fig.suptitle("Target tracking: tightly coupled EKF against its baselines")
+    fig.tight_layout()
+    fig.savefig(os.path.join(run_dir, "tracking.png"), dpi=110)
+    plt.close(fig)
+
+
+def read_csv_ots(path):
+    """Times (s) and marker counts of the target's frames in an ots.csv."""
+    counts = {}
+    with open(path, newline="") as f:
+        r = csv.reader(f)
+        header = next(r, None)
+        if header != ["t_ns", "body", "marker", "x", "y", "z", "quality"]:
+            raise ValueError(f"{path}:1: not an ots.csv header")
+        for row in r:
+            if len(row) == 7 and row[1] == "target":
+                counts[int(row[0])] = counts.get(int(row[0]), 0) + 1
+    t = np.array(sorted(counts)) * 1e-9
+    n = np.array([counts[k] for k in sorted(counts)])
+    # Frames without markers have no rows: show gaps of more than two frame periods as zero.
+    if len(t) > 1:
+        dt = np.median(np.diff(t))
+        gaps = np.nonzero(np.diff(t) > 2 * dt)[0]
+        t = np.insert(t, gaps + 1, t[gaps] + dt)
+        n = np.insert(n, gaps + 1, 0)
+    return t, n
+
+
 def main(argv=None):
     p = argparse.ArgumentParser(prog="python -m mocomp.plot", description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("kind", choices=["task-space"])
+    p.add_argument("kind", choices=["task-space", "tracking"])
     p.add_argument("run_dir")
     a = p.parse_args(argv)
     try:
-        {"task-space": task_space}[a.kind](a.run_dir)
+        {"task-space": task_space, "tracking": tracking}[a.kind](a.run_dir)
     except (OSError, ValueError, KeyError) as e:
         print(f"mocomp.plot: {e}", file=sys.stderr)
         return 2

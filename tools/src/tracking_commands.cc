@@ -50,7 +50,7 @@ void AddEstimateCommand(CLI::App& app) {
       ->check(CLI::IsMember({"tight", "loose", "ots-only"}))
       ->capture_default_str();
   cmd->callback([a]() {
-    const TrackingSession session = io::ReadSession(a->session);
+    const TrackingSession session = io::ReadSession(a->session, /*read_truth=*/false);
     const TrackingEstimate est = ReplayTracking(session, ParseTrackingMode(a->mode));
     MOCOMP_THROW_UNLESS(!est.t_s.empty(), a->session << ": the filter never started (no frame "
                                                      "with 3 or more usable target markers)");

@@ -39,7 +39,8 @@ struct TrackingEvaluation {
   // Largest |error_i| / (3 sigma_i) over the blackout samples, per position axis (<= 1: inside
   // the filter's own 3-sigma bound). NaN without covariance or blackout.
   double blackout_sigma_ratio = 0.0;
-  // Time after each blackout until the position error stays below the threshold (the worst).
+  // Time after each blackout until the position error is first back below the threshold (the
+  // worst over the blackouts; NaN if it never is).
   double recovery_s = 0.0;
   // Time shift (s) of the estimate that fits the truth best while 3+ markers are seen (within
   // +-0.1 s): the remaining lag.

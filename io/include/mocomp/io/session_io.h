@@ -17,7 +17,8 @@ namespace mocomp::io {
 // number) throws std::invalid_argument naming the file, the line and the problem. NaN values and
 // time stamps out of order are passed on: the estimator counts and drops them. Rows of other
 // bodies than `target` in ots.csv are skipped.
-TrackingSession ReadSession(const std::string& dir);
+// read_truth = false skips truth/ (the estimator does not need it).
+TrackingSession ReadSession(const std::string& dir, bool read_truth = true);
 void WriteSession(const std::string& dir, const TrackingSession& session);
 
 // The filter setup of a session from its config.yaml (also used on its own by converters).

@@ -1,0 +1,65 @@
+"""End-to-end: simulate a tracking session, estimate it from the folder, evaluate it."""
+import json
+
+import pytest
+
+from conftest import run
+
+
+@pytest.fixture(scope="module")
+def tracking_run(mocomp_bin, tmp_path_factory):
+    out = tmp_path_factory.mktemp("tracking")
+    r = run([mocomp_bin, "simulate", "--experiment", "tracking", "--seed", "2", "--out", out])
+    assert r.returncode == 0, r.stderr
+    return out, r.stdout
+
+
+def test_experiment_prints_the_three_estimators(tracking_run):
+    out, stdout = tracking_run
+    for mode in ("tight", "loose", "ots-only"):
+        assert f"\n{mode} " in stdout
+    s = json.loads((out / "summary.json").read_text())
+    # The tightly coupled filter beats both baselines, and has no lag.
+    for other in ("loose", "ots-only"):
+        assert s["tight"]["rms_mm"] < s[other]["rms_mm"]
+        assert s["tight"]["one_two_max_mm"] < s[other]["one_two_max_mm"]
+    assert abs(s["tight"]["lag_ms"]) <= 2
+    assert s["tight"]["nees_in_bounds"] >= 0.9 and s["tight"]["nis_in_bounds"] >= 0.9
+    assert (out / "tracking.png").stat().st_size > 0
+
+
+def test_session_and_trajectories_meet_the_contracts(tracking_run, shared_dir):
+    out, _ = tracking_run
+    check = shared_dir / "tools" / "check_contracts.py"
+    assert run(["python3", check, "session", out / "session"]).returncode == 0
+    for mode in ("tight", "loose", "ots-only"):
+        c = run(["python3", check, "tum", out / f"estimate_{mode}.tum"])
+        assert c.returncode == 0, c.stdout
+
+
+def test_estimate_then_evaluate_from_the_folder(tracking_run, mocomp_bin, tmp_path):
+    out, _ = tracking_run
+    tum = tmp_path / "est" / "tight.tum"
+    r = run([mocomp_bin, "estimate", "--session", out / "session", "--out", tum])
+    assert r.returncode == 0, r.stderr
+    assert "gated as outliers" in r.stdout
+    for name in ("tight.csv", "tight_nis.csv", "tight_counters.csv"):
+        assert (tmp_path / "est" / name).stat().st_size > 0
+    r = run([mocomp_bin, "evaluate", "--session", out / "session", "--estimate", tum])
+    assert r.returncode == 0, r.stderr
+    e = json.loads((tmp_path / "est" / "evaluation.json").read_text())
+    s = json.loads((out / "summary.json").read_text())
+    # The files carry the same estimate as the in-memory run (to the printed precision).
+    assert e["outside_blackout"]["rms_mm"] == pytest.approx(s["tight"]["rms_mm"], rel=0.01)
+
+
+def test_bad_session_names_the_file_and_line(mocomp_bin, tracking_run, tmp_path):
+    out, _ = tracking_run
+    bad = tmp_path / "bad"
+    bad.mkdir()
+    for name in ("config.yaml", "ots.csv"):
+        (bad / name).write_text((out / "session" / name).read_text())
+    (bad / "imu.csv").write_text("t_ns,wx,wy,wz,ax,ay,az\n100,0,0,0,0,0\n")
+    r = run([mocomp_bin, "estimate", "--session", bad, "--out", tmp_path / "x.tum"])
+    assert r.returncode == 2
+    assert f"{bad}/imu.csv:2: 7 columns expected, 6 found" in r.stderr
