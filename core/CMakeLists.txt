@@ -3,9 +3,11 @@ mocomp_add_library(core
   SOURCES
     src/differential_ik.cc
     src/displacement_observer.cc
+    src/motion_compensation.cc
     src/ots_imu_ekf.cc
     src/point_set_fit.cc
     src/robot_state_history.cc
+    src/safety_supervisor.cc
     src/se3.cc
     src/se3_lowpass.cc
     src/serial_chain.cc

@@ -7,6 +7,7 @@ mocomp_add_library(sim
     src/ots_model.cc
     src/imu_model.cc
     src/sea_arm.cc
+    src/simulated_robot.cc
     src/stereo_ots.cc
     src/target_motion.cc
     src/tracking_experiment.cc

@@ -156,6 +156,10 @@ Pose OtsImuEkf::W_T_O() const {
   return W_T_U * U_T_O_;
 }
 
+Eigen::Vector3d OtsImuEkf::AngularRate() const {
+  return size_ ? Eigen::Vector3d(At(size_ - 1).U_w - state().U_b_w) : Eigen::Vector3d::Zero();
+}
+
 Eigen::Vector3d OtsImuEkf::PredictMarker(int j) const {
   return PredictMarkerPosition(state(), U_markers_[j]);
 }

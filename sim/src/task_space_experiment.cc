@@ -7,7 +7,7 @@
 
 #include "mocomp/core/check.h"
 #include "mocomp/core/se3.h"
-#include "mocomp/sim/sea_arm.h"
+#include "mocomp/sim/simulated_robot.h"
 
 namespace mocomp::sim {
 namespace {
@@ -42,10 +42,6 @@ struct TrapezoidProfile {
   }
 };
 
-struct PendingFrame {
-  double t_rx_s;
-  Pose W_T_M;
-};
 
 }  // namespace
 
@@ -125,47 +121,13 @@ TaskSpaceRun RunTaskSpaceMove(const TaskSpaceExperimentOptions& o, double speed_
   const TaskSpaceScenario& sc = o.scenario;
   const double dt = 1.0 / sc.robot_rate_hz;
 
-  // The world: the same true arm and registration for every run of one seed.
-  std::mt19937_64 world_rng(o.seed);
-  const ArmModel& nominal = sc.nominal_arm;
-  const ArmModel truth = sc.perfect_model ? nominal : PerturbArm(nominal, sc.errors, &world_rng);
-  const SerialChain chain_nominal = nominal.Chain();
-  const SerialChain chain_true = truth.Chain();
-  const JointVector K_nom = nominal.Stiffness();
-
-  // The registration the robot knows: calibrated at the start pose, up to a small residual.
-  // At rest the measured link position is off by the stiffness error times the gravity load.
-  const JointVector g0 = GravityModel(truth).Torques(sc.q_start);
-  const JointVector q_hat0 =
-      sc.q_start + g0.cwiseQuotient(truth.Stiffness()) - g0.cwiseQuotient(K_nom);
-  Pose W_T_B_nom = sc.W_T_B, H_T_M_nom = sc.H_T_M;
-  if (!sc.perfect_model) {
-    const Pose W_T_M0 = sc.W_T_B * chain_true.ForwardKinematics(sc.q_start) * sc.H_T_M;
-    W_T_B_nom = W_T_M0 * Inverse(chain_nominal.ForwardKinematics(q_hat0) * H_T_M_nom);
-    W_T_B_nom = PerturbPose(W_T_B_nom, sc.errors.registration_sigma_m,
-                            sc.errors.registration_sigma_rad, &world_rng);
-  }
-
-  // Noise streams: distinct per run, fixed by the seed.
+  // The world (true arm, registration) is the same for every run of one seed; the noise
+  // streams differ per run.
   const uint64_t run_id = (speed_mps == o.slow_speed_mps ? 0u : 2u) + (use_observer ? 1u : 0u);
-  std::mt19937_64 noise_rng(o.seed * 1000003u + 17u * run_id + 1u);
-  OtsModel ots(sc.ots, noise_rng());
-  std::normal_distribution<double> n01(0.0, 1.0);
-
-  SeaArm arm(truth, sc.q_start, dt, sc.physics_substeps);
-  JointController joint_controller(
-      nominal,
-      JointControllerGains::Tuned(nominal, sc.joint_bandwidth_hz, sc.joint_damping_ratio,
-                                  sc.joint_torque_gain, sc.joint_integral_hz),
-      dt);
   TaskSpaceControllerOptions copt = o.controller;
   copt.use_observer = use_observer;
-  copt.observer.ots_latency_s = sc.ots.latency_s;
-  copt.observer.robot_rate_hz = sc.robot_rate_hz;
-  TaskSpaceController controller(chain_nominal, W_T_B_nom, H_T_M_nom, sc.q_start, copt);
-  controller.Reset(q_hat0);
-
-  const Pose W_T_M_des0 = W_T_B_nom * chain_nominal.ForwardKinematics(q_hat0) * H_T_M_nom;
+  SimulatedRobot robot(sc, copt, o.seed, o.seed * 1000003u + 17u * run_id + 1u);
+  const Pose W_T_M_des0 = robot.W_T_M_start_nominal();
   const Eigen::Vector3d W_dir = o.W_direction.normalized();
   const TrapezoidProfile profile(o.distance_m, speed_mps, o.accel_mps2);
 
@@ -180,48 +142,14 @@ TaskSpaceRun RunTaskSpaceMove(const TaskSpaceExperimentOptions& o, double speed_
   const int log_every = std::max(1, static_cast<int>(std::lround(sc.robot_rate_hz / o.log_rate_hz)));
   run.samples.reserve(static_cast<size_t>(steps / log_every + 2));
 
-  std::deque<PendingFrame> pending;
-  std::vector<MarkerObservation> observations;
-  double next_capture_s = 0.0;
   double steady_sum_m = 0.0, steady_sum_rad = 0.0;
   int64_t steady_count = 0;
   double last_unsettled_s = -1.0;
-  JointVector tau_meas(truth.num_joints());
 
   for (int64_t k = 0; k <= steps; ++k) {
     const double t = k * dt;
-    // Sensors of the robot (paper eq. 8).
-    for (int i = 0; i < tau_meas.size(); ++i) {
-      tau_meas[i] = arm.tau()[i] + sc.torque_sensor_noise_nm * n01(noise_rng);
-    }
-    const JointVector q_hat = arm.theta() - tau_meas.cwiseQuotient(K_nom);
-    const Pose W_T_M_true = sc.W_T_B * chain_true.ForwardKinematics(arm.q()) * sc.H_T_M;
-
-    // The OTS: capture at its rate, deliver after its latency.
-    if (t + 1e-12 >= next_capture_s) {
-      next_capture_s += 1.0 / sc.ots.rate_hz;
-      const bool dropped = t >= o.dropout_start_s && t < o.dropout_start_s + o.dropout_duration_s;
-      if (dropped) {
-        ++s.ots_frames_lost;
-      } else {
-        ots.Observe(sc.robot_markers, W_T_M_true, &observations);
-        const PointSetFitResult fit =
-            FitPointSet(sc.robot_markers, observations.data(),
-                        static_cast<int>(observations.size()), sc.ots.quality_min);
-        if (fit.ok) {
-          pending.push_back({t + sc.ots.latency_s, fit.W_T_body});
-        } else {
-          ++s.ots_frames_lost;
-        }
-      }
-    }
-    while (!pending.empty() && pending.front().t_rx_s <= t + 1e-12) {
-      if (controller.AddMarkerFrame(pending.front().t_rx_s, pending.front().W_T_M) ==
-          ObservationResult::kAccepted) {
-        ++s.ots_frames_accepted;
-      }
-      pending.pop_front();
-    }
+    const bool dropped = t >= o.dropout_start_s && t < o.dropout_start_s + o.dropout_duration_s;
+    const Pose& W_T_M_true = robot.Sense(t, dropped);
 
     // The commanded pose of the marker body.
     Pose W_T_M_des = W_T_M_des0;
@@ -243,7 +171,8 @@ TaskSpaceRun RunTaskSpaceMove(const TaskSpaceExperimentOptions& o, double speed_
     }
     if (t >= s.motion_end_s && !(ep < o.settle_threshold_m)) last_unsettled_s = t;
 
-    const TaskSpaceController::Command& cmd = controller.Step(t, dt, q_hat, W_T_M_des);
+    if (!s.stable) break;
+    const TaskSpaceController::Command& cmd = robot.Act(t, W_T_M_des);
     if (k % log_every == 0) {
       TaskSpaceSample smp;
       smp.t_s = t;
@@ -251,13 +180,12 @@ TaskSpaceRun RunTaskSpaceMove(const TaskSpaceExperimentOptions& o, double speed_
       smp.W_p_true = W_T_M_true.translation();
       smp.W_e_p = e_p;
       smp.W_e_r = e_r;
-      smp.B_xi_Bk.head<3>() = controller.B_T_Bk_in_use().translation();
-      smp.B_xi_Bk.tail<3>() = LogSo3(controller.B_T_Bk_in_use().linear());
+      const Pose B_T_Bk = robot.controller().B_T_Bk_in_use();
+      smp.B_xi_Bk.head<3>() = B_T_Bk.translation();
+      smp.B_xi_Bk.tail<3>() = LogSo3(B_T_Bk.linear());
       smp.observer_holding = cmd.observer_holding;
       run.samples.push_back(smp);
     }
-    if (!s.stable) break;
-    arm.Step(joint_controller.Update(cmd.q_d, cmd.qd_d, arm.theta(), arm.theta_dot(), tau_meas));
   }
   s.steady_error_m = steady_count ? steady_sum_m / steady_count : std::nan("");
   s.steady_error_rad = steady_count ? steady_sum_rad / steady_count : std::nan("");
@@ -266,7 +194,9 @@ TaskSpaceRun RunTaskSpaceMove(const TaskSpaceExperimentOptions& o, double speed_
   } else {
     s.settle_time_s = last_unsettled_s < 0.0 ? 0.0 : last_unsettled_s + dt - s.motion_end_s;
   }
-  s.final_correction_m = controller.B_T_Bk_in_use().translation().norm();
+  s.final_correction_m = robot.controller().B_T_Bk_in_use().translation().norm();
+  s.ots_frames_accepted = robot.frames_accepted();
+  s.ots_frames_lost = robot.frames_lost();
   return run;
 }
 

@@ -131,6 +131,9 @@ class OtsImuEkf {
   const OtsImuEkfCounters& counters() const { return counters_; }
   const OtsImuEkfOptions& options() const { return options_; }
 
+  // The newest angular rate of U without the gyro bias (rad/s, in U).
+  Eigen::Vector3d AngularRate() const;
+
   // Marker position predicted for marker j at the newest state (m, in W).
   Eigen::Vector3d PredictMarker(int j) const;
 

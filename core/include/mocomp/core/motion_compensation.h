@@ -1,0 +1,74 @@
+#ifndef MOCOMP_CORE_MOTION_COMPENSATION_H_
+#define MOCOMP_CORE_MOTION_COMPENSATION_H_
+
+#include <string>
+
+#include <Eigen/Core>
+
+#include "mocomp/core/frames.h"
+#include "mocomp/core/ots_imu_ekf.h"
+#include "mocomp/core/safety_supervisor.h"
+#include "mocomp/core/se3_lowpass.h"
+
+namespace mocomp {
+
+enum class CompensationMode {
+  kPaper,       // paper V.B: W_T_M_des = W_T_O * O_T_M_des, low-passed, nothing added
+  kPredictive,  // the same, predicted across the low-pass and arm delays with the target twist
+};
+CompensationMode ParseCompensationMode(const std::string& name);  // "paper", "predictive"
+const char* CompensationModeName(CompensationMode mode);
+
+struct MotionCompensatorOptions {
+  CompensationMode mode = CompensationMode::kPredictive;
+  // The commanded-pose low-pass (paper: 10 Hz, first order).
+  double command_cutoff_hz = 10.0;
+  // kPredictive: the delay of the arm from the IK target to the marker pose (s), added to the
+  // low-pass delay 1 / (2 pi f_c) for the prediction.
+  double arm_delay_s = 0.004;
+  SafetySupervisorOptions supervisor;
+
+  bool IsValid(std::string* why) const;
+};
+
+// The latency-compensated target estimate the compensator follows (from the EKF).
+struct TargetEstimate {
+  bool initialised = false;
+  Pose W_T_O = Pose::Identity();
+  Eigen::Vector3d W_v_O = Eigen::Vector3d::Zero();  // velocity of O's origin (m/s)
+  Eigen::Vector3d W_w_O = Eigen::Vector3d::Zero();  // angular rate of O (rad/s), in W
+  double time_since_frame_s = 0.0;
+  double sigma_p_m = 0.0;
+};
+
+// Paper V.B: turns the target estimate into the command of the robot's marker body, through
+// the desired relative pose O_T_M_des (a virtual tool), the commanded-pose low-pass and the
+// safety supervisor. Step() does not allocate or throw.
+class MotionCompensator {
+ public:
+  // Throws std::invalid_argument for invalid options.
+  explicit MotionCompensator(const MotionCompensatorOptions& options);
+
+  // Starts at rest with the robot's marker at W_T_M.
+  void Reset(const Pose& W_T_M);
+
+  // One robot cycle: returns the commanded W_T_M.
+  const Pose& Step(double dt_s, const TargetEstimate& target, const Pose& O_T_M_des);
+
+  const SafetySupervisor& supervisor() const { return supervisor_; }
+  // The desired pose before the low-pass and the supervisor.
+  const Pose& desired() const { return desired_; }
+
+ private:
+  MotionCompensatorOptions options_;
+  Se3LowPass lowpass_;
+  SafetySupervisor supervisor_;
+  Pose desired_ = Pose::Identity();
+};
+
+// The compensator's view of the EKF's newest state.
+TargetEstimate TargetEstimateFromEkf(const OtsImuEkf& ekf);
+
+}  // namespace mocomp
+
+#endif  // MOCOMP_CORE_MOTION_COMPENSATION_H_

@@ -1,0 +1,80 @@
+#include "mocomp/core/motion_compensation.h"
+
+#include <cmath>
+
+#include "mocomp/core/check.h"
+#include "mocomp/core/se3.h"
+
+namespace mocomp {
+
+CompensationMode ParseCompensationMode(const std::string& name) {
+  if (name == "paper") return CompensationMode::kPaper;
+  if (name == "predictive") return CompensationMode::kPredictive;
+  throw std::invalid_argument("unknown compensation mode '" + name + "' (paper, predictive)");
+}
+
+const char* CompensationModeName(CompensationMode mode) {
+  return mode == CompensationMode::kPaper ? "paper" : "predictive";
+}
+
+bool MotionCompensatorOptions::IsValid(std::string* why) const {
+  if (!(command_cutoff_hz > 0.0 && arm_delay_s >= 0.0)) {
+    if (why) *why = "command_cutoff_hz must be positive and arm_delay_s >= 0";
+    return false;
+  }
+  std::string inner;
+  if (!supervisor.IsValid(&inner)) {
+    if (why) *why = "supervisor: " + inner;
+    return false;
+  }
+  return true;
+}
+
+MotionCompensator::MotionCompensator(const MotionCompensatorOptions& options)
+    : options_(options), supervisor_(options.supervisor) {
+  ThrowUnlessValid(options_, "MotionCompensatorOptions");
+}
+
+void MotionCompensator::Reset(const Pose& W_T_M) {
+  lowpass_.Reset(W_T_M);
+  supervisor_.Reset(W_T_M);
+  desired_ = W_T_M;
+}
+
+const Pose& MotionCompensator::Step(double dt, const TargetEstimate& target,
+                                    const Pose& O_T_M_des) {
+  if (target.initialised) {
+    Pose W_T_O = target.W_T_O;
+    if (options_.mode == CompensationMode::kPredictive) {
+      // A first-order low-pass delays a ramp by 1 / (2 pi f_c); the arm adds its own delay.
+      const double ahead = 1.0 / (2.0 * M_PI * options_.command_cutoff_hz) + options_.arm_delay_s;
+      W_T_O.translation() += target.W_v_O * ahead;
+      W_T_O.linear() = ExpSo3(target.W_w_O * ahead) * W_T_O.linear();
+    }
+    // Paper eq. (2): W_T_M_des = W_T_O * O_T_M_des.
+    desired_ = W_T_O * O_T_M_des;
+    lowpass_.Step(desired_, options_.command_cutoff_hz, dt);
+  }
+  SafetySupervisor::TargetStatus status;
+  status.initialised = target.initialised;
+  status.time_since_frame_s = target.time_since_frame_s;
+  status.sigma_p_m = target.sigma_p_m;
+  return supervisor_.Step(dt, lowpass_.value(), desired_, status);
+}
+
+TargetEstimate TargetEstimateFromEkf(const OtsImuEkf& ekf) {
+  TargetEstimate e;
+  e.initialised = ekf.initialised();
+  if (!e.initialised) return e;
+  const EkfState& x = ekf.state();
+  e.W_T_O = ekf.W_T_O();
+  const Eigen::Vector3d W_w = x.W_q_U * ekf.AngularRate();
+  e.W_w_O = W_w;
+  e.W_v_O = x.W_v_U + W_w.cross(e.W_T_O.translation() - x.W_p_U);
+  e.time_since_frame_s =
+      ekf.time_s() - (ekf.last_fused_time_s() + ekf.options().ots_latency_s);
+  e.sigma_p_m = std::sqrt(ekf.covariance().topLeftCorner<3, 3>().diagonal().maxCoeff());
+  return e;
+}
+
+}  // namespace mocomp
