@@ -4,6 +4,7 @@ mocomp_add_library(sim
     src/arm_model.cc
     src/joint_controller.cc
     src/kinematic_errors.cc
+    src/motion_compensation_experiment.cc
     src/ots_model.cc
     src/imu_model.cc
     src/sea_arm.cc

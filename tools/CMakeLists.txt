@@ -1,6 +1,7 @@
 # The `mocomp` command: one executable with subcommands (CLI11).
 add_executable(mocomp
   src/main.cc
+  src/motion_compensation_report.cc
   src/simulate_command.cc
   src/report_util.cc
   src/task_space_report.cc

@@ -47,7 +47,8 @@ const Pose& MotionCompensator::Step(double dt, const TargetEstimate& target,
     Pose W_T_O = target.W_T_O;
     if (options_.mode == CompensationMode::kPredictive) {
       // A first-order low-pass delays a ramp by 1 / (2 pi f_c); the arm adds its own delay.
-      const double ahead = 1.0 / (2.0 * M_PI * options_.command_cutoff_hz) + options_.arm_delay_s;
+      const double ahead = 1.0 / (2.0 * M_PI * options_.command_cutoff_hz) +
+                           options_.arm_delay_s + target.age_s;
       W_T_O.translation() += target.W_v_O * ahead;
       W_T_O.linear() = ExpSo3(target.W_w_O * ahead) * W_T_O.linear();
     }

@@ -1,5 +1,6 @@
 """Figures in the style of the paper (Tobergte et al.), as PNG files.
 
+    python -m mocomp.plot motion-comp RUN_DIR
     python -m mocomp.plot task-space RUN_DIR
     python -m mocomp.plot tracking RUN_DIR
 
@@ -120,6 +121,42 @@ def task_space(run_dir):
         plt.close(fig)
 
 
+def motion_comp(run_dir):
+    """Fig. 6 of the paper for each mode: the target's motion, the virtual tool's error and the
+    correction matrix (fig6_<mode>.png)."""
+    for mode in ("paper", "predictive"):
+        path = os.path.join(run_dir, f"{mode}.csv")
+        if not os.path.exists(path):
+            continue
+        d = read_csv(path)
+        fig, axes = plt.subplots(3, 2, figsize=(11, 9), sharex=True)
+        _xyz(axes[0, 0], d["t_s"], d, "motion_", "mm")
+        axes[0, 0].set_ylabel("target motion [mm]")
+        _rot(axes[0, 1], d["t_s"], d, "motion_")
+        axes[0, 1].set_ylabel("target motion [deg]")
+        _xyz(axes[1, 0], d["t_s"], d, "err_", "mm")
+        axes[1, 0].set_ylabel("virtual-tool error [mm]")
+        _rot(axes[1, 1], d["t_s"], d, "err_")
+        axes[1, 1].set_ylabel("virtual-tool error [deg]")
+        _xyz(axes[2, 0], d["t_s"], d, "corr_", "mm")
+        axes[2, 0].set_ylabel("correction B_T_Bk [mm]")
+        _rot(axes[2, 1], d["t_s"], d, "corr_")
+        axes[2, 1].set_ylabel("correction B_T_Bk [deg]")
+        hold = d["holding"] > 0.5
+        for ax in axes[1]:
+            if hold.any():
+                ax.fill_between(d["t_s"], 0, 1, where=hold, color="r", alpha=0.15,
+                                transform=ax.get_xaxis_transform(), label="supervisor holds")
+        axes[0, 0].legend(loc="upper left")
+        axes[0, 1].legend(loc="upper left")
+        for ax in axes[2]:
+            ax.set_xlabel("t [s]")
+        fig.suptitle(f"Motion compensation, {mode} mode (cf. paper Fig. 6)")
+        fig.tight_layout()
+        fig.savefig(os.path.join(run_dir, f"fig6_{mode}.png"), dpi=110)
+        plt.close(fig)
+
+
 def read_tum(path):
     """Reads a TUM trajectory (t x y z qx qy qz qw) into an N x 8 array."""
     rows = []
@@ -198,11 +235,12 @@ def read_csv_ots(path):
 def main(argv=None):
     p = argparse.ArgumentParser(prog="python -m mocomp.plot", description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("kind", choices=["task-space", "tracking"])
+    p.add_argument("kind", choices=["motion-comp", "task-space", "tracking"])
     p.add_argument("run_dir")
     a = p.parse_args(argv)
     try:
-        {"task-space": task_space, "tracking": tracking}[a.kind](a.run_dir)
+        {"motion-comp": motion_comp, "task-space": task_space,
+         "tracking": tracking}[a.kind](a.run_dir)
     except (OSError, ValueError, KeyError) as e:
         print(f"mocomp.plot: {e}", file=sys.stderr)
         return 2

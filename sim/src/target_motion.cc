@@ -29,7 +29,7 @@ HandHeldMotion::HandHeldMotion(const HandHeldMotionOptions& o) : options_(o) {
   std::mt19937_64 rng(o.seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   for (int axis = 0; axis < 6; ++axis) {
-    const double total = axis < 3 ? o.translation_amplitude_m : o.rotation_amplitude_rad;
+    const double total = axis < 3 ? o.translation_amplitude_m[axis] : o.rotation_amplitude_rad[axis - 3];
     // Random weights that sum to the amplitude, so the peak stays within it.
     std::vector<double> w(o.sines_per_axis);
     double sum = 0.0;
@@ -48,9 +48,16 @@ double HandHeldMotion::Eval(int axis, double t) const {
   return v;
 }
 
-Pose HandHeldMotion::W_T_O(double t) const {
+Pose HandHeldMotion::W_T_O(double t_s) const {
+  const double t = t_s - options_.start_s;
+  if (t <= 0.0) return options_.W_T_O0;
+  double fade = 1.0;
+  if (options_.ramp_s > 0.0 && t < options_.ramp_s) {
+    const double x = t / options_.ramp_s;
+    fade = x * x * x * (10.0 - 15.0 * x + 6.0 * x * x);
+  }
   Vector6d xi;
-  for (int axis = 0; axis < 6; ++axis) xi[axis] = Eval(axis, t);
+  for (int axis = 0; axis < 6; ++axis) xi[axis] = fade * Eval(axis, t);
   Pose T = options_.W_T_O0;
   T.translation() += xi.head<3>();
   T.linear() = T.linear() * ExpSo3(xi.tail<3>());

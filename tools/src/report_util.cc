@@ -11,14 +11,6 @@
 namespace mocomp::tools {
 namespace {
 
-nlohmann::json::json_pointer Pointer(const std::string& prefix, const std::string& key) {
-  std::string p = prefix;
-  std::stringstream ss(key);
-  std::string part;
-  while (std::getline(ss, part, '.')) p += "/" + part;
-  return nlohmann::json::json_pointer(p);
-}
-
 std::string Format(double x, int precision) {
   if (std::isnan(x)) return "n/a";
   std::ostringstream os;
@@ -27,6 +19,14 @@ std::string Format(double x, int precision) {
 }
 
 }  // namespace
+
+nlohmann::json::json_pointer DottedPointer(const std::string& key, const std::string& prefix) {
+  std::string p = prefix;
+  std::stringstream ss(key);
+  std::string part;
+  while (std::getline(ss, part, '.')) p += "/" + part;
+  return nlohmann::json::json_pointer(p);
+}
 
 nlohmann::json JsonNumber(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
 
@@ -80,8 +80,8 @@ std::string SeedStatistics::Cell(const std::string& key, int precision) const {
 nlohmann::json SeedStatistics::ToJson() const {
   nlohmann::json j = nlohmann::json::object();
   for (const auto& [key, v] : values_) {
-    j[Pointer("", key)] = JsonNumber(Median(key));
-    j[Pointer("/worst", key)] = JsonNumber(Worst(key));
+    j[DottedPointer(key)] = JsonNumber(Median(key));
+    j[DottedPointer(key, "/worst")] = JsonNumber(Worst(key));
   }
   return j;
 }

@@ -12,6 +12,9 @@ namespace mocomp::tools {
 // A finite number, or JSON null for NaN and infinities.
 nlohmann::json JsonNumber(double x);
 
+// The JSON pointer of a dotted key: "fast.observer.settle_time_s" -> /fast/observer/settle_time_s.
+nlohmann::json::json_pointer DottedPointer(const std::string& dotted, const std::string& prefix = "");
+
 // Writes JSON to a file; throws std::runtime_error when writing fails.
 void WriteJson(const std::string& path, const nlohmann::json& j);
 

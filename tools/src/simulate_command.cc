@@ -7,13 +7,14 @@
 
 #include "mocomp/io/yaml_config.h"
 #include "task_space_report.h"
+#include "motion_compensation_report.h"
 #include "tracking_report.h"
 
 namespace mocomp::tools {
 namespace {
 
 struct SimulateArgs {
-  std::string experiment = "task-space";
+  std::string experiment = "motion-comp";
   std::string config;
   std::string out = "results";
   uint64_t seed = 1;
@@ -31,7 +32,7 @@ void AddSimulateCommand(CLI::App& app) {
   auto args = std::make_shared<SimulateArgs>();
   CLI::App* cmd = app.add_subcommand("simulate", "Run a simulated experiment");
   cmd->add_option("--experiment", args->experiment, "Experiment to run")
-      ->check(CLI::IsMember({"task-space", "tracking"}))
+      ->check(CLI::IsMember({"motion-comp", "task-space", "tracking"}))
       ->capture_default_str();
   cmd->add_option("--config", args->config, "YAML configuration over the defaults")
       ->check(CLI::ExistingFile);
@@ -44,6 +45,12 @@ void AddSimulateCommand(CLI::App& app) {
   cmd->add_flag("!--no-plots", args->plots, "Do not write PNG plots");
   cmd->callback([args, seed_option]() {
     std::filesystem::create_directories(args->out);
+    if (args->experiment == "motion-comp") {
+      const sim::MotionCompensationOptions options;
+      const uint64_t seed = seed_option->count() ? args->seed : options.scenario.seed;
+      RunMotionCompensationCommand(options, seed, args->seeds, args->out, args->plots, std::cout);
+      return;
+    }
     if (args->experiment == "tracking") {
       const sim::TrackingScenario scenario = sim::TrackingScenario::Default();
       const uint64_t seed = seed_option->count() ? args->seed : scenario.seed;

@@ -24,8 +24,10 @@ struct MotionCompensatorOptions {
   // The commanded-pose low-pass (paper: 10 Hz, first order).
   double command_cutoff_hz = 10.0;
   // kPredictive: the delay of the arm from the IK target to the marker pose (s), added to the
-  // low-pass delay 1 / (2 pi f_c) for the prediction.
-  double arm_delay_s = 0.004;
+  // low-pass delay 1 / (2 pi f_c) and the age of the estimate for the prediction. With the
+  // joint controller's velocity and acceleration feed-forward the simulated arm has none
+  // (0 gave the smallest error of 0, 4, 10 and 20 ms).
+  double arm_delay_s = 0.0;
   SafetySupervisorOptions supervisor;
 
   bool IsValid(std::string* why) const;
@@ -39,6 +41,7 @@ struct TargetEstimate {
   Eigen::Vector3d W_w_O = Eigen::Vector3d::Zero();  // angular rate of O (rad/s), in W
   double time_since_frame_s = 0.0;
   double sigma_p_m = 0.0;
+  double age_s = 0.0;  // how old the estimate is at the robot cycle (kPredictive predicts it away)
 };
 
 // Paper V.B: turns the target estimate into the command of the robot's marker body, through

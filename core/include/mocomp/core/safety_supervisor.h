@@ -24,7 +24,9 @@ const char* HoldReasonName(HoldReason reason);
 struct SafetySupervisorOptions {
   double max_time_without_frame_s = 0.25;
   double max_sigma_p_m = 2e-3;
-  double max_target_speed_mps = 1.5;  // faster estimate motion is a jump, not a target
+  // A step of the target estimate larger than this within one cycle is a jump, not a target
+  // (the EKF's updates move it by a fraction of a millimetre).
+  double max_jump_m = 0.005;
   // The workspace box of the commanded marker pose, in W.
   Eigen::Vector3d W_workspace_center = Eigen::Vector3d::Zero();
   Eigen::Vector3d workspace_half_extent_m = Eigen::Vector3d::Constant(1e3);
@@ -33,6 +35,8 @@ struct SafetySupervisorOptions {
   double max_accel_mps2 = 5.0;
   double max_rate_radps = 2.0;
   double max_angular_accel_radps2 = 20.0;
+  // How fast the command closes a gap to the goal beyond following its velocity (s).
+  double follow_time_constant_s = 0.01;
   // The target must be trustworthy this long before the robot follows it again.
   double resume_after_s = 0.2;
 
@@ -68,15 +72,15 @@ class SafetySupervisor {
   const Vector6d& twist() const { return V_; }  // [v (m/s) in W; w (rad/s) in W]
 
  private:
-  HoldReason Check(double dt_s, const Pose& W_T_M_goal, const Pose& W_T_M_raw,
+  HoldReason Check(const Pose& W_T_M_goal, const Pose& W_T_M_raw,
                    const TargetStatus& target);
-  void Follow(double dt_s, const Pose& goal);
+  void Follow(double dt_s, const Pose& goal, const Vector6d& goal_twist);
 
   SafetySupervisorOptions options_;
   Pose X_ = Pose::Identity();
   Vector6d V_ = Vector6d::Zero();
-  Pose last_des_ = Pose::Identity();
-  bool has_last_des_ = false;
+  Pose last_des_ = Pose::Identity(), last_goal_ = Pose::Identity();
+  bool has_last_des_ = false, has_last_goal_ = false;
   HoldReason reason_ = HoldReason::kNotInitialised;
   double ok_for_s_ = 0.0;
   int64_t holds_ = 0;

@@ -29,11 +29,15 @@ class TargetMotion {
 // axis, within an amplitude and a bandwidth (paper V.B: 50-150 mm and about 15 deg).
 struct HandHeldMotionOptions {
   Pose W_T_O0 = Pose::Identity();     // the centre of the motion
-  double translation_amplitude_m = 0.06;  // per axis, peak of each of its sines summed
-  double rotation_amplitude_rad = 0.15;   // per axis
+  Eigen::Vector3d translation_amplitude_m = Eigen::Vector3d::Constant(0.06);  // per axis, peak
+  Eigen::Vector3d rotation_amplitude_rad = Eigen::Vector3d::Constant(0.15);   // per axis
   double min_frequency_hz = 0.1;
   double max_frequency_hz = 0.8;
   int sines_per_axis = 3;
+  // The motion starts at start_s and fades in over ramp_s (a C2 smoothstep, so that the IMU
+  // sees no step in acceleration); before start_s the target is at rest at W_T_O0.
+  double start_s = 0.0;
+  double ramp_s = 0.0;
   uint64_t seed = 1;
 };
 

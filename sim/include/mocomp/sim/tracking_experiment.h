@@ -2,6 +2,7 @@
 #define MOCOMP_SIM_TRACKING_EXPERIMENT_H_
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -46,8 +47,34 @@ struct TrackingScenario {
   bool IsValid(std::string* why) const;
 };
 
-// The session the sensors record, with the truth at the IMU rate, and the filter setup that a
-// config.yaml would carry (noise from the stereo geometry at the centre of the motion).
+// The target's sensors of a scenario, sampled on demand: its motion, the IMU on it and the
+// stereo OTS with the scenario's occlusion phases.
+class TargetSensors {
+ public:
+  // Throws std::invalid_argument for an invalid scenario.
+  explicit TargetSensors(const TrackingScenario& scenario);
+  ~TargetSensors();
+
+  const TargetMotion& motion() const { return *motion_; }
+  // The IMU sample at t_s (call in increasing time at the IMU rate).
+  ImuSample Imu(double t_s) { return imu_.Sample(*motion_, t_s); }
+  // The target's frame captured at t_capture_s, stamped with its receive time. extra_occluders
+  // (the robot, say) block lines of sight too.
+  OtsFrame Frame(double t_capture_s, const std::vector<Occluder>& extra_occluders = {});
+  // The filter setup that a config.yaml would carry (noise from the stereo geometry at the
+  // centre of the motion).
+  OtsImuEkfOptions FilterOptions() const;
+  StereoOts& ots() { return ots_; }
+
+ private:
+  TrackingScenario sc_;
+  std::unique_ptr<TargetMotion> motion_;
+  ImuModel imu_;
+  StereoOts ots_;
+  std::vector<MarkerObservation> seen_;
+};
+
+// The session the sensors record, with the truth at the IMU rate.
 TrackingSession SimulateTrackingSession(const TrackingScenario& scenario);
 
 }  // namespace mocomp::sim

@@ -1,0 +1,91 @@
+#ifndef MOCOMP_SIM_MOTION_COMPENSATION_EXPERIMENT_H_
+#define MOCOMP_SIM_MOTION_COMPENSATION_EXPERIMENT_H_
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "mocomp/core/motion_compensation.h"
+#include "mocomp/core/task_space_controller.h"
+#include "mocomp/sim/task_space_experiment.h"
+#include "mocomp/sim/tracking_experiment.h"
+
+namespace mocomp::sim {
+
+// Paper V.B: the robot holds a virtual tool O_T_M_des on a freely moving target. The robot side
+// is the task-space experiment's (true arm with kinematic errors, observer), the target side the
+// tracking experiment's (IMU, stereo OTS with occlusions, EKF).
+struct MotionCompensationScenario {
+  TaskSpaceScenario robot = TaskSpaceScenario::Default();
+  TrackingScenario target = TrackingScenario::Default();
+  // The virtual tool: the robot's marker body 0.15 m from the target along the target's z.
+  Pose O_T_M_des = Pose(Eigen::Translation3d(0.0, 0.0, 0.15));
+  double settle_s = 3.0;   // target at rest: the EKF starts, the observer converges
+  double ramp_in_s = 1.0;  // then its motion fades in
+  double duration_s = 30.0;  // of motion, after settle_s
+  // Test cases: a total blackout of the target's markers, an outlier jump of all target
+  // markers, both in motion time (s after settle_s).
+  double blackout_start_s = -1.0, blackout_duration_s = 0.0;
+  double jump_start_s = -1.0, jump_duration_s = 0.0;
+  Eigen::Vector3d jump_m = Eigen::Vector3d(0.02, 0.0, 0.0);
+  uint64_t seed = 1;
+
+  // The default of `mocomp simulate`: a hand-held platform moved by 50-150 mm and +-15 deg
+  // for 30 s, partial occlusions down to a single marker, no total blackout.
+  static MotionCompensationScenario Default();
+  bool IsValid(std::string* why) const;
+};
+
+struct MotionCompensationOptions {
+  MotionCompensationScenario scenario = MotionCompensationScenario::Default();
+  TaskSpaceControllerOptions controller;
+  MotionCompensatorOptions compensator;
+  double log_rate_hz = 200.0;
+
+  bool IsValid(std::string* why) const;
+};
+
+struct MotionCompensationSample {
+  double t_s = 0.0;
+  Eigen::Vector3d W_p_motion = Eigen::Vector3d::Zero();  // target displacement from its start
+  Eigen::Vector3d W_r_motion = Eigen::Vector3d::Zero();  // and rotation (rotation vector)
+  Eigen::Vector3d W_e_p = Eigen::Vector3d::Zero();  // tool error: tool's target minus true target
+  Eigen::Vector3d W_e_r = Eigen::Vector3d::Zero();
+  Vector6d B_xi_Bk = Vector6d::Zero();  // the observer's correction
+  bool holding = false;
+};
+
+struct ErrorSummary {
+  double rms = 0.0, max = 0.0;
+};
+
+struct MotionCompensationSummary {
+  // The virtual tool's error against the true target, from the start of the motion.
+  ErrorSummary tool_error_mm, tool_error_deg;
+  // The same against the target as the OTS measures it (the paper's figure), at OTS frames
+  // with 3+ markers.
+  ErrorSummary ots_error_mm, ots_error_deg;
+  double motion_range_mm = 0.0;    // largest extent of the target's motion along any axis
+  double motion_range_deg = 0.0;
+  int64_t holds = 0;
+  std::vector<std::string> hold_reasons;  // in order
+  double max_command_speed_mps = 0.0;
+  double max_command_accel_mps2 = 0.0;
+  double max_joint_speed_radps = 0.0;  // of the joint command (the IK's output)
+  bool stable = true;
+  double final_error_mm = 0.0;  // tool error in the last 0.5 s (max)
+};
+
+struct MotionCompensationRun {
+  MotionCompensationSummary summary;
+  std::vector<MotionCompensationSample> samples;
+};
+
+// One run in the given mode; deterministic for the scenario's seed (both modes see the same
+// target motion and the same sensor noise). Throws std::invalid_argument for invalid options.
+MotionCompensationRun RunMotionCompensation(const MotionCompensationOptions& options,
+                                            CompensationMode mode);
+
+}  // namespace mocomp::sim
+
+#endif  // MOCOMP_SIM_MOTION_COMPENSATION_EXPERIMENT_H_

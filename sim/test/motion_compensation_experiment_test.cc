@@ -1,0 +1,80 @@
+#include "mocomp/sim/motion_compensation_experiment.h"
+
+#include <gtest/gtest.h>
+
+namespace mocomp::sim {
+namespace {
+
+// 8 s of motion (about 2.5 s of CPU per run).
+MotionCompensationOptions Short() {
+  MotionCompensationOptions o;
+  o.scenario.duration_s = 8.0;
+  o.scenario.target.phases = {{3.0, 5.0, {0, 2}}};
+  o.scenario.seed = 3;
+  return o;
+}
+
+void ExpectBoundedCommand(const MotionCompensationSummary& s, const MotionCompensatorOptions& c) {
+  EXPECT_TRUE(s.stable);
+  EXPECT_LE(s.max_command_speed_mps, c.supervisor.max_speed_mps + 1e-9);
+  EXPECT_LE(s.max_command_accel_mps2, c.supervisor.max_accel_mps2 + 1e-6);
+  EXPECT_LE(s.max_joint_speed_radps, 2.0 + 1e-9);  // the IK's joint speed limit
+}
+
+TEST(MotionCompensation, PredictiveModeBeatsThePapersStructure) {
+  const MotionCompensationOptions o = Short();
+  const MotionCompensationRun paper = RunMotionCompensation(o, CompensationMode::kPaper);
+  const MotionCompensationRun pred = RunMotionCompensation(o, CompensationMode::kPredictive);
+  // The paper's order of magnitude: below 5 mm and within +-1 deg.
+  EXPECT_LT(paper.summary.tool_error_mm.max, 5.0);
+  EXPECT_LT(paper.summary.tool_error_deg.max, 1.0);
+  EXPECT_LT(pred.summary.tool_error_mm.rms, 0.7 * paper.summary.tool_error_mm.rms);
+  EXPECT_LT(pred.summary.tool_error_deg.max, 0.3);
+  EXPECT_EQ(pred.summary.holds, 0);
+  ExpectBoundedCommand(pred.summary, o.compensator);
+}
+
+TEST(MotionCompensation, TwoSecondBlackoutHoldsAndRecovers) {
+  MotionCompensationOptions o = Short();
+  o.scenario.blackout_start_s = 2.0;
+  o.scenario.blackout_duration_s = 2.0;
+  const MotionCompensationRun run = RunMotionCompensation(o, CompensationMode::kPredictive);
+  ASSERT_GE(run.summary.holds, 1);
+  // Without frames the position uncertainty passes 2 mm in about as long as the 0.25 s that
+  // the supervisor waits for a frame: either reason is the blackout's.
+  const std::string& why = run.summary.hold_reasons.front();
+  EXPECT_TRUE(why == "no target frame for too long" || why == "target uncertainty too large") << why;
+  ExpectBoundedCommand(run.summary, o.compensator);
+  // Back on the target after the markers return.
+  EXPECT_LT(run.summary.final_error_mm, 2.0);
+  bool held = false;
+  for (const auto& s : run.samples) held |= s.holding && s.t_s > 5.0 && s.t_s < 7.0;
+  EXPECT_TRUE(held);
+}
+
+TEST(MotionCompensation, OutlierJumpOfTheTargetIsNotFollowed) {
+  MotionCompensationOptions o = Short();
+  o.scenario.jump_start_s = 2.0;
+  o.scenario.jump_duration_s = 0.5;
+  o.scenario.jump_m = Eigen::Vector3d(0.02, 0.0, 0.0);
+  const MotionCompensationRun run = RunMotionCompensation(o, CompensationMode::kPredictive);
+  ExpectBoundedCommand(run.summary, o.compensator);
+  // The EKF gates the shifted markers; the supervisor holds when no frame is fused for long,
+  // and again when the estimate jumps; the command moves at bounded speed and acceleration
+  // throughout and the robot is back on the target afterwards.
+  EXPECT_GE(run.summary.holds, 1);
+  EXPECT_LT(run.summary.final_error_mm, 2.0);
+}
+
+TEST(MotionCompensation, TargetLeavingTheWorkspaceIsHeldAtItsBorder) {
+  MotionCompensationOptions o = Short();
+  o.compensator.supervisor.workspace_half_extent_m = Eigen::Vector3d(0.03, 0.5, 0.5);
+  const MotionCompensationRun run = RunMotionCompensation(o, CompensationMode::kPredictive);
+  ASSERT_GE(run.summary.holds, 1);
+  EXPECT_EQ(run.summary.hold_reasons.front(), "command outside the workspace");
+  ExpectBoundedCommand(run.summary, o.compensator);
+  EXPECT_LT(run.summary.motion_range_mm, 500.0);
+}
+
+}  // namespace
+}  // namespace mocomp::sim
