@@ -22,6 +22,25 @@ def test_task_space_experiment_writes_the_contract_files(mocomp_bin, shared_dir,
         assert (out / name).stat().st_size > 0, name
 
 
+def test_main_job_runs_both_modes_and_writes_the_contract_files(mocomp_bin, shared_dir, tmp_path):
+    out = tmp_path / "results"
+    r = run([mocomp_bin, "simulate", "--out", out])
+    assert r.returncode == 0, r.stderr
+    assert "paper " in r.stdout and "predictive " in r.stdout
+    c = run(["python3", shared_dir / "tools" / "check_contracts.py", "summary",
+             out / "summary.json", "motion-comp"])
+    assert c.returncode == 0, c.stdout
+    s = json.loads((out / "summary.json").read_text())
+    # The paper's order of magnitude in paper mode, and predictive mode clearly better.
+    assert s["paper"]["tool_error_mm"]["max"] < 5.0
+    assert s["paper"]["tool_error_deg"]["max"] < 1.0
+    assert s["predictive"]["tool_error_mm"]["rms"] < s["paper"]["tool_error_mm"]["rms"]
+    assert s["predictive"]["tool_error_deg"]["max"] < 0.3
+    assert 50 <= s["paper"]["motion_range_mm"] <= 200
+    for name in ("paper.csv", "predictive.csv", "fig6_paper.png", "fig6_predictive.png"):
+        assert (out / name).stat().st_size > 0, name
+
+
 def test_config_round_trips_through_the_command(mocomp_bin, tmp_path):
     r = run([mocomp_bin, "config"])
     assert r.returncode == 0, r.stderr

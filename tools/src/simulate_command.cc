@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include "mocomp/core/check.h"
 #include "mocomp/io/yaml_config.h"
 #include "task_space_report.h"
 #include "motion_compensation_report.h"
@@ -46,12 +47,22 @@ void AddSimulateCommand(CLI::App& app) {
   cmd->callback([args, seed_option]() {
     std::filesystem::create_directories(args->out);
     if (args->experiment == "motion-comp") {
-      const sim::MotionCompensationOptions options;
+      // The configuration's robot side (arm, controllers, OTS of the robot, observer, IK,
+      // kinematic errors) applies; its task_space section does not.
+      sim::MotionCompensationOptions options;
+      if (!args->config.empty()) {
+        const sim::TaskSpaceExperimentOptions robot = TaskSpaceOptions(args->config);
+        options.scenario.robot = robot.scenario;
+        options.controller = robot.controller;
+        options.scenario.seed = robot.seed;
+      }
       const uint64_t seed = seed_option->count() ? args->seed : options.scenario.seed;
       RunMotionCompensationCommand(options, seed, args->seeds, args->out, args->plots, std::cout);
       return;
     }
     if (args->experiment == "tracking") {
+      MOCOMP_THROW_UNLESS(args->config.empty(),
+                          "--config is not read by the tracking experiment yet");
       const sim::TrackingScenario scenario = sim::TrackingScenario::Default();
       const uint64_t seed = seed_option->count() ? args->seed : scenario.seed;
       RunTrackingCommand(scenario, seed, args->seeds, args->out, args->plots, std::cout);
