@@ -3,6 +3,7 @@
 mocomp_add_library(io
   SOURCES
     src/csv_writer.cc
+    src/scenario_config.cc
     src/session_io.cc
     src/yaml_config.cc
   PUBLIC_DEPS mocomp::sim mocomp::core

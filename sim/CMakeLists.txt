@@ -11,6 +11,7 @@ mocomp_add_library(sim
     src/simulated_robot.cc
     src/stereo_ots.cc
     src/target_motion.cc
+    src/trace_motion.cc
     src/tracking_experiment.cc
     src/task_space_experiment.cc
   PUBLIC_DEPS mocomp::core

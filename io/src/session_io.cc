@@ -20,16 +20,22 @@ namespace {
 
 int64_t ToNs(double t_s) { return static_cast<int64_t>(std::llround(t_s * 1e9)); }
 
-// Reads a CSV file with the given header line; calls row(fields, line) for every data row.
-// The whole file is read at once and split in place: an hour of 500 Hz IMU data is 1.8 M rows.
-template <typename RowFn>
-void ReadCsv(const std::string& path, const std::vector<std::string>& header, RowFn row) {
+std::string ReadWholeFile(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
   MOCOMP_THROW_UNLESS(f.is_open(), path << ": cannot open (missing?)");
   f.seekg(0, std::ios::end);
   std::string text(static_cast<size_t>(f.tellg()), '\0');
   f.seekg(0, std::ios::beg);
   f.read(text.data(), static_cast<std::streamsize>(text.size()));
+  MOCOMP_THROW_UNLESS(f.good(), path << ": reading failed");
+  return text;
+}
+
+// Reads a CSV file with the given header line; calls row(fields, line) for every data row.
+// The whole file is read at once and split in place: an hour of 500 Hz IMU data is 1.8 M rows.
+template <typename RowFn>
+void ReadCsv(const std::string& path, const std::vector<std::string>& header, RowFn row) {
+  const std::string text = ReadWholeFile(path);
   MOCOMP_THROW_UNLESS(!text.empty(), path << ": empty file (a header line is needed)");
   std::vector<std::string_view> fields;
   size_t pos = 0;
@@ -285,12 +291,7 @@ void WriteTum(const std::string& path, const std::vector<double>& t, const std::
 }
 
 std::vector<StampedPose> ReadTum(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  MOCOMP_THROW_UNLESS(f.is_open(), path << ": cannot open (missing?)");
-  f.seekg(0, std::ios::end);
-  std::string text(static_cast<size_t>(f.tellg()), '\0');
-  f.seekg(0, std::ios::beg);
-  f.read(text.data(), static_cast<std::streamsize>(text.size()));
+  const std::string text = ReadWholeFile(path);
   std::vector<StampedPose> out;
   size_t pos = 0;
   int n = 0;

@@ -95,6 +95,7 @@ MotionCompensationRun RunMotionCompensation(const MotionCompensationOptions& o,
   target_sc.breathing_motion.W_T_O0 = target_sc.hand_held.W_T_O0;
   target_sc.hand_held.start_s = sc.settle_s;
   target_sc.hand_held.ramp_s = sc.ramp_in_s;
+  target_sc.trace_start_s = sc.settle_s;
   for (OcclusionPhase& p : target_sc.phases) {
     p.start_s += sc.settle_s;
     p.end_s += sc.settle_s;

@@ -7,6 +7,7 @@
 
 #include "mocomp/core/check.h"
 #include "mocomp/core/se3.h"
+#include "mocomp/sim/trace_motion.h"
 
 namespace mocomp::sim {
 
@@ -53,6 +54,10 @@ bool TrackingScenario::IsValid(std::string* why) const {
 namespace {
 std::unique_ptr<TargetMotion> MakeMotion(const TrackingScenario& sc) {
   ThrowUnlessValid(sc, "TrackingScenario");
+  if (!sc.trace_t_s.empty()) {
+    return std::make_unique<TraceMotion>(sc.hand_held.W_T_O0, sc.trace_t_s,
+                                         sc.trace_W_displacement_m, sc.trace_start_s);
+  }
   if (sc.breathing) return std::make_unique<BreathingMotion>(sc.breathing_motion);
   HandHeldMotionOptions h = sc.hand_held;
   h.seed = sc.seed;

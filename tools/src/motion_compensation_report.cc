@@ -75,6 +75,7 @@ void RunMotionCompensationCommand(const sim::MotionCompensationOptions& base, ui
 
   nlohmann::json summary = stats.ToJson();
   summary["experiment"] = "motion-comp";
+  summary["scenario"] = base.scenario.description;
   summary["seeds"] = nlohmann::json::array();
   for (int k = 0; k < num_seeds; ++k) summary["seeds"].push_back(seed + k);
   summary["statistic"] = num_seeds > 1 ? "median over seeds (worst under \"worst\")" : "one seed";
@@ -82,8 +83,8 @@ void RunMotionCompensationCommand(const sim::MotionCompensationOptions& base, ui
   WriteJson(out_dir + "/summary.json", summary);
 
   const sim::MotionCompensationScenario& sc = base.scenario;
-  out << "mocomp motion compensation (paper V.B, Fig. 6): hand-held target for " << sc.duration_s
-      << " s, motion range " << stats.Cell("paper.motion_range_mm", 0) << " mm and "
+  out << "mocomp motion compensation (paper V.B, Fig. 6): " << sc.description << ", "
+      << sc.duration_s << " s, motion range " << stats.Cell("paper.motion_range_mm", 0) << " mm and "
       << stats.Cell("paper.motion_range_deg", 1) << " deg, seeds " << seed << ".."
       << seed + num_seeds - 1 << (num_seeds > 1 ? ", median (worst)" : "") << "\n";
   out << "virtual-tool error against the true target (and against the OTS, as in the paper)\n\n";

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "mocomp/core/check.h"
+#include "mocomp/io/scenario_config.h"
 #include "mocomp/io/yaml_config.h"
 #include "task_space_report.h"
 #include "motion_compensation_report.h"
@@ -17,6 +18,7 @@ namespace {
 struct SimulateArgs {
   std::string experiment = "motion-comp";
   std::string config;
+  std::string scenario;
   std::string out = "results";
   uint64_t seed = 1;
   int seeds = 1;
@@ -37,6 +39,9 @@ void AddSimulateCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--config", args->config, "YAML configuration over the defaults")
       ->check(CLI::ExistingFile);
+  cmd->add_option("--scenario", args->scenario,
+                  "motion-comp: a scenario file (config/scenarios/*.yaml)")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--out", args->out, "Output folder")->capture_default_str();
   CLI::Option* seed_option =
       cmd->add_option("--seed", args->seed, "Seed of the first run (default: the config's, 1)");
@@ -56,10 +61,14 @@ void AddSimulateCommand(CLI::App& app) {
         options.controller = robot.controller;
         options.scenario.seed = robot.seed;
       }
+      if (!args->scenario.empty()) {
+        options = io::LoadMotionCompensationScenario(args->scenario, options);
+      }
       const uint64_t seed = seed_option->count() ? args->seed : options.scenario.seed;
       RunMotionCompensationCommand(options, seed, args->seeds, args->out, args->plots, std::cout);
       return;
     }
+    MOCOMP_THROW_UNLESS(args->scenario.empty(), "--scenario is for --experiment motion-comp");
     if (args->experiment == "tracking") {
       MOCOMP_THROW_UNLESS(args->config.empty(),
                           "--config is not read by the tracking experiment yet");

@@ -16,6 +16,7 @@ namespace mocomp::sim {
 // is the task-space experiment's (true arm with kinematic errors, observer), the target side the
 // tracking experiment's (IMU, stereo OTS with occlusions, EKF).
 struct MotionCompensationScenario {
+  std::string description = "hand-held platform, paper V.B";
   TaskSpaceScenario robot = TaskSpaceScenario::Default();
   TrackingScenario target = TrackingScenario::Default();
   // The virtual tool: the robot's marker body 0.15 m from the target along the target's z.

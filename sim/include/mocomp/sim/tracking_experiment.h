@@ -26,9 +26,14 @@ struct OcclusionPhase {
 // IMU, moved by hand or by breathing, seen by a stereo OTS with latency and occlusions.
 struct TrackingScenario {
   double duration_s = 30.0;
-  bool breathing = false;  // false: hand-held motion
+  bool breathing = false;  // false: hand-held motion (unless a trace is given)
   HandHeldMotionOptions hand_held;
   BreathingMotionOptions breathing_motion;
+  // A recorded trace (times s, displacements m in W) replaces the motion models when given;
+  // it starts at trace_start_s from hand_held.W_T_O0.
+  std::vector<double> trace_t_s;
+  std::vector<Eigen::Vector3d> trace_W_displacement_m;
+  double trace_start_s = 0.0;
   MarkerBody target;              // in O
   Pose O_T_U = Pose::Identity();  // the IMU on the platform
   Eigen::Vector3d W_g{0.0, 0.0, -9.81};

@@ -1,0 +1,172 @@
+#include "mocomp/io/scenario_config.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "mocomp/core/check.h"
+#include "yaml_reader.h"
+
+namespace mocomp::io {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+constexpr double kFrameRateHz = 60.0;  // the trace's frame counter
+
+}  // namespace
+
+Trace ReadRespiratoryTrace(const std::string& path) {
+  std::ifstream f(path);
+  MOCOMP_THROW_UNLESS(f.is_open(), path << ": cannot open (the respiratory traces are in "
+                                           "shared/data/real/resp_krilavicius_extmarkers)");
+  Trace trace;
+  std::string line;
+  int n = 0;
+  while (std::getline(f, line)) {
+    ++n;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (n == 1) {
+      MOCOMP_THROW_UNLESS(line.find("Frame") != std::string::npos,
+                          path << ":1: header \"Frame\";\"Timestamp\";\"x\";\"y\";\"z\" expected");
+      continue;
+    }
+    if (line.empty()) continue;
+    for (char& c : line) {
+      if (c == ',') c = '.';
+    }
+    std::stringstream ss(line);
+    std::string field;
+    std::vector<double> v;
+    while (std::getline(ss, field, ';')) {
+      try {
+        size_t used = 0;
+        v.push_back(std::stod(field, &used));
+      } catch (const std::exception&) {
+        throw std::invalid_argument(path + ":" + std::to_string(n) + ": '" + field +
+                                    "' is not a number");
+      }
+    }
+    MOCOMP_THROW_UNLESS(v.size() == 5, path << ":" << n << ": 5 fields expected, " << v.size()
+                                            << " found");
+    if (v[0] == 0 && v[1] == 0 && v[2] == 0 && v[3] == 0 && v[4] == 0) break;  // terminator
+    const double t = v[0] / kFrameRateHz;
+    if (!trace.t_s.empty() && !(t > trace.t_s.back())) continue;  // a repeated frame
+    trace.t_s.push_back(t);
+    trace.p_m.push_back(1e-3 * Eigen::Vector3d(v[2], v[3], v[4]));
+  }
+  MOCOMP_THROW_UNLESS(trace.t_s.size() >= 4, path << ": fewer than 4 samples");
+  return trace;
+}
+
+sim::MotionCompensationOptions LoadMotionCompensationScenario(
+    const std::string& path, const sim::MotionCompensationOptions& defaults) {
+  const YAML::Node root = LoadFile(path);
+  const Reader r(path);
+  sim::MotionCompensationOptions o = defaults;
+  if (root.IsNull()) return o;
+  r.OnlyKeys(root, "the scenario", {"description", "scenario", "compensator", "supervisor"});
+  sim::MotionCompensationScenario& sc = o.scenario;
+  if (const YAML::Node d = root["description"]) sc.description = d.as<std::string>();
+  if (const YAML::Node n = root["scenario"]) {
+    r.OnlyKeys(n, "scenario", {"duration_s", "settle_s", "ramp_in_s", "seed", "motion",
+                               "hand_held", "trace", "occlusions", "blackout", "jump",
+                               "O_T_M_des"});
+    r.Get(n, "duration_s", &sc.duration_s);
+    r.Get(n, "settle_s", &sc.settle_s);
+    r.Get(n, "ramp_in_s", &sc.ramp_in_s);
+    if (const YAML::Node s = n["seed"]) sc.seed = static_cast<uint64_t>(r.Number(s, "seed"));
+    std::string motion = "hand-held";
+    if (const YAML::Node m = n["motion"]) motion = m.as<std::string>();
+    if (motion != "hand-held" && motion != "breathing-trace") {
+      r.Fail(n["motion"], "motion: hand-held or breathing-trace expected, not '" + motion + "'");
+    }
+    if (const YAML::Node h = n["hand_held"]) {
+      r.OnlyKeys(h, "hand_held", {"translation_amplitude_m", "rotation_amplitude_deg",
+                                  "min_frequency_hz", "max_frequency_hz", "sines_per_axis"});
+      sim::HandHeldMotionOptions& hh = sc.target.hand_held;
+      if (h["translation_amplitude_m"]) {
+        hh.translation_amplitude_m = r.Vector3(h["translation_amplitude_m"], "translation_amplitude_m");
+      }
+      if (h["rotation_amplitude_deg"]) {
+        hh.rotation_amplitude_rad = kDeg * r.Vector3(h["rotation_amplitude_deg"], "rotation_amplitude_deg");
+      }
+      r.Get(h, "min_frequency_hz", &hh.min_frequency_hz);
+      r.Get(h, "max_frequency_hz", &hh.max_frequency_hz);
+      r.Get(h, "sines_per_axis", &hh.sines_per_axis);
+    }
+    if (motion == "breathing-trace") {
+      const YAML::Node t = n["trace"];
+      if (!t) r.Fail(n, "motion: breathing-trace needs trace: {file: ...}");
+      r.OnlyKeys(t, "trace", {"file", "start_s", "scale"});
+      if (!t["file"]) r.Fail(t, "trace.file is needed");
+      std::filesystem::path file(t["file"].as<std::string>());
+      if (file.is_relative()) file = std::filesystem::path(path).parent_path() / file;
+      double from_s = 0.0, scale = 1.0;
+      r.Get(t, "start_s", &from_s);
+      r.Get(t, "scale", &scale);
+      const Trace trace = ReadRespiratoryTrace(file.lexically_normal().string());
+      sc.target.trace_t_s.clear();
+      sc.target.trace_W_displacement_m.clear();
+      for (size_t i = 0; i < trace.t_s.size(); ++i) {
+        if (trace.t_s[i] < trace.t_s.front() + from_s) continue;
+        sc.target.trace_t_s.push_back(trace.t_s[i]);
+        sc.target.trace_W_displacement_m.push_back(scale * trace.p_m[i]);
+      }
+      if (sc.target.trace_t_s.size() < 4) r.Fail(t, "trace.start_s leaves fewer than 4 samples");
+    }
+    if (const YAML::Node occ = n["occlusions"]) {
+      if (!occ.IsSequence()) r.Fail(occ, "occlusions: a list of {start_s, end_s, visible} expected");
+      sc.target.phases.clear();
+      for (const auto& p : occ) {
+        r.OnlyKeys(p, "occlusions[]", {"start_s", "end_s", "visible"});
+        sim::OcclusionPhase phase;
+        r.Get(p, "start_s", &phase.start_s);
+        r.Get(p, "end_s", &phase.end_s);
+        if (p["visible"]) {
+          for (double v : r.Numbers(p["visible"], "visible")) phase.visible.push_back(static_cast<int>(v));
+        }
+        sc.target.phases.push_back(phase);
+      }
+    }
+    if (const YAML::Node b = n["blackout"]) {
+      r.OnlyKeys(b, "blackout", {"start_s", "duration_s"});
+      r.Get(b, "start_s", &sc.blackout_start_s);
+      r.Get(b, "duration_s", &sc.blackout_duration_s);
+    }
+    if (const YAML::Node j = n["jump"]) {
+      r.OnlyKeys(j, "jump", {"start_s", "duration_s", "offset_m"});
+      r.Get(j, "start_s", &sc.jump_start_s);
+      r.Get(j, "duration_s", &sc.jump_duration_s);
+      if (j["offset_m"]) sc.jump_m = r.Vector3(j["offset_m"], "offset_m");
+    }
+    if (n["O_T_M_des"]) sc.O_T_M_des = r.ReadPose(n["O_T_M_des"], "O_T_M_des");
+  }
+  if (const YAML::Node c = root["compensator"]) {
+    r.OnlyKeys(c, "compensator", {"command_cutoff_hz", "arm_delay_s"});
+    r.Get(c, "command_cutoff_hz", &o.compensator.command_cutoff_hz);
+    r.Get(c, "arm_delay_s", &o.compensator.arm_delay_s);
+  }
+  if (const YAML::Node s = root["supervisor"]) {
+    SafetySupervisorOptions& so = o.compensator.supervisor;
+    r.OnlyKeys(s, "supervisor", {"max_time_without_frame_s", "max_sigma_p_m", "max_jump_m",
+                                 "workspace_half_extent_m", "max_speed_mps", "max_accel_mps2",
+                                 "max_rate_radps", "max_angular_accel_radps2", "resume_after_s"});
+    r.Get(s, "max_time_without_frame_s", &so.max_time_without_frame_s);
+    r.Get(s, "max_sigma_p_m", &so.max_sigma_p_m);
+    r.Get(s, "max_jump_m", &so.max_jump_m);
+    if (s["workspace_half_extent_m"]) {
+      so.workspace_half_extent_m = r.Vector3(s["workspace_half_extent_m"], "workspace_half_extent_m");
+    }
+    r.Get(s, "max_speed_mps", &so.max_speed_mps);
+    r.Get(s, "max_accel_mps2", &so.max_accel_mps2);
+    r.Get(s, "max_rate_radps", &so.max_rate_radps);
+    r.Get(s, "max_angular_accel_radps2", &so.max_angular_accel_radps2);
+    r.Get(s, "resume_after_s", &so.resume_after_s);
+  }
+  std::string why;
+  if (!o.IsValid(&why)) r.Fail(root, why);
+  return o;
+}
+
+}  // namespace mocomp::io

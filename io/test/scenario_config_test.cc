@@ -1,0 +1,92 @@
+#include "mocomp/io/scenario_config.h"
+
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+namespace mocomp::io {
+namespace {
+
+const std::string kScenarios = std::string(MOCOMP_SOURCE_DIR) + "/config/scenarios/";
+
+bool HaveSharedData() {
+  return std::filesystem::is_directory(std::string(MOCOMP_SOURCE_DIR) + "/../shared/data/real");
+}
+
+TEST(ScenarioConfig, ShippedScenariosLoad) {
+  for (const char* name : {"hand_held", "fast", "long_occlusion"}) {
+    const sim::MotionCompensationOptions o = LoadMotionCompensationScenario(kScenarios + name + ".yaml");
+    std::string why;
+    EXPECT_TRUE(o.IsValid(&why)) << name << ": " << why;
+  }
+  const auto fast = LoadMotionCompensationScenario(kScenarios + "fast.yaml");
+  EXPECT_DOUBLE_EQ(fast.scenario.target.hand_held.max_frequency_hz, 1.2);
+  EXPECT_TRUE(fast.scenario.target.phases.empty());
+  const auto longer = LoadMotionCompensationScenario(kScenarios + "long_occlusion.yaml");
+  EXPECT_DOUBLE_EQ(longer.scenario.blackout_duration_s, 1.0);
+}
+
+TEST(ScenarioConfig, HandHeldFileStatesTheBuiltInDefault) {
+  const sim::MotionCompensationOptions d;
+  const auto f = LoadMotionCompensationScenario(kScenarios + "hand_held.yaml");
+  EXPECT_EQ(f.scenario.target.hand_held.translation_amplitude_m,
+            d.scenario.target.hand_held.translation_amplitude_m);
+  EXPECT_EQ(f.scenario.target.hand_held.rotation_amplitude_rad,
+            d.scenario.target.hand_held.rotation_amplitude_rad);
+  ASSERT_EQ(f.scenario.target.phases.size(), d.scenario.target.phases.size());
+  for (size_t i = 0; i < f.scenario.target.phases.size(); ++i) {
+    EXPECT_EQ(f.scenario.target.phases[i].visible, d.scenario.target.phases[i].visible);
+    EXPECT_EQ(f.scenario.target.phases[i].start_s, d.scenario.target.phases[i].start_s);
+  }
+  EXPECT_EQ(f.scenario.duration_s, d.scenario.duration_s);
+}
+
+TEST(ScenarioConfig, BreathingScenarioReadsTheRealTrace) {
+  if (!HaveSharedData()) GTEST_SKIP() << "shared/data/real not found: the real trace is not read";
+  const auto o = LoadMotionCompensationScenario(kScenarios + "breathing.yaml");
+  const auto& t = o.scenario.target;
+  ASSERT_GT(t.trace_t_s.size(), 1000u);
+  // 10 Hz samples; the chest marker moves by about 23 mm peak to peak along z.
+  EXPECT_NEAR(t.trace_t_s[1] - t.trace_t_s[0], 0.1, 0.02);
+  double lo = 1e9, hi = -1e9;
+  for (const auto& p : t.trace_W_displacement_m) {
+    lo = std::min(lo, p.z());
+    hi = std::max(hi, p.z());
+  }
+  EXPECT_NEAR(hi - lo, 0.023, 0.006);
+}
+
+TEST(ScenarioConfig, BadScenarioNamesFileLineAndProblem) {
+  const std::string path = (std::filesystem::temp_directory_path() / "mocomp_bad_scenario.yaml").string();
+  std::ofstream(path) << "scenario:\n  motion: jogging\n";
+  try {
+    LoadMotionCompensationScenario(path);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ":2: motion: hand-held or breathing-trace"),
+              std::string::npos)
+        << e.what();
+  }
+  std::ofstream(path) << "scenario:\n  motion: breathing-trace\n  trace: {file: nowhere.csv}\n";
+  try {
+    LoadMotionCompensationScenario(path);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("nowhere.csv: cannot open"), std::string::npos) << e.what();
+  }
+}
+
+TEST(RespiratoryTrace, TakesTimeFromTheFrameCounterAndStopsAtTheTerminator) {
+  const std::string path = (std::filesystem::temp_directory_path() / "mocomp_trace.csv").string();
+  std::ofstream(path) << "\"Frame\";\"Timestamp\";\"x\";\"y\";\"z\"\n0;0;-490,7;4,1;64,7\n"
+                         "6;99999;-490,7;4,3;64,2\n12;200;-490,6;4,2;63,9\n18;300;-490,5;4,2;63,7\n"
+                         "0;0;0;0;0\n";
+  const Trace t = ReadRespiratoryTrace(path);
+  ASSERT_EQ(t.t_s.size(), 4u);
+  EXPECT_DOUBLE_EQ(t.t_s[1], 0.1);  // frame 6 at 60 Hz, not the corrupt time stamp
+  EXPECT_NEAR(t.p_m[3].z(), 0.0637, 1e-12);
+}
+
+}  // namespace
+}  // namespace mocomp::io
