@@ -18,8 +18,8 @@ const char* CompensationModeName(CompensationMode mode) {
 }
 
 bool MotionCompensatorOptions::IsValid(std::string* why) const {
-  if (!(command_cutoff_hz > 0.0 && arm_delay_s >= 0.0)) {
-    if (why) *why = "command_cutoff_hz must be positive and arm_delay_s >= 0";
+  if (!(command_cutoff_hz > 0.0 && predictive_cutoff_hz > 0.0 && arm_delay_s >= 0.0)) {
+    if (why) *why = "command_cutoff_hz, predictive_cutoff_hz must be positive, arm_delay_s >= 0";
     return false;
   }
   std::string inner;
@@ -37,6 +37,7 @@ MotionCompensator::MotionCompensator(const MotionCompensatorOptions& options)
 
 void MotionCompensator::Reset(const Pose& W_T_M) {
   lowpass_.Reset(W_T_M);
+  lowpass2_.Reset(W_T_M);
   supervisor_.Reset(W_T_M);
   desired_ = W_T_M;
 }
@@ -47,20 +48,27 @@ const Pose& MotionCompensator::Step(double dt, const TargetEstimate& target,
     Pose W_T_O = target.W_T_O;
     if (options_.mode == CompensationMode::kPredictive) {
       // A first-order low-pass delays a ramp by 1 / (2 pi f_c); the arm adds its own delay.
-      const double ahead = 1.0 / (2.0 * M_PI * options_.command_cutoff_hz) +
+      // Two poles at 2 f_c delay a ramp by 2 / (2 pi 2 f_c) = 1 / (2 pi f_c) too.
+      const double ahead = 1.0 / (2.0 * M_PI * options_.predictive_cutoff_hz) +
                            options_.arm_delay_s + target.age_s;
       W_T_O.translation() += target.W_v_O * ahead;
       W_T_O.linear() = ExpSo3(target.W_w_O * ahead) * W_T_O.linear();
     }
     // Paper eq. (2): W_T_M_des = W_T_O * O_T_M_des.
     desired_ = W_T_O * O_T_M_des;
-    lowpass_.Step(desired_, options_.command_cutoff_hz, dt);
+    if (options_.mode == CompensationMode::kPredictive) {
+      // Two poles: the command's velocity does not step when the EKF's estimate does.
+      lowpass_.Step(desired_, 2.0 * options_.predictive_cutoff_hz, dt);
+      lowpass2_.Step(lowpass_.value(), 2.0 * options_.predictive_cutoff_hz, dt);
+    } else {
+      lowpass2_.Step(desired_, options_.command_cutoff_hz, dt);
+    }
   }
   SafetySupervisor::TargetStatus status;
   status.initialised = target.initialised;
   status.time_since_frame_s = target.time_since_frame_s;
   status.sigma_p_m = target.sigma_p_m;
-  return supervisor_.Step(dt, lowpass_.value(), desired_, status);
+  return supervisor_.Step(dt, lowpass2_.value(), desired_, status);
 }
 
 TargetEstimate TargetEstimateFromEkf(const OtsImuEkf& ekf) {

@@ -21,8 +21,14 @@ const char* CompensationModeName(CompensationMode mode);
 
 struct MotionCompensatorOptions {
   CompensationMode mode = CompensationMode::kPredictive;
-  // The commanded-pose low-pass (paper: 10 Hz, first order).
+  // The commanded-pose low-pass of kPaper (paper: 10 Hz, first order).
   double command_cutoff_hz = 10.0;
+  // kPredictive smooths with two first-order poles at 2 x predictive_cutoff_hz, whose delay
+  // (that of one pole at predictive_cutoff_hz) it predicts away. The second pole keeps the
+  // command's acceleration bounded where the EKF's estimate steps at an update: 0.3 mm steps
+  // at 60 Hz drove a single 10 Hz pole into the supervisor's 5 m/s^2 bound on most cycles;
+  // two poles at 8 Hz stay below 3.9 m/s^2 (seeds 1-5) for 6 % more RMS error.
+  double predictive_cutoff_hz = 4.0;
   // kPredictive: the delay of the arm from the IK target to the marker pose (s), added to the
   // low-pass delay 1 / (2 pi f_c) and the age of the estimate for the prediction. With the
   // joint controller's velocity and acceleration feed-forward the simulated arm has none
@@ -64,7 +70,7 @@ class MotionCompensator {
 
  private:
   MotionCompensatorOptions options_;
-  Se3LowPass lowpass_;
+  Se3LowPass lowpass_, lowpass2_;
   SafetySupervisor supervisor_;
   Pose desired_ = Pose::Identity();
 };
