@@ -214,7 +214,7 @@ MotionCompensationRun RunMotionCompensation(const MotionCompensationOptions& o,
   s.final_error_mm = final_p.Get(1e3).max;
   s.motion_range_mm = 1e3 * (motion_max - motion_min).maxCoeff();
   s.motion_range_deg = kDeg * (rot_max - rot_min).maxCoeff();
-  s.holds = static_cast<int64_t>(s.hold_reasons.size());
+  s.holds = compensator.supervisor().holds();
   return run;
 }
 

@@ -68,8 +68,8 @@ struct MotionCompensationSummary {
   ErrorSummary ots_error_mm, ots_error_deg;
   double motion_range_mm = 0.0;    // largest extent of the target's motion along any axis
   double motion_range_deg = 0.0;
-  int64_t holds = 0;
-  std::vector<std::string> hold_reasons;  // in order
+  int64_t holds = 0;                      // times the supervisor started to hold
+  std::vector<std::string> hold_reasons;  // each change of the reason, in order
   double max_command_speed_mps = 0.0;
   double max_command_accel_mps2 = 0.0;
   double max_joint_speed_radps = 0.0;  // of the joint command (the IK's output)
