@@ -21,3 +21,6 @@ if(Python3_Interpreter_FOUND)
     ENVIRONMENT "MOCOMP_BIN=$<TARGET_FILE:mocomp>;MOCOMP_SHARED_DIR=${MOCOMP_SHARED_DIR};PYTHONPATH=${CMAKE_SOURCE_DIR}/python"
     TIMEOUT 900)
 endif()
+
+file(GLOB MOCOMP_CALIB_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/calib/test/*_test.cc)
+mocomp_add_test(calib_test SOURCES ${MOCOMP_CALIB_TESTS} DEPS mocomp::calib mocomp::sim Ceres::ceres)

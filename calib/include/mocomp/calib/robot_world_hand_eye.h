@@ -1,0 +1,78 @@
+#ifndef MOCOMP_CALIB_ROBOT_WORLD_HAND_EYE_H_
+#define MOCOMP_CALIB_ROBOT_WORLD_HAND_EYE_H_
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "mocomp/core/calibration_sample.h"
+#include "mocomp/core/frames.h"
+#include "mocomp/core/point_set_fit.h"
+#include "mocomp/core/serial_chain.h"
+
+namespace mocomp::calib {
+
+// Robot-world/hand-eye registration, W_T_M = W_T_B * Bk_T_H(q) * H_T_M, from marker points.
+struct RobotWorldHandEyeProblem {
+  std::vector<DhJoint> chain;   // the arm's kinematics (Bk = B)
+  MarkerBody robot_markers;     // geometry of M
+  std::vector<CalibrationSample> samples;
+  // The tracker's per-marker noise (1 sigma, m): larger along the line of sight from the mean
+  // of the camera centres when they are known, else noise_along in every direction.
+  double noise_lateral_m = 1e-4;
+  double noise_along_m = 3e-4;
+  std::vector<Eigen::Vector3d> W_cameras;
+  double quality_min = 0.5;
+};
+
+struct RobotWorldHandEyeOptions {
+  // Huber loss scale on the whitened residual (in sigmas): markers further out count linearly.
+  double huber_sigmas = 3.0;
+  // A sample whose RMS whitened residual exceeds this many sigmas is flagged as an outlier.
+  double outlier_sigmas = 4.0;
+  // Start from OpenCV's closed-form calibrateRobotWorldHandEye (SHAH); our own fallback
+  // (H_T_M = identity, W_T_B from the first sample) when that fails or is not wanted.
+  bool opencv_start = true;
+  int max_iterations = 100;
+  // Standard deviations above these mark a parameter as not determined by the data.
+  double max_sigma_m = 5e-3;
+  double max_sigma_rad = 0.05;
+
+  bool IsValid(std::string* why) const;
+};
+
+struct RobotWorldHandEyeSummary {
+  bool converged = false;
+  std::string start;  // "opencv-shah" or "fallback"
+  std::string message;
+  Pose W_T_B = Pose::Identity();
+  Pose H_T_M = Pose::Identity();
+  // 1-sigma of [x, y, z (m); rotation about x, y, z (rad, in the parent frame)]: the
+  // inverse of the whitened Gauss-Newton information J^T J at the solution, on the directions
+  // the data determine (the others are named in `warnings` and left out).
+  Vector6d sigma_W_T_B = Vector6d::Constant(std::nan(""));
+  Vector6d sigma_H_T_M = Vector6d::Constant(std::nan(""));
+  Eigen::Matrix<double, 12, 12> correlation = Eigen::Matrix<double, 12, 12>::Identity();
+  double rms_residual_m = 0.0;
+  double max_residual_m = 0.0;
+  std::vector<double> sample_rms_m;
+  std::vector<int> outlier_samples;
+  std::vector<std::string> warnings;  // too few samples, unobservable or poorly determined parts
+  int iterations = 0;
+};
+
+// Solves one Ceres problem for W_T_B and H_T_M on the marker points of all samples, weighted by
+// the tracker's noise, with a robust loss. Throws std::invalid_argument for bad input (no
+// samples, a body with fewer than 3 markers, a joint vector of the wrong size, NaN joints).
+RobotWorldHandEyeSummary SolveRobotWorldHandEye(const RobotWorldHandEyeProblem& problem,
+                                                const RobotWorldHandEyeOptions& options = {});
+
+// The marker prediction error (m, RMS over the markers) of a registration on samples, e.g.
+// held out ones.
+double MarkerPredictionRms(const RobotWorldHandEyeProblem& problem, const Pose& W_T_B,
+                           const Pose& H_T_M);
+
+}  // namespace mocomp::calib
+
+#endif  // MOCOMP_CALIB_ROBOT_WORLD_HAND_EYE_H_

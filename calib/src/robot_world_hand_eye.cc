@@ -1,0 +1,302 @@
+#include "mocomp/calib/robot_world_hand_eye.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <ceres/ceres.h>
+#include <Eigen/SVD>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/core.hpp>
+
+#include "mocomp/core/check.h"
+#include "mocomp/core/se3.h"
+
+namespace mocomp::calib {
+namespace {
+
+// Whitened residual of one marker: S * (W_p_meas - W_T_B * B_T_H * H_T_M * M_p), with S^T S the
+// inverse of the marker's covariance. Parameters: W_q_B (x, y, z, w), W_p_B, H_q_M, H_p_M.
+struct MarkerResidual {
+  MarkerResidual(const Pose& B_T_H, const Eigen::Vector3d& M_p, const Eigen::Vector3d& W_p,
+                 const Eigen::Matrix3d& S)
+      : B_T_H_(B_T_H), M_p_(M_p), W_p_(W_p), S_(S) {}
+
+  template <typename T>
+  bool operator()(const T* W_q_B, const T* W_p_B, const T* H_q_M, const T* H_p_M, T* r) const {
+    const Eigen::Map<const Eigen::Quaternion<T>> q_WB(W_q_B), q_HM(H_q_M);
+    const Eigen::Map<const Eigen::Matrix<T, 3, 1>> p_WB(W_p_B), p_HM(H_p_M);
+    const Eigen::Matrix<T, 3, 1> H_p = q_HM * M_p_.cast<T>() + p_HM;
+    const Eigen::Matrix<T, 3, 1> B_p = B_T_H_.linear().cast<T>() * H_p + B_T_H_.translation().cast<T>();
+    const Eigen::Matrix<T, 3, 1> W_p = q_WB * B_p + p_WB;
+    Eigen::Map<Eigen::Matrix<T, 3, 1>> res(r);
+    res = S_.cast<T>() * (W_p_.cast<T>() - W_p);
+    return true;
+  }
+
+  static ceres::CostFunction* Create(const Pose& B_T_H, const Eigen::Vector3d& M_p,
+                                     const Eigen::Vector3d& W_p, const Eigen::Matrix3d& S) {
+    return new ceres::AutoDiffCostFunction<MarkerResidual, 3, 4, 3, 4, 3>(
+        new MarkerResidual(B_T_H, M_p, W_p, S));
+  }
+
+  Pose B_T_H_;
+  Eigen::Vector3d M_p_, W_p_;
+  Eigen::Matrix3d S_;
+};
+
+Eigen::Matrix3d Covariance(const RobotWorldHandEyeProblem& p, const Eigen::Vector3d& W_x) {
+  const double sl2 = p.noise_lateral_m * p.noise_lateral_m, sa2 = p.noise_along_m * p.noise_along_m;
+  if (p.W_cameras.empty()) return sa2 * Eigen::Matrix3d::Identity();
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (const auto& x : p.W_cameras) c += x;
+  c /= static_cast<double>(p.W_cameras.size());
+  const Eigen::Vector3d u = (W_x - c).normalized();
+  return sl2 * Eigen::Matrix3d::Identity() + (sa2 - sl2) * u * u.transpose();
+}
+
+bool Usable(const RobotWorldHandEyeProblem& p, const MarkerObservation& m) {
+  return m.marker >= 0 && m.marker < static_cast<int>(p.robot_markers.markers.size()) &&
+         m.W_p.allFinite() && m.quality >= p.quality_min;
+}
+
+cv::Mat ToCv(const Eigen::Matrix3d& R) {
+  cv::Mat m(3, 3, CV_64F);
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) m.at<double>(r, c) = R(r, c);
+  }
+  return m;
+}
+
+cv::Mat ToCv(const Eigen::Vector3d& t) { return (cv::Mat_<double>(3, 1) << t.x(), t.y(), t.z()); }
+
+// OpenCV's closed form: cTw * wTb = cTg * gTb with world = our W, camera = our M (the body the
+// tracker sees), gripper = H: M_T_W * W_T_B = M_T_H * H_T_B.
+bool OpenCvStart(const std::vector<Pose>& W_T_M, const std::vector<Pose>& B_T_H, Pose* W_T_B,
+                 Pose* H_T_M) {
+  std::vector<cv::Mat> R_w2c, t_w2c, R_b2g, t_b2g;
+  for (size_t i = 0; i < W_T_M.size(); ++i) {
+    const Pose M_T_W = Inverse(W_T_M[i]), H_T_B = Inverse(B_T_H[i]);
+    R_w2c.push_back(ToCv(Eigen::Matrix3d(M_T_W.linear())));
+    t_w2c.push_back(ToCv(Eigen::Vector3d(M_T_W.translation())));
+    R_b2g.push_back(ToCv(Eigen::Matrix3d(H_T_B.linear())));
+    t_b2g.push_back(ToCv(Eigen::Vector3d(H_T_B.translation())));
+  }
+  cv::Mat R_b2w, t_b2w, R_g2c, t_g2c;
+  try {
+    cv::calibrateRobotWorldHandEye(R_w2c, t_w2c, R_b2g, t_b2g, R_b2w, t_b2w, R_g2c, t_g2c,
+                                   cv::CALIB_ROBOT_WORLD_HAND_EYE_SHAH);
+  } catch (const cv::Exception&) {
+    return false;
+  }
+  Eigen::Matrix3d R1, R2;
+  Eigen::Vector3d t1, t2;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) {
+      R1(r, c) = R_b2w.at<double>(r, c);
+      R2(r, c) = R_g2c.at<double>(r, c);
+    }
+    t1[r] = t_b2w.at<double>(r);
+    t2[r] = t_g2c.at<double>(r);
+  }
+  if (!R1.allFinite() || !R2.allFinite() || !t1.allFinite() || !t2.allFinite()) return false;
+  W_T_B->linear() = Eigen::Quaterniond(R1).normalized().toRotationMatrix();
+  W_T_B->translation() = t1;
+  Pose M_T_H = Pose::Identity();
+  M_T_H.linear() = Eigen::Quaterniond(R2).normalized().toRotationMatrix();
+  M_T_H.translation() = t2;
+  *H_T_M = Inverse(M_T_H);
+  return true;
+}
+
+}  // namespace
+
+bool RobotWorldHandEyeOptions::IsValid(std::string* why) const {
+  const bool ok = huber_sigmas > 0.0 && outlier_sigmas > 0.0 && max_iterations > 0 &&
+                  max_sigma_m > 0.0 && max_sigma_rad > 0.0;
+  if (!ok && why) *why = "huber_sigmas, outlier_sigmas, max_iterations and the sigma limits must be positive";
+  return ok;
+}
+
+double MarkerPredictionRms(const RobotWorldHandEyeProblem& p, const Pose& W_T_B, const Pose& H_T_M) {
+  const SerialChain chain(p.chain);
+  double sum = 0.0;
+  int n = 0;
+  for (const CalibrationSample& s : p.samples) {
+    const Pose W_T_M = W_T_B * chain.ForwardKinematics(s.q) * H_T_M;
+    for (const MarkerObservation& m : s.markers) {
+      if (!Usable(p, m)) continue;
+      sum += (m.W_p - W_T_M * p.robot_markers.markers[m.marker]).squaredNorm();
+      ++n;
+    }
+  }
+  return n ? std::sqrt(sum / n) : std::nan("");
+}
+
+RobotWorldHandEyeSummary SolveRobotWorldHandEye(const RobotWorldHandEyeProblem& p,
+                                                const RobotWorldHandEyeOptions& o) {
+  ThrowUnlessValid(o, "RobotWorldHandEyeOptions");
+  MOCOMP_THROW_UNLESS(!p.samples.empty(), "calibration: no samples");
+  MOCOMP_THROW_UNLESS(p.robot_markers.markers.size() >= 3,
+                      "calibration: the robot body needs 3 or more markers, it has "
+                          << p.robot_markers.markers.size());
+  const SerialChain chain(p.chain);
+  RobotWorldHandEyeSummary sum;
+
+  // Forward kinematics and a fitted marker-body pose per sample (for the closed-form start).
+  std::vector<Pose> B_T_H, W_T_M;
+  std::vector<int> fitted;
+  for (size_t i = 0; i < p.samples.size(); ++i) {
+    const CalibrationSample& s = p.samples[i];
+    MOCOMP_THROW_UNLESS(s.q.size() == chain.num_joints(),
+                        "calibration: sample " << i << " has " << s.q.size() << " joints, "
+                                               << chain.num_joints() << " expected");
+    MOCOMP_THROW_UNLESS(s.q.allFinite(), "calibration: sample " << i << " has non-finite joints");
+    B_T_H.push_back(chain.ForwardKinematics(s.q));
+    const PointSetFitResult fit = FitPointSet(p.robot_markers, s.markers.data(),
+                                              static_cast<int>(s.markers.size()), p.quality_min);
+    if (fit.ok) {
+      fitted.push_back(static_cast<int>(i));
+      W_T_M.push_back(fit.W_T_body);
+    }
+  }
+  if (fitted.size() < 10) {
+    sum.warnings.push_back("only " + std::to_string(fitted.size()) +
+                           " samples with 3+ markers: 10 or more are advisable");
+  }
+  MOCOMP_THROW_UNLESS(fitted.size() >= 3, "calibration: fewer than 3 samples with 3+ usable markers");
+
+  Pose W_T_B = Pose::Identity(), H_T_M = Pose::Identity();
+  std::vector<Pose> B_T_H_fitted;
+  for (int i : fitted) B_T_H_fitted.push_back(B_T_H[i]);
+  sum.start = "fallback";
+  if (o.opencv_start && OpenCvStart(W_T_M, B_T_H_fitted, &W_T_B, &H_T_M)) {
+    sum.start = "opencv-shah";
+  } else {
+    W_T_B = W_T_M[0] * Inverse(B_T_H_fitted[0]);
+  }
+
+  Eigen::Quaterniond q_WB(W_T_B.linear()), q_HM(H_T_M.linear());
+  double W_q_B[4] = {q_WB.x(), q_WB.y(), q_WB.z(), q_WB.w()};
+  double H_q_M[4] = {q_HM.x(), q_HM.y(), q_HM.z(), q_HM.w()};
+  double W_p_B[3] = {W_T_B.translation().x(), W_T_B.translation().y(), W_T_B.translation().z()};
+  double H_p_M[3] = {H_T_M.translation().x(), H_T_M.translation().y(), H_T_M.translation().z()};
+
+  ceres::Problem problem;
+  std::vector<std::pair<int, ceres::ResidualBlockId>> blocks;
+  for (size_t i = 0; i < p.samples.size(); ++i) {
+    for (const MarkerObservation& m : p.samples[i].markers) {
+      if (!Usable(p, m)) continue;
+      const Eigen::LLT<Eigen::Matrix3d> llt(Covariance(p, m.W_p).inverse());
+      const Eigen::Matrix3d S = llt.matrixU();  // S^T S = Sigma^-1
+      blocks.push_back({static_cast<int>(i),
+                        problem.AddResidualBlock(
+                            MarkerResidual::Create(B_T_H[i], p.robot_markers.markers[m.marker], m.W_p, S),
+                            new ceres::HuberLoss(o.huber_sigmas), W_q_B, W_p_B, H_q_M, H_p_M)});
+    }
+  }
+  problem.SetManifold(W_q_B, new ceres::EigenQuaternionManifold);
+  problem.SetManifold(H_q_M, new ceres::EigenQuaternionManifold);
+  ceres::Solver::Options so;
+  so.linear_solver_type = ceres::DENSE_QR;
+  so.max_num_iterations = o.max_iterations;
+  so.function_tolerance = 1e-14;
+  so.gradient_tolerance = 1e-14;
+  so.parameter_tolerance = 1e-14;
+  ceres::Solver::Summary cs;
+  ceres::Solve(so, &problem, &cs);
+  sum.converged = cs.IsSolutionUsable() && cs.termination_type == ceres::CONVERGENCE;
+  sum.message = cs.message;
+  sum.iterations = static_cast<int>(cs.iterations.size());
+  sum.W_T_B.linear() = Eigen::Quaterniond(W_q_B[3], W_q_B[0], W_q_B[1], W_q_B[2]).normalized().toRotationMatrix();
+  sum.W_T_B.translation() << W_p_B[0], W_p_B[1], W_p_B[2];
+  sum.H_T_M.linear() = Eigen::Quaterniond(H_q_M[3], H_q_M[0], H_q_M[1], H_q_M[2]).normalized().toRotationMatrix();
+  sum.H_T_M.translation() << H_p_M[0], H_p_M[1], H_p_M[2];
+
+  // Residuals per sample (metric, m) and outliers by their whitened RMS.
+  sum.sample_rms_m.assign(p.samples.size(), 0.0);
+  std::vector<double> white(p.samples.size(), 0.0);
+  std::vector<int> count(p.samples.size(), 0);
+  double total = 0.0;
+  int n = 0;
+  for (size_t i = 0; i < p.samples.size(); ++i) {
+    const Pose W_T_M_i = sum.W_T_B * B_T_H[i] * sum.H_T_M;
+    for (const MarkerObservation& m : p.samples[i].markers) {
+      if (!Usable(p, m)) continue;
+      const Eigen::Vector3d e = m.W_p - W_T_M_i * p.robot_markers.markers[m.marker];
+      sum.sample_rms_m[i] += e.squaredNorm();
+      white[i] += e.dot(Covariance(p, m.W_p).inverse() * e);
+      ++count[i];
+      total += e.squaredNorm();
+      sum.max_residual_m = std::max(sum.max_residual_m, e.norm());
+      ++n;
+    }
+  }
+  for (size_t i = 0; i < p.samples.size(); ++i) {
+    if (!count[i]) continue;
+    sum.sample_rms_m[i] = std::sqrt(sum.sample_rms_m[i] / count[i]);
+    // The whitened residual per coordinate is 1 sigma for a sample that fits.
+    if (std::sqrt(white[i] / (3.0 * count[i])) > o.outlier_sigmas) {
+      sum.outlier_samples.push_back(static_cast<int>(i));
+    }
+  }
+  sum.rms_residual_m = n ? std::sqrt(total / n) : 0.0;
+
+  // Observability: the singular values of the whitened Jacobian in the 12 tangent parameters
+  // [theta_WB (3), p_WB (3), theta_HM (3), p_HM (3)]. A direction the data do not see is named
+  // by the parameters it is made of; the covariance then is that of the rest.
+  const char* names[12] = {"W_T_B rotation x", "W_T_B rotation y", "W_T_B rotation z",
+                           "W_T_B translation x", "W_T_B translation y", "W_T_B translation z",
+                           "H_T_M rotation x", "H_T_M rotation y", "H_T_M rotation z",
+                           "H_T_M translation x", "H_T_M translation y", "H_T_M translation z"};
+  const std::vector<double*> params = {W_q_B, W_p_B, H_q_M, H_p_M};
+  ceres::Problem::EvaluateOptions eo;
+  eo.parameter_blocks = params;
+  eo.apply_loss_function = false;
+  ceres::CRSMatrix crs;
+  problem.Evaluate(eo, nullptr, nullptr, nullptr, &crs);
+  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(crs.num_rows, crs.num_cols);
+  for (int r = 0; r < crs.num_rows; ++r) {
+    for (int k = crs.rows[r]; k < crs.rows[r + 1]; ++k) J(r, crs.cols[k]) = crs.values[k];
+  }
+  // Column scaling: the quaternion tangents are half angles; one radian at 1 m is one metre.
+  Eigen::Matrix<double, 12, 1> scale = Eigen::Matrix<double, 12, 1>::Ones();
+  scale.segment<3>(0).setConstant(2.0);
+  scale.segment<3>(6).setConstant(2.0);
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J * scale.cwiseInverse().asDiagonal(), Eigen::ComputeThinV);
+  const Eigen::VectorXd sv = svd.singularValues();
+  int rank = 0;
+  for (int k = 0; k < sv.size(); ++k) rank += sv[k] > 1e-6 * sv[0];
+  for (int k = rank; k < sv.size(); ++k) {
+    const Eigen::VectorXd v = svd.matrixV().col(k);
+    std::string parts;
+    for (int a = 0; a < 12; ++a) {
+      if (std::abs(v[a]) > 0.3) parts += (parts.empty() ? "" : " with ") + std::string(names[a]);
+    }
+    sum.warnings.push_back("not determined by the data (held fixed in the covariance): " + parts);
+  }
+  // Covariance: (J^T J)^-1 on the determined directions, in rotation angles and metres.
+  Eigen::MatrixXd Cs = Eigen::MatrixXd::Zero(12, 12);
+  for (int k = 0; k < rank; ++k) {
+    Cs += svd.matrixV().col(k) * svd.matrixV().col(k).transpose() / (sv[k] * sv[k]);
+  }
+  const Eigen::Matrix<double, 12, 12> Cr = Cs;
+  const Eigen::Matrix<double, 12, 1> sd = Cr.diagonal().cwiseMax(0.0).cwiseSqrt();
+  sum.sigma_W_T_B << sd.segment<3>(3), sd.segment<3>(0);
+  sum.sigma_H_T_M << sd.segment<3>(9), sd.segment<3>(6);
+  for (int a = 0; a < 12; ++a) {
+    for (int b = 0; b < 12; ++b) {
+      sum.correlation(a, b) = sd[a] > 0 && sd[b] > 0 ? Cr(a, b) / (sd[a] * sd[b]) : 0.0;
+    }
+  }
+  for (int a = 0; a < 12; ++a) {
+    const bool rot = (a % 6) < 3;
+    if (sd[a] > (rot ? o.max_sigma_rad : o.max_sigma_m)) {
+      sum.warnings.push_back(std::string("poorly determined: ") + names[a] + " (sigma " +
+                             std::to_string(rot ? sd[a] * 180 / M_PI : sd[a] * 1e3) +
+                             (rot ? " deg)" : " mm)"));
+    }
+  }
+  return sum;
+}
+
+}  // namespace mocomp::calib

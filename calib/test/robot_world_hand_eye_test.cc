@@ -1,0 +1,122 @@
+#include "mocomp/calib/robot_world_hand_eye.h"
+
+#include <algorithm>
+
+#include <gtest/gtest.h>
+
+#include "mocomp/core/se3.h"
+#include "mocomp/sim/calibration_experiment.h"
+
+namespace mocomp::calib {
+namespace {
+
+RobotWorldHandEyeProblem ProblemFrom(const sim::CalibrationScenario& sc,
+                                     const sim::CalibrationData& d) {
+  RobotWorldHandEyeProblem p;
+  p.chain = sc.robot.nominal_arm.dh;
+  p.robot_markers = sc.robot.robot_markers;
+  p.samples = d.samples;
+  p.noise_lateral_m = sc.robot.ots.noise_lateral_m;
+  p.noise_along_m = sc.robot.ots.noise_along_m;
+  p.W_cameras = sc.robot.ots.W_cameras;
+  return p;
+}
+
+TEST(RobotWorldHandEye, RecoversKnownParametersWithoutNoise) {
+  sim::CalibrationScenario sc;
+  sc.robot.ots.noise_lateral_m = sc.robot.ots.noise_along_m = 0.0;
+  sc.robot.ots.quality_low = 1.0;
+  sc.bumped_samples = 0;
+  const sim::CalibrationData d = sim::SimulateCalibration(sc);
+  RobotWorldHandEyeProblem p = ProblemFrom(sc, d);
+  p.noise_lateral_m = 1e-4;  // the weights; the data are exact
+  p.noise_along_m = 3e-4;
+  const RobotWorldHandEyeSummary s = SolveRobotWorldHandEye(p);
+  ASSERT_TRUE(s.converged) << s.message;
+  const PoseDistance dB = Distance(s.W_T_B, d.W_T_B), dM = Distance(s.H_T_M, d.H_T_M);
+  EXPECT_LT(dB.translation_m, 1e-9);
+  EXPECT_LT(dB.rotation_rad, 1e-9);
+  EXPECT_LT(dM.translation_m, 1e-9);
+  EXPECT_LT(dM.rotation_rad, 1e-9);
+  EXPECT_LT(s.rms_residual_m, 1e-9);
+  EXPECT_TRUE(s.outlier_samples.empty());
+}
+
+TEST(RobotWorldHandEye, NoisySessionPredictsHeldOutMarkersAndFlagsBumpedSamples) {
+  sim::CalibrationScenario sc;
+  sc.num_samples = 50;  // 40 to calibrate (2 of them bumped), 10 held out
+  sc.bumped_samples = 0;
+  sim::CalibrationData d = sim::SimulateCalibration(sc);
+  // Bump one marker of two calibration samples by 2 mm.
+  d.samples[5].markers[0].W_p.x() += 2e-3;
+  d.samples[17].markers[1].W_p.y() -= 2e-3;
+  RobotWorldHandEyeProblem calib = ProblemFrom(sc, d), held = calib;
+  calib.samples.assign(d.samples.begin(), d.samples.begin() + 40);
+  held.samples.assign(d.samples.begin() + 40, d.samples.end());
+  const RobotWorldHandEyeSummary s = SolveRobotWorldHandEye(calib);
+  ASSERT_TRUE(s.converged) << s.message;
+  EXPECT_EQ(s.start, "opencv-shah");
+  // Held-out markers against their true positions: the measured ones carry 0.33 mm of noise
+  // (0.1 / 0.1 / 0.3 mm per axis), which no registration can predict.
+  sim::CalibrationScenario exact = sc;
+  exact.robot.ots.noise_lateral_m = exact.robot.ots.noise_along_m = 0.0;
+  RobotWorldHandEyeProblem truth = ProblemFrom(exact, sim::SimulateCalibration(exact));
+  truth.samples.erase(truth.samples.begin(), truth.samples.begin() + 40);
+  const double held_rms = MarkerPredictionRms(truth, s.W_T_B, s.H_T_M);
+  EXPECT_LT(held_rms, 0.1e-3);
+  EXPECT_GT(MarkerPredictionRms(held, s.W_T_B, s.H_T_M), 0.25e-3) << "the noise is there";
+  EXPECT_EQ(s.outlier_samples, (std::vector<int>{5, 17}));
+  // The reported standard deviations are of the size the data allow (sub-millimetre).
+  EXPECT_LT(s.sigma_W_T_B.head<3>().maxCoeff(), 0.5e-3);
+  EXPECT_GT(s.sigma_W_T_B.head<3>().minCoeff(), 0.0);
+  EXPECT_TRUE(s.warnings.empty()) << s.warnings.front();
+}
+
+TEST(RobotWorldHandEye, RotationsAboutOneAxisOnlyAreFlagged) {
+  sim::CalibrationScenario sc;
+  sc.moving_joints = {0};  // only the base joint turns: every rotation is about base z
+  sc.bumped_samples = 0;
+  const sim::CalibrationData d = sim::SimulateCalibration(sc);
+  const RobotWorldHandEyeSummary s = SolveRobotWorldHandEye(ProblemFrom(sc, d));
+  ASSERT_FALSE(s.warnings.empty());
+  bool named = false;
+  // Rz(a) Tz(d) about the base axis moves from W_T_B into H_T_M unseen: rotation and
+  // translation about z of W_T_B with H_T_M parts.
+  for (const auto& w : s.warnings) {
+    named |= w.find("not determined") != std::string::npos &&
+             w.find("W_T_B") != std::string::npos && w.find("H_T_M") != std::string::npos;
+  }
+  EXPECT_TRUE(named) << s.warnings.front();
+}
+
+TEST(RobotWorldHandEye, BadInputIsAClearError) {
+  sim::CalibrationScenario sc;
+  sc.num_samples = 5;
+  const sim::CalibrationData d = sim::SimulateCalibration(sc);
+  RobotWorldHandEyeProblem p = ProblemFrom(sc, d);
+  RobotWorldHandEyeProblem empty = p;
+  empty.samples.clear();
+  EXPECT_THROW(SolveRobotWorldHandEye(empty), std::invalid_argument);
+  RobotWorldHandEyeProblem two = p;
+  two.robot_markers.markers.resize(2);
+  try {
+    SolveRobotWorldHandEye(two);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("3 or more markers"), std::string::npos);
+  }
+  RobotWorldHandEyeProblem nan = p;
+  nan.samples[2].q[3] = std::nan("");
+  try {
+    SolveRobotWorldHandEye(nan);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("sample 2 has non-finite joints"), std::string::npos);
+  }
+  RobotWorldHandEyeProblem short_q = p;
+  short_q.samples[1].q.resize(6);
+  EXPECT_THROW(SolveRobotWorldHandEye(short_q), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace mocomp::calib

@@ -1,0 +1,45 @@
+#include "mocomp/sim/calibration_experiment.h"
+
+#include <algorithm>
+#include <random>
+
+#include "mocomp/core/check.h"
+#include "mocomp/sim/ots_model.h"
+
+namespace mocomp::sim {
+
+CalibrationData SimulateCalibration(const CalibrationScenario& sc) {
+  ThrowUnlessValid(sc.robot, "TaskSpaceScenario");
+  MOCOMP_THROW_UNLESS(sc.num_samples >= 1 && sc.bumped_samples >= 0 &&
+                          sc.bumped_samples <= sc.num_samples,
+                      "CalibrationScenario: 0 <= bumped_samples <= num_samples, num_samples >= 1");
+  std::mt19937_64 rng(sc.seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const SerialChain chain = sc.robot.nominal_arm.Chain();
+  OtsModel ots(sc.robot.ots, rng());
+  CalibrationData d;
+  d.W_T_B = sc.robot.W_T_B;
+  d.H_T_M = sc.robot.H_T_M;
+  const JointVector lo = chain.q_min(), hi = chain.q_max();
+  std::vector<MarkerObservation> seen;
+  for (int i = 0; i < sc.num_samples; ++i) {
+    CalibrationSample s;
+    s.q = sc.robot.q_start;
+    for (int j = 0; j < s.q.size(); ++j) {
+      const bool moves = sc.moving_joints.empty() ||
+                         std::find(sc.moving_joints.begin(), sc.moving_joints.end(), j) !=
+                             sc.moving_joints.end();
+      if (moves) s.q[j] = std::clamp(s.q[j] + sc.joint_spread_rad * u(rng), lo[j], hi[j]);
+    }
+    ots.Observe(sc.robot.robot_markers, d.W_T_B * chain.ForwardKinematics(s.q) * d.H_T_M, &seen);
+    if (i >= sc.num_samples - sc.bumped_samples && !seen.empty()) {
+      seen[0].W_p += sc.bump_m * Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
+      d.bumped.push_back(i);
+    }
+    s.markers = seen;
+    d.samples.push_back(s);
+  }
+  return d;
+}
+
+}  // namespace mocomp::sim
