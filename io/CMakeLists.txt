@@ -2,9 +2,10 @@
 # and the bindings. Never used by core's real-time code.
 mocomp_add_library(io
   SOURCES
+    src/calibration_io.cc
     src/csv_writer.cc
     src/scenario_config.cc
     src/session_io.cc
     src/yaml_config.cc
-  PUBLIC_DEPS mocomp::sim mocomp::core
+  PUBLIC_DEPS mocomp::calib mocomp::sim mocomp::core
   PRIVATE_DEPS yaml-cpp)

@@ -1,5 +1,6 @@
 # The `mocomp` command: one executable with subcommands (CLI11).
 add_executable(mocomp
+  src/calibrate_command.cc
   src/main.cc
   src/motion_compensation_report.cc
   src/simulate_command.cc
@@ -8,7 +9,7 @@ add_executable(mocomp
   src/tracking_commands.cc
   src/tracking_report.cc)
 target_include_directories(mocomp PRIVATE src)
-target_link_libraries(mocomp PRIVATE mocomp::io mocomp::sim mocomp::core CLI11::CLI11
+target_link_libraries(mocomp PRIVATE mocomp::io mocomp::calib mocomp::sim mocomp::core CLI11::CLI11
   nlohmann_json::nlohmann_json mocomp_compile_options)
 target_compile_definitions(mocomp PRIVATE
   MOCOMP_PYTHON_EXECUTABLE="${Python3_EXECUTABLE}"

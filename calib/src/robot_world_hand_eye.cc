@@ -71,8 +71,8 @@ cv::Mat ToCv(const Eigen::Vector3d& t) { return (cv::Mat_<double>(3, 1) << t.x()
 
 // OpenCV's closed form: cTw * wTb = cTg * gTb with world = our W, camera = our M (the body the
 // tracker sees), gripper = H: M_T_W * W_T_B = M_T_H * H_T_B.
-bool OpenCvStart(const std::vector<Pose>& W_T_M, const std::vector<Pose>& B_T_H, Pose* W_T_B,
-                 Pose* H_T_M) {
+bool OpenCvClosedForm(const std::vector<Pose>& W_T_M, const std::vector<Pose>& B_T_H,
+                      cv::RobotWorldHandEyeCalibrationMethod method, Pose* W_T_B, Pose* H_T_M) {
   std::vector<cv::Mat> R_w2c, t_w2c, R_b2g, t_b2g;
   for (size_t i = 0; i < W_T_M.size(); ++i) {
     const Pose M_T_W = Inverse(W_T_M[i]), H_T_B = Inverse(B_T_H[i]);
@@ -83,8 +83,7 @@ bool OpenCvStart(const std::vector<Pose>& W_T_M, const std::vector<Pose>& B_T_H,
   }
   cv::Mat R_b2w, t_b2w, R_g2c, t_g2c;
   try {
-    cv::calibrateRobotWorldHandEye(R_w2c, t_w2c, R_b2g, t_b2g, R_b2w, t_b2w, R_g2c, t_g2c,
-                                   cv::CALIB_ROBOT_WORLD_HAND_EYE_SHAH);
+    cv::calibrateRobotWorldHandEye(R_w2c, t_w2c, R_b2g, t_b2g, R_b2w, t_b2w, R_g2c, t_g2c, method);
   } catch (const cv::Exception&) {
     return false;
   }
@@ -115,6 +114,35 @@ bool RobotWorldHandEyeOptions::IsValid(std::string* why) const {
                   max_sigma_m > 0.0 && max_sigma_rad > 0.0;
   if (!ok && why) *why = "huber_sigmas, outlier_sigmas, max_iterations and the sigma limits must be positive";
   return ok;
+}
+
+bool ClosedFormRobotWorldHandEye(const RobotWorldHandEyeProblem& p, const std::string& method,
+                                 Pose* W_T_B, Pose* H_T_M) {
+  MOCOMP_THROW_UNLESS(method == "shah" || method == "li",
+                      "closed form: method shah or li expected, not '" << method << "'");
+  const SerialChain chain(p.chain);
+  std::vector<Pose> W_T_M, B_T_H;
+  for (const CalibrationSample& s : p.samples) {
+    const PointSetFitResult fit = FitPointSet(p.robot_markers, s.markers.data(),
+                                              static_cast<int>(s.markers.size()), p.quality_min);
+    if (!fit.ok) continue;
+    W_T_M.push_back(fit.W_T_body);
+    B_T_H.push_back(chain.ForwardKinematics(s.q));
+  }
+  if (W_T_M.size() < 3) return false;
+  return OpenCvClosedForm(W_T_M, B_T_H,
+                          method == "shah" ? cv::CALIB_ROBOT_WORLD_HAND_EYE_SHAH
+                                           : cv::CALIB_ROBOT_WORLD_HAND_EYE_LI,
+                          W_T_B, H_T_M);
+}
+
+RobotWorldHandEyeProblem SubsetOfSamples(const RobotWorldHandEyeProblem& p, size_t begin,
+                                         size_t end) {
+  RobotWorldHandEyeProblem q = p;
+  end = std::min(end, p.samples.size());
+  begin = std::min(begin, end);
+  q.samples.assign(p.samples.begin() + static_cast<long>(begin), p.samples.begin() + static_cast<long>(end));
+  return q;
 }
 
 double MarkerPredictionRms(const RobotWorldHandEyeProblem& p, const Pose& W_T_B, const Pose& H_T_M) {
@@ -169,7 +197,8 @@ RobotWorldHandEyeSummary SolveRobotWorldHandEye(const RobotWorldHandEyeProblem& 
   std::vector<Pose> B_T_H_fitted;
   for (int i : fitted) B_T_H_fitted.push_back(B_T_H[i]);
   sum.start = "fallback";
-  if (o.opencv_start && OpenCvStart(W_T_M, B_T_H_fitted, &W_T_B, &H_T_M)) {
+  if (o.opencv_start && OpenCvClosedForm(W_T_M, B_T_H_fitted, cv::CALIB_ROBOT_WORLD_HAND_EYE_SHAH,
+                                         &W_T_B, &H_T_M)) {
     sum.start = "opencv-shah";
   } else {
     W_T_B = W_T_M[0] * Inverse(B_T_H_fitted[0]);
@@ -224,7 +253,7 @@ RobotWorldHandEyeSummary SolveRobotWorldHandEye(const RobotWorldHandEyeProblem& 
       if (!Usable(p, m)) continue;
       const Eigen::Vector3d e = m.W_p - W_T_M_i * p.robot_markers.markers[m.marker];
       sum.sample_rms_m[i] += e.squaredNorm();
-      white[i] += e.dot(Covariance(p, m.W_p).inverse() * e);
+      white[i] = std::max(white[i], e.dot(Covariance(p, m.W_p).inverse() * e));
       ++count[i];
       total += e.squaredNorm();
       sum.max_residual_m = std::max(sum.max_residual_m, e.norm());
@@ -234,10 +263,9 @@ RobotWorldHandEyeSummary SolveRobotWorldHandEye(const RobotWorldHandEyeProblem& 
   for (size_t i = 0; i < p.samples.size(); ++i) {
     if (!count[i]) continue;
     sum.sample_rms_m[i] = std::sqrt(sum.sample_rms_m[i] / count[i]);
-    // The whitened residual per coordinate is 1 sigma for a sample that fits.
-    if (std::sqrt(white[i] / (3.0 * count[i])) > o.outlier_sigmas) {
-      sum.outlier_samples.push_back(static_cast<int>(i));
-    }
+    // A sample is an outlier when one of its markers is further than outlier_sigmas from its
+    // prediction in its own noise metric (a bumped or mislabelled marker).
+    if (std::sqrt(white[i]) > o.outlier_sigmas) sum.outlier_samples.push_back(static_cast<int>(i));
   }
   sum.rms_residual_m = n ? std::sqrt(total / n) : 0.0;
 

@@ -13,89 +13,13 @@
 
 #include "mocomp/core/check.h"
 #include "mocomp/io/csv_writer.h"
+#include "csv_reader.h"
 #include "yaml_reader.h"
 
 namespace mocomp::io {
 namespace {
 
 int64_t ToNs(double t_s) { return static_cast<int64_t>(std::llround(t_s * 1e9)); }
-
-std::string ReadWholeFile(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  MOCOMP_THROW_UNLESS(f.is_open(), path << ": cannot open (missing?)");
-  f.seekg(0, std::ios::end);
-  std::string text(static_cast<size_t>(f.tellg()), '\0');
-  f.seekg(0, std::ios::beg);
-  f.read(text.data(), static_cast<std::streamsize>(text.size()));
-  MOCOMP_THROW_UNLESS(f.good(), path << ": reading failed");
-  return text;
-}
-
-// Reads a CSV file with the given header line; calls row(fields, line) for every data row.
-// The whole file is read at once and split in place: an hour of 500 Hz IMU data is 1.8 M rows.
-template <typename RowFn>
-void ReadCsv(const std::string& path, const std::vector<std::string>& header, RowFn row) {
-  const std::string text = ReadWholeFile(path);
-  MOCOMP_THROW_UNLESS(!text.empty(), path << ": empty file (a header line is needed)");
-  std::vector<std::string_view> fields;
-  size_t pos = 0;
-  int n = 0;
-  while (pos < text.size()) {
-    size_t end = text.find('\n', pos);
-    if (end == std::string::npos) end = text.size();
-    std::string_view line(text.data() + pos, end - pos);
-    pos = end + 1;
-    ++n;
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    if (line.empty() && n > 1) continue;
-    fields.clear();
-    size_t start = 0;
-    while (true) {
-      const size_t comma = line.find(',', start);
-      fields.push_back(line.substr(start, comma == std::string_view::npos ? std::string_view::npos
-                                                                         : comma - start));
-      if (comma == std::string_view::npos) break;
-      start = comma + 1;
-    }
-    if (n == 1) {
-      bool same = fields.size() == header.size();
-      for (size_t k = 0; same && k < header.size(); ++k) {
-        std::string_view h = fields[k];
-        while (!h.empty() && (h.front() == ' ' || h.front() == '#')) h.remove_prefix(1);
-        same = h == header[k];
-      }
-      MOCOMP_THROW_UNLESS(same, path << ":1: header must be " << [&] {
-        std::string s;
-        for (const auto& h : header) s += (s.empty() ? "" : ",") + h;
-        return s;
-      }());
-      continue;
-    }
-    MOCOMP_THROW_UNLESS(fields.size() == header.size(), path << ":" << n << ": " << header.size()
-                                                             << " columns expected, "
-                                                             << fields.size() << " found");
-    row(fields, n);
-  }
-}
-
-double ParseNumber(std::string_view s, const std::string& path, int line, const char* column) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
-  double v = 0.0;
-  const auto [end, ec] = fast_float::from_chars(s.data(), s.data() + s.size(), v);
-  // "nan" parses and is passed on; anything else must be a whole number field.
-  MOCOMP_THROW_UNLESS(!s.empty() && ec == std::errc() && end == s.data() + s.size(),
-                      path << ":" << line << ": " << column << ": '" << s << "' is not a number");
-  return v;
-}
-
-int64_t ParseNs(std::string_view s, const std::string& path, int line) {
-  int64_t v = 0;
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  MOCOMP_THROW_UNLESS(!s.empty() && ec == std::errc() && end == s.data() + s.size(),
-                      path << ":" << line << ": t_ns: '" << s << "' is not an integer of nanoseconds");
-  return v;
-}
 
 void EmitVector(YAML::Emitter& e, const Eigen::Vector3d& v) {
   e << YAML::Flow << std::vector<double>{v.x(), v.y(), v.z()};
@@ -173,8 +97,8 @@ TrackingSession ReadSession(const std::string& dir, bool read_truth) {
             ImuSample x;
             x.t_s = 1e-9 * static_cast<double>(ParseNs(f[0], imu_path, line));
             const char* names[] = {"wx", "wy", "wz", "ax", "ay", "az"};
-            for (int k = 0; k < 3; ++k) x.U_w[k] = ParseNumber(f[1 + k], imu_path, line, names[k]);
-            for (int k = 0; k < 3; ++k) x.U_a[k] = ParseNumber(f[4 + k], imu_path, line, names[3 + k]);
+            for (int k = 0; k < 3; ++k) x.U_w[k] = ParseCsvNumber(f[1 + k], imu_path, line, names[k]);
+            for (int k = 0; k < 3; ++k) x.U_a[k] = ParseCsvNumber(f[4 + k], imu_path, line, names[3 + k]);
             s.imu.push_back(x);
           });
   const std::string ots_path = dir + "/ots.csv";
@@ -191,13 +115,13 @@ TrackingSession ReadSession(const std::string& dir, bool read_truth) {
               open = true;
             }
             MarkerObservation m;
-            const double idx = ParseNumber(f[2], ots_path, line, "marker");
+            const double idx = ParseCsvNumber(f[2], ots_path, line, "marker");
             MOCOMP_THROW_UNLESS(idx >= 0 && idx == std::floor(idx),
                                 ots_path << ":" << line << ": marker must be an index >= 0");
             m.marker = static_cast<int>(idx);
-            m.W_p << ParseNumber(f[3], ots_path, line, "x"), ParseNumber(f[4], ots_path, line, "y"),
-                ParseNumber(f[5], ots_path, line, "z");
-            m.quality = ParseNumber(f[6], ots_path, line, "quality");
+            m.W_p << ParseCsvNumber(f[3], ots_path, line, "x"), ParseCsvNumber(f[4], ots_path, line, "y"),
+                ParseCsvNumber(f[5], ots_path, line, "z");
+            m.quality = ParseCsvNumber(f[6], ots_path, line, "quality");
             MOCOMP_THROW_UNLESS(s.ots.back().Add(m), ots_path << ":" << line << ": more than "
                                                              << OtsFrame::kMaxMarkers
                                                              << " markers in one frame");

@@ -32,7 +32,10 @@ CalibrationData SimulateCalibration(const CalibrationScenario& sc) {
       if (moves) s.q[j] = std::clamp(s.q[j] + sc.joint_spread_rad * u(rng), lo[j], hi[j]);
     }
     ots.Observe(sc.robot.robot_markers, d.W_T_B * chain.ForwardKinematics(s.q) * d.H_T_M, &seen);
-    if (i >= sc.num_samples - sc.bumped_samples && !seen.empty()) {
+    // The bumped samples are spread over the session (3, 3 + n/k, ...).
+    const bool bumped = sc.bumped_samples > 0 && i % (sc.num_samples / sc.bumped_samples) == 3 &&
+                        static_cast<int>(d.bumped.size()) < sc.bumped_samples;
+    if (bumped && !seen.empty()) {
       seen[0].W_p += sc.bump_m * Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
       d.bumped.push_back(i);
     }

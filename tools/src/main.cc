@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "calibrate_command.h"
 #include "simulate_command.h"
 #include "tracking_commands.h"
 
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
   mocomp::tools::AddSimulateCommand(app);
   mocomp::tools::AddConfigCommand(app);
   mocomp::tools::AddEstimateCommand(app);
+  mocomp::tools::AddCalibrateCommand(app);
   mocomp::tools::AddEvaluateCommand(app);
   try {
     app.parse(argc, argv);

@@ -9,6 +9,7 @@
 #include "mocomp/io/scenario_config.h"
 #include "mocomp/io/yaml_config.h"
 #include "task_space_report.h"
+#include "calibrate_command.h"
 #include "motion_compensation_report.h"
 #include "tracking_report.h"
 
@@ -35,7 +36,7 @@ void AddSimulateCommand(CLI::App& app) {
   auto args = std::make_shared<SimulateArgs>();
   CLI::App* cmd = app.add_subcommand("simulate", "Run a simulated experiment");
   cmd->add_option("--experiment", args->experiment, "Experiment to run")
-      ->check(CLI::IsMember({"motion-comp", "task-space", "tracking"}))
+      ->check(CLI::IsMember({"motion-comp", "task-space", "tracking", "calibration"}))
       ->capture_default_str();
   cmd->add_option("--config", args->config, "YAML configuration over the defaults")
       ->check(CLI::ExistingFile);
@@ -69,6 +70,13 @@ void AddSimulateCommand(CLI::App& app) {
       return;
     }
     MOCOMP_THROW_UNLESS(args->scenario.empty(), "--scenario is for --experiment motion-comp");
+    if (args->experiment == "calibration") {
+      sim::CalibrationScenario scenario;
+      if (!args->config.empty()) scenario.robot = TaskSpaceOptions(args->config).scenario;
+      if (seed_option->count()) scenario.seed = args->seed;
+      RunCalibrationCommand(scenario, args->out, std::cout);
+      return;
+    }
     if (args->experiment == "tracking") {
       MOCOMP_THROW_UNLESS(args->config.empty(),
                           "--config is not read by the tracking experiment yet");

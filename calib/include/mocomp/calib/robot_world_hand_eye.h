@@ -29,8 +29,9 @@ struct RobotWorldHandEyeProblem {
 struct RobotWorldHandEyeOptions {
   // Huber loss scale on the whitened residual (in sigmas): markers further out count linearly.
   double huber_sigmas = 3.0;
-  // A sample whose RMS whitened residual exceeds this many sigmas is flagged as an outlier.
-  double outlier_sigmas = 4.0;
+  // A sample with a marker further than this from its prediction (Mahalanobis distance in the
+  // marker's noise) is flagged as an outlier; 5 is passed by chance once in 10^5 markers.
+  double outlier_sigmas = 5.0;
   // Start from OpenCV's closed-form calibrateRobotWorldHandEye (SHAH); our own fallback
   // (H_T_M = identity, W_T_B from the first sample) when that fails or is not wanted.
   bool opencv_start = true;
@@ -67,6 +68,15 @@ struct RobotWorldHandEyeSummary {
 // samples, a body with fewer than 3 markers, a joint vector of the wrong size, NaN joints).
 RobotWorldHandEyeSummary SolveRobotWorldHandEye(const RobotWorldHandEyeProblem& problem,
                                                 const RobotWorldHandEyeOptions& options = {});
+
+// OpenCV's closed-form calibrateRobotWorldHandEye (method "shah" or "li") on the marker-body
+// poses fitted to each sample. False when OpenCV fails or gives non-finite poses.
+bool ClosedFormRobotWorldHandEye(const RobotWorldHandEyeProblem& problem, const std::string& method,
+                                 Pose* W_T_B, Pose* H_T_M);
+
+// The same problem with only the samples in [begin, end).
+RobotWorldHandEyeProblem SubsetOfSamples(const RobotWorldHandEyeProblem& problem, size_t begin,
+                                         size_t end);
 
 // The marker prediction error (m, RMS over the markers) of a registration on samples, e.g.
 // held out ones.

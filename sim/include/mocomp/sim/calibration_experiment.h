@@ -16,7 +16,7 @@ struct CalibrationScenario {
   int num_samples = 40;
   double joint_spread_rad = 0.5;   // uniform +- around q_start on every joint
   std::vector<int> moving_joints;  // empty: all; e.g. {0} for rotations about one axis only
-  int bumped_samples = 2;          // one marker moved by bump_m in these (the last ones)
+  int bumped_samples = 2;          // one marker moved by bump_m in these (spread over the session)
   double bump_m = 2e-3;
   uint64_t seed = 1;
 };

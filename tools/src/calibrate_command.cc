@@ -1,0 +1,137 @@
+#include "calibrate_command.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+
+#include "mocomp/calib/robot_world_hand_eye.h"
+#include "mocomp/core/check.h"
+#include "mocomp/core/se3.h"
+#include "mocomp/io/calibration_io.h"
+
+namespace mocomp::tools {
+namespace {
+
+constexpr double kDeg = 180.0 / M_PI;
+
+// Calibrates on the first (1 - holdout) of the samples and prints ours and, optionally,
+// OpenCV's closed forms with their errors on the held-out rest.
+calib::RobotWorldHandEyeSummary Calibrate(const calib::RobotWorldHandEyeProblem& all,
+                                          double holdout, bool compare_opencv, std::ostream& out) {
+  const size_t n = all.samples.size();
+  const size_t n_fit = holdout > 0.0 ? static_cast<size_t>(std::lround(n * (1.0 - holdout))) : n;
+  MOCOMP_THROW_UNLESS(n_fit >= 3 && (holdout == 0.0 || n_fit < n),
+                      "--holdout " << holdout << " leaves " << n_fit << " of " << n
+                                   << " samples to calibrate and " << n - n_fit << " to test");
+  const calib::RobotWorldHandEyeProblem fit = calib::SubsetOfSamples(all, 0, n_fit);
+  const calib::RobotWorldHandEyeProblem test = calib::SubsetOfSamples(all, n_fit, n);
+  const calib::RobotWorldHandEyeSummary s = calib::SolveRobotWorldHandEye(fit);
+  out << std::fixed << std::setprecision(4);
+  out << "mocomp calibrate: " << n_fit << " samples" << (holdout > 0 ? ", " : "")
+      << (holdout > 0 ? std::to_string(n - n_fit) + " held out" : "") << "; start " << s.start
+      << ", " << (s.converged ? "converged" : "NOT converged") << " in " << s.iterations
+      << " iterations\n";
+  out << "  W_T_B translation [" << s.W_T_B.translation().transpose() << "] m, sigma "
+      << 1e3 * s.sigma_W_T_B.head<3>().transpose() << " mm, " << kDeg * s.sigma_W_T_B.tail<3>().transpose()
+      << " deg\n  H_T_M translation [" << s.H_T_M.translation().transpose() << "] m, sigma "
+      << 1e3 * s.sigma_H_T_M.head<3>().transpose() << " mm, " << kDeg * s.sigma_H_T_M.tail<3>().transpose()
+      << " deg\n  residual RMS " << 1e3 * s.rms_residual_m << " mm, max " << 1e3 * s.max_residual_m
+      << " mm; outlier samples:";
+  for (int i : s.outlier_samples) out << " " << i;
+  out << (s.outlier_samples.empty() ? " none" : "") << "\n";
+  for (const auto& w : s.warnings) out << "  warning: " << w << "\n";
+  const calib::RobotWorldHandEyeProblem& score = test.samples.empty() ? fit : test;
+  const char* on = test.samples.empty() ? "calibration samples" : "held-out samples";
+  out << "\n  marker prediction RMS on the " << on << " (mm):\n    mocomp (Ceres)  "
+      << 1e3 * calib::MarkerPredictionRms(score, s.W_T_B, s.H_T_M) << "\n";
+  if (compare_opencv) {
+    for (const char* method : {"shah", "li"}) {
+      Pose W_T_B, H_T_M;
+      out << "    opencv " << std::setw(8) << std::left << method << std::right;
+      if (calib::ClosedFormRobotWorldHandEye(fit, method, &W_T_B, &H_T_M)) {
+        out << " " << 1e3 * calib::MarkerPredictionRms(score, W_T_B, H_T_M) << "\n";
+      } else {
+        out << " failed\n";
+      }
+    }
+  }
+  return s;
+}
+
+}  // namespace
+
+void AddCalibrateCommand(CLI::App& app) {
+  struct Args {
+    std::string session, out;
+    double holdout = 0.0;
+    bool compare_opencv = false;
+  };
+  auto a = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand("calibrate", "Robot-world/hand-eye calibration (W_T_B, H_T_M)");
+  cmd->add_option("--session", a->session, "Calibration session (config.yaml, samples.csv, ots.csv)")
+      ->required();
+  cmd->add_option("--out", a->out, "Result YAML")->required();
+  cmd->add_option("--holdout", a->holdout, "Fraction of the samples (the last ones) held out")
+      ->check(CLI::Range(0.0, 0.9));
+  cmd->add_flag("--compare-opencv", a->compare_opencv, "Print OpenCV's SHAH and LI beside ours");
+  cmd->callback([a]() {
+    const calib::RobotWorldHandEyeProblem p = io::ReadCalibrationSession(a->session);
+    const calib::RobotWorldHandEyeSummary s = Calibrate(p, a->holdout, a->compare_opencv, std::cout);
+    const std::filesystem::path out(a->out);
+    if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
+    io::WriteCalibrationResult(a->out, s);
+    std::cout << "wrote " << a->out << "\n";
+  });
+}
+
+void RunCalibrationCommand(const sim::CalibrationScenario& sc, const std::string& out_dir,
+                           std::ostream& out) {
+  const sim::CalibrationData d = sim::SimulateCalibration(sc);
+  calib::RobotWorldHandEyeProblem p;
+  p.chain = sc.robot.nominal_arm.dh;
+  p.robot_markers = sc.robot.robot_markers;
+  p.samples = d.samples;
+  p.noise_lateral_m = sc.robot.ots.noise_lateral_m;
+  p.noise_along_m = sc.robot.ots.noise_along_m;
+  p.W_cameras = sc.robot.ots.W_cameras;
+  p.quality_min = sc.robot.ots.quality_min;
+  io::WriteCalibrationSession(out_dir + "/session", p);
+  calib::RobotWorldHandEyeSummary truth;
+  truth.W_T_B = d.W_T_B;
+  truth.H_T_M = d.H_T_M;
+  truth.start = "truth";
+  io::WriteCalibrationResult(out_dir + "/truth.yaml", truth);
+  out << "mocomp calibration experiment: " << sc.num_samples << " samples, bumped samples:";
+  for (int i : d.bumped) out << " " << i;
+  out << "\nwrote " << out_dir << "/session and " << out_dir << "/truth.yaml\n\n";
+  const calib::RobotWorldHandEyeSummary s = Calibrate(p, 0.2, true, out);
+  // The held-out markers at their true positions: what a registration can predict.
+  sim::CalibrationScenario exact = sc;
+  exact.robot.ots.noise_lateral_m = exact.robot.ots.noise_along_m = 0.0;
+  exact.bumped_samples = 0;
+  calib::RobotWorldHandEyeProblem truth_p = p;
+  truth_p.samples = sim::SimulateCalibration(exact).samples;
+  const size_t n_fit = static_cast<size_t>(std::lround(p.samples.size() * 0.8));
+  const calib::RobotWorldHandEyeProblem held = calib::SubsetOfSamples(truth_p, n_fit, p.samples.size());
+  const calib::RobotWorldHandEyeProblem fit = calib::SubsetOfSamples(p, 0, n_fit);
+  out << std::setprecision(4) << "\n  held-out markers against their true positions (mm):\n"
+      << "    mocomp (Ceres)  " << 1e3 * calib::MarkerPredictionRms(held, s.W_T_B, s.H_T_M) << "\n";
+  for (const char* method : {"shah", "li"}) {
+    Pose W_T_B, H_T_M;
+    if (calib::ClosedFormRobotWorldHandEye(fit, method, &W_T_B, &H_T_M)) {
+      out << "    opencv " << std::setw(8) << std::left << method << std::right << " "
+          << 1e3 * calib::MarkerPredictionRms(held, W_T_B, H_T_M) << "\n";
+    }
+  }
+  const PoseDistance eB = Distance(s.W_T_B, d.W_T_B), eM = Distance(s.H_T_M, d.H_T_M);
+  out << std::setprecision(4) << "\n  error against the truth: W_T_B " << 1e3 * eB.translation_m
+      << " mm, " << kDeg * eB.rotation_rad << " deg; H_T_M " << 1e3 * eM.translation_m << " mm, "
+      << kDeg * eM.rotation_rad << " deg\n";
+  io::WriteCalibrationResult(out_dir + "/calibration.yaml", s);
+  out << "wrote " << out_dir << "/calibration.yaml\n";
+}
+
+}  // namespace mocomp::tools
