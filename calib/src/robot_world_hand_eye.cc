@@ -15,7 +15,7 @@
 namespace mocomp::calib {
 namespace {
 
-Eigen::Matrix3d Covariance(const RobotWorldHandEyeProblem& p, const Eigen::Vector3d& W_x) {
+Eigen::Matrix3d Covariance(const CalibrationSession& p, const Eigen::Vector3d& W_x) {
   const double sl2 = p.noise_lateral_m * p.noise_lateral_m, sa2 = p.noise_along_m * p.noise_along_m;
   if (p.W_cameras.empty()) return sa2 * Eigen::Matrix3d::Identity();
   Eigen::Vector3d c = Eigen::Vector3d::Zero();
@@ -25,7 +25,7 @@ Eigen::Matrix3d Covariance(const RobotWorldHandEyeProblem& p, const Eigen::Vecto
   return sl2 * Eigen::Matrix3d::Identity() + (sa2 - sl2) * u * u.transpose();
 }
 
-bool Usable(const RobotWorldHandEyeProblem& p, const MarkerObservation& m) {
+bool Usable(const CalibrationSession& p, const MarkerObservation& m) {
   return m.marker >= 0 && m.marker < static_cast<int>(p.robot_markers.markers.size()) &&
          m.W_p.allFinite() && m.quality >= p.quality_min;
 }
@@ -87,7 +87,7 @@ bool RobotWorldHandEyeOptions::IsValid(std::string* why) const {
   return ok;
 }
 
-bool ClosedFormRobotWorldHandEye(const RobotWorldHandEyeProblem& p, const std::string& method,
+bool ClosedFormRobotWorldHandEye(const CalibrationSession& p, const std::string& method,
                                  Pose* W_T_B, Pose* H_T_M) {
   MOCOMP_THROW_UNLESS(method == "shah" || method == "li",
                       "closed form: method shah or li expected, not '" << method << "'");
@@ -107,16 +107,16 @@ bool ClosedFormRobotWorldHandEye(const RobotWorldHandEyeProblem& p, const std::s
                           W_T_B, H_T_M);
 }
 
-RobotWorldHandEyeProblem SubsetOfSamples(const RobotWorldHandEyeProblem& p, size_t begin,
+CalibrationSession SubsetOfSamples(const CalibrationSession& p, size_t begin,
                                          size_t end) {
-  RobotWorldHandEyeProblem q = p;
+  CalibrationSession q = p;
   end = std::min(end, p.samples.size());
   begin = std::min(begin, end);
   q.samples.assign(p.samples.begin() + static_cast<long>(begin), p.samples.begin() + static_cast<long>(end));
   return q;
 }
 
-double MarkerPredictionRms(const RobotWorldHandEyeProblem& p, const Pose& W_T_B, const Pose& H_T_M) {
+double MarkerPredictionRms(const CalibrationSession& p, const Pose& W_T_B, const Pose& H_T_M) {
   const SerialChain chain(p.chain);
   double sum = 0.0;
   int n = 0;
@@ -131,7 +131,7 @@ double MarkerPredictionRms(const RobotWorldHandEyeProblem& p, const Pose& W_T_B,
   return n ? std::sqrt(sum / n) : std::nan("");
 }
 
-RobotWorldHandEyeSummary SolveRobotWorldHandEye(const RobotWorldHandEyeProblem& p,
+RobotWorldHandEyeSummary SolveRobotWorldHandEye(const CalibrationSession& p,
                                                 const RobotWorldHandEyeOptions& o) {
   ThrowUnlessValid(o, "RobotWorldHandEyeOptions");
   MOCOMP_THROW_UNLESS(!p.samples.empty(), "calibration: no samples");

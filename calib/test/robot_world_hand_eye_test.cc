@@ -10,25 +10,13 @@
 namespace mocomp::calib {
 namespace {
 
-RobotWorldHandEyeProblem ProblemFrom(const sim::CalibrationScenario& sc,
-                                     const sim::CalibrationData& d) {
-  RobotWorldHandEyeProblem p;
-  p.chain = sc.robot.nominal_arm.dh;
-  p.robot_markers = sc.robot.robot_markers;
-  p.samples = d.samples;
-  p.noise_lateral_m = sc.robot.ots.noise_lateral_m;
-  p.noise_along_m = sc.robot.ots.noise_along_m;
-  p.W_cameras = sc.robot.ots.W_cameras;
-  return p;
-}
-
 TEST(RobotWorldHandEye, RecoversKnownParametersWithoutNoise) {
   sim::CalibrationScenario sc;
   sc.robot.ots.noise_lateral_m = sc.robot.ots.noise_along_m = 0.0;
   sc.robot.ots.quality_low = 1.0;
   sc.bumped_samples = 0;
   const sim::CalibrationData d = sim::SimulateCalibration(sc);
-  RobotWorldHandEyeProblem p = ProblemFrom(sc, d);
+  CalibrationSession p = d.session;
   p.noise_lateral_m = 1e-4;  // the weights; the data are exact
   p.noise_along_m = 3e-4;
   const RobotWorldHandEyeSummary s = SolveRobotWorldHandEye(p);
@@ -48,11 +36,10 @@ TEST(RobotWorldHandEye, NoisySessionPredictsHeldOutMarkersAndFlagsBumpedSamples)
   sc.bumped_samples = 0;
   sim::CalibrationData d = sim::SimulateCalibration(sc);
   // Bump one marker of two calibration samples by 2 mm.
-  d.samples[5].markers[0].W_p.x() += 2e-3;
-  d.samples[17].markers[1].W_p.y() -= 2e-3;
-  RobotWorldHandEyeProblem calib = ProblemFrom(sc, d), held = calib;
-  calib.samples.assign(d.samples.begin(), d.samples.begin() + 40);
-  held.samples.assign(d.samples.begin() + 40, d.samples.end());
+  d.session.samples[5].markers[0].W_p.x() += 2e-3;
+  d.session.samples[17].markers[1].W_p.y() -= 2e-3;
+  const CalibrationSession calib = SubsetOfSamples(d.session, 0, 40);
+  const CalibrationSession held = SubsetOfSamples(d.session, 40, 50);
   const RobotWorldHandEyeSummary s = SolveRobotWorldHandEye(calib);
   ASSERT_TRUE(s.converged) << s.message;
   EXPECT_EQ(s.start, "opencv-shah");
@@ -60,8 +47,7 @@ TEST(RobotWorldHandEye, NoisySessionPredictsHeldOutMarkersAndFlagsBumpedSamples)
   // (0.1 / 0.1 / 0.3 mm per axis), which no registration can predict.
   sim::CalibrationScenario exact = sc;
   exact.robot.ots.noise_lateral_m = exact.robot.ots.noise_along_m = 0.0;
-  RobotWorldHandEyeProblem truth = ProblemFrom(exact, sim::SimulateCalibration(exact));
-  truth.samples.erase(truth.samples.begin(), truth.samples.begin() + 40);
+  const CalibrationSession truth = SubsetOfSamples(sim::SimulateCalibration(exact).session, 40, 50);
   const double held_rms = MarkerPredictionRms(truth, s.W_T_B, s.H_T_M);
   EXPECT_LT(held_rms, 0.1e-3);
   EXPECT_GT(MarkerPredictionRms(held, s.W_T_B, s.H_T_M), 0.25e-3) << "the noise is there";
@@ -77,7 +63,7 @@ TEST(RobotWorldHandEye, RotationsAboutOneAxisOnlyAreFlagged) {
   sc.moving_joints = {0};  // only the base joint turns: every rotation is about base z
   sc.bumped_samples = 0;
   const sim::CalibrationData d = sim::SimulateCalibration(sc);
-  const RobotWorldHandEyeSummary s = SolveRobotWorldHandEye(ProblemFrom(sc, d));
+  const RobotWorldHandEyeSummary s = SolveRobotWorldHandEye(d.session);
   ASSERT_FALSE(s.warnings.empty());
   bool named = false;
   // Rz(a) Tz(d) about the base axis moves from W_T_B into H_T_M unseen: rotation and
@@ -93,11 +79,11 @@ TEST(RobotWorldHandEye, BadInputIsAClearError) {
   sim::CalibrationScenario sc;
   sc.num_samples = 5;
   const sim::CalibrationData d = sim::SimulateCalibration(sc);
-  RobotWorldHandEyeProblem p = ProblemFrom(sc, d);
-  RobotWorldHandEyeProblem empty = p;
+  CalibrationSession p = d.session;
+  CalibrationSession empty = p;
   empty.samples.clear();
   EXPECT_THROW(SolveRobotWorldHandEye(empty), std::invalid_argument);
-  RobotWorldHandEyeProblem two = p;
+  CalibrationSession two = p;
   two.robot_markers.markers.resize(2);
   try {
     SolveRobotWorldHandEye(two);
@@ -105,7 +91,7 @@ TEST(RobotWorldHandEye, BadInputIsAClearError) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("3 or more markers"), std::string::npos);
   }
-  RobotWorldHandEyeProblem nan = p;
+  CalibrationSession nan = p;
   nan.samples[2].q[3] = std::nan("");
   try {
     SolveRobotWorldHandEye(nan);
@@ -113,7 +99,7 @@ TEST(RobotWorldHandEye, BadInputIsAClearError) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("sample 2 has non-finite joints"), std::string::npos);
   }
-  RobotWorldHandEyeProblem short_q = p;
+  CalibrationSession short_q = p;
   short_q.samples[1].q.resize(6);
   EXPECT_THROW(SolveRobotWorldHandEye(short_q), std::invalid_argument);
 }

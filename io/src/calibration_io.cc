@@ -31,13 +31,13 @@ void EmitPose(YAML::Emitter& e, const Pose& T) {
 
 }  // namespace
 
-calib::RobotWorldHandEyeProblem ReadCalibrationSession(const std::string& dir) {
+CalibrationSession ReadCalibrationSession(const std::string& dir) {
   MOCOMP_THROW_UNLESS(std::filesystem::is_directory(dir), dir << ": not a calibration session folder");
   const std::string cfg_path = dir + "/config.yaml";
   const YAML::Node root = LoadFile(cfg_path);
   const Reader r(cfg_path);
   r.OnlyKeys(root, "config.yaml", {"robot", "bodies", "ots", "W_T_B", "H_T_M", "source"});
-  calib::RobotWorldHandEyeProblem p;
+  CalibrationSession p;
   sim::ArmModel arm = sim::ArmModel::MiroLike();
   if (const YAML::Node robot = root["robot"]) {
     const std::string v = robot.as<std::string>();
@@ -95,7 +95,7 @@ calib::RobotWorldHandEyeProblem ReadCalibrationSession(const std::string& dir) {
   return p;
 }
 
-void WriteCalibrationSession(const std::string& dir, const calib::RobotWorldHandEyeProblem& p) {
+void WriteCalibrationSession(const std::string& dir, const CalibrationSession& p) {
   std::filesystem::create_directories(dir);
   YAML::Emitter e;
   e.SetDoublePrecision(12);

@@ -18,6 +18,12 @@ CalibrationData SimulateCalibration(const CalibrationScenario& sc) {
   const SerialChain chain = sc.robot.nominal_arm.Chain();
   OtsModel ots(sc.robot.ots, rng());
   CalibrationData d;
+  d.session.chain = sc.robot.nominal_arm.dh;
+  d.session.robot_markers = sc.robot.robot_markers;
+  d.session.noise_lateral_m = sc.robot.ots.noise_lateral_m;
+  d.session.noise_along_m = sc.robot.ots.noise_along_m;
+  d.session.W_cameras = sc.robot.ots.W_cameras;
+  d.session.quality_min = sc.robot.ots.quality_min;
   d.W_T_B = sc.robot.W_T_B;
   d.H_T_M = sc.robot.H_T_M;
   const JointVector lo = chain.q_min(), hi = chain.q_max();
@@ -40,7 +46,7 @@ CalibrationData SimulateCalibration(const CalibrationScenario& sc) {
       d.bumped.push_back(i);
     }
     s.markers = seen;
-    d.samples.push_back(s);
+    d.session.samples.push_back(s);
   }
   return d;
 }

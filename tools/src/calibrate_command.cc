@@ -19,15 +19,15 @@ constexpr double kDeg = 180.0 / M_PI;
 
 // Calibrates on the first (1 - holdout) of the samples and prints ours and, optionally,
 // OpenCV's closed forms with their errors on the held-out rest.
-calib::RobotWorldHandEyeSummary Calibrate(const calib::RobotWorldHandEyeProblem& all,
+calib::RobotWorldHandEyeSummary Calibrate(const CalibrationSession& all,
                                           double holdout, bool compare_opencv, std::ostream& out) {
   const size_t n = all.samples.size();
   const size_t n_fit = holdout > 0.0 ? static_cast<size_t>(std::lround(n * (1.0 - holdout))) : n;
   MOCOMP_THROW_UNLESS(n_fit >= 3 && (holdout == 0.0 || n_fit < n),
                       "--holdout " << holdout << " leaves " << n_fit << " of " << n
                                    << " samples to calibrate and " << n - n_fit << " to test");
-  const calib::RobotWorldHandEyeProblem fit = calib::SubsetOfSamples(all, 0, n_fit);
-  const calib::RobotWorldHandEyeProblem test = calib::SubsetOfSamples(all, n_fit, n);
+  const CalibrationSession fit = calib::SubsetOfSamples(all, 0, n_fit);
+  const CalibrationSession test = calib::SubsetOfSamples(all, n_fit, n);
   const calib::RobotWorldHandEyeSummary s = calib::SolveRobotWorldHandEye(fit);
   out << std::fixed << std::setprecision(4);
   out << "mocomp calibrate: " << n_fit << " samples" << (holdout > 0 ? ", " : "")
@@ -43,7 +43,7 @@ calib::RobotWorldHandEyeSummary Calibrate(const calib::RobotWorldHandEyeProblem&
   for (int i : s.outlier_samples) out << " " << i;
   out << (s.outlier_samples.empty() ? " none" : "") << "\n";
   for (const auto& w : s.warnings) out << "  warning: " << w << "\n";
-  const calib::RobotWorldHandEyeProblem& score = test.samples.empty() ? fit : test;
+  const CalibrationSession& score = test.samples.empty() ? fit : test;
   const char* on = test.samples.empty() ? "calibration samples" : "held-out samples";
   out << "\n  marker prediction RMS on the " << on << " (mm):\n    mocomp (Ceres)  "
       << 1e3 * calib::MarkerPredictionRms(score, s.W_T_B, s.H_T_M) << "\n";
@@ -78,7 +78,7 @@ void AddCalibrateCommand(CLI::App& app) {
       ->check(CLI::Range(0.0, 0.9));
   cmd->add_flag("--compare-opencv", a->compare_opencv, "Print OpenCV's SHAH and LI beside ours");
   cmd->callback([a]() {
-    const calib::RobotWorldHandEyeProblem p = io::ReadCalibrationSession(a->session);
+    const CalibrationSession p = io::ReadCalibrationSession(a->session);
     const calib::RobotWorldHandEyeSummary s = Calibrate(p, a->holdout, a->compare_opencv, std::cout);
     const std::filesystem::path out(a->out);
     if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
@@ -90,14 +90,7 @@ void AddCalibrateCommand(CLI::App& app) {
 void RunCalibrationCommand(const sim::CalibrationScenario& sc, const std::string& out_dir,
                            std::ostream& out) {
   const sim::CalibrationData d = sim::SimulateCalibration(sc);
-  calib::RobotWorldHandEyeProblem p;
-  p.chain = sc.robot.nominal_arm.dh;
-  p.robot_markers = sc.robot.robot_markers;
-  p.samples = d.samples;
-  p.noise_lateral_m = sc.robot.ots.noise_lateral_m;
-  p.noise_along_m = sc.robot.ots.noise_along_m;
-  p.W_cameras = sc.robot.ots.W_cameras;
-  p.quality_min = sc.robot.ots.quality_min;
+  const CalibrationSession& p = d.session;
   io::WriteCalibrationSession(out_dir + "/session", p);
   calib::RobotWorldHandEyeSummary truth;
   truth.W_T_B = d.W_T_B;
@@ -112,11 +105,10 @@ void RunCalibrationCommand(const sim::CalibrationScenario& sc, const std::string
   sim::CalibrationScenario exact = sc;
   exact.robot.ots.noise_lateral_m = exact.robot.ots.noise_along_m = 0.0;
   exact.bumped_samples = 0;
-  calib::RobotWorldHandEyeProblem truth_p = p;
-  truth_p.samples = sim::SimulateCalibration(exact).samples;
+  const CalibrationSession truth_p = sim::SimulateCalibration(exact).session;
   const size_t n_fit = static_cast<size_t>(std::lround(p.samples.size() * 0.8));
-  const calib::RobotWorldHandEyeProblem held = calib::SubsetOfSamples(truth_p, n_fit, p.samples.size());
-  const calib::RobotWorldHandEyeProblem fit = calib::SubsetOfSamples(p, 0, n_fit);
+  const CalibrationSession held = calib::SubsetOfSamples(truth_p, n_fit, p.samples.size());
+  const CalibrationSession fit = calib::SubsetOfSamples(p, 0, n_fit);
   out << std::setprecision(4) << "\n  held-out markers against their true positions (mm):\n"
       << "    mocomp (Ceres)  " << 1e3 * calib::MarkerPredictionRms(held, s.W_T_B, s.H_T_M) << "\n";
   for (const char* method : {"shah", "li"}) {

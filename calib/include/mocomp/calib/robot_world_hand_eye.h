@@ -13,19 +13,8 @@
 
 namespace mocomp::calib {
 
-// Robot-world/hand-eye registration, W_T_M = W_T_B * Bk_T_H(q) * H_T_M, from marker points.
-struct RobotWorldHandEyeProblem {
-  std::vector<DhJoint> chain;   // the arm's kinematics (Bk = B)
-  MarkerBody robot_markers;     // geometry of M
-  std::vector<CalibrationSample> samples;
-  // The tracker's per-marker noise (1 sigma, m): larger along the line of sight from the mean
-  // of the camera centres when they are known, else noise_along in every direction.
-  double noise_lateral_m = 1e-4;
-  double noise_along_m = 3e-4;
-  std::vector<Eigen::Vector3d> W_cameras;
-  double quality_min = 0.5;
-};
-
+// Robot-world/hand-eye registration, W_T_M = W_T_B * Bk_T_H(q) * H_T_M, from the marker
+// points of a calibration session.
 struct RobotWorldHandEyeOptions {
   // Huber loss scale on the whitened residual (in sigmas): markers further out count linearly.
   double huber_sigmas = 3.0;
@@ -66,21 +55,21 @@ struct RobotWorldHandEyeSummary {
 // Solves one Ceres problem for W_T_B and H_T_M on the marker points of all samples, weighted by
 // the tracker's noise, with a robust loss. Throws std::invalid_argument for bad input (no
 // samples, a body with fewer than 3 markers, a joint vector of the wrong size, NaN joints).
-RobotWorldHandEyeSummary SolveRobotWorldHandEye(const RobotWorldHandEyeProblem& problem,
+RobotWorldHandEyeSummary SolveRobotWorldHandEye(const CalibrationSession& problem,
                                                 const RobotWorldHandEyeOptions& options = {});
 
 // OpenCV's closed-form calibrateRobotWorldHandEye (method "shah" or "li") on the marker-body
 // poses fitted to each sample. False when OpenCV fails or gives non-finite poses.
-bool ClosedFormRobotWorldHandEye(const RobotWorldHandEyeProblem& problem, const std::string& method,
+bool ClosedFormRobotWorldHandEye(const CalibrationSession& problem, const std::string& method,
                                  Pose* W_T_B, Pose* H_T_M);
 
 // The same problem with only the samples in [begin, end).
-RobotWorldHandEyeProblem SubsetOfSamples(const RobotWorldHandEyeProblem& problem, size_t begin,
+CalibrationSession SubsetOfSamples(const CalibrationSession& problem, size_t begin,
                                          size_t end);
 
 // The marker prediction error (m, RMS over the markers) of a registration on samples, e.g.
 // held out ones.
-double MarkerPredictionRms(const RobotWorldHandEyeProblem& problem, const Pose& W_T_B,
+double MarkerPredictionRms(const CalibrationSession& problem, const Pose& W_T_B,
                            const Pose& H_T_M);
 
 }  // namespace mocomp::calib

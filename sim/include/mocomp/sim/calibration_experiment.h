@@ -22,7 +22,7 @@ struct CalibrationScenario {
 };
 
 struct CalibrationData {
-  std::vector<CalibrationSample> samples;
+  CalibrationSession session;     // nominal kinematics, markers, noise model and the samples
   Pose W_T_B = Pose::Identity();  // truth
   Pose H_T_M = Pose::Identity();
   std::vector<int> bumped;        // indices of the bumped samples
