@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   mocomp::tools::AddEstimateCommand(app);
   mocomp::tools::AddCalibrateCommand(app);
   mocomp::tools::AddEvaluateCommand(app);
+  mocomp::tools::AddConvertCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

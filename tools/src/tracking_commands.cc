@@ -10,6 +10,7 @@
 
 #include "mocomp/core/tracking_evaluation.h"
 #include "mocomp/core/tracking_replay.h"
+#include "mocomp/io/euroc.h"
 #include "mocomp/io/session_io.h"
 #include "mocomp/core/check.h"
 #include "report_util.h"
@@ -68,6 +69,39 @@ void AddEstimateCommand(CLI::App& app) {
               << ", dropped " << c.markers_dropped << ", gated as outliers " << c.markers_gated
               << "\nwrote " << a->out << ", " << Stem(a->out) << ".csv, " << Stem(a->out)
               << "_nis.csv, " << Stem(a->out) << "_counters.csv\n";
+  });
+}
+
+void AddConvertCommand(CLI::App& app) {
+  struct Args {
+    std::string in, out;
+    double marker_noise_m = 1e-3;
+  };
+  auto a = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand("convert", "Convert recordings of other formats to a session");
+  cmd->require_subcommand(1);
+  CLI::App* euroc = cmd->add_subcommand("euroc", "An EuRoC sequence (imu0, vicon0, ground truth)");
+  euroc->add_option("--in", a->in, "EuRoC sequence folder")->required();
+  euroc->add_option("--out", a->out, "Session folder to write")->required();
+  euroc->add_option("--marker-noise", a->marker_noise_m, "Noise of the virtual markers (m)")
+      ->capture_default_str();
+  euroc->callback([a]() {
+    io::EurocConversionOptions o;
+    o.marker_noise_m = a->marker_noise_m;
+    io::EurocAlignment al;
+    const TrackingSession s = io::ReadEuroc(a->in, o, &al);
+    io::WriteSession(a->out, s);
+    std::cout << "mocomp convert euroc: " << s.imu.size() << " IMU samples, " << s.ots.size()
+              << " Vicon poses as 3 virtual markers each, " << s.truth_W_T_O.size()
+              << " ground-truth poses\n";
+    if (std::isfinite(al.vicon_time_offset_s)) {
+      const Eigen::Vector3d p = al.U_T_O.translation();
+      std::cout << "  aligned to the ground truth: Vicon time offset " << std::fixed
+                << std::setprecision(3) << al.vicon_time_offset_s << " s, U_p_O [" << p.transpose()
+                << "] m, scatter of U_R_O " << std::setprecision(2) << al.rotation_spread_rad * 180 / M_PI
+                << " deg (median)\n";
+    }
+    std::cout << "wrote " << a->out << "\n";
   });
 }
 

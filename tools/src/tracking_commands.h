@@ -8,6 +8,9 @@ namespace mocomp::tools {
 // `mocomp estimate --session DIR --out FILE.tum [--mode tight|loose|ots-only]`
 void AddEstimateCommand(CLI::App& app);
 
+// `mocomp convert euroc --in DIR --out SESSION`
+void AddConvertCommand(CLI::App& app);
+
 // `mocomp evaluate --session DIR --estimate FILE.tum [--out DIR] [--no-plots]`
 void AddEvaluateCommand(CLI::App& app);
 

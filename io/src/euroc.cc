@@ -1,0 +1,198 @@
+#include "mocomp/io/euroc.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <limits>
+
+#include "csv_reader.h"
+#include "mocomp/core/check.h"
+#include "mocomp/core/se3.h"
+#include "yaml_reader.h"
+
+namespace mocomp::io {
+namespace {
+
+// Rows of a numeric CSV with a '#' header line and `columns` values each.
+std::vector<std::vector<double>> ReadNumericRows(const std::string& path, size_t columns) {
+  const std::string text = ReadWholeFile(path);
+  std::vector<std::vector<double>> rows;
+  size_t pos = 0;
+  int n = 0;
+  while (pos < text.size()) {
+    size_t end = text.find('\n', pos);
+    if (end == std::string::npos) end = text.size();
+    std::string_view line(text.data() + pos, end - pos);
+    pos = end + 1;
+    ++n;
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    if (line.empty() || line.front() == '#') continue;
+    std::vector<double> v;
+    size_t start = 0;
+    while (true) {
+      const size_t comma = line.find(',', start);
+      v.push_back(ParseCsvNumber(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start),
+                                 path, n, "value"));
+      if (comma == std::string_view::npos) break;
+      start = comma + 1;
+    }
+    MOCOMP_THROW_UNLESS(v.size() == columns, path << ":" << n << ": " << columns
+                                                  << " columns expected, " << v.size() << " found");
+    rows.push_back(std::move(v));
+  }
+  MOCOMP_THROW_UNLESS(!rows.empty(), path << ": no data rows");
+  return rows;
+}
+
+Pose ReadSensorExtrinsic(const std::string& path) {
+  const YAML::Node root = LoadFile(path);
+  const Reader r(path);
+  const YAML::Node T = root["T_BS"];
+  if (!T || !T["data"]) r.Fail(root, "T_BS: {cols: 4, rows: 4, data: [...]} expected");
+  const std::vector<double> d = r.Numbers(T["data"], "T_BS.data", 16);
+  Eigen::Matrix4d M;
+  for (int i = 0; i < 16; ++i) M(i / 4, i % 4) = d[i];
+  Pose P = Pose::Identity();
+  // Re-orthonormalise: the file carries 5 digits.
+  P.linear() = Eigen::Quaterniond(Eigen::Matrix3d(M.topLeftCorner<3, 3>())).normalized().toRotationMatrix();
+  P.translation() = M.topRightCorner<3, 1>();
+  return P;
+}
+
+Pose PoseWxyz(const std::vector<double>& v, size_t at) {  // p(3) then q(w, x, y, z)
+  Pose T = Pose::Identity();
+  T.translation() << v[at], v[at + 1], v[at + 2];
+  T.linear() = Eigen::Quaterniond(v[at + 3], v[at + 4], v[at + 5], v[at + 6]).normalized().toRotationMatrix();
+  return T;
+}
+
+struct Stamped {
+  double t;
+  Pose T;
+};
+
+// The pose of a stamped series at time t (nearest sample); false outside it.
+bool Nearest(const std::vector<Stamped>& s, double t, Pose* T) {
+  auto it = std::lower_bound(s.begin(), s.end(), t, [](const Stamped& a, double x) { return a.t < x; });
+  if (it == s.end() || it == s.begin()) return false;
+  if (std::abs((it - 1)->t - t) < std::abs(it->t - t)) --it;
+  if (std::abs(it->t - t) > 0.02) return false;
+  *T = it->T;
+  return true;
+}
+
+// Finds the Vicon time offset that makes U_R_V = W_R_U^-1 W_R_V most constant, then U_T_V as
+// the average over the sequence.
+EurocAlignment AlignToGroundTruth(const std::vector<Stamped>& vicon, const std::vector<Stamped>& W_T_U) {
+  EurocAlignment best;
+  double best_spread = std::numeric_limits<double>::infinity();
+  const size_t step = std::max<size_t>(1, W_T_U.size() / 400);
+  for (int ms = -500; ms <= 500; ++ms) {
+    const double off = 1e-3 * ms;
+    std::vector<Eigen::Matrix3d> C;
+    for (size_t k = 0; k < W_T_U.size(); k += step) {
+      Pose V;
+      if (Nearest(vicon, W_T_U[k].t - off, &V)) C.push_back(W_T_U[k].T.linear().transpose() * V.linear());
+    }
+    if (C.size() < 50) continue;
+    std::vector<double> spread;
+    const Eigen::Matrix3d& C0 = C[C.size() / 2];
+    for (const auto& c : C) spread.push_back(LogSo3(C0.transpose() * c).norm());
+    std::nth_element(spread.begin(), spread.begin() + spread.size() / 2, spread.end());
+    if (spread[spread.size() / 2] < best_spread) {
+      best_spread = spread[spread.size() / 2];
+      best.vicon_time_offset_s = off;
+    }
+  }
+  best.rotation_spread_rad = best_spread;
+  // U_T_V at that offset: rotations averaged on the manifold, translations in U averaged.
+  Eigen::Vector3d phi = Eigen::Vector3d::Zero(), p = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d C0 = Eigen::Matrix3d::Identity();
+  int n = 0;
+  for (size_t k = 0; k < W_T_U.size(); k += step) {
+    Pose V;
+    if (!Nearest(vicon, W_T_U[k].t - best.vicon_time_offset_s, &V)) continue;
+    const Eigen::Matrix3d C = W_T_U[k].T.linear().transpose() * V.linear();
+    if (n == 0) C0 = C;
+    phi += LogSo3(C0.transpose() * C);
+    p += W_T_U[k].T.linear().transpose() * (V.translation() - W_T_U[k].T.translation());
+    ++n;
+  }
+  best.U_T_O.linear() = C0 * ExpSo3(phi / n);
+  best.U_T_O.translation() = p / n;
+  return best;
+}
+
+}  // namespace
+
+TrackingSession ReadEuroc(const std::string& dir, const EurocConversionOptions& o,
+                          EurocAlignment* alignment) {
+  MOCOMP_THROW_UNLESS(std::filesystem::is_directory(dir + "/imu0") &&
+                          std::filesystem::is_directory(dir + "/vicon0"),
+                      dir << ": not an EuRoC sequence folder (imu0/ and vicon0/ expected)");
+  TrackingSession s;
+  // vicon0 T_BS: the Vicon body in the body frame B = S (the IMU): U_T_O.
+  const Pose U_T_O = ReadSensorExtrinsic(dir + "/vicon0/sensor.yaml");
+  const YAML::Node imu_yaml = LoadFile(dir + "/imu0/sensor.yaml");
+  OtsImuEkfOptions& f = s.filter;
+  const Reader yaml(dir + "/imu0/sensor.yaml");
+  yaml.Get(imu_yaml, "gyroscope_noise_density", &f.gyro_noise_density);
+  yaml.Get(imu_yaml, "accelerometer_noise_density", &f.accel_noise_density);
+  yaml.Get(imu_yaml, "gyroscope_random_walk", &f.gyro_bias_walk);
+  yaml.Get(imu_yaml, "accelerometer_random_walk", &f.accel_bias_walk);
+  yaml.Get(imu_yaml, "rate_hz", &f.imu_rate_hz);
+  f.gyro_noise_density *= o.imu_noise_scale;
+  f.accel_noise_density *= o.imu_noise_scale;
+  f.gyro_bias_walk *= o.imu_noise_scale;
+  f.accel_bias_walk *= o.imu_noise_scale;
+  f.O_T_U = Inverse(U_T_O);
+  f.W_g = Eigen::Vector3d(0.0, 0.0, -9.81);
+  f.ots_latency_s = o.latency_s;
+  f.noise_lateral_m = f.noise_along_m = o.marker_noise_m;
+  f.quality_min = 0.5;
+  const double d = o.virtual_marker_offset_m;
+  f.target.markers = {{d, 0.0, 0.0}, {0.0, d, 0.0}, {0.0, 0.0, d}};
+  // A pose-driven filter starts with a wide bias prior: EuRoC's accelerometer bias is ~0.1 m/s^2.
+  f.init_sigma_ba_mps2 = 0.2;
+
+  for (const auto& v : ReadNumericRows(dir + "/imu0/data.csv", 7)) {
+    ImuSample x;
+    x.t_s = 1e-9 * v[0];
+    x.U_w << v[1], v[2], v[3];
+    x.U_a << v[4], v[5], v[6];
+    s.imu.push_back(x);
+  }
+  std::vector<Stamped> vicon, W_T_U;
+  for (const auto& v : ReadNumericRows(dir + "/vicon0/data.csv", 8)) vicon.push_back({1e-9 * v[0], PoseWxyz(v, 1)});
+  const std::string gt = dir + "/state_groundtruth_estimate0/data.csv";
+  if (std::filesystem::is_regular_file(gt)) {
+    for (const auto& v : ReadNumericRows(gt, 17)) W_T_U.push_back({1e-9 * v[0], PoseWxyz(v, 1)});
+  }
+  Pose U_T_V = U_T_O;
+  double offset = 0.0;
+  EurocAlignment a;
+  if (o.align_to_ground_truth && !W_T_U.empty()) {
+    a = AlignToGroundTruth(vicon, W_T_U);
+    offset = a.vicon_time_offset_s;
+    U_T_V = a.U_T_O;
+    f.O_T_U = Inverse(U_T_V);
+  } else {
+    a.U_T_O = U_T_O;
+  }
+  if (alignment) *alignment = a;
+  for (const Stamped& v : vicon) {
+    OtsFrame frame;
+    frame.t_rx_s = v.t + offset + o.latency_s;
+    for (int j = 0; j < 3; ++j) frame.Add({j, v.T * f.target.markers[j], 1.0});
+    s.ots.push_back(frame);
+  }
+  if (vicon.size() > 1) s.ots_rate_hz = (vicon.size() - 1) / (vicon.back().t - vicon.front().t);
+  for (const Stamped& x : W_T_U) s.truth_W_T_O.push_back({x.t, x.T * U_T_V});
+  // The sequence's clock starts at its first IMU sample (double seconds keep ns precision then).
+  const double t0 = s.imu.empty() ? 0.0 : s.imu.front().t_s;
+  for (auto& x : s.imu) x.t_s -= t0;
+  for (auto& x : s.ots) x.t_rx_s -= t0;
+  for (auto& x : s.truth_W_T_O) x.t_s -= t0;
+  return s;
+}
+
+}  // namespace mocomp::io
