@@ -27,10 +27,11 @@ inline std::string ReadWholeFile(const std::string& path) {
   return text;
 }
 
-// Reads a CSV file with the given header line; calls row(fields, line) for every data row.
-// The whole file is read at once and split in place: an hour of 500 Hz IMU data is 1.8 M rows.
-template <typename RowFn>
-void ReadCsv(const std::string& path, const std::vector<std::string>& header, RowFn row) {
+// Calls line_fn(fields, line_number) for every line of a CSV file, split at commas (empty
+// lines after the first are skipped). The whole file is read at once and split in place: an
+// hour of 500 Hz IMU data is 1.8 M rows.
+template <typename LineFn>
+void ForEachCsvLine(const std::string& path, LineFn line_fn) {
   const std::string text = ReadWholeFile(path);
   MOCOMP_THROW_UNLESS(!text.empty(), path << ": empty file (a header line is needed)");
   std::vector<std::string_view> fields;
@@ -53,6 +54,14 @@ void ReadCsv(const std::string& path, const std::vector<std::string>& header, Ro
       if (comma == std::string_view::npos) break;
       start = comma + 1;
     }
+    line_fn(fields, n);
+  }
+}
+
+// Reads a CSV file with the given header line; calls row(fields, line) for every data row.
+template <typename RowFn>
+void ReadCsv(const std::string& path, const std::vector<std::string>& header, RowFn row) {
+  ForEachCsvLine(path, [&](const std::vector<std::string_view>& fields, int n) {
     if (n == 1) {
       bool same = fields.size() == header.size();
       for (size_t k = 0; same && k < header.size(); ++k) {
@@ -65,13 +74,13 @@ void ReadCsv(const std::string& path, const std::vector<std::string>& header, Ro
         for (const auto& h : header) s += (s.empty() ? "" : ",") + h;
         return s;
       }());
-      continue;
+      return;
     }
     MOCOMP_THROW_UNLESS(fields.size() == header.size(), path << ":" << n << ": " << header.size()
                                                              << " columns expected, "
                                                              << fields.size() << " found");
     row(fields, n);
-  }
+  });
 }
 
 inline double ParseCsvNumber(std::string_view s, const std::string& path, int line, const char* column) {

@@ -14,31 +14,16 @@ namespace {
 
 // Rows of a numeric CSV with a '#' header line and `columns` values each.
 std::vector<std::vector<double>> ReadNumericRows(const std::string& path, size_t columns) {
-  const std::string text = ReadWholeFile(path);
   std::vector<std::vector<double>> rows;
-  size_t pos = 0;
-  int n = 0;
-  while (pos < text.size()) {
-    size_t end = text.find('\n', pos);
-    if (end == std::string::npos) end = text.size();
-    std::string_view line(text.data() + pos, end - pos);
-    pos = end + 1;
-    ++n;
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    if (line.empty() || line.front() == '#') continue;
+  ForEachCsvLine(path, [&](const std::vector<std::string_view>& fields, int n) {
+    if (fields.empty() || fields.front().empty() || fields.front().front() == '#') return;
+    MOCOMP_THROW_UNLESS(fields.size() == columns, path << ":" << n << ": " << columns
+                                                       << " columns expected, " << fields.size()
+                                                       << " found");
     std::vector<double> v;
-    size_t start = 0;
-    while (true) {
-      const size_t comma = line.find(',', start);
-      v.push_back(ParseCsvNumber(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start),
-                                 path, n, "value"));
-      if (comma == std::string_view::npos) break;
-      start = comma + 1;
-    }
-    MOCOMP_THROW_UNLESS(v.size() == columns, path << ":" << n << ": " << columns
-                                                  << " columns expected, " << v.size() << " found");
+    for (const std::string_view f : fields) v.push_back(ParseCsvNumber(f, path, n, "value"));
     rows.push_back(std::move(v));
-  }
+  });
   MOCOMP_THROW_UNLESS(!rows.empty(), path << ": no data rows");
   return rows;
 }
