@@ -6,6 +6,7 @@
 
 #include "mocomp/core/se3.h"
 #include "mocomp/sim/calibration_experiment.h"
+#include "mocomp/sim/ots_model.h"
 
 namespace mocomp::calib {
 namespace {
@@ -102,6 +103,58 @@ TEST(RobotWorldHandEye, BadInputIsAClearError) {
   CalibrationSession short_q = p;
   short_q.samples[1].q.resize(6);
   EXPECT_THROW(SolveRobotWorldHandEye(short_q), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace mocomp::calib
+
+namespace mocomp::calib {
+namespace {
+
+TEST(RobotWorldHandEye, ReportedSigmasMatchTheMonteCarloSpread) {
+  // 50 sessions of the same 40 configurations, new noise each: the spread of the estimates
+  // against the standard deviations the solver reports (median over the runs).
+  sim::CalibrationScenario base;
+  base.bumped_samples = 0;
+  const sim::CalibrationData truth = sim::SimulateCalibration(base);
+  std::vector<Vector6d> err_B, err_M, sig_B, sig_M;
+  for (int run = 0; run < 50; ++run) {
+    CalibrationSession s = truth.session;
+    sim::OtsModel ots(base.robot.ots, 1000 + run);
+    const SerialChain chain(s.chain);
+    for (CalibrationSample& smp : s.samples) {
+      ots.Observe(base.robot.robot_markers, truth.W_T_B * chain.ForwardKinematics(smp.q) * truth.H_T_M,
+                  &smp.markers);
+    }
+    const RobotWorldHandEyeSummary r = SolveRobotWorldHandEye(s);
+    ASSERT_TRUE(r.converged);
+    // Errors in the parameterisation of the sigmas: translation, then rotation in the parent.
+    auto error = [](const Pose& est, const Pose& tru) {
+      Vector6d e;
+      e.head<3>() = est.translation() - tru.translation();
+      e.tail<3>() = LogSo3(est.linear() * tru.linear().transpose());
+      return e;
+    };
+    err_B.push_back(error(r.W_T_B, truth.W_T_B));
+    err_M.push_back(error(r.H_T_M, truth.H_T_M));
+    sig_B.push_back(r.sigma_W_T_B);
+    sig_M.push_back(r.sigma_H_T_M);
+  }
+  auto check = [](const std::vector<Vector6d>& err, const std::vector<Vector6d>& sig, const char* name) {
+    for (int a = 0; a < 6; ++a) {
+      double sq = 0.0, s = 0.0;
+      for (size_t k = 0; k < err.size(); ++k) {
+        sq += err[k][a] * err[k][a];
+        s += sig[k][a];
+      }
+      const double spread = std::sqrt(sq / err.size()), reported = s / err.size();
+      // 50 runs give the spread to about 10 %; the issue asks for agreement within 30 %.
+      EXPECT_NEAR(reported / spread, 1.0, 0.3) << name << " component " << a << ": reported "
+                                               << reported << ", spread " << spread;
+    }
+  };
+  check(err_B, sig_B, "W_T_B");
+  check(err_M, sig_M, "H_T_M");
 }
 
 }  // namespace
