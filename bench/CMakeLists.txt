@@ -10,3 +10,7 @@ target_link_libraries(ots_imu_ekf_bench PRIVATE mocomp::io mocomp::sim mocomp::c
 add_executable(motion_compensation_bench motion_compensation_bench.cc)
 target_link_libraries(motion_compensation_bench PRIVATE mocomp::sim mocomp::core
   benchmark::benchmark mocomp_compile_options)
+
+add_executable(calibration_bench calibration_bench.cc)
+target_link_libraries(calibration_bench PRIVATE mocomp::calib mocomp::sim mocomp::core
+  benchmark::benchmark mocomp_compile_options)
