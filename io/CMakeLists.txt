@@ -7,6 +7,7 @@ mocomp_add_library(io
     src/euroc.cc
     src/scenario_config.cc
     src/session_io.cc
+    src/tabb.cc
     src/yaml_config.cc
   PUBLIC_DEPS mocomp::calib mocomp::sim mocomp::core
   PRIVATE_DEPS yaml-cpp)

@@ -1,0 +1,50 @@
+#ifndef MOCOMP_CALIB_POSE_PAIR_CALIBRATION_H_
+#define MOCOMP_CALIB_POSE_PAIR_CALIBRATION_H_
+
+#include <string>
+#include <vector>
+
+#include "mocomp/core/frames.h"
+
+namespace mocomp::calib {
+
+// Robot-world/hand-eye from plain pose pairs, A_i X = Z B_i (the form of other tools and of the
+// Tabb data set): A_i, B_i measured, X and Z unknown. Residual of a pair: Log((Z B_i)^-1 A_i X),
+// its translation divided by sigma_m and its rotation by sigma_rad.
+struct PosePairProblem {
+  std::vector<Pose> A, B;
+  double sigma_m = 1e-3;
+  double sigma_rad = 1e-3;
+};
+
+struct PosePairOptions {
+  double huber_sigmas = 3.0;
+  double outlier_sigmas = 5.0;  // a pair whose whitened residual norm exceeds this is flagged
+  bool opencv_start = true;
+  int max_iterations = 200;
+  bool IsValid(std::string* why) const;
+};
+
+struct PosePairSummary {
+  bool converged = false;
+  std::string start;
+  Pose X = Pose::Identity(), Z = Pose::Identity();
+  double rms_translation_m = 0.0, rms_rotation_rad = 0.0;
+  std::vector<double> pair_translation_m, pair_rotation_rad;
+  std::vector<int> outliers;
+};
+
+// Throws std::invalid_argument for fewer than 3 pairs, A and B of different sizes, or
+// non-finite poses.
+PosePairSummary SolveAxZb(const PosePairProblem& problem, const PosePairOptions& options = {});
+
+// OpenCV's closed form (calibrateRobotWorldHandEye, method "shah" or "li") on A_i X = Z B_i.
+bool ClosedFormAxZb(const std::vector<Pose>& A, const std::vector<Pose>& B, const std::string& method,
+                    Pose* X, Pose* Z);
+
+// RMS translation (m) and rotation (rad) of A_i X against Z B_i over the pairs.
+std::pair<double, double> AxZbResidualRms(const PosePairProblem& problem, const Pose& X, const Pose& Z);
+
+}  // namespace mocomp::calib
+
+#endif  // MOCOMP_CALIB_POSE_PAIR_CALIBRATION_H_

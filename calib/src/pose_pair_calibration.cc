@@ -1,0 +1,172 @@
+#include "mocomp/calib/pose_pair_calibration.h"
+
+#include <cmath>
+
+#include <ceres/ceres.h>
+#include <ceres/rotation.h>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/core.hpp>
+
+#include "mocomp/core/check.h"
+#include "mocomp/core/se3.h"
+
+namespace mocomp::calib {
+namespace {
+
+// r = [ (Z B)^-1 A X translation / sigma_m ; its rotation vector / sigma_rad ].
+struct PairResidual {
+  PairResidual(const Pose& A, const Pose& B, double sm, double sr) : A_(A), B_(B), sm_(sm), sr_(sr) {}
+  template <typename T>
+  bool operator()(const T* qX, const T* pX, const T* qZ, const T* pZ, T* r) const {
+    using M3 = Eigen::Matrix<T, 3, 3>;
+    using V3 = Eigen::Matrix<T, 3, 1>;
+    const Eigen::Map<const Eigen::Quaternion<T>> QX(qX), QZ(qZ);
+    const Eigen::Map<const V3> PX(pX), PZ(pZ);
+    const M3 RA = A_.linear().cast<T>(), RB = B_.linear().cast<T>();
+    const V3 tA = A_.translation().cast<T>(), tB = B_.translation().cast<T>();
+    // L = A X, Rt = Z B.
+    const M3 RL = RA * QX.toRotationMatrix();
+    const V3 tL = RA * PX + tA;
+    const M3 RR = QZ.toRotationMatrix() * RB;
+    const V3 tR = QZ * tB + PZ;
+    const M3 D = RR.transpose() * RL;
+    const V3 dt = RR.transpose() * (tL - tR);
+    T aa[3];
+    T Dcm[9];
+    for (int c = 0; c < 3; ++c) {
+      for (int rr = 0; rr < 3; ++rr) Dcm[c * 3 + rr] = D(rr, c);  // column major
+    }
+    ceres::RotationMatrixToAngleAxis(Dcm, aa);
+    for (int k = 0; k < 3; ++k) {
+      r[k] = dt[k] / T(sm_);
+      r[3 + k] = aa[k] / T(sr_);
+    }
+    return true;
+  }
+  Pose A_, B_;
+  double sm_, sr_;
+};
+
+cv::Mat ToCvR(const Eigen::Matrix3d& R) {
+  cv::Mat m(3, 3, CV_64F);
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) m.at<double>(r, c) = R(r, c);
+  }
+  return m;
+}
+
+}  // namespace
+
+bool PosePairOptions::IsValid(std::string* why) const {
+  const bool ok = huber_sigmas > 0 && outlier_sigmas > 0 && max_iterations > 0;
+  if (!ok && why) *why = "huber_sigmas, outlier_sigmas and max_iterations must be positive";
+  return ok;
+}
+
+bool ClosedFormAxZb(const std::vector<Pose>& A, const std::vector<Pose>& B, const std::string& method,
+                    Pose* X, Pose* Z) {
+  MOCOMP_THROW_UNLESS(method == "shah" || method == "li",
+                      "closed form: method shah or li expected, not '" << method << "'");
+  // OpenCV: cTw * wTb = cTg * gTb, i.e. A = cTw, X = wTb, Z = cTg, B = gTb.
+  std::vector<cv::Mat> RA, tA, RB, tB;
+  for (size_t i = 0; i < A.size(); ++i) {
+    RA.push_back(ToCvR(A[i].linear()));
+    tA.push_back((cv::Mat_<double>(3, 1) << A[i].translation().x(), A[i].translation().y(), A[i].translation().z()));
+    RB.push_back(ToCvR(B[i].linear()));
+    tB.push_back((cv::Mat_<double>(3, 1) << B[i].translation().x(), B[i].translation().y(), B[i].translation().z()));
+  }
+  cv::Mat RX, tX, RZ, tZ;
+  try {
+    cv::calibrateRobotWorldHandEye(RA, tA, RB, tB, RX, tX, RZ, tZ,
+                                   method == "shah" ? cv::CALIB_ROBOT_WORLD_HAND_EYE_SHAH
+                                                    : cv::CALIB_ROBOT_WORLD_HAND_EYE_LI);
+  } catch (const cv::Exception&) {
+    return false;
+  }
+  Eigen::Matrix3d R1, R2;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) {
+      R1(r, c) = RX.at<double>(r, c);
+      R2(r, c) = RZ.at<double>(r, c);
+    }
+  }
+  if (!R1.allFinite() || !R2.allFinite()) return false;
+  *X = Pose::Identity();
+  *Z = Pose::Identity();
+  X->linear() = Eigen::Quaterniond(R1).normalized().toRotationMatrix();
+  Z->linear() = Eigen::Quaterniond(R2).normalized().toRotationMatrix();
+  for (int r = 0; r < 3; ++r) {
+    X->translation()[r] = tX.at<double>(r);
+    Z->translation()[r] = tZ.at<double>(r);
+  }
+  return X->matrix().allFinite() && Z->matrix().allFinite();
+}
+
+std::pair<double, double> AxZbResidualRms(const PosePairProblem& p, const Pose& X, const Pose& Z) {
+  double st = 0.0, sr = 0.0;
+  for (size_t i = 0; i < p.A.size(); ++i) {
+    const PoseDistance d = Distance(Z * p.B[i], p.A[i] * X);
+    st += d.translation_m * d.translation_m;
+    sr += d.rotation_rad * d.rotation_rad;
+  }
+  const double n = static_cast<double>(std::max<size_t>(1, p.A.size()));
+  return {std::sqrt(st / n), std::sqrt(sr / n)};
+}
+
+PosePairSummary SolveAxZb(const PosePairProblem& p, const PosePairOptions& o) {
+  ThrowUnlessValid(o, "PosePairOptions");
+  MOCOMP_THROW_UNLESS(p.A.size() == p.B.size(), "pose pairs: " << p.A.size() << " A and "
+                                                               << p.B.size() << " B poses");
+  MOCOMP_THROW_UNLESS(p.A.size() >= 3, "pose pairs: 3 or more pairs are needed");
+  for (size_t i = 0; i < p.A.size(); ++i) {
+    MOCOMP_THROW_UNLESS(p.A[i].matrix().allFinite() && p.B[i].matrix().allFinite(),
+                        "pose pairs: pair " << i << " is not finite");
+  }
+  MOCOMP_THROW_UNLESS(p.sigma_m > 0 && p.sigma_rad > 0, "pose pairs: sigmas must be positive");
+  PosePairSummary s;
+  Pose X = Pose::Identity(), Z = Pose::Identity();
+  s.start = "fallback";
+  if (o.opencv_start && ClosedFormAxZb(p.A, p.B, "shah", &X, &Z)) {
+    s.start = "opencv-shah";
+  } else {
+    Z = p.A[0] * Inverse(p.B[0]);  // X = I
+  }
+  Eigen::Quaterniond qx(X.linear()), qz(Z.linear());
+  double qX[4] = {qx.x(), qx.y(), qx.z(), qx.w()}, qZ[4] = {qz.x(), qz.y(), qz.z(), qz.w()};
+  double pX[3] = {X.translation().x(), X.translation().y(), X.translation().z()};
+  double pZ[3] = {Z.translation().x(), Z.translation().y(), Z.translation().z()};
+  ceres::Problem problem;
+  for (size_t i = 0; i < p.A.size(); ++i) {
+    problem.AddResidualBlock(
+        new ceres::AutoDiffCostFunction<PairResidual, 6, 4, 3, 4, 3>(
+            new PairResidual(p.A[i], p.B[i], p.sigma_m, p.sigma_rad)),
+        new ceres::HuberLoss(o.huber_sigmas), qX, pX, qZ, pZ);
+  }
+  problem.SetManifold(qX, new ceres::EigenQuaternionManifold);
+  problem.SetManifold(qZ, new ceres::EigenQuaternionManifold);
+  ceres::Solver::Options so;
+  so.linear_solver_type = ceres::DENSE_QR;
+  so.max_num_iterations = o.max_iterations;
+  ceres::Solver::Summary cs;
+  ceres::Solve(so, &problem, &cs);
+  s.converged = cs.IsSolutionUsable() && cs.termination_type == ceres::CONVERGENCE;
+  s.X.linear() = Eigen::Quaterniond(qX[3], qX[0], qX[1], qX[2]).normalized().toRotationMatrix();
+  s.X.translation() << pX[0], pX[1], pX[2];
+  s.Z.linear() = Eigen::Quaterniond(qZ[3], qZ[0], qZ[1], qZ[2]).normalized().toRotationMatrix();
+  s.Z.translation() << pZ[0], pZ[1], pZ[2];
+  double st = 0.0, sr = 0.0;
+  for (size_t i = 0; i < p.A.size(); ++i) {
+    const PoseDistance d = Distance(s.Z * p.B[i], p.A[i] * s.X);
+    s.pair_translation_m.push_back(d.translation_m);
+    s.pair_rotation_rad.push_back(d.rotation_rad);
+    st += d.translation_m * d.translation_m;
+    sr += d.rotation_rad * d.rotation_rad;
+    const double white = std::hypot(d.translation_m / p.sigma_m, d.rotation_rad / p.sigma_rad);
+    if (white > o.outlier_sigmas) s.outliers.push_back(static_cast<int>(i));
+  }
+  s.rms_translation_m = std::sqrt(st / p.A.size());
+  s.rms_rotation_rad = std::sqrt(sr / p.A.size());
+  return s;
+}
+
+}  // namespace mocomp::calib
