@@ -1,13 +1,12 @@
 #include "mocomp/calib/robot_world_hand_eye.h"
 #include "mocomp/calib/marker_residual.h"
+#include "mocomp/calib/pose_pair_calibration.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include <ceres/ceres.h>
 #include <Eigen/SVD>
-#include <opencv2/calib3d.hpp>
-#include <opencv2/core.hpp>
 
 #include "mocomp/core/check.h"
 #include "mocomp/core/se3.h"
@@ -30,50 +29,17 @@ bool Usable(const CalibrationSession& p, const MarkerObservation& m) {
          m.W_p.allFinite() && m.quality >= p.quality_min;
 }
 
-cv::Mat ToCv(const Eigen::Matrix3d& R) {
-  cv::Mat m(3, 3, CV_64F);
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) m.at<double>(r, c) = R(r, c);
-  }
-  return m;
-}
-
-cv::Mat ToCv(const Eigen::Vector3d& t) { return (cv::Mat_<double>(3, 1) << t.x(), t.y(), t.z()); }
-
-// OpenCV's closed form: cTw * wTb = cTg * gTb with world = our W, camera = our M (the body the
-// tracker sees), gripper = H: M_T_W * W_T_B = M_T_H * H_T_B.
-bool OpenCvClosedForm(const std::vector<Pose>& W_T_M, const std::vector<Pose>& B_T_H,
-                      cv::RobotWorldHandEyeCalibrationMethod method, Pose* W_T_B, Pose* H_T_M) {
-  std::vector<cv::Mat> R_w2c, t_w2c, R_b2g, t_b2g;
+// OpenCV's closed form in pose-pair form, A_i X = Z B_i, with A_i = M_T_W (the tracker's view
+// of the body it sees), B_i = H_T_B, X = W_T_B and Z = M_T_H.
+bool MarkerClosedForm(const std::vector<Pose>& W_T_M, const std::vector<Pose>& B_T_H,
+                      const std::string& method, Pose* W_T_B, Pose* H_T_M) {
+  std::vector<Pose> A, B;
   for (size_t i = 0; i < W_T_M.size(); ++i) {
-    const Pose M_T_W = Inverse(W_T_M[i]), H_T_B = Inverse(B_T_H[i]);
-    R_w2c.push_back(ToCv(Eigen::Matrix3d(M_T_W.linear())));
-    t_w2c.push_back(ToCv(Eigen::Vector3d(M_T_W.translation())));
-    R_b2g.push_back(ToCv(Eigen::Matrix3d(H_T_B.linear())));
-    t_b2g.push_back(ToCv(Eigen::Vector3d(H_T_B.translation())));
+    A.push_back(Inverse(W_T_M[i]));
+    B.push_back(Inverse(B_T_H[i]));
   }
-  cv::Mat R_b2w, t_b2w, R_g2c, t_g2c;
-  try {
-    cv::calibrateRobotWorldHandEye(R_w2c, t_w2c, R_b2g, t_b2g, R_b2w, t_b2w, R_g2c, t_g2c, method);
-  } catch (const cv::Exception&) {
-    return false;
-  }
-  Eigen::Matrix3d R1, R2;
-  Eigen::Vector3d t1, t2;
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) {
-      R1(r, c) = R_b2w.at<double>(r, c);
-      R2(r, c) = R_g2c.at<double>(r, c);
-    }
-    t1[r] = t_b2w.at<double>(r);
-    t2[r] = t_g2c.at<double>(r);
-  }
-  if (!R1.allFinite() || !R2.allFinite() || !t1.allFinite() || !t2.allFinite()) return false;
-  W_T_B->linear() = Eigen::Quaterniond(R1).normalized().toRotationMatrix();
-  W_T_B->translation() = t1;
-  Pose M_T_H = Pose::Identity();
-  M_T_H.linear() = Eigen::Quaterniond(R2).normalized().toRotationMatrix();
-  M_T_H.translation() = t2;
+  Pose M_T_H;
+  if (!ClosedFormAxZb(A, B, method, W_T_B, &M_T_H)) return false;
   *H_T_M = Inverse(M_T_H);
   return true;
 }
@@ -101,10 +67,7 @@ bool ClosedFormRobotWorldHandEye(const CalibrationSession& p, const std::string&
     B_T_H.push_back(chain.ForwardKinematics(s.q));
   }
   if (W_T_M.size() < 3) return false;
-  return OpenCvClosedForm(W_T_M, B_T_H,
-                          method == "shah" ? cv::CALIB_ROBOT_WORLD_HAND_EYE_SHAH
-                                           : cv::CALIB_ROBOT_WORLD_HAND_EYE_LI,
-                          W_T_B, H_T_M);
+  return MarkerClosedForm(W_T_M, B_T_H, method, W_T_B, H_T_M);
 }
 
 CalibrationSession SubsetOfSamples(const CalibrationSession& p, size_t begin,
@@ -168,8 +131,7 @@ RobotWorldHandEyeSummary SolveRobotWorldHandEye(const CalibrationSession& p,
   std::vector<Pose> B_T_H_fitted;
   for (int i : fitted) B_T_H_fitted.push_back(B_T_H[i]);
   sum.start = "fallback";
-  if (o.opencv_start && OpenCvClosedForm(W_T_M, B_T_H_fitted, cv::CALIB_ROBOT_WORLD_HAND_EYE_SHAH,
-                                         &W_T_B, &H_T_M)) {
+  if (o.opencv_start && MarkerClosedForm(W_T_M, B_T_H_fitted, "shah", &W_T_B, &H_T_M)) {
     sum.start = "opencv-shah";
   } else {
     W_T_B = W_T_M[0] * Inverse(B_T_H_fitted[0]);

@@ -21,14 +21,6 @@ namespace {
 
 constexpr double kDeg = 180.0 / M_PI;
 
-void EmitPose(YAML::Emitter& e, const Pose& T) {
-  const Eigen::Quaterniond q(T.linear());
-  e << YAML::Flow << YAML::BeginMap << YAML::Key << "translation" << YAML::Value << YAML::Flow
-    << std::vector<double>{T.translation().x(), T.translation().y(), T.translation().z()}
-    << YAML::Key << "rotation_xyzw" << YAML::Value << YAML::Flow
-    << std::vector<double>{q.x(), q.y(), q.z(), q.w()} << YAML::EndMap;
-}
-
 }  // namespace
 
 CalibrationSession ReadCalibrationSession(const std::string& dir) {
@@ -102,14 +94,14 @@ void WriteCalibrationSession(const std::string& dir, const CalibrationSession& p
   e << YAML::BeginMap << YAML::Key << "robot" << YAML::Value << "default";
   e << YAML::Key << "bodies" << YAML::Value << YAML::BeginMap << YAML::Key << "robot" << YAML::Value
     << YAML::BeginMap << YAML::Key << "markers" << YAML::Value << YAML::BeginSeq;
-  for (const auto& m : p.robot_markers.markers) e << YAML::Flow << std::vector<double>{m.x(), m.y(), m.z()};
+  for (const auto& m : p.robot_markers.markers) EmitVector(e, m);
   e << YAML::EndSeq << YAML::EndMap << YAML::EndMap;
   e << YAML::Key << "ots" << YAML::Value << YAML::BeginMap << YAML::Key << "noise_lateral"
     << YAML::Value << p.noise_lateral_m << YAML::Key << "noise_along" << YAML::Value
     << p.noise_along_m << YAML::Key << "quality_min" << YAML::Value << p.quality_min;
   if (!p.W_cameras.empty()) {
     e << YAML::Key << "cameras" << YAML::Value << YAML::BeginSeq;
-    for (const auto& c : p.W_cameras) e << YAML::Flow << std::vector<double>{c.x(), c.y(), c.z()};
+    for (const auto& c : p.W_cameras) EmitVector(e, c);
     e << YAML::EndSeq;
   }
   e << YAML::EndMap << YAML::EndMap;

@@ -21,18 +21,6 @@ namespace {
 
 int64_t ToNs(double t_s) { return static_cast<int64_t>(std::llround(t_s * 1e9)); }
 
-void EmitVector(YAML::Emitter& e, const Eigen::Vector3d& v) {
-  e << YAML::Flow << std::vector<double>{v.x(), v.y(), v.z()};
-}
-
-void EmitPose(YAML::Emitter& e, const Pose& T) {
-  const Eigen::Quaterniond q(T.linear());
-  e << YAML::Flow << YAML::BeginMap << YAML::Key << "translation" << YAML::Value;
-  EmitVector(e, T.translation());
-  e << YAML::Key << "rotation_xyzw" << YAML::Value << YAML::Flow
-    << std::vector<double>{q.x(), q.y(), q.z(), q.w()} << YAML::EndMap;
-}
-
 }  // namespace
 
 OtsImuEkfOptions ReadSessionConfig(const std::string& path, double* ots_rate_hz) {

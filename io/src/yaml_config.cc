@@ -201,16 +201,6 @@ sim::TaskSpaceExperimentOptions Apply(const Reader& r, const YAML::Node& root,
   return o;
 }
 
-void EmitPose(YAML::Emitter& e, const Pose& T) {
-  const Eigen::Quaterniond q(T.linear());
-  e << YAML::Flow << YAML::BeginMap;
-  e << YAML::Key << "translation" << YAML::Value << YAML::Flow
-    << std::vector<double>{T.translation().x(), T.translation().y(), T.translation().z()};
-  e << YAML::Key << "rotation_xyzw" << YAML::Value << YAML::Flow
-    << std::vector<double>{q.x(), q.y(), q.z(), q.w()};
-  e << YAML::EndMap;
-}
-
 std::vector<double> Vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
 }  // namespace

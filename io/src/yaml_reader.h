@@ -1,7 +1,8 @@
 #ifndef MOCOMP_IO_SRC_YAML_READER_H_
 #define MOCOMP_IO_SRC_YAML_READER_H_
 
-// Private to mocomp::io: typed reads from yaml-cpp nodes with "FILE:LINE: problem" errors.
+// Private to mocomp::io: typed reads from yaml-cpp nodes with "FILE:LINE: problem" errors, and
+// the writers of the same forms.
 
 #include <cmath>
 #include <filesystem>
@@ -11,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Geometry>
 #include <yaml-cpp/yaml.h>
 
 #include "mocomp/core/check.h"
@@ -117,6 +119,20 @@ class Reader {
  private:
   std::string name_;
 };
+
+// [x, y, z] in flow style.
+inline void EmitVector(YAML::Emitter& e, const Eigen::Vector3d& v) {
+  e << YAML::Flow << std::vector<double>{v.x(), v.y(), v.z()};
+}
+
+// {translation: [x, y, z], rotation_xyzw: [x, y, z, w]}, what Reader::ReadPose reads.
+inline void EmitPose(YAML::Emitter& e, const Pose& T) {
+  const Eigen::Quaterniond q(T.linear());
+  e << YAML::Flow << YAML::BeginMap << YAML::Key << "translation" << YAML::Value;
+  EmitVector(e, T.translation());
+  e << YAML::Key << "rotation_xyzw" << YAML::Value << YAML::Flow
+    << std::vector<double>{q.x(), q.y(), q.z(), q.w()} << YAML::EndMap;
+}
 
 // Loads a YAML file; a missing file or a syntax error names the file (and line).
 inline YAML::Node LoadFile(const std::string& path) {
