@@ -1,7 +1,6 @@
 #include "mocomp/sim/task_space_experiment.h"
 
 #include <cmath>
-#include <deque>
 #include <limits>
 #include <random>
 

@@ -8,7 +8,6 @@
 
 #include "mocomp/io/csv_writer.h"
 #include "report_util.h"
-#include "task_space_report.h"
 
 namespace mocomp::tools {
 namespace {

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
+#include <iostream>
 #include <iomanip>
 #include <limits>
 #include <sstream>
@@ -34,6 +36,19 @@ void WriteJson(const std::string& path, const nlohmann::json& j) {
   std::ofstream f(path);
   f << std::setw(2) << j << "\n";
   if (!f) throw std::runtime_error(path + ": writing failed");
+}
+
+bool RunPlotScript(const std::string& kind, const std::string& dir) {
+  const std::string cmd = std::string("PYTHONPATH=\"") + MOCOMP_PYTHON_DIR +
+                          "${PYTHONPATH:+:$PYTHONPATH}\" \"" + MOCOMP_PYTHON_EXECUTABLE +
+                          "\" -m mocomp.plot " + kind + " \"" + dir + "\"";
+  const int rc = std::system(cmd.c_str());
+  if (rc != 0) {
+    std::cerr << "mocomp: plots not written (" << cmd << " exited with " << rc
+              << "); the data files are complete\n";
+    return false;
+  }
+  return true;
 }
 
 void SeedStatistics::Add(const std::string& key, double value, bool higher_is_better) {

@@ -15,6 +15,10 @@ nlohmann::json JsonNumber(double x);
 // The JSON pointer of a dotted key: "fast.observer.settle_time_s" -> /fast/observer/settle_time_s.
 nlohmann::json::json_pointer DottedPointer(const std::string& dotted, const std::string& prefix = "");
 
+// Runs `python -m mocomp.plot KIND DIR` (the plots of every experiment). Returns false, and
+// says why on stderr, when it fails; the data files are written before.
+bool RunPlotScript(const std::string& kind, const std::string& dir);
+
 // Writes JSON to a file; throws std::runtime_error when writing fails.
 void WriteJson(const std::string& path, const nlohmann::json& j);
 

@@ -47,19 +47,6 @@ std::map<std::string, double> Figures(const sim::TaskSpaceRunSummary& s) {
 
 }  // namespace
 
-bool RunPlotScript(const std::string& kind, const std::string& dir) {
-  const std::string cmd = std::string("PYTHONPATH=\"") + MOCOMP_PYTHON_DIR +
-                          "${PYTHONPATH:+:$PYTHONPATH}\" \"" + MOCOMP_PYTHON_EXECUTABLE +
-                          "\" -m mocomp.plot " + kind + " \"" + dir + "\"";
-  const int rc = std::system(cmd.c_str());
-  if (rc != 0) {
-    std::cerr << "mocomp: plots not written (" << cmd << " exited with " << rc
-              << "); the data files are complete\n";
-    return false;
-  }
-  return true;
-}
-
 void RunTaskSpaceCommand(const sim::TaskSpaceExperimentOptions& base, uint64_t seed,
                          int num_seeds, const std::string& out_dir, bool plots,
                          std::ostream& out) {

@@ -16,9 +16,6 @@ void RunTaskSpaceCommand(const sim::TaskSpaceExperimentOptions& options, uint64_
                          int num_seeds, const std::string& out_dir, bool plots,
                          std::ostream& out);
 
-// Runs `python -m mocomp.plot KIND DIR`. Returns false (and says why on stderr) on failure.
-bool RunPlotScript(const std::string& kind, const std::string& dir);
-
 }  // namespace mocomp::tools
 
 #endif  // MOCOMP_TOOLS_TASK_SPACE_REPORT_H_

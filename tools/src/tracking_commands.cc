@@ -14,7 +14,6 @@
 #include "mocomp/io/session_io.h"
 #include "mocomp/core/check.h"
 #include "report_util.h"
-#include "task_space_report.h"
 
 namespace mocomp::tools {
 namespace {

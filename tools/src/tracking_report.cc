@@ -15,7 +15,6 @@
 #include "mocomp/core/tracking_replay.h"
 #include "mocomp/io/session_io.h"
 #include "report_util.h"
-#include "task_space_report.h"
 
 namespace mocomp::tools {
 namespace {
