@@ -17,10 +17,32 @@ namespace {
 
 constexpr double kDeg = 180.0 / M_PI;
 
+// A registration: W_T_B and H_T_M.
+struct Registration {
+  const char* name;
+  Pose W_T_B, H_T_M;
+};
+
+// The marker prediction RMS (mm) of each registration on `score`.
+void PrintPredictionRms(const std::string& what, const CalibrationSession& score,
+                        const std::vector<Registration>& registrations, std::ostream& out) {
+  out << "\n  marker prediction RMS " << what << " (mm):\n";
+  for (const Registration& r : registrations) {
+    out << "    " << std::setw(16) << std::left << r.name << std::right
+        << 1e3 * calib::MarkerPredictionRms(score, r.W_T_B, r.H_T_M) << "\n";
+  }
+}
+
+struct CalibrationRun {
+  calib::RobotWorldHandEyeSummary summary;
+  size_t num_fitted = 0;  // samples [0, num_fitted) calibrate, the rest are held out
+  std::vector<Registration> registrations;  // ours, then OpenCV's closed forms that succeeded
+};
+
 // Calibrates on the first (1 - holdout) of the samples and prints ours and, optionally,
 // OpenCV's closed forms with their errors on the held-out rest.
-calib::RobotWorldHandEyeSummary Calibrate(const CalibrationSession& all,
-                                          double holdout, bool compare_opencv, std::ostream& out) {
+CalibrationRun Calibrate(const CalibrationSession& all, double holdout, bool compare_opencv,
+                         std::ostream& out) {
   const size_t n = all.samples.size();
   const size_t n_fit = holdout > 0.0 ? static_cast<size_t>(std::lround(n * (1.0 - holdout))) : n;
   MOCOMP_THROW_UNLESS(n_fit >= 3 && (holdout == 0.0 || n_fit < n),
@@ -28,7 +50,11 @@ calib::RobotWorldHandEyeSummary Calibrate(const CalibrationSession& all,
                                    << " samples to calibrate and " << n - n_fit << " to test");
   const CalibrationSession fit = calib::SubsetOfSamples(all, 0, n_fit);
   const CalibrationSession test = calib::SubsetOfSamples(all, n_fit, n);
-  const calib::RobotWorldHandEyeSummary s = calib::SolveRobotWorldHandEye(fit);
+  CalibrationRun run;
+  run.num_fitted = n_fit;
+  run.summary = calib::SolveRobotWorldHandEye(fit);
+  const calib::RobotWorldHandEyeSummary& s = run.summary;
+  run.registrations.push_back({"mocomp (Ceres)", s.W_T_B, s.H_T_M});
   out << std::fixed << std::setprecision(4);
   out << "mocomp calibrate: " << n_fit << " samples" << (holdout > 0 ? ", " : "")
       << (holdout > 0 ? std::to_string(n - n_fit) + " held out" : "") << "; start " << s.start
@@ -45,20 +71,18 @@ calib::RobotWorldHandEyeSummary Calibrate(const CalibrationSession& all,
   for (const auto& w : s.warnings) out << "  warning: " << w << "\n";
   const CalibrationSession& score = test.samples.empty() ? fit : test;
   const char* on = test.samples.empty() ? "calibration samples" : "held-out samples";
-  out << "\n  marker prediction RMS on the " << on << " (mm):\n    mocomp (Ceres)  "
-      << 1e3 * calib::MarkerPredictionRms(score, s.W_T_B, s.H_T_M) << "\n";
   if (compare_opencv) {
     for (const char* method : {"shah", "li"}) {
-      Pose W_T_B, H_T_M;
-      out << "    opencv " << std::setw(8) << std::left << method << std::right;
-      if (calib::ClosedFormRobotWorldHandEye(fit, method, &W_T_B, &H_T_M)) {
-        out << " " << 1e3 * calib::MarkerPredictionRms(score, W_T_B, H_T_M) << "\n";
+      Registration r{std::string(method) == "shah" ? "opencv shah" : "opencv li", {}, {}};
+      if (calib::ClosedFormRobotWorldHandEye(fit, method, &r.W_T_B, &r.H_T_M)) {
+        run.registrations.push_back(r);
       } else {
-        out << " failed\n";
+        out << "  opencv " << method << ": failed\n";
       }
     }
   }
-  return s;
+  PrintPredictionRms(std::string("on the ") + on, score, run.registrations, out);
+  return run;
 }
 
 }  // namespace
@@ -79,10 +103,10 @@ void AddCalibrateCommand(CLI::App& app) {
   cmd->add_flag("--compare-opencv", a->compare_opencv, "Print OpenCV's SHAH and LI beside ours");
   cmd->callback([a]() {
     const CalibrationSession p = io::ReadCalibrationSession(a->session);
-    const calib::RobotWorldHandEyeSummary s = Calibrate(p, a->holdout, a->compare_opencv, std::cout);
+    const CalibrationRun run = Calibrate(p, a->holdout, a->compare_opencv, std::cout);
     const std::filesystem::path out(a->out);
     if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
-    io::WriteCalibrationResult(a->out, s);
+    io::WriteCalibrationResult(a->out, run.summary);
     std::cout << "wrote " << a->out << "\n";
   });
 }
@@ -100,24 +124,16 @@ void RunCalibrationCommand(const sim::CalibrationScenario& sc, const std::string
   out << "mocomp calibration experiment: " << sc.num_samples << " samples, bumped samples:";
   for (int i : d.bumped) out << " " << i;
   out << "\nwrote " << out_dir << "/session and " << out_dir << "/truth.yaml\n\n";
-  const calib::RobotWorldHandEyeSummary s = Calibrate(p, 0.2, true, out);
+  const CalibrationRun run = Calibrate(p, 0.2, true, out);
+  const calib::RobotWorldHandEyeSummary& s = run.summary;
   // The held-out markers at their true positions: what a registration can predict.
   sim::CalibrationScenario exact = sc;
   exact.robot.ots.noise_lateral_m = exact.robot.ots.noise_along_m = 0.0;
   exact.bumped_samples = 0;
-  const CalibrationSession truth_p = sim::SimulateCalibration(exact).session;
-  const size_t n_fit = static_cast<size_t>(std::lround(p.samples.size() * 0.8));
-  const CalibrationSession held = calib::SubsetOfSamples(truth_p, n_fit, p.samples.size());
-  const CalibrationSession fit = calib::SubsetOfSamples(p, 0, n_fit);
-  out << std::setprecision(4) << "\n  held-out markers against their true positions (mm):\n"
-      << "    mocomp (Ceres)  " << 1e3 * calib::MarkerPredictionRms(held, s.W_T_B, s.H_T_M) << "\n";
-  for (const char* method : {"shah", "li"}) {
-    Pose W_T_B, H_T_M;
-    if (calib::ClosedFormRobotWorldHandEye(fit, method, &W_T_B, &H_T_M)) {
-      out << "    opencv " << std::setw(8) << std::left << method << std::right << " "
-          << 1e3 * calib::MarkerPredictionRms(held, W_T_B, H_T_M) << "\n";
-    }
-  }
+  const CalibrationSession held = calib::SubsetOfSamples(sim::SimulateCalibration(exact).session,
+                                                         run.num_fitted, p.samples.size());
+  PrintPredictionRms("of the held-out markers against their true positions", held,
+                     run.registrations, out);
   const PoseDistance eB = Distance(s.W_T_B, d.W_T_B), eM = Distance(s.H_T_M, d.H_T_M);
   out << std::setprecision(4) << "\n  error against the truth: W_T_B " << 1e3 * eB.translation_m
       << " mm, " << kDeg * eB.rotation_rad << " deg; H_T_M " << 1e3 * eM.translation_m << " mm, "
