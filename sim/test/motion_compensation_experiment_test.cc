@@ -52,7 +52,7 @@ TEST(MotionCompensation, TwoSecondBlackoutHoldsAndRecovers) {
   EXPECT_TRUE(held);
 }
 
-TEST(MotionCompensation, OutlierJumpOfTheTargetIsNotFollowed) {
+TEST(MotionCompensation, OutlierJumpOfTheTargetIsHeldAndRecovered) {
   MotionCompensationOptions o = Short();
   o.scenario.jump_start_s = 2.0;
   o.scenario.jump_duration_s = 0.5;
