@@ -1,7 +1,12 @@
-# mocomp::calib: core + Ceres + OpenCV. Robot-world/hand-eye calibration (issue 4).
+# mocomp::calib: core + Ceres + OpenCV. Robot-world/hand-eye calibration, the windowed smoother
+# and its cross-check of the EKF.
 mocomp_add_library(calib
   SOURCES
+    src/imu_preintegration.cc
     src/pose_pair_calibration.cc
     src/robot_world_hand_eye.cc
+    src/smoother_factors.cc
+    src/tracking_cross_check.cc
+    src/windowed_smoother.cc
   PUBLIC_DEPS mocomp::core
   PRIVATE_DEPS Ceres::ceres ${OpenCV_LIBS})

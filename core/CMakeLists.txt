@@ -3,6 +3,7 @@ mocomp_add_library(core
   SOURCES
     src/differential_ik.cc
     src/displacement_observer.cc
+    src/marker_noise_model.cc
     src/motion_compensation.cc
     src/ots_imu_ekf.cc
     src/point_set_fit.cc

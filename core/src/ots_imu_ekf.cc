@@ -133,11 +133,7 @@ OtsImuEkf::OtsImuEkf(const OtsImuEkfOptions& options) : options_(options) {
   ThrowUnlessValid(options_, "OtsImuEkfOptions");
   U_T_O_ = Inverse(options_.O_T_U);
   for (const auto& m : options_.target.markers) U_markers_.push_back(U_T_O_ * m);
-  if (!options_.W_cameras.empty()) {
-    for (const auto& c : options_.W_cameras) W_camera_center_ += c;
-    W_camera_center_ /= static_cast<double>(options_.W_cameras.size());
-    has_cameras_ = true;
-  }
+  noise_ = MarkerNoiseModel(options_.noise_lateral_m, options_.noise_along_m, options_.W_cameras);
   // IMU samples plus one inserted entry per OTS frame (up to 120 Hz) over the buffer length.
   capacity_ = static_cast<int>(std::ceil(options_.buffer_s * (options_.imu_rate_hz + 120.0))) + 16;
   buffer_.resize(capacity_);
@@ -162,17 +158,6 @@ Eigen::Vector3d OtsImuEkf::AngularRate() const {
 
 Eigen::Vector3d OtsImuEkf::PredictMarker(int j) const {
   return PredictMarkerPosition(state(), U_markers_[j]);
-}
-
-Eigen::Matrix3d OtsImuEkf::MarkerCovariance(const Eigen::Vector3d& W_p) const {
-  const double sl2 = options_.noise_lateral_m * options_.noise_lateral_m;
-  const double sa2 = options_.noise_along_m * options_.noise_along_m;
-  if (!has_cameras_) return sa2 * Eigen::Matrix3d::Identity();
-  Eigen::Vector3d u = W_p - W_camera_center_;
-  const double n = u.norm();
-  if (!(n > 1e-9)) return sa2 * Eigen::Matrix3d::Identity();
-  u /= n;
-  return sl2 * Eigen::Matrix3d::Identity() + (sa2 - sl2) * u * u.transpose();
 }
 
 void OtsImuEkf::Propagate(const Entry& from, const Eigen::Vector3d& U_w_next,
@@ -321,8 +306,7 @@ FrameResult OtsImuEkf::Fuse(const OtsFrame& frame, double t_phys) {
   int used = 0;
   for (int m = 0; m < frame.num_markers; ++m) {
     const MarkerObservation& o = frame.markers[m];
-    if (o.marker < 0 || o.marker >= static_cast<int>(U_markers_.size()) || !o.W_p.allFinite() ||
-        !(o.quality >= options_.quality_min)) {
+    if (!IsUsableMarker(o, static_cast<int>(U_markers_.size()), options_.quality_min)) {
       ++counters_.markers_dropped;
       continue;
     }
@@ -332,7 +316,7 @@ FrameResult OtsImuEkf::Fuse(const OtsFrame& frame, double t_phys) {
     const Eigen::Matrix3d H_th = H.block<3, 3>(0, kTh);
     Eigen::Matrix<double, 15, 3> PHt = a.P.middleCols<3>(kP) + a.P.middleCols<3>(kTh) * H_th.transpose();
     const Eigen::Matrix3d S = PHt.middleRows<3>(kP) + H_th * PHt.middleRows<3>(kTh) +
-                              MarkerCovariance(o.W_p);
+                              noise_.Covariance(o.W_p);
     const Eigen::Matrix3d S_inv = S.inverse();
     const double nis = r.dot(S_inv * r);
     if (!(nis <= options_.gate_chi2)) {

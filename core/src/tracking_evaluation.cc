@@ -149,7 +149,7 @@ TrackingEvaluation EvaluateTracking(const TrackingSession& session, const Tracki
         recovering = false;
       }
     }
-    if (any_cov) {
+    if (any_cov && est.P_pose[k].allFinite()) {
       const Pose W_T_U_true = truth * fo.O_T_U;
       const Pose W_T_U_est = est.W_T_O[k] * fo.O_T_U;
       Vector6d e;

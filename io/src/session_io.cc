@@ -239,14 +239,21 @@ std::vector<StampedPose> ReadTum(const std::string& path) {
   return out;
 }
 
-void WriteEstimateCsv(const std::string& path, const TrackingEstimate& est) {
+void WriteEstimateCsv(const std::string& path, const TrackingEstimate& est,
+                      bool with_filter_files) {
   constexpr double kDeg = 180.0 / M_PI;
-  const bool filter = !est.P_pose.empty();
+  const bool states = !est.W_v_U.empty();
+  const bool sigmas = !est.P_pose.empty();
   std::vector<std::string> header{"t_s", "x_m", "y_m", "z_m", "qx", "qy", "qz", "qw"};
-  if (filter) {
+  if (states) {
     for (const char* h : {"vx_mps", "vy_mps", "vz_mps", "bax_mps2", "bay_mps2", "baz_mps2",
-                          "bwx_radps", "bwy_radps", "bwz_radps", "sigma_x_mm", "sigma_y_mm",
-                          "sigma_z_mm", "sigma_rx_deg", "sigma_ry_deg", "sigma_rz_deg"}) {
+                          "bwx_radps", "bwy_radps", "bwz_radps"}) {
+      header.push_back(h);
+    }
+  }
+  if (sigmas) {
+    for (const char* h : {"sigma_x_mm", "sigma_y_mm", "sigma_z_mm", "sigma_rx_deg",
+                          "sigma_ry_deg", "sigma_rz_deg"}) {
       header.push_back(h);
     }
   }
@@ -255,16 +262,19 @@ void WriteEstimateCsv(const std::string& path, const TrackingEstimate& est) {
     const Eigen::Quaterniond q = Eigen::Quaterniond(est.W_T_O[i].linear()).normalized();
     const Eigen::Vector3d& p = est.W_T_O[i].translation();
     std::vector<double> row{est.t_s[i], p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), q.w()};
-    if (filter) {
+    if (states) {
       for (const Eigen::Vector3d* v : {&est.W_v_U[i], &est.U_b_a[i], &est.U_b_w[i]}) {
         row.insert(row.end(), {v->x(), v->y(), v->z()});
       }
+    }
+    if (sigmas) {
       for (int k = 0; k < 3; ++k) row.push_back(1e3 * std::sqrt(est.P_pose[i](k, k)));
       for (int k = 3; k < 6; ++k) row.push_back(kDeg * std::sqrt(est.P_pose[i](k, k)));
     }
     csv.Row(row);
   }
   csv.Close();
+  if (!with_filter_files) return;
   const std::string stem = path.substr(0, path.size() - (path.size() > 4 && path.substr(path.size() - 4) == ".csv" ? 4 : 0));
   CsvWriter nis(stem + "_nis.csv", {"t_s", "nis", "dof"});
   for (const NisSample& s : est.nis) nis.Row({s.t_s, s.nis, static_cast<double>(s.dof)});

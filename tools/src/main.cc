@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   mocomp::tools::AddConfigCommand(app);
   mocomp::tools::AddEstimateCommand(app);
   mocomp::tools::AddCalibrateCommand(app);
+  mocomp::tools::AddSmoothCommand(app);
   mocomp::tools::AddEvaluateCommand(app);
   mocomp::tools::AddConvertCommand(app);
   try {

@@ -8,6 +8,8 @@
 #include <memory>
 #include <sstream>
 
+#include "mocomp/calib/tracking_cross_check.h"
+#include "mocomp/calib/windowed_smoother.h"
 #include "mocomp/core/tracking_evaluation.h"
 #include "mocomp/core/tracking_replay.h"
 #include "mocomp/io/euroc.h"
@@ -71,6 +73,47 @@ void AddEstimateCommand(CLI::App& app) {
   });
 }
 
+void AddSmoothCommand(CLI::App& app) {
+  struct Args {
+    std::string session, out;
+    double window_s = 0.0, solve_every_s = 0.0;
+    bool batch = false, covariance = true;
+  };
+  auto a = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand(
+      "smooth", "Smooth a session (Ceres: IMU preintegration, markers, marginalisation)");
+  cmd->add_option("--session", a->session, "Session folder (config.yaml, imu.csv, ots.csv)")
+      ->required();
+  cmd->add_option("--out", a->out, "Trajectory W_T_O (TUM) at the frame times; FILE.csv gets "
+                                   "the states")
+      ->required();
+  auto* window = cmd->add_option("--window", a->window_s, "Fixed-lag window length (s)")
+                     ->check(CLI::PositiveNumber);
+  auto* batch = cmd->add_flag("--batch", a->batch, "One batch over the whole session (default)");
+  window->excludes(batch);
+  cmd->add_option("--solve-every", a->solve_every_s,
+                  "Window mode: solve when a frame is this long after the last solve (s)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_flag("!--no-covariance", a->covariance, "Do not compute the states' covariances");
+  cmd->callback([a]() {
+    const TrackingSession session = io::ReadSession(a->session, /*read_truth=*/false);
+    calib::WindowedSmootherOptions o;
+    if (a->window_s > 0.0) o.window_s = a->window_s;
+    o.solve_every_s = a->solve_every_s;
+    o.compute_covariance = a->covariance;
+    const calib::SmootherResult r = calib::SmoothSession(session, o);
+    MOCOMP_THROW_UNLESS(!r.estimate.t_s.empty(), a->session << ": no state could be smoothed");
+    const std::filesystem::path out(a->out);
+    if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
+    io::WriteTum(a->out, r.estimate.t_s, r.estimate.W_T_O);
+    io::WriteEstimateCsv(Stem(a->out) + ".csv", r.estimate, /*with_filter_files=*/false);
+    std::cout << "mocomp smooth (" << (o.batch() ? std::string("batch") : "window " + std::to_string(o.window_s) + " s")
+              << "): " << r.summary.BriefReport() << "\nwrote " << a->out << ", "
+              << Stem(a->out) << ".csv\n";
+  });
+}
+
 void AddConvertCommand(CLI::App& app) {
   struct Args {
     std::string in, out;
@@ -106,50 +149,95 @@ void AddConvertCommand(CLI::App& app) {
 
 void AddEvaluateCommand(CLI::App& app) {
   struct Args {
-    std::string session, estimate, out;
-    bool plots = true;
+    std::string session, estimate, out, ekf_config;
+    bool cross_check = false, plots = true;
+    double window_s = 0.0;
   };
   auto a = std::make_shared<Args>();
-  CLI::App* cmd = app.add_subcommand("evaluate", "Score a trajectory against a session's truth");
-  cmd->add_option("--session", a->session, "Session folder with truth/target.tum")->required();
-  cmd->add_option("--estimate", a->estimate, "Trajectory W_T_O (TUM)")->required();
+  CLI::App* cmd = app.add_subcommand(
+      "evaluate", "Score a trajectory against a session's truth, or cross-check the EKF against "
+                  "the smoother");
+  cmd->add_option("--session", a->session, "Session folder")->required();
+  cmd->add_option("--estimate", a->estimate, "Trajectory W_T_O (TUM) to score against truth/");
+  cmd->add_flag("--cross-check", a->cross_check,
+                "Run the EKF and the smoother on the session and compare them (no truth needed)");
+  cmd->add_option("--window", a->window_s, "Cross-check against the fixed-lag smoother with this "
+                                           "window (s) instead of the batch")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--ekf-config", a->ekf_config,
+                  "Run the EKF with this config.yaml's filter settings instead of the session's "
+                  "(the smoother keeps the session's)")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--out", a->out, "Folder for evaluation.json and plots (default: beside FILE)");
   cmd->add_flag("!--no-plots", a->plots, "Do not write PNG plots");
   cmd->callback([a]() {
+    MOCOMP_THROW_UNLESS(!a->estimate.empty() || a->cross_check,
+                        "evaluate: give --estimate FILE.tum, --cross-check or both");
     const TrackingSession session = io::ReadSession(a->session);
-    MOCOMP_THROW_UNLESS(!session.truth_W_T_O.empty(),
-                        a->session << "/truth/target.tum: missing; scoring without truth (by "
-                                      "hidden markers) is not implemented yet");
-    TrackingEstimate est;
-    for (const StampedPose& p : io::ReadTum(a->estimate)) {
-      est.t_s.push_back(p.t_s);
-      est.W_T_O.push_back(p.T);
-    }
-    const TrackingEvaluation ev = EvaluateTracking(session, est);
-    std::cout << "mocomp evaluate: " << a->estimate << " against " << a->session
-              << "/truth (after a 2 s start-up)\n";
-    PrintStats(std::cout, "outside blackouts", ev.outside_blackout);
-    PrintStats(std::cout, "3+ markers", ev.three_plus);
-    PrintStats(std::cout, "1-2 markers", ev.one_two);
-    PrintStats(std::cout, "total blackout", ev.blackout);
-    PrintStats(std::cout, "0.2 s after blackout", ev.after_blackout);
-    std::cout << "  lag " << std::setprecision(1) << 1e3 * ev.lag_s << " ms\n";
-    const std::string dir =
-        a->out.empty() ? std::filesystem::path(a->estimate).parent_path().string() : a->out;
-    if (!dir.empty()) std::filesystem::create_directories(dir);
     nlohmann::json j;
     auto stats = [](const PoseErrorStats& s) {
       return nlohmann::json{{"rms_mm", 1e3 * s.rms_m}, {"max_mm", 1e3 * s.max_m},
                             {"rms_deg", s.rms_rad * 180 / M_PI},
                             {"max_deg", s.max_rad * 180 / M_PI}, {"samples", s.n}};
     };
-    j["outside_blackout"] = stats(ev.outside_blackout);
-    j["three_plus"] = stats(ev.three_plus);
-    j["one_two"] = stats(ev.one_two);
-    j["blackout"] = stats(ev.blackout);
-    j["after_blackout"] = stats(ev.after_blackout);
-    j["lag_ms"] = 1e3 * ev.lag_s;
-    const std::string json_path = (dir.empty() ? std::string(".") : dir) + "/evaluation.json";
+    if (!a->estimate.empty()) {
+      MOCOMP_THROW_UNLESS(!session.truth_W_T_O.empty(),
+                          a->session << "/truth/target.tum: missing; scoring without truth (by "
+                                        "hidden markers) is not implemented yet (--cross-check "
+                                        "compares the EKF with the smoother instead)");
+      TrackingEstimate est;
+      for (const StampedPose& p : io::ReadTum(a->estimate)) {
+        est.t_s.push_back(p.t_s);
+        est.W_T_O.push_back(p.T);
+      }
+      const TrackingEvaluation ev = EvaluateTracking(session, est);
+      std::cout << "mocomp evaluate: " << a->estimate << " against " << a->session
+                << "/truth (after a 2 s start-up)\n";
+      PrintStats(std::cout, "outside blackouts", ev.outside_blackout);
+      PrintStats(std::cout, "3+ markers", ev.three_plus);
+      PrintStats(std::cout, "1-2 markers", ev.one_two);
+      PrintStats(std::cout, "total blackout", ev.blackout);
+      PrintStats(std::cout, "0.2 s after blackout", ev.after_blackout);
+      std::cout << "  lag " << std::setprecision(1) << 1e3 * ev.lag_s << " ms\n";
+      j["outside_blackout"] = stats(ev.outside_blackout);
+      j["three_plus"] = stats(ev.three_plus);
+      j["one_two"] = stats(ev.one_two);
+      j["blackout"] = stats(ev.blackout);
+      j["after_blackout"] = stats(ev.after_blackout);
+      j["lag_ms"] = 1e3 * ev.lag_s;
+    }
+    if (a->cross_check) {
+      TrackingSession ekf_session = session;
+      if (!a->ekf_config.empty()) ekf_session.filter = io::ReadSessionConfig(a->ekf_config);
+      const TrackingEstimate ekf = ReplayTracking(ekf_session, TrackingMode::kTight);
+      MOCOMP_THROW_UNLESS(!ekf.t_s.empty(), a->session << ": the EKF never started");
+      calib::WindowedSmootherOptions so;
+      if (a->window_s > 0.0) so.window_s = a->window_s;
+      const calib::SmootherResult sm = calib::SmoothSession(session, so);
+      const calib::CrossCheckResult cc = calib::CrossCheckEkf(ekf, sm, session.filter.O_T_U);
+      std::cout << "mocomp evaluate: cross-check of the EKF"
+                << (a->ekf_config.empty() ? "" : " (settings of " + a->ekf_config + ")")
+                << " against the " << (so.batch() ? "batch smoother" : "window smoother") << "\n";
+      PrintStats(std::cout, "EKF - smoother", cc.difference);
+      std::cout << "  " << cc.message << "\n";
+      for (const auto& [t0, t1] : cc.disagreeing_intervals) {
+        if (t1 - t0 >= 0.1) std::cout << "    disagrees " << t0 << " .. " << t1 << " s\n";
+      }
+      j["cross_check"] = {{"difference", stats(cc.difference)},
+                          {"nd2_mean", cc.nd2_mean},
+                          {"threshold", cc.threshold},
+                          {"disagreeing_fraction", cc.disagreeing_fraction},
+                          {"flagged", cc.flagged},
+                          {"message", cc.message}};
+    }
+    std::string dir = a->out;
+    if (dir.empty()) {
+      dir = a->estimate.empty() ? a->session
+                                : std::filesystem::path(a->estimate).parent_path().string();
+    }
+    if (dir.empty()) dir = ".";
+    std::filesystem::create_directories(dir);
+    const std::string json_path = dir + "/evaluation.json";
     WriteJson(json_path, j);
     std::cout << "wrote " << json_path << "\n";
   });

@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 
 #include "mocomp/core/frames.h"
+#include "mocomp/core/marker_noise_model.h"
 #include "mocomp/core/point_set_fit.h"
 #include "mocomp/core/sensor_samples.h"
 
@@ -147,7 +148,6 @@ class OtsImuEkf {
 
   void Propagate(const Entry& from, const Eigen::Vector3d& U_w, const Eigen::Vector3d& U_a,
                  double dt, Entry* to) const;
-  Eigen::Matrix3d MarkerCovariance(const Eigen::Vector3d& W_p) const;
   bool Initialise(const OtsFrame& frame, double t_phys);
   FrameResult Fuse(const OtsFrame& frame, double t_phys);
   int FindIndex(double t) const;  // last buffer index with t_s <= t, or -1
@@ -160,8 +160,7 @@ class OtsImuEkf {
   OtsImuEkfOptions options_;
   std::vector<Eigen::Vector3d> U_markers_;  // marker j in U
   Pose U_T_O_;
-  Eigen::Vector3d W_camera_center_ = Eigen::Vector3d::Zero();
-  bool has_cameras_ = false;
+  MarkerNoiseModel noise_;
   std::vector<Entry> buffer_;
   int capacity_ = 0, head_ = 0, size_ = 0;
   bool initialised_ = false;

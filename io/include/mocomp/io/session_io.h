@@ -30,8 +30,9 @@ std::vector<StampedPose> ReadTum(const std::string& path);
 
 // The estimate as CSV: time, pose of O, velocity and biases of U, position and orientation
 // standard deviations (mm, deg); and beside it FILE_nis.csv (time, NIS, dof) and a line of
-// counters in FILE_counters.csv.
-void WriteEstimateCsv(const std::string& path, const TrackingEstimate& est);
+// counters in FILE_counters.csv (with_filter_files; a smoother has neither).
+void WriteEstimateCsv(const std::string& path, const TrackingEstimate& est,
+                      bool with_filter_files = true);
 
 }  // namespace mocomp::io
 

@@ -1,0 +1,218 @@
+#include "mocomp/calib/smoother_factors.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Geometry>
+#include <ceres/rotation.h>
+
+#include "mocomp/core/se3.h"
+
+namespace mocomp::calib {
+namespace {
+
+template <typename T>
+using Vec3 = Eigen::Matrix<T, 3, 1>;
+
+// Exp(phi) as a quaternion, for Jets too.
+template <typename T>
+Eigen::Quaternion<T> QuatExp(const Vec3<T>& phi) {
+  T wxyz[4];
+  ceres::AngleAxisToQuaternion(phi.data(), wxyz);
+  return Eigen::Quaternion<T>(wxyz[0], wxyz[1], wxyz[2], wxyz[3]);
+}
+
+// Log(q) (the rotation vector), for Jets too.
+template <typename T>
+Vec3<T> QuatLog(const Eigen::Quaternion<T>& q) {
+  const T wxyz[4] = {q.w(), q.x(), q.y(), q.z()};
+  Vec3<T> phi;
+  ceres::QuaternionToAngleAxis(wxyz, phi.data());
+  return phi;
+}
+
+// W with W^T W = covariance^-1 (the whitening of a residual).
+template <int N>
+Eigen::Matrix<double, N, N> SqrtInformation(const Eigen::Matrix<double, N, N>& covariance) {
+  const Eigen::LLT<Eigen::Matrix<double, N, N>> llt(0.5 * (covariance + covariance.transpose()));
+  return llt.matrixL().solve(Eigen::Matrix<double, N, N>::Identity());
+}
+
+struct MarkerResidual {
+  Eigen::Vector3d U_p, W_z;
+  Eigen::Matrix3d W;
+
+  template <typename T>
+  bool operator()(const T* pose, T* residual) const {
+    const Eigen::Map<const Vec3<T>> p(pose);
+    const Eigen::Map<const Eigen::Quaternion<T>> q(pose + 3);
+    const Vec3<T> r = p + q * U_p.cast<T>() - W_z.cast<T>();
+    Eigen::Map<Vec3<T>> out(residual);
+    out = W.cast<T>() * r;
+    return true;
+  }
+};
+
+struct ImuResidual {
+  Eigen::Quaterniond q_dR;
+  Eigen::Vector3d dv, dp, b_a_lin, b_w_lin, W_g;
+  Eigen::Matrix3d J_dR_dbw, J_dv_dba, J_dv_dbw, J_dp_dba, J_dp_dbw;
+  double T_s;
+  Matrix9d W;
+
+  template <typename T>
+  bool operator()(const T* pose_i, const T* v_i_, const T* b_i, const T* pose_j, const T* v_j_,
+                  T* residual) const {
+    const Eigen::Map<const Vec3<T>> p_i(pose_i), p_j(pose_j), v_i(v_i_), v_j(v_j_);
+    const Eigen::Map<const Eigen::Quaternion<T>> q_i(pose_i + 3), q_j(pose_j + 3);
+    const Vec3<T> dba = Eigen::Map<const Vec3<T>>(b_i) - b_a_lin.cast<T>();
+    const Vec3<T> dbw = Eigen::Map<const Vec3<T>>(b_i + 3) - b_w_lin.cast<T>();
+    const Eigen::Quaternion<T> q_corr = q_dR.cast<T>() * QuatExp<T>(J_dR_dbw.cast<T>() * dbw);
+    const Eigen::Quaternion<T> q_i_inv = q_i.conjugate();
+    const T t(T_s);
+    Eigen::Matrix<T, 9, 1> r;
+    r.template head<3>() = QuatLog<T>(q_corr.conjugate() * (q_i_inv * q_j));
+    r.template segment<3>(3) = q_i_inv * (v_j - v_i - W_g.cast<T>() * t) -
+                               (dv.cast<T>() + J_dv_dba.cast<T>() * dba + J_dv_dbw.cast<T>() * dbw);
+    r.template tail<3>() = q_i_inv * (p_j - p_i - v_i * t - T(0.5) * W_g.cast<T>() * t * t) -
+                           (dp.cast<T>() + J_dp_dba.cast<T>() * dba + J_dp_dbw.cast<T>() * dbw);
+    Eigen::Map<Eigen::Matrix<T, 9, 1>> out(residual);
+    out = W.cast<T>() * r;
+    return true;
+  }
+};
+
+struct BiasWalkResidual {
+  Eigen::Matrix<double, 6, 1> inv_sigma;
+
+  template <typename T>
+  bool operator()(const T* b_i, const T* b_j, T* residual) const {
+    for (int k = 0; k < 6; ++k) residual[k] = T(inv_sigma[k]) * (b_j[k] - b_i[k]);
+    return true;
+  }
+};
+
+struct StatePriorResidual {
+  Eigen::Matrix<double, 15, 15> A;
+  Eigen::Matrix<double, 15, 1> c;
+  Eigen::Vector3d p_lin, v_lin;
+  Eigen::Quaterniond q_lin;
+  Eigen::Matrix<double, 6, 1> b_lin;
+
+  template <typename T>
+  bool operator()(const T* pose, const T* v, const T* b, T* residual) const {
+    Eigen::Matrix<T, 15, 1> d;
+    d.template head<3>() = Eigen::Map<const Vec3<T>>(pose) - p_lin.cast<T>();
+    d.template segment<3>(3) =
+        QuatLog<T>(q_lin.conjugate().cast<T>() * Eigen::Map<const Eigen::Quaternion<T>>(pose + 3));
+    d.template segment<3>(6) = Eigen::Map<const Vec3<T>>(v) - v_lin.cast<T>();
+    d.template tail<6>() = Eigen::Map<const Eigen::Matrix<T, 6, 1>>(b) - b_lin.cast<T>();
+    Eigen::Map<Eigen::Matrix<T, 15, 1>> out(residual);
+    out = A.cast<T>() * d + c.cast<T>();
+    return true;
+  }
+};
+
+}  // namespace
+
+void SmootherStateBlocks::Set(const EkfState& x) {
+  Eigen::Map<Eigen::Vector3d>{pose} = x.W_p_U;
+  Eigen::Map<Eigen::Quaterniond>{pose + 3} = x.W_q_U.normalized();
+  Eigen::Map<Eigen::Vector3d>{velocity} = x.W_v_U;
+  Eigen::Map<Eigen::Vector3d>{bias} = x.U_b_a;
+  Eigen::Map<Eigen::Vector3d>{bias + 3} = x.U_b_w;
+}
+
+EkfState SmootherStateBlocks::Get() const {
+  EkfState x;
+  x.W_p_U = Eigen::Map<const Eigen::Vector3d>(pose);
+  x.W_q_U = Eigen::Map<const Eigen::Quaterniond>(pose + 3).normalized();
+  x.W_v_U = Eigen::Map<const Eigen::Vector3d>(velocity);
+  x.U_b_a = Eigen::Map<const Eigen::Vector3d>(bias);
+  x.U_b_w = Eigen::Map<const Eigen::Vector3d>(bias + 3);
+  return x;
+}
+
+bool PoseManifold::Plus(const double* x, const double* delta, double* x_plus_delta) const {
+  for (int k = 0; k < 3; ++k) x_plus_delta[k] = x[k] + delta[k];
+  const Eigen::Map<const Eigen::Quaterniond> q(x + 3);
+  Eigen::Map<Eigen::Quaterniond>(x_plus_delta + 3) =
+      (q * QuatExp<double>(Eigen::Vector3d(delta[3], delta[4], delta[5]))).normalized();
+  return true;
+}
+
+bool PoseManifold::PlusJacobian(const double* x, double* jacobian) const {
+  // d(q Exp(dtheta))/d dtheta at 0 = 1/2 [w I + [v]x; -v^T] in Eigen's (x, y, z, w) order.
+  Eigen::Map<Eigen::Matrix<double, 7, 6, Eigen::RowMajor>> J(jacobian);
+  J.setZero();
+  J.topLeftCorner<3, 3>().setIdentity();
+  const Eigen::Vector3d v(x[3], x[4], x[5]);
+  const double w = x[6];
+  J.block<3, 3>(3, 3) = 0.5 * (w * Eigen::Matrix3d::Identity() + Hat(v));
+  J.block<1, 3>(6, 3) = -0.5 * v.transpose();
+  return true;
+}
+
+bool PoseManifold::Minus(const double* y, const double* x, double* y_minus_x) const {
+  for (int k = 0; k < 3; ++k) y_minus_x[k] = y[k] - x[k];
+  const Eigen::Map<const Eigen::Quaterniond> qx(x + 3), qy(y + 3);
+  Eigen::Map<Eigen::Vector3d>(y_minus_x + 3) = QuatLog<double>(qx.conjugate() * qy);
+  return true;
+}
+
+bool PoseManifold::MinusJacobian(const double* x, double* jacobian) const {
+  // The left inverse of PlusJacobian: 2 [w I - [v]x, -v] (its rows are orthogonal, norm 1/2).
+  Eigen::Map<Eigen::Matrix<double, 6, 7, Eigen::RowMajor>> J(jacobian);
+  J.setZero();
+  J.topLeftCorner<3, 3>().setIdentity();
+  const Eigen::Vector3d v(x[3], x[4], x[5]);
+  const double w = x[6];
+  J.block<3, 3>(3, 3) = 2.0 * (w * Eigen::Matrix3d::Identity() - Hat(v));
+  J.block<3, 1>(3, 6) = -2.0 * v;
+  return true;
+}
+
+ceres::CostFunction* MakeMarkerFactor(const Eigen::Vector3d& U_p, const Eigen::Vector3d& W_z,
+                                      const Eigen::Matrix3d& covariance_m2) {
+  return new ceres::AutoDiffCostFunction<MarkerResidual, 3, 7>(
+      new MarkerResidual{U_p, W_z, SqrtInformation<3>(covariance_m2)});
+}
+
+ceres::CostFunction* MakeImuFactor(const ImuPreintegration& pre, const Eigen::Vector3d& W_g) {
+  auto* r = new ImuResidual;
+  r->q_dR = Eigen::Quaterniond(pre.dR()).normalized();
+  r->dv = pre.dv();
+  r->dp = pre.dp();
+  r->b_a_lin = pre.U_b_a_lin();
+  r->b_w_lin = pre.U_b_w_lin();
+  r->W_g = W_g;
+  r->J_dR_dbw = pre.J_dR_dbw();
+  r->J_dv_dba = pre.J_dv_dba();
+  r->J_dv_dbw = pre.J_dv_dbw();
+  r->J_dp_dba = pre.J_dp_dba();
+  r->J_dp_dbw = pre.J_dp_dbw();
+  r->T_s = pre.dt_s();
+  r->W = SqrtInformation<9>(pre.covariance());
+  return new ceres::AutoDiffCostFunction<ImuResidual, 9, 7, 3, 6, 7, 3>(r);
+}
+
+ceres::CostFunction* MakeBiasWalkFactor(double accel_bias_walk, double gyro_bias_walk,
+                                        double dt_s) {
+  auto* r = new BiasWalkResidual;
+  const double s = std::sqrt(std::max(dt_s, 1e-9));
+  r->inv_sigma.head<3>().setConstant(1.0 / (accel_bias_walk * s));
+  r->inv_sigma.tail<3>().setConstant(1.0 / (gyro_bias_walk * s));
+  return new ceres::AutoDiffCostFunction<BiasWalkResidual, 6, 6, 6>(r);
+}
+
+ceres::CostFunction* MakeStatePrior(const Eigen::Matrix<double, 15, 15>& A,
+                                    const Eigen::Matrix<double, 15, 1>& c, const EkfState& x_lin) {
+  auto* r = new StatePriorResidual;
+  r->A = A;
+  r->c = c;
+  r->p_lin = x_lin.W_p_U;
+  r->q_lin = x_lin.W_q_U.normalized();
+  r->v_lin = x_lin.W_v_U;
+  r->b_lin << x_lin.U_b_a, x_lin.U_b_w;
+  return new ceres::AutoDiffCostFunction<StatePriorResidual, 15, 7, 3, 6>(r);
+}
+
+}  // namespace mocomp::calib

@@ -1,0 +1,464 @@
+#include "mocomp/calib/windowed_smoother.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <sstream>
+
+#include <Eigen/Eigenvalues>
+#include <ceres/ceres.h>
+
+#include "mocomp/calib/imu_preintegration.h"
+#include "mocomp/calib/smoother_factors.h"
+#include "mocomp/core/check.h"
+#include "mocomp/core/marker_noise_model.h"
+#include "mocomp/core/point_set_fit.h"
+#include "mocomp/core/se3.h"
+#include "mocomp/core/tracking_replay.h"
+
+namespace mocomp::calib {
+
+bool WindowedSmootherOptions::IsValid(std::string* why) const {
+  auto fail = [why](const char* m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (!(window_s > 0.0)) return fail("window_s must be positive (infinite for a batch)");
+  if (!(solve_every_s >= 0.0)) return fail("solve_every_s must be >= 0");
+  if (!(huber_sigma > 0.0 && gate_chi2 > 0.0)) return fail("huber_sigma and gate_chi2 must be positive");
+  if (max_iterations < 1 || num_threads < 1) return fail("max_iterations and num_threads must be >= 1");
+  return true;
+}
+
+std::string WindowedSmootherSummary::BriefReport() const {
+  std::ostringstream s;
+  s << states << " states, " << markers_used << " markers (" << markers_gated << " gated), "
+    << marginalized << " marginalised, " << solves << " solves (" << iterations
+    << " iterations, " << failed_solves << " failed), " << solve_time_s << " s in Ceres (max "
+    << max_solve_time_s << " s per solve), " << frames_skipped << " frames and " << imu_rejected
+    << " IMU samples skipped";
+  return s.str();
+}
+
+namespace {
+
+struct State {
+  double t_s = 0.0;
+  SmootherStateBlocks blocks;
+  std::vector<ceres::ResidualBlockId> markers;
+  ceres::ResidualBlockId prior = nullptr;
+  ceres::ResidualBlockId imu_to_next = nullptr, walk_to_next = nullptr;
+  int markers_used = 0;
+};
+
+using Matrix15d = Eigen::Matrix<double, 15, 15>;
+using Vector15d = Eigen::Matrix<double, 15, 1>;
+using Matrix30d = Eigen::Matrix<double, 30, 30>;
+using Vector30d = Eigen::Matrix<double, 30, 1>;
+
+// Adds J^T J and J^T r of one residual block (robustified, in the tangent spaces) to the normal
+// equations of the states a (columns 0-14: pose, velocity, bias) and b (15-29).
+void AddNormalEquations(const ceres::Problem& problem, ceres::ResidualBlockId id, const State& a,
+                        const State* b, Matrix30d* H, Vector30d* g) {
+  auto column = [&](const double* p) {
+    if (p == a.blocks.pose) return 0;
+    if (p == a.blocks.velocity) return 6;
+    if (p == a.blocks.bias) return 9;
+    if (b && p == b->blocks.pose) return 15;
+    if (b && p == b->blocks.velocity) return 21;
+    return 24;  // b's bias: a residual block touches only a and b
+  };
+  std::vector<double*> params;
+  problem.GetParameterBlocksForResidualBlock(id, &params);
+  const int m = problem.GetCostFunctionForResidualBlock(id)->num_residuals();
+  Eigen::VectorXd r(m);
+  std::vector<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> J;
+  std::vector<double*> jac;
+  J.reserve(params.size());
+  for (double* p : params) {
+    J.emplace_back(m, problem.ParameterBlockTangentSize(p));
+    jac.push_back(J.back().data());
+  }
+  double cost;
+  if (!problem.EvaluateResidualBlock(id, true, &cost, r.data(), jac.data())) return;
+  for (size_t i = 0; i < params.size(); ++i) {
+    const int ci = column(params[i]);
+    g->segment(ci, J[i].cols()) += J[i].transpose() * r;
+    for (size_t k = 0; k < params.size(); ++k) {
+      H->block(ci, column(params[k]), J[i].cols(), J[k].cols()) += J[i].transpose() * J[k];
+    }
+  }
+}
+
+}  // namespace
+
+struct WindowedSmoother::Impl {
+  Impl(const OtsImuEkfOptions& f, const WindowedSmootherOptions& o)
+      : filter(f), options(o), noise(f.noise_lateral_m, f.noise_along_m, f.W_cameras) {
+    ceres::Problem::Options po;
+    po.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+    po.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+    po.enable_fast_removal = true;
+    problem = std::make_unique<ceres::Problem>(po);
+    huber = std::make_unique<ceres::HuberLoss>(o.huber_sigma);
+    const Pose U_T_O = Inverse(f.O_T_U);
+    for (const auto& m : f.target.markers) U_markers.push_back(U_T_O * m);
+  }
+
+  void AddBlocks(State* s) {
+    problem->AddParameterBlock(s->blocks.pose, 7, &pose_manifold);
+    problem->AddParameterBlock(s->blocks.velocity, 3);
+    problem->AddParameterBlock(s->blocks.bias, 6);
+  }
+
+  // A prior on the first state: the filter's initial standard deviations.
+  void AddInitialPrior(State* s) {
+    Vector15d sigma;
+    sigma << Eigen::Vector3d::Constant(filter.init_sigma_p_m),
+        Eigen::Vector3d::Constant(filter.init_sigma_theta_rad),
+        Eigen::Vector3d::Constant(filter.init_sigma_v_mps),
+        Eigen::Vector3d::Constant(filter.init_sigma_ba_mps2),
+        Eigen::Vector3d::Constant(filter.init_sigma_bw_radps);
+    const Matrix15d A = sigma.cwiseInverse().asDiagonal();
+    s->prior = problem->AddResidualBlock(MakeStatePrior(A, Vector15d::Zero(), s->blocks.Get()),
+                                         nullptr, s->blocks.pose, s->blocks.velocity,
+                                         s->blocks.bias);
+  }
+
+  // The oldest state leaves: its information moves into a prior on the next one.
+  void MarginalizeOldest(WindowedSmootherSummary* summary) {
+    State& s0 = *states.front();
+    State& s1 = *states[1];
+    if (options.marginalize) {
+      Matrix30d H = Matrix30d::Zero();
+      Vector30d g = Vector30d::Zero();
+      for (auto id : s0.markers) AddNormalEquations(*problem, id, s0, &s1, &H, &g);
+      for (auto id : {s0.prior, s0.imu_to_next, s0.walk_to_next}) {
+        if (id) AddNormalEquations(*problem, id, s0, &s1, &H, &g);
+      }
+      const Matrix15d Hmm = 0.5 * (H.topLeftCorner<15, 15>() + H.topLeftCorner<15, 15>().transpose());
+      const Eigen::LDLT<Matrix15d> ldlt(Hmm + 1e-12 * Matrix15d::Identity());
+      const Matrix15d Hs = H.bottomRightCorner<15, 15>() -
+                           H.bottomLeftCorner<15, 15>() * ldlt.solve(H.topRightCorner<15, 15>());
+      const Vector15d gs = g.tail<15>() - H.bottomLeftCorner<15, 15>() * ldlt.solve(g.head<15>());
+      const Eigen::SelfAdjointEigenSolver<Matrix15d> eig(0.5 * (Hs + Hs.transpose()));
+      const Vector15d lambda = eig.eigenvalues();
+      const double floor = 1e-12 * std::max(lambda.maxCoeff(), 1e-300);
+      Vector15d sq = Vector15d::Zero(), inv_sq = Vector15d::Zero();
+      for (int k = 0; k < 15; ++k) {
+        if (lambda[k] > floor) {
+          sq[k] = std::sqrt(lambda[k]);
+          inv_sq[k] = 1.0 / sq[k];
+        }
+      }
+      const Matrix15d A = sq.asDiagonal() * eig.eigenvectors().transpose();
+      const Vector15d c = inv_sq.asDiagonal() * (eig.eigenvectors().transpose() * gs);
+      if (s1.prior) problem->RemoveResidualBlock(s1.prior);
+      s1.prior = problem->AddResidualBlock(MakeStatePrior(A, c, s1.blocks.Get()), nullptr,
+                                           s1.blocks.pose, s1.blocks.velocity, s1.blocks.bias);
+    }
+    problem->RemoveParameterBlock(s0.blocks.pose);  // and every residual block on it
+    problem->RemoveParameterBlock(s0.blocks.velocity);
+    problem->RemoveParameterBlock(s0.blocks.bias);
+    states.pop_front();
+    ++summary->marginalized;
+  }
+
+  bool SolveOnce(WindowedSmootherSummary* summary) {
+    ceres::Solver::Options so;
+    so.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+    so.max_num_iterations = options.max_iterations;
+    so.num_threads = options.num_threads;
+    so.function_tolerance = 1e-10;
+    so.logging_type = ceres::SILENT;
+    ceres::Solver::Summary s;
+    const auto t0 = std::chrono::steady_clock::now();
+    ceres::Solve(so, problem.get(), &s);
+    const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    ++summary->solves;
+    summary->iterations += static_cast<int64_t>(s.iterations.size());
+    summary->solve_time_s += dt;
+    summary->max_solve_time_s = std::max(summary->max_solve_time_s, dt);
+    summary->final_cost = s.final_cost;
+    if (!s.IsSolutionUsable()) ++summary->failed_solves;
+    return s.IsSolutionUsable();
+  }
+
+  // Removes markers whose whitened residual is beyond the gate; true when any was removed.
+  bool GateMarkers(WindowedSmootherSummary* summary) {
+    bool removed = false;
+    for (auto& s : states) {
+      for (auto it = s->markers.begin(); it != s->markers.end();) {
+        double cost = 0.0;
+        problem->EvaluateResidualBlock(*it, false, &cost, nullptr, nullptr);
+        if (2.0 * cost > options.gate_chi2) {
+          problem->RemoveResidualBlock(*it);
+          it = s->markers.erase(it);
+          --s->markers_used;
+          --summary->markers_used;
+          ++summary->markers_gated;
+          removed = true;
+        } else {
+          ++it;
+        }
+      }
+    }
+    return removed;
+  }
+
+  void Solve(WindowedSmootherSummary* summary) {
+    if (states.empty()) return;
+    if (SolveOnce(summary) && GateMarkers(summary)) SolveOnce(summary);
+  }
+
+  // Marginal covariances of the poses of the first `count` states in the window. The states
+  // form a chain (each residual touches one state or two neighbours), so the information matrix
+  // is block tridiagonal: forward Schur complements D_k = H_kk - B_k-1^T D_k-1^-1 B_k-1, then
+  // backwards S_N = D_N^-1, S_k = D_k^-1 + D_k^-1 B_k S_k+1 B_k^T D_k^-1 (O(N), exact).
+  std::vector<Matrix6d> PoseCovariances(size_t count) const {
+    const size_t n = states.size();
+    std::vector<Matrix15d> D(n, Matrix15d::Zero()), B(n, Matrix15d::Zero());
+    for (size_t k = 0; k < n; ++k) {
+      const State& s = *states[k];
+      const State* next = k + 1 < n ? states[k + 1].get() : nullptr;
+      Matrix30d H = Matrix30d::Zero();
+      Vector30d g = Vector30d::Zero();
+      for (auto id : s.markers) AddNormalEquations(*problem, id, s, next, &H, &g);
+      if (s.prior) AddNormalEquations(*problem, s.prior, s, next, &H, &g);
+      D[k] += H.topLeftCorner<15, 15>();
+      if (next) {
+        H.setZero();
+        for (auto id : {s.imu_to_next, s.walk_to_next}) {
+          if (id) AddNormalEquations(*problem, id, s, next, &H, &g);
+        }
+        D[k] += H.topLeftCorner<15, 15>();
+        D[k + 1] += H.bottomRightCorner<15, 15>();
+        B[k] = H.topRightCorner<15, 15>();
+      }
+    }
+    std::vector<Matrix15d> D_inv(n);
+    for (size_t k = 0; k < n; ++k) {
+      if (k > 0) D[k] -= B[k - 1].transpose() * D_inv[k - 1] * B[k - 1];
+      D_inv[k] = D[k].ldlt().solve(Matrix15d::Identity());
+    }
+    std::vector<Matrix6d> out(std::min(count, n));
+    Matrix15d S = D_inv[n - 1];
+    for (size_t k = n; k-- > 0;) {
+      if (k + 1 < n) {
+        const Matrix15d G = D_inv[k] * B[k];
+        S = D_inv[k] + G * S * G.transpose();
+      }
+      if (k < out.size()) out[k] = 0.5 * (S.topLeftCorner<6, 6>() + S.topLeftCorner<6, 6>().transpose());
+    }
+    return out;
+  }
+
+  SmoothedState Output(const State& s) const {
+    SmoothedState o;
+    o.t_s = s.t_s;
+    o.x = s.blocks.Get();
+    o.markers_used = s.markers_used;
+    return o;
+  }
+
+  OtsImuEkfOptions filter;
+  WindowedSmootherOptions options;
+  MarkerNoiseModel noise;
+  std::vector<Eigen::Vector3d> U_markers;
+  PoseManifold pose_manifold;
+  std::unique_ptr<ceres::HuberLoss> huber;
+  std::unique_ptr<ceres::Problem> problem;
+  std::deque<std::unique_ptr<State>> states;
+  std::vector<ImuSample> imu;
+  std::vector<SmoothedState> finished;
+  double last_solve_t = -std::numeric_limits<double>::infinity();
+};
+
+WindowedSmoother::WindowedSmoother(const OtsImuEkfOptions& filter,
+                                   const WindowedSmootherOptions& options) {
+  ThrowUnlessValid(filter, "OtsImuEkfOptions");
+  ThrowUnlessValid(options, "WindowedSmootherOptions");
+  impl_ = std::make_unique<Impl>(filter, options);
+}
+
+WindowedSmoother::~WindowedSmoother() = default;
+
+bool WindowedSmoother::AddImu(const ImuSample& sample) {
+  std::vector<ImuSample>& imu = impl_->imu;
+  if (!(std::isfinite(sample.t_s) && sample.U_w.allFinite() && sample.U_a.allFinite()) ||
+      (!imu.empty() && !(sample.t_s > imu.back().t_s))) {
+    ++summary_.imu_rejected;
+    return false;
+  }
+  imu.push_back(sample);
+  return true;
+}
+
+bool WindowedSmoother::AddFrame(const OtsFrame& frame, const EkfState* initial_guess) {
+  Impl& m = *impl_;
+  const double t = frame.t_rx_s - m.filter.ots_latency_s;
+  const bool have_prev = !m.states.empty();
+  const double t_prev = have_prev ? m.states.back()->t_s : -std::numeric_limits<double>::infinity();
+  int usable = 0;
+  for (int k = 0; k < frame.num_markers; ++k) {
+    usable += IsUsableMarker(frame.markers[k], static_cast<int>(m.U_markers.size()),
+                             m.filter.quality_min);
+  }
+  if (!std::isfinite(t) || usable == 0 || !(t > t_prev + 1e-6) || m.imu.empty() ||
+      m.imu.back().t_s < t || m.imu.front().t_s > t) {
+    ++summary_.frames_skipped;
+    return false;
+  }
+  auto s = std::make_unique<State>();
+  s->t_s = t;
+  ImuPreintegration pre(m.filter.gyro_noise_density, m.filter.accel_noise_density,
+                        have_prev ? m.states.back()->blocks.Get().U_b_a : Eigen::Vector3d::Zero(),
+                        have_prev ? m.states.back()->blocks.Get().U_b_w : Eigen::Vector3d::Zero());
+  if (have_prev && !PreintegrateBetween(m.imu, t_prev, t, &pre)) {
+    ++summary_.frames_skipped;
+    return false;
+  }
+  if (initial_guess) {
+    s->blocks.Set(*initial_guess);
+  } else if (have_prev) {
+    s->blocks.Set(pre.Predict(m.states.back()->blocks.Get(), m.filter.W_g));
+  } else {
+    const PointSetFitResult fit =
+        FitPointSet(m.filter.target, frame.markers.data(), frame.num_markers, m.filter.quality_min);
+    if (!fit.ok) {
+      ++summary_.frames_skipped;
+      return false;
+    }
+    const Pose W_T_U = fit.W_T_body * m.filter.O_T_U;
+    EkfState x;
+    x.W_p_U = W_T_U.translation();
+    x.W_q_U = Eigen::Quaterniond(W_T_U.linear());
+    s->blocks.Set(x);
+  }
+  m.AddBlocks(s.get());
+  for (int k = 0; k < frame.num_markers; ++k) {
+    const MarkerObservation& o = frame.markers[k];
+    if (!IsUsableMarker(o, static_cast<int>(m.U_markers.size()), m.filter.quality_min)) continue;
+    s->markers.push_back(m.problem->AddResidualBlock(
+        MakeMarkerFactor(m.U_markers[o.marker], o.W_p, m.noise.Covariance(o.W_p)), m.huber.get(),
+        s->blocks.pose));
+    ++s->markers_used;
+    ++summary_.markers_used;
+  }
+  if (have_prev) {
+    State& p = *m.states.back();
+    p.imu_to_next = m.problem->AddResidualBlock(MakeImuFactor(pre, m.filter.W_g), nullptr,
+                                                p.blocks.pose, p.blocks.velocity, p.blocks.bias,
+                                                s->blocks.pose, s->blocks.velocity);
+    p.walk_to_next = m.problem->AddResidualBlock(
+        MakeBiasWalkFactor(std::max(m.filter.accel_bias_walk, 1e-9),
+                           std::max(m.filter.gyro_bias_walk, 1e-9), t - t_prev),
+        nullptr, p.blocks.bias, s->blocks.bias);
+  } else {
+    m.AddInitialPrior(s.get());
+  }
+  m.states.push_back(std::move(s));
+  ++summary_.states;
+  // Only the samples after the newest state are needed from now on.
+  auto first_needed = std::upper_bound(m.imu.begin(), m.imu.end(), t,
+                                       [](double tt, const ImuSample& x) { return tt < x.t_s; });
+  if (first_needed != m.imu.begin()) m.imu.erase(m.imu.begin(), first_needed - 1);
+
+  if (!m.options.batch()) {
+    while (m.states.size() > 1 && m.states.front()->t_s < t - m.options.window_s) {
+      SmoothedState out = m.Output(*m.states.front());
+      if (m.options.compute_covariance) out.P_pose = m.PoseCovariances(1)[0];
+      m.finished.push_back(out);
+      m.MarginalizeOldest(&summary_);
+    }
+    if (t - m.last_solve_t >= m.options.solve_every_s) {
+      m.Solve(&summary_);
+      m.last_solve_t = t;
+    }
+  }
+  return true;
+}
+
+void WindowedSmoother::Solve() { impl_->Solve(&summary_); }
+
+std::vector<SmoothedState> WindowedSmoother::WindowStates() const {
+  std::vector<SmoothedState> out;
+  for (const auto& s : impl_->states) out.push_back(impl_->Output(*s));
+  return out;
+}
+
+std::vector<SmoothedState> WindowedSmoother::Finish() {
+  Impl& m = *impl_;
+  m.Solve(&summary_);
+  std::vector<SmoothedState> out = m.finished;
+  std::vector<Matrix6d> P;
+  if (m.options.compute_covariance && !m.states.empty()) P = m.PoseCovariances(m.states.size());
+  for (size_t k = 0; k < m.states.size(); ++k) {
+    out.push_back(m.Output(*m.states[k]));
+    if (!P.empty()) out.back().P_pose = P[k];
+  }
+  return out;
+}
+
+namespace {
+
+// The EKF's estimate at t (interpolated between its IMU-rate outputs), as an initial guess.
+bool EkfGuessAt(const TrackingEstimate& est, const Pose& O_T_U, double t, EkfState* x) {
+  if (est.t_s.empty() || t < est.t_s.front() || t > est.t_s.back()) return false;
+  size_t k = static_cast<size_t>(std::upper_bound(est.t_s.begin(), est.t_s.end(), t) -
+                                 est.t_s.begin());
+  k = std::min(std::max<size_t>(k, 1), est.t_s.size() - 1);
+  const double dt = est.t_s[k] - est.t_s[k - 1];
+  const double s = dt > 0.0 ? std::clamp((t - est.t_s[k - 1]) / dt, 0.0, 1.0) : 1.0;
+  const Pose W_T_U = Interpolate(est.W_T_O[k - 1], est.W_T_O[k], s) * O_T_U;
+  x->W_p_U = W_T_U.translation();
+  x->W_q_U = Eigen::Quaterniond(W_T_U.linear()).normalized();
+  x->W_v_U = est.W_v_U[k - 1] + s * (est.W_v_U[k] - est.W_v_U[k - 1]);
+  x->U_b_a = est.U_b_a[k];
+  x->U_b_w = est.U_b_w[k];
+  return true;
+}
+
+}  // namespace
+
+SmootherResult SmoothSession(const TrackingSession& session,
+                             const WindowedSmootherOptions& options) {
+  WindowedSmoother smoother(session.filter, options);
+  const TrackingEstimate ekf = ReplayTracking(session, TrackingMode::kTight);
+  MOCOMP_THROW_UNLESS(!ekf.t_s.empty(), "the session's filter never starts (no frame with 3 or "
+                                        "more usable target markers)");
+  size_t i = 0, j = 0;
+  while (i < session.imu.size() || j < session.ots.size()) {
+    const bool take_imu = j >= session.ots.size() ||
+                          (i < session.imu.size() && session.imu[i].t_s <= session.ots[j].t_rx_s);
+    if (take_imu) {
+      smoother.AddImu(session.imu[i++]);
+      continue;
+    }
+    const OtsFrame& f = session.ots[j++];
+    EkfState guess;
+    const bool have_guess =
+        EkfGuessAt(ekf, session.filter.O_T_U, f.t_rx_s - session.filter.ots_latency_s, &guess);
+    smoother.AddFrame(f, have_guess ? &guess : nullptr);
+  }
+  SmootherResult r;
+  r.states = smoother.Finish();
+  r.summary = smoother.summary();
+  const Pose U_T_O = Inverse(session.filter.O_T_U);
+  TrackingEstimate& e = r.estimate;
+  for (const SmoothedState& s : r.states) {
+    Pose W_T_U = Pose::Identity();
+    W_T_U.linear() = s.x.W_q_U.toRotationMatrix();
+    W_T_U.translation() = s.x.W_p_U;
+    e.t_s.push_back(s.t_s);
+    e.W_T_O.push_back(W_T_U * U_T_O);
+    e.W_v_U.push_back(s.x.W_v_U);
+    e.U_b_a.push_back(s.x.U_b_a);
+    e.U_b_w.push_back(s.x.U_b_w);
+    if (options.compute_covariance) e.P_pose.push_back(s.P_pose);
+  }
+  return r;
+}
+
+}  // namespace mocomp::calib
