@@ -1,6 +1,9 @@
 #include "mocomp/calib/tracking_cross_check.h"
 
 #include <algorithm>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -24,15 +27,40 @@ bool CrossCheckOptions::IsValid(std::string* why) const {
   return true;
 }
 
+namespace {
+
+// The covariance of filter minus smoother on the same data, P_f - P_s (their errors are
+// correlated: the smoother's is the filter's plus independent information). Its eigenvalues
+// relative to P_f are clamped to [0.1, 1], so that small model differences between the two
+// cannot make it singular. Without a smoother covariance: P_f.
+Matrix6d DifferenceCovariance(const Matrix6d& P_f, const Matrix6d& P_s) {
+  if (!P_s.allFinite()) return P_f;
+  const Eigen::LLT<Matrix6d> llt(P_f);
+  if (llt.info() != Eigen::Success) return P_f + P_s;
+  const Matrix6d L = llt.matrixL();
+  const Matrix6d L_inv = L.triangularView<Eigen::Lower>().solve(Matrix6d::Identity());
+  const Matrix6d M = L_inv * (P_f - P_s) * L_inv.transpose();  // I - L^-1 P_s L^-T
+  const Eigen::SelfAdjointEigenSolver<Matrix6d> eig(0.5 * (M + M.transpose()));
+  const Vector6d lambda = eig.eigenvalues().cwiseMax(0.1).cwiseMin(1.0);
+  return L * eig.eigenvectors() * lambda.asDiagonal() * eig.eigenvectors().transpose() *
+         L.transpose();
+}
+
+}  // namespace
+
 CrossCheckResult CrossCheckEkf(const TrackingEstimate& ekf, const SmootherResult& smoother,
                                const Pose& O_T_U, const CrossCheckOptions& options) {
   ThrowUnlessValid(options, "CrossCheckOptions");
   MOCOMP_THROW_UNLESS(!ekf.t_s.empty() && ekf.P_pose.size() == ekf.t_s.size(),
                       "cross-check: the EKF estimate is empty or has no covariance");
   CrossCheckResult r;
-  r.threshold = ChiSquareQuantile(options.probability, 6);
+  // Three tests per state (the whole pose, its position, its orientation: an error in one part
+  // is not diluted by the other), each at a third of the false-alarm probability.
+  const double p_each = 1.0 - (1.0 - options.probability) / 3.0;
+  r.threshold = ChiSquareQuantile(p_each, 6);
+  const double threshold3 = ChiSquareQuantile(p_each, 3);
   const double t0 = ekf.t_s.front() + options.startup_s;
-  double sum_p2 = 0.0, sum_r2 = 0.0, sum_nd2 = 0.0;
+  double sum_p2 = 0.0, sum_r2 = 0.0, sum_nd2 = 0.0, sum_nd2_p = 0.0, sum_nd2_r = 0.0;
   int64_t disagree = 0;
   for (size_t k = 0; k < smoother.states.size(); ++k) {
     const SmoothedState& s = smoother.states[k];
@@ -48,9 +76,13 @@ CrossCheckResult CrossCheckEkf(const TrackingEstimate& ekf, const SmootherResult
     Vector6d d;
     d.head<3>() = W_T_U_ekf.translation() - s.x.W_p_U;
     d.tail<3>() = LogSo3(R_s.transpose() * W_T_U_ekf.linear());
-    Matrix6d P = ekf.P_pose[i - 1];
-    if (s.P_pose.allFinite()) P += s.P_pose;
+    const Matrix6d P = DifferenceCovariance(ekf.P_pose[i - 1], s.P_pose);
     const double nd2 = d.dot(P.ldlt().solve(d));
+    const Eigen::Vector3d dp = d.head<3>(), dr = d.tail<3>();
+    const double nd2_p = dp.dot(P.topLeftCorner<3, 3>().ldlt().solve(dp));
+    const double nd2_r = dr.dot(P.bottomRightCorner<3, 3>().ldlt().solve(dr));
+    sum_nd2_p += nd2_p;
+    sum_nd2_r += nd2_r;
     r.t_s.push_back(s.t_s);
     r.nd2.push_back(nd2);
     sum_nd2 += nd2;
@@ -64,7 +96,7 @@ CrossCheckResult CrossCheckEkf(const TrackingEstimate& ekf, const SmootherResult
     r.difference.max_m = std::max(r.difference.max_m, e.translation_m);
     r.difference.max_rad = std::max(r.difference.max_rad, e.rotation_rad);
     ++r.difference.n;
-    if (nd2 > r.threshold) {
+    if (nd2 > r.threshold || nd2_p > threshold3 || nd2_r > threshold3) {
       ++disagree;
       if (!r.disagreeing_intervals.empty() && s.t_s - r.disagreeing_intervals.back().second < 0.1) {
         r.disagreeing_intervals.back().second = s.t_s;
@@ -80,6 +112,8 @@ CrossCheckResult CrossCheckEkf(const TrackingEstimate& ekf, const SmootherResult
   r.difference.rms_m = std::sqrt(sum_p2 / n);
   r.difference.rms_rad = std::sqrt(sum_r2 / n);
   r.nd2_mean = sum_nd2 / n;
+  r.nd2_position_mean = sum_nd2_p / n;
+  r.nd2_orientation_mean = sum_nd2_r / n;
   r.disagreeing_fraction = static_cast<double>(disagree) / n;
   auto fraction = [](int64_t part, int64_t rest) {
     return part + rest > 0 ? static_cast<double>(part) / static_cast<double>(part + rest) : 0.0;
@@ -94,8 +128,9 @@ CrossCheckResult CrossCheckEkf(const TrackingEstimate& ekf, const SmootherResult
   std::ostringstream m;
   m << std::fixed << std::setprecision(1) << 100.0 * r.disagreeing_fraction
     << " % of the states differ by more than the " << 100.0 * options.probability
-    << " % bound of the combined covariance (mean " << std::setprecision(2) << r.nd2_mean
-    << ", expected about 6); the EKF gated " << 100.0 * r.ekf_gated_fraction
+    << " % bound of their difference's covariance (mean " << std::setprecision(2) << r.nd2_mean
+    << ", expected about 6; position " << r.nd2_position_mean << ", orientation "
+    << r.nd2_orientation_mean << ", about 3 each); the EKF gated " << 100.0 * r.ekf_gated_fraction
     << " % of its markers, the smoother " << 100.0 * r.smoother_gated_fraction << " %";
   if (r.flagged) {
     m << ": the EKF DISAGREES with the smoother "

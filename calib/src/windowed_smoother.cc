@@ -27,6 +27,7 @@ bool WindowedSmootherOptions::IsValid(std::string* why) const {
   if (!(window_s > 0.0)) return fail("window_s must be positive (infinite for a batch)");
   if (!(solve_every_s >= 0.0)) return fail("solve_every_s must be >= 0");
   if (!(huber_sigma > 0.0 && gate_chi2 > 0.0)) return fail("huber_sigma and gate_chi2 must be positive");
+  if (!(function_tolerance > 0.0)) return fail("function_tolerance must be positive");
   if (max_iterations < 1 || num_threads < 1) return fail("max_iterations and num_threads must be >= 1");
   return true;
 }
@@ -170,7 +171,7 @@ struct WindowedSmoother::Impl {
     so.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
     so.max_num_iterations = options.max_iterations;
     so.num_threads = options.num_threads;
-    so.function_tolerance = 1e-10;
+    so.function_tolerance = options.function_tolerance;
     so.logging_type = ceres::SILENT;
     ceres::Solver::Summary s;
     const auto t0 = std::chrono::steady_clock::now();
@@ -272,6 +273,13 @@ struct WindowedSmoother::Impl {
   std::deque<std::unique_ptr<State>> states;
   std::vector<ImuSample> imu;
   std::vector<SmoothedState> finished;
+  struct Pending {
+    OtsFrame frame;
+    bool has_guess = false;
+    EkfState guess;
+  };
+  static constexpr size_t kMaxPending = 16;
+  std::deque<Pending> pending;
   double last_solve_t = -std::numeric_limits<double>::infinity();
 };
 
@@ -285,17 +293,41 @@ WindowedSmoother::WindowedSmoother(const OtsImuEkfOptions& filter,
 WindowedSmoother::~WindowedSmoother() = default;
 
 bool WindowedSmoother::AddImu(const ImuSample& sample) {
-  std::vector<ImuSample>& imu = impl_->imu;
+  Impl& m = *impl_;
   if (!(std::isfinite(sample.t_s) && sample.U_w.allFinite() && sample.U_a.allFinite()) ||
-      (!imu.empty() && !(sample.t_s > imu.back().t_s))) {
+      (!m.imu.empty() && !(sample.t_s > m.imu.back().t_s))) {
     ++summary_.imu_rejected;
     return false;
   }
-  imu.push_back(sample);
+  m.imu.push_back(sample);
+  // Frames that waited for the IMU to reach their physical time.
+  while (!m.pending.empty() &&
+         m.pending.front().frame.t_rx_s - m.filter.ots_latency_s <= sample.t_s) {
+    const Impl::Pending p = m.pending.front();
+    m.pending.pop_front();
+    InsertFrame(p.frame, p.has_guess ? &p.guess : nullptr);
+  }
   return true;
 }
 
 bool WindowedSmoother::AddFrame(const OtsFrame& frame, const EkfState* initial_guess) {
+  Impl& m = *impl_;
+  const double t = frame.t_rx_s - m.filter.ots_latency_s;
+  if (std::isfinite(t) && !m.imu.empty() && m.imu.back().t_s < t) {
+    // The IMU has not reached the frame's physical time yet (a latency shorter than the IMU
+    // period): wait for it, a bounded number of frames.
+    if (m.pending.size() >= Impl::kMaxPending) {
+      ++summary_.frames_skipped;
+      return false;
+    }
+    m.pending.push_back({frame, initial_guess != nullptr,
+                         initial_guess ? *initial_guess : EkfState()});
+    return true;
+  }
+  return InsertFrame(frame, initial_guess);
+}
+
+bool WindowedSmoother::InsertFrame(const OtsFrame& frame, const EkfState* initial_guess) {
   Impl& m = *impl_;
   const double t = frame.t_rx_s - m.filter.ots_latency_s;
   const bool have_prev = !m.states.empty();
@@ -390,6 +422,8 @@ std::vector<SmoothedState> WindowedSmoother::WindowStates() const {
 
 std::vector<SmoothedState> WindowedSmoother::Finish() {
   Impl& m = *impl_;
+  summary_.frames_skipped += static_cast<int64_t>(m.pending.size());  // the IMU never got there
+  m.pending.clear();
   m.Solve(&summary_);
   std::vector<SmoothedState> out = m.finished;
   std::vector<Matrix6d> P;

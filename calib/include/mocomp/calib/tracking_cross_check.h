@@ -14,8 +14,9 @@ namespace mocomp::calib {
 
 struct CrossCheckOptions {
   double startup_s = 2.0;  // ignored at the start (both estimators are still converging)
-  // A state disagrees when its normalised squared difference exceeds the chi-square quantile
-  // (6 dof) at this probability ...
+  // A state disagrees when its normalised squared difference (of the pose, 6 dof, or of its
+  // position or orientation alone, 3 dof) exceeds the chi-square quantile at this probability
+  // (shared by the three tests) ...
   double probability = 0.99;
   // ... and the session is flagged when more than this fraction of its states disagree (a
   // consistent EKF has about 1 - probability of them).
@@ -33,13 +34,15 @@ struct CrossCheckOptions {
 // How the causal EKF compares with the smoother over a session. The difference is taken in the
 // EKF's error coordinates of U, d = [W_p_U,ekf - W_p_U,s ; Log(W_R_U,s^T W_R_U,ekf)], at the
 // smoother's state times (the EKF interpolated between its IMU-rate outputs), and normalised
-// by the combined covariance P_ekf + P_smoother: d^T (P_ekf + P_s)^-1 d. (The two estimates use
-// the same data, so strictly cov(d) = P_ekf - P_s; with P_s several times smaller than P_ekf the
-// sum changes the statistic by little and errs on the side of not flagging.)
+// by the covariance of the difference, d^T (P_ekf - P_s)^-1 d: both estimates use the same
+// data, so the smoother's error is the EKF's minus what the later data told it, and the two
+// are correlated (Rauch, Tung and Striebel). The eigenvalues of P_ekf - P_s relative to P_ekf are
+// clamped to [0.1, 1]; without a smoother covariance, P_ekf alone is used.
 struct CrossCheckResult {
   PoseErrorStats difference;  // of the target pose W_T_O (EKF against smoother)
   double nd2_mean = 0.0;      // mean normalised squared difference, about 6 when consistent
-  double threshold = 0.0;     // the chi-square quantile used
+  double nd2_position_mean = 0.0, nd2_orientation_mean = 0.0;  // each part alone, about 3
+  double threshold = 0.0;     // the 6-dof chi-square quantile used
   double disagreeing_fraction = 0.0;
   double ekf_gated_fraction = 0.0;       // of the markers the EKF was given
   double smoother_gated_fraction = 0.0;  // of the markers the smoother was given

@@ -34,6 +34,8 @@ struct WindowedSmootherOptions {
   double huber_sigma = 3.0;
   double gate_chi2 = 16.27;
   int max_iterations = 30;
+  // Ceres stops when the cost changes by less than this fraction.
+  double function_tolerance = 1e-6;
   int num_threads = 1;
   // The marginal covariance of each output state's pose (6 x 6, [dp, dtheta] of U), from
   // ceres::Covariance: in window mode when the state leaves the window, in batch mode at the end.
@@ -74,8 +76,9 @@ struct WindowedSmootherSummary {
 // the states that left the window. It sees past and future measurements, so it is the reference
 // the causal EKF is checked against.
 //
-// Feed IMU samples and OTS frames in receive order (a frame's IMU up to its physical time must
-// have arrived). Bad input (NaN, out-of-order samples or frames) is skipped and counted.
+// Feed IMU samples and OTS frames in receive order; a frame whose physical time the IMU has not
+// reached yet waits for it. Bad input (NaN, out-of-order samples or frames) is skipped and
+// counted.
 class WindowedSmoother {
  public:
   // Throws std::invalid_argument for invalid options.
@@ -88,7 +91,8 @@ class WindowedSmoother {
 
   // Adds a state at the frame's physical time with its markers. The initial guess is
   // `initial_guess` when given, else the IMU prediction from the previous state, else (the
-  // first state) the point-set fit of the frame. False when the frame is skipped.
+  // first state) the point-set fit of the frame. False when the frame is skipped (no usable
+  // marker, not after the previous state, not covered by the IMU, too many frames waiting).
   bool AddFrame(const OtsFrame& frame, const EkfState* initial_guess = nullptr);
 
   // Solves the states in the window now.
@@ -104,6 +108,7 @@ class WindowedSmoother {
 
  private:
   struct Impl;
+  bool InsertFrame(const OtsFrame& frame, const EkfState* initial_guess);
   std::unique_ptr<Impl> impl_;
   WindowedSmootherSummary summary_;
 };

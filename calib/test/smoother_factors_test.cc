@@ -1,0 +1,165 @@
+#include "mocomp/calib/smoother_factors.h"
+
+#include <memory>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "mocomp/core/se3.h"
+
+namespace mocomp::calib {
+namespace {
+
+using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+// Checks a cost function's Jacobians in the tangent spaces (J_ambient * PlusJacobian) against
+// central differences of r(x [+] delta); manifolds[i] == nullptr: Euclidean block. Returns the
+// largest error relative to the largest Jacobian entry of that block.
+double WorstTangentJacobianError(const ceres::CostFunction& f, std::vector<double*> params,
+                                 const std::vector<const ceres::Manifold*>& manifolds) {
+  const int m = f.num_residuals();
+  const auto& sizes = f.parameter_block_sizes();
+  std::vector<RowMatrix> J;
+  std::vector<double*> jac;
+  for (int s : sizes) {
+    J.emplace_back(m, s);
+    jac.push_back(J.back().data());
+  }
+  Eigen::VectorXd r0(m);
+  EXPECT_TRUE(f.Evaluate(params.data(), r0.data(), jac.data()));
+  double worst = 0.0;
+  for (size_t b = 0; b < params.size(); ++b) {
+    const ceres::Manifold* man = manifolds[b];
+    const int n = man ? man->TangentSize() : sizes[b];
+    RowMatrix P = RowMatrix::Identity(sizes[b], n);
+    if (man) man->PlusJacobian(params[b], P.data());
+    const RowMatrix J_tangent = J[b] * P;
+    RowMatrix J_numeric(m, n);
+    const std::vector<double> x(params[b], params[b] + sizes[b]);
+    const double h = 1e-6;
+    for (int k = 0; k < n; ++k) {
+      Eigen::VectorXd d = Eigen::VectorXd::Zero(n);
+      Eigen::VectorXd rp(m), rm(m);
+      std::vector<double> xp(sizes[b]), xm(sizes[b]);
+      d[k] = h;
+      if (man) man->Plus(x.data(), d.data(), xp.data());
+      else for (int i = 0; i < sizes[b]; ++i) xp[i] = x[i] + d[i];
+      d[k] = -h;
+      if (man) man->Plus(x.data(), d.data(), xm.data());
+      else for (int i = 0; i < sizes[b]; ++i) xm[i] = x[i] + d[i];
+      std::copy(xp.begin(), xp.end(), params[b]);
+      f.Evaluate(params.data(), rp.data(), nullptr);
+      std::copy(xm.begin(), xm.end(), params[b]);
+      f.Evaluate(params.data(), rm.data(), nullptr);
+      std::copy(x.begin(), x.end(), params[b]);
+      J_numeric.col(k) = (rp - rm) / (2 * h);
+    }
+    const double scale = std::max(J_tangent.cwiseAbs().maxCoeff(), 1e-12);
+    worst = std::max(worst, (J_tangent - J_numeric).cwiseAbs().maxCoeff() / scale);
+  }
+  return worst;
+}
+
+EkfState RandomState(std::mt19937_64* rng) {
+  std::normal_distribution<double> n(0.0, 1.0);
+  auto v = [&](double s) { return Eigen::Vector3d(s * n(*rng), s * n(*rng), s * n(*rng)); };
+  EkfState x;
+  x.W_p_U = v(0.5);
+  x.W_q_U = Eigen::Quaterniond(ExpSo3(v(1.0)));
+  x.W_v_U = v(0.3);
+  x.U_b_a = v(0.05);
+  x.U_b_w = v(0.005);
+  return x;
+}
+
+ImuPreintegration SomePreintegration(const Eigen::Vector3d& b_a, const Eigen::Vector3d& b_w) {
+  ImuPreintegration pre(8.7e-4, 2e-2, b_a, b_w);
+  for (int k = 0; k < 9; ++k) {
+    pre.Integrate(Eigen::Vector3d(0.8, -0.4 + 0.1 * k, 1.1), Eigen::Vector3d(1.0, 9.5, -0.3 * k),
+                  0.002);
+  }
+  return pre;
+}
+
+TEST(PoseManifold, PlusMinusAndTheirJacobiansAgree) {
+  std::mt19937_64 rng(3);
+  PoseManifold M;
+  for (int trial = 0; trial < 20; ++trial) {
+    SmootherStateBlocks x;
+    x.Set(RandomState(&rng));
+    const double delta[6] = {0.01, -0.02, 0.03, 0.2, -0.1, 0.05};
+    double y[7], back[6];
+    M.Plus(x.pose, delta, y);
+    M.Minus(y, x.pose, back);
+    for (int k = 0; k < 6; ++k) EXPECT_NEAR(back[k], delta[k], 1e-12);
+    Eigen::Matrix<double, 7, 6, Eigen::RowMajor> P, P_num;
+    Eigen::Matrix<double, 6, 7, Eigen::RowMajor> Q;
+    M.PlusJacobian(x.pose, P.data());
+    M.MinusJacobian(x.pose, Q.data());
+    EXPECT_LT((Q * P - Matrix6d::Identity()).norm(), 1e-12);
+    for (int k = 0; k < 6; ++k) {
+      double d[6] = {0, 0, 0, 0, 0, 0}, yp[7], ym[7];
+      d[k] = 1e-7;
+      M.Plus(x.pose, d, yp);
+      d[k] = -1e-7;
+      M.Plus(x.pose, d, ym);
+      for (int i = 0; i < 7; ++i) P_num(i, k) = (yp[i] - ym[i]) / 2e-7;
+    }
+    EXPECT_LT((P - P_num).cwiseAbs().maxCoeff(), 1e-8);
+  }
+}
+
+TEST(SmootherFactors, TangentJacobiansMatchCentralDifferences) {
+  std::mt19937_64 rng(11);
+  PoseManifold pose;
+  for (int trial = 0; trial < 10; ++trial) {
+    SmootherStateBlocks a, b;
+    a.Set(RandomState(&rng));
+    b.Set(RandomState(&rng));
+    Eigen::Matrix3d C;
+    C << 1e-8, 2e-9, 0, 2e-9, 2e-8, 1e-9, 0, 1e-9, 9e-8;
+    std::unique_ptr<ceres::CostFunction> marker(
+        MakeMarkerFactor({0.05, -0.02, 0.01}, {0.3, 0.1, 1.8}, C));
+    // Away from the linearisation point, so that the bias correction is exercised.
+    std::unique_ptr<ceres::CostFunction> imu(MakeImuFactor(
+        SomePreintegration(a.Get().U_b_a + Eigen::Vector3d(0.01, 0, -0.02),
+                           a.Get().U_b_w + Eigen::Vector3d(0.001, -0.002, 0)),
+        {0.3, 9.7, 1.2}));
+    std::unique_ptr<ceres::CostFunction> walk(MakeBiasWalkFactor(2e-4, 3.5e-5, 1.0 / 60));
+    Eigen::Matrix<double, 15, 15> A = Eigen::Matrix<double, 15, 15>::Random();
+    std::unique_ptr<ceres::CostFunction> prior(
+        MakeStatePrior(A, Eigen::Matrix<double, 15, 1>::Random(), RandomState(&rng)));
+    // Central differences with h = 1e-6 on these smooth residuals: ~1e-7 relative.
+    const double tol = 1e-5;
+    EXPECT_LT(WorstTangentJacobianError(*marker, {a.pose}, {&pose}), tol);
+    EXPECT_LT(WorstTangentJacobianError(*imu, {a.pose, a.velocity, a.bias, b.pose, b.velocity},
+                                        {&pose, nullptr, nullptr, &pose, nullptr}),
+              tol);
+    EXPECT_LT(WorstTangentJacobianError(*walk, {a.bias, b.bias}, {nullptr, nullptr}), tol);
+    EXPECT_LT(WorstTangentJacobianError(*prior, {a.pose, a.velocity, a.bias},
+                                        {&pose, nullptr, nullptr}),
+              tol);
+  }
+}
+
+TEST(SmootherFactors, ImuResidualVanishesOnThePredictedState) {
+  std::mt19937_64 rng(5);
+  const Eigen::Vector3d W_g(0.3, 9.7, 1.2);
+  SmootherStateBlocks a, b;
+  const EkfState x = RandomState(&rng);
+  a.Set(x);
+  // Linearised at other biases: the first-order correction must be applied the same way by
+  // Predict and by the residual.
+  const ImuPreintegration pre =
+      SomePreintegration(x.U_b_a + Eigen::Vector3d(0.01, 0, 0), x.U_b_w - Eigen::Vector3d(0, 0.002, 0));
+  b.Set(pre.Predict(x, W_g));
+  std::unique_ptr<ceres::CostFunction> imu(MakeImuFactor(pre, W_g));
+  const double* params[5] = {a.pose, a.velocity, a.bias, b.pose, b.velocity};
+  double r[9];
+  ASSERT_TRUE(imu->Evaluate(params, r, nullptr));
+  // Whitened: residuals are in sigmas; 1e-5 sigma is round-off of the 1e-6 m scale.
+  for (double v : r) EXPECT_NEAR(v, 0.0, 1e-5);
+}
+
+}  // namespace
+}  // namespace mocomp::calib

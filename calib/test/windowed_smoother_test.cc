@@ -1,0 +1,161 @@
+#include "mocomp/calib/windowed_smoother.h"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+#include "mocomp/core/se3.h"
+#include "mocomp/core/tracking_evaluation.h"
+#include "mocomp/sim/tracking_experiment.h"
+
+namespace mocomp::calib {
+namespace {
+
+// 8 s of the default hand-held session: two markers, one marker and a 0.4 s blackout.
+TrackingSession ShortSession(uint64_t seed, double duration_s = 8.0) {
+  sim::TrackingScenario sc = sim::TrackingScenario::Default();
+  sc.duration_s = duration_s;
+  sc.phases = {{3.0, 4.5, {0, 1}}, {5.0, 6.0, {2}}, {6.5, 6.9, {}}};
+  sc.seed = seed;
+  return sim::SimulateTrackingSession(sc);
+}
+
+// Solved to a tight tolerance, so that equal problems give equal answers to well below a
+// micrometre.
+WindowedSmootherOptions Tight(double window_s = std::numeric_limits<double>::infinity()) {
+  WindowedSmootherOptions o;
+  o.window_s = window_s;
+  o.function_tolerance = 1e-12;
+  return o;
+}
+
+// Largest position difference (m) between two smoother outputs at the states both have.
+double LargestDifference_m(const std::vector<SmoothedState>& a, const std::vector<SmoothedState>& b,
+                           double from_t_s) {
+  double worst = 0.0;
+  size_t j = 0;
+  for (const SmoothedState& s : a) {
+    if (s.t_s < from_t_s) continue;
+    while (j < b.size() && b[j].t_s < s.t_s - 1e-9) ++j;
+    if (j < b.size() && std::abs(b[j].t_s - s.t_s) < 1e-9) {
+      worst = std::max(worst, (b[j].x.W_p_U - s.x.W_p_U).norm());
+    }
+  }
+  return worst;
+}
+
+TEST(WindowedSmoother, BatchIsMoreAccurateThanTheEkfAndConsistent) {
+  const TrackingSession session = ShortSession(1);
+  const TrackingEvaluation ekf =
+      EvaluateTracking(session, ReplayTracking(session, TrackingMode::kTight));
+  const SmootherResult batch = SmoothSession(session);
+  const TrackingEvaluation sm = EvaluateTracking(session, batch.estimate);
+  // Measured: EKF 0.386 mm / 0.057 deg, batch 0.096 mm / 0.033 deg (NEES mean 5.7). The
+  // goals of the smoother (0.12 mm, 0.07 deg) hold on this short run too.
+  EXPECT_LT(sm.outside_blackout.rms_m, 0.12e-3);
+  EXPECT_LT(sm.outside_blackout.rms_rad, 0.07 * M_PI / 180);
+  EXPECT_LT(sm.outside_blackout.rms_m, 0.5 * ekf.outside_blackout.rms_m);
+  EXPECT_LT(sm.outside_blackout.rms_rad, ekf.outside_blackout.rms_rad);
+  EXPECT_EQ(sm.lag_s, 0.0);
+  // Its covariance is right: the 6-dof NEES has a mean near 6 (chi-square, correlated samples).
+  EXPECT_GT(sm.nees_mean, 4.0);
+  EXPECT_LT(sm.nees_mean, 8.0);
+  EXPECT_EQ(batch.summary.failed_solves, 0);
+  EXPECT_EQ(batch.summary.marginalized, 0);
+}
+
+TEST(WindowedSmoother, MarginalisationKeepsWhatTheLeavingStatesKnew) {
+  const TrackingSession session = ShortSession(2, 4.0);
+  const SmootherResult batch = SmoothSession(session, Tight());
+  // The last window of a 1 s fixed-lag smoother is estimated from everything before it (through
+  // the prior) and after it, just as in the batch. Dropping the states instead loses what they
+  // knew.
+  WindowedSmootherOptions with = Tight(1.0);
+  with.solve_every_s = 0.1;
+  WindowedSmootherOptions without = with;
+  without.marginalize = false;
+  const SmootherResult w = SmoothSession(session, with), wo = SmoothSession(session, without);
+  EXPECT_GT(w.summary.marginalized, 100);
+  const double t_last = batch.states.back().t_s - 1.0;
+  const double with_m = LargestDifference_m(w.states, batch.states, t_last);
+  const double without_m = LargestDifference_m(wo.states, batch.states, t_last);
+  // Measured 8e-6 mm with the prior (the solver's tolerance) and 0.28 mm without.
+  printf("last window against the batch: %.2g mm with the prior, %.2g mm without\n", 1e3 * with_m,
+         1e3 * without_m);
+  EXPECT_LT(with_m, 1e-7);
+  EXPECT_GT(without_m, 1e-5);
+}
+
+TEST(WindowedSmoother, WindowCoveringTheSessionEqualsTheBatch) {
+  const TrackingSession session = ShortSession(3, 4.0);
+  const SmootherResult batch = SmoothSession(session, Tight());
+  WindowedSmootherOptions o = Tight(10.0);
+  o.solve_every_s = 0.5;
+  const SmootherResult w = SmoothSession(session, o);
+  ASSERT_EQ(w.states.size(), batch.states.size());
+  EXPECT_EQ(w.summary.marginalized, 0);
+  // Both end in a solve of the same problem: equal to the solver's tolerance.
+  const double d = LargestDifference_m(w.states, batch.states, 0.0);
+  printf("window covering the session against the batch: %.2g mm\n", 1e3 * d);
+  EXPECT_LT(d, 1e-7);
+}
+
+TEST(WindowedSmoother, BadInputIsSkippedAndCounted) {
+  TrackingSession session = ShortSession(5, 3.0);
+  const SmootherResult clean = SmoothSession(session);
+  TrackingSession bad = session;
+  ImuSample nan_imu = bad.imu[700];
+  nan_imu.U_a.x() = std::numeric_limits<double>::quiet_NaN();
+  bad.imu.insert(bad.imu.begin() + 701, nan_imu);           // NaN
+  bad.imu.insert(bad.imu.begin() + 900, bad.imu[899]);      // time not increasing
+  bad.ots.insert(bad.ots.begin() + 100, bad.ots[100]);      // duplicate frame
+  std::swap(bad.ots[120], bad.ots[121]);                    // out of order
+  bad.ots[130].markers[0].W_p.x() = std::numeric_limits<double>::quiet_NaN();  // NaN marker
+  bad.ots[140].num_markers = 0;                             // nothing seen
+  WindowedSmoother smoother(bad.filter, WindowedSmootherOptions{});
+  size_t i = 0, j = 0;
+  while (i < bad.imu.size() || j < bad.ots.size()) {
+    if (j >= bad.ots.size() || (i < bad.imu.size() && bad.imu[i].t_s <= bad.ots[j].t_rx_s)) {
+      smoother.AddImu(bad.imu[i++]);
+    } else {
+      smoother.AddFrame(bad.ots[j++]);
+    }
+  }
+  const std::vector<SmoothedState> states = smoother.Finish();
+  const WindowedSmootherSummary& s = smoother.summary();
+  EXPECT_EQ(s.imu_rejected, 2);
+  // The duplicate, the later of the swapped pair and the empty frame are skipped.
+  EXPECT_EQ(s.frames_skipped, clean.summary.frames_skipped + 3);
+  EXPECT_EQ(static_cast<int64_t>(states.size()), s.states);
+  for (const SmoothedState& x : states) ASSERT_TRUE(x.x.W_p_U.allFinite() && x.P_pose.allFinite());
+  // Without its IMU guess (started from the point-set fit and the IMU prediction) it reaches
+  // the same accuracy.
+  const TrackingEvaluation ev = EvaluateTracking(session, SmoothSession(bad).estimate);
+  EXPECT_LT(ev.outside_blackout.rms_m, 0.15e-3);
+}
+
+TEST(WindowedSmoother, FramesWaitForTheImuWhenTheLatencyIsShort) {
+  TrackingSession session = ShortSession(6, 3.0);
+  const SmootherResult late = SmoothSession(session);
+  // The same frames stamped at their physical time, with no latency: each arrives before the
+  // IMU sample after it.
+  for (OtsFrame& f : session.ots) f.t_rx_s -= session.filter.ots_latency_s;
+  session.filter.ots_latency_s = 0.0;
+  const SmootherResult now = SmoothSession(session);
+  ASSERT_EQ(now.states.size(), late.states.size());
+  EXPECT_LT(LargestDifference_m(now.states, late.states, 0.0), 1e-7);
+}
+
+TEST(WindowedSmootherOptions, InvalidOptionsAreRejected) {
+  WindowedSmootherOptions o;
+  o.window_s = -1.0;
+  std::string why;
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_NE(why.find("window_s"), std::string::npos);
+  EXPECT_THROW(WindowedSmoother(OtsImuEkfOptions{}, o), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace mocomp::calib
