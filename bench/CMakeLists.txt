@@ -14,3 +14,7 @@ target_link_libraries(motion_compensation_bench PRIVATE mocomp::sim mocomp::core
 add_executable(calibration_bench calibration_bench.cc)
 target_link_libraries(calibration_bench PRIVATE mocomp::calib mocomp::sim mocomp::core
   benchmark::benchmark mocomp_compile_options)
+
+add_executable(smoother_bench smoother_bench.cc)
+target_link_libraries(smoother_bench PRIVATE mocomp::calib mocomp::sim mocomp::core
+  benchmark::benchmark mocomp_compile_options)

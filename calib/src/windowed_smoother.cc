@@ -28,7 +28,9 @@ bool WindowedSmootherOptions::IsValid(std::string* why) const {
   if (!(solve_every_s >= 0.0)) return fail("solve_every_s must be >= 0");
   if (!(huber_sigma > 0.0 && gate_chi2 > 0.0)) return fail("huber_sigma and gate_chi2 must be positive");
   if (!(function_tolerance > 0.0)) return fail("function_tolerance must be positive");
-  if (max_iterations < 1 || num_threads < 1) return fail("max_iterations and num_threads must be >= 1");
+  if (max_iterations < 1 || max_iterations_per_step < 1 || num_threads < 1) {
+    return fail("max_iterations, max_iterations_per_step and num_threads must be >= 1");
+  }
   return true;
 }
 
@@ -166,10 +168,10 @@ struct WindowedSmoother::Impl {
     ++summary->marginalized;
   }
 
-  bool SolveOnce(WindowedSmootherSummary* summary) {
+  bool SolveOnce(int max_iterations, WindowedSmootherSummary* summary) {
     ceres::Solver::Options so;
     so.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
-    so.max_num_iterations = options.max_iterations;
+    so.max_num_iterations = max_iterations;
     so.num_threads = options.num_threads;
     so.function_tolerance = options.function_tolerance;
     so.logging_type = ceres::SILENT;
@@ -208,9 +210,11 @@ struct WindowedSmoother::Impl {
     return removed;
   }
 
-  void Solve(WindowedSmootherSummary* summary) {
+  void Solve(int max_iterations, WindowedSmootherSummary* summary) {
     if (states.empty()) return;
-    if (SolveOnce(summary) && GateMarkers(summary)) SolveOnce(summary);
+    if (SolveOnce(max_iterations, summary) && GateMarkers(summary)) {
+      SolveOnce(max_iterations, summary);
+    }
   }
 
   // Marginal covariances of the poses of the first `count` states in the window. The states
@@ -405,14 +409,14 @@ bool WindowedSmoother::InsertFrame(const OtsFrame& frame, const EkfState* initia
       m.MarginalizeOldest(&summary_);
     }
     if (t - m.last_solve_t >= m.options.solve_every_s) {
-      m.Solve(&summary_);
+      m.Solve(m.options.max_iterations_per_step, &summary_);
       m.last_solve_t = t;
     }
   }
   return true;
 }
 
-void WindowedSmoother::Solve() { impl_->Solve(&summary_); }
+void WindowedSmoother::Solve() { impl_->Solve(impl_->options.max_iterations, &summary_); }
 
 std::vector<SmoothedState> WindowedSmoother::WindowStates() const {
   std::vector<SmoothedState> out;
@@ -424,7 +428,7 @@ std::vector<SmoothedState> WindowedSmoother::Finish() {
   Impl& m = *impl_;
   summary_.frames_skipped += static_cast<int64_t>(m.pending.size());  // the IMU never got there
   m.pending.clear();
-  m.Solve(&summary_);
+  m.Solve(m.options.max_iterations, &summary_);
   std::vector<SmoothedState> out = m.finished;
   std::vector<Matrix6d> P;
   if (m.options.compute_covariance && !m.states.empty()) P = m.PoseCovariances(m.states.size());

@@ -29,3 +29,25 @@ def test_euroc_end_to_end(mocomp_bin, shared_dir, tmp_path):
     # batch ground truth: the filter stays on the trajectory for the whole 117 s.
     assert tight["rms_mm"] < 12.0 and tight["max_mm"] < 40.0
     assert tight["rms_deg"] < ots["rms_deg"]
+
+
+def test_euroc_smoother_and_cross_check(mocomp_bin, shared_dir, tmp_path):
+    euroc = shared_dir / "data" / "real" / "euroc_v2_03_difficult"
+    if not euroc.is_dir():
+        pytest.skip(f"{euroc} not found: the EuRoC smoother run is not done")
+    session = tmp_path / "session"
+    assert run([mocomp_bin, "convert", "euroc", "--in", euroc, "--out", session]).returncode == 0
+    for name in ("t", "s"):
+        cmd = ["smooth", "--batch"] if name == "s" else ["estimate"]
+        r = run([mocomp_bin, *cmd, "--session", session, "--out", tmp_path / f"{name}.tum"])
+        assert r.returncode == 0, r.stderr
+        r = run([mocomp_bin, "evaluate", "--session", session, "--estimate", tmp_path / f"{name}.tum",
+                 "--out", tmp_path / name, "--no-plots"])
+        assert r.returncode == 0, r.stderr
+    ekf = json.loads((tmp_path / "t" / "evaluation.json").read_text())["outside_blackout"]
+    smoothed = json.loads((tmp_path / "s" / "evaluation.json").read_text())["outside_blackout"]
+    # Measured: smoother 8.2 mm / 0.39 deg, EKF 8.4 mm / 0.51 deg against EuRoC's ground truth
+    # (itself a batch estimate of the same data, with the Vicon 4.3 mm away). The smoother must
+    # follow the whole 117 s and be better in orientation.
+    assert smoothed["rms_mm"] < 12.0 and smoothed["max_mm"] < 40.0
+    assert smoothed["rms_deg"] < ekf["rms_deg"]

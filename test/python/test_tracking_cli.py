@@ -63,3 +63,45 @@ def test_bad_session_names_the_file_and_line(mocomp_bin, tracking_run, tmp_path)
     r = run([mocomp_bin, "estimate", "--session", bad, "--out", tmp_path / "x.tum"])
     assert r.returncode == 2
     assert f"{bad}/imu.csv:2: 7 columns expected, 6 found" in r.stderr
+
+
+def test_smooth_then_cross_check_from_the_folder(tracking_run, mocomp_bin, tmp_path, shared_dir):
+    out, _ = tracking_run
+    session = out / "session"
+    tum = tmp_path / "smooth" / "batch.tum"
+    r = run([mocomp_bin, "smooth", "--session", session, "--out", tum, "--batch"])
+    assert r.returncode == 0, r.stderr
+    assert "marginalised" in r.stdout
+    check = shared_dir / "tools" / "check_contracts.py"
+    assert run(["python3", check, "tum", tum]).returncode == 0
+    r = run([mocomp_bin, "evaluate", "--session", session, "--estimate", tum])
+    assert r.returncode == 0, r.stderr
+    smoothed = json.loads((tmp_path / "smooth" / "evaluation.json").read_text())
+    s = json.loads((out / "summary.json").read_text())
+    # The batch smoother (seed 2) against the EKF: measured 0.09 mm against 0.37 mm RMS.
+    assert smoothed["outside_blackout"]["rms_mm"] < 0.12
+    assert smoothed["outside_blackout"]["rms_mm"] < 0.5 * s["tight"]["rms_mm"]
+
+    # The cross-check stays quiet on the session's own settings, and flags an EKF run with the
+    # gyro noise ten times too small.
+    r = run([mocomp_bin, "evaluate", "--session", session, "--cross-check", "--out", tmp_path / "ok"])
+    assert r.returncode == 0, r.stderr
+    ok = json.loads((tmp_path / "ok" / "evaluation.json").read_text())["cross_check"]
+    assert not ok["flagged"], ok["message"]
+    config = (session / "config.yaml").read_text()
+    assert "gyro_noise_density: 0.00087" in config
+    wrong = tmp_path / "wrong.yaml"
+    wrong.write_text(config.replace("gyro_noise_density: 0.00087", "gyro_noise_density: 0.000087"))
+    r = run([mocomp_bin, "evaluate", "--session", session, "--cross-check", "--ekf-config", wrong,
+             "--out", tmp_path / "bad"])
+    assert r.returncode == 0, r.stderr
+    assert "DISAGREES" in r.stdout
+    assert json.loads((tmp_path / "bad" / "evaluation.json").read_text())["cross_check"]["flagged"]
+
+
+def test_smooth_rejects_window_and_batch_together(tracking_run, mocomp_bin, tmp_path):
+    out, _ = tracking_run
+    r = run([mocomp_bin, "smooth", "--session", out / "session", "--out", tmp_path / "x.tum",
+             "--batch", "--window", "1"])
+    assert r.returncode != 0
+    assert "excludes" in r.stderr

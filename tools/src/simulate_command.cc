@@ -24,6 +24,7 @@ struct SimulateArgs {
   uint64_t seed = 1;
   int seeds = 1;
   bool plots = true;
+  bool smoother = false;
 };
 
 sim::TaskSpaceExperimentOptions TaskSpaceOptions(const std::string& config) {
@@ -50,7 +51,12 @@ void AddSimulateCommand(CLI::App& app) {
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
   cmd->add_flag("!--no-plots", args->plots, "Do not write PNG plots");
+  cmd->add_flag("--smoother", args->smoother,
+                "tracking: also run the batch and the 1 s window smoother and the EKF "
+                "cross-checks (correct, a marker 3 mm off, gyro noise / 10)");
   cmd->callback([args, seed_option]() {
+    MOCOMP_THROW_UNLESS(!args->smoother || args->experiment == "tracking",
+                        "--smoother is for --experiment tracking");
     std::filesystem::create_directories(args->out);
     if (args->experiment == "motion-comp") {
       // The configuration's robot side (arm, controllers, OTS of the robot, observer, IK,
@@ -82,7 +88,8 @@ void AddSimulateCommand(CLI::App& app) {
                           "--config is not read by the tracking experiment yet");
       const sim::TrackingScenario scenario = sim::TrackingScenario::Default();
       const uint64_t seed = seed_option->count() ? args->seed : scenario.seed;
-      RunTrackingCommand(scenario, seed, args->seeds, args->out, args->plots, std::cout);
+      RunTrackingCommand(scenario, seed, args->seeds, args->out, args->plots, args->smoother,
+                         std::cout);
       return;
     }
     const sim::TaskSpaceExperimentOptions options = TaskSpaceOptions(args->config);

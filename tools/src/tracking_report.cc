@@ -11,6 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "mocomp/calib/tracking_cross_check.h"
+#include "mocomp/calib/windowed_smoother.h"
 #include "mocomp/core/tracking_evaluation.h"
 #include "mocomp/core/tracking_replay.h"
 #include "mocomp/io/session_io.h"
@@ -41,10 +43,52 @@ std::map<std::string, double> Figures(const TrackingEvaluation& e) {
           {"nis_mean_per_dof", e.nis_mean_per_dof}};
 }
 
+// The smoothers and the cross-checks of one seed, into stats and js.
+void RunSmoothers(const TrackingSession& session, const TrackingEstimate& tight, bool write,
+                  const std::string& out_dir, SeedStatistics* stats, nlohmann::json* js) {
+  calib::WindowedSmootherOptions batch_options, window_options;
+  window_options.window_s = 1.0;
+  window_options.compute_covariance = false;
+  const calib::SmootherResult batch = calib::SmoothSession(session, batch_options);
+  const calib::SmootherResult window = calib::SmoothSession(session, window_options);
+  for (const auto& [name, r] : {std::pair<const char*, const calib::SmootherResult*>{"batch", &batch},
+                                {"window", &window}}) {
+    for (const auto& [key, value] : Figures(EvaluateTracking(session, r->estimate))) {
+      stats->Add(std::string(name) + "." + key, value);
+      (*js)[name][key] = JsonNumber(value);
+    }
+    stats->Add(std::string(name) + ".ceres_s", r->summary.solve_time_s);
+    if (write) {
+      const std::string base_name = out_dir + "/smoothed_" + name;
+      io::WriteTum(base_name + ".tum", r->estimate.t_s, r->estimate.W_T_O);
+      io::WriteEstimateCsv(base_name + ".csv", r->estimate, /*with_filter_files=*/false);
+    }
+  }
+  struct Check {
+    const char* name;
+    int marker;
+    double gyro_scale;
+  };
+  for (const Check& c : {Check{"correct", -1, 1.0}, Check{"marker_off", 0, 1.0},
+                         Check{"gyro_small", -1, 0.1}}) {
+    TrackingSession s = session;
+    if (c.marker >= 0) s.filter.target.markers[c.marker].x() += 3e-3;
+    s.filter.gyro_noise_density *= c.gyro_scale;
+    const TrackingEstimate ekf = c.marker < 0 && c.gyro_scale == 1.0 ? tight : ReplayTracking(s, TrackingMode::kTight);
+    const calib::CrossCheckResult cc = calib::CrossCheckEkf(ekf, batch, session.filter.O_T_U);
+    const std::string k = std::string("cross_check.") + c.name;
+    stats->Add(k + ".flagged", cc.flagged ? 1.0 : 0.0);
+    stats->Add(k + ".disagreeing_fraction", cc.disagreeing_fraction);
+    (*js)["cross_check"][c.name] = {{"flagged", cc.flagged},
+                                    {"disagreeing_fraction", cc.disagreeing_fraction},
+                                    {"nd2_mean", JsonNumber(cc.nd2_mean)}};
+  }
+}
+
 }  // namespace
 
 void RunTrackingCommand(const sim::TrackingScenario& base, uint64_t seed, int num_seeds,
-                        const std::string& out_dir, bool plots, std::ostream& out) {
+                        const std::string& out_dir, bool plots, bool smoother, std::ostream& out) {
   const TrackingMode modes[] = {TrackingMode::kTight, TrackingMode::kLoose, TrackingMode::kOtsOnly};
   SeedStatistics stats;
   nlohmann::json per_seed = nlohmann::json::array();
@@ -57,8 +101,10 @@ void RunTrackingCommand(const sim::TrackingScenario& base, uint64_t seed, int nu
     if (k == 0) io::WriteSession(out_dir + "/session", session);
     nlohmann::json js;
     js["seed"] = sc.seed;
+    TrackingEstimate tight;
     for (TrackingMode mode : modes) {
       const TrackingEstimate est = ReplayTracking(session, mode);
+      if (mode == TrackingMode::kTight) tight = est;
       const TrackingEvaluation ev = EvaluateTracking(session, est);
       for (const auto& [key, value] : Figures(ev)) {
         stats.Add(std::string(TrackingModeName(mode)) + "." + key, value);
@@ -70,6 +116,7 @@ void RunTrackingCommand(const sim::TrackingScenario& base, uint64_t seed, int nu
         io::WriteEstimateCsv(base_name + ".csv", est);
       }
     }
+    if (smoother) RunSmoothers(session, tight, k == 0, out_dir, &stats, &js);
     per_seed.push_back(js);
   }
   std::cerr << "\n";
@@ -96,12 +143,35 @@ void RunTrackingCommand(const sim::TrackingScenario& base, uint64_t seed, int nu
         << stats.Cell(m + ".rms_deg", 4) << std::setw(14) << stats.Cell("" + m + ".lag_ms", 1)
         << "\n";
   }
+  if (smoother) {
+    for (const char* m : {"batch", "window"}) {
+      out << std::setw(10) << m << std::setw(18) << stats.Cell(std::string(m) + ".rms_mm", 3)
+          << std::setw(18) << stats.Cell(std::string(m) + ".max_mm", 3) << std::setw(18)
+          << stats.Cell(std::string(m) + ".three_plus_max_mm", 3) << std::setw(18)
+          << stats.Cell(std::string(m) + ".one_two_max_mm", 3) << std::setw(18)
+          << stats.Cell(std::string(m) + ".rms_deg", 4) << std::setw(14)
+          << stats.Cell(std::string(m) + ".lag_ms", 1) << "\n";
+    }
+    out << "(batch: the whole session; window: 1 s fixed lag, each state as it leaves the "
+           "window; both at the OTS frame times)\n";
+  }
   out << "\ntight: blackout error / own 3 sigma " << stats.Cell("tight.blackout_sigma_ratio", 2)
       << ", back below 0.2 mm after " << stats.Cell("tight.recovery_s", 3) << " s"
       << "; NEES in 95% bounds " << stats.Cell("tight.nees_in_bounds", 3) << " (mean "
       << stats.Cell("tight.nees_mean", 2) << ", expected 6), NIS in bounds "
       << stats.Cell("tight.nis_in_bounds", 3) << " (mean/dof " << stats.Cell("tight.nis_mean_per_dof", 2)
       << ")\n";
+  if (smoother) {
+    out << "batch smoother: NEES mean " << stats.Cell("batch.nees_mean", 2) << " (expected 6), "
+        << stats.Cell("batch.ceres_s", 2) << " s in Ceres; window: " << stats.Cell("window.ceres_s", 2)
+        << " s\ncross-check of the EKF against the batch smoother, states that disagree "
+           "(flagged when above 5 %; 1 if flagged):\n";
+    for (const char* c : {"correct", "marker_off", "gyro_small"}) {
+      const std::string k = std::string("cross_check.") + c;
+      out << "  " << std::setw(12) << c << std::setw(18) << stats.Cell(k + ".disagreeing_fraction", 3)
+          << "flagged " << stats.Cell(k + ".flagged", 0) << "\n";
+    }
+  }
   out << "\nwrote " << out_dir << "/summary.json, " << out_dir << "/session (seed " << seed
       << ") and estimate_{tight,loose,ots-only}.{tum,csv}\n";
   if (plots && RunPlotScript("tracking", out_dir)) out << "wrote " << out_dir << "/tracking.png\n";

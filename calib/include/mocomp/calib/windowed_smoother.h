@@ -33,7 +33,11 @@ struct WindowedSmootherOptions {
   // problem is solved again (reflections that look like markers).
   double huber_sigma = 3.0;
   double gate_chi2 = 16.27;
+  // Iterations of the batch and the final solve, and of each solve of the window as it moves
+  // (bounded, so that a step has a bounded cost; the next step continues from where it
+  // stopped).
   int max_iterations = 30;
+  int max_iterations_per_step = 6;
   // Ceres stops when the cost changes by less than this fraction.
   double function_tolerance = 1e-6;
   int num_threads = 1;
