@@ -87,10 +87,7 @@ CrossCheckResult CrossCheckEkf(const TrackingEstimate& ekf, const SmootherResult
     r.nd2.push_back(nd2);
     sum_nd2 += nd2;
     // The target pose's difference, for the figures in mm and deg.
-    Pose W_T_U_s = Pose::Identity();
-    W_T_U_s.linear() = R_s;
-    W_T_U_s.translation() = s.x.W_p_U;
-    const PoseDistance e = Distance(W_T_O_ekf, W_T_U_s * Inverse(O_T_U));
+    const PoseDistance e = Distance(W_T_O_ekf, ImuPose(s.x) * Inverse(O_T_U));
     sum_p2 += e.translation_m * e.translation_m;
     sum_r2 += e.rotation_rad * e.rotation_rad;
     r.difference.max_m = std::max(r.difference.max_m, e.translation_m);

@@ -55,8 +55,6 @@ struct State {
   int markers_used = 0;
 };
 
-using Matrix15d = Eigen::Matrix<double, 15, 15>;
-using Vector15d = Eigen::Matrix<double, 15, 1>;
 using Matrix30d = Eigen::Matrix<double, 30, 30>;
 using Vector30d = Eigen::Matrix<double, 30, 1>;
 
@@ -117,13 +115,7 @@ struct WindowedSmoother::Impl {
 
   // A prior on the first state: the filter's initial standard deviations.
   void AddInitialPrior(State* s) {
-    Vector15d sigma;
-    sigma << Eigen::Vector3d::Constant(filter.init_sigma_p_m),
-        Eigen::Vector3d::Constant(filter.init_sigma_theta_rad),
-        Eigen::Vector3d::Constant(filter.init_sigma_v_mps),
-        Eigen::Vector3d::Constant(filter.init_sigma_ba_mps2),
-        Eigen::Vector3d::Constant(filter.init_sigma_bw_radps);
-    const Matrix15d A = sigma.cwiseInverse().asDiagonal();
+    const Matrix15d A = filter.InitialSigmas().cwiseInverse().asDiagonal();
     s->prior = problem->AddResidualBlock(MakeStatePrior(A, Vector15d::Zero(), s->blocks.Get()),
                                          nullptr, s->blocks.pose, s->blocks.velocity,
                                          s->blocks.bias);
@@ -366,10 +358,8 @@ bool WindowedSmoother::InsertFrame(const OtsFrame& frame, const EkfState* initia
       ++summary_.frames_skipped;
       return false;
     }
-    const Pose W_T_U = fit.W_T_body * m.filter.O_T_U;
     EkfState x;
-    x.W_p_U = W_T_U.translation();
-    x.W_q_U = Eigen::Quaterniond(W_T_U.linear());
+    SetImuPose(fit.W_T_body * m.filter.O_T_U, &x);
     s->blocks.Set(x);
   }
   m.AddBlocks(s.get());
@@ -449,9 +439,7 @@ bool EkfGuessAt(const TrackingEstimate& est, const Pose& O_T_U, double t, EkfSta
   k = std::min(std::max<size_t>(k, 1), est.t_s.size() - 1);
   const double dt = est.t_s[k] - est.t_s[k - 1];
   const double s = dt > 0.0 ? std::clamp((t - est.t_s[k - 1]) / dt, 0.0, 1.0) : 1.0;
-  const Pose W_T_U = Interpolate(est.W_T_O[k - 1], est.W_T_O[k], s) * O_T_U;
-  x->W_p_U = W_T_U.translation();
-  x->W_q_U = Eigen::Quaterniond(W_T_U.linear()).normalized();
+  SetImuPose(Interpolate(est.W_T_O[k - 1], est.W_T_O[k], s) * O_T_U, x);
   x->W_v_U = est.W_v_U[k - 1] + s * (est.W_v_U[k] - est.W_v_U[k - 1]);
   x->U_b_a = est.U_b_a[k];
   x->U_b_w = est.U_b_w[k];
@@ -486,11 +474,8 @@ SmootherResult SmoothSession(const TrackingSession& session,
   const Pose U_T_O = Inverse(session.filter.O_T_U);
   TrackingEstimate& e = r.estimate;
   for (const SmoothedState& s : r.states) {
-    Pose W_T_U = Pose::Identity();
-    W_T_U.linear() = s.x.W_q_U.toRotationMatrix();
-    W_T_U.translation() = s.x.W_p_U;
     e.t_s.push_back(s.t_s);
-    e.W_T_O.push_back(W_T_U * U_T_O);
+    e.W_T_O.push_back(ImuPose(s.x) * U_T_O);
     e.W_v_U.push_back(s.x.W_v_U);
     e.U_b_a.push_back(s.x.U_b_a);
     e.U_b_w.push_back(s.x.U_b_w);

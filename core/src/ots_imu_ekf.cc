@@ -68,6 +68,26 @@ void PropagateWithTransition(const EkfState& x0, const Eigen::Vector3d& U_w_mean
 
 }  // namespace
 
+Pose ImuPose(const EkfState& x) {
+  Pose W_T_U = Pose::Identity();
+  W_T_U.linear() = x.W_q_U.normalized().toRotationMatrix();
+  W_T_U.translation() = x.W_p_U;
+  return W_T_U;
+}
+
+void SetImuPose(const Pose& W_T_U, EkfState* x) {
+  x->W_p_U = W_T_U.translation();
+  x->W_q_U = Eigen::Quaterniond(W_T_U.linear()).normalized();
+}
+
+Vector15d OtsImuEkfOptions::InitialSigmas() const {
+  Vector15d sigma;
+  sigma << Eigen::Vector3d::Constant(init_sigma_p_m), Eigen::Vector3d::Constant(init_sigma_theta_rad),
+      Eigen::Vector3d::Constant(init_sigma_v_mps), Eigen::Vector3d::Constant(init_sigma_ba_mps2),
+      Eigen::Vector3d::Constant(init_sigma_bw_radps);
+  return sigma;
+}
+
 void PropagateNominal(const EkfState& x0, const Eigen::Vector3d& U_w_mean,
                       const Eigen::Vector3d& U_a_mean, double dt, const Eigen::Vector3d& W_g,
                       EkfState* x1, Matrix15d* F_dx1_dx0) {
@@ -145,11 +165,7 @@ const EkfState& OtsImuEkf::state() const { return At(std::max(0, size_ - 1)).x; 
 const Matrix15d& OtsImuEkf::covariance() const { return At(std::max(0, size_ - 1)).P; }
 
 Pose OtsImuEkf::W_T_O() const {
-  const EkfState& x = state();
-  Pose W_T_U = Pose::Identity();
-  W_T_U.linear() = x.W_q_U.toRotationMatrix();
-  W_T_U.translation() = x.W_p_U;
-  return W_T_U * U_T_O_;
+  return ImuPose(state()) * U_T_O_;
 }
 
 Eigen::Vector3d OtsImuEkf::AngularRate() const {
@@ -265,16 +281,8 @@ bool OtsImuEkf::Initialise(const OtsFrame& frame, double t_phys) {
   e.t_s = at_sample ? before.t_s : t_phys;
   e.U_w = after ? Eigen::Vector3d(before.U_w + s * (after->U_w - before.U_w)) : before.U_w;
   e.U_a = after ? Eigen::Vector3d(before.U_a + s * (after->U_a - before.U_a)) : before.U_a;
-  const Pose W_T_U = fit.W_T_body * options_.O_T_U;
-  e.x.W_p_U = W_T_U.translation();
-  e.x.W_q_U = Eigen::Quaterniond(W_T_U.linear()).normalized();
-  Vector15d sig;
-  sig << Eigen::Vector3d::Constant(options_.init_sigma_p_m),
-      Eigen::Vector3d::Constant(options_.init_sigma_theta_rad),
-      Eigen::Vector3d::Constant(options_.init_sigma_v_mps),
-      Eigen::Vector3d::Constant(options_.init_sigma_ba_mps2),
-      Eigen::Vector3d::Constant(options_.init_sigma_bw_radps);
-  e.P = sig.cwiseAbs2().asDiagonal();
+  SetImuPose(fit.W_T_body * options_.O_T_U, &e.x);
+  e.P = options_.InitialSigmas().cwiseAbs2().asDiagonal();
   if (at_sample) {
     At(k) = e;
   } else if (!InsertAfter(k, e)) {

@@ -29,6 +29,10 @@ struct EkfState {
   Eigen::Vector3d U_b_w = Eigen::Vector3d::Zero();  // gyro bias (rad/s)
 };
 
+// The pose W_T_U of a state, and a state's pose set from W_T_U (velocity and biases kept).
+Pose ImuPose(const EkfState& x);
+void SetImuPose(const Pose& W_T_U, EkfState* x);
+
 // The process model of one IMU interval of length dt: the nominal state x0 moves to x1 with the
 // interval's mean angular rate and specific force (bias corrected inside), gravity W_g. When
 // F_dx1_dx0 is given it receives the error-state transition (right perturbations).
@@ -73,6 +77,8 @@ struct OtsImuEkfOptions {
   double init_sigma_ba_mps2 = 0.1;
   double init_sigma_bw_radps = 0.01;
 
+  // The initial standard deviations in the error-state order [dp, dtheta, dv, db_a, db_w].
+  Vector15d InitialSigmas() const;
   bool IsValid(std::string* why) const;
 };
 
