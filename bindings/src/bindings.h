@@ -1,17 +1,43 @@
 #ifndef MOCOMP_BINDINGS_BINDINGS_H_
 #define MOCOMP_BINDINGS_BINDINGS_H_
 
+#include <vector>
+
+#include <Eigen/Core>
+#include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
 #include "mocomp/core/frames.h"
+#include "mocomp/core/tracking_replay.h"
+#include "mocomp/core/tracking_session.h"
 
 namespace mocomp::bindings {
 
+// Poses cross the boundary as 4x4 numpy arrays and batches of them as N x 4 x 4 arrays; other
+// per-sample data as N x k arrays, copied once per call (no per-sample Python loop).
+
 // A 4x4 numpy array (or nested list) to a pose; ValueError if it is not a rigid transform.
 Pose PoseFromMatrix(const Eigen::Matrix4d& M);
+// N x 4 x 4 <-> poses; ValueError on a wrong shape or a pose that is not rigid.
+pybind11::array_t<double> PosesToArray(const std::vector<Pose>& poses);
+std::vector<Pose> PosesFromArray(const pybind11::array_t<double>& a);
+// N x 6 x 6 covariances.
+pybind11::array_t<double> Matrices6ToArray(const std::vector<Matrix6d>& m);
+// A copy as a numpy vector.
+inline Eigen::VectorXd ToVector(const std::vector<double>& v) {
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
+// N x 3 rows of vectors.
+pybind11::array_t<double> VectorsToArray(const std::vector<Eigen::Vector3d>& v);
+
+// The filter's estimate as a Python object with numpy properties.
+void BindTrackingTypes(pybind11::module_& core);
 
 void BindCore(pybind11::module_& m);
+void BindEstimation(pybind11::module_& m);  // EKF, sessions, replay, evaluation, compensator
+void BindCalib(pybind11::module_& m);
 void BindSim(pybind11::module_& m);
+void BindIo(pybind11::module_& m);
 
 }  // namespace mocomp::bindings
 

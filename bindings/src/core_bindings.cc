@@ -3,6 +3,7 @@
 
 #include "bindings.h"
 #include "mocomp/core/check.h"
+#include "mocomp/core/differential_ik.h"
 #include "mocomp/core/displacement_observer.h"
 #include "mocomp/core/flexible_joint.h"
 #include "mocomp/core/se3.h"
@@ -23,6 +24,58 @@ Pose PoseFromMatrix(const Eigen::Matrix4d& M) {
   Pose T = Pose::Identity();
   T.matrix() = M;
   return T;
+}
+
+py::array_t<double> PosesToArray(const std::vector<Pose>& poses) {
+  py::array_t<double> a({static_cast<py::ssize_t>(poses.size()), py::ssize_t{4}, py::ssize_t{4}});
+  auto r = a.mutable_unchecked<3>();
+  for (size_t i = 0; i < poses.size(); ++i) {
+    const Eigen::Matrix4d& M = poses[i].matrix();
+    for (int j = 0; j < 4; ++j) {
+      for (int k = 0; k < 4; ++k) r(i, j, k) = M(j, k);
+    }
+  }
+  return a;
+}
+
+std::vector<Pose> PosesFromArray(const py::array_t<double>& a) {
+  MOCOMP_THROW_UNLESS(a.ndim() == 3 && a.shape(1) == 4 && a.shape(2) == 4,
+                      "poses: an N x 4 x 4 array expected");
+  auto r = a.unchecked<3>();
+  std::vector<Pose> out;
+  out.reserve(static_cast<size_t>(a.shape(0)));
+  for (py::ssize_t i = 0; i < a.shape(0); ++i) {
+    Eigen::Matrix4d M;
+    for (int j = 0; j < 4; ++j) {
+      for (int k = 0; k < 4; ++k) M(j, k) = r(i, j, k);
+    }
+    try {
+      out.push_back(PoseFromMatrix(M));
+    } catch (const std::invalid_argument& e) {
+      MOCOMP_THROW_UNLESS(false, "poses[" << i << "]: " << e.what());
+    }
+  }
+  return out;
+}
+
+py::array_t<double> Matrices6ToArray(const std::vector<Matrix6d>& m) {
+  py::array_t<double> a({static_cast<py::ssize_t>(m.size()), py::ssize_t{6}, py::ssize_t{6}});
+  auto r = a.mutable_unchecked<3>();
+  for (size_t i = 0; i < m.size(); ++i) {
+    for (int j = 0; j < 6; ++j) {
+      for (int k = 0; k < 6; ++k) r(i, j, k) = m[i](j, k);
+    }
+  }
+  return a;
+}
+
+py::array_t<double> VectorsToArray(const std::vector<Eigen::Vector3d>& v) {
+  py::array_t<double> a({static_cast<py::ssize_t>(v.size()), py::ssize_t{3}});
+  auto r = a.mutable_unchecked<2>();
+  for (size_t i = 0; i < v.size(); ++i) {
+    for (int k = 0; k < 3; ++k) r(i, k) = v[i][k];
+  }
+  return a;
 }
 
 namespace {
@@ -88,7 +141,7 @@ void BindCore(py::module_& m) {
 
   py::class_<SerialChain>(m, "SerialChain", "Forward kinematics Bk_T_H(q) of a revolute chain.")
       .def(py::init<std::vector<DhJoint>>(), py::arg("joints"))
-      .def("num_joints", &SerialChain::num_joints)
+      .def("num_joints", &SerialChain::num_joints, "Number of joints n.")
       .def(
           "ForwardKinematics",
           [](const SerialChain& c, const Eigen::VectorXd& q) {
@@ -104,7 +157,10 @@ void BindCore(py::module_& m) {
           },
           py::arg("q"), "6 x n Jacobian [v; w] at the origin of H, in Bk.");
 
-  py::class_<DisplacementObserverOptions>(m, "DisplacementObserverOptions")
+  py::class_<DisplacementObserverOptions>(
+      m, "DisplacementObserverOptions",
+      "The displacement observer (paper eq. 10-12): its low-pass cutoff at rest (Hz), the rise "
+      "with the hand's speed (Hz per m/s) and its bound, the OTS latency it matches (s).")
       .def(py::init<>())
       .def_readwrite("cutoff_hz", &DisplacementObserverOptions::cutoff_hz)
       .def_readwrite("speed_gain_hz_per_mps", &DisplacementObserverOptions::speed_gain_hz_per_mps)
@@ -112,6 +168,81 @@ void BindCore(py::module_& m) {
       .def_readwrite("ots_latency_s", &DisplacementObserverOptions::ots_latency_s)
       .def_readwrite("history_s", &DisplacementObserverOptions::history_s)
       .def_readwrite("robot_rate_hz", &DisplacementObserverOptions::robot_rate_hz);
+
+  py::class_<DisplacementObserver>(
+      m, "DisplacementObserver",
+      "Paper III: the displacement observer. The OTS sees the robot's marker body M; against the "
+      "nominal kinematics at the physical time of the frame this observes the base "
+      "displacement B_T_Bk (eq. 10), low-passes it (eq. 11) and corrects the IK's hand target "
+      "(eq. 12).")
+      .def(py::init([](const SerialChain& nominal, const Eigen::Matrix4d& W_T_B,
+                       const Eigen::Matrix4d& H_T_M, const DisplacementObserverOptions& o) {
+             return DisplacementObserver(nominal, PoseFromMatrix(W_T_B), PoseFromMatrix(H_T_M), o);
+           }),
+           py::arg("nominal"), py::arg("W_T_B"), py::arg("H_T_M"), py::arg("options"))
+      .def(
+          "AddRobotState",
+          [](DisplacementObserver& d, double t_s, const Eigen::VectorXd& q) {
+            MOCOMP_THROW_UNLESS(q.size() <= JointVector::MaxRowsAtCompileTime, "too many joints");
+            return d.AddRobotState(t_s, JointVector(q));
+          },
+          py::arg("t_s"), py::arg("q"), "Records the link-side joint positions q (rad) at t_s.")
+      .def(
+          "AddMarkerFrame",
+          [](DisplacementObserver& d, double t_rx_s, const Eigen::Matrix4d& W_T_M) {
+            switch (d.AddMarkerFrame(t_rx_s, PoseFromMatrix(W_T_M))) {
+              case ObservationResult::kAccepted: return "accepted";
+              case ObservationResult::kNotFinite: return "not_finite";
+              case ObservationResult::kOutsideHistory: return "outside_history";
+              case ObservationResult::kImplausibleJump: return "implausible_jump";
+            }
+            return "unknown";
+          },
+          py::arg("t_rx_s"), py::arg("W_T_M"),
+          "An OTS frame of the robot's marker body (received at t_rx_s): 'accepted', "
+          "'not_finite', 'outside_history' or 'implausible_jump'.")
+      .def("Step", &DisplacementObserver::Step, py::arg("t_s"), py::arg("dt_s"),
+           "Advances the low-pass by dt_s at t_s (once per robot cycle).")
+      .def_property_readonly("B_T_Bk", [](const DisplacementObserver& d) { return ToMatrix(d.B_T_Bk()); },
+                             "the filtered correction (eq. 11), 4 x 4")
+      .def(
+          "HandTarget",
+          [](const DisplacementObserver& d, const Eigen::Matrix4d& W_T_M_des) {
+            return ToMatrix(d.HandTarget(PoseFromMatrix(W_T_M_des)));
+          },
+          py::arg("W_T_M_des"), "Eq. (12): the hand pose Bk_T_H_des for the IK.")
+      .def_property_readonly("current_cutoff_hz", &DisplacementObserver::current_cutoff_hz);
+
+  py::class_<DifferentialIkOptions>(m, "DifferentialIkOptions",
+                                    "Damped least-squares IK: damping, gains and limits.")
+      .def(py::init<>());
+  py::class_<DifferentialIk>(
+      m, "DifferentialIk",
+      "Damped least-squares differential IK, one step per control cycle, with a null-space "
+      "posture task and joint limits.")
+      .def(py::init<SerialChain, const DifferentialIkOptions&>(), py::arg("chain"),
+           py::arg("options") = DifferentialIkOptions())
+      .def(
+          "Reset", [](DifferentialIk& ik, const Eigen::VectorXd& q) { ik.Reset(ToJoints(q, ik.chain().num_joints())); },
+          py::arg("q"), "Restarts from q (rad) at rest.")
+      .def(
+          "Step",
+          [](DifferentialIk& ik, const Eigen::Matrix4d& Bk_T_H_des, const Eigen::VectorXd& q_posture,
+             double dt_s) {
+            const DifferentialIkStatus st = ik.Step(PoseFromMatrix(Bk_T_H_des),
+                                                    ToJoints(q_posture, ik.chain().num_joints()), dt_s);
+            py::dict d;
+            d["position_error_m"] = st.position_error_m;
+            d["rotation_error_rad"] = st.rotation_error_rad;
+            d["min_singular_value"] = st.min_singular_value;
+            d["speed_limited"] = st.speed_limited;
+            d["joint_limited"] = st.joint_limited;
+            return d;
+          },
+          py::arg("Bk_T_H_des"), py::arg("q_posture"), py::arg("dt_s"),
+          "One cycle towards the hand pose; returns the step's status (errors before the step).")
+      .def_property_readonly("q", [](const DifferentialIk& ik) { return Eigen::VectorXd(ik.q()); },
+                             "commanded joint positions (rad)");
 }
 
 }  // namespace mocomp::bindings

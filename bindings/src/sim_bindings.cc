@@ -2,7 +2,12 @@
 #include <pybind11/stl.h>
 
 #include "bindings.h"
+#include "mocomp/core/check.h"
+#include "mocomp/io/scenario_config.h"
+#include "mocomp/sim/calibration_experiment.h"
+#include "mocomp/sim/motion_compensation_experiment.h"
 #include "mocomp/sim/task_space_experiment.h"
+#include "mocomp/sim/tracking_experiment.h"
 
 namespace py = pybind11;
 
@@ -49,6 +54,120 @@ void BindSim(py::module_& m) {
       "One 100 mm move of the task-space experiment (paper V.A) on the default scenario.\n"
       "Returns a dict with the summary (mm, deg, s) and the time series t_s (N), error_m (N x 3,\n"
       "true minus desired marker position in W) and error_rad (N x 3, rotation vector).");
+
+  py::class_<sim::TrackingScenario>(
+      m, "TrackingScenario",
+      "A simulated target-tracking session (paper IV): hand-held or breathing motion of a "
+      "4-marker platform with an IMU, a stereo OTS with latency, occlusion phases "
+      "[(start_s, end_s, [visible markers])].")
+      .def(py::init(&sim::TrackingScenario::Default), "The default 30 s hand-held session.")
+      .def_static("Default", &sim::TrackingScenario::Default)
+      .def_readwrite("duration_s", &sim::TrackingScenario::duration_s)
+      .def_readwrite("breathing", &sim::TrackingScenario::breathing)
+      .def_readwrite("ots_rate_hz", &sim::TrackingScenario::ots_rate_hz)
+      .def_readwrite("ots_latency_s", &sim::TrackingScenario::ots_latency_s)
+      .def_readwrite("quality_min", &sim::TrackingScenario::quality_min)
+      .def_readwrite("seed", &sim::TrackingScenario::seed)
+      .def_readwrite("W_g", &sim::TrackingScenario::W_g)
+      .def_property(
+          "phases",
+          [](const sim::TrackingScenario& s) {
+            py::list l;
+            for (const auto& p : s.phases) l.append(py::make_tuple(p.start_s, p.end_s, p.visible));
+            return l;
+          },
+          [](sim::TrackingScenario& s, const std::vector<std::tuple<double, double, std::vector<int>>>& l) {
+            s.phases.clear();
+            for (const auto& [a, b, v] : l) s.phases.push_back({a, b, v});
+          });
+
+  m.def(
+      "SimulateTrackingSession",
+      [](const sim::TrackingScenario& sc) {
+        py::gil_scoped_release release;
+        return sim::SimulateTrackingSession(sc);
+      },
+      py::arg("scenario"), "The session the scenario's sensors record, with the truth (IMU rate).");
+
+  m.def(
+      "RunMotionCompensation",
+      [](const std::string& scenario_file, const std::string& mode, int64_t seed, double duration_s) {
+        sim::MotionCompensationOptions o;
+        if (!scenario_file.empty()) o = io::LoadMotionCompensationScenario(scenario_file, o);
+        if (seed >= 0) o.scenario.seed = static_cast<uint64_t>(seed);
+        if (duration_s > 0.0) o.scenario.duration_s = duration_s;
+        sim::MotionCompensationRun run;
+        {
+          py::gil_scoped_release release;
+          run = sim::RunMotionCompensation(o, ParseCompensationMode(mode));
+        }
+        const sim::MotionCompensationSummary& s = run.summary;
+        py::dict d;
+        d["tool_error_mm"] = py::dict(py::arg("rms") = s.tool_error_mm.rms, py::arg("max") = s.tool_error_mm.max);
+        d["tool_error_deg"] = py::dict(py::arg("rms") = s.tool_error_deg.rms, py::arg("max") = s.tool_error_deg.max);
+        d["ots_error_mm"] = py::dict(py::arg("rms") = s.ots_error_mm.rms, py::arg("max") = s.ots_error_mm.max);
+        d["ots_error_deg"] = py::dict(py::arg("rms") = s.ots_error_deg.rms, py::arg("max") = s.ots_error_deg.max);
+        d["motion_range_mm"] = s.motion_range_mm;
+        d["motion_range_deg"] = s.motion_range_deg;
+        d["holds"] = s.holds;
+        d["hold_reasons"] = s.hold_reasons;
+        d["max_command_speed_mps"] = s.max_command_speed_mps;
+        d["max_command_accel_mps2"] = s.max_command_accel_mps2;
+        d["stable"] = s.stable;
+        const size_t n = run.samples.size();
+        Eigen::VectorXd t(n);
+        Eigen::MatrixXd p(n, 3), r(n, 3), e_p(n, 3), e_r(n, 3), xi(n, 6);
+        Eigen::VectorXi holding(n);
+        for (size_t i = 0; i < n; ++i) {
+          const sim::MotionCompensationSample& x = run.samples[i];
+          t[i] = x.t_s;
+          p.row(i) = x.W_p_motion.transpose();
+          r.row(i) = x.W_r_motion.transpose();
+          e_p.row(i) = x.W_e_p.transpose();
+          e_r.row(i) = x.W_e_r.transpose();
+          xi.row(i) = x.B_xi_Bk.transpose();
+          holding[i] = x.holding;
+        }
+        d["t_s"] = t;
+        d["motion_m"] = p;
+        d["motion_rad"] = r;
+        d["error_m"] = e_p;
+        d["error_rad"] = e_r;
+        d["correction"] = xi;
+        d["holding"] = holding;
+        return d;
+      },
+      py::arg("scenario_file") = "", py::arg("mode") = "predictive", py::arg("seed") = -1,
+      py::arg("duration_s") = 0.0,
+      "One motion-compensation run (paper V.B) of a scenario file (config/scenarios/*.yaml; "
+      "empty: the default hand-held scenario) in 'paper' or 'predictive' mode. Returns the "
+      "summary (mm, deg) and time series t_s, motion_m / motion_rad (target displacement and "
+      "rotation), error_m / error_rad (tool error), correction (the observer's, 6), holding.");
+
+  m.def(
+      "SimulateCalibration",
+      [](int num_samples, int64_t seed, int bumped_samples, const std::vector<int>& moving_joints) {
+        sim::CalibrationScenario sc;
+        sc.num_samples = num_samples;
+        if (seed >= 0) sc.seed = static_cast<uint64_t>(seed);
+        sc.bumped_samples = bumped_samples;
+        sc.moving_joints = moving_joints;
+        sim::CalibrationData data;
+        {
+          py::gil_scoped_release release;
+          data = sim::SimulateCalibration(sc);
+        }
+        py::dict d;
+        d["session"] = data.session;
+        d["W_T_B"] = Eigen::Matrix4d(data.W_T_B.matrix());
+        d["H_T_M"] = Eigen::Matrix4d(data.H_T_M.matrix());
+        d["bumped"] = data.bumped;
+        return d;
+      },
+      py::arg("num_samples") = 40, py::arg("seed") = -1, py::arg("bumped_samples") = 2,
+      py::arg("moving_joints") = std::vector<int>{},
+      "A simulated calibration session of the arm (a CalibrationSession) and its truth W_T_B, "
+      "H_T_M, and the indices of the bumped samples.");
 }
 
 }  // namespace mocomp::bindings

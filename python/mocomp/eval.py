@@ -93,3 +93,17 @@ def nis_consistency(nis_csv):
     inside = [chi2_quantile(0.025, int(k)) <= n <= chi2_quantile(0.975, int(k))
               for n, k in rows[:, 1:3]]
     return {"in_bounds": float(np.mean(inside)), "mean_per_dof": float(np.mean(rows[:, 1] / rows[:, 2]))}
+
+
+def cross_check(session, ekf=None, window_s=0.0):
+    """The EKF against the smoother on a session (no truth needed): runs the tightly coupled
+    EKF (unless `ekf`, a TrackingEstimate, is given, e.g. one run with other settings) and the
+    batch smoother (or the fixed-lag one with window_s > 0), and returns CrossCheckEkf's dict:
+    `flagged`, `message`, the difference statistics (mm, deg), the normalised differences per
+    state (`t_s`, `nd2`) and the intervals in which they disagree."""
+    from mocomp import calib, core  # the extension, only when this is used
+
+    if ekf is None:
+        ekf = core.ReplayTracking(session, "tight")
+    smoothed = calib.SmoothSession(session, window_s=window_s)
+    return calib.CrossCheckEkf(ekf, smoothed, session.filter.O_T_U)

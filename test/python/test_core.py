@@ -56,3 +56,41 @@ def test_serial_chain_jacobian_matches_finite_differences():
 def test_link_position_subtracts_the_spring_deflection():
     q = core.LinkPosition(np.array([1.0, 2.0]), np.array([10.0, -20.0]), np.array([1e4, 1e4]))
     np.testing.assert_allclose(q, [0.999, 2.002])
+
+
+def _lwr_chain():
+    deg = np.pi / 180
+    return core.SerialChain([core.DhJoint(d_m=d, alpha_rad=a * deg, q_min_rad=-3, q_max_rad=3)
+                             for d, a in zip([0.3105, 0, 0.4, 0, 0.39, 0, 0.078],
+                                             [90, -90, -90, 90, 90, -90, 0])])
+
+
+def test_differential_ik_reaches_a_nearby_hand_pose():
+    chain = _lwr_chain()
+    q0 = np.array([0.1, 0.5, 0.0, -1.2, 0.0, 0.8, 0.0])
+    goal = chain.ForwardKinematics(q0 + 0.05)
+    ik = core.DifferentialIk(chain)
+    ik.Reset(q0)
+    for _ in range(3000):  # 1 s at 3 kHz
+        status = ik.Step(goal, q0, 1 / 3000)
+    assert status["position_error_m"] < 1e-6
+    np.testing.assert_allclose(chain.ForwardKinematics(ik.q), goal, atol=1e-5)
+
+
+def test_displacement_observer_finds_a_displaced_base():
+    chain = _lwr_chain()
+    q = np.array([0.1, 0.5, 0.0, -1.2, 0.0, 0.8, 0.0])
+    W_T_B, H_T_M = np.eye(4), core.ExpSe3(np.array([0, 0, 0.05, 0, 0, 0]))
+    # The real base sits 1 mm off the nominal one: every frame shows it.
+    B_T_Bk = core.ExpSe3(np.array([1e-3, 0, 0, 0, 0, 0]))
+    obs = core.DisplacementObserver(chain, W_T_B, H_T_M, core.DisplacementObserverOptions())
+    dt = 1 / 3000
+    for k in range(3 * 3000):
+        t = k * dt
+        obs.AddRobotState(t, q)
+        if k % 50 == 0 and t > 0.1:
+            W_T_M = W_T_B @ B_T_Bk @ chain.ForwardKinematics(q) @ H_T_M
+            assert obs.AddMarkerFrame(t, W_T_M) in ("accepted", "outside_history")
+        obs.Step(t, dt)
+    # 0.5 Hz low-pass after 2.9 s of frames: within 0.5 % of the displacement.
+    np.testing.assert_allclose(obs.B_T_Bk[:3, 3], B_T_Bk[:3, 3], atol=5e-6)

@@ -1,0 +1,249 @@
+// mocomp.calib: robot-world/hand-eye calibration (marker points and pose pairs), the windowed
+// smoother and its cross-check of the EKF.
+#include <pybind11/eigen.h>
+#include <pybind11/stl.h>
+
+#include "bindings.h"
+#include "mocomp/calib/pose_pair_calibration.h"
+#include "mocomp/calib/robot_world_hand_eye.h"
+#include "mocomp/calib/tracking_cross_check.h"
+#include "mocomp/calib/windowed_smoother.h"
+#include "mocomp/core/calibration_sample.h"
+#include "mocomp/core/check.h"
+
+namespace py = pybind11;
+
+namespace mocomp::bindings {
+namespace {
+
+constexpr double kDeg = 180.0 / M_PI;
+
+Eigen::MatrixXd Rows(const std::vector<Eigen::Vector3d>& v) {
+  Eigen::MatrixXd a(v.size(), 3);
+  for (size_t i = 0; i < v.size(); ++i) a.row(i) = v[i].transpose();
+  return a;
+}
+
+py::dict SmootherSummaryDict(const calib::WindowedSmootherSummary& s) {
+  py::dict d;
+  d["states"] = s.states;
+  d["frames_skipped"] = s.frames_skipped;
+  d["imu_rejected"] = s.imu_rejected;
+  d["markers_used"] = s.markers_used;
+  d["markers_gated"] = s.markers_gated;
+  d["marginalized"] = s.marginalized;
+  d["solves"] = s.solves;
+  d["iterations"] = s.iterations;
+  d["failed_solves"] = s.failed_solves;
+  d["solve_time_s"] = s.solve_time_s;
+  d["max_solve_time_s"] = s.max_solve_time_s;
+  d["final_cost"] = s.final_cost;
+  d["report"] = s.BriefReport();
+  return d;
+}
+
+}  // namespace
+
+void BindCalib(py::module_& m) {
+  py::class_<CalibrationSession>(
+      m, "CalibrationSession",
+      "A calibration session: the arm's DH chain, the robot body's markers in M (N x 3, m), the "
+      "samples (q: S x n link-side rad; markers: rows [sample, marker, x, y, z, quality] in W) "
+      "and the tracker's noise.")
+      .def(py::init<>())
+      .def_readwrite("chain", &CalibrationSession::chain)
+      .def_property(
+          "robot_markers", [](const CalibrationSession& s) { return Rows(s.robot_markers.markers); },
+          [](CalibrationSession& s, const Eigen::MatrixXd& a) {
+            MOCOMP_THROW_UNLESS(a.cols() == 3, "robot_markers: an N x 3 array expected");
+            s.robot_markers.markers.clear();
+            for (Eigen::Index i = 0; i < a.rows(); ++i) s.robot_markers.markers.push_back(a.row(i).transpose());
+          })
+      .def_property(
+          "q",
+          [](const CalibrationSession& s) {
+            const Eigen::Index n = s.samples.empty() ? 0 : s.samples[0].q.size();
+            Eigen::MatrixXd a(s.samples.size(), n);
+            for (size_t i = 0; i < s.samples.size(); ++i) a.row(i) = s.samples[i].q.transpose();
+            return a;
+          },
+          [](CalibrationSession& s, const Eigen::MatrixXd& a) {
+            MOCOMP_THROW_UNLESS(a.cols() <= JointVector::MaxRowsAtCompileTime,
+                                "q: at most " << JointVector::MaxRowsAtCompileTime << " joints");
+            s.samples.resize(a.rows());
+            for (Eigen::Index i = 0; i < a.rows(); ++i) s.samples[i].q = a.row(i).transpose();
+          })
+      .def_property(
+          "markers",
+          [](const CalibrationSession& s) {
+            size_t n = 0;
+            for (const auto& x : s.samples) n += x.markers.size();
+            Eigen::MatrixXd a(n, 6);
+            size_t r = 0;
+            for (size_t i = 0; i < s.samples.size(); ++i) {
+              for (const MarkerObservation& o : s.samples[i].markers) {
+                a.row(r++) << static_cast<double>(i), o.marker, o.W_p.transpose(), o.quality;
+              }
+            }
+            return a;
+          },
+          [](CalibrationSession& s, const Eigen::MatrixXd& a) {
+            MOCOMP_THROW_UNLESS(a.cols() == 6, "markers: an M x 6 array expected");
+            for (auto& x : s.samples) x.markers.clear();
+            for (Eigen::Index r = 0; r < a.rows(); ++r) {
+              const auto i = static_cast<size_t>(a(r, 0));
+              MOCOMP_THROW_UNLESS(a(r, 0) >= 0 && i < s.samples.size(),
+                                  "markers row " << r << ": sample " << a(r, 0)
+                                                 << " does not exist (set q first)");
+              s.samples[i].markers.push_back(
+                  {static_cast<int>(a(r, 1)), a.row(r).segment<3>(2).transpose(), a(r, 5)});
+            }
+          })
+      .def_readwrite("noise_lateral_m", &CalibrationSession::noise_lateral_m)
+      .def_readwrite("noise_along_m", &CalibrationSession::noise_along_m)
+      .def_property(
+          "W_cameras", [](const CalibrationSession& s) { return Rows(s.W_cameras); },
+          [](CalibrationSession& s, const Eigen::MatrixXd& a) {
+            s.W_cameras.clear();
+            for (Eigen::Index i = 0; i < a.rows(); ++i) s.W_cameras.push_back(a.row(i).transpose());
+          })
+      .def_readwrite("quality_min", &CalibrationSession::quality_min)
+      .def_property_readonly("num_samples", [](const CalibrationSession& s) { return s.samples.size(); });
+
+  m.def(
+      "SolveRobotWorldHandEye",
+      [](const CalibrationSession& session, bool opencv_start, double huber_sigmas,
+         double outlier_sigmas) {
+        calib::RobotWorldHandEyeOptions o;
+        o.opencv_start = opencv_start;
+        o.huber_sigmas = huber_sigmas;
+        o.outlier_sigmas = outlier_sigmas;
+        calib::RobotWorldHandEyeSummary s;
+        {
+          py::gil_scoped_release release;
+          s = calib::SolveRobotWorldHandEye(session, o);
+        }
+        py::dict d;
+        d["converged"] = s.converged;
+        d["start"] = s.start;
+        d["message"] = s.message;
+        d["W_T_B"] = Eigen::Matrix4d(s.W_T_B.matrix());
+        d["H_T_M"] = Eigen::Matrix4d(s.H_T_M.matrix());
+        d["sigma_W_T_B"] = s.sigma_W_T_B;
+        d["sigma_H_T_M"] = s.sigma_H_T_M;
+        d["correlation"] = Eigen::MatrixXd(s.correlation);
+        d["rms_residual_mm"] = 1e3 * s.rms_residual_m;
+        d["max_residual_mm"] = 1e3 * s.max_residual_m;
+        d["sample_rms_mm"] = Eigen::VectorXd(
+            1e3 * ToVector(s.sample_rms_m));
+        d["outlier_samples"] = s.outlier_samples;
+        d["warnings"] = s.warnings;
+        d["iterations"] = s.iterations;
+        return d;
+      },
+      py::arg("session"), py::arg("opencv_start") = true, py::arg("huber_sigmas") = 3.0,
+      py::arg("outlier_sigmas") = 5.0,
+      "W_T_B and H_T_M from the marker points (one Ceres problem, robust, weighted by the "
+      "tracker's noise). Returns a dict: poses (4 x 4), sigmas [x, y, z (m), rx, ry, rz (rad)], "
+      "the 12 x 12 correlation, residuals (mm), outlier samples and warnings. ValueError on bad "
+      "input.");
+
+  m.def(
+      "ClosedFormRobotWorldHandEye",
+      [](const CalibrationSession& session, const std::string& method) -> py::object {
+        Pose W_T_B, H_T_M;
+        if (!calib::ClosedFormRobotWorldHandEye(session, method, &W_T_B, &H_T_M)) return py::none();
+        return py::make_tuple(Eigen::Matrix4d(W_T_B.matrix()), Eigen::Matrix4d(H_T_M.matrix()));
+      },
+      py::arg("session"), py::arg("method") = "shah",
+      "OpenCV's calibrateRobotWorldHandEye ('shah' or 'li') on the fitted marker-body poses: "
+      "(W_T_B, H_T_M), or None when it fails.");
+
+  m.def(
+      "MarkerPredictionRms",
+      [](const CalibrationSession& session, const Eigen::Matrix4d& W_T_B, const Eigen::Matrix4d& H_T_M) {
+        return calib::MarkerPredictionRms(session, PoseFromMatrix(W_T_B), PoseFromMatrix(H_T_M));
+      },
+      py::arg("session"), py::arg("W_T_B"), py::arg("H_T_M"),
+      "RMS marker prediction error (m) of a registration on the session's samples.");
+
+  m.def(
+      "SolveAxZb",
+      [](const py::array_t<double>& A, const py::array_t<double>& B, double sigma_m, double sigma_rad) {
+        calib::PosePairProblem p;
+        p.A = PosesFromArray(A);
+        p.B = PosesFromArray(B);
+        p.sigma_m = sigma_m;
+        p.sigma_rad = sigma_rad;
+        const calib::PosePairSummary s = calib::SolveAxZb(p);
+        py::dict d;
+        d["converged"] = s.converged;
+        d["start"] = s.start;
+        d["X"] = Eigen::Matrix4d(s.X.matrix());
+        d["Z"] = Eigen::Matrix4d(s.Z.matrix());
+        d["rms_translation_mm"] = 1e3 * s.rms_translation_m;
+        d["rms_rotation_deg"] = kDeg * s.rms_rotation_rad;
+        d["outliers"] = s.outliers;
+        return d;
+      },
+      py::arg("A"), py::arg("B"), py::arg("sigma_m") = 1e-3, py::arg("sigma_rad") = 1e-3,
+      "Pose-pair calibration A_i X = Z B_i (A, B: N x 4 x 4). Returns X, Z, residuals and the "
+      "indices of outlier pairs.");
+
+  py::class_<calib::SmootherResult>(
+      m, "SmootherResult",
+      "A smoothed session: estimate (a TrackingEstimate at the frame times, with P_pose) and "
+      "summary (dict).")
+      .def_readonly("estimate", &calib::SmootherResult::estimate)
+      .def_property_readonly("summary",
+                             [](const calib::SmootherResult& r) { return SmootherSummaryDict(r.summary); });
+
+  m.def(
+      "SmoothSession",
+      [](const TrackingSession& session, double window_s, bool marginalize, double solve_every_s,
+         bool compute_covariance) {
+        calib::WindowedSmootherOptions o;
+        if (window_s > 0.0) o.window_s = window_s;
+        o.marginalize = marginalize;
+        o.solve_every_s = solve_every_s;
+        o.compute_covariance = compute_covariance;
+        py::gil_scoped_release release;
+        return calib::SmoothSession(session, o);
+      },
+      py::arg("session"), py::arg("window_s") = 0.0, py::arg("marginalize") = true,
+      py::arg("solve_every_s") = 0.0, py::arg("compute_covariance") = true,
+      "The windowed smoother over a session: a batch (window_s <= 0) or a fixed-lag window of "
+      "window_s seconds, marginalising the states that leave (marginalize=False drops them).");
+
+  m.def(
+      "CrossCheckEkf",
+      [](const TrackingEstimate& ekf, const calib::SmootherResult& smoother,
+         const Eigen::Matrix4d& O_T_U, double probability, double max_disagreeing_fraction) {
+        calib::CrossCheckOptions o;
+        o.probability = probability;
+        o.max_disagreeing_fraction = max_disagreeing_fraction;
+        const calib::CrossCheckResult r = calib::CrossCheckEkf(ekf, smoother, PoseFromMatrix(O_T_U), o);
+        py::dict d;
+        d["flagged"] = r.flagged;
+        d["message"] = r.message;
+        d["difference_rms_mm"] = 1e3 * r.difference.rms_m;
+        d["difference_max_mm"] = 1e3 * r.difference.max_m;
+        d["difference_rms_deg"] = kDeg * r.difference.rms_rad;
+        d["nd2_mean"] = r.nd2_mean;
+        d["nd2_position_mean"] = r.nd2_position_mean;
+        d["nd2_orientation_mean"] = r.nd2_orientation_mean;
+        d["disagreeing_fraction"] = r.disagreeing_fraction;
+        d["ekf_gated_fraction"] = r.ekf_gated_fraction;
+        d["smoother_gated_fraction"] = r.smoother_gated_fraction;
+        d["t_s"] = ToVector(r.t_s);
+        d["nd2"] = ToVector(r.nd2);
+        d["disagreeing_intervals"] = r.disagreeing_intervals;
+        return d;
+      },
+      py::arg("ekf"), py::arg("smoother"), py::arg("O_T_U"), py::arg("probability") = 0.99,
+      py::arg("max_disagreeing_fraction") = 0.05,
+      "Compares the EKF's estimate with the smoother's, normalised by the covariance of their "
+      "difference (P_ekf - P_smoother); flags the EKF where it disagrees beyond it.");
+}
+
+}  // namespace mocomp::bindings

@@ -1,0 +1,400 @@
+// mocomp.core, estimation half: the EKF step by step and over a session, sessions in memory,
+// the evaluation against truth, and the motion compensator with its supervisor.
+#include <pybind11/eigen.h>
+#include <pybind11/stl.h>
+
+#include "bindings.h"
+#include "mocomp/core/check.h"
+#include "mocomp/core/motion_compensation.h"
+#include "mocomp/core/ots_imu_ekf.h"
+#include "mocomp/core/tracking_evaluation.h"
+#include "mocomp/core/tracking_replay.h"
+#include "mocomp/core/tracking_session.h"
+
+namespace py = pybind11;
+
+namespace mocomp::bindings {
+namespace {
+
+std::vector<Eigen::Vector3d> RowsToVectors(const Eigen::MatrixXd& a, const char* what) {
+  MOCOMP_THROW_UNLESS(a.cols() == 3 || a.size() == 0, what << ": an N x 3 array expected");
+  std::vector<Eigen::Vector3d> v;
+  for (Eigen::Index i = 0; i < a.rows(); ++i) v.push_back(a.row(i).transpose());
+  return v;
+}
+
+Eigen::MatrixXd VectorsToRows(const std::vector<Eigen::Vector3d>& v) {
+  Eigen::MatrixXd a(v.size(), 3);
+  for (size_t i = 0; i < v.size(); ++i) a.row(i) = v[i].transpose();
+  return a;
+}
+
+const char* FrameResultName(FrameResult r) {
+  switch (r) {
+    case FrameResult::kFused: return "fused";
+    case FrameResult::kInitialised: return "initialised";
+    case FrameResult::kNoUsableMarker: return "no_usable_marker";
+    case FrameResult::kWaitingForInit: return "waiting_for_init";
+    case FrameResult::kTooOld: return "too_old";
+    case FrameResult::kOutOfOrder: return "out_of_order";
+    case FrameResult::kPending: return "pending";
+    case FrameResult::kNotFinite: return "not_finite";
+  }
+  return "unknown";
+}
+
+py::dict Counters(const OtsImuEkfCounters& c) {
+  py::dict d;
+  d["imu_samples"] = c.imu_samples;
+  d["imu_rejected"] = c.imu_rejected;
+  d["frames_fused"] = c.frames_fused;
+  d["frames_too_old"] = c.frames_too_old;
+  d["frames_out_of_order"] = c.frames_out_of_order;
+  d["frames_pending_dropped"] = c.frames_pending_dropped;
+  d["frames_without_markers"] = c.frames_without_markers;
+  d["markers_used"] = c.markers_used;
+  d["markers_dropped"] = c.markers_dropped;
+  d["markers_gated"] = c.markers_gated;
+  return d;
+}
+
+py::dict Stats(const PoseErrorStats& s) {
+  py::dict d;
+  d["rms_mm"] = 1e3 * s.rms_m;
+  d["max_mm"] = 1e3 * s.max_m;
+  d["rms_deg"] = s.rms_rad * 180.0 / M_PI;
+  d["max_deg"] = s.max_rad * 180.0 / M_PI;
+  d["samples"] = s.n;
+  return d;
+}
+
+// One OTS frame from arrays: marker positions (K x 3, m, in W), their indices and qualities.
+OtsFrame MakeFrame(double t_rx_s, const Eigen::MatrixXd& W_p, const std::vector<int>& marker,
+                   const std::vector<double>& quality) {
+  MOCOMP_THROW_UNLESS(W_p.cols() == 3 || W_p.size() == 0, "markers: a K x 3 array expected");
+  MOCOMP_THROW_UNLESS(static_cast<size_t>(W_p.rows()) == marker.size(),
+                      "markers and indices differ in length");
+  MOCOMP_THROW_UNLESS(quality.empty() || quality.size() == marker.size(),
+                      "quality must be empty or one value per marker");
+  MOCOMP_THROW_UNLESS(marker.size() <= static_cast<size_t>(OtsFrame::kMaxMarkers),
+                      "at most " << OtsFrame::kMaxMarkers << " markers per frame");
+  OtsFrame f;
+  f.t_rx_s = t_rx_s;
+  for (size_t k = 0; k < marker.size(); ++k) {
+    f.Add({marker[k], W_p.row(k).transpose(), quality.empty() ? 1.0 : quality[k]});
+  }
+  return f;
+}
+
+// ots.csv's rows of one body: t_rx_s, marker, x, y, z, quality.
+Eigen::MatrixXd FramesToRows(const std::vector<OtsFrame>& frames) {
+  size_t n = 0;
+  for (const OtsFrame& f : frames) n += static_cast<size_t>(f.num_markers);
+  Eigen::MatrixXd a(n, 6);
+  size_t i = 0;
+  for (const OtsFrame& f : frames) {
+    for (int k = 0; k < f.num_markers; ++k, ++i) {
+      const MarkerObservation& o = f.markers[k];
+      a.row(i) << f.t_rx_s, o.marker, o.W_p.x(), o.W_p.y(), o.W_p.z(), o.quality;
+    }
+  }
+  return a;
+}
+
+std::vector<OtsFrame> RowsToFrames(const Eigen::MatrixXd& a) {
+  MOCOMP_THROW_UNLESS(a.cols() == 6 || a.size() == 0,
+                      "ots: an M x 6 array [t_rx_s, marker, x, y, z, quality] expected");
+  std::vector<OtsFrame> frames;
+  for (Eigen::Index i = 0; i < a.rows(); ++i) {
+    if (frames.empty() || a(i, 0) != frames.back().t_rx_s) {
+      frames.emplace_back();
+      frames.back().t_rx_s = a(i, 0);
+    }
+    MOCOMP_THROW_UNLESS(frames.back().Add({static_cast<int>(a(i, 1)),
+                                           a.row(i).segment<3>(2).transpose(), a(i, 5)}),
+                        "ots row " << i << ": more than " << OtsFrame::kMaxMarkers
+                                   << " markers in one frame");
+  }
+  return frames;
+}
+
+}  // namespace
+
+void BindTrackingTypes(py::module_& m) {
+  py::class_<OtsImuEkfOptions>(m, "OtsImuEkfOptions",
+                               "Setup of the OTS/IMU EKF (config.yaml of a session): IMU noise, OTS "
+                               "latency and noise, gate, marker geometry in O, O_T_U, W_g.")
+      .def(py::init<>())
+      .def_readwrite("gyro_noise_density", &OtsImuEkfOptions::gyro_noise_density, "rad/s/sqrt(Hz)")
+      .def_readwrite("accel_noise_density", &OtsImuEkfOptions::accel_noise_density,
+                     "m/s^2/sqrt(Hz)")
+      .def_readwrite("gyro_bias_walk", &OtsImuEkfOptions::gyro_bias_walk, "rad/s^2/sqrt(Hz)")
+      .def_readwrite("accel_bias_walk", &OtsImuEkfOptions::accel_bias_walk, "m/s^3/sqrt(Hz)")
+      .def_readwrite("imu_rate_hz", &OtsImuEkfOptions::imu_rate_hz)
+      .def_readwrite("ots_latency_s", &OtsImuEkfOptions::ots_latency_s)
+      .def_readwrite("noise_lateral_m", &OtsImuEkfOptions::noise_lateral_m)
+      .def_readwrite("noise_along_m", &OtsImuEkfOptions::noise_along_m)
+      .def_readwrite("quality_min", &OtsImuEkfOptions::quality_min)
+      .def_readwrite("gate_chi2", &OtsImuEkfOptions::gate_chi2)
+      .def_readwrite("buffer_s", &OtsImuEkfOptions::buffer_s)
+      .def_readwrite("W_g", &OtsImuEkfOptions::W_g, "gravity in the OTS world W (m/s^2)")
+      .def_property(
+          "target_markers", [](const OtsImuEkfOptions& o) { return VectorsToRows(o.target.markers); },
+          [](OtsImuEkfOptions& o, const Eigen::MatrixXd& a) {
+            o.target.markers = RowsToVectors(a, "target_markers");
+          },
+          "marker geometry of the target in O (N x 3, m)")
+      .def_property(
+          "W_cameras", [](const OtsImuEkfOptions& o) { return VectorsToRows(o.W_cameras); },
+          [](OtsImuEkfOptions& o, const Eigen::MatrixXd& a) {
+            o.W_cameras = RowsToVectors(a, "W_cameras");
+          },
+          "camera centres in W (K x 3, m); empty: noise_along in every direction")
+      .def_property(
+          "O_T_U", [](const OtsImuEkfOptions& o) { return Eigen::Matrix4d(o.O_T_U.matrix()); },
+          [](OtsImuEkfOptions& o, const Eigen::Matrix4d& M) { o.O_T_U = PoseFromMatrix(M); },
+          "pose of the IMU frame U on the target O (4 x 4)")
+      .def_readwrite("init_sigma_p_m", &OtsImuEkfOptions::init_sigma_p_m)
+      .def_readwrite("init_sigma_theta_rad", &OtsImuEkfOptions::init_sigma_theta_rad)
+      .def_readwrite("init_sigma_v_mps", &OtsImuEkfOptions::init_sigma_v_mps)
+      .def_readwrite("init_sigma_ba_mps2", &OtsImuEkfOptions::init_sigma_ba_mps2)
+      .def_readwrite("init_sigma_bw_radps", &OtsImuEkfOptions::init_sigma_bw_radps)
+      .def("__copy__", [](const OtsImuEkfOptions& o) { return o; }, "A copy.")
+      .def("__deepcopy__", [](const OtsImuEkfOptions& o, py::dict) { return o; }, "A copy.")
+      .def(
+          "IsValid",
+          [](const OtsImuEkfOptions& o) {
+            std::string why;
+            const bool ok = o.IsValid(&why);
+            return py::make_tuple(ok, why);
+          },
+          "(ok, why)");
+
+  py::class_<EkfState>(m, "EkfState",
+                       "State of paper eq. (13): pose and velocity of U in W, IMU biases in U.")
+      .def(py::init<>())
+      .def_readwrite("W_p_U", &EkfState::W_p_U, "m")
+      .def_property(
+          "W_R_U", [](const EkfState& x) { return Eigen::Matrix3d(x.W_q_U.toRotationMatrix()); },
+          [](EkfState& x, const Eigen::Matrix3d& R) { x.W_q_U = Eigen::Quaterniond(R).normalized(); },
+          "rotation of U in W (3 x 3)")
+      .def_readwrite("W_v_U", &EkfState::W_v_U, "m/s")
+      .def_readwrite("U_b_a", &EkfState::U_b_a, "accelerometer bias (m/s^2)")
+      .def_readwrite("U_b_w", &EkfState::U_b_w, "gyro bias (rad/s)")
+      .def_property_readonly(
+          "W_T_U", [](const EkfState& x) { return Eigen::Matrix4d(ImuPose(x).matrix()); },
+          "4 x 4 pose of U in W");
+
+  py::class_<TrackingSession>(
+      m, "TrackingSession",
+      "A target-tracking session in memory (what a session folder holds). imu: N x 7 "
+      "[t_s, wx, wy, wz (rad/s), ax, ay, az (m/s^2)] in U; ots: M x 6 rows [t_rx_s, marker, x, "
+      "y, z (m, in W), quality], consecutive rows with the same receive time form a frame; "
+      "truth_t_s (K) and truth_W_T_O (K x 4 x 4) from a simulator, empty for real data.")
+      .def(py::init<>())
+      .def("__copy__", [](const TrackingSession& s) { return s; }, "A copy.")
+      .def("__deepcopy__", [](const TrackingSession& s, py::dict) { return s; }, "A copy.")
+      .def_readwrite("filter", &TrackingSession::filter,
+                     "the filter setup; a reference into the session (copy.copy it to vary it)")
+      .def_readwrite("ots_rate_hz", &TrackingSession::ots_rate_hz)
+      .def_property(
+          "imu",
+          [](const TrackingSession& s) {
+            Eigen::MatrixXd a(s.imu.size(), 7);
+            for (size_t i = 0; i < s.imu.size(); ++i) {
+              a.row(i) << s.imu[i].t_s, s.imu[i].U_w.transpose(), s.imu[i].U_a.transpose();
+            }
+            return a;
+          },
+          [](TrackingSession& s, const Eigen::MatrixXd& a) {
+            MOCOMP_THROW_UNLESS(a.cols() == 7 || a.size() == 0, "imu: an N x 7 array expected");
+            s.imu.resize(a.rows());
+            for (Eigen::Index i = 0; i < a.rows(); ++i) {
+              s.imu[i].t_s = a(i, 0);
+              s.imu[i].U_w = a.row(i).segment<3>(1).transpose();
+              s.imu[i].U_a = a.row(i).segment<3>(4).transpose();
+            }
+          })
+      .def_property(
+          "ots", [](const TrackingSession& s) { return FramesToRows(s.ots); },
+          [](TrackingSession& s, const Eigen::MatrixXd& a) { s.ots = RowsToFrames(a); })
+      .def_property_readonly("num_frames", [](const TrackingSession& s) { return s.ots.size(); })
+      .def_property(
+          "truth_t_s",
+          [](const TrackingSession& s) {
+            Eigen::VectorXd t(s.truth_W_T_O.size());
+            for (size_t i = 0; i < s.truth_W_T_O.size(); ++i) t[i] = s.truth_W_T_O[i].t_s;
+            return t;
+          },
+          [](TrackingSession& s, const Eigen::VectorXd& t) {
+            s.truth_W_T_O.resize(t.size());
+            for (Eigen::Index i = 0; i < t.size(); ++i) s.truth_W_T_O[i].t_s = t[i];
+          })
+      .def_property(
+          "truth_W_T_O",
+          [](const TrackingSession& s) {
+            std::vector<Pose> T;
+            for (const StampedPose& p : s.truth_W_T_O) T.push_back(p.T);
+            return PosesToArray(T);
+          },
+          [](TrackingSession& s, const py::array_t<double>& a) {
+            const std::vector<Pose> T = PosesFromArray(a);
+            MOCOMP_THROW_UNLESS(T.size() == s.truth_W_T_O.size(),
+                                "set truth_t_s first; truth_W_T_O needs one pose per time");
+            for (size_t i = 0; i < T.size(); ++i) s.truth_W_T_O[i].T = T[i];
+          });
+
+  py::class_<TrackingEstimate>(
+      m, "TrackingEstimate",
+      "An estimate at every output time: t_s (N), W_T_O (N x 4 x 4), W_v_U, U_b_a, U_b_w "
+      "(N x 3), P_pose (N x 6 x 6, covariance of [dp, dtheta] of U), nis (K x 3: t_s, nis, dof), "
+      "counters (dict).")
+      .def(py::init<>())
+      .def_property_readonly("mode", [](const TrackingEstimate& e) { return TrackingModeName(e.mode); })
+      .def_property_readonly("t_s", [](const TrackingEstimate& e) {
+        return ToVector(e.t_s);
+      })
+      .def_property_readonly("W_T_O", [](const TrackingEstimate& e) { return PosesToArray(e.W_T_O); })
+      .def_property_readonly("W_v_U", [](const TrackingEstimate& e) { return VectorsToArray(e.W_v_U); })
+      .def_property_readonly("U_b_a", [](const TrackingEstimate& e) { return VectorsToArray(e.U_b_a); })
+      .def_property_readonly("U_b_w", [](const TrackingEstimate& e) { return VectorsToArray(e.U_b_w); })
+      .def_property_readonly("P_pose", [](const TrackingEstimate& e) { return Matrices6ToArray(e.P_pose); })
+      .def_property_readonly("nis",
+                             [](const TrackingEstimate& e) {
+                               Eigen::MatrixXd a(e.nis.size(), 3);
+                               for (size_t i = 0; i < e.nis.size(); ++i) {
+                                 a.row(i) << e.nis[i].t_s, e.nis[i].nis, e.nis[i].dof;
+                               }
+                               return a;
+                             })
+      .def_property_readonly("counters", [](const TrackingEstimate& e) { return Counters(e.counters); })
+      .def("__len__", [](const TrackingEstimate& e) { return e.t_s.size(); });
+}
+
+void BindEstimation(py::module_& m) {
+  BindTrackingTypes(m);
+
+  py::class_<OtsImuEkf>(m, "OtsImuEkf",
+                        "The tightly coupled OTS/IMU error-state EKF of paper IV, step by step. "
+                        "Bad input is counted (counters), never raised.")
+      .def(py::init<const OtsImuEkfOptions&>(), py::arg("options"))
+      .def(
+          "AddImu",
+          [](OtsImuEkf& f, double t_s, const Eigen::Vector3d& U_w, const Eigen::Vector3d& U_a) {
+            return f.AddImu({t_s, U_w, U_a});
+          },
+          py::arg("t_s"), py::arg("U_w"), py::arg("U_a"),
+          "Predicts to the sample (angular rate rad/s, specific force m/s^2, in U). False when "
+          "rejected (NaN, time not increasing).")
+      .def(
+          "AddOtsFrame",
+          [](OtsImuEkf& f, double t_rx_s, const Eigen::MatrixXd& W_p, const std::vector<int>& marker,
+             const std::vector<double>& quality) {
+            return FrameResultName(f.AddOtsFrame(MakeFrame(t_rx_s, W_p, marker, quality)));
+          },
+          py::arg("t_rx_s"), py::arg("W_p"), py::arg("marker"), py::arg("quality") = std::vector<double>{},
+          "Fuses a frame received at t_rx_s: marker positions W_p (K x 3, m, in W), their indices "
+          "in the target's geometry, optional qualities. Returns what became of it: 'fused', "
+          "'initialised', 'no_usable_marker', 'waiting_for_init', 'too_old', 'out_of_order', "
+          "'pending' or 'not_finite'.")
+      .def_property_readonly("initialised", &OtsImuEkf::initialised)
+      .def_property_readonly("time_s", &OtsImuEkf::time_s)
+      .def_property_readonly("state", &OtsImuEkf::state)
+      .def_property_readonly("covariance",
+                             [](const OtsImuEkf& f) { return Eigen::MatrixXd(f.covariance()); },
+                             "15 x 15, error state [dp, dtheta, dv, db_a, db_w]")
+      .def_property_readonly("W_T_O", [](const OtsImuEkf& f) { return Eigen::Matrix4d(f.W_T_O().matrix()); },
+                             "latency-compensated target pose at time_s (4 x 4)")
+      .def_property_readonly("last_nis", &OtsImuEkf::last_nis)
+      .def_property_readonly("last_nis_dof", &OtsImuEkf::last_nis_dof)
+      .def_property_readonly("counters", [](const OtsImuEkf& f) { return Counters(f.counters()); });
+
+  m.def(
+      "ReplayTracking",
+      [](const TrackingSession& s, const std::string& mode) {
+        py::gil_scoped_release release;
+        return ReplayTracking(s, ParseTrackingMode(mode));
+      },
+      py::arg("session"), py::arg("mode") = "tight",
+      "Runs a whole session through 'tight' (the paper's EKF), 'loose' or 'ots-only' in one "
+      "call; returns a TrackingEstimate.");
+
+  m.def(
+      "EvaluateTracking",
+      [](const TrackingSession& s, const TrackingEstimate& e, double startup_s) {
+        TrackingEvaluationOptions o;
+        o.startup_s = startup_s;
+        const TrackingEvaluation ev = EvaluateTracking(s, e, o);
+        py::dict d;
+        d["outside_blackout"] = Stats(ev.outside_blackout);
+        d["three_plus"] = Stats(ev.three_plus);
+        d["one_two"] = Stats(ev.one_two);
+        d["blackout"] = Stats(ev.blackout);
+        d["after_blackout"] = Stats(ev.after_blackout);
+        d["blackout_sigma_ratio"] = ev.blackout_sigma_ratio;
+        d["recovery_s"] = ev.recovery_s;
+        d["lag_s"] = ev.lag_s;
+        d["nees_in_bounds"] = ev.nees_in_bounds;
+        d["nis_in_bounds"] = ev.nis_in_bounds;
+        d["nees_mean"] = ev.nees_mean;
+        d["nis_mean_per_dof"] = ev.nis_mean_per_dof;
+        return d;
+      },
+      py::arg("session"), py::arg("estimate"), py::arg("startup_s") = 2.0,
+      "Errors of an estimate against the session's truth (mm, deg) by phase, lag (s), NEES/NIS "
+      "consistency. ValueError without truth.");
+
+  m.def("ChiSquareQuantile", &ChiSquareQuantile, py::arg("p"), py::arg("dof"),
+        "p-quantile of the chi-square distribution (Wilson-Hilferty).");
+
+  py::class_<TargetEstimate>(m, "TargetEstimate",
+                             "The latency-compensated target estimate the compensator follows.")
+      .def(py::init<>())
+      .def_readwrite("initialised", &TargetEstimate::initialised)
+      .def_property(
+          "W_T_O", [](const TargetEstimate& t) { return Eigen::Matrix4d(t.W_T_O.matrix()); },
+          [](TargetEstimate& t, const Eigen::Matrix4d& M) { t.W_T_O = PoseFromMatrix(M); })
+      .def_readwrite("W_v_O", &TargetEstimate::W_v_O, "m/s")
+      .def_readwrite("W_w_O", &TargetEstimate::W_w_O, "rad/s, in W")
+      .def_readwrite("time_since_frame_s", &TargetEstimate::time_since_frame_s)
+      .def_readwrite("sigma_p_m", &TargetEstimate::sigma_p_m)
+      .def_readwrite("age_s", &TargetEstimate::age_s);
+  m.def("TargetEstimateFromEkf", &TargetEstimateFromEkf, py::arg("ekf"),
+        "The compensator's view of the EKF's newest state.");
+
+  py::class_<MotionCompensatorOptions>(
+      m, "MotionCompensatorOptions",
+      "The compensator: mode ('paper': 10 Hz command low-pass; 'predictive': two poles and a "
+      "prediction across their delay and the arm's), cutoffs (Hz), arm delay (s).")
+      .def(py::init<>())
+      .def_property(
+          "mode", [](const MotionCompensatorOptions& o) { return CompensationModeName(o.mode); },
+          [](MotionCompensatorOptions& o, const std::string& s) { o.mode = ParseCompensationMode(s); },
+          "'paper' or 'predictive'")
+      .def_readwrite("command_cutoff_hz", &MotionCompensatorOptions::command_cutoff_hz)
+      .def_readwrite("predictive_cutoff_hz", &MotionCompensatorOptions::predictive_cutoff_hz)
+      .def_readwrite("arm_delay_s", &MotionCompensatorOptions::arm_delay_s);
+
+  py::class_<MotionCompensator>(
+      m, "MotionCompensator",
+      "Paper V.B: target estimate -> commanded marker pose W_T_M through the virtual tool "
+      "O_T_M_des, the command low-pass and the safety supervisor.")
+      .def(py::init<const MotionCompensatorOptions&>(), py::arg("options"))
+      .def(
+          "Reset", [](MotionCompensator& c, const Eigen::Matrix4d& W_T_M) { c.Reset(PoseFromMatrix(W_T_M)); },
+          py::arg("W_T_M"), "Starts at rest with the robot's marker at W_T_M.")
+      .def(
+          "Step",
+          [](MotionCompensator& c, double dt_s, const TargetEstimate& target,
+             const Eigen::Matrix4d& O_T_M_des) {
+            return Eigen::Matrix4d(c.Step(dt_s, target, PoseFromMatrix(O_T_M_des)).matrix());
+          },
+          py::arg("dt_s"), py::arg("target"), py::arg("O_T_M_des"),
+          "One robot cycle; returns the commanded W_T_M (4 x 4).")
+      .def_property_readonly("holding", [](const MotionCompensator& c) { return c.supervisor().holding(); })
+      .def_property_readonly("hold_reason",
+                             [](const MotionCompensator& c) { return HoldReasonName(c.supervisor().reason()); })
+      .def_property_readonly("holds", [](const MotionCompensator& c) { return c.supervisor().holds(); });
+}
+
+}  // namespace mocomp::bindings

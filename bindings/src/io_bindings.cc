@@ -1,0 +1,78 @@
+// mocomp.io: session folders, calibration sessions, TUM trajectories and the converters of
+// other groups' recordings. Malformed files raise ValueError naming the file and the line.
+#include <pybind11/eigen.h>
+#include <pybind11/stl.h>
+
+#include "bindings.h"
+#include "mocomp/core/check.h"
+#include "mocomp/io/calibration_io.h"
+#include "mocomp/io/euroc.h"
+#include "mocomp/io/session_io.h"
+#include "mocomp/io/tabb.h"
+
+namespace py = pybind11;
+
+namespace mocomp::bindings {
+
+void BindIo(py::module_& m) {
+  m.def("ReadSession", &io::ReadSession, py::arg("dir"), py::arg("read_truth") = true,
+        "A session folder (config.yaml, imu.csv, ots.csv, truth/target.tum) as a TrackingSession.");
+  m.def("WriteSession", &io::WriteSession, py::arg("dir"), py::arg("session"),
+        "Writes a session folder (DESIGN.md section 5).");
+  m.def(
+      "ReadSessionConfig", [](const std::string& path) { return io::ReadSessionConfig(path); },
+      py::arg("path"), "The filter setup (OtsImuEkfOptions) of a session's config.yaml.");
+  m.def(
+      "ReadTum",
+      [](const std::string& path) {
+        const std::vector<StampedPose> p = io::ReadTum(path);
+        Eigen::VectorXd t(p.size());
+        std::vector<Pose> T;
+        for (size_t i = 0; i < p.size(); ++i) {
+          t[i] = p[i].t_s;
+          T.push_back(p[i].T);
+        }
+        return py::make_tuple(t, PosesToArray(T));
+      },
+      py::arg("path"), "A TUM trajectory as (t_s (N), poses (N x 4 x 4)).");
+  m.def(
+      "WriteTum",
+      [](const std::string& path, const std::vector<double>& t_s, const py::array_t<double>& T) {
+        const std::vector<Pose> poses = PosesFromArray(T);
+        MOCOMP_THROW_UNLESS(poses.size() == t_s.size(), "t_s and poses differ in length");
+        io::WriteTum(path, t_s, poses);
+      },
+      py::arg("path"), py::arg("t_s"), py::arg("poses"), "Writes a TUM trajectory.");
+  m.def("WriteEstimateCsv", &io::WriteEstimateCsv, py::arg("path"), py::arg("estimate"),
+        py::arg("with_filter_files") = true,
+        "The estimate as CSV (states, standard deviations) and, for a filter, FILE_nis.csv and "
+        "FILE_counters.csv.");
+  m.def(
+      "ReadEuroc",
+      [](const std::string& dir, double marker_noise_m) {
+        io::EurocConversionOptions o;
+        o.marker_noise_m = marker_noise_m;
+        return io::ReadEuroc(dir, o);
+      },
+      py::arg("dir"), py::arg("marker_noise_m") = 1e-3,
+      "An EuRoC sequence as a session: the Vicon pose as three virtual markers, the IMU, the "
+      "ground truth as truth (aligned in time and extrinsic to it; see the README).");
+  m.def("ReadCalibrationSession", &io::ReadCalibrationSession, py::arg("dir"),
+        "A calibration session folder (config.yaml, samples.csv, ots.csv).");
+  m.def("WriteCalibrationSession", &io::WriteCalibrationSession, py::arg("dir"), py::arg("session"),
+        "Writes a calibration session folder (config.yaml, samples.csv, ots.csv).");
+  m.def(
+      "ReadTabb",
+      [](const std::string& dir) {
+        const io::TabbData d = io::ReadTabb(dir);
+        py::dict r;
+        r["A"] = PosesToArray(d.pairs.A);
+        r["B"] = PosesToArray(d.pairs.B);
+        r["X_reference"] = Eigen::Matrix4d(d.X_reference.matrix());
+        r["Z_reference"] = Eigen::Matrix4d(d.Z_reference.matrix());
+        return r;
+      },
+      py::arg("dir"), "The Tabb data set 1 (A_i X = Z B_i, metres) with its reference X and Z.");
+}
+
+}  // namespace mocomp::bindings

@@ -1,0 +1,59 @@
+"""
+mocomp::calib (Ceres: calibration, smoother)
+"""
+from __future__ import annotations
+import mocomp._mocomp.core
+import numpy
+import typing
+__all__: list[str] = ['CalibrationSession', 'ClosedFormRobotWorldHandEye', 'CrossCheckEkf', 'MarkerPredictionRms', 'SmoothSession', 'SmootherResult', 'SolveAxZb', 'SolveRobotWorldHandEye']
+class CalibrationSession:
+    """
+    A calibration session: the arm's DH chain, the robot body's markers in M (N x 3, m), the samples (q: S x n link-side rad; markers: rows [sample, marker, x, y, z, quality] in W) and the tracker's noise.
+    """
+    W_cameras: numpy.ndarray
+    chain: list[mocomp._mocomp.core.DhJoint]
+    markers: numpy.ndarray
+    noise_along_m: float
+    noise_lateral_m: float
+    q: numpy.ndarray
+    quality_min: float
+    robot_markers: numpy.ndarray
+    def __init__(self) -> None:
+        ...
+    @property
+    def num_samples(self) -> int:
+        ...
+class SmootherResult:
+    """
+    A smoothed session: estimate (a TrackingEstimate at the frame times, with P_pose) and summary (dict).
+    """
+    @property
+    def estimate(self) -> mocomp._mocomp.core.TrackingEstimate:
+        ...
+    @property
+    def summary(self) -> dict:
+        ...
+def ClosedFormRobotWorldHandEye(session: CalibrationSession, method: str = 'shah') -> typing.Any:
+    """
+    OpenCV's calibrateRobotWorldHandEye ('shah' or 'li') on the fitted marker-body poses: (W_T_B, H_T_M), or None when it fails.
+    """
+def CrossCheckEkf(ekf: mocomp._mocomp.core.TrackingEstimate, smoother: SmootherResult, O_T_U: numpy.ndarray, probability: float = 0.99, max_disagreeing_fraction: float = 0.05) -> dict:
+    """
+    Compares the EKF's estimate with the smoother's, normalised by the covariance of their difference (P_ekf - P_smoother); flags the EKF where it disagrees beyond it.
+    """
+def MarkerPredictionRms(session: CalibrationSession, W_T_B: numpy.ndarray, H_T_M: numpy.ndarray) -> float:
+    """
+    RMS marker prediction error (m) of a registration on the session's samples.
+    """
+def SmoothSession(session: mocomp._mocomp.core.TrackingSession, window_s: float = 0.0, marginalize: bool = True, solve_every_s: float = 0.0, compute_covariance: bool = True) -> SmootherResult:
+    """
+    The windowed smoother over a session: a batch (window_s <= 0) or a fixed-lag window of window_s seconds, marginalising the states that leave (marginalize=False drops them).
+    """
+def SolveAxZb(A: numpy.ndarray, B: numpy.ndarray, sigma_m: float = 0.001, sigma_rad: float = 0.001) -> dict:
+    """
+    Pose-pair calibration A_i X = Z B_i (A, B: N x 4 x 4). Returns X, Z, residuals and the indices of outlier pairs.
+    """
+def SolveRobotWorldHandEye(session: CalibrationSession, opencv_start: bool = True, huber_sigmas: float = 3.0, outlier_sigmas: float = 5.0) -> dict:
+    """
+    W_T_B and H_T_M from the marker points (one Ceres problem, robust, weighted by the tracker's noise). Returns a dict: poses (4 x 4), sigmas [x, y, z (m), rx, ry, rz (rad)], the 12 x 12 correlation, residuals (mm), outlier samples and warnings. ValueError on bad input.
+    """

@@ -1,0 +1,479 @@
+"""
+mocomp::core (Eigen only, real-time code)
+"""
+from __future__ import annotations
+import numpy
+import typing
+__all__: list[str] = ['Adjoint', 'ChiSquareQuantile', 'DhJoint', 'DifferentialIk', 'DifferentialIkOptions', 'DisplacementObserver', 'DisplacementObserverOptions', 'EkfState', 'EvaluateTracking', 'ExpSe3', 'ExpSo3', 'Hat', 'Interpolate', 'Inverse', 'LinkPosition', 'LogSe3', 'LogSo3', 'MotionCompensator', 'MotionCompensatorOptions', 'OtsImuEkf', 'OtsImuEkfOptions', 'ReplayTracking', 'SerialChain', 'TargetEstimate', 'TargetEstimateFromEkf', 'TrackingEstimate', 'TrackingSession']
+class DhJoint:
+    """
+    One joint: DH = Rz(q + theta_offset) Tz(d) Tx(a) Rx(alpha).
+    """
+    a_m: float
+    alpha_rad: float
+    d_m: float
+    q_max_rad: float
+    q_min_rad: float
+    theta_offset_rad: float
+    @typing.overload
+    def __init__(self) -> None:
+        ...
+    @typing.overload
+    def __init__(self, a_m: float = 0.0, alpha_rad: float = 0.0, d_m: float = 0.0, theta_offset_rad: float = 0.0, q_min_rad: float = -3.141592653589793, q_max_rad: float = 3.141592653589793) -> None:
+        ...
+class SerialChain:
+    """
+    Forward kinematics Bk_T_H(q) of a revolute chain.
+    """
+    def ForwardKinematics(self, q: numpy.ndarray) -> numpy.ndarray:
+        """
+        4x4 pose Bk_T_H of the hand for joint angles q (rad).
+        """
+    def GeometricJacobian(self, q: numpy.ndarray) -> numpy.ndarray:
+        """
+        6 x n Jacobian [v; w] at the origin of H, in Bk.
+        """
+    def __init__(self, joints: list[DhJoint]) -> None:
+        ...
+    def num_joints(self) -> int:
+        """
+        Number of joints n.
+        """
+class DisplacementObserverOptions:
+    """
+    The displacement observer (paper eq. 10-12): its low-pass cutoff at rest (Hz), the rise with the hand's speed (Hz per m/s) and its bound, the OTS latency it matches (s).
+    """
+    cutoff_hz: float
+    history_s: float
+    max_cutoff_hz: float
+    ots_latency_s: float
+    robot_rate_hz: float
+    speed_gain_hz_per_mps: float
+    def __init__(self) -> None:
+        ...
+class DisplacementObserver:
+    """
+    Paper III: the displacement observer. The OTS sees the robot's marker body M; against the nominal kinematics at the physical time of the frame this observes the base displacement B_T_Bk (eq. 10), low-passes it (eq. 11) and corrects the IK's hand target (eq. 12).
+    """
+    def AddMarkerFrame(self, t_rx_s: float, W_T_M: numpy.ndarray) -> str:
+        """
+        An OTS frame of the robot's marker body (received at t_rx_s): 'accepted', 'not_finite', 'outside_history' or 'implausible_jump'.
+        """
+    def AddRobotState(self, t_s: float, q: numpy.ndarray) -> bool:
+        """
+        Records the link-side joint positions q (rad) at t_s.
+        """
+    def HandTarget(self, W_T_M_des: numpy.ndarray) -> numpy.ndarray:
+        """
+        Eq. (12): the hand pose Bk_T_H_des for the IK.
+        """
+    def Step(self, t_s: float, dt_s: float) -> None:
+        """
+        Advances the low-pass by dt_s at t_s (once per robot cycle).
+        """
+    def __init__(self, nominal: SerialChain, W_T_B: numpy.ndarray, H_T_M: numpy.ndarray, options: DisplacementObserverOptions) -> None:
+        ...
+    @property
+    def B_T_Bk(self) -> numpy.ndarray:
+        """
+        the filtered correction (eq. 11), 4 x 4
+        """
+    @property
+    def current_cutoff_hz(self) -> float:
+        ...
+class DifferentialIkOptions:
+    """
+    Damped least-squares IK: damping, gains and limits.
+    """
+    def __init__(self) -> None:
+        ...
+class DifferentialIk:
+    """
+    Damped least-squares differential IK, one step per control cycle, with a null-space posture task and joint limits.
+    """
+    def Reset(self, q: numpy.ndarray) -> None:
+        """
+        Restarts from q (rad) at rest.
+        """
+    def Step(self, Bk_T_H_des: numpy.ndarray, q_posture: numpy.ndarray, dt_s: float) -> dict:
+        """
+        One cycle towards the hand pose; returns the step's status (errors before the step).
+        """
+    def __init__(self, chain: SerialChain, options: DifferentialIkOptions = ...) -> None:
+        ...
+    @property
+    def q(self) -> numpy.ndarray:
+        """
+        commanded joint positions (rad)
+        """
+class OtsImuEkfOptions:
+    """
+    Setup of the OTS/IMU EKF (config.yaml of a session): IMU noise, OTS latency and noise, gate, marker geometry in O, O_T_U, W_g.
+    """
+    buffer_s: float
+    gate_chi2: float
+    imu_rate_hz: float
+    init_sigma_ba_mps2: float
+    init_sigma_bw_radps: float
+    init_sigma_p_m: float
+    init_sigma_theta_rad: float
+    init_sigma_v_mps: float
+    noise_along_m: float
+    noise_lateral_m: float
+    ots_latency_s: float
+    quality_min: float
+    def IsValid(self) -> tuple:
+        """
+        (ok, why)
+        """
+    def __copy__(self) -> OtsImuEkfOptions:
+        """
+        A copy.
+        """
+    def __deepcopy__(self, arg0: dict) -> OtsImuEkfOptions:
+        """
+        A copy.
+        """
+    def __init__(self) -> None:
+        ...
+    @property
+    def O_T_U(self) -> numpy.ndarray:
+        """
+        pose of the IMU frame U on the target O (4 x 4)
+        """
+    @O_T_U.setter
+    def O_T_U(self, arg1: numpy.ndarray) -> None:
+        ...
+    @property
+    def W_cameras(self) -> numpy.ndarray:
+        """
+        camera centres in W (K x 3, m); empty: noise_along in every direction
+        """
+    @W_cameras.setter
+    def W_cameras(self, arg1: numpy.ndarray) -> None:
+        ...
+    @property
+    def W_g(self) -> numpy.ndarray:
+        """
+        gravity in the OTS world W (m/s^2)
+        """
+    @W_g.setter
+    def W_g(self, arg0: numpy.ndarray) -> None:
+        ...
+    @property
+    def accel_bias_walk(self) -> float:
+        """
+        m/s^3/sqrt(Hz)
+        """
+    @accel_bias_walk.setter
+    def accel_bias_walk(self, arg0: float) -> None:
+        ...
+    @property
+    def accel_noise_density(self) -> float:
+        """
+        m/s^2/sqrt(Hz)
+        """
+    @accel_noise_density.setter
+    def accel_noise_density(self, arg0: float) -> None:
+        ...
+    @property
+    def gyro_bias_walk(self) -> float:
+        """
+        rad/s^2/sqrt(Hz)
+        """
+    @gyro_bias_walk.setter
+    def gyro_bias_walk(self, arg0: float) -> None:
+        ...
+    @property
+    def gyro_noise_density(self) -> float:
+        """
+        rad/s/sqrt(Hz)
+        """
+    @gyro_noise_density.setter
+    def gyro_noise_density(self, arg0: float) -> None:
+        ...
+    @property
+    def target_markers(self) -> numpy.ndarray:
+        """
+        marker geometry of the target in O (N x 3, m)
+        """
+    @target_markers.setter
+    def target_markers(self, arg1: numpy.ndarray) -> None:
+        ...
+class EkfState:
+    """
+    State of paper eq. (13): pose and velocity of U in W, IMU biases in U.
+    """
+    def __init__(self) -> None:
+        ...
+    @property
+    def U_b_a(self) -> numpy.ndarray:
+        """
+        accelerometer bias (m/s^2)
+        """
+    @U_b_a.setter
+    def U_b_a(self, arg0: numpy.ndarray) -> None:
+        ...
+    @property
+    def U_b_w(self) -> numpy.ndarray:
+        """
+        gyro bias (rad/s)
+        """
+    @U_b_w.setter
+    def U_b_w(self, arg0: numpy.ndarray) -> None:
+        ...
+    @property
+    def W_R_U(self) -> numpy.ndarray:
+        """
+        rotation of U in W (3 x 3)
+        """
+    @W_R_U.setter
+    def W_R_U(self, arg1: numpy.ndarray) -> None:
+        ...
+    @property
+    def W_T_U(self) -> numpy.ndarray:
+        """
+        4 x 4 pose of U in W
+        """
+    @property
+    def W_p_U(self) -> numpy.ndarray:
+        """
+        m
+        """
+    @W_p_U.setter
+    def W_p_U(self, arg0: numpy.ndarray) -> None:
+        ...
+    @property
+    def W_v_U(self) -> numpy.ndarray:
+        """
+        m/s
+        """
+    @W_v_U.setter
+    def W_v_U(self, arg0: numpy.ndarray) -> None:
+        ...
+class TrackingSession:
+    """
+    A target-tracking session in memory (what a session folder holds). imu: N x 7 [t_s, wx, wy, wz (rad/s), ax, ay, az (m/s^2)] in U; ots: M x 6 rows [t_rx_s, marker, x, y, z (m, in W), quality], consecutive rows with the same receive time form a frame; truth_t_s (K) and truth_W_T_O (K x 4 x 4) from a simulator, empty for real data.
+    """
+    imu: numpy.ndarray
+    ots: numpy.ndarray
+    ots_rate_hz: float
+    truth_W_T_O: numpy.ndarray
+    truth_t_s: numpy.ndarray
+    def __copy__(self) -> TrackingSession:
+        """
+        A copy.
+        """
+    def __deepcopy__(self, arg0: dict) -> TrackingSession:
+        """
+        A copy.
+        """
+    def __init__(self) -> None:
+        ...
+    @property
+    def filter(self) -> OtsImuEkfOptions:
+        """
+        the filter setup; a reference into the session (copy.copy it to vary it)
+        """
+    @filter.setter
+    def filter(self, arg0: OtsImuEkfOptions) -> None:
+        ...
+    @property
+    def num_frames(self) -> int:
+        ...
+class TrackingEstimate:
+    """
+    An estimate at every output time: t_s (N), W_T_O (N x 4 x 4), W_v_U, U_b_a, U_b_w (N x 3), P_pose (N x 6 x 6, covariance of [dp, dtheta] of U), nis (K x 3: t_s, nis, dof), counters (dict).
+    """
+    def __init__(self) -> None:
+        ...
+    def __len__(self) -> int:
+        ...
+    @property
+    def P_pose(self) -> numpy.ndarray:
+        ...
+    @property
+    def U_b_a(self) -> numpy.ndarray:
+        ...
+    @property
+    def U_b_w(self) -> numpy.ndarray:
+        ...
+    @property
+    def W_T_O(self) -> numpy.ndarray:
+        ...
+    @property
+    def W_v_U(self) -> numpy.ndarray:
+        ...
+    @property
+    def counters(self) -> dict:
+        ...
+    @property
+    def mode(self) -> str:
+        ...
+    @property
+    def nis(self) -> numpy.ndarray:
+        ...
+    @property
+    def t_s(self) -> numpy.ndarray:
+        ...
+class OtsImuEkf:
+    """
+    The tightly coupled OTS/IMU error-state EKF of paper IV, step by step. Bad input is counted (counters), never raised.
+    """
+    def AddImu(self, t_s: float, U_w: numpy.ndarray, U_a: numpy.ndarray) -> bool:
+        """
+        Predicts to the sample (angular rate rad/s, specific force m/s^2, in U). False when rejected (NaN, time not increasing).
+        """
+    def AddOtsFrame(self, t_rx_s: float, W_p: numpy.ndarray, marker: list[int], quality: list[float] = []) -> str:
+        """
+        Fuses a frame received at t_rx_s: marker positions W_p (K x 3, m, in W), their indices in the target's geometry, optional qualities. Returns what became of it: 'fused', 'initialised', 'no_usable_marker', 'waiting_for_init', 'too_old', 'out_of_order', 'pending' or 'not_finite'.
+        """
+    def __init__(self, options: OtsImuEkfOptions) -> None:
+        ...
+    @property
+    def W_T_O(self) -> numpy.ndarray:
+        """
+        latency-compensated target pose at time_s (4 x 4)
+        """
+    @property
+    def counters(self) -> dict:
+        ...
+    @property
+    def covariance(self) -> numpy.ndarray:
+        """
+        15 x 15, error state [dp, dtheta, dv, db_a, db_w]
+        """
+    @property
+    def initialised(self) -> bool:
+        ...
+    @property
+    def last_nis(self) -> float:
+        ...
+    @property
+    def last_nis_dof(self) -> int:
+        ...
+    @property
+    def state(self) -> EkfState:
+        ...
+    @property
+    def time_s(self) -> float:
+        ...
+class TargetEstimate:
+    """
+    The latency-compensated target estimate the compensator follows.
+    """
+    W_T_O: numpy.ndarray
+    age_s: float
+    initialised: bool
+    sigma_p_m: float
+    time_since_frame_s: float
+    def __init__(self) -> None:
+        ...
+    @property
+    def W_v_O(self) -> numpy.ndarray:
+        """
+        m/s
+        """
+    @W_v_O.setter
+    def W_v_O(self, arg0: numpy.ndarray) -> None:
+        ...
+    @property
+    def W_w_O(self) -> numpy.ndarray:
+        """
+        rad/s, in W
+        """
+    @W_w_O.setter
+    def W_w_O(self, arg0: numpy.ndarray) -> None:
+        ...
+class MotionCompensatorOptions:
+    """
+    The compensator: mode ('paper': 10 Hz command low-pass; 'predictive': two poles and a prediction across their delay and the arm's), cutoffs (Hz), arm delay (s).
+    """
+    arm_delay_s: float
+    command_cutoff_hz: float
+    predictive_cutoff_hz: float
+    def __init__(self) -> None:
+        ...
+    @property
+    def mode(self) -> str:
+        """
+        'paper' or 'predictive'
+        """
+    @mode.setter
+    def mode(self, arg1: str) -> None:
+        ...
+class MotionCompensator:
+    """
+    Paper V.B: target estimate -> commanded marker pose W_T_M through the virtual tool O_T_M_des, the command low-pass and the safety supervisor.
+    """
+    def Reset(self, W_T_M: numpy.ndarray) -> None:
+        """
+        Starts at rest with the robot's marker at W_T_M.
+        """
+    def Step(self, dt_s: float, target: TargetEstimate, O_T_M_des: numpy.ndarray) -> numpy.ndarray:
+        """
+        One robot cycle; returns the commanded W_T_M (4 x 4).
+        """
+    def __init__(self, options: MotionCompensatorOptions) -> None:
+        ...
+    @property
+    def hold_reason(self) -> str:
+        ...
+    @property
+    def holding(self) -> bool:
+        ...
+    @property
+    def holds(self) -> int:
+        ...
+def Adjoint(T: numpy.ndarray) -> numpy.ndarray:
+    """
+    6x6 adjoint: T Exp(xi) = Exp(Adjoint(T) xi) T.
+    """
+def ChiSquareQuantile(p: float, dof: int) -> float:
+    """
+    p-quantile of the chi-square distribution (Wilson-Hilferty).
+    """
+def EvaluateTracking(session: TrackingSession, estimate: TrackingEstimate, startup_s: float = 2.0) -> dict:
+    """
+    Errors of an estimate against the session's truth (mm, deg) by phase, lag (s), NEES/NIS consistency. ValueError without truth.
+    """
+def ExpSe3(xi: numpy.ndarray) -> numpy.ndarray:
+    """
+    4x4 pose of a tangent vector xi = [rho (m); phi (rad)].
+    """
+def ExpSo3(phi: numpy.ndarray) -> numpy.ndarray:
+    """
+    Rotation matrix of a rotation vector (rad).
+    """
+def Hat(w: numpy.ndarray) -> numpy.ndarray:
+    """
+    [w]x, the skew matrix with Hat(w) @ v = cross(w, v).
+    """
+def Interpolate(A: numpy.ndarray, B: numpy.ndarray, s: float) -> numpy.ndarray:
+    """
+    A * Exp(s * Log(A^-1 B)): s = 0 gives A, 1 B.
+    """
+def Inverse(T: numpy.ndarray) -> numpy.ndarray:
+    """
+    Inverse of a rigid transform.
+    """
+def LinkPosition(theta: numpy.ndarray, tau: numpy.ndarray, stiffness: numpy.ndarray) -> numpy.ndarray:
+    """
+    Link-side joint position q = theta - K^-1 tau (rad), paper eq. (8).
+    """
+def LogSe3(T: numpy.ndarray) -> numpy.ndarray:
+    """
+    Tangent vector [rho; phi] of a 4x4 pose.
+    """
+def LogSo3(R: numpy.ndarray) -> numpy.ndarray:
+    """
+    Rotation vector (rad, |phi| <= pi) of a rotation.
+    """
+def ReplayTracking(session: TrackingSession, mode: str = 'tight') -> TrackingEstimate:
+    """
+    Runs a whole session through 'tight' (the paper's EKF), 'loose' or 'ots-only' in one call; returns a TrackingEstimate.
+    """
+def TargetEstimateFromEkf(ekf: OtsImuEkf) -> TargetEstimate:
+    """
+    The compensator's view of the EKF's newest state.
+    """

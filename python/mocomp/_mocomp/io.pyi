@@ -1,0 +1,48 @@
+"""
+mocomp::io (session folders, TUM, converters)
+"""
+from __future__ import annotations
+import mocomp._mocomp.calib
+import mocomp._mocomp.core
+import numpy
+__all__: list[str] = ['ReadCalibrationSession', 'ReadEuroc', 'ReadSession', 'ReadSessionConfig', 'ReadTabb', 'ReadTum', 'WriteCalibrationSession', 'WriteEstimateCsv', 'WriteSession', 'WriteTum']
+def ReadCalibrationSession(dir: str) -> mocomp._mocomp.calib.CalibrationSession:
+    """
+    A calibration session folder (config.yaml, samples.csv, ots.csv).
+    """
+def ReadEuroc(dir: str, marker_noise_m: float = 0.001) -> mocomp._mocomp.core.TrackingSession:
+    """
+    An EuRoC sequence as a session: the Vicon pose as three virtual markers, the IMU, the ground truth as truth (aligned in time and extrinsic to it; see the README).
+    """
+def ReadSession(dir: str, read_truth: bool = True) -> mocomp._mocomp.core.TrackingSession:
+    """
+    A session folder (config.yaml, imu.csv, ots.csv, truth/target.tum) as a TrackingSession.
+    """
+def ReadSessionConfig(path: str) -> mocomp._mocomp.core.OtsImuEkfOptions:
+    """
+    The filter setup (OtsImuEkfOptions) of a session's config.yaml.
+    """
+def ReadTabb(dir: str) -> dict:
+    """
+    The Tabb data set 1 (A_i X = Z B_i, metres) with its reference X and Z.
+    """
+def ReadTum(path: str) -> tuple:
+    """
+    A TUM trajectory as (t_s (N), poses (N x 4 x 4)).
+    """
+def WriteCalibrationSession(dir: str, session: mocomp._mocomp.calib.CalibrationSession) -> None:
+    """
+    Writes a calibration session folder (config.yaml, samples.csv, ots.csv).
+    """
+def WriteEstimateCsv(path: str, estimate: mocomp._mocomp.core.TrackingEstimate, with_filter_files: bool = True) -> None:
+    """
+    The estimate as CSV (states, standard deviations) and, for a filter, FILE_nis.csv and FILE_counters.csv.
+    """
+def WriteSession(dir: str, session: mocomp._mocomp.core.TrackingSession) -> None:
+    """
+    Writes a session folder (DESIGN.md section 5).
+    """
+def WriteTum(path: str, t_s: list[float], poses: numpy.ndarray) -> None:
+    """
+    Writes a TUM trajectory.
+    """

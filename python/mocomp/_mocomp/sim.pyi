@@ -1,0 +1,49 @@
+"""
+mocomp::sim (Bullet arm, OTS, IMU, experiments)
+"""
+from __future__ import annotations
+import mocomp._mocomp.core
+import numpy
+__all__: list[str] = ['RunMotionCompensation', 'RunTaskSpaceMove', 'SimulateCalibration', 'SimulateTrackingSession', 'TrackingScenario']
+class TrackingScenario:
+    """
+    A simulated target-tracking session (paper IV): hand-held or breathing motion of a 4-marker platform with an IMU, a stereo OTS with latency, occlusion phases [(start_s, end_s, [visible markers])].
+    """
+    W_g: numpy.ndarray
+    breathing: bool
+    duration_s: float
+    ots_latency_s: float
+    ots_rate_hz: float
+    quality_min: float
+    seed: int
+    @staticmethod
+    def Default() -> TrackingScenario:
+        ...
+    def __init__(self) -> None:
+        """
+        The default 30 s hand-held session.
+        """
+    @property
+    def phases(self) -> list:
+        ...
+    @phases.setter
+    def phases(self, arg1: list[tuple[float, float, list[int]]]) -> None:
+        ...
+def RunMotionCompensation(scenario_file: str = '', mode: str = 'predictive', seed: int = -1, duration_s: float = 0.0) -> dict:
+    """
+    One motion-compensation run (paper V.B) of a scenario file (config/scenarios/*.yaml; empty: the default hand-held scenario) in 'paper' or 'predictive' mode. Returns the summary (mm, deg) and time series t_s, motion_m / motion_rad (target displacement and rotation), error_m / error_rad (tool error), correction (the observer's, 6), holding.
+    """
+def RunTaskSpaceMove(speed_mps: float = 0.1, use_observer: bool = True, seed: int = 1, perfect_model: bool = False) -> dict:
+    """
+    One 100 mm move of the task-space experiment (paper V.A) on the default scenario.
+    Returns a dict with the summary (mm, deg, s) and the time series t_s (N), error_m (N x 3,
+    true minus desired marker position in W) and error_rad (N x 3, rotation vector).
+    """
+def SimulateCalibration(num_samples: int = 40, seed: int = -1, bumped_samples: int = 2, moving_joints: list[int] = []) -> dict:
+    """
+    A simulated calibration session of the arm (a CalibrationSession) and its truth W_T_B, H_T_M, and the indices of the bumped samples.
+    """
+def SimulateTrackingSession(scenario: TrackingScenario) -> mocomp._mocomp.core.TrackingSession:
+    """
+    The session the scenario's sensors record, with the truth (IMU rate).
+    """

@@ -1,0 +1,174 @@
+"""The extension's submodules core, calib, sim and io, as a researcher scripts them: numpy in,
+numpy out, ValueError with the C++ message on bad input, docstrings and stubs for everything."""
+import copy
+import os
+import pathlib
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from mocomp import _mocomp, calib, core, eval as mceval, io, report, sim
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+
+
+@pytest.fixture(scope="module")
+def short_session():
+    sc = sim.TrackingScenario()
+    sc.duration_s = 6.0
+    sc.phases = [(3.0, 4.0, [0, 1])]
+    sc.seed = 3
+    return sim.SimulateTrackingSession(sc)
+
+
+def test_session_arrays_have_the_documented_shapes(short_session):
+    s = short_session
+    assert s.imu.shape[1] == 7 and s.imu.shape[0] > 2900
+    assert s.ots.shape[1] == 6 and s.num_frames > 350
+    assert s.truth_W_T_O.shape == (len(s.truth_t_s), 4, 4)
+    assert s.filter.target_markers.shape == (4, 3)
+
+
+def test_ekf_step_by_step_equals_the_whole_session_call(short_session):
+    s = short_session
+    whole = core.ReplayTracking(s, "tight")
+    ekf = core.OtsImuEkf(s.filter)
+    imu, ots = s.imu, s.ots
+    frames = np.split(ots, np.nonzero(np.diff(ots[:, 0]))[0] + 1)
+    j, last = 0, None
+    for row in imu:
+        while j < len(frames) and frames[j][0, 0] <= row[0]:
+            f = frames[j]
+            ekf.AddOtsFrame(f[0, 0], f[:, 2:5], f[:, 1].astype(int).tolist(), f[:, 5].tolist())
+            j += 1
+        if ekf.AddImu(row[0], row[1:4], row[4:7]) and ekf.initialised:
+            last = ekf.W_T_O
+    np.testing.assert_allclose(last, whole.W_T_O[-1], atol=1e-12)
+    assert ekf.counters == whole.counters
+    assert whole.P_pose.shape == (len(whole), 6, 6)
+
+
+def test_evaluation_and_smoother_and_cross_check(short_session):
+    s = short_session
+    ekf = core.ReplayTracking(s, "tight")
+    smoothed = calib.SmoothSession(s)
+    e_ekf = core.EvaluateTracking(s, ekf)["outside_blackout"]
+    e_sm = core.EvaluateTracking(s, smoothed.estimate)["outside_blackout"]
+    # As in the C++ tests: the batch is below 0.12 mm and clearly better than the EKF.
+    assert e_sm["rms_mm"] < 0.12 and e_sm["rms_mm"] < 0.5 * e_ekf["rms_mm"]
+    assert smoothed.summary["failed_solves"] == 0
+    cc = mceval.cross_check(s, ekf=ekf)
+    assert not cc["flagged"], cc["message"]
+    assert cc["nd2"].shape == cc["t_s"].shape
+    wrong = copy.copy(s)
+    wrong.filter.gyro_noise_density /= 10
+    assert s.filter.gyro_noise_density == pytest.approx(10 * wrong.filter.gyro_noise_density)
+    assert calib.CrossCheckEkf(core.ReplayTracking(wrong), smoothed, s.filter.O_T_U)["flagged"]
+
+
+def test_bad_input_raises_value_error_with_the_reason(short_session, tmp_path):
+    with pytest.raises(ValueError, match="3 to 16 markers"):
+        core.OtsImuEkf(core.OtsImuEkfOptions())
+    with pytest.raises(ValueError, match="N x 4 x 4"):
+        calib.SolveAxZb(np.zeros((3, 4)), np.zeros((3, 4)))
+    with pytest.raises(ValueError, match="poses\\[1\\]"):
+        T = np.stack([np.eye(4), np.eye(4) * 2])
+        io.WriteTum(str(tmp_path / "x.tum"), [0.0, 1.0], T)
+    (tmp_path / "bad.tum").write_text("0 1 2 3\n")
+    with pytest.raises(ValueError, match="bad.tum:1"):
+        io.ReadTum(str(tmp_path / "bad.tum"))
+    with pytest.raises(ValueError, match="a K x 3 array"):
+        core.OtsImuEkf(short_session.filter).AddOtsFrame(0.0, np.zeros((2, 2)), [0, 1])
+    # NaN is not an error inside the filter: it is counted.
+    ekf = core.OtsImuEkf(short_session.filter)
+    assert not ekf.AddImu(float("nan"), [0, 0, 0], [0, 0, 9.81])
+    assert ekf.counters["imu_rejected"] == 1
+
+
+def test_session_folder_and_tum_round_trip(short_session, tmp_path):
+    io.WriteSession(str(tmp_path / "s"), short_session)
+    back = io.ReadSession(str(tmp_path / "s"))
+    np.testing.assert_allclose(back.imu, short_session.imu, atol=1e-9)
+    np.testing.assert_allclose(back.ots[:, 2:5], short_session.ots[:, 2:5], atol=1e-9)
+    t, T = io.ReadTum(str(tmp_path / "s" / "truth" / "target.tum"))
+    np.testing.assert_allclose(T, short_session.truth_W_T_O, atol=1e-8)
+    est = core.ReplayTracking(back)
+    io.WriteTum(str(tmp_path / "e.tum"), est.t_s.tolist(), est.W_T_O)
+    t2, T2 = io.ReadTum(str(tmp_path / "e.tum"))
+    np.testing.assert_allclose(T2, est.W_T_O, atol=1e-8)
+
+
+def test_calibration_recovers_the_simulated_registration():
+    data = sim.SimulateCalibration(num_samples=30, seed=2)
+    r = calib.SolveRobotWorldHandEye(data["session"])
+    assert r["converged"]
+    assert sorted(r["outlier_samples"]) == sorted(data["bumped"])
+    d = core.Inverse(r["W_T_B"]) @ data["W_T_B"]
+    assert np.linalg.norm(d[:3, 3]) < 0.2e-3  # reported sigma is about 0.03 mm
+    # Pose pairs from the same truth, noise-free: AX = ZB holds exactly at the solution.
+    rng = np.random.default_rng(0)
+    X, Z = core.ExpSe3(rng.normal(size=6) * 0.3), core.ExpSe3(rng.normal(size=6) * 0.3)
+    B = np.stack([core.ExpSe3(rng.normal(size=6)) for _ in range(10)])
+    A = np.stack([Z @ b @ core.Inverse(X) for b in B])
+    pp = calib.SolveAxZb(A, B)
+    np.testing.assert_allclose(pp["X"], X, atol=1e-6)
+    np.testing.assert_allclose(pp["Z"], Z, atol=1e-6)
+
+
+def test_motion_compensator_holds_without_target_and_follows_it():
+    c = core.MotionCompensator(core.MotionCompensatorOptions())
+    W_T_M = np.eye(4)
+    c.Reset(W_T_M)
+    t = core.TargetEstimate()
+    out = c.Step(1 / 3000, t, np.eye(4))
+    assert c.holding and c.hold_reason != "none"
+    np.testing.assert_allclose(out, W_T_M, atol=1e-12)
+    run = sim.RunMotionCompensation(mode="paper", duration_s=2.0)
+    assert run["t_s"].shape[0] == run["error_m"].shape[0] > 100
+    assert run["tool_error_mm"]["max"] < 5.0  # the paper's order of magnitude
+
+
+def test_every_binding_has_a_docstring():
+    missing = []
+    for name in ("core", "calib", "sim", "io"):
+        mod = getattr(_mocomp, name)
+        for attr, obj in vars(mod).items():
+            if attr.startswith("_"):
+                continue
+            doc = [line for line in (obj.__doc__ or "").splitlines() if line.strip()]
+            # pybind11 puts the signature first: a docstring is what follows it.
+            if isinstance(obj, type):
+                if not doc or doc[0].startswith(attr + "("):
+                    missing.append(f"{name}.{attr}")
+                for m, f in vars(obj).items():
+                    if callable(f) and not m.startswith("_"):
+                        if len([l for l in (f.__doc__ or "").splitlines() if l.strip()]) < 2:
+                            missing.append(f"{name}.{attr}.{m}")
+            elif callable(obj) and len(doc) < 2:
+                missing.append(f"{name}.{attr}")
+    assert not missing, missing
+
+
+def test_committed_stubs_match_the_extension(tmp_path):
+    stubgen = pathlib.Path(sys.executable).parent / "pybind11-stubgen"
+    if not stubgen.exists():
+        pytest.skip("pybind11-stubgen not in this environment (scripts/setup.sh installs it)")
+    r = subprocess.run(["bash", str(ROOT / "scripts" / "stubs.sh"), str(tmp_path)],
+                       capture_output=True, text=True, env={**os.environ, "PYTHONPATH": str(ROOT / "python")})
+    assert r.returncode == 0, r.stderr
+    for name in ("__init__", "core", "calib", "sim", "io"):
+        new = (tmp_path / "mocomp" / "_mocomp" / f"{name}.pyi").read_text()
+        old = (ROOT / "python" / "mocomp" / "_mocomp" / f"{name}.pyi").read_text()
+        assert new == old, f"{name}.pyi is out of date: run scripts/stubs.sh"
+
+
+def test_report_writes_one_page_with_the_table_and_figures(tmp_path):
+    (tmp_path / "summary.json").write_text('{"experiment": "tracking", "tight": {"rms_mm": 0.37}}')
+    (tmp_path / "tracking.png").write_bytes(b"\x89PNG\r\n")
+    page = pathlib.Path(report.write_report(str(tmp_path))).read_text()
+    assert "tight.rms_mm" in page and "0.37" in page and "tracking.png" in page
+    r = subprocess.run([sys.executable, "-m", "mocomp.report", str(tmp_path / "missing")],
+                       capture_output=True, text=True, env={**os.environ, "PYTHONPATH": str(ROOT / "python")})
+    assert r.returncode == 2 and "summary.json" in r.stderr
