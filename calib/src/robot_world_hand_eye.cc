@@ -4,24 +4,22 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <utility>
 
 #include <ceres/ceres.h>
+#include <Eigen/QR>
 #include <Eigen/SVD>
 
 #include "mocomp/core/check.h"
+#include "mocomp/core/marker_noise_model.h"
 #include "mocomp/core/se3.h"
 
 namespace mocomp::calib {
 namespace {
 
 Eigen::Matrix3d Covariance(const CalibrationSession& p, const Eigen::Vector3d& W_x) {
-  const double sl2 = p.noise_lateral_m * p.noise_lateral_m, sa2 = p.noise_along_m * p.noise_along_m;
-  if (p.W_cameras.empty()) return sa2 * Eigen::Matrix3d::Identity();
-  Eigen::Vector3d c = Eigen::Vector3d::Zero();
-  for (const auto& x : p.W_cameras) c += x;
-  c /= static_cast<double>(p.W_cameras.size());
-  const Eigen::Vector3d u = (W_x - c).normalized();
-  return sl2 * Eigen::Matrix3d::Identity() + (sa2 - sl2) * u * u.transpose();
+  return MarkerNoiseModel(p.noise_lateral_m, p.noise_along_m, p.W_cameras).Covariance(W_x);
 }
 
 bool Usable(const CalibrationSession& p, const MarkerObservation& m) {
@@ -42,6 +40,178 @@ bool MarkerClosedForm(const std::vector<Pose>& W_T_M, const std::vector<Pose>& B
   if (!ClosedFormAxZb(A, B, method, W_T_B, &M_T_H)) return false;
   *H_T_M = Inverse(M_T_H);
   return true;
+}
+
+// Zero-mean Gaussian priors on the DH corrections: r_k = dh_k / sigma_k.
+class DhPrior : public ceres::CostFunction {
+ public:
+  explicit DhPrior(Eigen::VectorXd inv_sigma) : inv_sigma_(std::move(inv_sigma)) {
+    set_num_residuals(static_cast<int>(inv_sigma_.size()));
+    mutable_parameter_block_sizes()->push_back(static_cast<int32_t>(inv_sigma_.size()));
+  }
+  bool Evaluate(double const* const* x, double* r, double** J) const override {
+    const Eigen::Index m = inv_sigma_.size();
+    for (Eigen::Index k = 0; k < m; ++k) r[k] = inv_sigma_[k] * x[0][k];
+    if (J && J[0]) {
+      Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(J[0], m, m) =
+          inv_sigma_.asDiagonal();
+    }
+    return true;
+  }
+
+ private:
+  Eigen::VectorXd inv_sigma_;
+};
+
+// Residuals per sample (metric, m) and outliers by their whitened RMS.
+void ResidualStatistics(const CalibrationSession& p, const std::vector<Pose>& B_T_H,
+                        const RobotWorldHandEyeOptions& o, RobotWorldHandEyeSummary* out) {
+  RobotWorldHandEyeSummary& sum = *out;
+  sum.max_residual_m = 0.0;
+  sum.outlier_samples.clear();
+  sum.sample_rms_m.assign(p.samples.size(), 0.0);
+  std::vector<double> white(p.samples.size(), 0.0);
+  std::vector<int> count(p.samples.size(), 0);
+  double total = 0.0;
+  int n = 0;
+  for (size_t i = 0; i < p.samples.size(); ++i) {
+    const Pose W_T_M_i = sum.W_T_B * B_T_H[i] * sum.H_T_M;
+    for (const MarkerObservation& m : p.samples[i].markers) {
+      if (!Usable(p, m)) continue;
+      const Eigen::Vector3d e = m.W_p - W_T_M_i * p.robot_markers.markers[m.marker];
+      sum.sample_rms_m[i] += e.squaredNorm();
+      white[i] = std::max(white[i], e.dot(Covariance(p, m.W_p).inverse() * e));
+      ++count[i];
+      total += e.squaredNorm();
+      sum.max_residual_m = std::max(sum.max_residual_m, e.norm());
+      ++n;
+    }
+  }
+  for (size_t i = 0; i < p.samples.size(); ++i) {
+    if (!count[i]) continue;
+    sum.sample_rms_m[i] = std::sqrt(sum.sample_rms_m[i] / count[i]);
+    // A sample is an outlier when one of its markers is further than outlier_sigmas from its
+    // prediction in its own noise metric (a bumped or mislabelled marker).
+    if (std::sqrt(white[i]) > o.outlier_sigmas) sum.outlier_samples.push_back(static_cast<int>(i));
+  }
+  sum.rms_residual_m = n ? std::sqrt(total / n) : 0.0;
+}
+
+const char* const kDhNames[4] = {"a", "alpha", "d", "theta offset"};
+
+// The distributed error model: one Ceres problem for the registration and the DH corrections
+// with their priors, started from the registration alone. Corrections in the null space of the
+// data's Jacobian are held at zero (column-pivoted QR on the null space picks which).
+void EstimateKinematics(const CalibrationSession& p, const RobotWorldHandEyeOptions& o,
+                        double* W_q_B, double* W_p_B, double* H_q_M, double* H_p_M,
+                        RobotWorldHandEyeSummary* sum) {
+  const int n = static_cast<int>(p.chain.size()), m = 4 * n;
+  std::vector<double> dh(static_cast<size_t>(m), 0.0);
+  ceres::Problem problem;
+  for (const CalibrationSample& s : p.samples) {
+    for (const MarkerObservation& mk : s.markers) {
+      if (!Usable(p, mk)) continue;
+      const Eigen::LLT<Eigen::Matrix3d> llt(Covariance(p, mk.W_p).inverse());
+      problem.AddResidualBlock(
+          KinematicMarkerResidual::Create(p.chain, s.q, p.robot_markers.markers[mk.marker], mk.W_p,
+                                          llt.matrixU()),
+          new ceres::HuberLoss(o.huber_sigmas), std::vector<double*>{W_q_B, W_p_B, H_q_M, H_p_M, dh.data()});
+    }
+  }
+  problem.SetManifold(W_q_B, new ceres::EigenQuaternionManifold);
+  problem.SetManifold(H_q_M, new ceres::EigenQuaternionManifold);
+  const std::vector<double*> params = {W_q_B, W_p_B, H_q_M, H_p_M, dh.data()};
+  auto jacobian = [&]() {
+    ceres::Problem::EvaluateOptions eo;
+    eo.parameter_blocks = params;
+    eo.apply_loss_function = false;
+    ceres::CRSMatrix crs;
+    problem.Evaluate(eo, nullptr, nullptr, nullptr, &crs);
+    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(crs.num_rows, crs.num_cols);
+    for (int r = 0; r < crs.num_rows; ++r) {
+      for (int k = crs.rows[r]; k < crs.rows[r + 1]; ++k) J(r, crs.cols[k]) = crs.values[k];
+    }
+    // Quaternion tangents are half angles: columns per radian of rotation.
+    J.middleCols<3>(0) *= 0.5;
+    J.middleCols<3>(6) *= 0.5;
+    return J;
+  };
+
+  // Which corrections the data see, with the registration free.
+  const Eigen::MatrixXd J0 = jacobian();
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J0, Eigen::ComputeFullV);
+  const Eigen::VectorXd sv = svd.singularValues();
+  int rank = 0;
+  for (int k = 0; k < sv.size(); ++k) rank += sv[k] > 1e-7 * sv[0];
+  std::vector<int> fixed;
+  if (rank < 12 + m) {
+    const Eigen::MatrixXd N = svd.matrixV().rightCols(12 + m - rank).bottomRows(m).transpose();
+    const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(N);
+    for (int k = 0; k < N.rows(); ++k) fixed.push_back(qr.colsPermutation().indices()[k]);
+    std::sort(fixed.begin(), fixed.end());
+  }
+  for (int k : fixed) {
+    sum->fixed_kinematic_parameters.push_back("joint " + std::to_string(k / 4 + 1) + " " + kDhNames[k % 4]);
+  }
+  if (!fixed.empty()) {
+    std::string names;
+    for (const std::string& f : sum->fixed_kinematic_parameters) names += (names.empty() ? "" : ", ") + f;
+    sum->warnings.push_back("kinematic corrections not observable with W_T_B and H_T_M free, held at "
+                            "zero: " + names);
+  }
+
+  Eigen::VectorXd inv_sigma(m);
+  for (int k = 0; k < m; ++k) {
+    inv_sigma[k] = 1.0 / ((k % 2 == 0) ? o.prior_dh_length_m : o.prior_dh_angle_rad);
+  }
+  problem.AddResidualBlock(new DhPrior(inv_sigma), nullptr, dh.data());
+  if (static_cast<int>(fixed.size()) == m) {
+    problem.SetParameterBlockConstant(dh.data());
+  } else if (!fixed.empty()) {
+    problem.SetManifold(dh.data(), new ceres::SubsetManifold(m, fixed));
+  }
+  ceres::Solver::Options so;
+  so.linear_solver_type = ceres::DENSE_QR;
+  so.max_num_iterations = o.max_iterations;
+  so.function_tolerance = 1e-14;
+  so.gradient_tolerance = 1e-14;
+  so.parameter_tolerance = 1e-14;
+  ceres::Solver::Summary cs;
+  ceres::Solve(so, &problem, &cs);
+  sum->converged = sum->converged && cs.IsSolutionUsable() && cs.termination_type == ceres::CONVERGENCE;
+  sum->message += "; with kinematics: " + cs.message;
+  sum->iterations += static_cast<int>(cs.iterations.size());
+  sum->W_T_B.linear() = Eigen::Quaterniond(W_q_B[3], W_q_B[0], W_q_B[1], W_q_B[2]).normalized().toRotationMatrix();
+  sum->W_T_B.translation() << W_p_B[0], W_p_B[1], W_p_B[2];
+  sum->H_T_M.linear() = Eigen::Quaterniond(H_q_M[3], H_q_M[0], H_q_M[1], H_q_M[2]).normalized().toRotationMatrix();
+  sum->H_T_M.translation() << H_p_M[0], H_p_M[1], H_p_M[2];
+  sum->dh_correction = Eigen::Map<const Eigen::VectorXd>(dh.data(), m);
+  sum->chain = p.chain;
+  for (int i = 0; i < n; ++i) {
+    DhJoint& j = sum->chain[static_cast<size_t>(i)];
+    j.a_m += dh[4 * i];
+    j.alpha_rad += dh[4 * i + 1];
+    j.d_m += dh[4 * i + 2];
+    j.theta_offset_rad += dh[4 * i + 3];
+  }
+
+  // Covariance of everything from the data and the priors; the registration's part replaces
+  // the registration-only one (it is larger: the corrections take some of the information).
+  const Eigen::MatrixXd J = jacobian();  // free corrections only (the subset manifold)
+  const Eigen::MatrixXd C = (J.transpose() * J).ldlt().solve(Eigen::MatrixXd::Identity(J.cols(), J.cols()));
+  const Eigen::VectorXd sd = C.diagonal().cwiseMax(0.0).cwiseSqrt();
+  sum->sigma_W_T_B << sd.segment<3>(3), sd.segment<3>(0);
+  sum->sigma_H_T_M << sd.segment<3>(9), sd.segment<3>(6);
+  for (int a = 0; a < 12; ++a) {
+    for (int b = 0; b < 12; ++b) {
+      sum->correlation(a, b) = sd[a] > 0 && sd[b] > 0 ? C(a, b) / (sd[a] * sd[b]) : 0.0;
+    }
+  }
+  sum->sigma_dh_correction = Eigen::VectorXd::Zero(m);
+  int col = 12;
+  for (int k = 0; k < m; ++k) {
+    if (!std::binary_search(fixed.begin(), fixed.end(), k)) sum->sigma_dh_correction[k] = sd[col++];
+  }
 }
 
 }  // namespace
@@ -79,8 +249,9 @@ CalibrationSession SubsetOfSamples(const CalibrationSession& p, size_t begin,
   return q;
 }
 
-double MarkerPredictionRms(const CalibrationSession& p, const Pose& W_T_B, const Pose& H_T_M) {
-  const SerialChain chain(p.chain);
+double MarkerPredictionRms(const CalibrationSession& p, const Pose& W_T_B, const Pose& H_T_M,
+                           const std::vector<DhJoint>* kinematics) {
+  const SerialChain chain(kinematics ? *kinematics : p.chain);
   double sum = 0.0;
   int n = 0;
   for (const CalibrationSample& s : p.samples) {
@@ -174,34 +345,6 @@ RobotWorldHandEyeSummary SolveRobotWorldHandEye(const CalibrationSession& p,
   sum.H_T_M.linear() = Eigen::Quaterniond(H_q_M[3], H_q_M[0], H_q_M[1], H_q_M[2]).normalized().toRotationMatrix();
   sum.H_T_M.translation() << H_p_M[0], H_p_M[1], H_p_M[2];
 
-  // Residuals per sample (metric, m) and outliers by their whitened RMS.
-  sum.sample_rms_m.assign(p.samples.size(), 0.0);
-  std::vector<double> white(p.samples.size(), 0.0);
-  std::vector<int> count(p.samples.size(), 0);
-  double total = 0.0;
-  int n = 0;
-  for (size_t i = 0; i < p.samples.size(); ++i) {
-    const Pose W_T_M_i = sum.W_T_B * B_T_H[i] * sum.H_T_M;
-    for (const MarkerObservation& m : p.samples[i].markers) {
-      if (!Usable(p, m)) continue;
-      const Eigen::Vector3d e = m.W_p - W_T_M_i * p.robot_markers.markers[m.marker];
-      sum.sample_rms_m[i] += e.squaredNorm();
-      white[i] = std::max(white[i], e.dot(Covariance(p, m.W_p).inverse() * e));
-      ++count[i];
-      total += e.squaredNorm();
-      sum.max_residual_m = std::max(sum.max_residual_m, e.norm());
-      ++n;
-    }
-  }
-  for (size_t i = 0; i < p.samples.size(); ++i) {
-    if (!count[i]) continue;
-    sum.sample_rms_m[i] = std::sqrt(sum.sample_rms_m[i] / count[i]);
-    // A sample is an outlier when one of its markers is further than outlier_sigmas from its
-    // prediction in its own noise metric (a bumped or mislabelled marker).
-    if (std::sqrt(white[i]) > o.outlier_sigmas) sum.outlier_samples.push_back(static_cast<int>(i));
-  }
-  sum.rms_residual_m = n ? std::sqrt(total / n) : 0.0;
-
   // Observability: the singular values of the whitened Jacobian in the 12 tangent parameters
   // [theta_WB (3), p_WB (3), theta_HM (3), p_HM (3)]. A direction the data do not see is named
   // by the parameters it is made of; the covariance then is that of the rest.
@@ -257,6 +400,18 @@ RobotWorldHandEyeSummary SolveRobotWorldHandEye(const CalibrationSession& p,
                              (rot ? " deg)" : " mm)"));
     }
   }
+  sum.chain = p.chain;
+  if (o.estimate_kinematics) {
+    if (rank < 12) {
+      sum.warnings.push_back("kinematic corrections not estimated: the registration itself is "
+                             "not determined by these samples");
+    } else {
+      EstimateKinematics(p, o, W_q_B, W_p_B, H_q_M, H_p_M, &sum);
+      const SerialChain corrected(sum.chain);
+      for (size_t i = 0; i < p.samples.size(); ++i) B_T_H[i] = corrected.ForwardKinematics(p.samples[i].q);
+    }
+  }
+  ResidualStatistics(p, B_T_H, o, &sum);
   return sum;
 }
 

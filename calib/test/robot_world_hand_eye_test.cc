@@ -159,3 +159,58 @@ TEST(RobotWorldHandEye, ReportedSigmasMatchTheMonteCarloSpread) {
 
 }  // namespace
 }  // namespace mocomp::calib
+
+namespace mocomp::calib {
+namespace {
+
+// The distributed error model (issue 4): the true arm has DH and joint-offset errors of
+// 0.5 mm and 0.05 deg (1 sigma); 80 samples calibrate, 20 are held out and scored against the
+// markers' true positions.
+TEST(RobotWorldHandEye, KinematicCorrectionsPredictHeldOutMarkersOfAnArmWithDhErrors) {
+  sim::CalibrationScenario sc;
+  sc.num_samples = 100;
+  sc.bumped_samples = 0;
+  sc.kinematic_error = true;
+  const sim::CalibrationData d = sim::SimulateCalibration(sc);
+  sim::CalibrationScenario exact = sc;
+  exact.robot.ots.noise_lateral_m = exact.robot.ots.noise_along_m = 0.0;
+  const CalibrationSession truth = SubsetOfSamples(sim::SimulateCalibration(exact).session, 80, 100);
+  const CalibrationSession fit = SubsetOfSamples(d.session, 0, 80);
+
+  const RobotWorldHandEyeSummary rigid = SolveRobotWorldHandEye(fit);
+  RobotWorldHandEyeOptions o;
+  o.estimate_kinematics = true;
+  const RobotWorldHandEyeSummary kin = SolveRobotWorldHandEye(fit, o);
+  ASSERT_TRUE(kin.converged) << kin.message;
+  const double rigid_rms = MarkerPredictionRms(truth, rigid.W_T_B, rigid.H_T_M);
+  const double kin_rms = MarkerPredictionRms(truth, kin.W_T_B, kin.H_T_M, &kin.chain);
+  printf("held-out against the truth: registration only %.3f mm, with kinematics %.3f mm\n",
+         1e3 * rigid_rms, 1e3 * kin_rms);
+  for (const std::string& w : kin.warnings) printf("  %s\n", w.c_str());
+  // Measured 0.051 mm against 0.453 mm (seed 1).
+  EXPECT_LT(kin_rms, 0.2e-3);
+  EXPECT_GT(rigid_rms, 4.0 * kin_rms);
+  // With W_T_B and H_T_M free, the first joint's d and offset and all of the last joint's
+  // parameters cannot be seen: they are held at zero and named.
+  EXPECT_EQ(kin.fixed_kinematic_parameters,
+            (std::vector<std::string>{"joint 1 d", "joint 1 theta offset", "joint 7 a",
+                                      "joint 7 alpha", "joint 7 d", "joint 7 theta offset"}));
+  ASSERT_EQ(kin.dh_correction.size(), 28);
+  // The corrections it can see approach the true errors: within 3 of its own sigmas.
+  int inside = 0, free = 0;
+  for (int k = 0; k < 28; ++k) {
+    if (kin.sigma_dh_correction[k] == 0.0) continue;
+    const DhJoint& t = d.true_chain[k / 4];
+    const DhJoint& n = fit.chain[k / 4];
+    const double truth_k = k % 4 == 0 ? t.a_m - n.a_m : k % 4 == 1 ? t.alpha_rad - n.alpha_rad
+                          : k % 4 == 2 ? t.d_m - n.d_m : t.theta_offset_rad - n.theta_offset_rad;
+    ++free;
+    inside += std::abs(kin.dh_correction[k] - truth_k) < 3.0 * kin.sigma_dh_correction[k];
+  }
+  EXPECT_EQ(free, 22);
+  printf("  %d of %d corrections within 3 sigma of the truth\n", inside, free);
+  EXPECT_GE(inside, free - 1);
+}
+
+}  // namespace
+}  // namespace mocomp::calib

@@ -149,6 +149,21 @@ void WriteCalibrationResult(const std::string& path, const calib::RobotWorldHand
     e << YAML::Flow << row;
   }
   e << YAML::EndSeq;
+  if (r.dh_correction.size() > 0) {
+    // The distributed error model: corrections of the session's DH parameters per joint.
+    e << YAML::Key << "kinematic_corrections" << YAML::Value << YAML::BeginSeq;
+    for (Eigen::Index i = 0; 4 * i + 3 < r.dh_correction.size(); ++i) {
+      const auto c = r.dh_correction.segment<4>(4 * i), sd = r.sigma_dh_correction.segment<4>(4 * i);
+      e << YAML::Flow << YAML::BeginMap << YAML::Key << "joint" << YAML::Value << i + 1
+        << YAML::Key << "da_mm" << YAML::Value << 1e3 * c[0] << YAML::Key << "dalpha_deg"
+        << YAML::Value << kDeg * c[1] << YAML::Key << "dd_mm" << YAML::Value << 1e3 * c[2]
+        << YAML::Key << "dtheta_deg" << YAML::Value << kDeg * c[3] << YAML::Key << "sigma"
+        << YAML::Value << YAML::Flow
+        << std::vector<double>{1e3 * sd[0], kDeg * sd[1], 1e3 * sd[2], kDeg * sd[3]} << YAML::EndMap;
+    }
+    e << YAML::EndSeq;
+    e << YAML::Key << "kinematic_held_fixed" << YAML::Value << YAML::Flow << r.fixed_kinematic_parameters;
+  }
   e << YAML::Key << "residual_rms_mm" << YAML::Value << 1e3 * r.rms_residual_m;
   e << YAML::Key << "residual_max_mm" << YAML::Value << 1e3 * r.max_residual_m;
   e << YAML::Key << "samples" << YAML::Value << YAML::BeginSeq;

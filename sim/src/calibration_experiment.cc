@@ -8,6 +8,14 @@
 
 namespace mocomp::sim {
 
+KinematicErrorOptions CalibrationScenario::CalibrationKinematicErrors() {
+  KinematicErrorOptions o;
+  o.dh_length_sigma_m = 0.5e-3;
+  o.dh_angle_sigma_rad = 0.05 * M_PI / 180.0;
+  o.joint_offset_sigma_rad = 0.05 * M_PI / 180.0;
+  return o;
+}
+
 CalibrationData SimulateCalibration(const CalibrationScenario& sc) {
   ThrowUnlessValid(sc.robot, "TaskSpaceScenario");
   MOCOMP_THROW_UNLESS(sc.num_samples >= 1 && sc.bumped_samples >= 0 &&
@@ -15,9 +23,15 @@ CalibrationData SimulateCalibration(const CalibrationScenario& sc) {
                       "CalibrationScenario: 0 <= bumped_samples <= num_samples, num_samples >= 1");
   std::mt19937_64 rng(sc.seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  const SerialChain chain = sc.robot.nominal_arm.Chain();
-  OtsModel ots(sc.robot.ots, rng());
   CalibrationData d;
+  d.true_chain = sc.robot.nominal_arm.dh;
+  if (sc.kinematic_error) {
+    // Drawn from its own stream, so that the samples are those of the error-free scenario.
+    std::mt19937_64 arm_rng(sc.seed ^ 0x9e3779b97f4a7c15ULL);
+    d.true_chain = PerturbArm(sc.robot.nominal_arm, sc.kinematic_errors, &arm_rng).dh;
+  }
+  const SerialChain chain(d.true_chain);
+  OtsModel ots(sc.robot.ots, rng());
   d.session.chain = sc.robot.nominal_arm.dh;
   d.session.robot_markers = sc.robot.robot_markers;
   d.session.noise_lateral_m = sc.robot.ots.noise_lateral_m;

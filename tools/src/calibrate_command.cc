@@ -17,10 +17,11 @@ namespace {
 
 constexpr double kDeg = 180.0 / M_PI;
 
-// A registration: W_T_B and H_T_M.
+// A registration: W_T_B and H_T_M, and the kinematics that go with it (empty: the session's).
 struct Registration {
   const char* name;
   Pose W_T_B, H_T_M;
+  std::vector<DhJoint> chain;
 };
 
 // The marker prediction RMS (mm) of each registration on `score`.
@@ -29,7 +30,9 @@ void PrintPredictionRms(const std::string& what, const CalibrationSession& score
   out << "\n  marker prediction RMS " << what << " (mm):\n";
   for (const Registration& r : registrations) {
     out << "    " << std::setw(16) << std::left << r.name << std::right
-        << 1e3 * calib::MarkerPredictionRms(score, r.W_T_B, r.H_T_M) << "\n";
+        << 1e3 * calib::MarkerPredictionRms(score, r.W_T_B, r.H_T_M,
+                                            r.chain.empty() ? nullptr : &r.chain)
+        << "\n";
   }
 }
 
@@ -42,7 +45,7 @@ struct CalibrationRun {
 // Calibrates on the first (1 - holdout) of the samples and prints ours and, optionally,
 // OpenCV's closed forms with their errors on the held-out rest.
 CalibrationRun Calibrate(const CalibrationSession& all, double holdout, bool compare_opencv,
-                         std::ostream& out) {
+                         bool kinematics, std::ostream& out) {
   const size_t n = all.samples.size();
   const size_t n_fit = holdout > 0.0 ? static_cast<size_t>(std::lround(n * (1.0 - holdout))) : n;
   MOCOMP_THROW_UNLESS(n_fit >= 3 && (holdout == 0.0 || n_fit < n),
@@ -52,9 +55,18 @@ CalibrationRun Calibrate(const CalibrationSession& all, double holdout, bool com
   const CalibrationSession test = calib::SubsetOfSamples(all, n_fit, n);
   CalibrationRun run;
   run.num_fitted = n_fit;
-  run.summary = calib::SolveRobotWorldHandEye(fit);
+  calib::RobotWorldHandEyeOptions options;
+  options.estimate_kinematics = kinematics;
+  run.summary = calib::SolveRobotWorldHandEye(fit, options);
   const calib::RobotWorldHandEyeSummary& s = run.summary;
-  run.registrations.push_back({"mocomp (Ceres)", s.W_T_B, s.H_T_M});
+  if (kinematics) {
+    // The registration alone beside it, so that the gain of the corrections shows.
+    const calib::RobotWorldHandEyeSummary rigid = calib::SolveRobotWorldHandEye(fit);
+    run.registrations.push_back({"mocomp + kinem.", s.W_T_B, s.H_T_M, s.chain});
+    run.registrations.push_back({"mocomp (Ceres)", rigid.W_T_B, rigid.H_T_M, {}});
+  } else {
+    run.registrations.push_back({"mocomp (Ceres)", s.W_T_B, s.H_T_M, {}});
+  }
   out << std::fixed << std::setprecision(4);
   out << "mocomp calibrate: " << n_fit << " samples" << (holdout > 0 ? ", " : "")
       << (holdout > 0 ? std::to_string(n - n_fit) + " held out" : "") << "; start " << s.start
@@ -69,11 +81,19 @@ CalibrationRun Calibrate(const CalibrationSession& all, double holdout, bool com
   for (int i : s.outlier_samples) out << " " << i;
   out << (s.outlier_samples.empty() ? " none" : "") << "\n";
   for (const auto& w : s.warnings) out << "  warning: " << w << "\n";
+  if (kinematics) {
+    out << "  kinematic corrections (da mm, dalpha deg, dd mm, dtheta deg per joint; 0 held fixed):\n";
+    for (Eigen::Index i = 0; 4 * i + 3 < s.dh_correction.size(); ++i) {
+      const auto c = s.dh_correction.segment<4>(4 * i);
+      out << "    joint " << i + 1 << ": " << 1e3 * c[0] << " " << kDeg * c[1] << " " << 1e3 * c[2]
+          << " " << kDeg * c[3] << "\n";
+    }
+  }
   const CalibrationSession& score = test.samples.empty() ? fit : test;
   const char* on = test.samples.empty() ? "calibration samples" : "held-out samples";
   if (compare_opencv) {
     for (const char* method : {"shah", "li"}) {
-      Registration r{std::string(method) == "shah" ? "opencv shah" : "opencv li", {}, {}};
+      Registration r{std::string(method) == "shah" ? "opencv shah" : "opencv li", {}, {}, {}};
       if (calib::ClosedFormRobotWorldHandEye(fit, method, &r.W_T_B, &r.H_T_M)) {
         run.registrations.push_back(r);
       } else {
@@ -91,7 +111,7 @@ void AddCalibrateCommand(CLI::App& app) {
   struct Args {
     std::string session, out;
     double holdout = 0.0;
-    bool compare_opencv = false;
+    bool compare_opencv = false, kinematics = false;
   };
   auto a = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("calibrate", "Robot-world/hand-eye calibration (W_T_B, H_T_M)");
@@ -101,9 +121,11 @@ void AddCalibrateCommand(CLI::App& app) {
   cmd->add_option("--holdout", a->holdout, "Fraction of the samples (the last ones) held out")
       ->check(CLI::Range(0.0, 0.9));
   cmd->add_flag("--compare-opencv", a->compare_opencv, "Print OpenCV's SHAH and LI beside ours");
+  cmd->add_flag("--kinematics", a->kinematics,
+                "Estimate DH and joint-offset corrections too (priors 0.5 mm, 0.05 deg)");
   cmd->callback([a]() {
     const CalibrationSession p = io::ReadCalibrationSession(a->session);
-    const CalibrationRun run = Calibrate(p, a->holdout, a->compare_opencv, std::cout);
+    const CalibrationRun run = Calibrate(p, a->holdout, a->compare_opencv, a->kinematics, std::cout);
     const std::filesystem::path out(a->out);
     if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
     io::WriteCalibrationResult(a->out, run.summary);
@@ -121,10 +143,12 @@ void RunCalibrationCommand(const sim::CalibrationScenario& sc, const std::string
   truth.H_T_M = d.H_T_M;
   truth.start = "truth";
   io::WriteCalibrationResult(out_dir + "/truth.yaml", truth);
-  out << "mocomp calibration experiment: " << sc.num_samples << " samples, bumped samples:";
+  out << "mocomp calibration experiment: " << sc.num_samples << " samples"
+      << (sc.kinematic_error ? ", DH errors of 0.5 mm and 0.05 deg (1 sigma)" : "")
+      << ", bumped samples:";
   for (int i : d.bumped) out << " " << i;
   out << "\nwrote " << out_dir << "/session and " << out_dir << "/truth.yaml\n\n";
-  const CalibrationRun run = Calibrate(p, 0.2, true, out);
+  const CalibrationRun run = Calibrate(p, 0.2, true, sc.kinematic_error, out);
   const calib::RobotWorldHandEyeSummary& s = run.summary;
   // The held-out markers at their true positions: what a registration can predict.
   sim::CalibrationScenario exact = sc;

@@ -25,6 +25,8 @@ struct SimulateArgs {
   int seeds = 1;
   bool plots = true;
   bool smoother = false;
+  bool kinematic_error = false;
+  int samples = 0;
 };
 
 sim::TaskSpaceExperimentOptions TaskSpaceOptions(const std::string& config) {
@@ -54,9 +56,19 @@ void AddSimulateCommand(CLI::App& app) {
   cmd->add_flag("--smoother", args->smoother,
                 "tracking: also run the batch and the 1 s window smoother and the EKF "
                 "cross-checks (correct, a marker 3 mm off, gyro noise / 10)");
+  cmd->add_flag("--kinematic-error", args->kinematic_error,
+                "calibration: the true arm has DH and joint-offset errors (0.5 mm, 0.05 deg); "
+                "the kinematic corrections are estimated too");
+  cmd->add_option("--samples", args->samples,
+                  "calibration: number of samples, 80 % calibrate and 20 % are held out "
+                  "(default 40, or 100 with --kinematic-error)")
+      ->check(CLI::Range(5, 100000));
   cmd->callback([args, seed_option]() {
     MOCOMP_THROW_UNLESS(!args->smoother || args->experiment == "tracking",
                         "--smoother is for --experiment tracking");
+    MOCOMP_THROW_UNLESS((!args->kinematic_error && args->samples == 0) ||
+                            args->experiment == "calibration",
+                        "--kinematic-error and --samples are for --experiment calibration");
     std::filesystem::create_directories(args->out);
     if (args->experiment == "motion-comp") {
       // The configuration's robot side (arm, controllers, OTS of the robot, observer, IK,
@@ -80,6 +92,9 @@ void AddSimulateCommand(CLI::App& app) {
       sim::CalibrationScenario scenario;
       if (!args->config.empty()) scenario.robot = TaskSpaceOptions(args->config).scenario;
       if (seed_option->count()) scenario.seed = args->seed;
+      scenario.kinematic_error = args->kinematic_error;
+      if (args->kinematic_error) scenario.num_samples = 100;
+      if (args->samples > 0) scenario.num_samples = args->samples;
       RunCalibrationCommand(scenario, args->out, std::cout);
       return;
     }

@@ -1,6 +1,7 @@
 #ifndef MOCOMP_CALIB_ROBOT_WORLD_HAND_EYE_H_
 #define MOCOMP_CALIB_ROBOT_WORLD_HAND_EYE_H_
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,13 @@ struct RobotWorldHandEyeOptions {
   // Standard deviations above these mark a parameter as not determined by the data.
   double max_sigma_m = 5e-3;
   double max_sigma_rad = 0.05;
+  // The distributed error model: corrections of a, alpha, d and the joint offset of every joint
+  // as unknowns too, with zero-mean Gaussian priors of these standard deviations. Corrections the
+  // data cannot see while W_T_B and H_T_M are free (for a serial arm: the first joint's offset
+  // and d, the last joint's four; more with degenerate data) are held at zero and named.
+  bool estimate_kinematics = false;
+  double prior_dh_length_m = 0.5e-3;
+  double prior_dh_angle_rad = 0.05 * M_PI / 180.0;
 
   bool IsValid(std::string* why) const;
 };
@@ -50,6 +58,13 @@ struct RobotWorldHandEyeSummary {
   std::vector<int> outlier_samples;
   std::vector<std::string> warnings;  // too few samples, unobservable or poorly determined parts
   int iterations = 0;
+  // The kinematics that go with the registration: the session's chain plus the corrections
+  // (the session's chain when estimate_kinematics is off).
+  std::vector<DhJoint> chain;
+  // With estimate_kinematics: [da (m), dalpha (rad), dd (m), dtheta (rad)] per joint, their
+  // 1-sigma (0 for those held fixed) and the names of those held fixed.
+  Eigen::VectorXd dh_correction, sigma_dh_correction;
+  std::vector<std::string> fixed_kinematic_parameters;
 };
 
 // Solves one Ceres problem for W_T_B and H_T_M on the marker points of all samples, weighted by
@@ -68,9 +83,10 @@ CalibrationSession SubsetOfSamples(const CalibrationSession& problem, size_t beg
                                          size_t end);
 
 // The marker prediction error (m, RMS over the markers) of a registration on samples, e.g.
-// held out ones.
+// held out ones; with the session's kinematics, or with `chain` (e.g. a summary's corrected
+// one) when given.
 double MarkerPredictionRms(const CalibrationSession& problem, const Pose& W_T_B,
-                           const Pose& H_T_M);
+                           const Pose& H_T_M, const std::vector<DhJoint>* chain = nullptr);
 
 }  // namespace mocomp::calib
 

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "mocomp/core/calibration_sample.h"
+#include "mocomp/sim/kinematic_errors.h"
 #include "mocomp/sim/task_space_experiment.h"
 
 namespace mocomp::sim {
@@ -18,7 +19,13 @@ struct CalibrationScenario {
   std::vector<int> moving_joints;  // empty: all; e.g. {0} for rotations about one axis only
   int bumped_samples = 2;          // one marker moved by bump_m in these (spread over the session)
   double bump_m = 2e-3;
+  // The true arm differs from the nominal DH model by these errors (issue 4: 0.5 mm on a and d,
+  // 0.05 deg on alpha and the joint offsets, 1 sigma) when kinematic_error is set.
+  bool kinematic_error = false;
+  KinematicErrorOptions kinematic_errors = CalibrationKinematicErrors();
   uint64_t seed = 1;
+
+  static KinematicErrorOptions CalibrationKinematicErrors();
 };
 
 struct CalibrationData {
@@ -26,6 +33,7 @@ struct CalibrationData {
   Pose W_T_B = Pose::Identity();  // truth
   Pose H_T_M = Pose::Identity();
   std::vector<int> bumped;        // indices of the bumped samples
+  std::vector<DhJoint> true_chain;  // the arm that made the samples (nominal without errors)
 };
 
 CalibrationData SimulateCalibration(const CalibrationScenario& scenario);
