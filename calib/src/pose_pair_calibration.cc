@@ -147,6 +147,9 @@ PosePairSummary SolveAxZb(const PosePairProblem& p, const PosePairOptions& o) {
   ceres::Solver::Options so;
   so.linear_solver_type = ceres::DENSE_QR;
   so.max_num_iterations = o.max_iterations;
+  // Tight: the time-offset search compares the cost of nearby problems.
+  so.function_tolerance = 1e-12;
+  so.parameter_tolerance = 1e-12;
   ceres::Solver::Summary cs;
   ceres::Solve(so, &problem, &cs);
   s.converged = cs.IsSolutionUsable() && cs.termination_type == ceres::CONVERGENCE;

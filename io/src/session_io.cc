@@ -223,7 +223,8 @@ std::vector<StampedPose> ReadTum(const std::string& path) {
       if (ec != std::errc()) break;
       ++k;
       p = next;
-      while (p < line_end && (*p == ' ' || *p == '\t' || *p == '\r')) ++p;
+      // Spaces (TUM) or commas with optional spaces (the same columns as CSV).
+      while (p < line_end && (*p == ' ' || *p == '\t' || *p == '\r' || *p == ',')) ++p;
     }
     MOCOMP_THROW_UNLESS(k == 8 && p == line_end,
                         path << ":" << n << ": TUM rows are 't x y z qx qy qz qw'");

@@ -24,7 +24,9 @@ void WriteSession(const std::string& dir, const TrackingSession& session);
 // The filter setup of a session from its config.yaml (also used on its own by converters).
 OtsImuEkfOptions ReadSessionConfig(const std::string& path, double* ots_rate_hz = nullptr);
 
-// TUM trajectories: "t x y z qx qy qz qw" per line, seconds, '#' comments.
+// TUM trajectories: "t x y z qx qy qz qw" per line, seconds, '#' comments. The reader also
+// takes the same columns separated by commas (pose streams of other tools, e.g. the ETH
+// hand-eye data sets).
 void WriteTum(const std::string& path, const std::vector<double>& t_s, const std::vector<Pose>& T);
 std::vector<StampedPose> ReadTum(const std::string& path);
 
