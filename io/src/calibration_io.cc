@@ -185,4 +185,30 @@ void WriteCalibrationResult(const std::string& path, const calib::RobotWorldHand
   MOCOMP_THROW_UNLESS(f.good(), path << ": writing failed");
 }
 
+void WritePosePairResult(const std::string& path, const calib::PosePairSummary& r,
+                         const calib::TimeOffsetSummary* t) {
+  YAML::Emitter e;
+  e.SetDoublePrecision(10);
+  e << YAML::BeginMap;
+  e << YAML::Key << "relation" << YAML::Value << "A_i X = Z B_i";
+  e << YAML::Key << "X" << YAML::Value;
+  EmitPose(e, r.X);
+  e << YAML::Key << "Z" << YAML::Value;
+  EmitPose(e, r.Z);
+  e << YAML::Key << "residual_rms_mm" << YAML::Value << 1e3 * r.rms_translation_m;
+  e << YAML::Key << "residual_rms_deg" << YAML::Value << kDeg * r.rms_rotation_rad;
+  e << YAML::Key << "pairs" << YAML::Value << r.pair_translation_m.size();
+  e << YAML::Key << "outlier_pairs" << YAML::Value << YAML::Flow << r.outliers;
+  if (t) {
+    e << YAML::Key << "time_offset_s" << YAML::Value << t->offset_s;
+    e << YAML::Key << "sigma_time_offset_s" << YAML::Value << t->sigma_offset_s;
+    e << YAML::Key << "time_offset_from_speeds_s" << YAML::Value << t->correlation_offset_s;
+  }
+  e << YAML::Key << "start" << YAML::Value << r.start << YAML::Key << "converged" << YAML::Value
+    << r.converged << YAML::EndMap;
+  std::ofstream f(path);
+  f << e.c_str() << "\n";
+  MOCOMP_THROW_UNLESS(f.good(), path << ": writing failed");
+}
+
 }  // namespace mocomp::io

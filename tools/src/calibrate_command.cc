@@ -7,7 +7,12 @@
 #include <iostream>
 #include <memory>
 
+#include "mocomp/calib/pose_pair_calibration.h"
 #include "mocomp/calib/robot_world_hand_eye.h"
+#include "mocomp/calib/time_offset_calibration.h"
+#include "mocomp/core/tracking_evaluation.h"
+#include "mocomp/io/session_io.h"
+#include "mocomp/io/tabb.h"
 #include "mocomp/core/check.h"
 #include "mocomp/core/se3.h"
 #include "mocomp/io/calibration_io.h"
@@ -107,16 +112,102 @@ CalibrationRun Calibrate(const CalibrationSession& all, double holdout, bool com
 
 }  // namespace
 
+// Pose pairs A_i X = Z B_i from the Tabb folder or from two pose streams (TUM or CSV columns
+// t,x,y,z,qx,qy,qz,qw), with an unknown time offset between the streams when asked.
+void CalibratePosePairs(const std::string& tabb, const std::string& a_path, const std::string& b_path,
+                        bool invert_a, bool invert_b, bool time_offset, bool compare_opencv,
+                        const std::string& out_path) {
+  calib::PosePairProblem p;
+  calib::PosePairSummary s;
+  std::unique_ptr<calib::TimeOffsetSummary> t;
+  if (!tabb.empty()) {
+    const io::TabbData d = io::ReadTabb(tabb);
+    p = d.pairs;
+    p.sigma_m = 5e-3;  // the data fit to about 10 mm / 0.3 deg
+    p.sigma_rad = 5e-3;
+    s = calib::SolveAxZb(p);
+    const PoseDistance dX = Distance(s.X, d.X_reference), dZ = Distance(s.Z, d.Z_reference);
+    std::cout << std::fixed << std::setprecision(3) << "mocomp calibrate (Tabb, " << p.A.size()
+              << " pairs): against the authors' reference X " << 1e3 * dX.translation_m << " mm "
+              << kDeg * dX.rotation_rad << " deg, Z " << 1e3 * dZ.translation_m << " mm "
+              << kDeg * dZ.rotation_rad << " deg\n";
+    const auto ref = calib::AxZbResidualRms(p, d.X_reference, d.Z_reference);
+    std::cout << "  reference: pair RMS " << 1e3 * ref.first << " mm, " << kDeg * ref.second << " deg\n";
+  } else {
+    std::vector<StampedPose> A = io::ReadTum(a_path), B = io::ReadTum(b_path);
+    if (invert_a) for (StampedPose& x : A) x.T = Inverse(x.T);
+    if (invert_b) for (StampedPose& x : B) x.T = Inverse(x.T);
+    if (time_offset) {
+      t = std::make_unique<calib::TimeOffsetSummary>(calib::SolveAxZbWithTimeOffset(A, B));
+      s = t->calibration;
+      p.sigma_m = t->sigma_m;
+      p.sigma_rad = t->sigma_rad;
+      for (const StampedPose& x : A) {
+        Pose b;
+        if (!TruthAt(B, x.t_s + t->offset_s, &b)) continue;
+        p.A.push_back(x.T);
+        p.B.push_back(b);
+      }
+      std::cout << std::fixed << std::setprecision(4) << "mocomp calibrate (" << A.size() << " and "
+                << B.size() << " poses, not synchronised): time offset " << t->offset_s << " +- "
+                << t->sigma_offset_s << " s (speed profiles: " << t->correlation_offset_s
+                << " s, correlation " << std::setprecision(3) << t->correlation_peak << ")\n"
+                << "  taken as synchronised: pair RMS " << 1e3 * t->without_offset.rms_translation_m
+                << " mm, " << kDeg * t->without_offset.rms_rotation_rad << " deg\n";
+    } else {
+      for (const StampedPose& x : A) {
+        Pose b;
+        if (!TruthAt(B, x.t_s, &b)) continue;
+        p.A.push_back(x.T);
+        p.B.push_back(b);
+      }
+      s = calib::SolveAxZb(p);
+      std::cout << "mocomp calibrate (" << p.A.size() << " pose pairs)\n";
+    }
+  }
+  std::cout << std::fixed << std::setprecision(3) << "  ours (Ceres): pair RMS " << 1e3 * s.rms_translation_m
+            << " mm, " << kDeg * s.rms_rotation_rad << " deg; " << s.outliers.size()
+            << " outlier pairs; " << (s.converged ? "converged" : "NOT converged") << "\n";
+  if (compare_opencv) {
+    for (const char* m : {"shah", "li"}) {
+      Pose X, Z;
+      if (!calib::ClosedFormAxZb(p.A, p.B, m, &X, &Z)) {
+        std::cout << "  opencv " << m << ": failed\n";
+        continue;
+      }
+      const auto cv = calib::AxZbResidualRms(p, X, Z);
+      std::cout << "  opencv " << m << ": pair RMS " << 1e3 * cv.first << " mm, " << kDeg * cv.second << " deg\n";
+    }
+  }
+  const std::filesystem::path out(out_path);
+  if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
+  io::WritePosePairResult(out_path, s, t.get());
+  std::cout << "wrote " << out_path << "\n";
+}
+
 void AddCalibrateCommand(CLI::App& app) {
   struct Args {
-    std::string session, out;
+    std::string session, out, tabb, a_poses, b_poses;
     double holdout = 0.0;
-    bool compare_opencv = false, kinematics = false;
+    bool compare_opencv = false, kinematics = false, invert_a = false, invert_b = false,
+         time_offset = false;
   };
   auto a = std::make_shared<Args>();
-  CLI::App* cmd = app.add_subcommand("calibrate", "Robot-world/hand-eye calibration (W_T_B, H_T_M)");
-  cmd->add_option("--session", a->session, "Calibration session (config.yaml, samples.csv, ots.csv)")
-      ->required();
+  CLI::App* cmd = app.add_subcommand(
+      "calibrate", "Robot-world/hand-eye calibration: W_T_B and H_T_M from a calibration session, "
+                   "or X and Z of A_i X = Z B_i from pose pairs");
+  auto* session = cmd->add_option("--session", a->session,
+                                  "Calibration session (config.yaml, samples.csv, ots.csv)");
+  auto* tabb = cmd->add_option("--tabb", a->tabb, "Pose pairs of the Tabb data set (folder)");
+  auto* a_poses = cmd->add_option("--a-poses", a->a_poses,
+                                  "Pose stream A (TUM, or CSV t,x,y,z,qx,qy,qz,qw)");
+  cmd->add_option("--b-poses", a->b_poses, "Pose stream B, paired with A by time (interpolated)");
+  cmd->add_flag("--invert-a", a->invert_a, "Use the inverses of A's poses");
+  cmd->add_flag("--invert-b", a->invert_b, "Use the inverses of B's poses");
+  cmd->add_flag("--time-offset", a->time_offset,
+                "The streams are not synchronised: estimate the offset of B against A too");
+  session->excludes(tabb)->excludes(a_poses);
+  tabb->excludes(a_poses);
   cmd->add_option("--out", a->out, "Result YAML")->required();
   cmd->add_option("--holdout", a->holdout, "Fraction of the samples (the last ones) held out")
       ->check(CLI::Range(0.0, 0.9));
@@ -124,6 +215,15 @@ void AddCalibrateCommand(CLI::App& app) {
   cmd->add_flag("--kinematics", a->kinematics,
                 "Estimate DH and joint-offset corrections too (priors 0.5 mm, 0.05 deg)");
   cmd->callback([a]() {
+    if (a->session.empty()) {
+      MOCOMP_THROW_UNLESS(!a->tabb.empty() || (!a->a_poses.empty() && !a->b_poses.empty()),
+                          "calibrate: give --session DIR, --tabb DIR, or --a-poses and --b-poses");
+      MOCOMP_THROW_UNLESS(!a->kinematics && a->holdout == 0.0,
+                          "calibrate: --kinematics and --holdout are for --session");
+      CalibratePosePairs(a->tabb, a->a_poses, a->b_poses, a->invert_a, a->invert_b, a->time_offset,
+                         a->compare_opencv, a->out);
+      return;
+    }
     const CalibrationSession p = io::ReadCalibrationSession(a->session);
     const CalibrationRun run = Calibrate(p, a->holdout, a->compare_opencv, a->kinematics, std::cout);
     const std::filesystem::path out(a->out);

@@ -3,7 +3,9 @@
 
 #include <string>
 
+#include "mocomp/calib/pose_pair_calibration.h"
 #include "mocomp/calib/robot_world_hand_eye.h"
+#include "mocomp/calib/time_offset_calibration.h"
 
 namespace mocomp::io {
 
@@ -18,6 +20,12 @@ void WriteCalibrationSession(const std::string& dir, const CalibrationSession& p
 // the 12 parameters, residual RMS and max (mm), per-sample residuals with outlier flags, the
 // start, convergence and the warnings.
 void WriteCalibrationResult(const std::string& path, const calib::RobotWorldHandEyeSummary& s);
+
+// The result of a pose-pair calibration A_i X = Z B_i: X and Z as poses, residual RMS (mm, deg),
+// the outlier pairs and, when the streams were not synchronised, the time offset (s) and its
+// standard deviation.
+void WritePosePairResult(const std::string& path, const calib::PosePairSummary& s,
+                         const calib::TimeOffsetSummary* time_offset = nullptr);
 
 }  // namespace mocomp::io
 
