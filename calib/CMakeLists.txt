@@ -6,6 +6,7 @@ mocomp_add_library(calib
     src/pose_pair_calibration.cc
     src/robot_world_hand_eye.cc
     src/smoother_factors.cc
+    src/target_calibration.cc
     src/time_offset_calibration.cc
     src/tracking_cross_check.cc
     src/windowed_smoother.cc

@@ -58,9 +58,10 @@ struct ImuResidual {
   double T_s;
   Matrix9d W;
 
+  // The residual with gravity W_g_T (the functor's own W_g, or a parameter).
   template <typename T>
-  bool operator()(const T* pose_i, const T* v_i_, const T* b_i, const T* pose_j, const T* v_j_,
-                  T* residual) const {
+  void Residual(const T* pose_i, const T* v_i_, const T* b_i, const T* pose_j, const T* v_j_,
+                const Vec3<T>& W_g_T, T* residual) const {
     const Eigen::Map<const Vec3<T>> p_i(pose_i), p_j(pose_j), v_i(v_i_), v_j(v_j_);
     const Eigen::Map<const Eigen::Quaternion<T>> q_i(pose_i + 3), q_j(pose_j + 3);
     const Vec3<T> dba = Eigen::Map<const Vec3<T>>(b_i) - b_a_lin.cast<T>();
@@ -70,12 +71,44 @@ struct ImuResidual {
     const T t(T_s);
     Eigen::Matrix<T, 9, 1> r;
     r.template head<3>() = QuatLog<T>(q_corr.conjugate() * (q_i_inv * q_j));
-    r.template segment<3>(3) = q_i_inv * (v_j - v_i - W_g.cast<T>() * t) -
+    r.template segment<3>(3) = q_i_inv * (v_j - v_i - W_g_T * t) -
                                (dv.cast<T>() + J_dv_dba.cast<T>() * dba + J_dv_dbw.cast<T>() * dbw);
-    r.template tail<3>() = q_i_inv * (p_j - p_i - v_i * t - T(0.5) * W_g.cast<T>() * t * t) -
+    r.template tail<3>() = q_i_inv * (p_j - p_i - v_i * t - T(0.5) * W_g_T * t * t) -
                            (dp.cast<T>() + J_dp_dba.cast<T>() * dba + J_dp_dbw.cast<T>() * dbw);
     Eigen::Map<Eigen::Matrix<T, 9, 1>> out(residual);
     out = W.cast<T>() * r;
+  }
+
+  template <typename T>
+  bool operator()(const T* pose_i, const T* v_i, const T* b_i, const T* pose_j, const T* v_j,
+                  T* residual) const {
+    Residual<T>(pose_i, v_i, b_i, pose_j, v_j, W_g.cast<T>(), residual);
+    return true;
+  }
+};
+
+// The same with gravity as a parameter (for the target calibration).
+struct ImuGravityResidual {
+  ImuResidual imu;
+  template <typename T>
+  bool operator()(const T* pose_i, const T* v_i, const T* b_i, const T* pose_j, const T* v_j,
+                  const T* W_g, T* residual) const {
+    imu.Residual<T>(pose_i, v_i, b_i, pose_j, v_j, Eigen::Map<const Vec3<T>>(W_g), residual);
+    return true;
+  }
+};
+
+// A marker whose position in U is a parameter.
+struct FreeMarkerResidual {
+  Eigen::Vector3d W_z;
+  Eigen::Matrix3d W;
+
+  template <typename T>
+  bool operator()(const T* pose, const T* U_p, T* residual) const {
+    const Eigen::Map<const Vec3<T>> p(pose), m(U_p);
+    const Eigen::Map<const Eigen::Quaternion<T>> q(pose + 3);
+    Eigen::Map<Vec3<T>> out(residual);
+    out = W.cast<T>() * (p + q * m - W_z.cast<T>());
     return true;
   }
 };
@@ -176,8 +209,9 @@ ceres::CostFunction* MakeMarkerFactor(const Eigen::Vector3d& U_p, const Eigen::V
       new MarkerResidual{U_p, W_z, SqrtInformation<3>(covariance_m2)});
 }
 
-ceres::CostFunction* MakeImuFactor(const ImuPreintegration& pre, const Eigen::Vector3d& W_g) {
-  auto* r = new ImuResidual;
+namespace {
+
+void FillImuResidual(const ImuPreintegration& pre, const Eigen::Vector3d& W_g, ImuResidual* r) {
   r->q_dR = Eigen::Quaterniond(pre.dR()).normalized();
   r->dv = pre.dv();
   r->dp = pre.dp();
@@ -191,7 +225,25 @@ ceres::CostFunction* MakeImuFactor(const ImuPreintegration& pre, const Eigen::Ve
   r->J_dp_dbw = pre.J_dp_dbw();
   r->T_s = pre.dt_s();
   r->W = SqrtInformation<9>(pre.covariance());
+}
+
+}  // namespace
+
+ceres::CostFunction* MakeImuFactor(const ImuPreintegration& pre, const Eigen::Vector3d& W_g) {
+  auto* r = new ImuResidual;
+  FillImuResidual(pre, W_g, r);
   return new ceres::AutoDiffCostFunction<ImuResidual, 9, 7, 3, 6, 7, 3>(r);
+}
+
+ceres::CostFunction* MakeImuGravityFactor(const ImuPreintegration& pre) {
+  auto* r = new ImuGravityResidual;
+  FillImuResidual(pre, Eigen::Vector3d::Zero(), &r->imu);
+  return new ceres::AutoDiffCostFunction<ImuGravityResidual, 9, 7, 3, 6, 7, 3, 3>(r);
+}
+
+ceres::CostFunction* MakeFreeMarkerFactor(const Eigen::Vector3d& W_z, const Eigen::Matrix3d& covariance_m2) {
+  return new ceres::AutoDiffCostFunction<FreeMarkerResidual, 3, 7, 3>(
+      new FreeMarkerResidual{W_z, SqrtInformation<3>(covariance_m2)});
 }
 
 ceres::CostFunction* MakeBiasWalkFactor(double accel_bias_walk, double gyro_bias_walk,

@@ -48,6 +48,14 @@ ceres::CostFunction* MakeMarkerFactor(const Eigen::Vector3d& U_p, const Eigen::V
 // 9 residuals. The factor keeps a copy of `pre`.
 ceres::CostFunction* MakeImuFactor(const ImuPreintegration& pre, const Eigen::Vector3d& W_g);
 
+// MakeImuFactor with gravity W_g (m/s^2, in W) as a sixth parameter block (3), for the target
+// calibration.
+ceres::CostFunction* MakeImuGravityFactor(const ImuPreintegration& pre);
+
+// A marker whose position U_p in U is unknown: r = L (W_p_U + W_R_U U_p - W_z). Parameters: the
+// pose block and U_p (3).
+ceres::CostFunction* MakeFreeMarkerFactor(const Eigen::Vector3d& W_z, const Eigen::Matrix3d& covariance_m2);
+
 // The biases' random walk over dt: r = (b_j - b_i) / (sigma_walk sqrt(dt)), accelerometer and
 // gyro. Parameters: bias_i, bias_j. 6 residuals.
 ceres::CostFunction* MakeBiasWalkFactor(double accel_bias_walk, double gyro_bias_walk, double dt_s);

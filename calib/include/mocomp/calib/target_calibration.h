@@ -1,0 +1,63 @@
+#ifndef MOCOMP_CALIB_TARGET_CALIBRATION_H_
+#define MOCOMP_CALIB_TARGET_CALIBRATION_H_
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "mocomp/core/frames.h"
+#include "mocomp/core/point_set_fit.h"
+#include "mocomp/core/tracking_session.h"
+
+namespace mocomp::calib {
+
+// Calibration of the target platform from a session in which it is moved by hand (issue 4):
+// what the EKF needs besides the IMU noise.
+struct TargetCalibrationOptions {
+  // The marker geometry is unknown: the markers' positions in U are estimated and O is defined
+  // by the first three markers (origin at marker 0, x towards marker 1, z normal to the plane of
+  // markers 0, 1, 2). Otherwise the session's geometry in O is kept and O_T_U estimated.
+  bool estimate_geometry = false;
+  // The OTS latency is searched within this of the session's (s), to this tolerance (s).
+  bool estimate_latency = true;
+  double latency_search_s = 0.04;
+  double latency_tolerance_s = 2e-4;
+  // The start of O_T_U's rotation comes from the gyro against the rates the markers show
+  // (Kabsch), unless the session's O_T_U is to be trusted as the start.
+  bool rotation_from_rates = true;
+  int max_iterations = 50;
+
+  bool IsValid(std::string* why) const;
+};
+
+struct TargetCalibrationSummary {
+  bool converged = false;
+  MarkerBody target;              // the marker geometry in O (m)
+  Pose O_T_U = Pose::Identity();  // the IMU on the target
+  Eigen::Vector3d W_g = Eigen::Vector3d::Zero();  // gravity in the OTS world (m/s^2)
+  double latency_s = 0.0;
+  // 1 sigma: O_T_U as [x, y, z (m); rotation about x, y, z (rad)], each marker in O (m), W_g
+  // (m/s^2, its norm is held at the session's), the latency (s).
+  Vector6d sigma_O_T_U = Vector6d::Constant(std::nan(""));
+  std::vector<Eigen::Vector3d> sigma_markers_m;
+  Eigen::Vector3d sigma_W_g = Eigen::Vector3d::Constant(std::nan(""));
+  double sigma_latency_s = std::nan("");
+  double marker_rms_m = 0.0;  // marker residuals at the solution, outliers left out
+  int markers_gated = 0;      // outliers (reflections) left out
+  int states = 0;
+  std::vector<std::string> warnings;
+  std::string message;
+};
+
+// One Ceres problem over the session (the smoother's states, IMU preintegration, every marker)
+// with the target's parameters as unknowns, started from the session's setup (and the rotation
+// from the rates); the latency by a search on the problem's cost. Standard deviations from the
+// problem's covariance (ceres::Covariance) and, for the latency, from the cost's curvature.
+// Throws std::invalid_argument for invalid options or a session without usable frames.
+TargetCalibrationSummary CalibrateTarget(const TrackingSession& session,
+                                         const TargetCalibrationOptions& options = {});
+
+}  // namespace mocomp::calib
+
+#endif  // MOCOMP_CALIB_TARGET_CALIBRATION_H_
