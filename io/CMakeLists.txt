@@ -4,6 +4,7 @@ mocomp_add_library(io
   SOURCES
     src/calibration_io.cc
     src/csv_writer.cc
+    src/diodem.cc
     src/euroc.cc
     src/scenario_config.cc
     src/session_io.cc

@@ -10,7 +10,8 @@
 
 #include "mocomp/calib/imu_preintegration.h"
 #include "mocomp/calib/smoother_factors.h"
-#include "mocomp/calib/windowed_smoother.h"
+#include "mocomp/calib/windowed_smoother.h"  // SmoothedState
+#include "mocomp/core/point_set_fit.h"
 #include "mocomp/core/check.h"
 #include "mocomp/core/marker_noise_model.h"
 #include "mocomp/core/se3.h"
@@ -175,7 +176,7 @@ class Problem {
     so.logging_type = ceres::SILENT;
     ceres::Solver::Summary cs;
     ceres::Solve(so, &problem, &cs);
-    if (gate) {
+    if (gate && cs.termination_type == ceres::CONVERGENCE) {
       // Reflections that look like markers: beyond the chi-square gate (3 dof, 99.9 %) they are
       // left out of this and every later solve.
       bool removed = false;
@@ -210,8 +211,8 @@ class Problem {
       ceres::Covariance::Options co;
       ceres::Covariance cov(co);
       std::vector<std::pair<const double*, const double*>> pairs;
-      for (const double* a : blocks) {
-        for (const double* c : blocks) pairs.emplace_back(a, c);
+      for (size_t i = 0; i < blocks.size(); ++i) {
+        for (size_t j = i; j < blocks.size(); ++j) pairs.emplace_back(blocks[i], blocks[j]);  // no (b, a) duplicates
       }
       if (cov.Compute(pairs, &problem)) {
         int dim = 0;
@@ -223,10 +224,11 @@ class Problem {
         }
         cov_.setZero(dim, dim);
         for (size_t i = 0; i < blocks.size(); ++i) {
-          for (size_t j = 0; j < blocks.size(); ++j) {
+          for (size_t j = i; j < blocks.size(); ++j) {
             Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> C(size[i], size[j]);
             cov.GetCovarianceBlockInTangentSpace(blocks[i], blocks[j], C.data());
             cov_.block(off[i], off[j], size[i], size[j]) = C;
+            cov_.block(off[j], off[i], size[j], size[i]) = C.transpose();
           }
         }
         // W_g's tangent basis: the sphere's; its covariance in W from the plus Jacobian.
@@ -299,33 +301,35 @@ TargetCalibrationSummary CalibrateTarget(const TrackingSession& session,
       sum.warnings.push_back("too little rotation to start O_T_U from the rates: the session's is used");
     }
   }
-  // The smoother at the start gives the states the calibration starts from.
-  WindowedSmootherOptions so;
-  so.compute_covariance = false;
-  const SmootherResult start = SmoothSession(s, so);
-  MOCOMP_THROW_UNLESS(start.states.size() >= 10, "target calibration: fewer than 10 usable frames");
-
-  // The frames of the smoother's states (the same set at every latency), inner ones only so
-  // that the latency search stays inside the IMU.
+  // The states start from the marker fits of the frames with 3+ markers (not from a filter,
+  // which a wrong setup can make diverge), velocities from their differences, biases zero.
   std::vector<Frame> frames;
   std::vector<SmoothedState> init;
   const double lat0 = s.filter.ots_latency_s;
-  size_t j = 0;
-  for (const SmoothedState& st : start.states) {
-    while (j < s.ots.size() && std::abs(s.ots[j].t_rx_s - lat0 - st.t_s) > 1e-9) ++j;
-    if (j >= s.ots.size()) break;
-    const double t_rx = s.ots[j].t_rx_s;
-    if (t_rx - lat0 - o.latency_search_s - 0.01 < s.imu.front().t_s ||
-        t_rx - lat0 + o.latency_search_s + 0.01 > s.imu.back().t_s) {
+  for (const OtsFrame& f : s.ots) {
+    const double t = f.t_rx_s - lat0;
+    if (t - o.latency_search_s - 0.01 < s.imu.front().t_s || t + o.latency_search_s + 0.01 > s.imu.back().t_s) {
       continue;
     }
-    Frame f{t_rx, {}, {}};
-    for (int k = 0; k < s.ots[j].num_markers; ++k) {
-      if (IsUsableMarker(s.ots[j].markers[k], M, s.filter.quality_min)) f.markers.push_back(s.ots[j].markers[k]);
+    if (!init.empty() && !(t > init.back().t_s + 1e-6)) continue;
+    const PointSetFitResult fit = FitPointSet(s.filter.target, f.markers.data(), f.num_markers, s.filter.quality_min);
+    if (!fit.ok || fit.num_used < 3) continue;
+    Frame fr{f.t_rx_s, {}, {}};
+    for (int k = 0; k < f.num_markers; ++k) {
+      if (IsUsableMarker(f.markers[k], M, s.filter.quality_min)) fr.markers.push_back(f.markers[k]);
     }
-    f.gated.assign(f.markers.size(), false);
-    frames.push_back(f);
+    fr.gated.assign(fr.markers.size(), false);
+    frames.push_back(fr);
+    SmoothedState st;
+    st.t_s = t;
+    SetImuPose(fit.W_T_body * s.filter.O_T_U, &st.x);
     init.push_back(st);
+  }
+  MOCOMP_THROW_UNLESS(init.size() >= 10, "target calibration: fewer than 10 frames with 3 or more usable markers");
+  for (size_t k = 0; k < init.size(); ++k) {
+    const size_t a0 = k == 0 ? 0 : k - 1, a1 = std::min(k + 1, init.size() - 1);
+    const double dt = init[a1].t_s - init[a0].t_s;
+    if (dt > 0.0 && dt < 0.2) init[k].x.W_v_U = (init[a1].x.W_p_U - init[a0].x.W_p_U) / dt;
   }
 
   Params p0;

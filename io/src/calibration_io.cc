@@ -185,6 +185,44 @@ void WriteCalibrationResult(const std::string& path, const calib::RobotWorldHand
   MOCOMP_THROW_UNLESS(f.good(), path << ": writing failed");
 }
 
+void WriteTargetCalibrationResult(const std::string& path, const calib::TargetCalibrationSummary& r) {
+  YAML::Emitter e;
+  e.SetDoublePrecision(10);
+  e << YAML::BeginMap;
+  e << YAML::Key << "bodies" << YAML::Value << YAML::BeginMap << YAML::Key << "target" << YAML::Value
+    << YAML::BeginMap << YAML::Key << "markers" << YAML::Value << YAML::BeginSeq;
+  for (const auto& m : r.target.markers) EmitVector(e, m);
+  e << YAML::EndSeq << YAML::EndMap << YAML::EndMap;
+  e << YAML::Key << "O_T_U" << YAML::Value;
+  EmitPose(e, r.O_T_U);
+  e << YAML::Key << "W_g" << YAML::Value;
+  EmitVector(e, r.W_g);
+  e << YAML::Key << "latency_s" << YAML::Value << r.latency_s;
+  e << YAML::Key << "sigma_O_T_U" << YAML::Value << YAML::BeginMap << YAML::Key << "translation_mm"
+    << YAML::Value << YAML::Flow
+    << std::vector<double>{1e3 * r.sigma_O_T_U[0], 1e3 * r.sigma_O_T_U[1], 1e3 * r.sigma_O_T_U[2]}
+    << YAML::Key << "rotation_deg" << YAML::Value << YAML::Flow
+    << std::vector<double>{kDeg * r.sigma_O_T_U[3], kDeg * r.sigma_O_T_U[4], kDeg * r.sigma_O_T_U[5]}
+    << YAML::EndMap;
+  e << YAML::Key << "sigma_markers_mm" << YAML::Value << YAML::BeginSeq;
+  for (const auto& s : r.sigma_markers_m) {
+    e << YAML::Flow << std::vector<double>{1e3 * s.x(), 1e3 * s.y(), 1e3 * s.z()};
+  }
+  e << YAML::EndSeq;
+  e << YAML::Key << "sigma_W_g" << YAML::Value << YAML::Flow
+    << std::vector<double>{r.sigma_W_g.x(), r.sigma_W_g.y(), r.sigma_W_g.z()};
+  e << YAML::Key << "sigma_latency_ms" << YAML::Value << 1e3 * r.sigma_latency_s;
+  e << YAML::Key << "marker_rms_mm" << YAML::Value << 1e3 * r.marker_rms_m;
+  e << YAML::Key << "markers_gated" << YAML::Value << r.markers_gated;
+  e << YAML::Key << "converged" << YAML::Value << r.converged;
+  e << YAML::Key << "warnings" << YAML::Value << YAML::BeginSeq;
+  for (const auto& w : r.warnings) e << w;
+  e << YAML::EndSeq << YAML::EndMap;
+  std::ofstream f(path);
+  f << e.c_str() << "\n";
+  MOCOMP_THROW_UNLESS(f.good(), path << ": writing failed");
+}
+
 void WritePosePairResult(const std::string& path, const calib::PosePairSummary& r,
                          const calib::TimeOffsetSummary* t) {
   YAML::Emitter e;

@@ -9,6 +9,7 @@
 
 #include "mocomp/calib/pose_pair_calibration.h"
 #include "mocomp/calib/robot_world_hand_eye.h"
+#include "mocomp/calib/target_calibration.h"
 #include "mocomp/calib/time_offset_calibration.h"
 #include "mocomp/core/tracking_evaluation.h"
 #include "mocomp/io/session_io.h"
@@ -185,9 +186,43 @@ void CalibratePosePairs(const std::string& tabb, const std::string& a_path, cons
   std::cout << "wrote " << out_path << "\n";
 }
 
+// The target platform from a hand-moved tracking session; optionally the session again with
+// the calibrated setup.
+void CalibrateTargetSession(const std::string& dir, bool unknown_geometry, bool latency,
+                            const std::string& out_path, const std::string& write_session) {
+  TrackingSession s = io::ReadSession(dir, /*read_truth=*/false);
+  calib::TargetCalibrationOptions o;
+  o.estimate_geometry = unknown_geometry;
+  o.estimate_latency = latency;
+  const calib::TargetCalibrationSummary r = calib::CalibrateTarget(s, o);
+  const Eigen::Vector3d t = r.O_T_U.translation();
+  std::cout << std::fixed << std::setprecision(4) << "mocomp calibrate (target platform, " << r.states
+            << " states): " << (r.converged ? "converged" : "NOT converged") << "\n  O_T_U translation ["
+            << t.transpose() << "] m, sigma " << 1e3 * r.sigma_O_T_U.head<3>().transpose() << " mm; rotation sigma "
+            << kDeg * r.sigma_O_T_U.tail<3>().transpose() << " deg\n  W_g [" << r.W_g.transpose()
+            << "] m/s^2, sigma " << r.sigma_W_g.transpose() << "\n  latency " << 1e3 * r.latency_s << " ms, sigma "
+            << 1e3 * r.sigma_latency_s << " ms\n  marker residual RMS " << 1e3 * r.marker_rms_m << " mm, "
+            << r.markers_gated << " markers gated as outliers\n";
+  for (const auto& w : r.warnings) std::cout << "  warning: " << w << "\n";
+  const std::filesystem::path out(out_path);
+  if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
+  io::WriteTargetCalibrationResult(out_path, r);
+  std::cout << "wrote " << out_path << "\n";
+  if (!write_session.empty()) {
+    s.filter.O_T_U = r.O_T_U;
+    s.filter.W_g = r.W_g;
+    s.filter.ots_latency_s = r.latency_s;
+    s.filter.buffer_s = std::max(s.filter.buffer_s, r.latency_s + 0.1);
+    s.filter.target = r.target;
+    io::WriteSession(write_session, s);
+    std::cout << "wrote " << write_session << " (the session with the calibrated setup)\n";
+  }
+}
+
 void AddCalibrateCommand(CLI::App& app) {
   struct Args {
-    std::string session, out, tabb, a_poses, b_poses;
+    std::string session, out, tabb, a_poses, b_poses, target_session, write_session;
+    bool unknown_geometry = false, no_latency = false;
     double holdout = 0.0;
     bool compare_opencv = false, kinematics = false, invert_a = false, invert_b = false,
          time_offset = false;
@@ -206,8 +241,17 @@ void AddCalibrateCommand(CLI::App& app) {
   cmd->add_flag("--invert-b", a->invert_b, "Use the inverses of B's poses");
   cmd->add_flag("--time-offset", a->time_offset,
                 "The streams are not synchronised: estimate the offset of B against A too");
-  session->excludes(tabb)->excludes(a_poses);
-  tabb->excludes(a_poses);
+  auto* target = cmd->add_option("--target-session", a->target_session,
+                                 "A tracking session with the target moved by hand: calibrate O_T_U, "
+                                 "gravity and the OTS latency");
+  cmd->add_flag("--unknown-geometry", a->unknown_geometry,
+                "--target-session: estimate the marker geometry too (O from markers 0, 1, 2)");
+  cmd->add_flag("--no-latency", a->no_latency, "--target-session: keep the session's latency");
+  cmd->add_option("--write-session", a->write_session,
+                  "--target-session: write the session again with the calibrated setup");
+  session->excludes(tabb)->excludes(a_poses)->excludes(target);
+  tabb->excludes(a_poses)->excludes(target);
+  a_poses->excludes(target);
   cmd->add_option("--out", a->out, "Result YAML")->required();
   cmd->add_option("--holdout", a->holdout, "Fraction of the samples (the last ones) held out")
       ->check(CLI::Range(0.0, 0.9));
@@ -215,9 +259,15 @@ void AddCalibrateCommand(CLI::App& app) {
   cmd->add_flag("--kinematics", a->kinematics,
                 "Estimate DH and joint-offset corrections too (priors 0.5 mm, 0.05 deg)");
   cmd->callback([a]() {
+    if (!a->target_session.empty()) {
+      CalibrateTargetSession(a->target_session, a->unknown_geometry, !a->no_latency, a->out,
+                             a->write_session);
+      return;
+    }
     if (a->session.empty()) {
       MOCOMP_THROW_UNLESS(!a->tabb.empty() || (!a->a_poses.empty() && !a->b_poses.empty()),
-                          "calibrate: give --session DIR, --tabb DIR, or --a-poses and --b-poses");
+                          "calibrate: give --session DIR, --tabb DIR, --target-session DIR, or "
+                          "--a-poses and --b-poses");
       MOCOMP_THROW_UNLESS(!a->kinematics && a->holdout == 0.0,
                           "calibrate: --kinematics and --holdout are for --session");
       CalibratePosePairs(a->tabb, a->a_poses, a->b_poses, a->invert_a, a->invert_b, a->time_offset,

@@ -12,6 +12,7 @@
 #include "mocomp/calib/windowed_smoother.h"
 #include "mocomp/core/tracking_evaluation.h"
 #include "mocomp/core/tracking_replay.h"
+#include "mocomp/io/diodem.h"
 #include "mocomp/io/euroc.h"
 #include "mocomp/io/session_io.h"
 #include "mocomp/core/check.h"
@@ -116,8 +117,9 @@ void AddSmoothCommand(CLI::App& app) {
 
 void AddConvertCommand(CLI::App& app) {
   struct Args {
-    std::string in, out;
+    std::string in, out, omc, imu;
     double marker_noise_m = 1e-3;
+    int segment = 1;
   };
   auto a = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("convert", "Convert recordings of other formats to a session");
@@ -144,6 +146,24 @@ void AddConvertCommand(CLI::App& app) {
                 << " deg (median)\n";
     }
     std::cout << "wrote " << a->out << "\n";
+  });
+  CLI::App* diodem = cmd->add_subcommand("diodem", "A DIODEM segment (marker cluster and its IMU)");
+  diodem->add_option("--omc", a->omc, "omc.csv (30 Hz marker positions)")->required()->check(CLI::ExistingFile);
+  diodem->add_option("--imu", a->imu, "imu_rigid.csv (40 Hz)")->required()->check(CLI::ExistingFile);
+  diodem->add_option("--segment", a->segment, "Segment 1..5")->check(CLI::Range(1, 5))->capture_default_str();
+  diodem->add_option("--out", a->out, "Session folder to write")->required();
+  diodem->callback([a]() {
+    io::DiodemConversionOptions o;
+    o.segment = a->segment;
+    io::DiodemInfo info;
+    const TrackingSession s = io::ReadDiodem(a->omc, a->imu, o, &info);
+    io::WriteSession(a->out, s);
+    std::cout << "mocomp convert diodem: segment " << a->segment << ", " << info.imu_samples
+              << " IMU samples, " << info.frames << " frames; markers occluded " << info.markers_missing
+              << ", filled by the tracker (left out) " << info.markers_interpolated
+              << "\n  marker geometry from the data; O_T_U, gravity and the time offset still to "
+                 "calibrate (mocomp calibrate --target-session)\nwrote "
+              << a->out << "\n";
   });
 }
 

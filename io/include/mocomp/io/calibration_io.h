@@ -5,6 +5,7 @@
 
 #include "mocomp/calib/pose_pair_calibration.h"
 #include "mocomp/calib/robot_world_hand_eye.h"
+#include "mocomp/calib/target_calibration.h"
 #include "mocomp/calib/time_offset_calibration.h"
 
 namespace mocomp::io {
@@ -24,6 +25,10 @@ void WriteCalibrationResult(const std::string& path, const calib::RobotWorldHand
 // The result of a pose-pair calibration A_i X = Z B_i: X and Z as poses, residual RMS (mm, deg),
 // the outlier pairs and, when the streams were not synchronised, the time offset (s) and its
 // standard deviation.
+// The target platform: the marker geometry in O, O_T_U, W_g and the OTS latency with their
+// standard deviations (mm, deg, m/s^2, ms), the marker residual RMS and the warnings.
+void WriteTargetCalibrationResult(const std::string& path, const calib::TargetCalibrationSummary& s);
+
 void WritePosePairResult(const std::string& path, const calib::PosePairSummary& s,
                          const calib::TimeOffsetSummary* time_offset = nullptr);
 
