@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "mocomp/core/check.h"
+#include "mocomp/core/marker_noise_model.h"
 #include "mocomp/core/se3.h"
 
 namespace mocomp {
@@ -210,6 +211,71 @@ TrackingEvaluation EvaluateTracking(const TrackingSession& session, const Tracki
     }
   }
   return ev;
+}
+
+bool HiddenMarkerOptions::IsValid(std::string* why) const {
+  const bool ok = hide_every >= 1 && drop_every >= 0 && startup_s >= 0.0;
+  if (!ok && why) *why = "hide_every must be >= 1, drop_every >= 0, startup_s >= 0";
+  return ok;
+}
+
+HiddenMarkerScore ScoreByHiddenMarkers(const TrackingSession& session, TrackingMode mode,
+                                       const HiddenMarkerOptions& o) {
+  ThrowUnlessValid(o, "HiddenMarkerOptions");
+  struct Hidden {
+    double t_s;
+    int marker;
+    Eigen::Vector3d W_p;
+    bool dropped;
+  };
+  std::vector<Hidden> hidden;
+  TrackingSession s = session;
+  int turn = 0;
+  for (size_t i = 0; i < s.ots.size(); ++i) {
+    OtsFrame& f = s.ots[i];
+    const double t = f.t_rx_s - s.filter.ots_latency_s;
+    const int M = static_cast<int>(s.filter.target.markers.size());
+    if (o.drop_every > 0 && i % static_cast<size_t>(o.drop_every) == 2) {
+      for (int k = 0; k < f.num_markers; ++k) {
+        if (IsUsableMarker(f.markers[k], M, s.filter.quality_min)) {
+          hidden.push_back({t, f.markers[k].marker, f.markers[k].W_p, true});
+        }
+      }
+      f.num_markers = 0;
+      continue;
+    }
+    if (i % static_cast<size_t>(o.hide_every) != 0 || f.num_markers < 2) continue;
+    const int k = turn++ % f.num_markers;
+    if (IsUsableMarker(f.markers[k], M, s.filter.quality_min)) {
+      hidden.push_back({t, f.markers[k].marker, f.markers[k].W_p, false});
+    }
+    for (int j = k; j + 1 < f.num_markers; ++j) f.markers[j] = f.markers[j + 1];
+    --f.num_markers;
+  }
+  const TrackingEstimate est = ReplayTracking(s, mode);
+  MOCOMP_THROW_UNLESS(!est.t_s.empty(), "hidden-marker score: the estimator never started");
+  std::vector<StampedPose> trajectory;
+  for (size_t k = 0; k < est.t_s.size(); ++k) trajectory.push_back({est.t_s[k], est.W_T_O[k]});
+  HiddenMarkerScore r;
+  double sh = 0.0, sd = 0.0;
+  for (const Hidden& h : hidden) {
+    Pose W_T_O;
+    if (h.t_s < est.t_s.front() + o.startup_s || !TruthAt(trajectory, h.t_s, &W_T_O)) continue;
+    const double e = (W_T_O * s.filter.target.markers[h.marker] - h.W_p).norm();
+    if (h.dropped) {
+      sd += e * e;
+      r.dropped_max_m = std::max(r.dropped_max_m, e);
+      ++r.dropped_n;
+    } else {
+      sh += e * e;
+      r.hidden_max_m = std::max(r.hidden_max_m, e);
+      ++r.hidden_n;
+    }
+  }
+  MOCOMP_THROW_UNLESS(r.hidden_n + r.dropped_n > 0, "hidden-marker score: no marker could be scored");
+  r.hidden_rms_m = r.hidden_n ? std::sqrt(sh / r.hidden_n) : std::nan("");
+  r.dropped_rms_m = r.dropped_n ? std::sqrt(sd / r.dropped_n) : std::nan("");
+  return r;
 }
 
 }  // namespace mocomp

@@ -2,6 +2,7 @@
 import json
 
 import pytest
+import yaml
 
 from conftest import run
 
@@ -105,3 +106,32 @@ def test_smooth_rejects_window_and_batch_together(tracking_run, mocomp_bin, tmp_
              "--batch", "--window", "1"])
     assert r.returncode != 0
     assert "excludes" in r.stderr
+
+
+def test_diodem_convert_calibrate_estimate_and_score_without_truth(mocomp_bin, shared_dir, tmp_path):
+    d = shared_dir / "data" / "real" / "diodem_ring"
+    if not d.is_dir():
+        pytest.skip(f"{d} not found: the DIODEM run is not done")
+    raw, cal = tmp_path / "raw", tmp_path / "calibrated"
+    r = run([mocomp_bin, "convert", "diodem", "--omc", d / "trial1_omc.csv", "--imu",
+             d / "trial1_imu_rigid.csv", "--segment", "1", "--out", raw])
+    assert r.returncode == 0, r.stderr
+    assert "filled by the tracker (left out) 880" in r.stdout
+    r = run([mocomp_bin, "calibrate", "--target-session", raw, "--unknown-geometry", "--out",
+             tmp_path / "target.yaml", "--write-session", cal])
+    assert r.returncode == 0, r.stderr
+    t = yaml.safe_load((tmp_path / "target.yaml").read_text())
+    # Measured: the markers lag the IMU by 16.1 ms; the IMU sits 12 cm from marker 1; the
+    # markers fit to 0.27 mm, the OMC's noise.
+    assert 0.005 < t["latency_s"] < 0.030 and t["sigma_latency_ms"] < 1.0
+    assert t["marker_rms_mm"] < 0.4
+    assert max(t["sigma_O_T_U"]["translation_mm"]) < 1.0
+    scores = {}
+    for mode in ("tight", "ots-only"):
+        r = run([mocomp_bin, "evaluate", "--session", cal, "--hidden-markers", "--mode", mode,
+                 "--out", tmp_path / mode])
+        assert r.returncode == 0, r.stderr
+        scores[mode] = json.loads((tmp_path / mode / "evaluation.json").read_text())["hidden_markers"]
+    # Measured 0.66 mm (hidden markers) and 0.57 mm (dropped frames) against 29 and 23 mm.
+    assert scores["tight"]["hidden_rms_mm"] < 1.0 and scores["tight"]["dropped_rms_mm"] < 1.0
+    assert scores["tight"]["hidden_rms_mm"] < 0.1 * scores["ots-only"]["hidden_rms_mm"]

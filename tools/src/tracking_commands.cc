@@ -169,9 +169,10 @@ void AddConvertCommand(CLI::App& app) {
 
 void AddEvaluateCommand(CLI::App& app) {
   struct Args {
-    std::string session, estimate, out, ekf_config;
-    bool cross_check = false, plots = true;
+    std::string session, estimate, out, ekf_config, mode = "tight";
+    bool cross_check = false, plots = true, hidden = false;
     double window_s = 0.0;
+    int hide_every = 5, drop_every = 20;
   };
   auto a = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
@@ -188,11 +189,20 @@ void AddEvaluateCommand(CLI::App& app) {
                   "Run the EKF with this config.yaml's filter settings instead of the session's "
                   "(the smoother keeps the session's)")
       ->check(CLI::ExistingFile);
+  cmd->add_flag("--hidden-markers", a->hidden,
+                "Score without truth: hide markers (and drop frames) on purpose, run the filter "
+                "and compare its predictions with what the OTS saw");
+  cmd->add_option("--hide-every", a->hide_every, "--hidden-markers: one marker of every N-th frame")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--drop-every", a->drop_every, "--hidden-markers: every N-th frame whole (0: none)")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
+  cmd->add_option("--mode", a->mode, "--hidden-markers: the estimator (tight, loose, ots-only)")
+      ->check(CLI::IsMember({"tight", "loose", "ots-only"}))->capture_default_str();
   cmd->add_option("--out", a->out, "Folder for evaluation.json and plots (default: beside FILE)");
   cmd->add_flag("!--no-plots", a->plots, "Do not write PNG plots");
   cmd->callback([a]() {
-    MOCOMP_THROW_UNLESS(!a->estimate.empty() || a->cross_check,
-                        "evaluate: give --estimate FILE.tum, --cross-check or both");
+    MOCOMP_THROW_UNLESS(!a->estimate.empty() || a->cross_check || a->hidden,
+                        "evaluate: give --estimate FILE.tum, --cross-check or --hidden-markers");
     const TrackingSession session = io::ReadSession(a->session);
     nlohmann::json j;
     auto stats = [](const PoseErrorStats& s) {
@@ -202,9 +212,8 @@ void AddEvaluateCommand(CLI::App& app) {
     };
     if (!a->estimate.empty()) {
       MOCOMP_THROW_UNLESS(!session.truth_W_T_O.empty(),
-                          a->session << "/truth/target.tum: missing; scoring without truth (by "
-                                        "hidden markers) is not implemented yet (--cross-check "
-                                        "compares the EKF with the smoother instead)");
+                          a->session << "/truth/target.tum: missing; without truth use "
+                                        "--hidden-markers (or --cross-check against the smoother)");
       TrackingEstimate est;
       for (const StampedPose& p : io::ReadTum(a->estimate)) {
         est.t_s.push_back(p.t_s);
@@ -249,6 +258,28 @@ void AddEvaluateCommand(CLI::App& app) {
                           {"disagreeing_fraction", cc.disagreeing_fraction},
                           {"flagged", cc.flagged},
                           {"message", cc.message}};
+    }
+    if (a->hidden) {
+      HiddenMarkerOptions ho;
+      ho.hide_every = a->hide_every;
+      ho.drop_every = a->drop_every;
+      const HiddenMarkerScore hs = ScoreByHiddenMarkers(session, ParseTrackingMode(a->mode), ho);
+      std::cout << std::fixed << std::setprecision(3) << "mocomp evaluate: " << a->mode
+                << " scored by markers it was not given (after a 2 s start-up)\n  hidden markers "
+                   "(one of every "
+                << a->hide_every << " frames): RMS " << 1e3 * hs.hidden_rms_m << " mm, max "
+                << 1e3 * hs.hidden_max_m << " mm (" << hs.hidden_n << ")\n  dropped frames (every "
+                << a->drop_every << "): RMS " << 1e3 * hs.dropped_rms_m << " mm, max "
+                << 1e3 * hs.dropped_max_m << " mm (" << hs.dropped_n << " markers)\n"
+                << "  (the OTS's own noise is in these: " << 1e3 * session.filter.noise_along_m
+                << " mm per axis along the line of sight)\n";
+      j["hidden_markers"] = {{"mode", a->mode},
+                             {"hidden_rms_mm", JsonNumber(1e3 * hs.hidden_rms_m)},
+                             {"hidden_max_mm", JsonNumber(1e3 * hs.hidden_max_m)},
+                             {"hidden_n", hs.hidden_n},
+                             {"dropped_rms_mm", JsonNumber(1e3 * hs.dropped_rms_m)},
+                             {"dropped_max_mm", JsonNumber(1e3 * hs.dropped_max_m)},
+                             {"dropped_n", hs.dropped_n}};
     }
     std::string dir = a->out;
     if (dir.empty()) {

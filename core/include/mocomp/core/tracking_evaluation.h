@@ -2,6 +2,7 @@
 #define MOCOMP_CORE_TRACKING_EVALUATION_H_
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "mocomp/core/tracking_replay.h"
@@ -56,6 +57,30 @@ struct TrackingEvaluation {
 // Throws std::invalid_argument when the session has no truth or the estimate is empty.
 TrackingEvaluation EvaluateTracking(const TrackingSession& session, const TrackingEstimate& est,
                                     const TrackingEvaluationOptions& options = {});
+
+// Scoring without truth (real data): markers the estimator was not given are predicted from its
+// estimate and compared with what the OTS saw. In every hide_every-th frame with 2 or more
+// markers one marker (in turn) is hidden; every drop_every-th frame (0: none) is dropped whole.
+struct HiddenMarkerOptions {
+  int hide_every = 5;
+  int drop_every = 0;
+  double startup_s = 2.0;
+  bool IsValid(std::string* why) const;
+};
+
+struct HiddenMarkerScore {
+  // Distances (m) between the predicted and the seen positions of the hidden markers (they
+  // include the OTS's own noise), and of the markers of the dropped frames.
+  int64_t hidden_n = 0, dropped_n = 0;
+  double hidden_rms_m = 0.0, hidden_max_m = 0.0;
+  double dropped_rms_m = 0.0, dropped_max_m = 0.0;
+};
+
+// Runs the estimator (kTight or kLoose; kOtsOnly predicts with the last pose) on the session
+// with markers hidden and scores its predictions at the frames' physical times. Throws
+// std::invalid_argument for invalid options or when nothing could be scored.
+HiddenMarkerScore ScoreByHiddenMarkers(const TrackingSession& session, TrackingMode mode,
+                                       const HiddenMarkerOptions& options = {});
 
 // The truth at time t (interpolated on SE(3)); false outside the truth's time range.
 bool TruthAt(const std::vector<StampedPose>& truth, double t_s, Pose* W_T_O);
