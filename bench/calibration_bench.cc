@@ -20,6 +20,21 @@ void BM_RobotWorldHandEye100Samples(benchmark::State& state) {
 }
 BENCHMARK(BM_RobotWorldHandEye100Samples)->Arg(40)->Arg(100)->Unit(benchmark::kMillisecond);
 
+// The same with the distributed error model (28 DH and joint-offset corrections, their priors,
+// the null-space analysis and the covariance), on an arm with DH errors.
+void BM_RobotWorldHandEyeWithKinematics(benchmark::State& state) {
+  sim::CalibrationScenario sc;
+  sc.num_samples = static_cast<int>(state.range(0));
+  sc.kinematic_error = true;
+  const sim::CalibrationData d = sim::SimulateCalibration(sc);
+  calib::RobotWorldHandEyeOptions o;
+  o.estimate_kinematics = true;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(calib::SolveRobotWorldHandEye(d.session, o).rms_residual_m);
+  }
+}
+BENCHMARK(BM_RobotWorldHandEyeWithKinematics)->Arg(80)->Arg(100)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 }  // namespace mocomp
 

@@ -8,6 +8,7 @@
 #include <utility>
 
 #include <ceres/ceres.h>
+#include <Eigen/Eigenvalues>
 #include <Eigen/QR>
 #include <Eigen/SVD>
 
@@ -138,14 +139,16 @@ void EstimateKinematics(const CalibrationSession& p, const RobotWorldHandEyeOpti
   };
 
   // Which corrections the data see, with the registration free.
+  // The eigen-decomposition of J^T J (its eigenvalues are the squared singular values of J):
+  // much cheaper than an SVD of the tall J.
   const Eigen::MatrixXd J0 = jacobian();
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J0, Eigen::ComputeFullV);
-  const Eigen::VectorXd sv = svd.singularValues();
-  int rank = 0;
-  for (int k = 0; k < sv.size(); ++k) rank += sv[k] > 1e-7 * sv[0];
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(J0.transpose() * J0);
+  const Eigen::VectorXd ev = eig.eigenvalues();  // ascending
+  int null_dim = 0;
+  for (int k = 0; k < ev.size(); ++k) null_dim += ev[k] <= 1e-14 * ev[ev.size() - 1];
   std::vector<int> fixed;
-  if (rank < 12 + m) {
-    const Eigen::MatrixXd N = svd.matrixV().rightCols(12 + m - rank).bottomRows(m).transpose();
+  if (null_dim > 0) {
+    const Eigen::MatrixXd N = eig.eigenvectors().leftCols(null_dim).bottomRows(m).transpose();
     const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(N);
     for (int k = 0; k < N.rows(); ++k) fixed.push_back(qr.colsPermutation().indices()[k]);
     std::sort(fixed.begin(), fixed.end());
@@ -173,9 +176,9 @@ void EstimateKinematics(const CalibrationSession& p, const RobotWorldHandEyeOpti
   ceres::Solver::Options so;
   so.linear_solver_type = ceres::DENSE_QR;
   so.max_num_iterations = o.max_iterations;
-  so.function_tolerance = 1e-14;
-  so.gradient_tolerance = 1e-14;
-  so.parameter_tolerance = 1e-14;
+  so.function_tolerance = 1e-10;  // the registration-only solve before was tight already
+  so.gradient_tolerance = 1e-12;
+  so.parameter_tolerance = 1e-12;
   ceres::Solver::Summary cs;
   ceres::Solve(so, &problem, &cs);
   sum->converged = sum->converged && cs.IsSolutionUsable() && cs.termination_type == ceres::CONVERGENCE;
