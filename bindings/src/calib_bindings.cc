@@ -6,6 +6,8 @@
 #include "bindings.h"
 #include "mocomp/calib/pose_pair_calibration.h"
 #include "mocomp/calib/robot_world_hand_eye.h"
+#include "mocomp/calib/target_calibration.h"
+#include "mocomp/calib/time_offset_calibration.h"
 #include "mocomp/calib/tracking_cross_check.h"
 #include "mocomp/calib/windowed_smoother.h"
 #include "mocomp/core/calibration_sample.h"
@@ -113,11 +115,12 @@ void BindCalib(py::module_& m) {
   m.def(
       "SolveRobotWorldHandEye",
       [](const CalibrationSession& session, bool opencv_start, double huber_sigmas,
-         double outlier_sigmas) {
+         double outlier_sigmas, bool estimate_kinematics) {
         calib::RobotWorldHandEyeOptions o;
         o.opencv_start = opencv_start;
         o.huber_sigmas = huber_sigmas;
         o.outlier_sigmas = outlier_sigmas;
+        o.estimate_kinematics = estimate_kinematics;
         calib::RobotWorldHandEyeSummary s;
         {
           py::gil_scoped_release release;
@@ -139,14 +142,80 @@ void BindCalib(py::module_& m) {
         d["outlier_samples"] = s.outlier_samples;
         d["warnings"] = s.warnings;
         d["iterations"] = s.iterations;
+        d["chain"] = s.chain;
+        d["dh_correction"] = Eigen::VectorXd(s.dh_correction);
+        d["sigma_dh_correction"] = Eigen::VectorXd(s.sigma_dh_correction);
+        d["fixed_kinematic_parameters"] = s.fixed_kinematic_parameters;
         return d;
       },
       py::arg("session"), py::arg("opencv_start") = true, py::arg("huber_sigmas") = 3.0,
-      py::arg("outlier_sigmas") = 5.0,
+      py::arg("outlier_sigmas") = 5.0, py::arg("estimate_kinematics") = false,
       "W_T_B and H_T_M from the marker points (one Ceres problem, robust, weighted by the "
       "tracker's noise). Returns a dict: poses (4 x 4), sigmas [x, y, z (m), rx, ry, rz (rad)], "
-      "the 12 x 12 correlation, residuals (mm), outlier samples and warnings. ValueError on bad "
-      "input.");
+      "the 12 x 12 correlation, residuals (mm), outlier samples and warnings; with "
+      "estimate_kinematics the DH and joint-offset corrections [da, dalpha, dd, dtheta] per joint "
+      "(m, rad), their sigmas, the names of those held fixed and the corrected chain. ValueError "
+      "on bad input.");
+
+  m.def(
+      "SolveAxZbWithTimeOffset",
+      [](const Eigen::VectorXd& t_A, const py::array_t<double>& A, const Eigen::VectorXd& t_B,
+         const py::array_t<double>& B) {
+        const std::vector<Pose> PA = PosesFromArray(A), PB = PosesFromArray(B);
+        MOCOMP_THROW_UNLESS(static_cast<size_t>(t_A.size()) == PA.size() &&
+                                static_cast<size_t>(t_B.size()) == PB.size(),
+                            "time stamps and poses differ in length");
+        std::vector<StampedPose> sa, sb;
+        for (size_t i = 0; i < PA.size(); ++i) sa.push_back({t_A[static_cast<Eigen::Index>(i)], PA[i]});
+        for (size_t i = 0; i < PB.size(); ++i) sb.push_back({t_B[static_cast<Eigen::Index>(i)], PB[i]});
+        const calib::TimeOffsetSummary r = calib::SolveAxZbWithTimeOffset(sa, sb);
+        py::dict d;
+        d["offset_s"] = r.offset_s;
+        d["sigma_offset_s"] = r.sigma_offset_s;
+        d["correlation_offset_s"] = r.correlation_offset_s;
+        d["X"] = Eigen::Matrix4d(r.calibration.X.matrix());
+        d["Z"] = Eigen::Matrix4d(r.calibration.Z.matrix());
+        d["rms_translation_mm"] = 1e3 * r.calibration.rms_translation_m;
+        d["rms_rotation_deg"] = kDeg * r.calibration.rms_rotation_rad;
+        d["without_offset_rms_translation_mm"] = 1e3 * r.without_offset.rms_translation_m;
+        return d;
+      },
+      py::arg("t_A"), py::arg("A"), py::arg("t_B"), py::arg("B"),
+      "A_i X = Z B(t_i + offset) for two unsynchronised pose streams (times in s, poses N x 4 x "
+      "4): the offset (s) with its sigma, X, Z and the residuals.");
+
+  m.def(
+      "CalibrateTarget",
+      [](const TrackingSession& session, bool estimate_geometry, bool estimate_latency) {
+        calib::TargetCalibrationOptions o;
+        o.estimate_geometry = estimate_geometry;
+        o.estimate_latency = estimate_latency;
+        calib::TargetCalibrationSummary r;
+        {
+          py::gil_scoped_release release;
+          r = calib::CalibrateTarget(session, o);
+        }
+        py::dict d;
+        d["converged"] = r.converged;
+        Eigen::MatrixXd markers(r.target.markers.size(), 3), sigma_markers(r.sigma_markers_m.size(), 3);
+        for (size_t k = 0; k < r.target.markers.size(); ++k) markers.row(k) = r.target.markers[k].transpose();
+        for (size_t k = 0; k < r.sigma_markers_m.size(); ++k) sigma_markers.row(k) = r.sigma_markers_m[k].transpose();
+        d["target_markers"] = markers;
+        d["sigma_markers_m"] = sigma_markers;
+        d["O_T_U"] = Eigen::Matrix4d(r.O_T_U.matrix());
+        d["sigma_O_T_U"] = r.sigma_O_T_U;
+        d["W_g"] = r.W_g;
+        d["sigma_W_g"] = r.sigma_W_g;
+        d["latency_s"] = r.latency_s;
+        d["sigma_latency_s"] = r.sigma_latency_s;
+        d["marker_rms_m"] = r.marker_rms_m;
+        d["markers_gated"] = r.markers_gated;
+        d["warnings"] = r.warnings;
+        return d;
+      },
+      py::arg("session"), py::arg("estimate_geometry") = false, py::arg("estimate_latency") = true,
+      "The target platform from a hand-moved session: O_T_U (or the marker geometry, O from "
+      "markers 0, 1, 2), gravity W_g and the OTS latency, each with its 1-sigma.");
 
   m.def(
       "ClosedFormRobotWorldHandEye",

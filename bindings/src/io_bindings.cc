@@ -6,6 +6,7 @@
 #include "bindings.h"
 #include "mocomp/core/check.h"
 #include "mocomp/io/calibration_io.h"
+#include "mocomp/io/diodem.h"
 #include "mocomp/io/euroc.h"
 #include "mocomp/io/session_io.h"
 #include "mocomp/io/tabb.h"
@@ -57,6 +58,16 @@ void BindIo(py::module_& m) {
       py::arg("dir"), py::arg("marker_noise_m") = 1e-3,
       "An EuRoC sequence as a session: the Vicon pose as three virtual markers, the IMU, the "
       "ground truth as truth (aligned in time and extrinsic to it; see the README).");
+  m.def(
+      "ReadDiodem",
+      [](const std::string& omc, const std::string& imu, int segment) {
+        io::DiodemConversionOptions o;
+        o.segment = segment;
+        return io::ReadDiodem(omc, imu, o);
+      },
+      py::arg("omc_csv"), py::arg("imu_csv"), py::arg("segment") = 1,
+      "One DIODEM segment (4 markers and its IMU) as a session; the tracker's straight-line fills "
+      "left out; O_T_U, gravity and the offset still to calibrate (mocomp.calib.CalibrateTarget).");
   m.def("ReadCalibrationSession", &io::ReadCalibrationSession, py::arg("dir"),
         "A calibration session folder (config.yaml, samples.csv, ots.csv).");
   m.def("WriteCalibrationSession", &io::WriteCalibrationSession, py::arg("dir"), py::arg("session"),

@@ -172,3 +172,24 @@ def test_report_writes_one_page_with_the_table_and_figures(tmp_path):
     r = subprocess.run([sys.executable, "-m", "mocomp.report", str(tmp_path / "missing")],
                        capture_output=True, text=True, env={**os.environ, "PYTHONPATH": str(ROOT / "python")})
     assert r.returncode == 2 and "summary.json" in r.stderr
+
+
+def test_time_offset_and_kinematics_from_python():
+    X, Z = core.ExpSe3(np.array([0.05, 0, 0.1, 0.1, 0.2, -0.3])), core.ExpSe3(np.array([0.3, 0.4, 1.2, 1, -0.5, 0.2]))
+
+    def hand(t):
+        return core.ExpSe3(np.array([0.1 * np.sin(0.7 * t), 0.08 * np.cos(0.5 * t), 0.05 * np.sin(1.1 * t),
+                                     0.6 * np.sin(0.9 * t) + 0.15 * np.sin(4.1 * t),
+                                     0.5 * np.sin(0.4 * t) + 0.1 * np.sin(5.3 * t),
+                                     0.7 * np.cos(0.6 * t) + 0.12 * np.cos(3.7 * t)]))
+    tB = np.arange(0, 30, 1 / 50)
+    tA = np.arange(0.013, 30, 1 / 30)
+    B = np.stack([hand(t) for t in tB])
+    A = np.stack([Z @ hand(t + 0.021) @ core.Inverse(X) for t in tA])
+    r = calib.SolveAxZbWithTimeOffset(tA, A, tB, B)
+    assert abs(r["offset_s"] - 0.021) < 2e-4
+    np.testing.assert_allclose(r["X"], X, atol=1e-4)
+    data = sim.SimulateCalibration(num_samples=40, seed=1)
+    k = calib.SolveRobotWorldHandEye(data["session"], estimate_kinematics=True)
+    assert k["dh_correction"].shape == (28,)
+    assert "joint 7 d" in k["fixed_kinematic_parameters"]

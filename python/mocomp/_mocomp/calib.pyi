@@ -5,7 +5,7 @@ from __future__ import annotations
 import mocomp._mocomp.core
 import numpy
 import typing
-__all__: list[str] = ['CalibrationSession', 'ClosedFormRobotWorldHandEye', 'CrossCheckEkf', 'MarkerPredictionRms', 'SmoothSession', 'SmootherResult', 'SolveAxZb', 'SolveRobotWorldHandEye']
+__all__: list[str] = ['CalibrateTarget', 'CalibrationSession', 'ClosedFormRobotWorldHandEye', 'CrossCheckEkf', 'MarkerPredictionRms', 'SmoothSession', 'SmootherResult', 'SolveAxZb', 'SolveAxZbWithTimeOffset', 'SolveRobotWorldHandEye']
 class CalibrationSession:
     """
     A calibration session: the arm's DH chain, the robot body's markers in M (N x 3, m), the samples (q: S x n link-side rad; markers: rows [sample, marker, x, y, z, quality] in W) and the tracker's noise.
@@ -33,6 +33,10 @@ class SmootherResult:
     @property
     def summary(self) -> dict:
         ...
+def CalibrateTarget(session: mocomp._mocomp.core.TrackingSession, estimate_geometry: bool = False, estimate_latency: bool = True) -> dict:
+    """
+    The target platform from a hand-moved session: O_T_U (or the marker geometry, O from markers 0, 1, 2), gravity W_g and the OTS latency, each with its 1-sigma.
+    """
 def ClosedFormRobotWorldHandEye(session: CalibrationSession, method: str = 'shah') -> typing.Any:
     """
     OpenCV's calibrateRobotWorldHandEye ('shah' or 'li') on the fitted marker-body poses: (W_T_B, H_T_M), or None when it fails.
@@ -53,7 +57,11 @@ def SolveAxZb(A: numpy.ndarray, B: numpy.ndarray, sigma_m: float = 0.001, sigma_
     """
     Pose-pair calibration A_i X = Z B_i (A, B: N x 4 x 4). Returns X, Z, residuals and the indices of outlier pairs.
     """
-def SolveRobotWorldHandEye(session: CalibrationSession, opencv_start: bool = True, huber_sigmas: float = 3.0, outlier_sigmas: float = 5.0) -> dict:
+def SolveAxZbWithTimeOffset(t_A: numpy.ndarray, A: numpy.ndarray, t_B: numpy.ndarray, B: numpy.ndarray) -> dict:
     """
-    W_T_B and H_T_M from the marker points (one Ceres problem, robust, weighted by the tracker's noise). Returns a dict: poses (4 x 4), sigmas [x, y, z (m), rx, ry, rz (rad)], the 12 x 12 correlation, residuals (mm), outlier samples and warnings. ValueError on bad input.
+    A_i X = Z B(t_i + offset) for two unsynchronised pose streams (times in s, poses N x 4 x 4): the offset (s) with its sigma, X, Z and the residuals.
+    """
+def SolveRobotWorldHandEye(session: CalibrationSession, opencv_start: bool = True, huber_sigmas: float = 3.0, outlier_sigmas: float = 5.0, estimate_kinematics: bool = False) -> dict:
+    """
+    W_T_B and H_T_M from the marker points (one Ceres problem, robust, weighted by the tracker's noise). Returns a dict: poses (4 x 4), sigmas [x, y, z (m), rx, ry, rz (rad)], the 12 x 12 correlation, residuals (mm), outlier samples and warnings; with estimate_kinematics the DH and joint-offset corrections [da, dalpha, dd, dtheta] per joint (m, rad), their sigmas, the names of those held fixed and the corrected chain. ValueError on bad input.
     """

@@ -5,10 +5,14 @@ from __future__ import annotations
 import mocomp._mocomp.calib
 import mocomp._mocomp.core
 import numpy
-__all__: list[str] = ['ReadCalibrationSession', 'ReadEuroc', 'ReadSession', 'ReadSessionConfig', 'ReadTabb', 'ReadTum', 'WriteCalibrationSession', 'WriteEstimateCsv', 'WriteSession', 'WriteTum']
+__all__: list[str] = ['ReadCalibrationSession', 'ReadDiodem', 'ReadEuroc', 'ReadSession', 'ReadSessionConfig', 'ReadTabb', 'ReadTum', 'WriteCalibrationSession', 'WriteEstimateCsv', 'WriteSession', 'WriteTum']
 def ReadCalibrationSession(dir: str) -> mocomp._mocomp.calib.CalibrationSession:
     """
     A calibration session folder (config.yaml, samples.csv, ots.csv).
+    """
+def ReadDiodem(omc_csv: str, imu_csv: str, segment: int = 1) -> mocomp._mocomp.core.TrackingSession:
+    """
+    One DIODEM segment (4 markers and its IMU) as a session; the tracker's straight-line fills left out; O_T_U, gravity and the offset still to calibrate (mocomp.calib.CalibrateTarget).
     """
 def ReadEuroc(dir: str, marker_noise_m: float = 0.001) -> mocomp._mocomp.core.TrackingSession:
     """
