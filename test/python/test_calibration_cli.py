@@ -70,4 +70,4 @@ def test_tabb_pose_pairs_from_the_command(mocomp_bin, shared_dir, tmp_path):
 
 def test_calibrate_needs_one_input(mocomp_bin, tmp_path):
     r = run([mocomp_bin, "calibrate", "--out", tmp_path / "x.yaml"])
-    assert r.returncode == 2 and "--session DIR, --tabb DIR, or --a-poses" in r.stderr
+    assert r.returncode == 2 and "--session DIR, --tabb DIR, --target-session DIR, or --a-poses" in r.stderr
