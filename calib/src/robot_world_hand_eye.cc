@@ -23,6 +23,20 @@ Eigen::Matrix3d Covariance(const CalibrationSession& p, const Eigen::Vector3d& W
   return MarkerNoiseModel(p.noise_lateral_m, p.noise_along_m, p.W_cameras).Covariance(W_x);
 }
 
+// The Jacobian of the problem's residuals (no loss) in the tangent spaces of `params`, dense.
+Eigen::MatrixXd DenseJacobian(ceres::Problem& problem, const std::vector<double*>& params) {
+  ceres::Problem::EvaluateOptions eo;
+  eo.parameter_blocks = params;
+  eo.apply_loss_function = false;
+  ceres::CRSMatrix crs;
+  problem.Evaluate(eo, nullptr, nullptr, nullptr, &crs);
+  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(crs.num_rows, crs.num_cols);
+  for (int r = 0; r < crs.num_rows; ++r) {
+    for (int k = crs.rows[r]; k < crs.rows[r + 1]; ++k) J(r, crs.cols[k]) = crs.values[k];
+  }
+  return J;
+}
+
 bool Usable(const CalibrationSession& p, const MarkerObservation& m) {
   return m.marker >= 0 && m.marker < static_cast<int>(p.robot_markers.markers.size()) &&
          m.W_p.allFinite() && m.quality >= p.quality_min;
@@ -123,15 +137,7 @@ void EstimateKinematics(const CalibrationSession& p, const RobotWorldHandEyeOpti
   problem.SetManifold(H_q_M, new ceres::EigenQuaternionManifold);
   const std::vector<double*> params = {W_q_B, W_p_B, H_q_M, H_p_M, dh.data()};
   auto jacobian = [&]() {
-    ceres::Problem::EvaluateOptions eo;
-    eo.parameter_blocks = params;
-    eo.apply_loss_function = false;
-    ceres::CRSMatrix crs;
-    problem.Evaluate(eo, nullptr, nullptr, nullptr, &crs);
-    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(crs.num_rows, crs.num_cols);
-    for (int r = 0; r < crs.num_rows; ++r) {
-      for (int k = crs.rows[r]; k < crs.rows[r + 1]; ++k) J(r, crs.cols[k]) = crs.values[k];
-    }
+    Eigen::MatrixXd J = DenseJacobian(problem, params);
     // Quaternion tangents are half angles: columns per radian of rotation.
     J.middleCols<3>(0) *= 0.5;
     J.middleCols<3>(6) *= 0.5;
@@ -355,16 +361,7 @@ RobotWorldHandEyeSummary SolveRobotWorldHandEye(const CalibrationSession& p,
                            "W_T_B translation x", "W_T_B translation y", "W_T_B translation z",
                            "H_T_M rotation x", "H_T_M rotation y", "H_T_M rotation z",
                            "H_T_M translation x", "H_T_M translation y", "H_T_M translation z"};
-  const std::vector<double*> params = {W_q_B, W_p_B, H_q_M, H_p_M};
-  ceres::Problem::EvaluateOptions eo;
-  eo.parameter_blocks = params;
-  eo.apply_loss_function = false;
-  ceres::CRSMatrix crs;
-  problem.Evaluate(eo, nullptr, nullptr, nullptr, &crs);
-  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(crs.num_rows, crs.num_cols);
-  for (int r = 0; r < crs.num_rows; ++r) {
-    for (int k = crs.rows[r]; k < crs.rows[r + 1]; ++k) J(r, crs.cols[k]) = crs.values[k];
-  }
+  const Eigen::MatrixXd J = DenseJacobian(problem, {W_q_B, W_p_B, H_q_M, H_p_M});
   // Column scaling: the quaternion tangents are half angles; one radian at 1 m is one metre.
   Eigen::Matrix<double, 12, 1> scale = Eigen::Matrix<double, 12, 1>::Ones();
   scale.segment<3>(0).setConstant(2.0);

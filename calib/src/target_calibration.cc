@@ -1,5 +1,7 @@
 #include "mocomp/calib/target_calibration.h"
 
+#include "golden_section.h"
+
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -357,26 +359,8 @@ TargetCalibrationSummary CalibrateTarget(const TrackingSession& session,
       const double c = problem.Solve(lat, best, &out, nullptr, false, nullptr);
       return c;
     };
-    double lo = lat0 - o.latency_search_s, hi = lat0 + o.latency_search_s;
-    const double g = 0.5 * (std::sqrt(5.0) - 1.0);
-    double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
-    double f1 = cost(x1), f2 = cost(x2);
-    while (hi - lo > o.latency_tolerance_s) {
-      if (f1 < f2) {
-        hi = x2;
-        x2 = x1;
-        f2 = f1;
-        x1 = hi - g * (hi - lo);
-        f1 = cost(x1);
-      } else {
-        lo = x1;
-        x1 = x2;
-        f1 = f2;
-        x2 = lo + g * (hi - lo);
-        f2 = cost(x2);
-      }
-    }
-    latency = 0.5 * (lo + hi);
+    latency = GoldenSectionMinimum(cost, lat0 - o.latency_search_s, lat0 + o.latency_search_s,
+                                   o.latency_tolerance_s);
     if (latency - lat0 > 0.95 * o.latency_search_s || lat0 - latency > 0.95 * o.latency_search_s) {
       sum.warnings.push_back("the latency is at the edge of its search range: widen latency_search_s");
     }

@@ -1,5 +1,7 @@
 #include "mocomp/calib/time_offset_calibration.h"
 
+#include "golden_section.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -171,26 +173,9 @@ TimeOffsetSummary SolveAxZbWithTimeOffset(const std::vector<StampedPose>& A,
       prof.A_used.push_back(a);
     }
   }
-  double lo = r.correlation_offset_s - o.refine_window_s, hi = r.correlation_offset_s + o.refine_window_s;
-  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
-  double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
-  double f1 = prof.Cost(x1), f2 = prof.Cost(x2);
-  while (hi - lo > o.tolerance_s) {
-    if (f1 < f2) {
-      hi = x2;
-      x2 = x1;
-      f2 = f1;
-      x1 = hi - g * (hi - lo);
-      f1 = prof.Cost(x1);
-    } else {
-      lo = x1;
-      x1 = x2;
-      f1 = f2;
-      x2 = lo + g * (hi - lo);
-      f2 = prof.Cost(x2);
-    }
-  }
-  r.offset_s = 0.5 * (lo + hi);
+  r.offset_s = GoldenSectionMinimum([&prof](double x) { return prof.Cost(x); },
+                                    r.correlation_offset_s - o.refine_window_s,
+                                    r.correlation_offset_s + o.refine_window_s, o.tolerance_s);
   const double c0 = prof.Cost(r.offset_s, &r.calibration);
   r.num_pairs = static_cast<int>(r.calibration.pair_translation_m.size());
   // sigma from the curvature, with the residuals' own scale: chi^2 = 2 C / s^2, s^2 from the

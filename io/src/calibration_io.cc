@@ -19,6 +19,13 @@
 namespace mocomp::io {
 namespace {
 
+// Writes an emitted YAML document to path; throws when writing fails.
+void WriteYamlFile(const std::string& path, const YAML::Emitter& e) {
+  std::ofstream f(path);
+  f << e.c_str() << "\n";
+  MOCOMP_THROW_UNLESS(f.good(), path << ": writing failed");
+}
+
 constexpr double kDeg = 180.0 / M_PI;
 
 }  // namespace
@@ -180,9 +187,7 @@ void WriteCalibrationResult(const std::string& path, const calib::RobotWorldHand
   e << YAML::Key << "warnings" << YAML::Value << YAML::BeginSeq;
   for (const auto& w : r.warnings) e << w;
   e << YAML::EndSeq << YAML::EndMap;
-  std::ofstream f(path);
-  f << e.c_str() << "\n";
-  MOCOMP_THROW_UNLESS(f.good(), path << ": writing failed");
+  WriteYamlFile(path, e);
 }
 
 void WriteTargetCalibrationResult(const std::string& path, const calib::TargetCalibrationSummary& r) {
@@ -218,9 +223,7 @@ void WriteTargetCalibrationResult(const std::string& path, const calib::TargetCa
   e << YAML::Key << "warnings" << YAML::Value << YAML::BeginSeq;
   for (const auto& w : r.warnings) e << w;
   e << YAML::EndSeq << YAML::EndMap;
-  std::ofstream f(path);
-  f << e.c_str() << "\n";
-  MOCOMP_THROW_UNLESS(f.good(), path << ": writing failed");
+  WriteYamlFile(path, e);
 }
 
 void WritePosePairResult(const std::string& path, const calib::PosePairSummary& r,
@@ -244,9 +247,7 @@ void WritePosePairResult(const std::string& path, const calib::PosePairSummary& 
   }
   e << YAML::Key << "start" << YAML::Value << r.start << YAML::Key << "converged" << YAML::Value
     << r.converged << YAML::EndMap;
-  std::ofstream f(path);
-  f << e.c_str() << "\n";
-  MOCOMP_THROW_UNLESS(f.good(), path << ": writing failed");
+  WriteYamlFile(path, e);
 }
 
 }  // namespace mocomp::io
