@@ -41,7 +41,8 @@ void BM_SmootherWindowStep(benchmark::State& state) {
     }
     const auto t0 = std::chrono::steady_clock::now();
     next_frame();
-    worst_s = std::max(worst_s, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    worst_s = std::max(
+        worst_s, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
   state.counters["worst_ms"] = 1e3 * worst_s;
   state.SetLabel(o.compute_covariance ? "with the leaving state's covariance" : "no covariance");

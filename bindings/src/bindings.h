@@ -3,9 +3,9 @@
 
 #include <vector>
 
-#include <Eigen/Core>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
+#include <Eigen/Core>
 
 #include "mocomp/core/frames.h"
 #include "mocomp/core/tracking_replay.h"

@@ -55,11 +55,13 @@ void BindCalib(py::module_& m) {
       .def(py::init<>())
       .def_readwrite("chain", &CalibrationSession::chain)
       .def_property(
-          "robot_markers", [](const CalibrationSession& s) { return Rows(s.robot_markers.markers); },
+          "robot_markers",
+          [](const CalibrationSession& s) { return Rows(s.robot_markers.markers); },
           [](CalibrationSession& s, const Eigen::MatrixXd& a) {
             MOCOMP_THROW_UNLESS(a.cols() == 3, "robot_markers: an N x 3 array expected");
             s.robot_markers.markers.clear();
-            for (Eigen::Index i = 0; i < a.rows(); ++i) s.robot_markers.markers.push_back(a.row(i).transpose());
+            for (Eigen::Index i = 0; i < a.rows(); ++i)
+              s.robot_markers.markers.push_back(a.row(i).transpose());
           })
       .def_property(
           "q",
@@ -94,9 +96,9 @@ void BindCalib(py::module_& m) {
             for (auto& x : s.samples) x.markers.clear();
             for (Eigen::Index r = 0; r < a.rows(); ++r) {
               const auto i = static_cast<size_t>(a(r, 0));
-              MOCOMP_THROW_UNLESS(a(r, 0) >= 0 && i < s.samples.size(),
-                                  "markers row " << r << ": sample " << a(r, 0)
-                                                 << " does not exist (set q first)");
+              MOCOMP_THROW_UNLESS(
+                  a(r, 0) >= 0 && i < s.samples.size(),
+                  "markers row " << r << ": sample " << a(r, 0) << " does not exist (set q first)");
               s.samples[i].markers.push_back(
                   {static_cast<int>(a(r, 1)), a.row(r).segment<3>(2).transpose(), a(r, 5)});
             }
@@ -110,7 +112,8 @@ void BindCalib(py::module_& m) {
             for (Eigen::Index i = 0; i < a.rows(); ++i) s.W_cameras.push_back(a.row(i).transpose());
           })
       .def_readwrite("quality_min", &CalibrationSession::quality_min)
-      .def_property_readonly("num_samples", [](const CalibrationSession& s) { return s.samples.size(); });
+      .def_property_readonly("num_samples",
+                             [](const CalibrationSession& s) { return s.samples.size(); });
 
   m.def(
       "SolveRobotWorldHandEye",
@@ -137,8 +140,7 @@ void BindCalib(py::module_& m) {
         d["correlation"] = Eigen::MatrixXd(s.correlation);
         d["rms_residual_mm"] = 1e3 * s.rms_residual_m;
         d["max_residual_mm"] = 1e3 * s.max_residual_m;
-        d["sample_rms_mm"] = Eigen::VectorXd(
-            1e3 * ToVector(s.sample_rms_m));
+        d["sample_rms_mm"] = Eigen::VectorXd(1e3 * ToVector(s.sample_rms_m));
         d["outlier_samples"] = s.outlier_samples;
         d["warnings"] = s.warnings;
         d["iterations"] = s.iterations;
@@ -166,8 +168,10 @@ void BindCalib(py::module_& m) {
                                 static_cast<size_t>(t_B.size()) == PB.size(),
                             "time stamps and poses differ in length");
         std::vector<StampedPose> sa, sb;
-        for (size_t i = 0; i < PA.size(); ++i) sa.push_back({t_A[static_cast<Eigen::Index>(i)], PA[i]});
-        for (size_t i = 0; i < PB.size(); ++i) sb.push_back({t_B[static_cast<Eigen::Index>(i)], PB[i]});
+        for (size_t i = 0; i < PA.size(); ++i)
+          sa.push_back({t_A[static_cast<Eigen::Index>(i)], PA[i]});
+        for (size_t i = 0; i < PB.size(); ++i)
+          sb.push_back({t_B[static_cast<Eigen::Index>(i)], PB[i]});
         const calib::TimeOffsetSummary r = calib::SolveAxZbWithTimeOffset(sa, sb);
         py::dict d;
         d["offset_s"] = r.offset_s;
@@ -197,9 +201,12 @@ void BindCalib(py::module_& m) {
         }
         py::dict d;
         d["converged"] = r.converged;
-        Eigen::MatrixXd markers(r.target.markers.size(), 3), sigma_markers(r.sigma_markers_m.size(), 3);
-        for (size_t k = 0; k < r.target.markers.size(); ++k) markers.row(k) = r.target.markers[k].transpose();
-        for (size_t k = 0; k < r.sigma_markers_m.size(); ++k) sigma_markers.row(k) = r.sigma_markers_m[k].transpose();
+        Eigen::MatrixXd markers(r.target.markers.size(), 3),
+            sigma_markers(r.sigma_markers_m.size(), 3);
+        for (size_t k = 0; k < r.target.markers.size(); ++k)
+          markers.row(k) = r.target.markers[k].transpose();
+        for (size_t k = 0; k < r.sigma_markers_m.size(); ++k)
+          sigma_markers.row(k) = r.sigma_markers_m[k].transpose();
         d["target_markers"] = markers;
         d["sigma_markers_m"] = sigma_markers;
         d["O_T_U"] = Eigen::Matrix4d(r.O_T_U.matrix());
@@ -230,7 +237,8 @@ void BindCalib(py::module_& m) {
 
   m.def(
       "MarkerPredictionRms",
-      [](const CalibrationSession& session, const Eigen::Matrix4d& W_T_B, const Eigen::Matrix4d& H_T_M) {
+      [](const CalibrationSession& session, const Eigen::Matrix4d& W_T_B,
+         const Eigen::Matrix4d& H_T_M) {
         return calib::MarkerPredictionRms(session, PoseFromMatrix(W_T_B), PoseFromMatrix(H_T_M));
       },
       py::arg("session"), py::arg("W_T_B"), py::arg("H_T_M"),
@@ -238,7 +246,8 @@ void BindCalib(py::module_& m) {
 
   m.def(
       "SolveAxZb",
-      [](const py::array_t<double>& A, const py::array_t<double>& B, double sigma_m, double sigma_rad) {
+      [](const py::array_t<double>& A, const py::array_t<double>& B, double sigma_m,
+         double sigma_rad) {
         calib::PosePairProblem p;
         p.A = PosesFromArray(A);
         p.B = PosesFromArray(B);
@@ -264,8 +273,8 @@ void BindCalib(py::module_& m) {
       "A smoothed session: estimate (a TrackingEstimate at the frame times, with P_pose) and "
       "summary (dict).")
       .def_readonly("estimate", &calib::SmootherResult::estimate)
-      .def_property_readonly("summary",
-                             [](const calib::SmootherResult& r) { return SmootherSummaryDict(r.summary); });
+      .def_property_readonly(
+          "summary", [](const calib::SmootherResult& r) { return SmootherSummaryDict(r.summary); });
 
   m.def(
       "SmoothSession",
@@ -291,7 +300,8 @@ void BindCalib(py::module_& m) {
         calib::CrossCheckOptions o;
         o.probability = probability;
         o.max_disagreeing_fraction = max_disagreeing_fraction;
-        const calib::CrossCheckResult r = calib::CrossCheckEkf(ekf, smoother, PoseFromMatrix(O_T_U), o);
+        const calib::CrossCheckResult r =
+            calib::CrossCheckEkf(ekf, smoother, PoseFromMatrix(O_T_U), o);
         py::dict d;
         d["flagged"] = r.flagged;
         d["message"] = r.message;

@@ -18,9 +18,9 @@ Pose PoseFromMatrix(const Eigen::Matrix4d& M) {
   MOCOMP_THROW_UNLESS(M.row(3).isApprox(Eigen::RowVector4d(0, 0, 0, 1), 1e-12),
                       "pose: the last row must be [0, 0, 0, 1]");
   const Eigen::Matrix3d R = M.topLeftCorner<3, 3>();
-  MOCOMP_THROW_UNLESS((R * R.transpose() - Eigen::Matrix3d::Identity()).norm() < 1e-6 &&
-                          R.determinant() > 0.0,
-                      "pose: the rotation part is not a rotation matrix");
+  MOCOMP_THROW_UNLESS(
+      (R * R.transpose() - Eigen::Matrix3d::Identity()).norm() < 1e-6 && R.determinant() > 0.0,
+      "pose: the rotation part is not a rotation matrix");
   Pose T = Pose::Identity();
   T.matrix() = M;
   return T;
@@ -98,8 +98,8 @@ void BindCore(py::module_& m) {
       "ExpSe3", [](const Vector6d& xi) { return ToMatrix(ExpSe3(xi)); }, py::arg("xi"),
       "4x4 pose of a tangent vector xi = [rho (m); phi (rad)].");
   m.def(
-      "LogSe3", [](const Eigen::Matrix4d& T) { return LogSe3(PoseFromMatrix(T)); },
-      py::arg("T"), "Tangent vector [rho; phi] of a 4x4 pose.");
+      "LogSe3", [](const Eigen::Matrix4d& T) { return LogSe3(PoseFromMatrix(T)); }, py::arg("T"),
+      "Tangent vector [rho; phi] of a 4x4 pose.");
   m.def(
       "Interpolate",
       [](const Eigen::Matrix4d& A, const Eigen::Matrix4d& B, double s) {
@@ -110,8 +110,8 @@ void BindCore(py::module_& m) {
       "Inverse", [](const Eigen::Matrix4d& T) { return ToMatrix(Inverse(PoseFromMatrix(T))); },
       py::arg("T"), "Inverse of a rigid transform.");
   m.def(
-      "Adjoint", [](const Eigen::Matrix4d& T) { return Adjoint(PoseFromMatrix(T)); },
-      py::arg("T"), "6x6 adjoint: T Exp(xi) = Exp(Adjoint(T) xi) T.");
+      "Adjoint", [](const Eigen::Matrix4d& T) { return Adjoint(PoseFromMatrix(T)); }, py::arg("T"),
+      "6x6 adjoint: T Exp(xi) = Exp(Adjoint(T) xi) T.");
   m.def(
       "LinkPosition",
       [](const Eigen::VectorXd& theta, const Eigen::VectorXd& tau, const Eigen::VectorXd& K) {
@@ -191,10 +191,14 @@ void BindCore(py::module_& m) {
           "AddMarkerFrame",
           [](DisplacementObserver& d, double t_rx_s, const Eigen::Matrix4d& W_T_M) {
             switch (d.AddMarkerFrame(t_rx_s, PoseFromMatrix(W_T_M))) {
-              case ObservationResult::kAccepted: return "accepted";
-              case ObservationResult::kNotFinite: return "not_finite";
-              case ObservationResult::kOutsideHistory: return "outside_history";
-              case ObservationResult::kImplausibleJump: return "implausible_jump";
+              case ObservationResult::kAccepted:
+                return "accepted";
+              case ObservationResult::kNotFinite:
+                return "not_finite";
+              case ObservationResult::kOutsideHistory:
+                return "outside_history";
+              case ObservationResult::kImplausibleJump:
+                return "implausible_jump";
             }
             return "unknown";
           },
@@ -203,8 +207,9 @@ void BindCore(py::module_& m) {
           "'not_finite', 'outside_history' or 'implausible_jump'.")
       .def("Step", &DisplacementObserver::Step, py::arg("t_s"), py::arg("dt_s"),
            "Advances the low-pass by dt_s at t_s (once per robot cycle).")
-      .def_property_readonly("B_T_Bk", [](const DisplacementObserver& d) { return ToMatrix(d.B_T_Bk()); },
-                             "the filtered correction (eq. 11), 4 x 4")
+      .def_property_readonly(
+          "B_T_Bk", [](const DisplacementObserver& d) { return ToMatrix(d.B_T_Bk()); },
+          "the filtered correction (eq. 11), 4 x 4")
       .def(
           "HandTarget",
           [](const DisplacementObserver& d, const Eigen::Matrix4d& W_T_M_des) {
@@ -223,14 +228,17 @@ void BindCore(py::module_& m) {
       .def(py::init<SerialChain, const DifferentialIkOptions&>(), py::arg("chain"),
            py::arg("options") = DifferentialIkOptions())
       .def(
-          "Reset", [](DifferentialIk& ik, const Eigen::VectorXd& q) { ik.Reset(ToJoints(q, ik.chain().num_joints())); },
+          "Reset",
+          [](DifferentialIk& ik, const Eigen::VectorXd& q) {
+            ik.Reset(ToJoints(q, ik.chain().num_joints()));
+          },
           py::arg("q"), "Restarts from q (rad) at rest.")
       .def(
           "Step",
-          [](DifferentialIk& ik, const Eigen::Matrix4d& Bk_T_H_des, const Eigen::VectorXd& q_posture,
-             double dt_s) {
-            const DifferentialIkStatus st = ik.Step(PoseFromMatrix(Bk_T_H_des),
-                                                    ToJoints(q_posture, ik.chain().num_joints()), dt_s);
+          [](DifferentialIk& ik, const Eigen::Matrix4d& Bk_T_H_des,
+             const Eigen::VectorXd& q_posture, double dt_s) {
+            const DifferentialIkStatus st = ik.Step(
+                PoseFromMatrix(Bk_T_H_des), ToJoints(q_posture, ik.chain().num_joints()), dt_s);
             py::dict d;
             d["position_error_m"] = st.position_error_m;
             d["rotation_error_rad"] = st.rotation_error_rad;
@@ -241,8 +249,9 @@ void BindCore(py::module_& m) {
           },
           py::arg("Bk_T_H_des"), py::arg("q_posture"), py::arg("dt_s"),
           "One cycle towards the hand pose; returns the step's status (errors before the step).")
-      .def_property_readonly("q", [](const DifferentialIk& ik) { return Eigen::VectorXd(ik.q()); },
-                             "commanded joint positions (rad)");
+      .def_property_readonly(
+          "q", [](const DifferentialIk& ik) { return Eigen::VectorXd(ik.q()); },
+          "commanded joint positions (rad)");
 }
 
 }  // namespace mocomp::bindings

@@ -31,14 +31,22 @@ Eigen::MatrixXd VectorsToRows(const std::vector<Eigen::Vector3d>& v) {
 
 const char* FrameResultName(FrameResult r) {
   switch (r) {
-    case FrameResult::kFused: return "fused";
-    case FrameResult::kInitialised: return "initialised";
-    case FrameResult::kNoUsableMarker: return "no_usable_marker";
-    case FrameResult::kWaitingForInit: return "waiting_for_init";
-    case FrameResult::kTooOld: return "too_old";
-    case FrameResult::kOutOfOrder: return "out_of_order";
-    case FrameResult::kPending: return "pending";
-    case FrameResult::kNotFinite: return "not_finite";
+    case FrameResult::kFused:
+      return "fused";
+    case FrameResult::kInitialised:
+      return "initialised";
+    case FrameResult::kNoUsableMarker:
+      return "no_usable_marker";
+    case FrameResult::kWaitingForInit:
+      return "waiting_for_init";
+    case FrameResult::kTooOld:
+      return "too_old";
+    case FrameResult::kOutOfOrder:
+      return "out_of_order";
+    case FrameResult::kPending:
+      return "pending";
+    case FrameResult::kNotFinite:
+      return "not_finite";
   }
   return "unknown";
 }
@@ -110,10 +118,9 @@ std::vector<OtsFrame> RowsToFrames(const Eigen::MatrixXd& a) {
       frames.emplace_back();
       frames.back().t_rx_s = a(i, 0);
     }
-    MOCOMP_THROW_UNLESS(frames.back().Add({static_cast<int>(a(i, 1)),
-                                           a.row(i).segment<3>(2).transpose(), a(i, 5)}),
-                        "ots row " << i << ": more than " << OtsFrame::kMaxMarkers
-                                   << " markers in one frame");
+    MOCOMP_THROW_UNLESS(
+        frames.back().Add({static_cast<int>(a(i, 1)), a.row(i).segment<3>(2).transpose(), a(i, 5)}),
+        "ots row " << i << ": more than " << OtsFrame::kMaxMarkers << " markers in one frame");
   }
   return frames;
 }
@@ -121,9 +128,10 @@ std::vector<OtsFrame> RowsToFrames(const Eigen::MatrixXd& a) {
 }  // namespace
 
 void BindTrackingTypes(py::module_& m) {
-  py::class_<OtsImuEkfOptions>(m, "OtsImuEkfOptions",
-                               "Setup of the OTS/IMU EKF (config.yaml of a session): IMU noise, OTS "
-                               "latency and noise, gate, marker geometry in O, O_T_U, W_g.")
+  py::class_<OtsImuEkfOptions>(
+      m, "OtsImuEkfOptions",
+      "Setup of the OTS/IMU EKF (config.yaml of a session): IMU noise, OTS "
+      "latency and noise, gate, marker geometry in O, O_T_U, W_g.")
       .def(py::init<>())
       .def_readwrite("gyro_noise_density", &OtsImuEkfOptions::gyro_noise_density, "rad/s/sqrt(Hz)")
       .def_readwrite("accel_noise_density", &OtsImuEkfOptions::accel_noise_density,
@@ -139,7 +147,8 @@ void BindTrackingTypes(py::module_& m) {
       .def_readwrite("buffer_s", &OtsImuEkfOptions::buffer_s)
       .def_readwrite("W_g", &OtsImuEkfOptions::W_g, "gravity in the OTS world W (m/s^2)")
       .def_property(
-          "target_markers", [](const OtsImuEkfOptions& o) { return VectorsToRows(o.target.markers); },
+          "target_markers",
+          [](const OtsImuEkfOptions& o) { return VectorsToRows(o.target.markers); },
           [](OtsImuEkfOptions& o, const Eigen::MatrixXd& a) {
             o.target.markers = RowsToVectors(a, "target_markers");
           },
@@ -159,8 +168,10 @@ void BindTrackingTypes(py::module_& m) {
       .def_readwrite("init_sigma_v_mps", &OtsImuEkfOptions::init_sigma_v_mps)
       .def_readwrite("init_sigma_ba_mps2", &OtsImuEkfOptions::init_sigma_ba_mps2)
       .def_readwrite("init_sigma_bw_radps", &OtsImuEkfOptions::init_sigma_bw_radps)
-      .def("__copy__", [](const OtsImuEkfOptions& o) { return o; }, "A copy.")
-      .def("__deepcopy__", [](const OtsImuEkfOptions& o, py::dict) { return o; }, "A copy.")
+      .def(
+          "__copy__", [](const OtsImuEkfOptions& o) { return o; }, "A copy.")
+      .def(
+          "__deepcopy__", [](const OtsImuEkfOptions& o, py::dict) { return o; }, "A copy.")
       .def(
           "IsValid",
           [](const OtsImuEkfOptions& o) {
@@ -176,7 +187,9 @@ void BindTrackingTypes(py::module_& m) {
       .def_readwrite("W_p_U", &EkfState::W_p_U, "m")
       .def_property(
           "W_R_U", [](const EkfState& x) { return Eigen::Matrix3d(x.W_q_U.toRotationMatrix()); },
-          [](EkfState& x, const Eigen::Matrix3d& R) { x.W_q_U = Eigen::Quaterniond(R).normalized(); },
+          [](EkfState& x, const Eigen::Matrix3d& R) {
+            x.W_q_U = Eigen::Quaterniond(R).normalized();
+          },
           "rotation of U in W (3 x 3)")
       .def_readwrite("W_v_U", &EkfState::W_v_U, "m/s")
       .def_readwrite("U_b_a", &EkfState::U_b_a, "accelerometer bias (m/s^2)")
@@ -192,8 +205,10 @@ void BindTrackingTypes(py::module_& m) {
       "y, z (m, in W), quality], consecutive rows with the same receive time form a frame; "
       "truth_t_s (K) and truth_W_T_O (K x 4 x 4) from a simulator, empty for real data.")
       .def(py::init<>())
-      .def("__copy__", [](const TrackingSession& s) { return s; }, "A copy.")
-      .def("__deepcopy__", [](const TrackingSession& s, py::dict) { return s; }, "A copy.")
+      .def(
+          "__copy__", [](const TrackingSession& s) { return s; }, "A copy.")
+      .def(
+          "__deepcopy__", [](const TrackingSession& s, py::dict) { return s; }, "A copy.")
       .def_readwrite("filter", &TrackingSession::filter,
                      "the filter setup; a reference into the session (copy.copy it to vary it)")
       .def_readwrite("ots_rate_hz", &TrackingSession::ots_rate_hz)
@@ -250,15 +265,19 @@ void BindTrackingTypes(py::module_& m) {
       "(N x 3), P_pose (N x 6 x 6, covariance of [dp, dtheta] of U), nis (K x 3: t_s, nis, dof), "
       "counters (dict).")
       .def(py::init<>())
-      .def_property_readonly("mode", [](const TrackingEstimate& e) { return TrackingModeName(e.mode); })
-      .def_property_readonly("t_s", [](const TrackingEstimate& e) {
-        return ToVector(e.t_s);
-      })
-      .def_property_readonly("W_T_O", [](const TrackingEstimate& e) { return PosesToArray(e.W_T_O); })
-      .def_property_readonly("W_v_U", [](const TrackingEstimate& e) { return VectorsToArray(e.W_v_U); })
-      .def_property_readonly("U_b_a", [](const TrackingEstimate& e) { return VectorsToArray(e.U_b_a); })
-      .def_property_readonly("U_b_w", [](const TrackingEstimate& e) { return VectorsToArray(e.U_b_w); })
-      .def_property_readonly("P_pose", [](const TrackingEstimate& e) { return Matrices6ToArray(e.P_pose); })
+      .def_property_readonly("mode",
+                             [](const TrackingEstimate& e) { return TrackingModeName(e.mode); })
+      .def_property_readonly("t_s", [](const TrackingEstimate& e) { return ToVector(e.t_s); })
+      .def_property_readonly("W_T_O",
+                             [](const TrackingEstimate& e) { return PosesToArray(e.W_T_O); })
+      .def_property_readonly("W_v_U",
+                             [](const TrackingEstimate& e) { return VectorsToArray(e.W_v_U); })
+      .def_property_readonly("U_b_a",
+                             [](const TrackingEstimate& e) { return VectorsToArray(e.U_b_a); })
+      .def_property_readonly("U_b_w",
+                             [](const TrackingEstimate& e) { return VectorsToArray(e.U_b_w); })
+      .def_property_readonly("P_pose",
+                             [](const TrackingEstimate& e) { return Matrices6ToArray(e.P_pose); })
       .def_property_readonly("nis",
                              [](const TrackingEstimate& e) {
                                Eigen::MatrixXd a(e.nis.size(), 3);
@@ -267,7 +286,8 @@ void BindTrackingTypes(py::module_& m) {
                                }
                                return a;
                              })
-      .def_property_readonly("counters", [](const TrackingEstimate& e) { return Counters(e.counters); })
+      .def_property_readonly("counters",
+                             [](const TrackingEstimate& e) { return Counters(e.counters); })
       .def("__len__", [](const TrackingEstimate& e) { return e.t_s.size(); });
 }
 
@@ -288,11 +308,12 @@ void BindEstimation(py::module_& m) {
           "rejected (NaN, time not increasing).")
       .def(
           "AddOtsFrame",
-          [](OtsImuEkf& f, double t_rx_s, const Eigen::MatrixXd& W_p, const std::vector<int>& marker,
-             const std::vector<double>& quality) {
+          [](OtsImuEkf& f, double t_rx_s, const Eigen::MatrixXd& W_p,
+             const std::vector<int>& marker, const std::vector<double>& quality) {
             return FrameResultName(f.AddOtsFrame(MakeFrame(t_rx_s, W_p, marker, quality)));
           },
-          py::arg("t_rx_s"), py::arg("W_p"), py::arg("marker"), py::arg("quality") = std::vector<double>{},
+          py::arg("t_rx_s"), py::arg("W_p"), py::arg("marker"),
+          py::arg("quality") = std::vector<double>{},
           "Fuses a frame received at t_rx_s: marker positions W_p (K x 3, m, in W), their indices "
           "in the target's geometry, optional qualities. Returns what became of it: 'fused', "
           "'initialised', 'no_usable_marker', 'waiting_for_init', 'too_old', 'out_of_order', "
@@ -300,11 +321,12 @@ void BindEstimation(py::module_& m) {
       .def_property_readonly("initialised", &OtsImuEkf::initialised)
       .def_property_readonly("time_s", &OtsImuEkf::time_s)
       .def_property_readonly("state", &OtsImuEkf::state)
-      .def_property_readonly("covariance",
-                             [](const OtsImuEkf& f) { return Eigen::MatrixXd(f.covariance()); },
-                             "15 x 15, error state [dp, dtheta, dv, db_a, db_w]")
-      .def_property_readonly("W_T_O", [](const OtsImuEkf& f) { return Eigen::Matrix4d(f.W_T_O().matrix()); },
-                             "latency-compensated target pose at time_s (4 x 4)")
+      .def_property_readonly(
+          "covariance", [](const OtsImuEkf& f) { return Eigen::MatrixXd(f.covariance()); },
+          "15 x 15, error state [dp, dtheta, dv, db_a, db_w]")
+      .def_property_readonly(
+          "W_T_O", [](const OtsImuEkf& f) { return Eigen::Matrix4d(f.W_T_O().matrix()); },
+          "latency-compensated target pose at time_s (4 x 4)")
       .def_property_readonly("last_nis", &OtsImuEkf::last_nis)
       .def_property_readonly("last_nis_dof", &OtsImuEkf::last_nis_dof)
       .def_property_readonly("counters", [](const OtsImuEkf& f) { return Counters(f.counters()); });
@@ -369,7 +391,9 @@ void BindEstimation(py::module_& m) {
       .def(py::init<>())
       .def_property(
           "mode", [](const MotionCompensatorOptions& o) { return CompensationModeName(o.mode); },
-          [](MotionCompensatorOptions& o, const std::string& s) { o.mode = ParseCompensationMode(s); },
+          [](MotionCompensatorOptions& o, const std::string& s) {
+            o.mode = ParseCompensationMode(s);
+          },
           "'paper' or 'predictive'")
       .def_readwrite("command_cutoff_hz", &MotionCompensatorOptions::command_cutoff_hz)
       .def_readwrite("predictive_cutoff_hz", &MotionCompensatorOptions::predictive_cutoff_hz)
@@ -381,7 +405,10 @@ void BindEstimation(py::module_& m) {
       "O_T_M_des, the command low-pass and the safety supervisor.")
       .def(py::init<const MotionCompensatorOptions&>(), py::arg("options"))
       .def(
-          "Reset", [](MotionCompensator& c, const Eigen::Matrix4d& W_T_M) { c.Reset(PoseFromMatrix(W_T_M)); },
+          "Reset",
+          [](MotionCompensator& c, const Eigen::Matrix4d& W_T_M) {
+            c.Reset(PoseFromMatrix(W_T_M));
+          },
           py::arg("W_T_M"), "Starts at rest with the robot's marker at W_T_M.")
       .def(
           "Step",
@@ -391,10 +418,13 @@ void BindEstimation(py::module_& m) {
           },
           py::arg("dt_s"), py::arg("target"), py::arg("O_T_M_des"),
           "One robot cycle; returns the commanded W_T_M (4 x 4).")
-      .def_property_readonly("holding", [](const MotionCompensator& c) { return c.supervisor().holding(); })
-      .def_property_readonly("hold_reason",
-                             [](const MotionCompensator& c) { return HoldReasonName(c.supervisor().reason()); })
-      .def_property_readonly("holds", [](const MotionCompensator& c) { return c.supervisor().holds(); });
+      .def_property_readonly("holding",
+                             [](const MotionCompensator& c) { return c.supervisor().holding(); })
+      .def_property_readonly(
+          "hold_reason",
+          [](const MotionCompensator& c) { return HoldReasonName(c.supervisor().reason()); })
+      .def_property_readonly("holds",
+                             [](const MotionCompensator& c) { return c.supervisor().holds(); });
 }
 
 }  // namespace mocomp::bindings

@@ -76,7 +76,8 @@ void BindSim(py::module_& m) {
             for (const auto& p : s.phases) l.append(py::make_tuple(p.start_s, p.end_s, p.visible));
             return l;
           },
-          [](sim::TrackingScenario& s, const std::vector<std::tuple<double, double, std::vector<int>>>& l) {
+          [](sim::TrackingScenario& s,
+             const std::vector<std::tuple<double, double, std::vector<int>>>& l) {
             s.phases.clear();
             for (const auto& [a, b, v] : l) s.phases.push_back({a, b, v});
           });
@@ -91,7 +92,8 @@ void BindSim(py::module_& m) {
 
   m.def(
       "RunMotionCompensation",
-      [](const std::string& scenario_file, const std::string& mode, int64_t seed, double duration_s) {
+      [](const std::string& scenario_file, const std::string& mode, int64_t seed,
+         double duration_s) {
         sim::MotionCompensationOptions o;
         if (!scenario_file.empty()) o = io::LoadMotionCompensationScenario(scenario_file, o);
         if (seed >= 0) o.scenario.seed = static_cast<uint64_t>(seed);
@@ -103,10 +105,14 @@ void BindSim(py::module_& m) {
         }
         const sim::MotionCompensationSummary& s = run.summary;
         py::dict d;
-        d["tool_error_mm"] = py::dict(py::arg("rms") = s.tool_error_mm.rms, py::arg("max") = s.tool_error_mm.max);
-        d["tool_error_deg"] = py::dict(py::arg("rms") = s.tool_error_deg.rms, py::arg("max") = s.tool_error_deg.max);
-        d["ots_error_mm"] = py::dict(py::arg("rms") = s.ots_error_mm.rms, py::arg("max") = s.ots_error_mm.max);
-        d["ots_error_deg"] = py::dict(py::arg("rms") = s.ots_error_deg.rms, py::arg("max") = s.ots_error_deg.max);
+        d["tool_error_mm"] =
+            py::dict(py::arg("rms") = s.tool_error_mm.rms, py::arg("max") = s.tool_error_mm.max);
+        d["tool_error_deg"] =
+            py::dict(py::arg("rms") = s.tool_error_deg.rms, py::arg("max") = s.tool_error_deg.max);
+        d["ots_error_mm"] =
+            py::dict(py::arg("rms") = s.ots_error_mm.rms, py::arg("max") = s.ots_error_mm.max);
+        d["ots_error_deg"] =
+            py::dict(py::arg("rms") = s.ots_error_deg.rms, py::arg("max") = s.ots_error_deg.max);
         d["motion_range_mm"] = s.motion_range_mm;
         d["motion_range_deg"] = s.motion_range_deg;
         d["holds"] = s.holds;

@@ -24,7 +24,8 @@ void ImuPreintegration::Integrate(const Eigen::Vector3d& U_w, const Eigen::Vecto
   const Eigen::Matrix3d Rmid_a = dR_mid * Hat(a);
   const Eigen::Matrix3d E_half_inv = E_half.transpose();
   // The mid-step attitude's dependence on the gyro bias (right perturbation).
-  const Eigen::Matrix3d J_Rmid_dbw = E_half_inv * J_dR_dbw_ - RightJacobianSo3(0.5 * phi) * (0.5 * dt);
+  const Eigen::Matrix3d J_Rmid_dbw =
+      E_half_inv * J_dR_dbw_ - RightJacobianSo3(0.5 * phi) * (0.5 * dt);
 
   // Error propagation, [dtheta, dv, dp]: the old values on the right.
   Matrix9d A = Matrix9d::Identity();
@@ -89,8 +90,8 @@ bool PreintegrateBetween(const std::vector<ImuSample>& imu, double t0_s, double 
   }
   auto after = [](const ImuSample& s, double t) { return s.t_s <= t; };
   // k: the last sample at or before t0.
-  size_t k = static_cast<size_t>(
-      std::lower_bound(imu.begin(), imu.end(), t0_s, after) - imu.begin()) - 1;
+  size_t k =
+      static_cast<size_t>(std::lower_bound(imu.begin(), imu.end(), t0_s, after) - imu.begin()) - 1;
   double t = t0_s;
   Eigen::Vector3d w, a;
   InputsAt(imu, k, t, &w, &a);

@@ -15,7 +15,8 @@ namespace {
 
 // r = [ (Z B)^-1 A X translation / sigma_m ; its rotation vector / sigma_rad ].
 struct PairResidual {
-  PairResidual(const Pose& A, const Pose& B, double sm, double sr) : A_(A), B_(B), sm_(sm), sr_(sr) {}
+  PairResidual(const Pose& A, const Pose& B, double sm, double sr)
+      : A_(A), B_(B), sm_(sm), sr_(sr) {}
   template <typename T>
   bool operator()(const T* qX, const T* pX, const T* qZ, const T* pZ, T* r) const {
     using M3 = Eigen::Matrix<T, 3, 3>;
@@ -63,23 +64,25 @@ bool PosePairOptions::IsValid(std::string* why) const {
   return ok;
 }
 
-bool ClosedFormAxZb(const std::vector<Pose>& A, const std::vector<Pose>& B, const std::string& method,
-                    Pose* X, Pose* Z) {
+bool ClosedFormAxZb(const std::vector<Pose>& A, const std::vector<Pose>& B,
+                    const std::string& method, Pose* X, Pose* Z) {
   MOCOMP_THROW_UNLESS(method == "shah" || method == "li",
                       "closed form: method shah or li expected, not '" << method << "'");
   // OpenCV: cTw * wTb = cTg * gTb, i.e. A = cTw, X = wTb, Z = cTg, B = gTb.
   std::vector<cv::Mat> RA, tA, RB, tB;
   for (size_t i = 0; i < A.size(); ++i) {
     RA.push_back(ToCvR(A[i].linear()));
-    tA.push_back((cv::Mat_<double>(3, 1) << A[i].translation().x(), A[i].translation().y(), A[i].translation().z()));
+    tA.push_back((cv::Mat_<double>(3, 1) << A[i].translation().x(), A[i].translation().y(),
+                  A[i].translation().z()));
     RB.push_back(ToCvR(B[i].linear()));
-    tB.push_back((cv::Mat_<double>(3, 1) << B[i].translation().x(), B[i].translation().y(), B[i].translation().z()));
+    tB.push_back((cv::Mat_<double>(3, 1) << B[i].translation().x(), B[i].translation().y(),
+                  B[i].translation().z()));
   }
   cv::Mat RX, tX, RZ, tZ;
   try {
-    cv::calibrateRobotWorldHandEye(RA, tA, RB, tB, RX, tX, RZ, tZ,
-                                   method == "shah" ? cv::CALIB_ROBOT_WORLD_HAND_EYE_SHAH
-                                                    : cv::CALIB_ROBOT_WORLD_HAND_EYE_LI);
+    cv::calibrateRobotWorldHandEye(
+        RA, tA, RB, tB, RX, tX, RZ, tZ,
+        method == "shah" ? cv::CALIB_ROBOT_WORLD_HAND_EYE_SHAH : cv::CALIB_ROBOT_WORLD_HAND_EYE_LI);
   } catch (const cv::Exception&) {
     return false;
   }
@@ -115,8 +118,8 @@ std::pair<double, double> AxZbResidualRms(const PosePairProblem& p, const Pose& 
 
 PosePairSummary SolveAxZb(const PosePairProblem& p, const PosePairOptions& o) {
   ThrowUnlessValid(o, "PosePairOptions");
-  MOCOMP_THROW_UNLESS(p.A.size() == p.B.size(), "pose pairs: " << p.A.size() << " A and "
-                                                               << p.B.size() << " B poses");
+  MOCOMP_THROW_UNLESS(p.A.size() == p.B.size(),
+                      "pose pairs: " << p.A.size() << " A and " << p.B.size() << " B poses");
   MOCOMP_THROW_UNLESS(p.A.size() >= 3, "pose pairs: 3 or more pairs are needed");
   for (size_t i = 0; i < p.A.size(); ++i) {
     MOCOMP_THROW_UNLESS(p.A[i].matrix().allFinite() && p.B[i].matrix().allFinite(),
@@ -137,10 +140,9 @@ PosePairSummary SolveAxZb(const PosePairProblem& p, const PosePairOptions& o) {
   double pZ[3] = {Z.translation().x(), Z.translation().y(), Z.translation().z()};
   ceres::Problem problem;
   for (size_t i = 0; i < p.A.size(); ++i) {
-    problem.AddResidualBlock(
-        new ceres::AutoDiffCostFunction<PairResidual, 6, 4, 3, 4, 3>(
-            new PairResidual(p.A[i], p.B[i], p.sigma_m, p.sigma_rad)),
-        new ceres::HuberLoss(o.huber_sigmas), qX, pX, qZ, pZ);
+    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<PairResidual, 6, 4, 3, 4, 3>(
+                                 new PairResidual(p.A[i], p.B[i], p.sigma_m, p.sigma_rad)),
+                             new ceres::HuberLoss(o.huber_sigmas), qX, pX, qZ, pZ);
   }
   problem.SetManifold(qX, new ceres::EigenQuaternionManifold);
   problem.SetManifold(qZ, new ceres::EigenQuaternionManifold);

@@ -68,8 +68,8 @@ class DhPrior : public ceres::CostFunction {
     const Eigen::Index m = inv_sigma_.size();
     for (Eigen::Index k = 0; k < m; ++k) r[k] = inv_sigma_[k] * x[0][k];
     if (J && J[0]) {
-      Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(J[0], m, m) =
-          inv_sigma_.asDiagonal();
+      Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+          J[0], m, m) = inv_sigma_.asDiagonal();
     }
     return true;
   }
@@ -130,7 +130,8 @@ void EstimateKinematics(const CalibrationSession& p, const RobotWorldHandEyeOpti
       problem.AddResidualBlock(
           KinematicMarkerResidual::Create(p.chain, s.q, p.robot_markers.markers[mk.marker], mk.W_p,
                                           llt.matrixU()),
-          new ceres::HuberLoss(o.huber_sigmas), std::vector<double*>{W_q_B, W_p_B, H_q_M, H_p_M, dh.data()});
+          new ceres::HuberLoss(o.huber_sigmas),
+          std::vector<double*>{W_q_B, W_p_B, H_q_M, H_p_M, dh.data()});
     }
   }
   problem.SetManifold(W_q_B, new ceres::EigenQuaternionManifold);
@@ -160,13 +161,17 @@ void EstimateKinematics(const CalibrationSession& p, const RobotWorldHandEyeOpti
     std::sort(fixed.begin(), fixed.end());
   }
   for (int k : fixed) {
-    sum->fixed_kinematic_parameters.push_back("joint " + std::to_string(k / 4 + 1) + " " + kDhNames[k % 4]);
+    sum->fixed_kinematic_parameters.push_back("joint " + std::to_string(k / 4 + 1) + " " +
+                                              kDhNames[k % 4]);
   }
   if (!fixed.empty()) {
     std::string names;
-    for (const std::string& f : sum->fixed_kinematic_parameters) names += (names.empty() ? "" : ", ") + f;
-    sum->warnings.push_back("kinematic corrections not observable with W_T_B and H_T_M free, held at "
-                            "zero: " + names);
+    for (const std::string& f : sum->fixed_kinematic_parameters)
+      names += (names.empty() ? "" : ", ") + f;
+    sum->warnings.push_back(
+        "kinematic corrections not observable with W_T_B and H_T_M free, held at "
+        "zero: " +
+        names);
   }
 
   Eigen::VectorXd inv_sigma(m);
@@ -187,12 +192,15 @@ void EstimateKinematics(const CalibrationSession& p, const RobotWorldHandEyeOpti
   so.parameter_tolerance = 1e-12;
   ceres::Solver::Summary cs;
   ceres::Solve(so, &problem, &cs);
-  sum->converged = sum->converged && cs.IsSolutionUsable() && cs.termination_type == ceres::CONVERGENCE;
+  sum->converged =
+      sum->converged && cs.IsSolutionUsable() && cs.termination_type == ceres::CONVERGENCE;
   sum->message += "; with kinematics: " + cs.message;
   sum->iterations += static_cast<int>(cs.iterations.size());
-  sum->W_T_B.linear() = Eigen::Quaterniond(W_q_B[3], W_q_B[0], W_q_B[1], W_q_B[2]).normalized().toRotationMatrix();
+  sum->W_T_B.linear() =
+      Eigen::Quaterniond(W_q_B[3], W_q_B[0], W_q_B[1], W_q_B[2]).normalized().toRotationMatrix();
   sum->W_T_B.translation() << W_p_B[0], W_p_B[1], W_p_B[2];
-  sum->H_T_M.linear() = Eigen::Quaterniond(H_q_M[3], H_q_M[0], H_q_M[1], H_q_M[2]).normalized().toRotationMatrix();
+  sum->H_T_M.linear() =
+      Eigen::Quaterniond(H_q_M[3], H_q_M[0], H_q_M[1], H_q_M[2]).normalized().toRotationMatrix();
   sum->H_T_M.translation() << H_p_M[0], H_p_M[1], H_p_M[2];
   sum->dh_correction = Eigen::Map<const Eigen::VectorXd>(dh.data(), m);
   sum->chain = p.chain;
@@ -207,7 +215,8 @@ void EstimateKinematics(const CalibrationSession& p, const RobotWorldHandEyeOpti
   // Covariance of everything from the data and the priors; the registration's part replaces
   // the registration-only one (it is larger: the corrections take some of the information).
   const Eigen::MatrixXd J = jacobian();  // free corrections only (the subset manifold)
-  const Eigen::MatrixXd C = (J.transpose() * J).ldlt().solve(Eigen::MatrixXd::Identity(J.cols(), J.cols()));
+  const Eigen::MatrixXd C =
+      (J.transpose() * J).ldlt().solve(Eigen::MatrixXd::Identity(J.cols(), J.cols()));
   const Eigen::VectorXd sd = C.diagonal().cwiseMax(0.0).cwiseSqrt();
   sum->sigma_W_T_B << sd.segment<3>(3), sd.segment<3>(0);
   sum->sigma_H_T_M << sd.segment<3>(9), sd.segment<3>(6);
@@ -228,7 +237,8 @@ void EstimateKinematics(const CalibrationSession& p, const RobotWorldHandEyeOpti
 bool RobotWorldHandEyeOptions::IsValid(std::string* why) const {
   const bool ok = huber_sigmas > 0.0 && outlier_sigmas > 0.0 && max_iterations > 0 &&
                   max_sigma_m > 0.0 && max_sigma_rad > 0.0;
-  if (!ok && why) *why = "huber_sigmas, outlier_sigmas, max_iterations and the sigma limits must be positive";
+  if (!ok && why)
+    *why = "huber_sigmas, outlier_sigmas, max_iterations and the sigma limits must be positive";
   return ok;
 }
 
@@ -249,12 +259,12 @@ bool ClosedFormRobotWorldHandEye(const CalibrationSession& p, const std::string&
   return MarkerClosedForm(W_T_M, B_T_H, method, W_T_B, H_T_M);
 }
 
-CalibrationSession SubsetOfSamples(const CalibrationSession& p, size_t begin,
-                                         size_t end) {
+CalibrationSession SubsetOfSamples(const CalibrationSession& p, size_t begin, size_t end) {
   CalibrationSession q = p;
   end = std::min(end, p.samples.size());
   begin = std::min(begin, end);
-  q.samples.assign(p.samples.begin() + static_cast<long>(begin), p.samples.begin() + static_cast<long>(end));
+  q.samples.assign(p.samples.begin() + static_cast<long>(begin),
+                   p.samples.begin() + static_cast<long>(end));
   return q;
 }
 
@@ -305,7 +315,8 @@ RobotWorldHandEyeSummary SolveRobotWorldHandEye(const CalibrationSession& p,
     sum.warnings.push_back("only " + std::to_string(fitted.size()) +
                            " samples with 3+ markers: 10 or more are advisable");
   }
-  MOCOMP_THROW_UNLESS(fitted.size() >= 3, "calibration: fewer than 3 samples with 3+ usable markers");
+  MOCOMP_THROW_UNLESS(fitted.size() >= 3,
+                      "calibration: fewer than 3 samples with 3+ usable markers");
 
   Pose W_T_B = Pose::Identity(), H_T_M = Pose::Identity();
   std::vector<Pose> B_T_H_fitted;
@@ -330,10 +341,11 @@ RobotWorldHandEyeSummary SolveRobotWorldHandEye(const CalibrationSession& p,
       if (!Usable(p, m)) continue;
       const Eigen::LLT<Eigen::Matrix3d> llt(Covariance(p, m.W_p).inverse());
       const Eigen::Matrix3d S = llt.matrixU();  // S^T S = Sigma^-1
-      blocks.push_back({static_cast<int>(i),
-                        problem.AddResidualBlock(
-                            MarkerResidual::Create(B_T_H[i], p.robot_markers.markers[m.marker], m.W_p, S),
-                            new ceres::HuberLoss(o.huber_sigmas), W_q_B, W_p_B, H_q_M, H_p_M)});
+      blocks.push_back(
+          {static_cast<int>(i),
+           problem.AddResidualBlock(
+               MarkerResidual::Create(B_T_H[i], p.robot_markers.markers[m.marker], m.W_p, S),
+               new ceres::HuberLoss(o.huber_sigmas), W_q_B, W_p_B, H_q_M, H_p_M)});
     }
   }
   problem.SetManifold(W_q_B, new ceres::EigenQuaternionManifold);
@@ -349,24 +361,27 @@ RobotWorldHandEyeSummary SolveRobotWorldHandEye(const CalibrationSession& p,
   sum.converged = cs.IsSolutionUsable() && cs.termination_type == ceres::CONVERGENCE;
   sum.message = cs.message;
   sum.iterations = static_cast<int>(cs.iterations.size());
-  sum.W_T_B.linear() = Eigen::Quaterniond(W_q_B[3], W_q_B[0], W_q_B[1], W_q_B[2]).normalized().toRotationMatrix();
+  sum.W_T_B.linear() =
+      Eigen::Quaterniond(W_q_B[3], W_q_B[0], W_q_B[1], W_q_B[2]).normalized().toRotationMatrix();
   sum.W_T_B.translation() << W_p_B[0], W_p_B[1], W_p_B[2];
-  sum.H_T_M.linear() = Eigen::Quaterniond(H_q_M[3], H_q_M[0], H_q_M[1], H_q_M[2]).normalized().toRotationMatrix();
+  sum.H_T_M.linear() =
+      Eigen::Quaterniond(H_q_M[3], H_q_M[0], H_q_M[1], H_q_M[2]).normalized().toRotationMatrix();
   sum.H_T_M.translation() << H_p_M[0], H_p_M[1], H_p_M[2];
 
   // Observability: the singular values of the whitened Jacobian in the 12 tangent parameters
   // [theta_WB (3), p_WB (3), theta_HM (3), p_HM (3)]. A direction the data do not see is named
   // by the parameters it is made of; the covariance then is that of the rest.
-  const char* names[12] = {"W_T_B rotation x", "W_T_B rotation y", "W_T_B rotation z",
+  const char* names[12] = {"W_T_B rotation x",    "W_T_B rotation y",    "W_T_B rotation z",
                            "W_T_B translation x", "W_T_B translation y", "W_T_B translation z",
-                           "H_T_M rotation x", "H_T_M rotation y", "H_T_M rotation z",
+                           "H_T_M rotation x",    "H_T_M rotation y",    "H_T_M rotation z",
                            "H_T_M translation x", "H_T_M translation y", "H_T_M translation z"};
   const Eigen::MatrixXd J = DenseJacobian(problem, {W_q_B, W_p_B, H_q_M, H_p_M});
   // Column scaling: the quaternion tangents are half angles; one radian at 1 m is one metre.
   Eigen::Matrix<double, 12, 1> scale = Eigen::Matrix<double, 12, 1>::Ones();
   scale.segment<3>(0).setConstant(2.0);
   scale.segment<3>(6).setConstant(2.0);
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J * scale.cwiseInverse().asDiagonal(), Eigen::ComputeThinV);
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J * scale.cwiseInverse().asDiagonal(),
+                                              Eigen::ComputeThinV);
   const Eigen::VectorXd sv = svd.singularValues();
   int rank = 0;
   for (int k = 0; k < sv.size(); ++k) rank += sv[k] > 1e-6 * sv[0];
@@ -403,12 +418,14 @@ RobotWorldHandEyeSummary SolveRobotWorldHandEye(const CalibrationSession& p,
   sum.chain = p.chain;
   if (o.estimate_kinematics) {
     if (rank < 12) {
-      sum.warnings.push_back("kinematic corrections not estimated: the registration itself is "
-                             "not determined by these samples");
+      sum.warnings.push_back(
+          "kinematic corrections not estimated: the registration itself is "
+          "not determined by these samples");
     } else {
       EstimateKinematics(p, o, W_q_B, W_p_B, H_q_M, H_p_M, &sum);
       const SerialChain corrected(sum.chain);
-      for (size_t i = 0; i < p.samples.size(); ++i) B_T_H[i] = corrected.ForwardKinematics(p.samples[i].q);
+      for (size_t i = 0; i < p.samples.size(); ++i)
+        B_T_H[i] = corrected.ForwardKinematics(p.samples[i].q);
     }
   }
   ResidualStatistics(p, B_T_H, o, &sum);

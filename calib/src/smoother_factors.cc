@@ -1,8 +1,8 @@
 #include "mocomp/calib/smoother_factors.h"
 
+#include <ceres/rotation.h>
 #include <Eigen/Cholesky>
 #include <Eigen/Geometry>
-#include <ceres/rotation.h>
 
 #include "mocomp/core/se3.h"
 
@@ -241,7 +241,8 @@ ceres::CostFunction* MakeImuGravityFactor(const ImuPreintegration& pre) {
   return new ceres::AutoDiffCostFunction<ImuGravityResidual, 9, 7, 3, 6, 7, 3, 3>(r);
 }
 
-ceres::CostFunction* MakeFreeMarkerFactor(const Eigen::Vector3d& W_z, const Eigen::Matrix3d& covariance_m2) {
+ceres::CostFunction* MakeFreeMarkerFactor(const Eigen::Vector3d& W_z,
+                                          const Eigen::Matrix3d& covariance_m2) {
   return new ceres::AutoDiffCostFunction<FreeMarkerResidual, 3, 7, 3>(
       new FreeMarkerResidual{W_z, SqrtInformation<3>(covariance_m2)});
 }

@@ -6,23 +6,24 @@
 #include <cmath>
 #include <memory>
 
-#include <Eigen/SVD>
 #include <ceres/ceres.h>
 #include <ceres/sphere_manifold.h>
+#include <Eigen/SVD>
 
 #include "mocomp/calib/imu_preintegration.h"
 #include "mocomp/calib/smoother_factors.h"
 #include "mocomp/calib/windowed_smoother.h"  // SmoothedState
-#include "mocomp/core/point_set_fit.h"
 #include "mocomp/core/check.h"
 #include "mocomp/core/marker_noise_model.h"
+#include "mocomp/core/point_set_fit.h"
 #include "mocomp/core/se3.h"
 
 namespace mocomp::calib {
 
 bool TargetCalibrationOptions::IsValid(std::string* why) const {
   const bool ok = latency_search_s > 0.0 && latency_tolerance_s > 0.0 && max_iterations > 0;
-  if (!ok && why) *why = "latency_search_s, latency_tolerance_s and max_iterations must be positive";
+  if (!ok && why)
+    *why = "latency_search_s, latency_tolerance_s and max_iterations must be positive";
   return ok;
 }
 
@@ -50,7 +51,8 @@ Eigen::Matrix3d Whitening(const Eigen::Matrix3d& C) {
 }
 
 // O defined by three markers in U: origin at m0, x towards m1, z normal to the plane.
-Pose FrameFromMarkers(const Eigen::Vector3d& m0, const Eigen::Vector3d& m1, const Eigen::Vector3d& m2) {
+Pose FrameFromMarkers(const Eigen::Vector3d& m0, const Eigen::Vector3d& m1,
+                      const Eigen::Vector3d& m2) {
   const Eigen::Vector3d x = (m1 - m0).normalized();
   const Eigen::Vector3d z = x.cross(m2 - m0).normalized();
   Pose U_T_O = Pose::Identity();
@@ -64,8 +66,8 @@ Pose FrameFromMarkers(const Eigen::Vector3d& m0, const Eigen::Vector3d& m1, cons
 bool RotationFromRates(const TrackingSession& s, double latency_s, Eigen::Matrix3d* U_R_O) {
   std::vector<std::pair<double, Pose>> poses;
   for (const OtsFrame& f : s.ots) {
-    const PointSetFitResult fit = FitPointSet(s.filter.target, f.markers.data(), f.num_markers,
-                                              s.filter.quality_min);
+    const PointSetFitResult fit =
+        FitPointSet(s.filter.target, f.markers.data(), f.num_markers, s.filter.quality_min);
     if (fit.ok && fit.num_used >= 3) poses.emplace_back(f.t_rx_s - latency_s, fit.W_T_body);
   }
   Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
@@ -74,7 +76,8 @@ bool RotationFromRates(const TrackingSession& s, double latency_s, Eigen::Matrix
   for (size_t k = 0; k + 1 < poses.size(); ++k) {
     const double t0 = poses[k].first, t1 = poses[k + 1].first;
     if (!(t1 > t0) || t1 - t0 > 0.1) continue;
-    const Eigen::Vector3d w_O = LogSo3(poses[k].second.linear().transpose() * poses[k + 1].second.linear()) / (t1 - t0);
+    const Eigen::Vector3d w_O =
+        LogSo3(poses[k].second.linear().transpose() * poses[k + 1].second.linear()) / (t1 - t0);
     Eigen::Vector3d w_U = Eigen::Vector3d::Zero();
     int m = 0;
     while (i < s.imu.size() && s.imu[i].t_s < t0) ++i;
@@ -96,8 +99,8 @@ bool RotationFromRates(const TrackingSession& s, double latency_s, Eigen::Matrix
 
 // The target's parameters as Ceres blocks.
 struct Params {
-  double U_T_O[7] = {0, 0, 0, 0, 0, 0, 1};    // known geometry
-  std::vector<std::array<double, 3>> U_p;     // unknown geometry
+  double U_T_O[7] = {0, 0, 0, 0, 0, 0, 1};  // known geometry
+  std::vector<std::array<double, 3>> U_p;   // unknown geometry
   double W_g[3] = {0, 0, -9.81};
 };
 
@@ -107,12 +110,17 @@ struct Frame {
   std::vector<bool> gated;  // left out as outliers
 };
 
-
-class Problem {
+// The calibration's Ceres problem over fixed frames, solved at a given latency.
+class CalibrationProblem {
  public:
-  Problem(const TrackingSession& s, const TargetCalibrationOptions& o, std::vector<Frame> frames,
-          std::vector<SmoothedState> init, double init_latency)
-      : s_(s), o_(o), frames_(std::move(frames)), init_(std::move(init)), init_latency_(init_latency),
+  CalibrationProblem(const TrackingSession& s, const TargetCalibrationOptions& o,
+                     std::vector<Frame> frames, std::vector<SmoothedState> init,
+                     double init_latency)
+      : s_(s),
+        o_(o),
+        frames_(std::move(frames)),
+        init_(std::move(init)),
+        init_latency_(init_latency),
         noise_(s.filter.noise_lateral_m, s.filter.noise_along_m, s.filter.W_cameras) {}
 
   // Solves at a latency, from `start`; returns the final cost and the solution in *out.
@@ -156,20 +164,23 @@ class Problem {
           f = MakeFreeMarkerFactor(m.W_p, noise_.Covariance(m.W_p));
           calib_block = p.U_p[m.marker].data();
         }
-        marker_blocks.push_back({{k, mi}, problem.AddResidualBlock(f, huber, b[k].pose, calib_block)});
+        marker_blocks.push_back(
+            {{k, mi}, problem.AddResidualBlock(f, huber, b[k].pose, calib_block)});
         huber_owned = true;
       }
     }
     if (!huber_owned) delete huber;
     for (size_t k = 0; k + 1 < n; ++k) {
       const EkfState xk = b[k].Get();
-      ImuPreintegration pre(s_.filter.gyro_noise_density, s_.filter.accel_noise_density, xk.U_b_a, xk.U_b_w);
+      ImuPreintegration pre(s_.filter.gyro_noise_density, s_.filter.accel_noise_density, xk.U_b_a,
+                            xk.U_b_w);
       if (!PreintegrateBetween(s_.imu, t[k], t[k + 1], &pre)) continue;
       problem.AddResidualBlock(MakeImuGravityFactor(pre), nullptr, b[k].pose, b[k].velocity,
                                b[k].bias, b[k + 1].pose, b[k + 1].velocity, p.W_g);
-      problem.AddResidualBlock(MakeBiasWalkFactor(std::max(s_.filter.accel_bias_walk, 1e-9),
-                                                  std::max(s_.filter.gyro_bias_walk, 1e-9), t[k + 1] - t[k]),
-                               nullptr, b[k].bias, b[k + 1].bias);
+      problem.AddResidualBlock(
+          MakeBiasWalkFactor(std::max(s_.filter.accel_bias_walk, 1e-9),
+                             std::max(s_.filter.gyro_bias_walk, 1e-9), t[k + 1] - t[k]),
+          nullptr, b[k].bias, b[k + 1].bias);
     }
     ceres::Solver::Options so;
     so.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
@@ -214,7 +225,8 @@ class Problem {
       ceres::Covariance cov(co);
       std::vector<std::pair<const double*, const double*>> pairs;
       for (size_t i = 0; i < blocks.size(); ++i) {
-        for (size_t j = i; j < blocks.size(); ++j) pairs.emplace_back(blocks[i], blocks[j]);  // no (b, a) duplicates
+        for (size_t j = i; j < blocks.size(); ++j)
+          pairs.emplace_back(blocks[i], blocks[j]);  // no (b, a) duplicates
       }
       if (cov.Compute(pairs, &problem)) {
         int dim = 0;
@@ -227,7 +239,8 @@ class Problem {
         cov_.setZero(dim, dim);
         for (size_t i = 0; i < blocks.size(); ++i) {
           for (size_t j = i; j < blocks.size(); ++j) {
-            Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> C(size[i], size[j]);
+            Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> C(size[i],
+                                                                                     size[j]);
             cov.GetCovarianceBlockInTangentSpace(blocks[i], blocks[j], C.data());
             cov_.block(off[i], off[j], size[i], size[j]) = C;
             cov_.block(off[j], off[i], size[j], size[i]) = C.transpose();
@@ -239,8 +252,9 @@ class Problem {
         const Eigen::Matrix2d Cg = cov_.bottomRightCorner<2, 2>();
         sum->sigma_W_g = (Jg * Cg * Jg.transpose()).diagonal().cwiseSqrt();
       } else {
-        sum->warnings.push_back("the covariance could not be computed (rank deficient: too little "
-                                "rotation in the session?)");
+        sum->warnings.push_back(
+            "the covariance could not be computed (rank deficient: too little "
+            "rotation in the session?)");
         cov_.resize(0, 0);
       }
     }
@@ -267,7 +281,9 @@ Eigen::VectorXd Outputs(const Params& p, const TrackingSession& s, bool known, P
   Pose U_T_O = Pose::Identity();
   std::vector<Eigen::Vector3d> U_p;
   if (known) {
-    U_T_O.linear() = Eigen::Quaterniond(p.U_T_O[6], p.U_T_O[3], p.U_T_O[4], p.U_T_O[5]).normalized().toRotationMatrix();
+    U_T_O.linear() = Eigen::Quaterniond(p.U_T_O[6], p.U_T_O[3], p.U_T_O[4], p.U_T_O[5])
+                         .normalized()
+                         .toRotationMatrix();
     U_T_O.translation() << p.U_T_O[0], p.U_T_O[1], p.U_T_O[2];
     for (const auto& m : s.filter.target.markers) U_p.push_back(U_T_O * m);
   } else {
@@ -300,7 +316,8 @@ TargetCalibrationSummary CalibrateTarget(const TrackingSession& session,
     if (RotationFromRates(s, s.filter.ots_latency_s, &U_R_O)) {
       s.filter.O_T_U.linear() = U_R_O.transpose();
     } else {
-      sum.warnings.push_back("too little rotation to start O_T_U from the rates: the session's is used");
+      sum.warnings.push_back(
+          "too little rotation to start O_T_U from the rates: the session's is used");
     }
   }
   // The states start from the marker fits of the frames with 3+ markers (not from a filter,
@@ -310,11 +327,13 @@ TargetCalibrationSummary CalibrateTarget(const TrackingSession& session,
   const double lat0 = s.filter.ots_latency_s;
   for (const OtsFrame& f : s.ots) {
     const double t = f.t_rx_s - lat0;
-    if (t - o.latency_search_s - 0.01 < s.imu.front().t_s || t + o.latency_search_s + 0.01 > s.imu.back().t_s) {
+    if (t - o.latency_search_s - 0.01 < s.imu.front().t_s ||
+        t + o.latency_search_s + 0.01 > s.imu.back().t_s) {
       continue;
     }
     if (!init.empty() && !(t > init.back().t_s + 1e-6)) continue;
-    const PointSetFitResult fit = FitPointSet(s.filter.target, f.markers.data(), f.num_markers, s.filter.quality_min);
+    const PointSetFitResult fit =
+        FitPointSet(s.filter.target, f.markers.data(), f.num_markers, s.filter.quality_min);
     if (!fit.ok || fit.num_used < 3) continue;
     Frame fr{f.t_rx_s, {}, {}};
     for (int k = 0; k < f.num_markers; ++k) {
@@ -327,7 +346,8 @@ TargetCalibrationSummary CalibrateTarget(const TrackingSession& session,
     SetImuPose(fit.W_T_body * s.filter.O_T_U, &st.x);
     init.push_back(st);
   }
-  MOCOMP_THROW_UNLESS(init.size() >= 10, "target calibration: fewer than 10 frames with 3 or more usable markers");
+  MOCOMP_THROW_UNLESS(init.size() >= 10,
+                      "target calibration: fewer than 10 frames with 3 or more usable markers");
   for (size_t k = 0; k < init.size(); ++k) {
     const size_t a0 = k == 0 ? 0 : k - 1, a1 = std::min(k + 1, init.size() - 1);
     const double dt = init[a1].t_s - init[a0].t_s;
@@ -337,8 +357,13 @@ TargetCalibrationSummary CalibrateTarget(const TrackingSession& session,
   Params p0;
   const Pose U_T_O = Inverse(s.filter.O_T_U);
   const Eigen::Quaterniond q(U_T_O.linear());
-  const double pose0[7] = {U_T_O.translation().x(), U_T_O.translation().y(), U_T_O.translation().z(),
-                           q.x(), q.y(), q.z(), q.w()};
+  const double pose0[7] = {U_T_O.translation().x(),
+                           U_T_O.translation().y(),
+                           U_T_O.translation().z(),
+                           q.x(),
+                           q.y(),
+                           q.z(),
+                           q.w()};
   std::copy(pose0, pose0 + 7, p0.U_T_O);
   for (int k = 0; k < M; ++k) {
     const Eigen::Vector3d m = U_T_O * s.filter.target.markers[k];
@@ -347,7 +372,7 @@ TargetCalibrationSummary CalibrateTarget(const TrackingSession& session,
   if (!o.estimate_geometry) p0.U_p.clear();
   for (int k = 0; k < 3; ++k) p0.W_g[k] = s.filter.W_g[k];
 
-  Problem problem(s, o, frames, init, lat0);
+  CalibrationProblem problem(s, o, frames, init, lat0);
   Params best = p0;
   double latency = lat0;
   // A first solve at the session's latency, which also gates the outliers out.
@@ -362,7 +387,8 @@ TargetCalibrationSummary CalibrateTarget(const TrackingSession& session,
     latency = GoldenSectionMinimum(cost, lat0 - o.latency_search_s, lat0 + o.latency_search_s,
                                    o.latency_tolerance_s);
     if (latency - lat0 > 0.95 * o.latency_search_s || lat0 - latency > 0.95 * o.latency_search_s) {
-      sum.warnings.push_back("the latency is at the edge of its search range: widen latency_search_s");
+      sum.warnings.push_back(
+          "the latency is at the edge of its search range: widen latency_search_s");
     }
   }
   std::vector<SmoothedState> states;
@@ -405,7 +431,8 @@ TargetCalibrationSummary CalibrateTarget(const TrackingSession& session,
       }
       Pose tmp;
       std::vector<Eigen::Vector3d> tmp_m;
-      Eigen::VectorXd vp = Outputs(plus, s, known, &tmp, &tmp_m), vm = Outputs(minus, s, known, &tmp, &tmp_m);
+      Eigen::VectorXd vp = Outputs(plus, s, known, &tmp, &tmp_m),
+                      vm = Outputs(minus, s, known, &tmp, &tmp_m);
       J.col(k) = (vp - vm) / (2 * h);
     }
     const Eigen::MatrixXd Cv = J * C.topLeftCorner(n_calib, n_calib) * J.transpose();

@@ -12,10 +12,11 @@
 namespace mocomp::calib {
 
 bool TimeOffsetOptions::IsValid(std::string* why) const {
-  const bool ok = search_s > 0.0 && grid_hz > 0.0 && speed_window_s > 0.0 && pair_spacing_s >= 0.0 &&
-                  refine_window_s > 0.0 &&
-                  tolerance_s > 0.0 && sigma_m > 0.0 && sigma_rad > 0.0 && solver.IsValid(why);
-  if (!ok && why && why->empty()) *why = "search, grid, window, tolerance and sigmas must be positive, the spacing >= 0";
+  const bool ok = search_s > 0.0 && grid_hz > 0.0 && speed_window_s > 0.0 &&
+                  pair_spacing_s >= 0.0 && refine_window_s > 0.0 && tolerance_s > 0.0 &&
+                  sigma_m > 0.0 && sigma_rad > 0.0 && solver.IsValid(why);
+  if (!ok && why && why->empty())
+    *why = "search, grid, window, tolerance and sigmas must be positive, the spacing >= 0";
   return ok;
 }
 
@@ -25,11 +26,11 @@ void CheckStream(const std::vector<StampedPose>& s, const char* name) {
   MOCOMP_THROW_UNLESS(s.size() >= 10, "time offset: stream " << name << " has " << s.size()
                                                              << " poses, 10 or more needed");
   for (size_t i = 1; i < s.size(); ++i) {
-    MOCOMP_THROW_UNLESS(s[i].t_s > s[i - 1].t_s, "time offset: stream " << name << ": time "
-                                                     << s[i].t_s << " s (pose " << i
-                                                     << ") does not increase");
-    MOCOMP_THROW_UNLESS(s[i].T.matrix().allFinite(), "time offset: stream " << name << ": pose "
-                                                                             << i << " is not finite");
+    MOCOMP_THROW_UNLESS(s[i].t_s > s[i - 1].t_s, "time offset: stream "
+                                                     << name << ": time " << s[i].t_s << " s (pose "
+                                                     << i << ") does not increase");
+    MOCOMP_THROW_UNLESS(s[i].T.matrix().allFinite(),
+                        "time offset: stream " << name << ": pose " << i << " is not finite");
   }
 }
 
@@ -78,7 +79,8 @@ struct Profile {
     const PosePairSummary s = SolveAxZb(p, o.solver);
     double c = 0.0;
     for (size_t i = 0; i < s.pair_translation_m.size(); ++i) {
-      const double et = s.pair_translation_m[i] / o.sigma_m, er = s.pair_rotation_rad[i] / o.sigma_rad;
+      const double et = s.pair_translation_m[i] / o.sigma_m,
+                   er = s.pair_rotation_rad[i] / o.sigma_rad;
       c += 0.5 * (et * et + er * er);
     }
     if (out) *out = s;
@@ -94,10 +96,11 @@ TimeOffsetSummary SolveAxZbWithTimeOffset(const std::vector<StampedPose>& A,
   ThrowUnlessValid(o, "TimeOffsetOptions");
   CheckStream(A, "A");
   CheckStream(B, "B");
-  const double t0 = std::max(A.front().t_s, B.front().t_s), t1 = std::min(A.back().t_s, B.back().t_s);
-  MOCOMP_THROW_UNLESS(t1 - t0 > 4.0 * o.search_s,
-                      "time offset: the streams overlap for " << std::max(0.0, t1 - t0)
-                                                              << " s, more than 4 x search_s needed");
+  const double t0 = std::max(A.front().t_s, B.front().t_s),
+               t1 = std::min(A.back().t_s, B.back().t_s);
+  MOCOMP_THROW_UNLESS(t1 - t0 > 4.0 * o.search_s, "time offset: the streams overlap for "
+                                                      << std::max(0.0, t1 - t0)
+                                                      << " s, more than 4 x search_s needed");
   TimeOffsetSummary r;
 
   // 1. Correlation of the angular speeds: w_A(t) against w_B(t + offset).
@@ -181,7 +184,8 @@ TimeOffsetSummary SolveAxZbWithTimeOffset(const std::vector<StampedPose>& A,
   // sigma from the curvature, with the residuals' own scale: chi^2 = 2 C / s^2, s^2 from the
   // cost at the minimum per degree of freedom (6 per pair, 12 for X and Z, 1 for the offset).
   const double h = 2e-3;
-  const double curvature = (prof.Cost(r.offset_s + h) - 2.0 * c0 + prof.Cost(r.offset_s - h)) / (h * h);
+  const double curvature =
+      (prof.Cost(r.offset_s + h) - 2.0 * c0 + prof.Cost(r.offset_s - h)) / (h * h);
   const double dof = 6.0 * r.num_pairs - 13.0;
   const double s2 = dof > 0 ? 2.0 * c0 / dof : 1.0;
   r.sigma_offset_s = curvature > 0 ? std::sqrt(s2 / curvature) : std::nan("");

@@ -65,8 +65,8 @@ CrossCheckResult CrossCheckEkf(const TrackingEstimate& ekf, const SmootherResult
   for (size_t k = 0; k < smoother.states.size(); ++k) {
     const SmoothedState& s = smoother.states[k];
     if (s.t_s < t0 || s.t_s > ekf.t_s.back()) continue;
-    const size_t i = static_cast<size_t>(
-        std::upper_bound(ekf.t_s.begin(), ekf.t_s.end(), s.t_s) - ekf.t_s.begin());
+    const size_t i = static_cast<size_t>(std::upper_bound(ekf.t_s.begin(), ekf.t_s.end(), s.t_s) -
+                                         ekf.t_s.begin());
     if (i == 0 || i >= ekf.t_s.size()) continue;
     const double dt = ekf.t_s[i] - ekf.t_s[i - 1];
     const double a = dt > 0.0 ? (s.t_s - ekf.t_s[i - 1]) / dt : 1.0;
@@ -103,9 +103,10 @@ CrossCheckResult CrossCheckEkf(const TrackingEstimate& ekf, const SmootherResult
     }
   }
   const int64_t n = r.difference.n;
-  MOCOMP_THROW_UNLESS(n > 0, "cross-check: the EKF and the smoother have no time in common "
-                             "(after the start-up of "
-                                 << options.startup_s << " s)");
+  MOCOMP_THROW_UNLESS(n > 0,
+                      "cross-check: the EKF and the smoother have no time in common "
+                      "(after the start-up of "
+                          << options.startup_s << " s)");
   r.difference.rms_m = std::sqrt(sum_p2 / n);
   r.difference.rms_rad = std::sqrt(sum_r2 / n);
   r.nd2_mean = sum_nd2 / n;

@@ -6,8 +6,8 @@
 #include <deque>
 #include <sstream>
 
-#include <Eigen/Eigenvalues>
 #include <ceres/ceres.h>
+#include <Eigen/Eigenvalues>
 
 #include "mocomp/calib/imu_preintegration.h"
 #include "mocomp/calib/smoother_factors.h"
@@ -26,7 +26,8 @@ bool WindowedSmootherOptions::IsValid(std::string* why) const {
   };
   if (!(window_s > 0.0)) return fail("window_s must be positive (infinite for a batch)");
   if (!(solve_every_s >= 0.0)) return fail("solve_every_s must be >= 0");
-  if (!(huber_sigma > 0.0 && gate_chi2 > 0.0)) return fail("huber_sigma and gate_chi2 must be positive");
+  if (!(huber_sigma > 0.0 && gate_chi2 > 0.0))
+    return fail("huber_sigma and gate_chi2 must be positive");
   if (!(function_tolerance > 0.0)) return fail("function_tolerance must be positive");
   if (max_iterations < 1 || max_iterations_per_step < 1 || num_threads < 1) {
     return fail("max_iterations, max_iterations_per_step and num_threads must be >= 1");
@@ -37,9 +38,9 @@ bool WindowedSmootherOptions::IsValid(std::string* why) const {
 std::string WindowedSmootherSummary::BriefReport() const {
   std::ostringstream s;
   s << states << " states, " << markers_used << " markers (" << markers_gated << " gated), "
-    << marginalized << " marginalised, " << solves << " solves (" << iterations
-    << " iterations, " << failed_solves << " failed), " << solve_time_s << " s in Ceres (max "
-    << max_solve_time_s << " s per solve), " << frames_skipped << " frames and " << imu_rejected
+    << marginalized << " marginalised, " << solves << " solves (" << iterations << " iterations, "
+    << failed_solves << " failed), " << solve_time_s << " s in Ceres (max " << max_solve_time_s
+    << " s per solve), " << frames_skipped << " frames and " << imu_rejected
     << " IMU samples skipped";
   return s.str();
 }
@@ -116,9 +117,9 @@ struct WindowedSmoother::Impl {
   // A prior on the first state: the filter's initial standard deviations.
   void AddInitialPrior(State* s) {
     const Matrix15d A = filter.InitialSigmas().cwiseInverse().asDiagonal();
-    s->prior = problem->AddResidualBlock(MakeStatePrior(A, Vector15d::Zero(), s->blocks.Get()),
-                                         nullptr, s->blocks.pose, s->blocks.velocity,
-                                         s->blocks.bias);
+    s->prior =
+        problem->AddResidualBlock(MakeStatePrior(A, Vector15d::Zero(), s->blocks.Get()), nullptr,
+                                  s->blocks.pose, s->blocks.velocity, s->blocks.bias);
   }
 
   // The oldest state leaves: its information moves into a prior on the next one.
@@ -132,7 +133,8 @@ struct WindowedSmoother::Impl {
       for (auto id : {s0.prior, s0.imu_to_next, s0.walk_to_next}) {
         if (id) AddNormalEquations(*problem, id, s0, &s1, &H, &g);
       }
-      const Matrix15d Hmm = 0.5 * (H.topLeftCorner<15, 15>() + H.topLeftCorner<15, 15>().transpose());
+      const Matrix15d Hmm =
+          0.5 * (H.topLeftCorner<15, 15>() + H.topLeftCorner<15, 15>().transpose());
       const Eigen::LDLT<Matrix15d> ldlt(Hmm + 1e-12 * Matrix15d::Identity());
       const Matrix15d Hs = H.bottomRightCorner<15, 15>() -
                            H.bottomLeftCorner<15, 15>() * ldlt.solve(H.topRightCorner<15, 15>());
@@ -246,7 +248,8 @@ struct WindowedSmoother::Impl {
         const Matrix15d G = D_inv[k] * B[k];
         S = D_inv[k] + G * S * G.transpose();
       }
-      if (k < out.size()) out[k] = 0.5 * (S.topLeftCorner<6, 6>() + S.topLeftCorner<6, 6>().transpose());
+      if (k < out.size())
+        out[k] = 0.5 * (S.topLeftCorner<6, 6>() + S.topLeftCorner<6, 6>().transpose());
     }
     return out;
   }
@@ -316,8 +319,8 @@ bool WindowedSmoother::AddFrame(const OtsFrame& frame, const EkfState* initial_g
       ++summary_.frames_skipped;
       return false;
     }
-    m.pending.push_back({frame, initial_guess != nullptr,
-                         initial_guess ? *initial_guess : EkfState()});
+    m.pending.push_back(
+        {frame, initial_guess != nullptr, initial_guess ? *initial_guess : EkfState()});
     return true;
   }
   return InsertFrame(frame, initial_guess);
@@ -434,8 +437,8 @@ namespace {
 // The EKF's estimate at t (interpolated between its IMU-rate outputs), as an initial guess.
 bool EkfGuessAt(const TrackingEstimate& est, const Pose& O_T_U, double t, EkfState* x) {
   if (est.t_s.empty() || t < est.t_s.front() || t > est.t_s.back()) return false;
-  size_t k = static_cast<size_t>(std::upper_bound(est.t_s.begin(), est.t_s.end(), t) -
-                                 est.t_s.begin());
+  size_t k =
+      static_cast<size_t>(std::upper_bound(est.t_s.begin(), est.t_s.end(), t) - est.t_s.begin());
   k = std::min(std::max<size_t>(k, 1), est.t_s.size() - 1);
   const double dt = est.t_s[k] - est.t_s[k - 1];
   const double s = dt > 0.0 ? std::clamp((t - est.t_s[k - 1]) / dt, 0.0, 1.0) : 1.0;
@@ -452,8 +455,9 @@ SmootherResult SmoothSession(const TrackingSession& session,
                              const WindowedSmootherOptions& options) {
   WindowedSmoother smoother(session.filter, options);
   const TrackingEstimate ekf = ReplayTracking(session, TrackingMode::kTight);
-  MOCOMP_THROW_UNLESS(!ekf.t_s.empty(), "the session's filter never starts (no frame with 3 or "
-                                        "more usable target markers)");
+  MOCOMP_THROW_UNLESS(!ekf.t_s.empty(),
+                      "the session's filter never starts (no frame with 3 or "
+                      "more usable target markers)");
   size_t i = 0, j = 0;
   while (i < session.imu.size() || j < session.ots.size()) {
     const bool take_imu = j >= session.ots.size() ||

@@ -15,7 +15,8 @@ std::vector<ImuSample> SmoothSamples(double t0, double t1) {
   for (double t = t0; t <= t1 + 1e-12; t += 0.002) {
     ImuSample s;
     s.t_s = t;
-    s.U_w = Eigen::Vector3d(1.5 * std::sin(3 * t), -0.8 * std::cos(2 * t), 0.6 + 0.4 * std::sin(5 * t));
+    s.U_w =
+        Eigen::Vector3d(1.5 * std::sin(3 * t), -0.8 * std::cos(2 * t), 0.6 + 0.4 * std::sin(5 * t));
     s.U_a = Eigen::Vector3d(2.0 * std::cos(4 * t), 9.0 + std::sin(t), -1.5 * std::sin(6 * t));
     imu.push_back(s);
   }
@@ -80,7 +81,8 @@ TEST(ImuPreintegration, BiasJacobiansMatchFiniteDifferences) {
     const Eigen::Vector3d e = Eigen::Vector3d::Unit(k) * h;
     ImuPreintegration pa_p(1e-3, 1e-2, b_a + e, b_w), pa_m(1e-3, 1e-2, b_a - e, b_w);
     ImuPreintegration pw_p(1e-3, 1e-2, b_a, b_w + e), pw_m(1e-3, 1e-2, b_a, b_w - e);
-    for (auto* p : {&pa_p, &pa_m, &pw_p, &pw_m}) ASSERT_TRUE(PreintegrateBetween(imu, 0.011, 0.25, p));
+    for (auto* p : {&pa_p, &pa_m, &pw_p, &pw_m})
+      ASSERT_TRUE(PreintegrateBetween(imu, 0.011, 0.25, p));
     const Eigen::Vector3d dv_dba = (pa_p.dv() - pa_m.dv()) / (2 * h);
     const Eigen::Vector3d dp_dba = (pa_p.dp() - pa_m.dp()) / (2 * h);
     const Eigen::Vector3d dv_dbw = (pw_p.dv() - pw_m.dv()) / (2 * h);

@@ -50,9 +50,11 @@ TEST(KinematicMarkerResidual, JetJacobianMatchesCentralDifferences) {
   Eigen::Matrix3d S;
   S << 1e4, 0, 0, 0, 5e3, 0, 0, 0, 3e3;
   const Eigen::Vector3d M_p(0.04, -0.03, 0.02), W_p(0.5, 0.6, 1.7);
-  std::unique_ptr<ceres::CostFunction> autodiff(KinematicMarkerResidual::Create(chain, q, M_p, W_p, S));
-  auto* numeric = new ceres::DynamicNumericDiffCostFunction<KinematicMarkerResidual, ceres::CENTRAL>(
-      new KinematicMarkerResidual(chain, q, M_p, W_p, S));
+  std::unique_ptr<ceres::CostFunction> autodiff(
+      KinematicMarkerResidual::Create(chain, q, M_p, W_p, S));
+  auto* numeric =
+      new ceres::DynamicNumericDiffCostFunction<KinematicMarkerResidual, ceres::CENTRAL>(
+          new KinematicMarkerResidual(chain, q, M_p, W_p, S));
   for (int size : {4, 3, 4, 3, 12}) numeric->AddParameterBlock(size);
   numeric->SetNumResiduals(3);
   std::unique_ptr<ceres::CostFunction> numeric_owner(numeric);

@@ -123,8 +123,8 @@ TEST(RobotWorldHandEye, ReportedSigmasMatchTheMonteCarloSpread) {
     sim::OtsModel ots(base.robot.ots, 1000 + run);
     const SerialChain chain(s.chain);
     for (CalibrationSample& smp : s.samples) {
-      ots.Observe(base.robot.robot_markers, truth.W_T_B * chain.ForwardKinematics(smp.q) * truth.H_T_M,
-                  &smp.markers);
+      ots.Observe(base.robot.robot_markers,
+                  truth.W_T_B * chain.ForwardKinematics(smp.q) * truth.H_T_M, &smp.markers);
     }
     const RobotWorldHandEyeSummary r = SolveRobotWorldHandEye(s);
     ASSERT_TRUE(r.converged);
@@ -140,7 +140,8 @@ TEST(RobotWorldHandEye, ReportedSigmasMatchTheMonteCarloSpread) {
     sig_B.push_back(r.sigma_W_T_B);
     sig_M.push_back(r.sigma_H_T_M);
   }
-  auto check = [](const std::vector<Vector6d>& err, const std::vector<Vector6d>& sig, const char* name) {
+  auto check = [](const std::vector<Vector6d>& err, const std::vector<Vector6d>& sig,
+                  const char* name) {
     for (int a = 0; a < 6; ++a) {
       double sq = 0.0, s = 0.0;
       for (size_t k = 0; k < err.size(); ++k) {
@@ -149,8 +150,8 @@ TEST(RobotWorldHandEye, ReportedSigmasMatchTheMonteCarloSpread) {
       }
       const double spread = std::sqrt(sq / err.size()), reported = s / err.size();
       // 50 runs give the spread to about 10 %; the issue asks for agreement within 30 %.
-      EXPECT_NEAR(reported / spread, 1.0, 0.3) << name << " component " << a << ": reported "
-                                               << reported << ", spread " << spread;
+      EXPECT_NEAR(reported / spread, 1.0, 0.3)
+          << name << " component " << a << ": reported " << reported << ", spread " << spread;
     }
   };
   check(err_B, sig_B, "W_T_B");
@@ -174,7 +175,8 @@ TEST(RobotWorldHandEye, KinematicCorrectionsPredictHeldOutMarkersOfAnArmWithDhEr
   const sim::CalibrationData d = sim::SimulateCalibration(sc);
   sim::CalibrationScenario exact = sc;
   exact.robot.ots.noise_lateral_m = exact.robot.ots.noise_along_m = 0.0;
-  const CalibrationSession truth = SubsetOfSamples(sim::SimulateCalibration(exact).session, 80, 100);
+  const CalibrationSession truth =
+      SubsetOfSamples(sim::SimulateCalibration(exact).session, 80, 100);
   const CalibrationSession fit = SubsetOfSamples(d.session, 0, 80);
 
   const RobotWorldHandEyeSummary rigid = SolveRobotWorldHandEye(fit);
@@ -202,8 +204,10 @@ TEST(RobotWorldHandEye, KinematicCorrectionsPredictHeldOutMarkersOfAnArmWithDhEr
     if (kin.sigma_dh_correction[k] == 0.0) continue;
     const DhJoint& t = d.true_chain[k / 4];
     const DhJoint& n = fit.chain[k / 4];
-    const double truth_k = k % 4 == 0 ? t.a_m - n.a_m : k % 4 == 1 ? t.alpha_rad - n.alpha_rad
-                          : k % 4 == 2 ? t.d_m - n.d_m : t.theta_offset_rad - n.theta_offset_rad;
+    const double truth_k = k % 4 == 0   ? t.a_m - n.a_m
+                           : k % 4 == 1 ? t.alpha_rad - n.alpha_rad
+                           : k % 4 == 2 ? t.d_m - n.d_m
+                                        : t.theta_offset_rad - n.theta_offset_rad;
     ++free;
     inside += std::abs(kin.dh_correction[k] - truth_k) < 3.0 * kin.sigma_dh_correction[k];
   }

@@ -42,11 +42,15 @@ double WorstTangentJacobianError(const ceres::CostFunction& f, std::vector<doubl
       Eigen::VectorXd rp(m), rm(m);
       std::vector<double> xp(sizes[b]), xm(sizes[b]);
       d[k] = h;
-      if (man) man->Plus(x.data(), d.data(), xp.data());
-      else for (int i = 0; i < sizes[b]; ++i) xp[i] = x[i] + d[i];
+      if (man)
+        man->Plus(x.data(), d.data(), xp.data());
+      else
+        for (int i = 0; i < sizes[b]; ++i) xp[i] = x[i] + d[i];
       d[k] = -h;
-      if (man) man->Plus(x.data(), d.data(), xm.data());
-      else for (int i = 0; i < sizes[b]; ++i) xm[i] = x[i] + d[i];
+      if (man)
+        man->Plus(x.data(), d.data(), xm.data());
+      else
+        for (int i = 0; i < sizes[b]; ++i) xm[i] = x[i] + d[i];
       std::copy(xp.begin(), xp.end(), params[b]);
       f.Evaluate(params.data(), rp.data(), nullptr);
       std::copy(xm.begin(), xm.end(), params[b]);
@@ -121,10 +125,10 @@ TEST(SmootherFactors, TangentJacobiansMatchCentralDifferences) {
     std::unique_ptr<ceres::CostFunction> marker(
         MakeMarkerFactor({0.05, -0.02, 0.01}, {0.3, 0.1, 1.8}, C));
     // Away from the linearisation point, so that the bias correction is exercised.
-    std::unique_ptr<ceres::CostFunction> imu(MakeImuFactor(
-        SomePreintegration(a.Get().U_b_a + Eigen::Vector3d(0.01, 0, -0.02),
-                           a.Get().U_b_w + Eigen::Vector3d(0.001, -0.002, 0)),
-        {0.3, 9.7, 1.2}));
+    std::unique_ptr<ceres::CostFunction> imu(
+        MakeImuFactor(SomePreintegration(a.Get().U_b_a + Eigen::Vector3d(0.01, 0, -0.02),
+                                         a.Get().U_b_w + Eigen::Vector3d(0.001, -0.002, 0)),
+                      {0.3, 9.7, 1.2}));
     std::unique_ptr<ceres::CostFunction> walk(MakeBiasWalkFactor(2e-4, 3.5e-5, 1.0 / 60));
     Eigen::Matrix<double, 15, 15> A = Eigen::Matrix<double, 15, 15>::Random();
     std::unique_ptr<ceres::CostFunction> prior(
@@ -136,9 +140,9 @@ TEST(SmootherFactors, TangentJacobiansMatchCentralDifferences) {
                                         {&pose, nullptr, nullptr, &pose, nullptr}),
               tol);
     EXPECT_LT(WorstTangentJacobianError(*walk, {a.bias, b.bias}, {nullptr, nullptr}), tol);
-    EXPECT_LT(WorstTangentJacobianError(*prior, {a.pose, a.velocity, a.bias},
-                                        {&pose, nullptr, nullptr}),
-              tol);
+    EXPECT_LT(
+        WorstTangentJacobianError(*prior, {a.pose, a.velocity, a.bias}, {&pose, nullptr, nullptr}),
+        tol);
   }
 }
 
@@ -150,8 +154,8 @@ TEST(SmootherFactors, ImuResidualVanishesOnThePredictedState) {
   a.Set(x);
   // Linearised at other biases: the first-order correction must be applied the same way by
   // Predict and by the residual.
-  const ImuPreintegration pre =
-      SomePreintegration(x.U_b_a + Eigen::Vector3d(0.01, 0, 0), x.U_b_w - Eigen::Vector3d(0, 0.002, 0));
+  const ImuPreintegration pre = SomePreintegration(x.U_b_a + Eigen::Vector3d(0.01, 0, 0),
+                                                   x.U_b_w - Eigen::Vector3d(0, 0.002, 0));
   b.Set(pre.Predict(x, W_g));
   std::unique_ptr<ceres::CostFunction> imu(MakeImuFactor(pre, W_g));
   const double* params[5] = {a.pose, a.velocity, a.bias, b.pose, b.velocity};

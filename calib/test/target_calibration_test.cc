@@ -14,8 +14,8 @@ namespace {
 // 12 s of the hand-held target, all markers seen, and a setup that is wrong in every part the
 // calibration estimates.
 struct Case {
-  TrackingSession session;      // with the wrong setup
-  OtsImuEkfOptions truth;       // the simulator's
+  TrackingSession session;  // with the wrong setup
+  OtsImuEkfOptions truth;   // the simulator's
 };
 
 Case MakeCase(uint64_t seed) {
@@ -29,12 +29,13 @@ Case MakeCase(uint64_t seed) {
   OtsImuEkfOptions& f = c.session.filter;
   f.O_T_U = f.O_T_U * MakePose({0.01, -0.005, 0.008}, {0.05, -0.03, 0.08});  // 1.4 cm, 5.5 deg
   f.W_g = ExpSo3({0.03, -0.02, 0.0}) * f.W_g;                                // 2 deg
-  f.ots_latency_s = 0.015;                                                    // true 0.030
+  f.ots_latency_s = 0.015;                                                   // true 0.030
   return c;
 }
 
 // Each estimate within 3 of its own sigmas (per component) of the truth.
-void ExpectWithinSigmas(const Eigen::VectorXd& error, const Eigen::VectorXd& sigma, const char* what) {
+void ExpectWithinSigmas(const Eigen::VectorXd& error, const Eigen::VectorXd& sigma,
+                        const char* what) {
   for (Eigen::Index k = 0; k < error.size(); ++k) {
     EXPECT_LT(std::abs(error[k]), 3.0 * sigma[k]) << what << " component " << k;
   }
@@ -49,13 +50,14 @@ TEST(TargetCalibration, RecoversImuPoseGravityAndLatencyFromAWrongSetup) {
   e.head<3>() = s.O_T_U.translation() - c.truth.O_T_U.translation();
   e.tail<3>() = LogSo3(c.truth.O_T_U.linear().transpose() * s.O_T_U.linear());
   const PoseDistance d = Distance(s.O_T_U, c.truth.O_T_U);
-  printf("O_T_U off by %.2f mm, %.3f deg (sigma %.2f, %.2f, %.2f mm; %.3f, %.3f, %.3f deg); W_g "
-         "off by %.3f deg; latency %.2f +- %.2f ms (true 30); %d outliers; marker RMS %.3f mm\n",
-         1e3 * d.translation_m, d.rotation_rad * 180 / M_PI, 1e3 * s.sigma_O_T_U[0],
-         1e3 * s.sigma_O_T_U[1], 1e3 * s.sigma_O_T_U[2], s.sigma_O_T_U[3] * 180 / M_PI,
-         s.sigma_O_T_U[4] * 180 / M_PI, s.sigma_O_T_U[5] * 180 / M_PI,
-         std::acos(s.W_g.normalized().dot(c.truth.W_g.normalized())) * 180 / M_PI,
-         1e3 * s.latency_s, 1e3 * s.sigma_latency_s, s.markers_gated, 1e3 * s.marker_rms_m);
+  printf(
+      "O_T_U off by %.2f mm, %.3f deg (sigma %.2f, %.2f, %.2f mm; %.3f, %.3f, %.3f deg); W_g "
+      "off by %.3f deg; latency %.2f +- %.2f ms (true 30); %d outliers; marker RMS %.3f mm\n",
+      1e3 * d.translation_m, d.rotation_rad * 180 / M_PI, 1e3 * s.sigma_O_T_U[0],
+      1e3 * s.sigma_O_T_U[1], 1e3 * s.sigma_O_T_U[2], s.sigma_O_T_U[3] * 180 / M_PI,
+      s.sigma_O_T_U[4] * 180 / M_PI, s.sigma_O_T_U[5] * 180 / M_PI,
+      std::acos(s.W_g.normalized().dot(c.truth.W_g.normalized())) * 180 / M_PI, 1e3 * s.latency_s,
+      1e3 * s.sigma_latency_s, s.markers_gated, 1e3 * s.marker_rms_m);
   // The setup was off by 1.4 cm and 5.5 deg, gravity by 2 deg, the latency by 15 ms.
   ExpectWithinSigmas(e, s.sigma_O_T_U, "O_T_U");
   EXPECT_LT(d.rotation_rad, 0.5 * M_PI / 180);
@@ -72,7 +74,8 @@ TEST(TargetCalibration, EstimatesAnUnknownMarkerGeometry) {
   Case c = MakeCase(2);
   c.session.filter.ots_latency_s = c.truth.ots_latency_s;
   // A start geometry 2 mm off per marker.
-  for (Eigen::Vector3d& m : c.session.filter.target.markers) m += Eigen::Vector3d(2e-3, -1e-3, 1.5e-3);
+  for (Eigen::Vector3d& m : c.session.filter.target.markers)
+    m += Eigen::Vector3d(2e-3, -1e-3, 1.5e-3);
   TargetCalibrationOptions o;
   o.estimate_geometry = true;
   o.estimate_latency = false;
@@ -88,8 +91,8 @@ TEST(TargetCalibration, EstimatesAnUnknownMarkerGeometry) {
   for (size_t k = 0; k < t.size(); ++k) {
     const Eigen::Vector3d err = s.target.markers[k] - Op_T_O * t[k];
     printf("marker %zu: off by [%.3f %.3f %.3f] mm, sigma [%.3f %.3f %.3f] mm\n", k, 1e3 * err.x(),
-           1e3 * err.y(), 1e3 * err.z(), 1e3 * s.sigma_markers_m[k].x(), 1e3 * s.sigma_markers_m[k].y(),
-           1e3 * s.sigma_markers_m[k].z());
+           1e3 * err.y(), 1e3 * err.z(), 1e3 * s.sigma_markers_m[k].x(),
+           1e3 * s.sigma_markers_m[k].y(), 1e3 * s.sigma_markers_m[k].z());
     // The frame's own definition makes some coordinates exact (sigma 0): allow round-off.
     ExpectWithinSigmas(err, s.sigma_markers_m[k].array() + 1e-9, "marker");
   }

@@ -36,8 +36,8 @@ class CrossCheck : public ::testing::Test {
     TrackingSession s = *session_;
     if (c.marker >= 0) s.filter.target.markers[c.marker][c.axis] += 3e-3;
     s.filter.gyro_noise_density *= c.gyro_noise_scale;
-    const CrossCheckResult r = CrossCheckEkf(ReplayTracking(s, TrackingMode::kTight), *smoother_,
-                                             session_->filter.O_T_U);
+    const CrossCheckResult r =
+        CrossCheckEkf(ReplayTracking(s, TrackingMode::kTight), *smoother_, session_->filter.O_T_U);
     printf("%s: %s\n", c.name, r.message.c_str());
     return r;
   }

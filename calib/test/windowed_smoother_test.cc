@@ -108,12 +108,12 @@ TEST(WindowedSmoother, BadInputIsSkippedAndCounted) {
   TrackingSession bad = session;
   ImuSample nan_imu = bad.imu[700];
   nan_imu.U_a.x() = std::numeric_limits<double>::quiet_NaN();
-  bad.imu.insert(bad.imu.begin() + 701, nan_imu);           // NaN
-  bad.imu.insert(bad.imu.begin() + 900, bad.imu[899]);      // time not increasing
-  bad.ots.insert(bad.ots.begin() + 100, bad.ots[100]);      // duplicate frame
-  std::swap(bad.ots[120], bad.ots[121]);                    // out of order
+  bad.imu.insert(bad.imu.begin() + 701, nan_imu);       // NaN
+  bad.imu.insert(bad.imu.begin() + 900, bad.imu[899]);  // time not increasing
+  bad.ots.insert(bad.ots.begin() + 100, bad.ots[100]);  // duplicate frame
+  std::swap(bad.ots[120], bad.ots[121]);                // out of order
   bad.ots[130].markers[0].W_p.x() = std::numeric_limits<double>::quiet_NaN();  // NaN marker
-  bad.ots[140].num_markers = 0;                             // nothing seen
+  bad.ots[140].num_markers = 0;                                                // nothing seen
   WindowedSmoother smoother(bad.filter, WindowedSmootherOptions{});
   size_t i = 0, j = 0;
   while (i < bad.imu.size() || j < bad.ots.size()) {

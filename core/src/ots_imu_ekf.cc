@@ -31,14 +31,15 @@ void LeftMultiply(const Transition& f, const Matrix15d& X, Matrix15d* Y) {
 
 Eigen::Quaterniond QuatExp(const Eigen::Vector3d& phi) {
   const double a = phi.norm();
-  if (a < 1e-12) return Eigen::Quaterniond(1.0, 0.5 * phi.x(), 0.5 * phi.y(), 0.5 * phi.z()).normalized();
+  if (a < 1e-12)
+    return Eigen::Quaterniond(1.0, 0.5 * phi.x(), 0.5 * phi.y(), 0.5 * phi.z()).normalized();
   const Eigen::Vector3d axis = phi / a;
   return Eigen::Quaterniond(Eigen::AngleAxisd(a, axis));
 }
 
 void PropagateWithTransition(const EkfState& x0, const Eigen::Vector3d& U_w_mean,
-                             const Eigen::Vector3d& U_a_mean, double dt,
-                             const Eigen::Vector3d& W_g, EkfState* x1, Transition* f) {
+                             const Eigen::Vector3d& U_a_mean, double dt, const Eigen::Vector3d& W_g,
+                             EkfState* x1, Transition* f) {
   const Eigen::Vector3d w = U_w_mean - x0.U_b_w;
   const Eigen::Vector3d a = U_a_mean - x0.U_b_a;
   const Eigen::Matrix3d R0 = x0.W_q_U.toRotationMatrix();
@@ -82,9 +83,9 @@ void SetImuPose(const Pose& W_T_U, EkfState* x) {
 
 Vector15d OtsImuEkfOptions::InitialSigmas() const {
   Vector15d sigma;
-  sigma << Eigen::Vector3d::Constant(init_sigma_p_m), Eigen::Vector3d::Constant(init_sigma_theta_rad),
-      Eigen::Vector3d::Constant(init_sigma_v_mps), Eigen::Vector3d::Constant(init_sigma_ba_mps2),
-      Eigen::Vector3d::Constant(init_sigma_bw_radps);
+  sigma << Eigen::Vector3d::Constant(init_sigma_p_m),
+      Eigen::Vector3d::Constant(init_sigma_theta_rad), Eigen::Vector3d::Constant(init_sigma_v_mps),
+      Eigen::Vector3d::Constant(init_sigma_ba_mps2), Eigen::Vector3d::Constant(init_sigma_bw_radps);
   return sigma;
 }
 
@@ -135,7 +136,8 @@ bool OtsImuEkfOptions::IsValid(std::string* why) const {
   if (!(quality_min >= 0.0 && quality_min <= 1.0)) return fail("quality_min must be in [0, 1]");
   if (!(gate_chi2 > 0.0)) return fail("gate_chi2 must be positive");
   if (!(buffer_s > ots_latency_s)) return fail("buffer_s must exceed ots_latency_s");
-  if (target.markers.size() < 3 || static_cast<int>(target.markers.size()) > OtsFrame::kMaxMarkers) {
+  if (target.markers.size() < 3 ||
+      static_cast<int>(target.markers.size()) > OtsFrame::kMaxMarkers) {
     return fail("the target needs 3 to 16 markers");
   }
   for (const auto& m : target.markers) {
@@ -164,9 +166,7 @@ double OtsImuEkf::time_s() const { return size_ ? At(size_ - 1).t_s : std::nan("
 const EkfState& OtsImuEkf::state() const { return At(std::max(0, size_ - 1)).x; }
 const Matrix15d& OtsImuEkf::covariance() const { return At(std::max(0, size_ - 1)).P; }
 
-Pose OtsImuEkf::W_T_O() const {
-  return ImuPose(state()) * U_T_O_;
-}
+Pose OtsImuEkf::W_T_O() const { return ImuPose(state()) * U_T_O_; }
 
 Eigen::Vector3d OtsImuEkf::AngularRate() const {
   return size_ ? Eigen::Vector3d(At(size_ - 1).U_w - state().U_b_w) : Eigen::Vector3d::Zero();
@@ -322,9 +322,10 @@ FrameResult OtsImuEkf::Fuse(const OtsFrame& frame, double t_phys) {
     const Eigen::Vector3d r = o.W_p - PredictMarkerPosition(a.x, U_markers_[o.marker], &H);
     // H = [I, H_th, 0, 0, 0]: only the first six columns are used.
     const Eigen::Matrix3d H_th = H.block<3, 3>(0, kTh);
-    Eigen::Matrix<double, 15, 3> PHt = a.P.middleCols<3>(kP) + a.P.middleCols<3>(kTh) * H_th.transpose();
-    const Eigen::Matrix3d S = PHt.middleRows<3>(kP) + H_th * PHt.middleRows<3>(kTh) +
-                              noise_.Covariance(o.W_p);
+    Eigen::Matrix<double, 15, 3> PHt =
+        a.P.middleCols<3>(kP) + a.P.middleCols<3>(kTh) * H_th.transpose();
+    const Eigen::Matrix3d S =
+        PHt.middleRows<3>(kP) + H_th * PHt.middleRows<3>(kTh) + noise_.Covariance(o.W_p);
     const Eigen::Matrix3d S_inv = S.inverse();
     const double nis = r.dot(S_inv * r);
     if (!(nis <= options_.gate_chi2)) {

@@ -13,12 +13,12 @@ namespace {
 
 // The standard normal quantile (Acklam's rational approximation, |error| < 1.2e-9).
 double NormalQuantile(double p) {
-  static const double a[] = {-3.969683028665376e+01, 2.209460984245205e+02, -2.759285104469687e+02,
-                             1.383577518672690e+02, -3.066479806614716e+01, 2.506628277459239e+00};
+  static const double a[] = {-3.969683028665376e+01, 2.209460984245205e+02,  -2.759285104469687e+02,
+                             1.383577518672690e+02,  -3.066479806614716e+01, 2.506628277459239e+00};
   static const double b[] = {-5.447609879822406e+01, 1.615858368580409e+02, -1.556989798598866e+02,
                              6.680131188771972e+01, -1.328068155288572e+01};
   static const double c[] = {-7.784894002430293e-03, -3.223964580411365e-01, -2.400758277161838e+00,
-                             -2.549732539343734e+00, 4.374664141464968e+00, 2.938163982698783e+00};
+                             -2.549732539343734e+00, 4.374664141464968e+00,  2.938163982698783e+00};
   static const double d[] = {7.784695709041462e-03, 3.224671290700398e-01, 2.445134137142996e+00,
                              3.754408661907416e+00};
   const double lo = 0.02425;
@@ -185,7 +185,8 @@ TrackingEvaluation EvaluateTracking(const TrackingSession& session, const Tracki
   for (const NisSample& s : est.nis) {
     if (s.dof <= 0) continue;
     nis_per_dof += s.nis / s.dof;
-    if (s.nis >= ChiSquareQuantile(0.025, s.dof) && s.nis <= ChiSquareQuantile(0.975, s.dof)) ++nis_in;
+    if (s.nis >= ChiSquareQuantile(0.025, s.dof) && s.nis <= ChiSquareQuantile(0.975, s.dof))
+      ++nis_in;
   }
   ev.nis_in_bounds = est.nis.empty() ? nan : static_cast<double>(nis_in) / est.nis.size();
   ev.nis_mean_per_dof = est.nis.empty() ? nan : nis_per_dof / est.nis.size();
@@ -272,7 +273,8 @@ HiddenMarkerScore ScoreByHiddenMarkers(const TrackingSession& session, TrackingM
       ++r.hidden_n;
     }
   }
-  MOCOMP_THROW_UNLESS(r.hidden_n + r.dropped_n > 0, "hidden-marker score: no marker could be scored");
+  MOCOMP_THROW_UNLESS(r.hidden_n + r.dropped_n > 0,
+                      "hidden-marker score: no marker could be scored");
   r.hidden_rms_m = r.hidden_n ? std::sqrt(sh / r.hidden_n) : std::nan("");
   r.dropped_rms_m = r.dropped_n ? std::sqrt(sd / r.dropped_n) : std::nan("");
   return r;

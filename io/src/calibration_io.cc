@@ -10,10 +10,10 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "csv_reader.h"
 #include "mocomp/core/check.h"
 #include "mocomp/io/yaml_config.h"
 #include "mocomp/sim/arm_model.h"
-#include "csv_reader.h"
 #include "yaml_reader.h"
 
 namespace mocomp::io {
@@ -31,7 +31,8 @@ constexpr double kDeg = 180.0 / M_PI;
 }  // namespace
 
 CalibrationSession ReadCalibrationSession(const std::string& dir) {
-  MOCOMP_THROW_UNLESS(std::filesystem::is_directory(dir), dir << ": not a calibration session folder");
+  MOCOMP_THROW_UNLESS(std::filesystem::is_directory(dir),
+                      dir << ": not a calibration session folder");
   const std::string cfg_path = dir + "/config.yaml";
   const YAML::Node root = LoadFile(cfg_path);
   const Reader r(cfg_path);
@@ -51,8 +52,10 @@ CalibrationSession ReadCalibrationSession(const std::string& dir) {
   if (!bodies || !bodies["robot"] || !bodies["robot"]["markers"]) {
     r.Fail(root, "bodies.robot.markers is needed: the robot body's marker geometry in M");
   }
-  for (const auto& m : bodies["robot"]["markers"]) p.robot_markers.markers.push_back(r.Vector3(m, "markers[]"));
-  if (p.robot_markers.markers.size() < 3) r.Fail(bodies["robot"], "the robot body needs 3 or more markers");
+  for (const auto& m : bodies["robot"]["markers"])
+    p.robot_markers.markers.push_back(r.Vector3(m, "markers[]"));
+  if (p.robot_markers.markers.size() < 3)
+    r.Fail(bodies["robot"], "the robot body needs 3 or more markers");
   if (const YAML::Node ots = root["ots"]) {
     r.Get(ots, "noise_lateral", &p.noise_lateral_m);
     r.Get(ots, "noise_along", &p.noise_along_m);
@@ -72,8 +75,10 @@ CalibrationSession ReadCalibrationSession(const std::string& dir) {
                         samples_path << ":" << line << ": sample ids must be distinct integers");
     CalibrationSample s;
     s.q.resize(n);
-    for (int i = 0; i < n; ++i) s.q[i] = ParseCsvNumber(f[1 + i], samples_path, line, header[1 + i].c_str());
-    MOCOMP_THROW_UNLESS(s.q.allFinite(), samples_path << ":" << line << ": joint values must be finite");
+    for (int i = 0; i < n; ++i)
+      s.q[i] = ParseCsvNumber(f[1 + i], samples_path, line, header[1 + i].c_str());
+    MOCOMP_THROW_UNLESS(s.q.allFinite(),
+                        samples_path << ":" << line << ": joint values must be finite");
     index[static_cast<int>(id)] = static_cast<int>(p.samples.size());
     p.samples.push_back(s);
   });
@@ -86,7 +91,8 @@ CalibrationSession ReadCalibrationSession(const std::string& dir) {
                                                           << " is not in samples.csv");
             MarkerObservation m;
             m.marker = static_cast<int>(ParseCsvNumber(f[2], ots_path, line, "marker"));
-            m.W_p << ParseCsvNumber(f[3], ots_path, line, "x"), ParseCsvNumber(f[4], ots_path, line, "y"),
+            m.W_p << ParseCsvNumber(f[3], ots_path, line, "x"),
+                ParseCsvNumber(f[4], ots_path, line, "y"),
                 ParseCsvNumber(f[5], ots_path, line, "z");
             m.quality = ParseCsvNumber(f[6], ots_path, line, "quality");
             p.samples[index[id]].markers.push_back(m);
@@ -160,16 +166,18 @@ void WriteCalibrationResult(const std::string& path, const calib::RobotWorldHand
     // The distributed error model: corrections of the session's DH parameters per joint.
     e << YAML::Key << "kinematic_corrections" << YAML::Value << YAML::BeginSeq;
     for (Eigen::Index i = 0; 4 * i + 3 < r.dh_correction.size(); ++i) {
-      const auto c = r.dh_correction.segment<4>(4 * i), sd = r.sigma_dh_correction.segment<4>(4 * i);
-      e << YAML::Flow << YAML::BeginMap << YAML::Key << "joint" << YAML::Value << i + 1
-        << YAML::Key << "da_mm" << YAML::Value << 1e3 * c[0] << YAML::Key << "dalpha_deg"
-        << YAML::Value << kDeg * c[1] << YAML::Key << "dd_mm" << YAML::Value << 1e3 * c[2]
-        << YAML::Key << "dtheta_deg" << YAML::Value << kDeg * c[3] << YAML::Key << "sigma"
-        << YAML::Value << YAML::Flow
-        << std::vector<double>{1e3 * sd[0], kDeg * sd[1], 1e3 * sd[2], kDeg * sd[3]} << YAML::EndMap;
+      const auto c = r.dh_correction.segment<4>(4 * i),
+                 sd = r.sigma_dh_correction.segment<4>(4 * i);
+      e << YAML::Flow << YAML::BeginMap << YAML::Key << "joint" << YAML::Value << i + 1 << YAML::Key
+        << "da_mm" << YAML::Value << 1e3 * c[0] << YAML::Key << "dalpha_deg" << YAML::Value
+        << kDeg * c[1] << YAML::Key << "dd_mm" << YAML::Value << 1e3 * c[2] << YAML::Key
+        << "dtheta_deg" << YAML::Value << kDeg * c[3] << YAML::Key << "sigma" << YAML::Value
+        << YAML::Flow << std::vector<double>{1e3 * sd[0], kDeg * sd[1], 1e3 * sd[2], kDeg * sd[3]}
+        << YAML::EndMap;
     }
     e << YAML::EndSeq;
-    e << YAML::Key << "kinematic_held_fixed" << YAML::Value << YAML::Flow << r.fixed_kinematic_parameters;
+    e << YAML::Key << "kinematic_held_fixed" << YAML::Value << YAML::Flow
+      << r.fixed_kinematic_parameters;
   }
   e << YAML::Key << "residual_rms_mm" << YAML::Value << 1e3 * r.rms_residual_m;
   e << YAML::Key << "residual_max_mm" << YAML::Value << 1e3 * r.max_residual_m;
@@ -178,8 +186,8 @@ void WriteCalibrationResult(const std::string& path, const calib::RobotWorldHand
     const bool outlier = std::find(r.outlier_samples.begin(), r.outlier_samples.end(),
                                    static_cast<int>(i)) != r.outlier_samples.end();
     e << YAML::Flow << YAML::BeginMap << YAML::Key << "sample" << YAML::Value << i << YAML::Key
-      << "rms_mm" << YAML::Value << 1e3 * r.sample_rms_m[i] << YAML::Key << "outlier"
-      << YAML::Value << outlier << YAML::EndMap;
+      << "rms_mm" << YAML::Value << 1e3 * r.sample_rms_m[i] << YAML::Key << "outlier" << YAML::Value
+      << outlier << YAML::EndMap;
   }
   e << YAML::EndSeq;
   e << YAML::Key << "start" << YAML::Value << r.start << YAML::Key << "converged" << YAML::Value
@@ -190,12 +198,13 @@ void WriteCalibrationResult(const std::string& path, const calib::RobotWorldHand
   WriteYamlFile(path, e);
 }
 
-void WriteTargetCalibrationResult(const std::string& path, const calib::TargetCalibrationSummary& r) {
+void WriteTargetCalibrationResult(const std::string& path,
+                                  const calib::TargetCalibrationSummary& r) {
   YAML::Emitter e;
   e.SetDoublePrecision(10);
   e << YAML::BeginMap;
-  e << YAML::Key << "bodies" << YAML::Value << YAML::BeginMap << YAML::Key << "target" << YAML::Value
-    << YAML::BeginMap << YAML::Key << "markers" << YAML::Value << YAML::BeginSeq;
+  e << YAML::Key << "bodies" << YAML::Value << YAML::BeginMap << YAML::Key << "target"
+    << YAML::Value << YAML::BeginMap << YAML::Key << "markers" << YAML::Value << YAML::BeginSeq;
   for (const auto& m : r.target.markers) EmitVector(e, m);
   e << YAML::EndSeq << YAML::EndMap << YAML::EndMap;
   e << YAML::Key << "O_T_U" << YAML::Value;
@@ -207,7 +216,8 @@ void WriteTargetCalibrationResult(const std::string& path, const calib::TargetCa
     << YAML::Value << YAML::Flow
     << std::vector<double>{1e3 * r.sigma_O_T_U[0], 1e3 * r.sigma_O_T_U[1], 1e3 * r.sigma_O_T_U[2]}
     << YAML::Key << "rotation_deg" << YAML::Value << YAML::Flow
-    << std::vector<double>{kDeg * r.sigma_O_T_U[3], kDeg * r.sigma_O_T_U[4], kDeg * r.sigma_O_T_U[5]}
+    << std::vector<double>{kDeg * r.sigma_O_T_U[3], kDeg * r.sigma_O_T_U[4],
+                           kDeg * r.sigma_O_T_U[5]}
     << YAML::EndMap;
   e << YAML::Key << "sigma_markers_mm" << YAML::Value << YAML::BeginSeq;
   for (const auto& s : r.sigma_markers_m) {

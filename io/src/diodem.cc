@@ -15,7 +15,8 @@ namespace {
 
 // The rows of a DIODEM CSV ('#' comment lines, a header, then numbers; an empty field is NaN),
 // with the columns asked for by name.
-std::vector<std::vector<double>> ReadColumns(const std::string& path, const std::vector<std::string>& names,
+std::vector<std::vector<double>> ReadColumns(const std::string& path,
+                                             const std::vector<std::string>& names,
                                              double* rate_hz) {
   std::vector<int> index(names.size(), -1);
   std::vector<std::vector<double>> rows;
@@ -35,7 +36,8 @@ std::vector<std::vector<double>> ReadColumns(const std::string& path, const std:
         }
       }
       for (size_t k = 0; k < names.size(); ++k) {
-        MOCOMP_THROW_UNLESS(index[k] >= 0, path << ":" << line << ": column " << names[k] << " not found");
+        MOCOMP_THROW_UNLESS(index[k] >= 0,
+                            path << ":" << line << ": column " << names[k] << " not found");
       }
       have_header = true;
       return;
@@ -66,7 +68,8 @@ TrackingSession ReadDiodem(const std::string& omc_csv, const std::string& imu_cs
     for (const char* a : {"x", "y", "z"}) imu_cols.push_back(seg + "_" + q + "_" + a);
   }
   for (int m = 1; m <= 4; ++m) {
-    for (const char* a : {"x", "y", "z"}) omc_cols.push_back(seg + "_marker" + std::to_string(m) + "_" + a);
+    for (const char* a : {"x", "y", "z"})
+      omc_cols.push_back(seg + "_marker" + std::to_string(m) + "_" + a);
   }
   double imu_rate = 0.0, omc_rate = 0.0;
   const auto imu = ReadColumns(imu_csv, imu_cols, &imu_rate);
@@ -107,8 +110,9 @@ TrackingSession ReadDiodem(const std::string& omc_csv, const std::string& imu_cs
       for (int a = 0; a < 3; ++a) coords[3 * m + a].push_back(c[a]);
     }
   }
-  MOCOMP_THROW_UNLESS(coords[0].size() >= 10, omc_csv << ": fewer than 10 frames with all 4 markers of "
-                                                      << seg << ": no geometry");
+  MOCOMP_THROW_UNLESS(coords[0].size() >= 10, omc_csv
+                                                  << ": fewer than 10 frames with all 4 markers of "
+                                                  << seg << ": no geometry");
   for (int m = 0; m < 4; ++m) {
     Eigen::Vector3d c;
     for (int a = 0; a < 3; ++a) {

@@ -2,18 +2,18 @@
 
 #include <charconv>
 #include <cmath>
-#include <string_view>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
+#include <string_view>
 
 #include <fast_float/fast_float.h>
 #include <yaml-cpp/yaml.h>
 
+#include "csv_reader.h"
 #include "mocomp/core/check.h"
 #include "mocomp/io/csv_writer.h"
-#include "csv_reader.h"
 #include "yaml_reader.h"
 
 namespace mocomp::io {
@@ -26,17 +26,19 @@ int64_t ToNs(double t_s) { return static_cast<int64_t>(std::llround(t_s * 1e9));
 OtsImuEkfOptions ReadSessionConfig(const std::string& path, double* ots_rate_hz) {
   const YAML::Node root = LoadFile(path);
   const Reader r(path);
-  r.OnlyKeys(root, "config.yaml", {"robot", "bodies", "ots", "imu", "W_g", "O_T_U", "W_T_B",
-                                   "H_T_M", "filter", "source"});
+  r.OnlyKeys(
+      root, "config.yaml",
+      {"robot", "bodies", "ots", "imu", "W_g", "O_T_U", "W_T_B", "H_T_M", "filter", "source"});
   OtsImuEkfOptions o;
   const YAML::Node bodies = root["bodies"];
   if (!bodies || !bodies["target"] || !bodies["target"]["markers"]) {
     r.Fail(root, "bodies.target.markers is needed: the target's marker geometry in O");
   }
-  for (const auto& m : bodies["target"]["markers"]) o.target.markers.push_back(r.Vector3(m, "markers[]"));
+  for (const auto& m : bodies["target"]["markers"])
+    o.target.markers.push_back(r.Vector3(m, "markers[]"));
   if (const YAML::Node ots = root["ots"]) {
-    r.OnlyKeys(ots, "ots", {"rate_hz", "latency_s", "quality_min", "noise_lateral", "noise_along",
-                            "cameras"});
+    r.OnlyKeys(ots, "ots",
+               {"rate_hz", "latency_s", "quality_min", "noise_lateral", "noise_along", "cameras"});
     double rate = 60.0;
     r.Get(ots, "rate_hz", &rate);
     if (ots_rate_hz) *ots_rate_hz = rate;
@@ -49,8 +51,9 @@ OtsImuEkfOptions ReadSessionConfig(const std::string& path, double* ots_rate_hz)
     }
   }
   if (const YAML::Node imu = root["imu"]) {
-    r.OnlyKeys(imu, "imu", {"rate_hz", "gyro_noise_density", "accel_noise_density",
-                            "gyro_bias_walk", "accel_bias_walk"});
+    r.OnlyKeys(imu, "imu",
+               {"rate_hz", "gyro_noise_density", "accel_noise_density", "gyro_bias_walk",
+                "accel_bias_walk"});
     r.Get(imu, "rate_hz", &o.imu_rate_hz);
     r.Get(imu, "gyro_noise_density", &o.gyro_noise_density);
     r.Get(imu, "accel_noise_density", &o.accel_noise_density);
@@ -60,8 +63,9 @@ OtsImuEkfOptions ReadSessionConfig(const std::string& path, double* ots_rate_hz)
   if (root["W_g"]) o.W_g = r.Vector3(root["W_g"], "W_g");
   if (root["O_T_U"]) o.O_T_U = r.ReadPose(root["O_T_U"], "O_T_U");
   if (const YAML::Node f = root["filter"]) {
-    r.OnlyKeys(f, "filter", {"gate_chi2", "buffer_s", "init_sigma_p_m", "init_sigma_theta_rad",
-                             "init_sigma_v_mps", "init_sigma_ba_mps2", "init_sigma_bw_radps"});
+    r.OnlyKeys(f, "filter",
+               {"gate_chi2", "buffer_s", "init_sigma_p_m", "init_sigma_theta_rad",
+                "init_sigma_v_mps", "init_sigma_ba_mps2", "init_sigma_bw_radps"});
     r.Get(f, "gate_chi2", &o.gate_chi2);
     r.Get(f, "buffer_s", &o.buffer_s);
     r.Get(f, "init_sigma_p_m", &o.init_sigma_p_m);
@@ -85,8 +89,10 @@ TrackingSession ReadSession(const std::string& dir, bool read_truth) {
             ImuSample x;
             x.t_s = 1e-9 * static_cast<double>(ParseNs(f[0], imu_path, line));
             const char* names[] = {"wx", "wy", "wz", "ax", "ay", "az"};
-            for (int k = 0; k < 3; ++k) x.U_w[k] = ParseCsvNumber(f[1 + k], imu_path, line, names[k]);
-            for (int k = 0; k < 3; ++k) x.U_a[k] = ParseCsvNumber(f[4 + k], imu_path, line, names[3 + k]);
+            for (int k = 0; k < 3; ++k)
+              x.U_w[k] = ParseCsvNumber(f[1 + k], imu_path, line, names[k]);
+            for (int k = 0; k < 3; ++k)
+              x.U_a[k] = ParseCsvNumber(f[4 + k], imu_path, line, names[3 + k]);
             s.imu.push_back(x);
           });
   const std::string ots_path = dir + "/ots.csv";
@@ -107,12 +113,13 @@ TrackingSession ReadSession(const std::string& dir, bool read_truth) {
             MOCOMP_THROW_UNLESS(idx >= 0 && idx == std::floor(idx),
                                 ots_path << ":" << line << ": marker must be an index >= 0");
             m.marker = static_cast<int>(idx);
-            m.W_p << ParseCsvNumber(f[3], ots_path, line, "x"), ParseCsvNumber(f[4], ots_path, line, "y"),
+            m.W_p << ParseCsvNumber(f[3], ots_path, line, "x"),
+                ParseCsvNumber(f[4], ots_path, line, "y"),
                 ParseCsvNumber(f[5], ots_path, line, "z");
             m.quality = ParseCsvNumber(f[6], ots_path, line, "quality");
             MOCOMP_THROW_UNLESS(s.ots.back().Add(m), ots_path << ":" << line << ": more than "
-                                                             << OtsFrame::kMaxMarkers
-                                                             << " markers in one frame");
+                                                              << OtsFrame::kMaxMarkers
+                                                              << " markers in one frame");
           });
   const std::string truth = dir + "/truth/target.tum";
   if (read_truth && std::filesystem::is_regular_file(truth)) s.truth_W_T_O = ReadTum(truth);
@@ -129,22 +136,21 @@ void WriteSession(const std::string& dir, const TrackingSession& s) {
     << YAML::Value << YAML::BeginMap << YAML::Key << "markers" << YAML::Value << YAML::BeginSeq;
   for (const auto& m : o.target.markers) EmitVector(e, m);
   e << YAML::EndSeq << YAML::EndMap << YAML::EndMap;
-  e << YAML::Key << "ots" << YAML::Value << YAML::BeginMap << YAML::Key << "rate_hz"
-    << YAML::Value << s.ots_rate_hz << YAML::Key << "latency_s" << YAML::Value << o.ots_latency_s
-    << YAML::Key << "quality_min" << YAML::Value << o.quality_min << YAML::Key
-    << "noise_lateral" << YAML::Value << o.noise_lateral_m << YAML::Key << "noise_along"
-    << YAML::Value << o.noise_along_m;
+  e << YAML::Key << "ots" << YAML::Value << YAML::BeginMap << YAML::Key << "rate_hz" << YAML::Value
+    << s.ots_rate_hz << YAML::Key << "latency_s" << YAML::Value << o.ots_latency_s << YAML::Key
+    << "quality_min" << YAML::Value << o.quality_min << YAML::Key << "noise_lateral" << YAML::Value
+    << o.noise_lateral_m << YAML::Key << "noise_along" << YAML::Value << o.noise_along_m;
   if (!o.W_cameras.empty()) {
     e << YAML::Key << "cameras" << YAML::Value << YAML::BeginSeq;
     for (const auto& c : o.W_cameras) EmitVector(e, c);
     e << YAML::EndSeq;
   }
   e << YAML::EndMap;
-  e << YAML::Key << "imu" << YAML::Value << YAML::BeginMap << YAML::Key << "rate_hz"
-    << YAML::Value << o.imu_rate_hz << YAML::Key << "gyro_noise_density" << YAML::Value
-    << o.gyro_noise_density << YAML::Key << "accel_noise_density" << YAML::Value
-    << o.accel_noise_density << YAML::Key << "gyro_bias_walk" << YAML::Value << o.gyro_bias_walk
-    << YAML::Key << "accel_bias_walk" << YAML::Value << o.accel_bias_walk << YAML::EndMap;
+  e << YAML::Key << "imu" << YAML::Value << YAML::BeginMap << YAML::Key << "rate_hz" << YAML::Value
+    << o.imu_rate_hz << YAML::Key << "gyro_noise_density" << YAML::Value << o.gyro_noise_density
+    << YAML::Key << "accel_noise_density" << YAML::Value << o.accel_noise_density << YAML::Key
+    << "gyro_bias_walk" << YAML::Value << o.gyro_bias_walk << YAML::Key << "accel_bias_walk"
+    << YAML::Value << o.accel_bias_walk << YAML::EndMap;
   e << YAML::Key << "W_g" << YAML::Value;
   EmitVector(e, o.W_g);
   e << YAML::Key << "O_T_U" << YAML::Value;
@@ -253,8 +259,8 @@ void WriteEstimateCsv(const std::string& path, const TrackingEstimate& est,
     }
   }
   if (sigmas) {
-    for (const char* h : {"sigma_x_mm", "sigma_y_mm", "sigma_z_mm", "sigma_rx_deg",
-                          "sigma_ry_deg", "sigma_rz_deg"}) {
+    for (const char* h : {"sigma_x_mm", "sigma_y_mm", "sigma_z_mm", "sigma_rx_deg", "sigma_ry_deg",
+                          "sigma_rz_deg"}) {
       header.push_back(h);
     }
   }
@@ -276,7 +282,8 @@ void WriteEstimateCsv(const std::string& path, const TrackingEstimate& est,
   }
   csv.Close();
   if (!with_filter_files) return;
-  const std::string stem = path.substr(0, path.size() - (path.size() > 4 && path.substr(path.size() - 4) == ".csv" ? 4 : 0));
+  const std::string stem = path.substr(
+      0, path.size() - (path.size() > 4 && path.substr(path.size() - 4) == ".csv" ? 4 : 0));
   CsvWriter nis(stem + "_nis.csv", {"t_s", "nis", "dof"});
   for (const NisSample& s : est.nis) nis.Row({s.t_s, s.nis, static_cast<double>(s.dof)});
   nis.Close();

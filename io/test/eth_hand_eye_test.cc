@@ -19,18 +19,20 @@ const std::string kEth = std::string(MOCOMP_SOURCE_DIR) +
 TEST(EthHandEye, TimeOffsetIsFoundByCorrelationAndByTheCalibrationCostAlike) {
   if (!std::filesystem::is_directory(kEth)) GTEST_SKIP() << kEth << " not found: ETH not run";
   std::vector<StampedPose> A = ReadTum(kEth + "/robot_arm_complete_bag_color_and_ir_target_ir.csv");
-  std::vector<StampedPose> B = ReadTum(kEth + "/robot_arm_complete_bag_color_and_ir_base_link_sr300_hinge.csv");
+  std::vector<StampedPose> B =
+      ReadTum(kEth + "/robot_arm_complete_bag_color_and_ir_base_link_sr300_hinge.csv");
   ASSERT_EQ(A.size(), 1703u);
   ASSERT_EQ(B.size(), 2817u);
   for (auto& a : A) a.T = Inverse(a.T);
   for (auto& b : B) b.T = Inverse(b.T);
   const calib::TimeOffsetSummary s = calib::SolveAxZbWithTimeOffset(A, B);
-  printf("ETH: correlation %.4f s (peak %.3f), refined %.4f +- %.4f s, %d pairs: RMS %.2f mm "
-         "%.3f deg (synchronised as stamped: %.2f mm %.3f deg), %zu outliers\n",
-         s.correlation_offset_s, s.correlation_peak, s.offset_s, s.sigma_offset_s, s.num_pairs,
-         1e3 * s.calibration.rms_translation_m, s.calibration.rms_rotation_rad * 180 / M_PI,
-         1e3 * s.without_offset.rms_translation_m, s.without_offset.rms_rotation_rad * 180 / M_PI,
-         s.calibration.outliers.size());
+  printf(
+      "ETH: correlation %.4f s (peak %.3f), refined %.4f +- %.4f s, %d pairs: RMS %.2f mm "
+      "%.3f deg (synchronised as stamped: %.2f mm %.3f deg), %zu outliers\n",
+      s.correlation_offset_s, s.correlation_peak, s.offset_s, s.sigma_offset_s, s.num_pairs,
+      1e3 * s.calibration.rms_translation_m, s.calibration.rms_rotation_rad * 180 / M_PI,
+      1e3 * s.without_offset.rms_translation_m, s.without_offset.rms_rotation_rad * 180 / M_PI,
+      s.calibration.outliers.size());
   // Measured: -16.5 ms from the speed profiles, -16.6 +- 0.3 ms on the cost; 3.50 mm /
   // 0.623 deg against 4.18 mm / 0.644 deg without the offset.
   EXPECT_NEAR(s.offset_s, s.correlation_offset_s, 3.0 * s.sigma_offset_s + 1e-3);

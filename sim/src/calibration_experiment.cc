@@ -18,9 +18,9 @@ KinematicErrorOptions CalibrationScenario::CalibrationKinematicErrors() {
 
 CalibrationData SimulateCalibration(const CalibrationScenario& sc) {
   ThrowUnlessValid(sc.robot, "TaskSpaceScenario");
-  MOCOMP_THROW_UNLESS(sc.num_samples >= 1 && sc.bumped_samples >= 0 &&
-                          sc.bumped_samples <= sc.num_samples,
-                      "CalibrationScenario: 0 <= bumped_samples <= num_samples, num_samples >= 1");
+  MOCOMP_THROW_UNLESS(
+      sc.num_samples >= 1 && sc.bumped_samples >= 0 && sc.bumped_samples <= sc.num_samples,
+      "CalibrationScenario: 0 <= bumped_samples <= num_samples, num_samples >= 1");
   std::mt19937_64 rng(sc.seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   CalibrationData d;
@@ -46,9 +46,9 @@ CalibrationData SimulateCalibration(const CalibrationScenario& sc) {
     CalibrationSample s;
     s.q = sc.robot.q_start;
     for (int j = 0; j < s.q.size(); ++j) {
-      const bool moves = sc.moving_joints.empty() ||
-                         std::find(sc.moving_joints.begin(), sc.moving_joints.end(), j) !=
-                             sc.moving_joints.end();
+      const bool moves =
+          sc.moving_joints.empty() ||
+          std::find(sc.moving_joints.begin(), sc.moving_joints.end(), j) != sc.moving_joints.end();
       if (moves) s.q[j] = std::clamp(s.q[j] + sc.joint_spread_rad * u(rng), lo[j], hi[j]);
     }
     ots.Observe(sc.robot.robot_markers, d.W_T_B * chain.ForwardKinematics(s.q) * d.H_T_M, &seen);

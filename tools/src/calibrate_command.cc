@@ -11,12 +11,12 @@
 #include "mocomp/calib/robot_world_hand_eye.h"
 #include "mocomp/calib/target_calibration.h"
 #include "mocomp/calib/time_offset_calibration.h"
-#include "mocomp/core/tracking_evaluation.h"
-#include "mocomp/io/session_io.h"
-#include "mocomp/io/tabb.h"
 #include "mocomp/core/check.h"
 #include "mocomp/core/se3.h"
+#include "mocomp/core/tracking_evaluation.h"
 #include "mocomp/io/calibration_io.h"
+#include "mocomp/io/session_io.h"
+#include "mocomp/io/tabb.h"
 
 namespace mocomp::tools {
 namespace {
@@ -79,16 +79,18 @@ CalibrationRun Calibrate(const CalibrationSession& all, double holdout, bool com
       << ", " << (s.converged ? "converged" : "NOT converged") << " in " << s.iterations
       << " iterations\n";
   out << "  W_T_B translation [" << s.W_T_B.translation().transpose() << "] m, sigma "
-      << 1e3 * s.sigma_W_T_B.head<3>().transpose() << " mm, " << kDeg * s.sigma_W_T_B.tail<3>().transpose()
-      << " deg\n  H_T_M translation [" << s.H_T_M.translation().transpose() << "] m, sigma "
-      << 1e3 * s.sigma_H_T_M.head<3>().transpose() << " mm, " << kDeg * s.sigma_H_T_M.tail<3>().transpose()
-      << " deg\n  residual RMS " << 1e3 * s.rms_residual_m << " mm, max " << 1e3 * s.max_residual_m
-      << " mm; outlier samples:";
+      << 1e3 * s.sigma_W_T_B.head<3>().transpose() << " mm, "
+      << kDeg * s.sigma_W_T_B.tail<3>().transpose() << " deg\n  H_T_M translation ["
+      << s.H_T_M.translation().transpose() << "] m, sigma "
+      << 1e3 * s.sigma_H_T_M.head<3>().transpose() << " mm, "
+      << kDeg * s.sigma_H_T_M.tail<3>().transpose() << " deg\n  residual RMS "
+      << 1e3 * s.rms_residual_m << " mm, max " << 1e3 * s.max_residual_m << " mm; outlier samples:";
   for (int i : s.outlier_samples) out << " " << i;
   out << (s.outlier_samples.empty() ? " none" : "") << "\n";
   for (const auto& w : s.warnings) out << "  warning: " << w << "\n";
   if (kinematics) {
-    out << "  kinematic corrections (da mm, dalpha deg, dd mm, dtheta deg per joint; 0 held fixed):\n";
+    out << "  kinematic corrections (da mm, dalpha deg, dd mm, dtheta deg per joint; 0 held "
+           "fixed):\n";
     for (Eigen::Index i = 0; 4 * i + 3 < s.dh_correction.size(); ++i) {
       const auto c = s.dh_correction.segment<4>(4 * i);
       out << "    joint " << i + 1 << ": " << 1e3 * c[0] << " " << kDeg * c[1] << " " << 1e3 * c[2]
@@ -115,9 +117,9 @@ CalibrationRun Calibrate(const CalibrationSession& all, double holdout, bool com
 
 // Pose pairs A_i X = Z B_i from the Tabb folder or from two pose streams (TUM or CSV columns
 // t,x,y,z,qx,qy,qz,qw), with an unknown time offset between the streams when asked.
-void CalibratePosePairs(const std::string& tabb, const std::string& a_path, const std::string& b_path,
-                        bool invert_a, bool invert_b, bool time_offset, bool compare_opencv,
-                        const std::string& out_path) {
+void CalibratePosePairs(const std::string& tabb, const std::string& a_path,
+                        const std::string& b_path, bool invert_a, bool invert_b, bool time_offset,
+                        bool compare_opencv, const std::string& out_path) {
   calib::PosePairProblem p;
   calib::PosePairSummary s;
   std::unique_ptr<calib::TimeOffsetSummary> t;
@@ -133,11 +135,14 @@ void CalibratePosePairs(const std::string& tabb, const std::string& a_path, cons
               << kDeg * dX.rotation_rad << " deg, Z " << 1e3 * dZ.translation_m << " mm "
               << kDeg * dZ.rotation_rad << " deg\n";
     const auto ref = calib::AxZbResidualRms(p, d.X_reference, d.Z_reference);
-    std::cout << "  reference: pair RMS " << 1e3 * ref.first << " mm, " << kDeg * ref.second << " deg\n";
+    std::cout << "  reference: pair RMS " << 1e3 * ref.first << " mm, " << kDeg * ref.second
+              << " deg\n";
   } else {
     std::vector<StampedPose> A = io::ReadTum(a_path), B = io::ReadTum(b_path);
-    if (invert_a) for (StampedPose& x : A) x.T = Inverse(x.T);
-    if (invert_b) for (StampedPose& x : B) x.T = Inverse(x.T);
+    if (invert_a)
+      for (StampedPose& x : A) x.T = Inverse(x.T);
+    if (invert_b)
+      for (StampedPose& x : B) x.T = Inverse(x.T);
     if (time_offset) {
       t = std::make_unique<calib::TimeOffsetSummary>(calib::SolveAxZbWithTimeOffset(A, B));
       s = t->calibration;
@@ -166,9 +171,10 @@ void CalibratePosePairs(const std::string& tabb, const std::string& a_path, cons
       std::cout << "mocomp calibrate (" << p.A.size() << " pose pairs)\n";
     }
   }
-  std::cout << std::fixed << std::setprecision(3) << "  ours (Ceres): pair RMS " << 1e3 * s.rms_translation_m
-            << " mm, " << kDeg * s.rms_rotation_rad << " deg; " << s.outliers.size()
-            << " outlier pairs; " << (s.converged ? "converged" : "NOT converged") << "\n";
+  std::cout << std::fixed << std::setprecision(3) << "  ours (Ceres): pair RMS "
+            << 1e3 * s.rms_translation_m << " mm, " << kDeg * s.rms_rotation_rad << " deg; "
+            << s.outliers.size() << " outlier pairs; "
+            << (s.converged ? "converged" : "NOT converged") << "\n";
   if (compare_opencv) {
     for (const char* m : {"shah", "li"}) {
       Pose X, Z;
@@ -177,7 +183,8 @@ void CalibratePosePairs(const std::string& tabb, const std::string& a_path, cons
         continue;
       }
       const auto cv = calib::AxZbResidualRms(p, X, Z);
-      std::cout << "  opencv " << m << ": pair RMS " << 1e3 * cv.first << " mm, " << kDeg * cv.second << " deg\n";
+      std::cout << "  opencv " << m << ": pair RMS " << 1e3 * cv.first << " mm, "
+                << kDeg * cv.second << " deg\n";
     }
   }
   const std::filesystem::path out(out_path);
@@ -196,13 +203,14 @@ void CalibrateTargetSession(const std::string& dir, bool unknown_geometry, bool 
   o.estimate_latency = latency;
   const calib::TargetCalibrationSummary r = calib::CalibrateTarget(s, o);
   const Eigen::Vector3d t = r.O_T_U.translation();
-  std::cout << std::fixed << std::setprecision(4) << "mocomp calibrate (target platform, " << r.states
-            << " states): " << (r.converged ? "converged" : "NOT converged") << "\n  O_T_U translation ["
-            << t.transpose() << "] m, sigma " << 1e3 * r.sigma_O_T_U.head<3>().transpose() << " mm; rotation sigma "
+  std::cout << std::fixed << std::setprecision(4) << "mocomp calibrate (target platform, "
+            << r.states << " states): " << (r.converged ? "converged" : "NOT converged")
+            << "\n  O_T_U translation [" << t.transpose() << "] m, sigma "
+            << 1e3 * r.sigma_O_T_U.head<3>().transpose() << " mm; rotation sigma "
             << kDeg * r.sigma_O_T_U.tail<3>().transpose() << " deg\n  W_g [" << r.W_g.transpose()
-            << "] m/s^2, sigma " << r.sigma_W_g.transpose() << "\n  latency " << 1e3 * r.latency_s << " ms, sigma "
-            << 1e3 * r.sigma_latency_s << " ms\n  marker residual RMS " << 1e3 * r.marker_rms_m << " mm, "
-            << r.markers_gated << " markers gated as outliers\n";
+            << "] m/s^2, sigma " << r.sigma_W_g.transpose() << "\n  latency " << 1e3 * r.latency_s
+            << " ms, sigma " << 1e3 * r.sigma_latency_s << " ms\n  marker residual RMS "
+            << 1e3 * r.marker_rms_m << " mm, " << r.markers_gated << " markers gated as outliers\n";
   for (const auto& w : r.warnings) std::cout << "  warning: " << w << "\n";
   const std::filesystem::path out(out_path);
   if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
@@ -229,21 +237,23 @@ void AddCalibrateCommand(CLI::App& app) {
   };
   auto a = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
-      "calibrate", "Robot-world/hand-eye calibration: W_T_B and H_T_M from a calibration session, "
-                   "or X and Z of A_i X = Z B_i from pose pairs");
+      "calibrate",
+      "Robot-world/hand-eye calibration: W_T_B and H_T_M from a calibration session, "
+      "or X and Z of A_i X = Z B_i from pose pairs");
   auto* session = cmd->add_option("--session", a->session,
                                   "Calibration session (config.yaml, samples.csv, ots.csv)");
   auto* tabb = cmd->add_option("--tabb", a->tabb, "Pose pairs of the Tabb data set (folder)");
-  auto* a_poses = cmd->add_option("--a-poses", a->a_poses,
-                                  "Pose stream A (TUM, or CSV t,x,y,z,qx,qy,qz,qw)");
+  auto* a_poses =
+      cmd->add_option("--a-poses", a->a_poses, "Pose stream A (TUM, or CSV t,x,y,z,qx,qy,qz,qw)");
   cmd->add_option("--b-poses", a->b_poses, "Pose stream B, paired with A by time (interpolated)");
   cmd->add_flag("--invert-a", a->invert_a, "Use the inverses of A's poses");
   cmd->add_flag("--invert-b", a->invert_b, "Use the inverses of B's poses");
   cmd->add_flag("--time-offset", a->time_offset,
                 "The streams are not synchronised: estimate the offset of B against A too");
-  auto* target = cmd->add_option("--target-session", a->target_session,
-                                 "A tracking session with the target moved by hand: calibrate O_T_U, "
-                                 "gravity and the OTS latency");
+  auto* target =
+      cmd->add_option("--target-session", a->target_session,
+                      "A tracking session with the target moved by hand: calibrate O_T_U, "
+                      "gravity and the OTS latency");
   cmd->add_flag("--unknown-geometry", a->unknown_geometry,
                 "--target-session: estimate the marker geometry too (O from markers 0, 1, 2)");
   cmd->add_flag("--no-latency", a->no_latency, "--target-session: keep the session's latency");
@@ -275,7 +285,8 @@ void AddCalibrateCommand(CLI::App& app) {
       return;
     }
     const CalibrationSession p = io::ReadCalibrationSession(a->session);
-    const CalibrationRun run = Calibrate(p, a->holdout, a->compare_opencv, a->kinematics, std::cout);
+    const CalibrationRun run =
+        Calibrate(p, a->holdout, a->compare_opencv, a->kinematics, std::cout);
     const std::filesystem::path out(a->out);
     if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
     io::WriteCalibrationResult(a->out, run.summary);

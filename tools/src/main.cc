@@ -9,8 +9,9 @@
 #include "tracking_commands.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"mocomp: accurate robotic motion compensation (simulation, estimation, "
-               "calibration)"};
+  CLI::App app{
+      "mocomp: accurate robotic motion compensation (simulation, estimation, "
+      "calibration)"};
   app.set_version_flag("--version", std::string("mocomp ") + MOCOMP_VERSION);
   app.require_subcommand(1);
   mocomp::tools::AddSimulateCommand(app);

@@ -5,12 +5,12 @@
 #include <memory>
 #include <string>
 
+#include "calibrate_command.h"
 #include "mocomp/core/check.h"
 #include "mocomp/io/scenario_config.h"
 #include "mocomp/io/yaml_config.h"
-#include "task_space_report.h"
-#include "calibrate_command.h"
 #include "motion_compensation_report.h"
+#include "task_space_report.h"
 #include "tracking_report.h"
 
 namespace mocomp::tools {
@@ -66,9 +66,9 @@ void AddSimulateCommand(CLI::App& app) {
   cmd->callback([args, seed_option]() {
     MOCOMP_THROW_UNLESS(!args->smoother || args->experiment == "tracking",
                         "--smoother is for --experiment tracking");
-    MOCOMP_THROW_UNLESS((!args->kinematic_error && args->samples == 0) ||
-                            args->experiment == "calibration",
-                        "--kinematic-error and --samples are for --experiment calibration");
+    MOCOMP_THROW_UNLESS(
+        (!args->kinematic_error && args->samples == 0) || args->experiment == "calibration",
+        "--kinematic-error and --samples are for --experiment calibration");
     std::filesystem::create_directories(args->out);
     if (args->experiment == "motion-comp") {
       // The configuration's robot side (arm, controllers, OTS of the robot, observer, IK,

@@ -10,12 +10,12 @@
 
 #include "mocomp/calib/tracking_cross_check.h"
 #include "mocomp/calib/windowed_smoother.h"
+#include "mocomp/core/check.h"
 #include "mocomp/core/tracking_evaluation.h"
 #include "mocomp/core/tracking_replay.h"
 #include "mocomp/io/diodem.h"
 #include "mocomp/io/euroc.h"
 #include "mocomp/io/session_io.h"
-#include "mocomp/core/check.h"
 #include "report_util.h"
 
 namespace mocomp::tools {
@@ -45,7 +45,8 @@ void AddEstimateCommand(CLI::App& app) {
     std::string session, out, mode = "tight";
   };
   auto a = std::make_shared<Args>();
-  CLI::App* cmd = app.add_subcommand("estimate", "Run the target-tracking filter on a session folder");
+  CLI::App* cmd =
+      app.add_subcommand("estimate", "Run the target-tracking filter on a session folder");
   cmd->add_option("--session", a->session, "Session folder (config.yaml, imu.csv, ots.csv)")
       ->required();
   cmd->add_option("--out", a->out, "Trajectory W_T_O (TUM); FILE.csv gets the states")->required();
@@ -56,7 +57,7 @@ void AddEstimateCommand(CLI::App& app) {
     const TrackingSession session = io::ReadSession(a->session, /*read_truth=*/false);
     const TrackingEstimate est = ReplayTracking(session, ParseTrackingMode(a->mode));
     MOCOMP_THROW_UNLESS(!est.t_s.empty(), a->session << ": the filter never started (no frame "
-                                                     "with 3 or more usable target markers)");
+                                                        "with 3 or more usable target markers)");
     const std::filesystem::path out(a->out);
     if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
     io::WriteTum(a->out, est.t_s, est.W_T_O);
@@ -67,10 +68,10 @@ void AddEstimateCommand(CLI::App& app) {
               << " s\n  IMU samples " << c.imu_samples << " (rejected " << c.imu_rejected
               << "), frames fused " << c.frames_fused << ", too old " << c.frames_too_old
               << ", out of order " << c.frames_out_of_order << ", without markers "
-              << c.frames_without_markers << "\n  markers used " << c.markers_used
-              << ", dropped " << c.markers_dropped << ", gated as outliers " << c.markers_gated
-              << "\nwrote " << a->out << ", " << Stem(a->out) << ".csv, " << Stem(a->out)
-              << "_nis.csv, " << Stem(a->out) << "_counters.csv\n";
+              << c.frames_without_markers << "\n  markers used " << c.markers_used << ", dropped "
+              << c.markers_dropped << ", gated as outliers " << c.markers_gated << "\nwrote "
+              << a->out << ", " << Stem(a->out) << ".csv, " << Stem(a->out) << "_nis.csv, "
+              << Stem(a->out) << "_counters.csv\n";
   });
 }
 
@@ -85,8 +86,9 @@ void AddSmoothCommand(CLI::App& app) {
       "smooth", "Smooth a session (Ceres: IMU preintegration, markers, marginalisation)");
   cmd->add_option("--session", a->session, "Session folder (config.yaml, imu.csv, ots.csv)")
       ->required();
-  cmd->add_option("--out", a->out, "Trajectory W_T_O (TUM) at the frame times; FILE.csv gets "
-                                   "the states")
+  cmd->add_option("--out", a->out,
+                  "Trajectory W_T_O (TUM) at the frame times; FILE.csv gets "
+                  "the states")
       ->required();
   auto* window = cmd->add_option("--window", a->window_s, "Fixed-lag window length (s)")
                      ->check(CLI::PositiveNumber);
@@ -109,9 +111,10 @@ void AddSmoothCommand(CLI::App& app) {
     if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
     io::WriteTum(a->out, r.estimate.t_s, r.estimate.W_T_O);
     io::WriteEstimateCsv(Stem(a->out) + ".csv", r.estimate, /*with_filter_files=*/false);
-    std::cout << "mocomp smooth (" << (o.batch() ? std::string("batch") : "window " + std::to_string(o.window_s) + " s")
-              << "): " << r.summary.BriefReport() << "\nwrote " << a->out << ", "
-              << Stem(a->out) << ".csv\n";
+    std::cout << "mocomp smooth ("
+              << (o.batch() ? std::string("batch") : "window " + std::to_string(o.window_s) + " s")
+              << "): " << r.summary.BriefReport() << "\nwrote " << a->out << ", " << Stem(a->out)
+              << ".csv\n";
   });
 }
 
@@ -142,15 +145,21 @@ void AddConvertCommand(CLI::App& app) {
       const Eigen::Vector3d p = al.U_T_O.translation();
       std::cout << "  aligned to the ground truth: Vicon time offset " << std::fixed
                 << std::setprecision(3) << al.vicon_time_offset_s << " s, U_p_O [" << p.transpose()
-                << "] m, scatter of U_R_O " << std::setprecision(2) << al.rotation_spread_rad * 180 / M_PI
-                << " deg (median)\n";
+                << "] m, scatter of U_R_O " << std::setprecision(2)
+                << al.rotation_spread_rad * 180 / M_PI << " deg (median)\n";
     }
     std::cout << "wrote " << a->out << "\n";
   });
   CLI::App* diodem = cmd->add_subcommand("diodem", "A DIODEM segment (marker cluster and its IMU)");
-  diodem->add_option("--omc", a->omc, "omc.csv (30 Hz marker positions)")->required()->check(CLI::ExistingFile);
-  diodem->add_option("--imu", a->imu, "imu_rigid.csv (40 Hz)")->required()->check(CLI::ExistingFile);
-  diodem->add_option("--segment", a->segment, "Segment 1..5")->check(CLI::Range(1, 5))->capture_default_str();
+  diodem->add_option("--omc", a->omc, "omc.csv (30 Hz marker positions)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  diodem->add_option("--imu", a->imu, "imu_rigid.csv (40 Hz)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  diodem->add_option("--segment", a->segment, "Segment 1..5")
+      ->check(CLI::Range(1, 5))
+      ->capture_default_str();
   diodem->add_option("--out", a->out, "Session folder to write")->required();
   diodem->callback([a]() {
     io::DiodemConversionOptions o;
@@ -159,8 +168,9 @@ void AddConvertCommand(CLI::App& app) {
     const TrackingSession s = io::ReadDiodem(a->omc, a->imu, o, &info);
     io::WriteSession(a->out, s);
     std::cout << "mocomp convert diodem: segment " << a->segment << ", " << info.imu_samples
-              << " IMU samples, " << info.frames << " frames; markers occluded " << info.markers_missing
-              << ", filled by the tracker (left out) " << info.markers_interpolated
+              << " IMU samples, " << info.frames << " frames; markers occluded "
+              << info.markers_missing << ", filled by the tracker (left out) "
+              << info.markers_interpolated
               << "\n  marker geometry from the data; O_T_U, gravity and the time offset still to "
                  "calibrate (mocomp calibrate --target-session)\nwrote "
               << a->out << "\n";
@@ -176,14 +186,16 @@ void AddEvaluateCommand(CLI::App& app) {
   };
   auto a = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
-      "evaluate", "Score a trajectory against a session's truth, or cross-check the EKF against "
-                  "the smoother");
+      "evaluate",
+      "Score a trajectory against a session's truth, or cross-check the EKF against "
+      "the smoother");
   cmd->add_option("--session", a->session, "Session folder")->required();
   cmd->add_option("--estimate", a->estimate, "Trajectory W_T_O (TUM) to score against truth/");
   cmd->add_flag("--cross-check", a->cross_check,
                 "Run the EKF and the smoother on the session and compare them (no truth needed)");
-  cmd->add_option("--window", a->window_s, "Cross-check against the fixed-lag smoother with this "
-                                           "window (s) instead of the batch")
+  cmd->add_option("--window", a->window_s,
+                  "Cross-check against the fixed-lag smoother with this "
+                  "window (s) instead of the batch")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--ekf-config", a->ekf_config,
                   "Run the EKF with this config.yaml's filter settings instead of the session's "
@@ -193,11 +205,15 @@ void AddEvaluateCommand(CLI::App& app) {
                 "Score without truth: hide markers (and drop frames) on purpose, run the filter "
                 "and compare its predictions with what the OTS saw");
   cmd->add_option("--hide-every", a->hide_every, "--hidden-markers: one marker of every N-th frame")
-      ->check(CLI::PositiveNumber)->capture_default_str();
-  cmd->add_option("--drop-every", a->drop_every, "--hidden-markers: every N-th frame whole (0: none)")
-      ->check(CLI::NonNegativeNumber)->capture_default_str();
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--drop-every", a->drop_every,
+                  "--hidden-markers: every N-th frame whole (0: none)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd->add_option("--mode", a->mode, "--hidden-markers: the estimator (tight, loose, ots-only)")
-      ->check(CLI::IsMember({"tight", "loose", "ots-only"}))->capture_default_str();
+      ->check(CLI::IsMember({"tight", "loose", "ots-only"}))
+      ->capture_default_str();
   cmd->add_option("--out", a->out, "Folder for evaluation.json and plots (default: beside FILE)");
   cmd->add_flag("!--no-plots", a->plots, "Do not write PNG plots");
   cmd->callback([a]() {
@@ -206,9 +222,11 @@ void AddEvaluateCommand(CLI::App& app) {
     const TrackingSession session = io::ReadSession(a->session);
     nlohmann::json j;
     auto stats = [](const PoseErrorStats& s) {
-      return nlohmann::json{{"rms_mm", 1e3 * s.rms_m}, {"max_mm", 1e3 * s.max_m},
+      return nlohmann::json{{"rms_mm", 1e3 * s.rms_m},
+                            {"max_mm", 1e3 * s.max_m},
                             {"rms_deg", s.rms_rad * 180 / M_PI},
-                            {"max_deg", s.max_rad * 180 / M_PI}, {"samples", s.n}};
+                            {"max_deg", s.max_rad * 180 / M_PI},
+                            {"samples", s.n}};
     };
     if (!a->estimate.empty()) {
       MOCOMP_THROW_UNLESS(!session.truth_W_T_O.empty(),

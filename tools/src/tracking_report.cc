@@ -51,8 +51,9 @@ void RunSmoothers(const TrackingSession& session, const TrackingEstimate& tight,
   window_options.compute_covariance = false;
   const calib::SmootherResult batch = calib::SmoothSession(session, batch_options);
   const calib::SmootherResult window = calib::SmoothSession(session, window_options);
-  for (const auto& [name, r] : {std::pair<const char*, const calib::SmootherResult*>{"batch", &batch},
-                                {"window", &window}}) {
+  for (const auto& [name, r] :
+       {std::pair<const char*, const calib::SmootherResult*>{"batch", &batch},
+        {"window", &window}}) {
     for (const auto& [key, value] : Figures(EvaluateTracking(session, r->estimate))) {
       stats->Add(std::string(name) + "." + key, value);
       (*js)[name][key] = JsonNumber(value);
@@ -69,12 +70,13 @@ void RunSmoothers(const TrackingSession& session, const TrackingEstimate& tight,
     int marker;
     double gyro_scale;
   };
-  for (const Check& c : {Check{"correct", -1, 1.0}, Check{"marker_off", 0, 1.0},
-                         Check{"gyro_small", -1, 0.1}}) {
+  for (const Check& c :
+       {Check{"correct", -1, 1.0}, Check{"marker_off", 0, 1.0}, Check{"gyro_small", -1, 0.1}}) {
     TrackingSession s = session;
     if (c.marker >= 0) s.filter.target.markers[c.marker].x() += 3e-3;
     s.filter.gyro_noise_density *= c.gyro_scale;
-    const TrackingEstimate ekf = c.marker < 0 && c.gyro_scale == 1.0 ? tight : ReplayTracking(s, TrackingMode::kTight);
+    const TrackingEstimate ekf =
+        c.marker < 0 && c.gyro_scale == 1.0 ? tight : ReplayTracking(s, TrackingMode::kTight);
     const calib::CrossCheckResult cc = calib::CrossCheckEkf(ekf, batch, session.filter.O_T_U);
     const std::string k = std::string("cross_check.") + c.name;
     stats->Add(k + ".flagged", cc.flagged ? 1.0 : 0.0);
@@ -133,8 +135,9 @@ void RunTrackingCommand(const sim::TrackingScenario& base, uint64_t seed, int nu
       << seed + num_seeds - 1 << (num_seeds > 1 ? ", median (worst)" : "") << "\n";
   out << "errors after a 2 s start-up outside total blackouts; 3+ / 1-2: by markers seen\n\n";
   out << std::left << std::setw(10) << "mode" << std::setw(18) << "RMS mm" << std::setw(18)
-      << "max mm" << std::setw(18) << "max 3+ mm" << std::setw(18) << "max 1-2 mm"
-      << std::setw(18) << "RMS deg" << std::setw(14) << "lag ms" << "\n";
+      << "max mm" << std::setw(18) << "max 3+ mm" << std::setw(18) << "max 1-2 mm" << std::setw(18)
+      << "RMS deg" << std::setw(14) << "lag ms"
+      << "\n";
   for (TrackingMode mode : modes) {
     const std::string m = TrackingModeName(mode);
     out << std::setw(10) << m << std::setw(18) << stats.Cell(m + ".rms_mm", 3) << std::setw(18)
@@ -159,17 +162,19 @@ void RunTrackingCommand(const sim::TrackingScenario& base, uint64_t seed, int nu
       << ", back below 0.2 mm after " << stats.Cell("tight.recovery_s", 3) << " s"
       << "; NEES in 95% bounds " << stats.Cell("tight.nees_in_bounds", 3) << " (mean "
       << stats.Cell("tight.nees_mean", 2) << ", expected 6), NIS in bounds "
-      << stats.Cell("tight.nis_in_bounds", 3) << " (mean/dof " << stats.Cell("tight.nis_mean_per_dof", 2)
-      << ")\n";
+      << stats.Cell("tight.nis_in_bounds", 3) << " (mean/dof "
+      << stats.Cell("tight.nis_mean_per_dof", 2) << ")\n";
   if (smoother) {
     out << "batch smoother: NEES mean " << stats.Cell("batch.nees_mean", 2) << " (expected 6), "
-        << stats.Cell("batch.ceres_s", 2) << " s in Ceres; window: " << stats.Cell("window.ceres_s", 2)
+        << stats.Cell("batch.ceres_s", 2)
+        << " s in Ceres; window: " << stats.Cell("window.ceres_s", 2)
         << " s\ncross-check of the EKF against the batch smoother, states that disagree "
            "(flagged when above 5 %; 1 if flagged):\n";
     for (const char* c : {"correct", "marker_off", "gyro_small"}) {
       const std::string k = std::string("cross_check.") + c;
-      out << "  " << std::setw(12) << c << std::setw(18) << stats.Cell(k + ".disagreeing_fraction", 3)
-          << "flagged " << stats.Cell(k + ".flagged", 0) << "\n";
+      out << "  " << std::setw(12) << c << std::setw(18)
+          << stats.Cell(k + ".disagreeing_fraction", 3) << "flagged "
+          << stats.Cell(k + ".flagged", 0) << "\n";
     }
   }
   out << "\nwrote " << out_dir << "/summary.json, " << out_dir << "/session (seed " << seed

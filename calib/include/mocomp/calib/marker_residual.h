@@ -27,7 +27,8 @@ struct MarkerResidual {
     const Eigen::Map<const Eigen::Quaternion<T>> q_WB(W_q_B), q_HM(H_q_M);
     const Eigen::Map<const Eigen::Matrix<T, 3, 1>> p_WB(W_p_B), p_HM(H_p_M);
     const Eigen::Matrix<T, 3, 1> H_p = q_HM * M_p_.cast<T>() + p_HM;
-    const Eigen::Matrix<T, 3, 1> B_p = B_T_H_.linear().cast<T>() * H_p + B_T_H_.translation().cast<T>();
+    const Eigen::Matrix<T, 3, 1> B_p =
+        B_T_H_.linear().cast<T>() * H_p + B_T_H_.translation().cast<T>();
     const Eigen::Matrix<T, 3, 1> W_p = q_WB * B_p + p_WB;
     Eigen::Map<Eigen::Matrix<T, 3, 1>> res(r);
     res = S_.cast<T>() * (W_p_.cast<T>() - W_p);
@@ -77,13 +78,14 @@ struct KinematicMarkerResidual {
     Eigen::Matrix<T, 4, 4> B_T_H = Eigen::Matrix<T, 4, 4>::Identity();
     for (size_t i = 0; i < chain_.size(); ++i) {
       const DhJoint& j = chain_[i];
-      B_T_H = B_T_H * DhMatrix<T>(T(j.a_m) + dh[4 * i], T(j.alpha_rad) + dh[4 * i + 1],
-                                  T(j.d_m) + dh[4 * i + 2],
-                                  T(q_[static_cast<Eigen::Index>(i)] + j.theta_offset_rad) + dh[4 * i + 3]);
+      B_T_H = B_T_H *
+              DhMatrix<T>(T(j.a_m) + dh[4 * i], T(j.alpha_rad) + dh[4 * i + 1],
+                          T(j.d_m) + dh[4 * i + 2],
+                          T(q_[static_cast<Eigen::Index>(i)] + j.theta_offset_rad) + dh[4 * i + 3]);
     }
     const Eigen::Matrix<T, 3, 1> H_p = q_HM * M_p_.cast<T>() + p_HM;
-    const Eigen::Matrix<T, 3, 1> B_p = B_T_H.template topLeftCorner<3, 3>() * H_p +
-                                       B_T_H.template topRightCorner<3, 1>();
+    const Eigen::Matrix<T, 3, 1> B_p =
+        B_T_H.template topLeftCorner<3, 3>() * H_p + B_T_H.template topRightCorner<3, 1>();
     const Eigen::Matrix<T, 3, 1> W_p = q_WB * B_p + p_WB;
     Eigen::Map<Eigen::Matrix<T, 3, 1>> res(r);
     res = S_.cast<T>() * (W_p_.cast<T>() - W_p);

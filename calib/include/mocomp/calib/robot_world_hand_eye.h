@@ -79,14 +79,13 @@ bool ClosedFormRobotWorldHandEye(const CalibrationSession& problem, const std::s
                                  Pose* W_T_B, Pose* H_T_M);
 
 // The same problem with only the samples in [begin, end).
-CalibrationSession SubsetOfSamples(const CalibrationSession& problem, size_t begin,
-                                         size_t end);
+CalibrationSession SubsetOfSamples(const CalibrationSession& problem, size_t begin, size_t end);
 
 // The marker prediction error (m, RMS over the markers) of a registration on samples, e.g.
 // held out ones; with the session's kinematics, or with `chain` (e.g. a summary's corrected
 // one) when given.
-double MarkerPredictionRms(const CalibrationSession& problem, const Pose& W_T_B,
-                           const Pose& H_T_M, const std::vector<DhJoint>* chain = nullptr);
+double MarkerPredictionRms(const CalibrationSession& problem, const Pose& W_T_B, const Pose& H_T_M,
+                           const std::vector<DhJoint>* chain = nullptr);
 
 }  // namespace mocomp::calib
 

@@ -1,8 +1,8 @@
 #ifndef MOCOMP_CALIB_SMOOTHER_FACTORS_H_
 #define MOCOMP_CALIB_SMOOTHER_FACTORS_H_
 
-#include <Eigen/Core>
 #include <ceres/ceres.h>
+#include <Eigen/Core>
 
 #include "mocomp/calib/imu_preintegration.h"
 #include "mocomp/core/ots_imu_ekf.h"
@@ -54,7 +54,8 @@ ceres::CostFunction* MakeImuGravityFactor(const ImuPreintegration& pre);
 
 // A marker whose position U_p in U is unknown: r = L (W_p_U + W_R_U U_p - W_z). Parameters: the
 // pose block and U_p (3).
-ceres::CostFunction* MakeFreeMarkerFactor(const Eigen::Vector3d& W_z, const Eigen::Matrix3d& covariance_m2);
+ceres::CostFunction* MakeFreeMarkerFactor(const Eigen::Vector3d& W_z,
+                                          const Eigen::Matrix3d& covariance_m2);
 
 // The biases' random walk over dt: r = (b_j - b_i) / (sigma_walk sqrt(dt)), accelerometer and
 // gyro. Parameters: bias_i, bias_j. 6 residuals.

@@ -33,8 +33,8 @@ struct TargetCalibrationOptions {
 
 struct TargetCalibrationSummary {
   bool converged = false;
-  MarkerBody target;              // the marker geometry in O (m)
-  Pose O_T_U = Pose::Identity();  // the IMU on the target
+  MarkerBody target;                              // the marker geometry in O (m)
+  Pose O_T_U = Pose::Identity();                  // the IMU on the target
   Eigen::Vector3d W_g = Eigen::Vector3d::Zero();  // gravity in the OTS world (m/s^2)
   double latency_s = 0.0;
   // 1 sigma: O_T_U as [x, y, z (m); rotation about x, y, z (rad)], each marker in O (m), W_g

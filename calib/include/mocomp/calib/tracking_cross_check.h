@@ -42,7 +42,7 @@ struct CrossCheckResult {
   PoseErrorStats difference;  // of the target pose W_T_O (EKF against smoother)
   double nd2_mean = 0.0;      // mean normalised squared difference, about 6 when consistent
   double nd2_position_mean = 0.0, nd2_orientation_mean = 0.0;  // each part alone, about 3
-  double threshold = 0.0;     // the 6-dof chi-square quantile used
+  double threshold = 0.0;                                      // the 6-dof chi-square quantile used
   double disagreeing_fraction = 0.0;
   double ekf_gated_fraction = 0.0;       // of the markers the EKF was given
   double smoother_gated_fraction = 0.0;  // of the markers the smoother was given

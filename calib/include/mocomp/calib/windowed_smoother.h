@@ -70,7 +70,7 @@ struct WindowedSmootherSummary {
   int64_t failed_solves = 0;  // Ceres reported no usable solution (the estimate is kept)
   double solve_time_s = 0.0;  // total wall time in Ceres
   double max_solve_time_s = 0.0;
-  double final_cost = 0.0;    // of the last solve
+  double final_cost = 0.0;  // of the last solve
   std::string BriefReport() const;
 };
 

@@ -84,13 +84,13 @@ struct OtsImuEkfOptions {
 
 // What became of an OTS frame.
 enum class FrameResult {
-  kFused,          // one or more markers updated the filter
-  kInitialised,    // the filter started from this frame (3+ markers)
-  kNoUsableMarker, // all markers dropped (quality, NaN) or gated
-  kWaitingForInit, // fewer than 3 markers before initialisation
-  kTooOld,         // older than the buffer
-  kOutOfOrder,     // physical time not after the last fused frame (also duplicates)
-  kPending,        // newer than the newest IMU sample: kept until the IMU catches up
+  kFused,           // one or more markers updated the filter
+  kInitialised,     // the filter started from this frame (3+ markers)
+  kNoUsableMarker,  // all markers dropped (quality, NaN) or gated
+  kWaitingForInit,  // fewer than 3 markers before initialisation
+  kTooOld,          // older than the buffer
+  kOutOfOrder,      // physical time not after the last fused frame (also duplicates)
+  kPending,         // newer than the newest IMU sample: kept until the IMU catches up
   kNotFinite,
 };
 

@@ -22,7 +22,7 @@ struct PoseErrorStats {
 };
 
 struct TrackingEvaluationOptions {
-  double startup_s = 2.0;           // ignored at the start of the run
+  double startup_s = 2.0;  // ignored at the start of the run
   double recovery_threshold_m = 0.2e-3;
   // Samples this long after a total blackout are kept out of the 3+ and 1-2 statistics: they
   // are the recovery, judged by recovery_s.
@@ -50,7 +50,7 @@ struct TrackingEvaluation {
   // two-sided chi-square bounds.
   double nees_in_bounds = 0.0;
   double nis_in_bounds = 0.0;
-  double nees_mean = 0.0;  // expected 6
+  double nees_mean = 0.0;         // expected 6
   double nis_mean_per_dof = 0.0;  // expected 1
 };
 

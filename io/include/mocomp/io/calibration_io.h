@@ -27,7 +27,8 @@ void WriteCalibrationResult(const std::string& path, const calib::RobotWorldHand
 // standard deviation.
 // The target platform: the marker geometry in O, O_T_U, W_g and the OTS latency with their
 // standard deviations (mm, deg, m/s^2, ms), the marker residual RMS and the warnings.
-void WriteTargetCalibrationResult(const std::string& path, const calib::TargetCalibrationSummary& s);
+void WriteTargetCalibrationResult(const std::string& path,
+                                  const calib::TargetCalibrationSummary& s);
 
 void WritePosePairResult(const std::string& path, const calib::PosePairSummary& s,
                          const calib::TimeOffsetSummary* time_offset = nullptr);

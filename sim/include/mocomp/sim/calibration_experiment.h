@@ -32,7 +32,7 @@ struct CalibrationData {
   CalibrationSession session;     // nominal kinematics, markers, noise model and the samples
   Pose W_T_B = Pose::Identity();  // truth
   Pose H_T_M = Pose::Identity();
-  std::vector<int> bumped;        // indices of the bumped samples
+  std::vector<int> bumped;          // indices of the bumped samples
   std::vector<DhJoint> true_chain;  // the arm that made the samples (nominal without errors)
 };
 
