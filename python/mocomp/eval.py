@@ -1,4 +1,5 @@
-"""mocomp.eval: trajectory errors against truth and filter consistency, on numpy arrays.
+"""mocomp.eval: trajectory errors against truth, filter consistency (NEES, NIS) and the
+cross-check of the EKF against the smoother, on numpy arrays.
 
 All frames are known in a simulation or a calibrated setup, so errors are taken without any
 alignment. Trajectories are N x 8 arrays in TUM order (t, x, y, z, qx, qy, qz, qw).
@@ -93,6 +94,25 @@ def nis_consistency(nis_csv):
     inside = [chi2_quantile(0.025, int(k)) <= n <= chi2_quantile(0.975, int(k))
               for n, k in rows[:, 1:3]]
     return {"in_bounds": float(np.mean(inside)), "mean_per_dof": float(np.mean(rows[:, 1] / rows[:, 2]))}
+
+
+def nees_consistency(errors, covariances):
+    """The NEES e^T P^-1 e of N errors (N x d, e.g. [dp, dtheta] of U against the truth) with
+    their covariances (N x d x d, e.g. a TrackingEstimate's P_pose): the fraction inside the 95 %
+    two-sided chi-square bounds (d dof) and the mean (d for a consistent estimator). Rows with a
+    non-finite covariance are left out; vectorised over N."""
+    e = np.asarray(errors, float)
+    P = np.asarray(covariances, float)
+    if e.ndim != 2 or P.shape != (e.shape[0], e.shape[1], e.shape[1]):
+        raise ValueError("errors are N x d, covariances N x d x d")
+    ok = np.all(np.isfinite(P.reshape(len(P), -1)), axis=1) & np.all(np.isfinite(e), axis=1)
+    if not np.any(ok):
+        raise ValueError("no row with a finite covariance")
+    nees = np.einsum("ni,ni->n", e[ok], np.linalg.solve(P[ok], e[ok][..., None])[..., 0])
+    d = e.shape[1]
+    lo, hi = chi2_quantile(0.025, d), chi2_quantile(0.975, d)
+    return {"in_bounds": float(np.mean((nees >= lo) & (nees <= hi))), "mean": float(np.mean(nees)),
+            "nees": nees}
 
 
 def cross_check(session, ekf=None, window_s=0.0):

@@ -38,3 +38,17 @@ def test_nis_of_a_simulated_run_is_consistent(mocomp_bin, tmp_path):
     est = ev.read_tum(tmp_path / "estimate_tight.tum")
     # The same figure as the C++ evaluation, over all samples after 2 s.
     assert ev.summary(est, truth, start_s=2.0)["rms_mm"] < 1.0
+
+
+def test_nees_of_consistent_gaussian_errors_is_near_its_dof():
+    rng = np.random.default_rng(3)
+    n, d = 4000, 6
+    A = rng.normal(size=(n, d, d)) * 0.1 + np.eye(d)
+    P = A @ np.transpose(A, (0, 2, 1))
+    e = np.einsum("nij,nj->ni", np.linalg.cholesky(P), rng.normal(size=(n, d)))
+    r = ev.nees_consistency(e, P)
+    # 4000 samples: the mean is within 0.3 of 6 (sigma 0.055) and 95 % inside the bounds.
+    assert abs(r["mean"] - d) < 0.3
+    assert 0.93 < r["in_bounds"] < 0.97
+    r2 = ev.nees_consistency(3 * e, P)  # errors 3x larger than claimed: found
+    assert r2["mean"] > 40 and r2["in_bounds"] < 0.2
