@@ -451,10 +451,11 @@ bool EkfGuessAt(const TrackingEstimate& est, const Pose& O_T_U, double t, EkfSta
 
 }  // namespace
 
-SmootherResult SmoothSession(const TrackingSession& session,
-                             const WindowedSmootherOptions& options) {
+SmootherResult SmoothSession(const TrackingSession& session, const WindowedSmootherOptions& options,
+                             const TrackingEstimate* start) {
   WindowedSmoother smoother(session.filter, options);
-  const TrackingEstimate ekf = ReplayTracking(session, TrackingMode::kTight);
+  const TrackingEstimate own = start ? TrackingEstimate{} : ReplayTracking(session, TrackingMode::kTight);
+  const TrackingEstimate& ekf = start ? *start : own;
   MOCOMP_THROW_UNLESS(!ekf.t_s.empty(),
                       "the session's filter never starts (no frame with 3 or "
                       "more usable target markers)");

@@ -148,6 +148,14 @@ TEST(WindowedSmoother, FramesWaitForTheImuWhenTheLatencyIsShort) {
   EXPECT_LT(LargestDifference_m(now.states, late.states, 0.0), 1e-7);
 }
 
+TEST(WindowedSmoother, StartsFromAGivenEkfEstimateAsFromItsOwn) {
+  const TrackingSession session = ShortSession(7, 3.0);
+  const TrackingEstimate ekf = ReplayTracking(session, TrackingMode::kTight);
+  const SmootherResult own = SmoothSession(session), given = SmoothSession(session, {}, &ekf);
+  ASSERT_EQ(own.states.size(), given.states.size());
+  EXPECT_EQ(LargestDifference_m(own.states, given.states, 0.0), 0.0);
+}
+
 TEST(WindowedSmootherOptions, InvalidOptionsAreRejected) {
   WindowedSmootherOptions o;
   o.window_s = -1.0;

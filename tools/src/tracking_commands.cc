@@ -260,7 +260,9 @@ void AddEvaluateCommand(CLI::App& app) {
       MOCOMP_THROW_UNLESS(!ekf.t_s.empty(), a->session << ": the EKF never started");
       calib::WindowedSmootherOptions so;
       if (a->window_s > 0.0) so.window_s = a->window_s;
-      const calib::SmootherResult sm = calib::SmoothSession(session, so);
+      // With the session's own setup the EKF's estimate is also the smoother's start.
+      const calib::SmootherResult sm =
+          calib::SmoothSession(session, so, a->ekf_config.empty() ? &ekf : nullptr);
       const calib::CrossCheckResult cc = calib::CrossCheckEkf(ekf, sm, session.filter.O_T_U);
       std::cout << "mocomp evaluate: cross-check of the EKF"
                 << (a->ekf_config.empty() ? "" : " (settings of " + a->ekf_config + ")")

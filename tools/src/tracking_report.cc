@@ -49,8 +49,8 @@ void RunSmoothers(const TrackingSession& session, const TrackingEstimate& tight,
   calib::WindowedSmootherOptions batch_options, window_options;
   window_options.window_s = 1.0;
   window_options.compute_covariance = false;
-  const calib::SmootherResult batch = calib::SmoothSession(session, batch_options);
-  const calib::SmootherResult window = calib::SmoothSession(session, window_options);
+  const calib::SmootherResult batch = calib::SmoothSession(session, batch_options, &tight);
+  const calib::SmootherResult window = calib::SmoothSession(session, window_options, &tight);
   for (const auto& [name, r] :
        {std::pair<const char*, const calib::SmootherResult*>{"batch", &batch},
         {"window", &window}}) {

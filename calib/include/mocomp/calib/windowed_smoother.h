@@ -127,10 +127,12 @@ struct SmootherResult {
 };
 
 // Smooths a whole session (the session's filter setup: marker geometry, O_T_U, W_g, noise,
-// latency). The states start from the EKF's estimate. Throws std::invalid_argument for invalid
-// options or a session whose filter never starts.
+// latency). The states start from the tightly coupled EKF's estimate of the session: `start` when
+// the caller has it already (it must be of this session with this setup), else it is computed.
+// Throws std::invalid_argument for invalid options or a session whose filter never starts.
 SmootherResult SmoothSession(const TrackingSession& session,
-                             const WindowedSmootherOptions& options = {});
+                             const WindowedSmootherOptions& options = {},
+                             const TrackingEstimate* start = nullptr);
 
 }  // namespace mocomp::calib
 
