@@ -205,7 +205,7 @@ class CalibrationProblem {
       if (removed) ceres::Solve(so, &problem, &cs);
     }
     if (sum) {
-      sum->converged = cs.IsSolutionUsable();
+      sum->converged = cs.termination_type == ceres::CONVERGENCE;
       sum->message = cs.BriefReport();
       sum->states = static_cast<int>(n);
     }

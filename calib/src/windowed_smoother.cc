@@ -343,9 +343,9 @@ bool WindowedSmoother::InsertFrame(const OtsFrame& frame, const EkfState* initia
   }
   auto s = std::make_unique<State>();
   s->t_s = t;
-  ImuPreintegration pre(m.filter.gyro_noise_density, m.filter.accel_noise_density,
-                        have_prev ? m.states.back()->blocks.Get().U_b_a : Eigen::Vector3d::Zero(),
-                        have_prev ? m.states.back()->blocks.Get().U_b_w : Eigen::Vector3d::Zero());
+  const EkfState prev = have_prev ? m.states.back()->blocks.Get() : EkfState();
+  ImuPreintegration pre(m.filter.gyro_noise_density, m.filter.accel_noise_density, prev.U_b_a,
+                        prev.U_b_w);
   if (have_prev && !PreintegrateBetween(m.imu, t_prev, t, &pre)) {
     ++summary_.frames_skipped;
     return false;
@@ -353,7 +353,7 @@ bool WindowedSmoother::InsertFrame(const OtsFrame& frame, const EkfState* initia
   if (initial_guess) {
     s->blocks.Set(*initial_guess);
   } else if (have_prev) {
-    s->blocks.Set(pre.Predict(m.states.back()->blocks.Get(), m.filter.W_g));
+    s->blocks.Set(pre.Predict(prev, m.filter.W_g));
   } else {
     const PointSetFitResult fit =
         FitPointSet(m.filter.target, frame.markers.data(), frame.num_markers, m.filter.quality_min);
