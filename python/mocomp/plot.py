@@ -210,6 +210,43 @@ def tracking(run_dir):
     plt.close(fig)
 
 
+def evaluate(run_dir):
+    """The output of `mocomp evaluate`: the error over time against the truth
+    (evaluation_series.csv) and the cross-check's normalised difference against its bound
+    (cross_check.csv), whichever are there (evaluation.png)."""
+    panels = []
+    series = os.path.join(run_dir, "evaluation_series.csv")
+    cross = os.path.join(run_dir, "cross_check.csv")
+    if os.path.exists(series):
+        panels += ["mm", "deg"]
+    if os.path.exists(cross):
+        panels.append("nd2")
+    if not panels:
+        raise ValueError(f"{run_dir}: neither evaluation_series.csv nor cross_check.csv")
+    fig, axes = plt.subplots(len(panels), 1, figsize=(11, 2.8 * len(panels)), sharex=True, squeeze=False)
+    axes = axes[:, 0]
+    k = 0
+    if os.path.exists(series):
+        d = read_csv(series)
+        axes[0].plot(d["t_s"], d["error_mm"], lw=0.8)
+        axes[0].set_ylabel("position error [mm]")
+        axes[1].plot(d["t_s"], d["error_deg"], lw=0.8)
+        axes[1].set_ylabel("orientation error [deg]")
+        k = 2
+    if os.path.exists(cross):
+        c = read_csv(cross)
+        axes[k].semilogy(c["t_s"], np.maximum(c["nd2"], 1e-3), lw=0.8, label="EKF - smoother, normalised")
+        axes[k].semilogy(c["t_s"], c["threshold"], "r--", lw=0.8, label="its bound (pose, 6 dof)")
+        axes[k].set_ylabel("d^T P^-1 d")
+        axes[k].legend(loc="upper left")
+    axes[-1].set_xlabel("time [s]")
+    for ax in axes:
+        ax.grid(alpha=0.3, which="both")
+    fig.tight_layout()
+    fig.savefig(os.path.join(run_dir, "evaluation.png"), dpi=110)
+    plt.close(fig)
+
+
 def read_csv_ots(path):
     """Times (s) and marker counts of the target's frames in an ots.csv."""
     counts = {}
@@ -235,12 +272,12 @@ def read_csv_ots(path):
 def main(argv=None):
     p = argparse.ArgumentParser(prog="python -m mocomp.plot", description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("kind", choices=["motion-comp", "task-space", "tracking"])
+    p.add_argument("kind", choices=["motion-comp", "task-space", "tracking", "evaluate"])
     p.add_argument("run_dir")
     a = p.parse_args(argv)
     try:
-        {"motion-comp": motion_comp, "task-space": task_space,
-         "tracking": tracking}[a.kind](a.run_dir)
+        {"motion-comp": motion_comp, "task-space": task_space, "tracking": tracking,
+         "evaluate": evaluate}[a.kind](a.run_dir)
     except (OSError, ValueError, KeyError) as e:
         print(f"mocomp.plot: {e}", file=sys.stderr)
         return 2

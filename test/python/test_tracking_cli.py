@@ -49,6 +49,8 @@ def test_estimate_then_evaluate_from_the_folder(tracking_run, mocomp_bin, tmp_pa
     r = run([mocomp_bin, "evaluate", "--session", out / "session", "--estimate", tum])
     assert r.returncode == 0, r.stderr
     e = json.loads((tmp_path / "est" / "evaluation.json").read_text())
+    assert (tmp_path / "est" / "evaluation.png").stat().st_size > 0  # the error over time
+    assert (tmp_path / "est" / "evaluation_series.csv").stat().st_size > 0
     s = json.loads((out / "summary.json").read_text())
     # The files carry the same estimate as the in-memory run (to the printed precision).
     assert e["outside_blackout"]["rms_mm"] == pytest.approx(s["tight"]["rms_mm"], rel=0.01)

@@ -11,8 +11,10 @@
 #include "mocomp/calib/tracking_cross_check.h"
 #include "mocomp/calib/windowed_smoother.h"
 #include "mocomp/core/check.h"
+#include "mocomp/core/se3.h"
 #include "mocomp/core/tracking_evaluation.h"
 #include "mocomp/core/tracking_replay.h"
+#include "mocomp/io/csv_writer.h"
 #include "mocomp/io/diodem.h"
 #include "mocomp/io/euroc.h"
 #include "mocomp/io/session_io.h"
@@ -220,6 +222,14 @@ void AddEvaluateCommand(CLI::App& app) {
     MOCOMP_THROW_UNLESS(!a->estimate.empty() || a->cross_check || a->hidden,
                         "evaluate: give --estimate FILE.tum, --cross-check or --hidden-markers");
     const TrackingSession session = io::ReadSession(a->session);
+    std::string dir = a->out;
+    if (dir.empty()) {
+      dir = a->estimate.empty() ? a->session
+                                : std::filesystem::path(a->estimate).parent_path().string();
+    }
+    if (dir.empty()) dir = ".";
+    std::filesystem::create_directories(dir);
+    bool have_series = false;
     nlohmann::json j;
     auto stats = [](const PoseErrorStats& s) {
       return nlohmann::json{{"rms_mm", 1e3 * s.rms_m},
@@ -238,6 +248,16 @@ void AddEvaluateCommand(CLI::App& app) {
         est.W_T_O.push_back(p.T);
       }
       const TrackingEvaluation ev = EvaluateTracking(session, est);
+      // The error over time, for the plot (and for users' own analysis).
+      io::CsvWriter series(dir + "/evaluation_series.csv", {"t_s", "error_mm", "error_deg"});
+      for (size_t k = 0; k < est.t_s.size(); ++k) {
+        Pose truth;
+        if (!TruthAt(session.truth_W_T_O, est.t_s[k], &truth)) continue;
+        const PoseDistance d = Distance(truth, est.W_T_O[k]);
+        series.Row({est.t_s[k], 1e3 * d.translation_m, d.rotation_rad * 180 / M_PI});
+      }
+      series.Close();
+      have_series = true;
       std::cout << "mocomp evaluate: " << a->estimate << " against " << a->session
                 << "/truth (after a 2 s start-up)\n";
       PrintStats(std::cout, "outside blackouts", ev.outside_blackout);
@@ -272,6 +292,10 @@ void AddEvaluateCommand(CLI::App& app) {
       for (const auto& [t0, t1] : cc.disagreeing_intervals) {
         if (t1 - t0 >= 0.1) std::cout << "    disagrees " << t0 << " .. " << t1 << " s\n";
       }
+      io::CsvWriter nd(dir + "/cross_check.csv", {"t_s", "nd2", "threshold"});
+      for (size_t k = 0; k < cc.t_s.size(); ++k) nd.Row({cc.t_s[k], cc.nd2[k], cc.threshold});
+      nd.Close();
+      have_series = true;
       j["cross_check"] = {{"difference", stats(cc.difference)},
                           {"nd2_mean", cc.nd2_mean},
                           {"threshold", cc.threshold},
@@ -301,16 +325,12 @@ void AddEvaluateCommand(CLI::App& app) {
                              {"dropped_max_mm", JsonNumber(1e3 * hs.dropped_max_m)},
                              {"dropped_n", hs.dropped_n}};
     }
-    std::string dir = a->out;
-    if (dir.empty()) {
-      dir = a->estimate.empty() ? a->session
-                                : std::filesystem::path(a->estimate).parent_path().string();
-    }
-    if (dir.empty()) dir = ".";
-    std::filesystem::create_directories(dir);
     const std::string json_path = dir + "/evaluation.json";
     WriteJson(json_path, j);
     std::cout << "wrote " << json_path << "\n";
+    if (a->plots && have_series && RunPlotScript("evaluate", dir)) {
+      std::cout << "wrote " << dir << "/evaluation.png\n";
+    }
   });
 }
 
