@@ -41,8 +41,9 @@ struct WindowedSmootherOptions {
   // Ceres stops when the cost changes by less than this fraction.
   double function_tolerance = 1e-6;
   int num_threads = 1;
-  // The marginal covariance of each output state's pose (6 x 6, [dp, dtheta] of U), from
-  // ceres::Covariance: in window mode when the state leaves the window, in batch mode at the end.
+  // The marginal covariance of each output state's pose (6 x 6, [dp, dtheta] of U), from the
+  // information matrix of the states (block tridiagonal: exact in O(N)): in window mode when the
+  // state leaves the window, in batch mode at the end.
   bool compute_covariance = true;
 
   bool batch() const { return !(window_s < std::numeric_limits<double>::infinity()); }
