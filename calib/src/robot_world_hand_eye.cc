@@ -37,6 +37,42 @@ Eigen::MatrixXd DenseJacobian(ceres::Problem& problem, const std::vector<double*
   return J;
 }
 
+// The covariance of the blocks' tangent parameters from ceres::Covariance (dense SVD: directions
+// the data do not determine are dropped, not inverted), in radians for the quaternion blocks
+// (whose tangents are half angles) and metres; false when Ceres cannot compute it.
+bool TangentCovariance(ceres::Problem& problem, const std::vector<const double*>& blocks,
+                       const std::vector<bool>& is_quaternion, Eigen::MatrixXd* C) {
+  ceres::Covariance::Options co;
+  co.algorithm_type = ceres::DENSE_SVD;
+  co.null_space_rank = -1;
+  co.min_reciprocal_condition_number = 1e-12;
+  co.apply_loss_function = false;
+  ceres::Covariance cov(co);
+  std::vector<std::pair<const double*, const double*>> pairs;
+  for (size_t i = 0; i < blocks.size(); ++i) {
+    for (size_t j = i; j < blocks.size(); ++j) pairs.emplace_back(blocks[i], blocks[j]);
+  }
+  if (!cov.Compute(pairs, &problem)) return false;
+  std::vector<int> offset, size;
+  int n = 0;
+  for (const double* b : blocks) {
+    offset.push_back(n);
+    size.push_back(problem.ParameterBlockTangentSize(b));
+    n += size.back();
+  }
+  C->setZero(n, n);
+  for (size_t i = 0; i < blocks.size(); ++i) {
+    for (size_t j = i; j < blocks.size(); ++j) {
+      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> B(size[i], size[j]);
+      if (!cov.GetCovarianceBlockInTangentSpace(blocks[i], blocks[j], B.data())) return false;
+      const double si = is_quaternion[i] ? 2.0 : 1.0, sj = is_quaternion[j] ? 2.0 : 1.0;
+      C->block(offset[i], offset[j], size[i], size[j]) = si * sj * B;
+      C->block(offset[j], offset[i], size[j], size[i]) = si * sj * B.transpose();
+    }
+  }
+  return true;
+}
+
 bool Usable(const CalibrationSession& p, const MarkerObservation& m) {
   return m.marker >= 0 && m.marker < static_cast<int>(p.robot_markers.markers.size()) &&
          m.W_p.allFinite() && m.quality >= p.quality_min;
@@ -214,9 +250,19 @@ void EstimateKinematics(const CalibrationSession& p, const RobotWorldHandEyeOpti
 
   // Covariance of everything from the data and the priors; the registration's part replaces
   // the registration-only one (it is larger: the corrections take some of the information).
-  const Eigen::MatrixXd J = jacobian();  // free corrections only (the subset manifold)
-  const Eigen::MatrixXd C =
-      (J.transpose() * J).ldlt().solve(Eigen::MatrixXd::Identity(J.cols(), J.cols()));
+  // The free corrections only (the subset manifold; a constant block has no covariance).
+  std::vector<const double*> blocks = {W_q_B, W_p_B, H_q_M, H_p_M};
+  std::vector<bool> quaternion = {true, false, true, false};
+  if (static_cast<int>(fixed.size()) < m) {
+    blocks.push_back(dh.data());
+    quaternion.push_back(false);
+  }
+  Eigen::MatrixXd C;
+  if (!TangentCovariance(problem, blocks, quaternion, &C)) {
+    sum->warnings.push_back("the covariance with the kinematic corrections could not be computed");
+    C = Eigen::MatrixXd::Constant(12 + m - static_cast<int>(fixed.size()),
+                                  12 + m - static_cast<int>(fixed.size()), std::nan(""));
+  }
   const Eigen::VectorXd sd = C.diagonal().cwiseMax(0.0).cwiseSqrt();
   sum->sigma_W_T_B << sd.segment<3>(3), sd.segment<3>(0);
   sum->sigma_H_T_M << sd.segment<3>(9), sd.segment<3>(6);
@@ -393,10 +439,11 @@ RobotWorldHandEyeSummary SolveRobotWorldHandEye(const CalibrationSession& p,
     }
     sum.warnings.push_back("not determined by the data (held fixed in the covariance): " + parts);
   }
-  // Covariance: (J^T J)^-1 on the determined directions, in rotation angles and metres.
-  Eigen::MatrixXd Cs = Eigen::MatrixXd::Zero(12, 12);
-  for (int k = 0; k < rank; ++k) {
-    Cs += svd.matrixV().col(k) * svd.matrixV().col(k).transpose() / (sv[k] * sv[k]);
+  // Covariance from ceres::Covariance, on the determined directions, in radians and metres.
+  Eigen::MatrixXd Cs;
+  if (!TangentCovariance(problem, {W_q_B, W_p_B, H_q_M, H_p_M}, {true, false, true, false}, &Cs)) {
+    sum.warnings.push_back("the covariance could not be computed");
+    Cs = Eigen::MatrixXd::Constant(12, 12, std::nan(""));
   }
   const Eigen::Matrix<double, 12, 12> Cr = Cs;
   const Eigen::Matrix<double, 12, 1> sd = Cr.diagonal().cwiseMax(0.0).cwiseSqrt();

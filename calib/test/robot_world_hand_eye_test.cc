@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include <cstdio>
+
 #include <gtest/gtest.h>
 
 #include "mocomp/core/se3.h"
@@ -152,6 +154,7 @@ TEST(RobotWorldHandEye, ReportedSigmasMatchTheMonteCarloSpread) {
       // 50 runs give the spread to about 10 %; the issue asks for agreement within 30 %.
       EXPECT_NEAR(reported / spread, 1.0, 0.3)
           << name << " component " << a << ": reported " << reported << ", spread " << spread;
+      printf("%s component %d: reported sigma / spread %.2f\n", name, a, reported / spread);
     }
   };
   check(err_B, sig_B, "W_T_B");
