@@ -19,8 +19,8 @@
 namespace mocomp::calib {
 namespace {
 
-Eigen::Matrix3d Covariance(const CalibrationSession& p, const Eigen::Vector3d& W_x) {
-  return MarkerNoiseModel(p.noise_lateral_m, p.noise_along_m, p.W_cameras).Covariance(W_x);
+MarkerNoiseModel NoiseModel(const CalibrationSession& p) {
+  return MarkerNoiseModel(p.noise_lateral_m, p.noise_along_m, p.W_cameras);
 }
 
 // The Jacobian of the problem's residuals (no loss) in the tangent spaces of `params`, dense.
@@ -125,13 +125,14 @@ void ResidualStatistics(const CalibrationSession& p, const std::vector<Pose>& B_
   std::vector<int> count(p.samples.size(), 0);
   double total = 0.0;
   int n = 0;
+  const MarkerNoiseModel noise = NoiseModel(p);
   for (size_t i = 0; i < p.samples.size(); ++i) {
     const Pose W_T_M_i = sum.W_T_B * B_T_H[i] * sum.H_T_M;
     for (const MarkerObservation& m : p.samples[i].markers) {
       if (!Usable(p, m)) continue;
       const Eigen::Vector3d e = m.W_p - W_T_M_i * p.robot_markers.markers[m.marker];
       sum.sample_rms_m[i] += e.squaredNorm();
-      white[i] = std::max(white[i], e.dot(Covariance(p, m.W_p).inverse() * e));
+      white[i] = std::max(white[i], (noise.Whitening(m.W_p) * e).squaredNorm());
       ++count[i];
       total += e.squaredNorm();
       sum.max_residual_m = std::max(sum.max_residual_m, e.norm());
@@ -159,13 +160,13 @@ void EstimateKinematics(const CalibrationSession& p, const RobotWorldHandEyeOpti
   const int n = static_cast<int>(p.chain.size()), m = 4 * n;
   std::vector<double> dh(static_cast<size_t>(m), 0.0);
   ceres::Problem problem;
+  const MarkerNoiseModel noise = NoiseModel(p);
   for (const CalibrationSample& s : p.samples) {
     for (const MarkerObservation& mk : s.markers) {
       if (!Usable(p, mk)) continue;
-      const Eigen::LLT<Eigen::Matrix3d> llt(Covariance(p, mk.W_p).inverse());
       problem.AddResidualBlock(
           KinematicMarkerResidual::Create(p.chain, s.q, p.robot_markers.markers[mk.marker], mk.W_p,
-                                          llt.matrixU()),
+                                          noise.Whitening(mk.W_p)),
           new ceres::HuberLoss(o.huber_sigmas),
           std::vector<double*>{W_q_B, W_p_B, H_q_M, H_p_M, dh.data()});
     }
@@ -382,11 +383,11 @@ RobotWorldHandEyeSummary SolveRobotWorldHandEye(const CalibrationSession& p,
 
   ceres::Problem problem;
   std::vector<std::pair<int, ceres::ResidualBlockId>> blocks;
+  const MarkerNoiseModel noise = NoiseModel(p);
   for (size_t i = 0; i < p.samples.size(); ++i) {
     for (const MarkerObservation& m : p.samples[i].markers) {
       if (!Usable(p, m)) continue;
-      const Eigen::LLT<Eigen::Matrix3d> llt(Covariance(p, m.W_p).inverse());
-      const Eigen::Matrix3d S = llt.matrixU();  // S^T S = Sigma^-1
+      const Eigen::Matrix3d S = noise.Whitening(m.W_p);  // S^T S = Sigma^-1
       blocks.push_back(
           {static_cast<int>(i),
            problem.AddResidualBlock(

@@ -45,11 +45,6 @@ struct KnownGeometryMarkerResidual {
   }
 };
 
-Eigen::Matrix3d Whitening(const Eigen::Matrix3d& C) {
-  const Eigen::LLT<Eigen::Matrix3d> llt(C);
-  return llt.matrixL().solve(Eigen::Matrix3d::Identity());
-}
-
 // O defined by three markers in U: origin at m0, x towards m1, z normal to the plane.
 Pose FrameFromMarkers(const Eigen::Vector3d& m0, const Eigen::Vector3d& m1,
                       const Eigen::Vector3d& m2) {
@@ -153,7 +148,7 @@ class CalibrationProblem {
       for (size_t mi = 0; mi < frames_[k].markers.size(); ++mi) {
         const MarkerObservation& m = frames_[k].markers[mi];
         if (frames_[k].gated[mi]) continue;
-        const Eigen::Matrix3d W = Whitening(noise_.Covariance(m.W_p));
+        const Eigen::Matrix3d W = noise_.Whitening(m.W_p);
         ceres::CostFunction* f;
         double* calib_block;
         if (known) {

@@ -66,10 +66,9 @@ PosePairProblem Pairs(const std::vector<StampedPose>& A, const std::vector<Stamp
   return p;
 }
 
-// The whitened AX = ZB cost at an offset, over pairs chosen at offset `pairs_at` (so that the
-// same pairs are compared at every offset).
+// The whitened AX = ZB cost at an offset, over the pairs of the samples A_used (the same ones at
+// every offset, so that the costs compare).
 struct Profile {
-  const std::vector<StampedPose>& A;
   const std::vector<StampedPose>& B;
   const TimeOffsetOptions& o;
   std::vector<StampedPose> A_used;
@@ -168,7 +167,7 @@ TimeOffsetSummary SolveAxZbWithTimeOffset(const std::vector<StampedPose>& A,
   r.sigma_rad = scaled.sigma_rad;
 
   // 3. Refinement on the AX = ZB cost (golden section), on pairs valid over the whole window.
-  Profile prof{A, B, scaled, {}};
+  Profile prof{B, scaled, {}};
   for (const StampedPose& a : A) {
     Pose tmp;
     if (TruthAt(B, a.t_s + r.correlation_offset_s - o.refine_window_s, &tmp) &&

@@ -1,5 +1,7 @@
 #include "mocomp/core/marker_noise_model.h"
 
+#include <Eigen/Cholesky>
+
 namespace mocomp {
 
 MarkerNoiseModel::MarkerNoiseModel(double sigma_lateral_m, double sigma_along_m,
@@ -18,6 +20,12 @@ Eigen::Matrix3d MarkerNoiseModel::Covariance(const Eigen::Vector3d& W_p) const {
   if (!(n > 1e-9)) return sa2_ * Eigen::Matrix3d::Identity();
   u /= n;
   return sl2_ * Eigen::Matrix3d::Identity() + (sa2_ - sl2_) * u * u.transpose();
+}
+
+Eigen::Matrix3d MarkerNoiseModel::Whitening(const Eigen::Vector3d& W_p) const {
+  // Covariance = L L^T, so S = L^-1.
+  const Eigen::LLT<Eigen::Matrix3d> llt(Covariance(W_p));
+  return llt.matrixL().solve(Eigen::Matrix3d::Identity());
 }
 
 }  // namespace mocomp

@@ -20,6 +20,8 @@ class MarkerNoiseModel {
 
   // Covariance (m^2) of a marker seen at W_p.
   Eigen::Matrix3d Covariance(const Eigen::Vector3d& W_p) const;
+  // A whitening S of that covariance, S^T S = Covariance^-1 (1/m): S e is a residual in sigmas.
+  Eigen::Matrix3d Whitening(const Eigen::Vector3d& W_p) const;
 
  private:
   double sl2_ = 1e-8, sa2_ = 9e-8;
