@@ -1,6 +1,7 @@
 # mocomp::core: Eigen only. Real-time code: no I/O, no allocation per step.
 mocomp_add_library(core
   SOURCES
+    src/adaptive_velocity_filter.cc
     src/differential_ik.cc
     src/displacement_observer.cc
     src/marker_noise_model.cc

@@ -387,7 +387,9 @@ void BindEstimation(py::module_& m) {
   py::class_<MotionCompensatorOptions>(
       m, "MotionCompensatorOptions",
       "The compensator: mode ('paper': 10 Hz command low-pass; 'predictive': two poles and a "
-      "prediction across their delay and the arm's), cutoffs (Hz), arm delay (s).")
+      "prediction across their delay and the arm's), cutoffs (Hz), arm delay (s), and whether "
+      "'predictive' predicts with the motion-adaptive velocity (AdaptiveVelocityFilter) or the "
+      "EKF's.")
       .def(py::init<>())
       .def_property(
           "mode", [](const MotionCompensatorOptions& o) { return CompensationModeName(o.mode); },
@@ -397,7 +399,8 @@ void BindEstimation(py::module_& m) {
           "'paper' or 'predictive'")
       .def_readwrite("command_cutoff_hz", &MotionCompensatorOptions::command_cutoff_hz)
       .def_readwrite("predictive_cutoff_hz", &MotionCompensatorOptions::predictive_cutoff_hz)
-      .def_readwrite("arm_delay_s", &MotionCompensatorOptions::arm_delay_s);
+      .def_readwrite("arm_delay_s", &MotionCompensatorOptions::arm_delay_s)
+      .def_readwrite("adaptive_velocity", &MotionCompensatorOptions::adaptive_velocity);
 
   py::class_<MotionCompensator>(
       m, "MotionCompensator",

@@ -27,11 +27,17 @@ bool MotionCompensatorOptions::IsValid(std::string* why) const {
     if (why) *why = "supervisor: " + inner;
     return false;
   }
+  if (!velocity_filter.IsValid(&inner)) {
+    if (why) *why = "velocity_filter: " + inner;
+    return false;
+  }
   return true;
 }
 
 MotionCompensator::MotionCompensator(const MotionCompensatorOptions& options)
-    : options_(options), supervisor_(options.supervisor) {
+    : options_(options),
+      supervisor_(options.supervisor),
+      velocity_filter_(options.velocity_filter) {
   ThrowUnlessValid(options_, "MotionCompensatorOptions");
 }
 
@@ -39,20 +45,35 @@ void MotionCompensator::Reset(const Pose& W_T_M) {
   lowpass_.Reset(W_T_M);
   lowpass2_.Reset(W_T_M);
   supervisor_.Reset(W_T_M);
+  velocity_filter_running_ = false;
   desired_ = W_T_M;
 }
 
 const Pose& MotionCompensator::Step(double dt, const TargetEstimate& target,
                                     const Pose& O_T_M_des) {
+  if (!target.initialised) velocity_filter_running_ = false;
   if (target.initialised) {
     Pose W_T_O = target.W_T_O;
     if (options_.mode == CompensationMode::kPredictive) {
+      // The estimate is age_s old; bring it to now with its own velocity.
+      const Eigen::Vector3d W_p_now = W_T_O.translation() + target.W_v_O * target.age_s;
+      Eigen::Vector3d W_v = target.W_v_O;
+      if (options_.adaptive_velocity) {
+        // A jump of the estimate (a re-initialisation) would ring in the slow observers.
+        if (!velocity_filter_running_ ||
+            (W_p_now - last_W_p_now_).norm() > options_.supervisor.max_jump_m) {
+          velocity_filter_.Reset(W_p_now, target.W_v_O);
+        }
+        velocity_filter_running_ = true;
+        last_W_p_now_ = W_p_now;
+        W_v = velocity_filter_.Step(dt, W_p_now, target.W_v_O);
+      }
       // A first-order low-pass delays a ramp by 1 / (2 pi f_c); the arm adds its own delay.
       // Two poles at 2 f_c delay a ramp by 2 / (2 pi 2 f_c) = 1 / (2 pi f_c) too.
-      const double ahead = 1.0 / (2.0 * M_PI * options_.predictive_cutoff_hz) +
-                           options_.arm_delay_s + target.age_s;
-      W_T_O.translation() += target.W_v_O * ahead;
-      W_T_O.linear() = ExpSo3(target.W_w_O * ahead) * W_T_O.linear();
+      const double ahead =
+          1.0 / (2.0 * M_PI * options_.predictive_cutoff_hz) + options_.arm_delay_s;
+      W_T_O.translation() = W_p_now + W_v * ahead;
+      W_T_O.linear() = ExpSo3(target.W_w_O * (ahead + target.age_s)) * W_T_O.linear();
     }
     // Paper eq. (2): W_T_M_des = W_T_O * O_T_M_des.
     desired_ = W_T_O * O_T_M_des;
@@ -80,8 +101,7 @@ TargetEstimate TargetEstimateFromEkf(const OtsImuEkf& ekf) {
   const Eigen::Vector3d W_w = x.W_q_U * ekf.AngularRate();
   e.W_w_O = W_w;
   e.W_v_O = x.W_v_U + W_w.cross(e.W_T_O.translation() - x.W_p_U);
-  e.time_since_frame_s =
-      ekf.time_s() - (ekf.last_fused_time_s() + ekf.options().ots_latency_s);
+  e.time_since_frame_s = ekf.time_s() - (ekf.last_fused_time_s() + ekf.options().ots_latency_s);
   e.sigma_p_m = std::sqrt(ekf.covariance().topLeftCorner<3, 3>().diagonal().maxCoeff());
   return e;
 }

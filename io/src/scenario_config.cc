@@ -143,10 +143,12 @@ sim::MotionCompensationOptions LoadMotionCompensationScenario(
     if (n["O_T_M_des"]) sc.O_T_M_des = r.ReadPose(n["O_T_M_des"], "O_T_M_des");
   }
   if (const YAML::Node c = root["compensator"]) {
-    r.OnlyKeys(c, "compensator", {"command_cutoff_hz", "predictive_cutoff_hz", "arm_delay_s"});
+    r.OnlyKeys(c, "compensator", {"command_cutoff_hz", "predictive_cutoff_hz", "arm_delay_s",
+                                   "adaptive_velocity"});
     r.Get(c, "command_cutoff_hz", &o.compensator.command_cutoff_hz);
     r.Get(c, "predictive_cutoff_hz", &o.compensator.predictive_cutoff_hz);
     r.Get(c, "arm_delay_s", &o.compensator.arm_delay_s);
+    r.Get(c, "adaptive_velocity", &o.compensator.adaptive_velocity);
   }
   if (const YAML::Node s = root["supervisor"]) {
     SafetySupervisorOptions& so = o.compensator.supervisor;

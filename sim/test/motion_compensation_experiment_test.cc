@@ -1,5 +1,7 @@
 #include "mocomp/sim/motion_compensation_experiment.h"
 
+#include <cstdio>
+
 #include <gtest/gtest.h>
 
 namespace mocomp::sim {
@@ -34,6 +36,21 @@ TEST(MotionCompensation, PredictiveModeBeatsThePapersStructure) {
   ExpectBoundedCommand(pred.summary, o.compensator);
 }
 
+TEST(MotionCompensation, AdaptiveVelocityHelpsOnBreathingMotion) {
+  MotionCompensationOptions o = Short();
+  o.scenario.target.breathing = true;
+  o.compensator.adaptive_velocity = false;
+  const MotionCompensationRun ekf_velocity =
+      RunMotionCompensation(o, CompensationMode::kPredictive);
+  o.compensator.adaptive_velocity = true;
+  const MotionCompensationRun adaptive = RunMotionCompensation(o, CompensationMode::kPredictive);
+  std::printf("breathing, predictive: RMS %.3f mm with the EKF's velocity, %.3f mm adaptive\n",
+              ekf_velocity.summary.tool_error_mm.rms, adaptive.summary.tool_error_mm.rms);
+  // The EKF's velocity noise times the 40 ms prediction is most of the error on slow motion.
+  EXPECT_LT(adaptive.summary.tool_error_mm.rms, 0.8 * ekf_velocity.summary.tool_error_mm.rms);
+  ExpectBoundedCommand(adaptive.summary, o.compensator);
+}
+
 TEST(MotionCompensation, TwoSecondBlackoutHoldsAndRecovers) {
   MotionCompensationOptions o = Short();
   o.scenario.blackout_start_s = 2.0;
@@ -43,7 +60,8 @@ TEST(MotionCompensation, TwoSecondBlackoutHoldsAndRecovers) {
   // Without frames the position uncertainty passes 2 mm in about as long as the 0.25 s that
   // the supervisor waits for a frame: either reason is the blackout's.
   const std::string& why = run.summary.hold_reasons.front();
-  EXPECT_TRUE(why == "no target frame for too long" || why == "target uncertainty too large") << why;
+  EXPECT_TRUE(why == "no target frame for too long" || why == "target uncertainty too large")
+      << why;
   ExpectBoundedCommand(run.summary, o.compensator);
   // Back on the target after the markers return.
   EXPECT_LT(run.summary.final_error_mm, 2.0);

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 
+#include "mocomp/core/adaptive_velocity_filter.h"
 #include "mocomp/core/frames.h"
 #include "mocomp/core/ots_imu_ekf.h"
 #include "mocomp/core/safety_supervisor.h"
@@ -14,7 +15,7 @@ namespace mocomp {
 
 enum class CompensationMode {
   kPaper,       // paper V.B: W_T_M_des = W_T_O * O_T_M_des, low-passed, nothing added
-  kPredictive,  // the same, predicted across the low-pass and arm delays with the target twist
+  kPredictive,  // the same, predicted across the low-pass and arm delays with the target's motion
 };
 CompensationMode ParseCompensationMode(const std::string& name);  // "paper", "predictive"
 const char* CompensationModeName(CompensationMode mode);
@@ -34,6 +35,11 @@ struct MotionCompensatorOptions {
   // joint controller's velocity and acceleration feed-forward the simulated arm has none
   // (0 gave the smallest error of 0, 4, 10 and 20 ms).
   double arm_delay_s = 0.0;
+  // kPredictive: the translation is predicted with the velocity of an AdaptiveVelocityFilter on
+  // the estimate's position, whose bandwidth follows the motion, instead of the EKF's noisier
+  // velocity.
+  bool adaptive_velocity = true;
+  AdaptiveVelocityFilterOptions velocity_filter;
   SafetySupervisorOptions supervisor;
 
   bool IsValid(std::string* why) const;
@@ -65,6 +71,7 @@ class MotionCompensator {
   const Pose& Step(double dt_s, const TargetEstimate& target, const Pose& O_T_M_des);
 
   const SafetySupervisor& supervisor() const { return supervisor_; }
+  const AdaptiveVelocityFilter& velocity_filter() const { return velocity_filter_; }
   // The desired pose before the low-pass and the supervisor.
   const Pose& desired() const { return desired_; }
 
@@ -72,6 +79,9 @@ class MotionCompensator {
   MotionCompensatorOptions options_;
   Se3LowPass lowpass_, lowpass2_;
   SafetySupervisor supervisor_;
+  AdaptiveVelocityFilter velocity_filter_;
+  bool velocity_filter_running_ = false;
+  Eigen::Vector3d last_W_p_now_ = Eigen::Vector3d::Zero();
   Pose desired_ = Pose::Identity();
 };
 
