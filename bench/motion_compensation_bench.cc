@@ -1,9 +1,13 @@
 // The real-time factor of the main job: one full default motion-compensation run (33 s
-// simulated: 3 s at rest, 30 s of hand-held motion) in each mode, on one core.
+// simulated: 3 s at rest, 30 s of hand-held motion) in each mode, on one core; and one 3 kHz
+// step of the compensator (predictive, with and without the adaptive velocity).
 //
 //   build/bench/motion_compensation_bench
 #include <benchmark/benchmark.h>
 
+#include <cmath>
+
+#include "mocomp/core/motion_compensation.h"
 #include "mocomp/sim/motion_compensation_experiment.h"
 
 namespace mocomp {
@@ -25,6 +29,26 @@ BENCHMARK(BM_DefaultMotionCompensationRun)
     ->Arg(static_cast<int>(CompensationMode::kPredictive))
     ->Unit(benchmark::kSecond)
     ->Iterations(2);
+
+void BM_CompensatorStep(benchmark::State& state) {
+  MotionCompensatorOptions o;
+  o.adaptive_velocity = state.range(0) != 0;
+  MotionCompensator compensator(o);
+  compensator.Reset(Pose::Identity());
+  TargetEstimate target;
+  target.initialised = true;
+  target.W_v_O = Eigen::Vector3d(0.05, 0.0, 0.0);
+  const Pose O_T_M_des = Pose::Identity();
+  const double dt = 1.0 / 3000.0;
+  double t = 0.0;
+  for (auto _ : state) {
+    t += dt;
+    target.W_T_O.translation() = Eigen::Vector3d(0.05 * std::sin(t), 0.0, 0.0);
+    benchmark::DoNotOptimize(compensator.Step(dt, target, O_T_M_des).translation().x());
+  }
+  state.SetLabel(o.adaptive_velocity ? "adaptive velocity" : "EKF velocity");
+}
+BENCHMARK(BM_CompensatorStep)->Arg(0)->Arg(1);
 
 }  // namespace
 }  // namespace mocomp

@@ -4,6 +4,7 @@
 #include <pybind11/stl.h>
 
 #include "bindings.h"
+#include "mocomp/core/adaptive_velocity_filter.h"
 #include "mocomp/core/check.h"
 #include "mocomp/core/motion_compensation.h"
 #include "mocomp/core/ots_imu_ekf.h"
@@ -428,6 +429,45 @@ void BindEstimation(py::module_& m) {
           [](const MotionCompensator& c) { return HoldReasonName(c.supervisor().reason()); })
       .def_property_readonly("holds",
                              [](const MotionCompensator& c) { return c.supervisor().holds(); });
+
+  py::class_<AdaptiveVelocityFilterOptions>(
+      m, "AdaptiveVelocityFilterOptions",
+      "The observer bank's bandwidths (Hz, increasing), the scoring horizon and period (s) and "
+      "the time constants of the scores and of the blend (s).")
+      .def(py::init<>())
+      .def_readwrite("bandwidths_hz", &AdaptiveVelocityFilterOptions::bandwidths_hz)
+      .def_readwrite("score_horizon_s", &AdaptiveVelocityFilterOptions::score_horizon_s)
+      .def_readwrite("score_period_s", &AdaptiveVelocityFilterOptions::score_period_s)
+      .def_readwrite("score_rise_time_constant_s",
+                     &AdaptiveVelocityFilterOptions::score_rise_time_constant_s)
+      .def_readwrite("score_fall_time_constant_s",
+                     &AdaptiveVelocityFilterOptions::score_fall_time_constant_s)
+      .def_readwrite("blend_time_constant_s",
+                     &AdaptiveVelocityFilterOptions::blend_time_constant_s);
+
+  py::class_<AdaptiveVelocityFilter>(
+      m, "AdaptiveVelocityFilter",
+      "The velocity of a moving point from its noisy position and velocity, with a bandwidth "
+      "that follows the motion: third-order observers and the measured velocity, scored by "
+      "their short predictions (what the predictive compensator predicts with).")
+      .def(py::init<const AdaptiveVelocityFilterOptions&>(),
+           py::arg("options") = AdaptiveVelocityFilterOptions())
+      .def("Reset", &AdaptiveVelocityFilter::Reset, py::arg("W_p_m"), py::arg("W_v_mps"),
+           "Restarts every observer at W_p_m (m) moving with W_v_mps and forgets the scores.")
+      .def(
+          "Step",
+          [](AdaptiveVelocityFilter& f, double dt_s, const Eigen::Vector3d& W_p_m,
+             const Eigen::Vector3d& W_v_mps) {
+            return Eigen::Vector3d(f.Step(dt_s, W_p_m, W_v_mps));
+          },
+          py::arg("dt_s"), py::arg("W_p_m"), py::arg("W_v_mps"),
+          "One step with the measured position (m) and velocity (m/s); returns the velocity.")
+      .def_property_readonly(
+          "weights", [](const AdaptiveVelocityFilter& f) { return f.weights(); },
+          "Blend weights of the observers (slowest first) and, last, of the measured velocity.")
+      .def_property_readonly(
+          "scores", [](const AdaptiveVelocityFilter& f) { return f.scores(); },
+          "Running mean squared prediction errors (m^2), per candidate.");
 }
 
 }  // namespace mocomp::bindings

@@ -130,6 +130,25 @@ def test_motion_compensator_holds_without_target_and_follows_it():
     assert run["tool_error_mm"]["max"] < 5.0  # the paper's order of magnitude
 
 
+def test_adaptive_velocity_filter_prefers_a_slow_observer_on_slow_noisy_motion():
+    rng = np.random.default_rng(1)
+    f = core.AdaptiveVelocityFilter()
+    f.Reset(np.zeros(3), np.zeros(3))
+    dt, errs_f, errs_m = 1 / 3000, [], []
+    for k in range(3000 * 12):
+        t = k * dt
+        p = 0.008 * np.sin(2 * np.pi * 0.25 * t) * np.array([1.0, 0.5, 0.0])
+        v = 0.008 * 2 * np.pi * 0.25 * np.cos(2 * np.pi * 0.25 * t) * np.array([1.0, 0.5, 0.0])
+        v_m = v + rng.normal(0.0, 5e-3, 3)  # white: 9 mm/s RMS in 3-D
+        v_f = f.Step(dt, p + rng.normal(0.0, 1e-4, 3), v_m)
+        if t > 4:
+            errs_f.append(np.linalg.norm(v_f - v))
+            errs_m.append(np.linalg.norm(v_m - v))
+    assert len(f.weights) == 7 and abs(sum(f.weights) - 1.0) < 1e-9
+    assert f.weights[-1] < 0.5  # not the measured velocity
+    assert np.sqrt(np.mean(np.square(errs_f))) < 0.5 * np.sqrt(np.mean(np.square(errs_m)))
+
+
 def test_every_binding_has_a_docstring():
     missing = []
     for name in ("core", "calib", "sim", "io"):

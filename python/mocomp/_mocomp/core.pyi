@@ -4,7 +4,7 @@ mocomp::core (Eigen only, real-time code)
 from __future__ import annotations
 import numpy
 import typing
-__all__: list[str] = ['Adjoint', 'ChiSquareQuantile', 'DhJoint', 'DifferentialIk', 'DifferentialIkOptions', 'DisplacementObserver', 'DisplacementObserverOptions', 'EkfState', 'EvaluateTracking', 'ExpSe3', 'ExpSo3', 'Hat', 'Interpolate', 'Inverse', 'LinkPosition', 'LogSe3', 'LogSo3', 'MotionCompensator', 'MotionCompensatorOptions', 'OtsImuEkf', 'OtsImuEkfOptions', 'ReplayTracking', 'SerialChain', 'TargetEstimate', 'TargetEstimateFromEkf', 'TrackingEstimate', 'TrackingSession']
+__all__: list[str] = ['AdaptiveVelocityFilter', 'AdaptiveVelocityFilterOptions', 'Adjoint', 'ChiSquareQuantile', 'DhJoint', 'DifferentialIk', 'DifferentialIkOptions', 'DisplacementObserver', 'DisplacementObserverOptions', 'EkfState', 'EvaluateTracking', 'ExpSe3', 'ExpSo3', 'Hat', 'Interpolate', 'Inverse', 'LinkPosition', 'LogSe3', 'LogSo3', 'MotionCompensator', 'MotionCompensatorOptions', 'OtsImuEkf', 'OtsImuEkfOptions', 'ReplayTracking', 'SerialChain', 'TargetEstimate', 'TargetEstimateFromEkf', 'TrackingEstimate', 'TrackingSession']
 class DhJoint:
     """
     One joint: DH = Rz(q + theta_offset) Tz(d) Tx(a) Rx(alpha).
@@ -426,6 +426,42 @@ class MotionCompensator:
     @property
     def holds(self) -> int:
         ...
+class AdaptiveVelocityFilterOptions:
+    """
+    The observer bank's bandwidths (Hz, increasing), the scoring horizon and period (s) and the time constants of the scores and of the blend (s).
+    """
+    bandwidths_hz: list[float[6]]
+    blend_time_constant_s: float
+    score_fall_time_constant_s: float
+    score_horizon_s: float
+    score_period_s: float
+    score_rise_time_constant_s: float
+    def __init__(self) -> None:
+        ...
+class AdaptiveVelocityFilter:
+    """
+    The velocity of a moving point from its noisy position and velocity, with a bandwidth that follows the motion: third-order observers and the measured velocity, scored by their short predictions (what the predictive compensator predicts with).
+    """
+    def Reset(self, W_p_m: numpy.ndarray, W_v_mps: numpy.ndarray) -> None:
+        """
+        Restarts every observer at W_p_m (m) moving with W_v_mps and forgets the scores.
+        """
+    def Step(self, dt_s: float, W_p_m: numpy.ndarray, W_v_mps: numpy.ndarray) -> numpy.ndarray:
+        """
+        One step with the measured position (m) and velocity (m/s); returns the velocity.
+        """
+    def __init__(self, options: AdaptiveVelocityFilterOptions = ...) -> None:
+        ...
+    @property
+    def scores(self) -> list[float[7]]:
+        """
+        Running mean squared prediction errors (m^2), per candidate.
+        """
+    @property
+    def weights(self) -> list[float[7]]:
+        """
+        Blend weights of the observers (slowest first) and, last, of the measured velocity.
+        """
 def Adjoint(T: numpy.ndarray) -> numpy.ndarray:
     """
     6x6 adjoint: T Exp(xi) = Exp(Adjoint(T) xi) T.
