@@ -8,6 +8,7 @@ mocomp_add_library(core
     src/motion_compensation.cc
     src/ots_imu_ekf.cc
     src/point_set_fit.cc
+    src/pose_trajectory.cc
     src/robot_state_history.cc
     src/safety_supervisor.cc
     src/se3.cc

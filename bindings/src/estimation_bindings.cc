@@ -8,6 +8,7 @@
 #include "mocomp/core/check.h"
 #include "mocomp/core/motion_compensation.h"
 #include "mocomp/core/ots_imu_ekf.h"
+#include "mocomp/core/pose_trajectory.h"
 #include "mocomp/core/tracking_evaluation.h"
 #include "mocomp/core/tracking_replay.h"
 #include "mocomp/core/tracking_session.h"
@@ -422,6 +423,9 @@ void BindEstimation(py::module_& m) {
           },
           py::arg("dt_s"), py::arg("target"), py::arg("O_T_M_des"),
           "One robot cycle; returns the commanded W_T_M (4 x 4).")
+      .def_property_readonly("prediction_horizon_s", &MotionCompensator::prediction_horizon_s,
+                             "How far ahead 'predictive' predicts the target (s); 0 for 'paper'. "
+                             "Pass a desired relative trajectory this far ahead.")
       .def_property_readonly("holding",
                              [](const MotionCompensator& c) { return c.supervisor().holding(); })
       .def_property_readonly(
@@ -429,6 +433,21 @@ void BindEstimation(py::module_& m) {
           [](const MotionCompensator& c) { return HoldReasonName(c.supervisor().reason()); })
       .def_property_readonly("holds",
                              [](const MotionCompensator& c) { return c.supervisor().holds(); });
+
+  py::class_<PoseTrajectory>(
+      m, "PoseTrajectory",
+      "A pose over time through waypoints (a desired relative pose O_T_M_des that moves), along "
+      "the geodesic between them; the first pose before the first time, the last after the last.")
+      .def(py::init([](const std::vector<double>& t_s, const std::vector<Eigen::Matrix4d>& poses) {
+             std::vector<Pose> p;
+             for (const Eigen::Matrix4d& T : poses) p.push_back(PoseFromMatrix(T));
+             return PoseTrajectory(t_s, p);
+           }),
+           py::arg("t_s"), py::arg("poses"))
+      .def(
+          "At",
+          [](const PoseTrajectory& tr, double t_s) { return Eigen::Matrix4d(tr.At(t_s).matrix()); },
+          py::arg("t_s"), "The pose (4 x 4) at t_s.");
 
   py::class_<AdaptiveVelocityFilterOptions>(
       m, "AdaptiveVelocityFilterOptions",

@@ -68,10 +68,7 @@ const Pose& MotionCompensator::Step(double dt, const TargetEstimate& target,
         last_W_p_now_ = W_p_now;
         W_v = velocity_filter_.Step(dt, W_p_now, target.W_v_O);
       }
-      // A first-order low-pass delays a ramp by 1 / (2 pi f_c); the arm adds its own delay.
-      // Two poles at 2 f_c delay a ramp by 2 / (2 pi 2 f_c) = 1 / (2 pi f_c) too.
-      const double ahead =
-          1.0 / (2.0 * M_PI * options_.predictive_cutoff_hz) + options_.arm_delay_s;
+      const double ahead = prediction_horizon_s();
       W_T_O.translation() = W_p_now + W_v * ahead;
       W_T_O.linear() = ExpSo3(target.W_w_O * (ahead + target.age_s)) * W_T_O.linear();
     }
@@ -90,6 +87,13 @@ const Pose& MotionCompensator::Step(double dt, const TargetEstimate& target,
   status.time_since_frame_s = target.time_since_frame_s;
   status.sigma_p_m = target.sigma_p_m;
   return supervisor_.Step(dt, lowpass2_.value(), desired_, status);
+}
+
+double MotionCompensator::prediction_horizon_s() const {
+  if (options_.mode != CompensationMode::kPredictive) return 0.0;
+  // A first-order low-pass delays a ramp by 1 / (2 pi f_c); the arm adds its own delay.
+  // Two poles at 2 f_c delay a ramp by 2 / (2 pi 2 f_c) = 1 / (2 pi f_c) too.
+  return 1.0 / (2.0 * M_PI * options_.predictive_cutoff_hz) + options_.arm_delay_s;
 }
 
 TargetEstimate TargetEstimateFromEkf(const OtsImuEkf& ekf) {

@@ -14,6 +14,24 @@ namespace {
 constexpr double kDeg = M_PI / 180.0;
 constexpr double kFrameRateHz = 60.0;  // the trace's frame counter
 
+// O_T_M_des: a pose, or waypoints [{t_s: T, pose: POSE}, ...] in motion time.
+PoseTrajectory ReadDesiredRelativePose(const Reader& r, const YAML::Node& n) {
+  if (!n.IsSequence()) return PoseTrajectory(r.ReadPose(n, "O_T_M_des"));
+  std::vector<double> t;
+  std::vector<Pose> poses;
+  for (const YAML::Node& w : n) {
+    r.OnlyKeys(w, "O_T_M_des waypoint", {"t_s", "pose"});
+    if (!w["t_s"] || !w["pose"]) r.Fail(w, "O_T_M_des: a waypoint is {t_s: T, pose: POSE}");
+    t.push_back(r.Number(w["t_s"], "t_s"));
+    if (t.size() > 1 && !(t.back() > t[t.size() - 2])) {
+      r.Fail(w["t_s"], "O_T_M_des: the waypoint times must increase");
+    }
+    poses.push_back(r.ReadPose(w["pose"], "O_T_M_des.pose"));
+  }
+  if (t.empty()) r.Fail(n, "O_T_M_des: at least one waypoint expected");
+  return PoseTrajectory(std::move(t), std::move(poses));
+}
+
 }  // namespace
 
 Trace ReadRespiratoryTrace(const std::string& path) {
@@ -47,8 +65,8 @@ Trace ReadRespiratoryTrace(const std::string& path) {
                                     "' is not a number");
       }
     }
-    MOCOMP_THROW_UNLESS(v.size() == 5, path << ":" << n << ": 5 fields expected, " << v.size()
-                                            << " found");
+    MOCOMP_THROW_UNLESS(v.size() == 5,
+                        path << ":" << n << ": 5 fields expected, " << v.size() << " found");
     if (v[0] == 0 && v[1] == 0 && v[2] == 0 && v[3] == 0 && v[4] == 0) break;  // terminator
     const double t = v[0] / kFrameRateHz;
     if (!trace.t_s.empty() && !(t > trace.t_s.back())) continue;  // a repeated frame
@@ -69,9 +87,9 @@ sim::MotionCompensationOptions LoadMotionCompensationScenario(
   sim::MotionCompensationScenario& sc = o.scenario;
   if (const YAML::Node d = root["description"]) sc.description = d.as<std::string>();
   if (const YAML::Node n = root["scenario"]) {
-    r.OnlyKeys(n, "scenario", {"duration_s", "settle_s", "ramp_in_s", "seed", "motion",
-                               "hand_held", "trace", "occlusions", "blackout", "jump",
-                               "O_T_M_des"});
+    r.OnlyKeys(n, "scenario",
+               {"duration_s", "settle_s", "ramp_in_s", "seed", "motion", "hand_held", "trace",
+                "occlusions", "blackout", "jump", "O_T_M_des"});
     r.Get(n, "duration_s", &sc.duration_s);
     r.Get(n, "settle_s", &sc.settle_s);
     r.Get(n, "ramp_in_s", &sc.ramp_in_s);
@@ -82,14 +100,17 @@ sim::MotionCompensationOptions LoadMotionCompensationScenario(
       r.Fail(n["motion"], "motion: hand-held or breathing-trace expected, not '" + motion + "'");
     }
     if (const YAML::Node h = n["hand_held"]) {
-      r.OnlyKeys(h, "hand_held", {"translation_amplitude_m", "rotation_amplitude_deg",
-                                  "min_frequency_hz", "max_frequency_hz", "sines_per_axis"});
+      r.OnlyKeys(h, "hand_held",
+                 {"translation_amplitude_m", "rotation_amplitude_deg", "min_frequency_hz",
+                  "max_frequency_hz", "sines_per_axis"});
       sim::HandHeldMotionOptions& hh = sc.target.hand_held;
       if (h["translation_amplitude_m"]) {
-        hh.translation_amplitude_m = r.Vector3(h["translation_amplitude_m"], "translation_amplitude_m");
+        hh.translation_amplitude_m =
+            r.Vector3(h["translation_amplitude_m"], "translation_amplitude_m");
       }
       if (h["rotation_amplitude_deg"]) {
-        hh.rotation_amplitude_rad = kDeg * r.Vector3(h["rotation_amplitude_deg"], "rotation_amplitude_deg");
+        hh.rotation_amplitude_rad =
+            kDeg * r.Vector3(h["rotation_amplitude_deg"], "rotation_amplitude_deg");
       }
       r.Get(h, "min_frequency_hz", &hh.min_frequency_hz);
       r.Get(h, "max_frequency_hz", &hh.max_frequency_hz);
@@ -116,7 +137,8 @@ sim::MotionCompensationOptions LoadMotionCompensationScenario(
       if (sc.target.trace_t_s.size() < 4) r.Fail(t, "trace.start_s leaves fewer than 4 samples");
     }
     if (const YAML::Node occ = n["occlusions"]) {
-      if (!occ.IsSequence()) r.Fail(occ, "occlusions: a list of {start_s, end_s, visible} expected");
+      if (!occ.IsSequence())
+        r.Fail(occ, "occlusions: a list of {start_s, end_s, visible} expected");
       sc.target.phases.clear();
       for (const auto& p : occ) {
         r.OnlyKeys(p, "occlusions[]", {"start_s", "end_s", "visible"});
@@ -124,7 +146,8 @@ sim::MotionCompensationOptions LoadMotionCompensationScenario(
         r.Get(p, "start_s", &phase.start_s);
         r.Get(p, "end_s", &phase.end_s);
         if (p["visible"]) {
-          for (double v : r.Numbers(p["visible"], "visible")) phase.visible.push_back(static_cast<int>(v));
+          for (double v : r.Numbers(p["visible"], "visible"))
+            phase.visible.push_back(static_cast<int>(v));
         }
         sc.target.phases.push_back(phase);
       }
@@ -140,11 +163,11 @@ sim::MotionCompensationOptions LoadMotionCompensationScenario(
       r.Get(j, "duration_s", &sc.jump_duration_s);
       if (j["offset_m"]) sc.jump_m = r.Vector3(j["offset_m"], "offset_m");
     }
-    if (n["O_T_M_des"]) sc.O_T_M_des = r.ReadPose(n["O_T_M_des"], "O_T_M_des");
+    if (const YAML::Node d = n["O_T_M_des"]) sc.O_T_M_des = ReadDesiredRelativePose(r, d);
   }
   if (const YAML::Node c = root["compensator"]) {
-    r.OnlyKeys(c, "compensator", {"command_cutoff_hz", "predictive_cutoff_hz", "arm_delay_s",
-                                   "adaptive_velocity"});
+    r.OnlyKeys(c, "compensator",
+               {"command_cutoff_hz", "predictive_cutoff_hz", "arm_delay_s", "adaptive_velocity"});
     r.Get(c, "command_cutoff_hz", &o.compensator.command_cutoff_hz);
     r.Get(c, "predictive_cutoff_hz", &o.compensator.predictive_cutoff_hz);
     r.Get(c, "arm_delay_s", &o.compensator.arm_delay_s);
@@ -152,14 +175,16 @@ sim::MotionCompensationOptions LoadMotionCompensationScenario(
   }
   if (const YAML::Node s = root["supervisor"]) {
     SafetySupervisorOptions& so = o.compensator.supervisor;
-    r.OnlyKeys(s, "supervisor", {"max_time_without_frame_s", "max_sigma_p_m", "max_jump_m",
-                                 "workspace_half_extent_m", "max_speed_mps", "max_accel_mps2",
-                                 "max_rate_radps", "max_angular_accel_radps2", "resume_after_s"});
+    r.OnlyKeys(s, "supervisor",
+               {"max_time_without_frame_s", "max_sigma_p_m", "max_jump_m",
+                "workspace_half_extent_m", "max_speed_mps", "max_accel_mps2", "max_rate_radps",
+                "max_angular_accel_radps2", "resume_after_s"});
     r.Get(s, "max_time_without_frame_s", &so.max_time_without_frame_s);
     r.Get(s, "max_sigma_p_m", &so.max_sigma_p_m);
     r.Get(s, "max_jump_m", &so.max_jump_m);
     if (s["workspace_half_extent_m"]) {
-      so.workspace_half_extent_m = r.Vector3(s["workspace_half_extent_m"], "workspace_half_extent_m");
+      so.workspace_half_extent_m =
+          r.Vector3(s["workspace_half_extent_m"], "workspace_half_extent_m");
     }
     r.Get(s, "max_speed_mps", &so.max_speed_mps);
     r.Get(s, "max_accel_mps2", &so.max_accel_mps2);

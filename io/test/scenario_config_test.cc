@@ -15,8 +15,9 @@ bool HaveSharedData() {
 }
 
 TEST(ScenarioConfig, ShippedScenariosLoad) {
-  for (const char* name : {"hand_held", "fast", "long_occlusion"}) {
-    const sim::MotionCompensationOptions o = LoadMotionCompensationScenario(kScenarios + name + ".yaml");
+  for (const char* name : {"hand_held", "fast", "long_occlusion", "approach"}) {
+    const sim::MotionCompensationOptions o =
+        LoadMotionCompensationScenario(kScenarios + name + ".yaml");
     std::string why;
     EXPECT_TRUE(o.IsValid(&why)) << name << ": " << why;
   }
@@ -25,6 +26,32 @@ TEST(ScenarioConfig, ShippedScenariosLoad) {
   EXPECT_TRUE(fast.scenario.target.phases.empty());
   const auto longer = LoadMotionCompensationScenario(kScenarios + "long_occlusion.yaml");
   EXPECT_DOUBLE_EQ(longer.scenario.blackout_duration_s, 1.0);
+}
+
+TEST(ScenarioConfig, ApproachScenarioHasADesiredRelativeTrajectory) {
+  const auto o = LoadMotionCompensationScenario(kScenarios + "approach.yaml");
+  const PoseTrajectory& tr = o.scenario.O_T_M_des;
+  ASSERT_EQ(tr.times_s().size(), 4u);
+  EXPECT_NEAR(tr.At(0.0).translation().z(), 0.15, 1e-12);
+  EXPECT_NEAR(tr.At(10.0).translation().z(), 0.10, 1e-12);
+  EXPECT_NEAR(tr.At(20.0).translation().z(), 0.05, 1e-12);
+}
+
+TEST(ScenarioConfig, DesiredTrajectoryWithUnorderedTimesNamesTheLine) {
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "mocomp_bad_tool.yaml").string();
+  std::ofstream(path)
+      << "scenario:\n  O_T_M_des:\n"
+         "    - {t_s: 2, pose: {translation: [0, 0, 0.1], rotation_xyzw: [0, 0, 0, 1]}}\n"
+         "    - {t_s: 1, pose: {translation: [0, 0, 0.1], rotation_xyzw: [0, 0, 0, 1]}}\n";
+  try {
+    LoadMotionCompensationScenario(path);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ":4: O_T_M_des: the waypoint times must increase"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(ScenarioConfig, HandHeldFileStatesTheBuiltInDefault) {
@@ -58,7 +85,8 @@ TEST(ScenarioConfig, BreathingScenarioReadsTheRealTrace) {
 }
 
 TEST(ScenarioConfig, BadScenarioNamesFileLineAndProblem) {
-  const std::string path = (std::filesystem::temp_directory_path() / "mocomp_bad_scenario.yaml").string();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "mocomp_bad_scenario.yaml").string();
   std::ofstream(path) << "scenario:\n  motion: jogging\n";
   try {
     LoadMotionCompensationScenario(path);
@@ -73,7 +101,8 @@ TEST(ScenarioConfig, BadScenarioNamesFileLineAndProblem) {
     LoadMotionCompensationScenario(path);
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("nowhere.csv: cannot open"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("nowhere.csv: cannot open"), std::string::npos)
+        << e.what();
   }
 }
 

@@ -53,7 +53,7 @@ bool MotionCompensationScenario::IsValid(std::string* why) const {
   if (!(settle_s >= 0.5 && ramp_in_s >= 0.0 && duration_s > 0.0)) {
     return fail("settle_s >= 0.5, ramp_in_s >= 0 and duration_s > 0 required");
   }
-  if (!O_T_M_des.matrix().allFinite() || !jump_m.allFinite()) return fail("poses must be finite");
+  if (!jump_m.allFinite()) return fail("jump_m must be finite");
   const double ratio = robot.robot_rate_hz / target.imu.rate_hz;
   if (std::abs(ratio - std::round(ratio)) > 1e-9) {
     return fail("the robot rate must be a multiple of the IMU rate");
@@ -89,9 +89,8 @@ MotionCompensationRun RunMotionCompensation(const MotionCompensationOptions& o,
   TrackingScenario target_sc = sc.target;
   target_sc.seed = sc.seed;
   target_sc.duration_s = sc.settle_s + sc.duration_s;
-  const Pose M_T_O_des = Inverse(sc.O_T_M_des);
   const Pose& W_T_M0 = robot.Sense(0.0, false);
-  target_sc.hand_held.W_T_O0 = W_T_M0 * M_T_O_des;
+  target_sc.hand_held.W_T_O0 = W_T_M0 * Inverse(sc.O_T_M_des.At(-sc.settle_s));
   target_sc.breathing_motion.W_T_O0 = target_sc.hand_held.W_T_O0;
   target_sc.hand_held.start_s = sc.settle_s;
   target_sc.hand_held.ramp_s = sc.ramp_in_s;
@@ -109,7 +108,8 @@ MotionCompensationRun RunMotionCompensation(const MotionCompensationOptions& o,
   MotionCompensator compensator(copt);
   compensator.Reset(robot.W_T_M_start_nominal());
 
-  const int imu_every = static_cast<int>(std::lround(sc.robot.robot_rate_hz / target_sc.imu.rate_hz));
+  const int imu_every =
+      static_cast<int>(std::lround(sc.robot.robot_rate_hz / target_sc.imu.rate_hz));
   const double t_end = sc.settle_s + sc.duration_s;
   const int64_t steps = static_cast<int64_t>(std::floor(t_end / dt));
   const int log_every = std::max(1, static_cast<int>(std::lround(1.0 / (dt * o.log_rate_hz))));
@@ -132,21 +132,23 @@ MotionCompensationRun RunMotionCompensation(const MotionCompensationOptions& o,
     const double t_motion = t - sc.settle_s;
     const Pose& W_T_M_true = robot.Sense(t, false);
     const Pose W_T_O_true = target.motion().W_T_O(t);
-    const Pose tool = W_T_M_true * M_T_O_des;  // where the virtual tool puts the target
+    // Where the virtual tool puts the target.
+    const Pose tool = W_T_M_true * Inverse(sc.O_T_M_des.At(t_motion));
 
     if (k % imu_every == 0) ekf.AddImu(target.Imu(t));
     if (t + 1e-12 >= next_frame_s) {
       next_frame_s += 1.0 / target_sc.ots_rate_hz;
       OtsFrame f = target.Frame(t);
-      if (t_motion >= sc.blackout_start_s && t_motion < sc.blackout_start_s + sc.blackout_duration_s) {
+      if (t_motion >= sc.blackout_start_s &&
+          t_motion < sc.blackout_start_s + sc.blackout_duration_s) {
         f.num_markers = 0;
       }
       if (t_motion >= sc.jump_start_s && t_motion < sc.jump_start_s + sc.jump_duration_s) {
         for (int m = 0; m < f.num_markers; ++m) f.markers[m].W_p += sc.jump_m;
       }
       // The paper's measure: the tool against the target as the OTS sees it, same instant.
-      const PointSetFitResult fit = FitPointSet(target_sc.target, f.markers.data(), f.num_markers,
-                                                target_sc.quality_min);
+      const PointSetFitResult fit =
+          FitPointSet(target_sc.target, f.markers.data(), f.num_markers, target_sc.quality_min);
       // Frames with a reflection among their markers (fit residual above 1 mm) are left out.
       if (fit.ok && fit.rms_residual_m < 1e-3 && t_motion >= 0.0) {
         const PoseDistance d = Distance(fit.W_T_body, tool);
@@ -162,7 +164,9 @@ MotionCompensationRun RunMotionCompensation(const MotionCompensationOptions& o,
 
     TargetEstimate estimate = TargetEstimateFromEkf(ekf);
     estimate.age_s = ekf.initialised() ? t - ekf.time_s() : 0.0;
-    const Pose& cmd = compensator.Step(dt, estimate, sc.O_T_M_des);
+    // A known desired trajectory is taken as far ahead as the compensator predicts the target.
+    const Pose& cmd = compensator.Step(
+        dt, estimate, sc.O_T_M_des.At(t_motion + compensator.prediction_horizon_s()));
     const SafetySupervisor& sup = compensator.supervisor();
     if (sup.reason() != last_reason && sup.reason() != HoldReason::kNone &&
         t_motion >= -sc.settle_s + 1.0) {
@@ -189,7 +193,8 @@ MotionCompensationRun RunMotionCompensation(const MotionCompensationOptions& o,
       s.max_command_speed_mps = std::max(s.max_command_speed_mps, V.head<3>().norm());
       s.max_command_accel_mps2 =
           std::max(s.max_command_accel_mps2, (V.head<3>() - last_twist.head<3>()).norm() / dt);
-      s.max_joint_speed_radps = std::max(s.max_joint_speed_radps, joint_cmd.qd_d.cwiseAbs().maxCoeff());
+      s.max_joint_speed_radps =
+          std::max(s.max_joint_speed_radps, joint_cmd.qd_d.cwiseAbs().maxCoeff());
     }
     last_twist = sup.twist();
     if (k % log_every == 0) {

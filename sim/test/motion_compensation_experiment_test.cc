@@ -51,6 +51,21 @@ TEST(MotionCompensation, AdaptiveVelocityHelpsOnBreathingMotion) {
   ExpectBoundedCommand(adaptive.summary, o.compensator);
 }
 
+TEST(MotionCompensation, DesiredRelativeTrajectoryIsFollowedWithoutLag) {
+  MotionCompensationOptions o = Short();
+  const MotionCompensationRun constant = RunMotionCompensation(o, CompensationMode::kPredictive);
+  // The virtual tool approaches from 0.15 m to 0.05 m at 25 mm/s: 1 mm behind if it lagged by
+  // the 40 ms the compensator predicts the target.
+  o.scenario.O_T_M_des = PoseTrajectory({2.0, 6.0}, {Pose(Eigen::Translation3d(0.0, 0.0, 0.15)),
+                                                     Pose(Eigen::Translation3d(0.0, 0.0, 0.05))});
+  const MotionCompensationRun approach = RunMotionCompensation(o, CompensationMode::kPredictive);
+  std::printf("predictive RMS %.3f mm with a constant virtual tool, %.3f mm approaching\n",
+              constant.summary.tool_error_mm.rms, approach.summary.tool_error_mm.rms);
+  EXPECT_LT(approach.summary.tool_error_mm.rms, 1.2 * constant.summary.tool_error_mm.rms);
+  EXPECT_EQ(approach.summary.holds, 0);
+  ExpectBoundedCommand(approach.summary, o.compensator);
+}
+
 TEST(MotionCompensation, TwoSecondBlackoutHoldsAndRecovers) {
   MotionCompensationOptions o = Short();
   o.scenario.blackout_start_s = 2.0;

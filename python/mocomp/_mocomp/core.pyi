@@ -4,7 +4,7 @@ mocomp::core (Eigen only, real-time code)
 from __future__ import annotations
 import numpy
 import typing
-__all__: list[str] = ['AdaptiveVelocityFilter', 'AdaptiveVelocityFilterOptions', 'Adjoint', 'ChiSquareQuantile', 'DhJoint', 'DifferentialIk', 'DifferentialIkOptions', 'DisplacementObserver', 'DisplacementObserverOptions', 'EkfState', 'EvaluateTracking', 'ExpSe3', 'ExpSo3', 'Hat', 'Interpolate', 'Inverse', 'LinkPosition', 'LogSe3', 'LogSo3', 'MotionCompensator', 'MotionCompensatorOptions', 'OtsImuEkf', 'OtsImuEkfOptions', 'ReplayTracking', 'SerialChain', 'TargetEstimate', 'TargetEstimateFromEkf', 'TrackingEstimate', 'TrackingSession']
+__all__: list[str] = ['AdaptiveVelocityFilter', 'AdaptiveVelocityFilterOptions', 'Adjoint', 'ChiSquareQuantile', 'DhJoint', 'DifferentialIk', 'DifferentialIkOptions', 'DisplacementObserver', 'DisplacementObserverOptions', 'EkfState', 'EvaluateTracking', 'ExpSe3', 'ExpSo3', 'Hat', 'Interpolate', 'Inverse', 'LinkPosition', 'LogSe3', 'LogSo3', 'MotionCompensator', 'MotionCompensatorOptions', 'OtsImuEkf', 'OtsImuEkfOptions', 'PoseTrajectory', 'ReplayTracking', 'SerialChain', 'TargetEstimate', 'TargetEstimateFromEkf', 'TrackingEstimate', 'TrackingSession']
 class DhJoint:
     """
     One joint: DH = Rz(q + theta_offset) Tz(d) Tx(a) Rx(alpha).
@@ -425,6 +425,21 @@ class MotionCompensator:
         ...
     @property
     def holds(self) -> int:
+        ...
+    @property
+    def prediction_horizon_s(self) -> float:
+        """
+        How far ahead 'predictive' predicts the target (s); 0 for 'paper'. Pass a desired relative trajectory this far ahead.
+        """
+class PoseTrajectory:
+    """
+    A pose over time through waypoints (a desired relative pose O_T_M_des that moves), along the geodesic between them; the first pose before the first time, the last after the last.
+    """
+    def At(self, t_s: float) -> numpy.ndarray:
+        """
+        The pose (4 x 4) at t_s.
+        """
+    def __init__(self, t_s: list[float], poses: list[numpy.ndarray]) -> None:
         ...
 class AdaptiveVelocityFilterOptions:
     """

@@ -70,6 +70,10 @@ class MotionCompensator {
   // One robot cycle: returns the commanded W_T_M.
   const Pose& Step(double dt_s, const TargetEstimate& target, const Pose& O_T_M_des);
 
+  // How far ahead kPredictive predicts the target (s): the delay of its low-pass and the arm's.
+  // 0 for kPaper. A caller with a desired relative trajectory passes O_T_M_des this far ahead.
+  double prediction_horizon_s() const;
+
   const SafetySupervisor& supervisor() const { return supervisor_; }
   const AdaptiveVelocityFilter& velocity_filter() const { return velocity_filter_; }
   // The desired pose before the low-pass and the supervisor.

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "mocomp/core/motion_compensation.h"
+#include "mocomp/core/pose_trajectory.h"
 #include "mocomp/core/task_space_controller.h"
 #include "mocomp/sim/task_space_experiment.h"
 #include "mocomp/sim/tracking_experiment.h"
@@ -19,10 +20,11 @@ struct MotionCompensationScenario {
   std::string description = "hand-held platform, paper V.B";
   TaskSpaceScenario robot = TaskSpaceScenario::Default();
   TrackingScenario target = TrackingScenario::Default();
-  // The virtual tool: the robot's marker body 0.15 m from the target along the target's z.
-  Pose O_T_M_des = Pose(Eigen::Translation3d(0.0, 0.0, 0.15));
-  double settle_s = 3.0;   // target at rest: the EKF starts, the observer converges
-  double ramp_in_s = 1.0;  // then its motion fades in
+  // The virtual tool: the robot's marker body 0.15 m from the target along the target's z, or
+  // a trajectory of it (times in motion time, s after settle_s).
+  PoseTrajectory O_T_M_des = PoseTrajectory(Pose(Eigen::Translation3d(0.0, 0.0, 0.15)));
+  double settle_s = 3.0;     // target at rest: the EKF starts, the observer converges
+  double ramp_in_s = 1.0;    // then its motion fades in
   double duration_s = 30.0;  // of motion, after settle_s
   // Test cases: a total blackout of the target's markers, an outlier jump of all target
   // markers, both in motion time (s after settle_s).
@@ -66,7 +68,7 @@ struct MotionCompensationSummary {
   // The same against the target as the OTS measures it (the paper's figure), at OTS frames
   // with 3+ markers.
   ErrorSummary ots_error_mm, ots_error_deg;
-  double motion_range_mm = 0.0;    // largest extent of the target's motion along any axis
+  double motion_range_mm = 0.0;  // largest extent of the target's motion along any axis
   double motion_range_deg = 0.0;
   int64_t holds = 0;                      // times the supervisor started to hold
   std::vector<std::string> hold_reasons;  // each change of the reason, in order
