@@ -51,8 +51,9 @@ void MotionCompensator::Reset(const Pose& W_T_M) {
 
 const Pose& MotionCompensator::Step(double dt, const TargetEstimate& target,
                                     const Pose& O_T_M_des) {
-  if (!target.initialised) velocity_filter_running_ = false;
-  if (target.initialised) {
+  if (!target.initialised) {
+    velocity_filter_running_ = false;
+  } else {
     Pose W_T_O = target.W_T_O;
     if (options_.mode == CompensationMode::kPredictive) {
       // The estimate is age_s old; bring it to now with its own velocity.
