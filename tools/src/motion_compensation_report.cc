@@ -75,6 +75,12 @@ void RunMotionCompensationCommand(const sim::MotionCompensationOptions& base, ui
   nlohmann::json summary = stats.ToJson();
   summary["experiment"] = "motion-comp";
   summary["scenario"] = base.scenario.description;
+  // The compensator's settings, so that a summary says what produced it.
+  const MotionCompensatorOptions& c = base.compensator;
+  summary["compensator"] = {{"command_cutoff_hz", c.command_cutoff_hz},
+                            {"predictive_cutoff_hz", c.predictive_cutoff_hz},
+                            {"arm_delay_s", c.arm_delay_s},
+                            {"adaptive_velocity", c.adaptive_velocity}};
   summary["seeds"] = nlohmann::json::array();
   for (int k = 0; k < num_seeds; ++k) summary["seeds"].push_back(seed + k);
   summary["statistic"] = num_seeds > 1 ? "median over seeds (worst under \"worst\")" : "one seed";
