@@ -80,14 +80,24 @@ void AdaptiveVelocityFilter::Predict(const Eigen::Vector3d& W_p_m, const Eigen::
 const Eigen::Vector3d& AdaptiveVelocityFilter::Step(double dt, const Eigen::Vector3d& W_p_m,
                                                     const Eigen::Vector3d& W_v_m) {
   if (!(dt > 0.0) || !W_p_m.allFinite() || !W_v_m.allFinite()) return v_;
+  if (dt > kMaxGap_s) {  // a stalled loop: what the observers knew is stale
+    Reset(W_p_m, W_v_m);
+    return v_;
+  }
   t_s_ += dt;
+  // Euler steps short enough for the fastest observer (3 w h < 0.2) whatever dt is.
+  const double w_max = 2.0 * M_PI * options_.bandwidths_hz[kN - 1];
+  const int substeps = static_cast<int>(std::ceil(dt * 3.0 * w_max / 0.2));
+  const double h = dt / substeps;
   for (int i = 0; i < kN; ++i) {
     Observer& o = observers_[i];
     const double w = 2.0 * M_PI * options_.bandwidths_hz[i];
-    const Eigen::Vector3d e = W_p_m - o.p;
-    o.p += dt * (o.v + 3.0 * w * e);
-    o.v += dt * (o.a + 3.0 * w * w * e);
-    o.a += dt * (w * w * w * e);
+    for (int k = 0; k < substeps; ++k) {
+      const Eigen::Vector3d e = W_p_m - o.p;
+      o.p += h * (o.v + 3.0 * w * e);
+      o.v += h * (o.a + 3.0 * w * w * e);
+      o.a += h * (w * w * w * e);
+    }
   }
   ScoreDuePredictions(W_p_m);
   Predict(W_p_m, W_v_m);

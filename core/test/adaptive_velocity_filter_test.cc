@@ -149,6 +149,28 @@ TEST(AdaptiveVelocityFilter, SkipsNonFiniteInput) {
   EXPECT_TRUE(filter.Step(kDt, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()).allFinite());
 }
 
+TEST(AdaptiveVelocityFilter, StaysBoundedAcrossLongAndIrregularSteps) {
+  AdaptiveVelocityFilter filter;
+  const Eigen::Vector3d v(0.05, 0.0, 0.0);
+  filter.Reset(Eigen::Vector3d::Zero(), v);
+  double t = 0.0, worst = 0.0;
+  // Steps of 0.3 ms to 0.3 s (the loop stalls now and then), then a 2 s gap.
+  for (int k = 0; k < 400; ++k) {
+    const double dt = (k % 50 == 49) ? 0.3 : (k % 7 == 0 ? 0.02 : 1.0 / 3000.0);
+    t += dt;
+    const Eigen::Vector3d& out = filter.Step(dt, v * t, v);
+    ASSERT_TRUE(out.allFinite());
+    worst = std::max(worst, (out - v).norm());
+  }
+  std::printf("irregular steps: largest velocity error %.2f mm/s\n", 1e3 * worst);
+  // The position is held across a step, so a 0.3 s step ends in a jump that the observers
+  // see as a transient of the order of the speed; a single Euler step of 0.3 s with the 8 Hz
+  // observer is unstable (46 m/s here without the substeps).
+  EXPECT_LT(worst, 2.0 * v.norm());
+  t += 2.0;
+  EXPECT_LT((filter.Step(2.0, v * t, v) - v).norm(), 1e-12);
+}
+
 TEST(AdaptiveVelocityFilterOptions, RejectsUnorderedBandwidthsAndLongHorizons) {
   AdaptiveVelocityFilterOptions o;
   std::string why;

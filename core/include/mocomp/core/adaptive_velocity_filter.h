@@ -57,7 +57,8 @@ class AdaptiveVelocityFilter {
   void Reset(const Eigen::Vector3d& W_p_m, const Eigen::Vector3d& W_v_mps);
 
   // One step of dt_s with the measured position (m) and velocity (m/s). Returns the velocity
-  // to predict with. A non-finite input or dt_s <= 0 is skipped.
+  // to predict with. A non-finite input or dt_s <= 0 is skipped; after a gap of more than
+  // 0.5 s the filter restarts on the measured velocity.
   const Eigen::Vector3d& Step(double dt_s, const Eigen::Vector3d& W_p_m,
                               const Eigen::Vector3d& W_v_mps);
 
@@ -73,6 +74,7 @@ class AdaptiveVelocityFilter {
   static constexpr int kC = kNumCandidates;
   // Predictions waiting for their time: a horizon of up to kMaxPending - 1 score periods.
   static constexpr int kMaxPending = 128;
+  static constexpr double kMaxGap_s = 0.5;
   struct Observer {
     Eigen::Vector3d p, v, a;
   };
