@@ -63,9 +63,10 @@ class AdaptiveVelocityFilter {
                               const Eigen::Vector3d& W_v_mps);
 
   const Eigen::Vector3d& velocity() const { return v_; }
-  // Candidate i < kNumObservers is observer i; the last is the measured velocity.
+  // The velocity of observer i (m/s), slowest first.
   const Eigen::Vector3d& observer_velocity(int i) const { return observers_[i].v; }
-  // The blend weights (sum 1) and the scores (m^2), per candidate.
+  // The blend weights (sum 1) and the scores (m^2), per candidate: candidate i < kNumObservers
+  // is observer i, the last is the measured velocity.
   const std::array<double, kNumCandidates>& weights() const { return weight_; }
   const std::array<double, kNumCandidates>& scores() const { return score_; }
 
