@@ -30,6 +30,9 @@ bool AdaptiveVelocityFilterOptions::IsValid(std::string* why) const {
 AdaptiveVelocityFilter::AdaptiveVelocityFilter(const AdaptiveVelocityFilterOptions& options)
     : options_(options) {
   ThrowUnlessValid(options_, "AdaptiveVelocityFilterOptions");
+  for (int i = 0; i < kN; ++i) w_radps_[i] = 2.0 * M_PI * options_.bandwidths_hz[i];
+  score_rise_ = 1.0 - std::exp(-options_.score_period_s / options_.score_rise_time_constant_s);
+  score_fall_ = 1.0 - std::exp(-options_.score_period_s / options_.score_fall_time_constant_s);
   Reset(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
 }
 
@@ -46,10 +49,6 @@ void AdaptiveVelocityFilter::Reset(const Eigen::Vector3d& W_p, const Eigen::Vect
 }
 
 void AdaptiveVelocityFilter::ScoreDuePredictions(const Eigen::Vector3d& W_p_m) {
-  const double rise =
-      1.0 - std::exp(-options_.score_period_s / options_.score_rise_time_constant_s);
-  const double fall =
-      1.0 - std::exp(-options_.score_period_s / options_.score_fall_time_constant_s);
   while (pending_size_ > 0 && pending_[pending_begin_].due_s <= t_s_) {
     const Pending& due = pending_[pending_begin_];
     for (int i = 0; i < kC; ++i) {
@@ -57,7 +56,7 @@ void AdaptiveVelocityFilter::ScoreDuePredictions(const Eigen::Vector3d& W_p_m) {
       if (!scored_) {
         score_[i] = e2;
       } else {
-        score_[i] += (e2 > score_[i] ? rise : fall) * (e2 - score_[i]);
+        score_[i] += (e2 > score_[i] ? score_rise_ : score_fall_) * (e2 - score_[i]);
       }
     }
     scored_ = true;
@@ -86,12 +85,11 @@ const Eigen::Vector3d& AdaptiveVelocityFilter::Step(double dt, const Eigen::Vect
   }
   t_s_ += dt;
   // Euler steps short enough for the fastest observer (3 w h < 0.2) whatever dt is.
-  const double w_max = 2.0 * M_PI * options_.bandwidths_hz[kN - 1];
-  const int substeps = static_cast<int>(std::ceil(dt * 3.0 * w_max / 0.2));
+  const int substeps = static_cast<int>(std::ceil(dt * 3.0 * w_radps_[kN - 1] / 0.2));
   const double h = dt / substeps;
   for (int i = 0; i < kN; ++i) {
     Observer& o = observers_[i];
-    const double w = 2.0 * M_PI * options_.bandwidths_hz[i];
+    const double w = w_radps_[i];
     for (int k = 0; k < substeps; ++k) {
       const Eigen::Vector3d e = W_p_m - o.p;
       o.p += h * (o.v + 3.0 * w * e);

@@ -88,6 +88,8 @@ class AdaptiveVelocityFilter {
   void Predict(const Eigen::Vector3d& W_p_m, const Eigen::Vector3d& W_v_m);
 
   AdaptiveVelocityFilterOptions options_;
+  std::array<double, kN> w_radps_{};            // the observers' natural frequencies
+  double score_rise_ = 0.0, score_fall_ = 0.0;  // running-mean gains per score period
   std::array<Observer, kN> observers_;
   std::array<double, kC> score_{}, weight_{};
   std::array<Pending, kMaxPending> pending_;
