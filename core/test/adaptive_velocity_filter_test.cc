@@ -86,7 +86,8 @@ TEST(AdaptiveVelocityFilter, IsNoWorseThanTheMeasuredVelocityOnFastMotion) {
                        [](double t) { return Sine(0.05, 1.2, t, 1); }, 20.0, 5.0, &filter);
   std::printf("fast: filter %.2f mm/s RMS, measured %.2f mm/s\n", 1e3 * e.filter_rms,
               1e3 * e.measured_rms);
-  EXPECT_LT(e.filter_rms, 1.1 * e.measured_rms);
+  // The measured velocity wins; 2 % for the blend's transitions between candidates.
+  EXPECT_LT(e.filter_rms, 1.02 * e.measured_rms);
 }
 
 TEST(AdaptiveVelocityFilter, LetsGoOfTheSlowObserversWhenTheTargetStartsToMove) {
