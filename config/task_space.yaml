@@ -61,7 +61,7 @@ kinematic_errors:
   registration_sigma_deg: 0.02
 observer:
   cutoff_hz: 0.5
-  speed_gain_hz_per_mps: 20
+  speed_gain_hz_per_mps: 5
   max_cutoff_hz: 4
   characteristic_length_m: 0.1
   history_s: 0.25

@@ -1,5 +1,6 @@
 #include "mocomp/core/displacement_observer.h"
 
+#include <algorithm>
 #include <functional>
 
 #include <gtest/gtest.h>
@@ -25,14 +26,15 @@ struct ObserverRig {
 
 // Runs the observer for `steps` cycles with q(t) and a constant true correction; OTS frames are
 // taken every 50 cycles and received latency_s later.
-void RunObserver(const ObserverRig& s, DisplacementObserver* obs, const Pose& E, double t0, int steps,
-         double latency_s, const std::function<JointVector(double)>& q_of_t,
-         bool frames = true) {
+void RunObserver(const ObserverRig& s, DisplacementObserver* obs, const Pose& E, double t0,
+                 int steps, double latency_s, const std::function<JointVector(double)>& q_of_t,
+                 bool frames = true) {
   std::vector<std::pair<double, Pose>> pending;
   for (int k = 0; k < steps; ++k) {
     const double t = t0 + k * kDt;
     obs->AddRobotState(t, q_of_t(t));
-    if (frames && k % kStepsPerFrame == 0) pending.push_back({t + latency_s, s.TrueMarker(q_of_t(t), E)});
+    if (frames && k % kStepsPerFrame == 0)
+      pending.push_back({t + latency_s, s.TrueMarker(q_of_t(t), E)});
     while (!pending.empty() && pending.front().first <= t + 1e-12) {
       obs->AddMarkerFrame(pending.front().first, pending.front().second);
       pending.erase(pending.begin());
@@ -89,7 +91,8 @@ TEST(DisplacementObserver, HoldsTheLastCorrectionDuringABlackout) {
   RunObserver(s, &obs, E, 0.0, 5 * 3000, o.ots_latency_s, [&](double) { return q; });
   ASSERT_FALSE(obs.Holding(5.0 - kDt));
   const Pose before = obs.B_T_Bk();
-  RunObserver(s, &obs, E, 5.0, 2 * 3000, o.ots_latency_s, [&](double) { return q; }, false);
+  RunObserver(
+      s, &obs, E, 5.0, 2 * 3000, o.ots_latency_s, [&](double) { return q; }, false);
   EXPECT_TRUE(obs.Holding(7.0));
   // It converged before the blackout, so holding what it had keeps the true correction.
   EXPECT_TRUE(testing::IsNearPose(obs.B_T_Bk(), before, 1e-9, 1e-9));
@@ -132,8 +135,15 @@ TEST(DisplacementObserver, SpeedSchedulingRaisesTheCutoffOnlyWhileMoving) {
     q[0] += 0.1 * (t - 1.0);
     return q;
   });
-  EXPECT_GT(obs.current_cutoff_hz(), o.cutoff_hz + 0.5);
-  EXPECT_LE(obs.current_cutoff_hz(), o.max_cutoff_hz);
+  // Joint 0 turns the hand on a circle at 0.1 rad/s: a constant speed, from the kinematics.
+  JointVector q1 = q0;
+  q1[0] += 1e-4;
+  const PoseDistance d = Distance(s.chain.ForwardKinematics(q0), s.chain.ForwardKinematics(q1));
+  const double v_mps = 0.1 / 1e-4 * (d.translation_m + o.characteristic_length_m * d.rotation_rad);
+  const double expected_hz =
+      std::min(o.max_cutoff_hz, o.cutoff_hz + o.speed_gain_hz_per_mps * v_mps);
+  ASSERT_GT(expected_hz, o.cutoff_hz + 0.1);
+  EXPECT_NEAR(obs.current_cutoff_hz(), expected_hz, 0.01 * expected_hz);
 }
 
 }  // namespace

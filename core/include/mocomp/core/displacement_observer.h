@@ -16,9 +16,11 @@ struct DisplacementObserverOptions {
   double cutoff_hz = 0.5;
   // Speed scheduling (not in the paper): the correction B_T_Bk only changes when the arm moves,
   // so the cutoff rises with the hand's speed, f_c = cutoff_hz + speed_gain * v, up to
-  // max_cutoff_hz. At rest the filter is as quiet as the paper's; during a move it lags less.
-  // 0 gives the paper's fixed low-pass.
-  double speed_gain_hz_per_mps = 20.0;
+  // max_cutoff_hz. At rest the filter is as quiet as the paper's; during a move it lags less,
+  // but lets more of the OTS noise through (1 Hz at 0.1 m/s: the 0.1 m/s move settles in
+  // 0.12 s, and a robot that never rests, as in motion compensation, stays quiet). 0 gives the
+  // paper's fixed low-pass.
+  double speed_gain_hz_per_mps = 5.0;
   double max_cutoff_hz = 4.0;
   // Converts the hand's angular speed into a speed (m/s) for the scheduling.
   double characteristic_length_m = 0.1;
@@ -39,7 +41,7 @@ struct DisplacementObserverOptions {
 
 enum class ObservationResult {
   kAccepted,
-  kNotFinite,     // NaN or Inf in the measured pose or time
+  kNotFinite,       // NaN or Inf in the measured pose or time
   kOutsideHistory,  // physical time older than the history or newer than the latest robot state
   kImplausibleJump,
 };
