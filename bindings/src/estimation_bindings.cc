@@ -390,8 +390,8 @@ void BindEstimation(py::module_& m) {
       m, "MotionCompensatorOptions",
       "The compensator: mode ('paper': 10 Hz command low-pass; 'predictive': two poles and a "
       "prediction across their delay and the arm's), cutoffs (Hz), arm delay (s), and whether "
-      "'predictive' predicts with the motion-adaptive velocity (AdaptiveVelocityFilter) or the "
-      "EKF's.")
+      "'predictive' predicts with the motion-adaptive velocity (AdaptiveVelocityFilter, times "
+      "adaptive_velocity_gain) or the EKF's.")
       .def(py::init<>())
       .def_property(
           "mode", [](const MotionCompensatorOptions& o) { return CompensationModeName(o.mode); },
@@ -402,7 +402,8 @@ void BindEstimation(py::module_& m) {
       .def_readwrite("command_cutoff_hz", &MotionCompensatorOptions::command_cutoff_hz)
       .def_readwrite("predictive_cutoff_hz", &MotionCompensatorOptions::predictive_cutoff_hz)
       .def_readwrite("arm_delay_s", &MotionCompensatorOptions::arm_delay_s)
-      .def_readwrite("adaptive_velocity", &MotionCompensatorOptions::adaptive_velocity);
+      .def_readwrite("adaptive_velocity", &MotionCompensatorOptions::adaptive_velocity)
+      .def_readwrite("adaptive_velocity_gain", &MotionCompensatorOptions::adaptive_velocity_gain);
 
   py::class_<MotionCompensator>(
       m, "MotionCompensator",

@@ -67,6 +67,34 @@ TEST(MotionCompensation, DesiredRelativeTrajectoryIsFollowedWithoutLag) {
   ExpectBoundedCommand(approach.summary, o.compensator);
 }
 
+// The time by which the virtual tool leads the true target (ms; negative: it lags), from a
+// least-squares fit of the tool error to the target's velocity over the logged samples.
+double ToolLeadMs(const MotionCompensationRun& run) {
+  double ev = 0.0, vv = 0.0;
+  for (size_t i = 1; i + 1 < run.samples.size(); ++i) {
+    const MotionCompensationSample& s = run.samples[i];
+    if (s.t_s < 4.0) continue;  // after the settling and the ramp-in
+    const Eigen::Vector3d v = (run.samples[i + 1].W_p_motion - run.samples[i - 1].W_p_motion) /
+                              (run.samples[i + 1].t_s - run.samples[i - 1].t_s);
+    ev += s.W_e_p.dot(v);
+    vv += v.squaredNorm();
+  }
+  return 1e3 * ev / vv;
+}
+
+TEST(MotionCompensation, PredictiveToolNeitherLeadsNorLagsTheTarget) {
+  MotionCompensationOptions o = Short();
+  const MotionCompensationRun paper = RunMotionCompensation(o, CompensationMode::kPaper);
+  const MotionCompensationRun shipped = RunMotionCompensation(o, CompensationMode::kPredictive);
+  o.compensator.adaptive_velocity_gain = 1.0;
+  const MotionCompensationRun ungained = RunMotionCompensation(o, CompensationMode::kPredictive);
+  std::printf("tool lead: paper %.2f ms, predictive %.2f ms (%.2f ms with the velocity gain 1)\n",
+              ToolLeadMs(paper), ToolLeadMs(shipped), ToolLeadMs(ungained));
+  // The paper's 10 Hz low-pass lags by 1 / (2 pi 10 Hz) = 15.9 ms, which the fit must see.
+  EXPECT_NEAR(ToolLeadMs(paper), -15.9, 1.5);
+  EXPECT_LT(std::abs(ToolLeadMs(shipped)), 1.0);
+}
+
 TEST(MotionCompensation, TwoSecondBlackoutHoldsAndRecovers) {
   MotionCompensationOptions o = Short();
   o.scenario.blackout_start_s = 2.0;

@@ -80,7 +80,8 @@ void RunMotionCompensationCommand(const sim::MotionCompensationOptions& base, ui
   summary["compensator"] = {{"command_cutoff_hz", c.command_cutoff_hz},
                             {"predictive_cutoff_hz", c.predictive_cutoff_hz},
                             {"arm_delay_s", c.arm_delay_s},
-                            {"adaptive_velocity", c.adaptive_velocity}};
+                            {"adaptive_velocity", c.adaptive_velocity},
+                            {"adaptive_velocity_gain", c.adaptive_velocity_gain}};
   summary["seeds"] = nlohmann::json::array();
   for (int k = 0; k < num_seeds; ++k) summary["seeds"].push_back(seed + k);
   summary["statistic"] = num_seeds > 1 ? "median over seeds (worst under \"worst\")" : "one seed";

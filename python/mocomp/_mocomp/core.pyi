@@ -387,9 +387,10 @@ class TargetEstimate:
         ...
 class MotionCompensatorOptions:
     """
-    The compensator: mode ('paper': 10 Hz command low-pass; 'predictive': two poles and a prediction across their delay and the arm's), cutoffs (Hz), arm delay (s), and whether 'predictive' predicts with the motion-adaptive velocity (AdaptiveVelocityFilter) or the EKF's.
+    The compensator: mode ('paper': 10 Hz command low-pass; 'predictive': two poles and a prediction across their delay and the arm's), cutoffs (Hz), arm delay (s), and whether 'predictive' predicts with the motion-adaptive velocity (AdaptiveVelocityFilter, times adaptive_velocity_gain) or the EKF's.
     """
     adaptive_velocity: bool
+    adaptive_velocity_gain: float
     arm_delay_s: float
     command_cutoff_hz: float
     predictive_cutoff_hz: float

@@ -39,6 +39,12 @@ struct MotionCompensatorOptions {
   // the estimate's position, whose bandwidth follows the motion, instead of the EKF's noisier
   // velocity.
   bool adaptive_velocity = true;
+  // The adaptive velocity is multiplied by this before the prediction. The observers that win on
+  // hand-held motion (2 and 4 Hz) overstate the speed of slower motion: a zero-lag third-order
+  // observer's velocity response 1 - s^3 / (s + w)^3 exceeds 1 below w (+9 % at half of w), and
+  // the blend came out 4-7 % fast on the default scenario, so the tool led the target by 2-3 ms
+  // (measured by regressing the tool error on the true velocity). 0.95 takes that out.
+  double adaptive_velocity_gain = 0.95;
   AdaptiveVelocityFilterOptions velocity_filter;
   SafetySupervisorOptions supervisor;
 
