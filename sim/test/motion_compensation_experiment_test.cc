@@ -1,5 +1,6 @@
 #include "mocomp/sim/motion_compensation_experiment.h"
 
+#include <cmath>
 #include <cstdio>
 
 #include <gtest/gtest.h>
