@@ -63,6 +63,7 @@ observer:
   cutoff_hz: 0.5
   speed_gain_hz_per_mps: 5
   max_cutoff_hz: 4
+  lowpass_poles: 2
   characteristic_length_m: 0.1
   history_s: 0.25
   max_jump_m: 0.01

@@ -160,11 +160,13 @@ void BindCore(py::module_& m) {
   py::class_<DisplacementObserverOptions>(
       m, "DisplacementObserverOptions",
       "The displacement observer (paper eq. 10-12): its low-pass cutoff at rest (Hz), the rise "
-      "with the hand's speed (Hz per m/s) and its bound, the OTS latency it matches (s).")
+      "with the hand's speed (Hz per m/s) and its bound, the low-pass's poles (1: the paper's, "
+      "2: no velocity step at a frame), the OTS latency it matches (s).")
       .def(py::init<>())
       .def_readwrite("cutoff_hz", &DisplacementObserverOptions::cutoff_hz)
       .def_readwrite("speed_gain_hz_per_mps", &DisplacementObserverOptions::speed_gain_hz_per_mps)
       .def_readwrite("max_cutoff_hz", &DisplacementObserverOptions::max_cutoff_hz)
+      .def_readwrite("lowpass_poles", &DisplacementObserverOptions::lowpass_poles)
       .def_readwrite("ots_latency_s", &DisplacementObserverOptions::ots_latency_s)
       .def_readwrite("history_s", &DisplacementObserverOptions::history_s)
       .def_readwrite("robot_rate_hz", &DisplacementObserverOptions::robot_rate_hz);

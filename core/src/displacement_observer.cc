@@ -16,6 +16,7 @@ bool DisplacementObserverOptions::IsValid(std::string* why) const {
   if (!(cutoff_hz > 0.0)) return fail("cutoff_hz must be positive");
   if (!(speed_gain_hz_per_mps >= 0.0)) return fail("speed_gain_hz_per_mps must be >= 0");
   if (!(max_cutoff_hz >= cutoff_hz)) return fail("max_cutoff_hz must be >= cutoff_hz");
+  if (lowpass_poles != 1 && lowpass_poles != 2) return fail("lowpass_poles must be 1 or 2");
   if (!(characteristic_length_m >= 0.0)) return fail("characteristic_length_m must be >= 0");
   if (!(ots_latency_s >= 0.0)) return fail("ots_latency_s must be >= 0");
   if (!(robot_rate_hz > 0.0)) return fail("robot_rate_hz must be positive");
@@ -70,16 +71,16 @@ ObservationResult DisplacementObserver::AddMarkerFrame(double t_rx_s, const Pose
   const Pose Bk_T_H = nominal_.ForwardKinematics(q);
   // eq. (10): B_T_Bk[i] = W_T_B^-1 * W_T_M[i] * H_T_M^-1 * Bk_T_H(q(phi(i)))^-1.
   const Pose Z = B_T_W_ * W_T_M * M_T_H_ * Inverse(Bk_T_H);
-  const PoseDistance jump = Distance(lowpass_.value(), Z);
+  const PoseDistance jump = Distance(B_T_Bk(), Z);
   if (jump.translation_m > options_.max_jump_m || jump.rotation_rad > options_.max_jump_rad) {
     ++counters_.implausible_jump;
     return ObservationResult::kImplausibleJump;
   }
   if (has_observation_ && t_phys > last_accept_t_) {
     const PoseDistance moved = Distance(last_Bk_T_H_, Bk_T_H);
-    const double speed = (moved.translation_m +
-                          options_.characteristic_length_m * moved.rotation_rad) /
-                         (t_phys - last_accept_t_);
+    const double speed =
+        (moved.translation_m + options_.characteristic_length_m * moved.rotation_rad) /
+        (t_phys - last_accept_t_);
     cutoff_hz_ = std::min(options_.max_cutoff_hz,
                           options_.cutoff_hz + options_.speed_gain_hz_per_mps * speed);
   }
@@ -95,11 +96,17 @@ void DisplacementObserver::Step(double t_s, double dt_s) {
   // Between frames the low-pass keeps converging to the last observation (eq. 11); in a
   // blackout it holds: converging further to one noisy frame would not make it better.
   if (!has_observation_ || !(dt_s > 0.0) || Holding(t_s)) return;
-  lowpass_.Step(observation_, cutoff_hz_, dt_s);
+  if (options_.lowpass_poles == 1) {
+    lowpass_.Step(observation_, cutoff_hz_, dt_s);
+    lowpass2_.Reset(lowpass_.value());
+  } else {
+    lowpass_.Step(observation_, 2.0 * cutoff_hz_, dt_s);
+    lowpass2_.Step(lowpass_.value(), 2.0 * cutoff_hz_, dt_s);
+  }
 }
 
 Pose DisplacementObserver::HandTarget(const Pose& W_T_M_des) const {
-  return HandTargetFromMarkerTarget(W_T_B_, lowpass_.value(), W_T_M_des, H_T_M_);
+  return HandTargetFromMarkerTarget(W_T_B_, B_T_Bk(), W_T_M_des, H_T_M_);
 }
 
 bool DisplacementObserver::Holding(double t_s) const {

@@ -1,6 +1,8 @@
 #include "mocomp/core/displacement_observer.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <functional>
 
 #include <gtest/gtest.h>
@@ -24,23 +26,32 @@ struct ObserverRig {
   }
 };
 
-// Runs the observer for `steps` cycles with q(t) and a constant true correction; OTS frames are
-// taken every 50 cycles and received latency_s later.
-void RunObserver(const ObserverRig& s, DisplacementObserver* obs, const Pose& E, double t0,
-                 int steps, double latency_s, const std::function<JointVector(double)>& q_of_t,
-                 bool frames = true) {
+// Runs the observer for `steps` cycles with q(t) and the true correction E(t); OTS frames are
+// taken every 50 cycles and received latency_s later. after_step(t) is called every cycle.
+void RunObserverWith(const ObserverRig& s, DisplacementObserver* obs,
+                     const std::function<Pose(double)>& E_of_t, double t0, int steps,
+                     double latency_s, const std::function<JointVector(double)>& q_of_t,
+                     bool frames, const std::function<void(double)>& after_step) {
   std::vector<std::pair<double, Pose>> pending;
   for (int k = 0; k < steps; ++k) {
     const double t = t0 + k * kDt;
     obs->AddRobotState(t, q_of_t(t));
     if (frames && k % kStepsPerFrame == 0)
-      pending.push_back({t + latency_s, s.TrueMarker(q_of_t(t), E)});
+      pending.push_back({t + latency_s, s.TrueMarker(q_of_t(t), E_of_t(t))});
     while (!pending.empty() && pending.front().first <= t + 1e-12) {
       obs->AddMarkerFrame(pending.front().first, pending.front().second);
       pending.erase(pending.begin());
     }
     obs->Step(t, kDt);
+    if (after_step) after_step(t);
   }
+}
+
+// The same with a constant true correction E.
+void RunObserver(const ObserverRig& s, DisplacementObserver* obs, const Pose& E, double t0,
+                 int steps, double latency_s, const std::function<JointVector(double)>& q_of_t,
+                 bool frames = true) {
+  RunObserverWith(s, obs, [&E](double) { return E; }, t0, steps, latency_s, q_of_t, frames, {});
 }
 
 TEST(DisplacementObserver, ConvergesUnderConstantKinematicError) {
@@ -144,6 +155,42 @@ TEST(DisplacementObserver, SpeedSchedulingRaisesTheCutoffOnlyWhileMoving) {
       std::min(o.max_cutoff_hz, o.cutoff_hz + o.speed_gain_hz_per_mps * v_mps);
   ASSERT_GT(expected_hz, o.cutoff_hz + 0.1);
   EXPECT_NEAR(obs.current_cutoff_hz(), expected_hz, 0.01 * expected_hz);
+}
+
+// Frames whose correction alternates by +-0.1 mm (as OTS noise does): one pole changes its
+// velocity in a step at every frame, two poles only gradually.
+TEST(DisplacementObserver, TwoPolesMoveTheCorrectionWithoutVelocityStepsAtFrames) {
+  const ObserverRig s;
+  const JointVector q = testing::MidPosture();
+  auto largest_velocity_step_mps = [&](int poles) {
+    DisplacementObserverOptions o;
+    o.lowpass_poles = poles;
+    DisplacementObserver obs(s.chain, s.W_T_B, s.H_T_M, o);
+    const auto E_of_t = [](double t) {
+      const int frame = static_cast<int>(std::lround(t / (kStepsPerFrame * kDt)));
+      return MakePose({frame % 2 ? 1e-4 : -1e-4, 0.0, 0.0});
+    };
+    Eigen::Vector3d last_p = Eigen::Vector3d::Zero(), last_v = Eigen::Vector3d::Zero();
+    double largest = 0.0;
+    int cycles = 0;
+    RunObserverWith(
+        s, &obs, E_of_t, 0.0, 3 * 3000, o.ots_latency_s, [&](double) { return q; }, true,
+        [&](double t) {
+          const Eigen::Vector3d p = obs.B_T_Bk().translation();
+          const Eigen::Vector3d v = (p - last_p) / kDt;
+          if (++cycles > 2 && t > 1.0) largest = std::max(largest, (v - last_v).norm());
+          last_p = p;
+          last_v = v;
+        });
+    return largest;
+  };
+  const double one = largest_velocity_step_mps(1), two = largest_velocity_step_mps(2);
+  std::printf("largest velocity step of the correction: one pole %.3g m/s, two poles %.3g m/s\n",
+              one, two);
+  // One pole: alpha * 0.2 mm / dt = 0.6 mm/s at 0.5 Hz; two poles change their velocity by
+  // about (2 pi 1 Hz)^2 dt times the 0.1 mm offset per cycle, 1000 times less.
+  EXPECT_GT(one, 3e-4);
+  EXPECT_LT(two, 0.01 * one);
 }
 
 }  // namespace

@@ -150,11 +150,12 @@ sim::TaskSpaceExperimentOptions Apply(const Reader& r, const YAML::Node& root,
   if (const YAML::Node n = root["observer"]) {
     DisplacementObserverOptions& ob = o.controller.observer;
     r.OnlyKeys(n, "observer", {"cutoff_hz", "speed_gain_hz_per_mps", "max_cutoff_hz",
-                               "characteristic_length_m", "history_s", "max_jump_m",
-                               "max_jump_deg", "hold_after_s"});
+                               "lowpass_poles", "characteristic_length_m", "history_s",
+                               "max_jump_m", "max_jump_deg", "hold_after_s"});
     r.Get(n, "cutoff_hz", &ob.cutoff_hz);
     r.Get(n, "speed_gain_hz_per_mps", &ob.speed_gain_hz_per_mps);
     r.Get(n, "max_cutoff_hz", &ob.max_cutoff_hz);
+    r.Get(n, "lowpass_poles", &ob.lowpass_poles);
     r.Get(n, "characteristic_length_m", &ob.characteristic_length_m);
     r.Get(n, "history_s", &ob.history_s);
     r.Get(n, "max_jump_m", &ob.max_jump_m);
@@ -309,7 +310,8 @@ std::string DumpTaskSpaceConfig(const sim::TaskSpaceExperimentOptions& o) {
   e << YAML::Key << "observer" << YAML::Value << YAML::BeginMap << YAML::Key << "cutoff_hz"
     << YAML::Value << ob.cutoff_hz << YAML::Key << "speed_gain_hz_per_mps" << YAML::Value
     << ob.speed_gain_hz_per_mps << YAML::Key << "max_cutoff_hz" << YAML::Value
-    << ob.max_cutoff_hz << YAML::Key << "characteristic_length_m" << YAML::Value
+    << ob.max_cutoff_hz << YAML::Key << "lowpass_poles" << YAML::Value << ob.lowpass_poles
+    << YAML::Key << "characteristic_length_m" << YAML::Value
     << ob.characteristic_length_m << YAML::Key << "history_s" << YAML::Value << ob.history_s
     << YAML::Key << "max_jump_m" << YAML::Value << ob.max_jump_m << YAML::Key << "max_jump_deg"
     << YAML::Value << ob.max_jump_rad / kDeg << YAML::Key << "hold_after_s" << YAML::Value

@@ -98,8 +98,9 @@ JointVector JointController::Update(const JointVector& q_d, const JointVector& q
   // Acceleration feed-forward from the commanded velocity: the link inertia through the joint
   // torque, the motor inertia directly. Without it every acceleration of the command shows up
   // as a tracking error of (B + I) a / kp.
-  // The command's acceleration is low-passed: the observer's correction moves in small steps
-  // at the OTS rate, whose second difference would be pure noise.
+  // The command's acceleration is low-passed against cycle-to-cycle noise. It stays quiet
+  // because the observer's two-pole correction has no velocity steps at the OTS frames: with
+  // the paper's single pole the filter had to be at 5 Hz, which delayed the feed-forward.
   if (has_last_tau_) qdd_d_ += accel_alpha_ * ((qd_d - last_qd_d_) / dt_s_ - qdd_d_);
   last_qd_d_ = qd_d;
   const JointVector& qdd_d = qdd_d_;

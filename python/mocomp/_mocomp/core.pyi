@@ -41,10 +41,11 @@ class SerialChain:
         """
 class DisplacementObserverOptions:
     """
-    The displacement observer (paper eq. 10-12): its low-pass cutoff at rest (Hz), the rise with the hand's speed (Hz per m/s) and its bound, the OTS latency it matches (s).
+    The displacement observer (paper eq. 10-12): its low-pass cutoff at rest (Hz), the rise with the hand's speed (Hz per m/s) and its bound, the low-pass's poles (1: the paper's, 2: no velocity step at a frame), the OTS latency it matches (s).
     """
     cutoff_hz: float
     history_s: float
+    lowpass_poles: int
     max_cutoff_hz: float
     ots_latency_s: float
     robot_rate_hz: float

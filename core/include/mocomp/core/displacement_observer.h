@@ -22,6 +22,12 @@ struct DisplacementObserverOptions {
   // paper's fixed low-pass.
   double speed_gain_hz_per_mps = 5.0;
   double max_cutoff_hz = 4.0;
+  // 1: the paper's first-order low-pass (eq. 11). 2 (not in the paper): two poles at twice the
+  // cutoff, which delay a ramp as much as one pole at the cutoff and pass as much noise, but
+  // whose output moves without a velocity step when a frame comes: one pole jumps in slope at
+  // every frame, and the joint controller's acceleration feed-forward, the second difference of
+  // the command, had to be low-passed at 5 Hz to stay quiet, which delayed it.
+  int lowpass_poles = 2;
   // Converts the hand's angular speed into a speed (m/s) for the scheduling.
   double characteristic_length_m = 0.1;
   // OTS latency: a frame received at t_rx was taken at t_rx - ots_latency_s (eq. 7).
@@ -78,8 +84,8 @@ class DisplacementObserver {
   // Advances the low-pass by dt_s at time t_s (call once per robot cycle).
   void Step(double t_s, double dt_s);
 
-  // The filtered correction B_T_Bk* (eq. 11).
-  const Pose& B_T_Bk() const { return lowpass_.value(); }
+  // The filtered correction B_T_Bk* (eq. 11; the second pole's output with two poles).
+  const Pose& B_T_Bk() const { return lowpass2_.value(); }
   // The latest accepted raw observation B_T_Bk[i] (eq. 10).
   const Pose& last_observation() const { return observation_; }
 
@@ -97,7 +103,7 @@ class DisplacementObserver {
   Pose W_T_B_, H_T_M_, B_T_W_, M_T_H_;
   DisplacementObserverOptions options_;
   RobotStateHistory history_;
-  Se3LowPass lowpass_;
+  Se3LowPass lowpass_, lowpass2_;  // with one pole, lowpass2_ follows lowpass_ exactly
   Pose observation_ = Pose::Identity();
   bool has_observation_ = false;
   double last_accept_t_ = -1e300;  // physical time of the last accepted frame

@@ -18,7 +18,9 @@ struct JointControllerGains {
   std::vector<double> ks;  // joint torque rate (s)
   std::vector<double> ki;  // integral of the link-side position error (N*m/(rad*s))
   double integral_limit_nm = 5.0;  // clamp of each integral torque (anti wind-up)
-  double accel_filter_hz = 5.0;    // low-pass of the commanded acceleration (feed-forward)
+  // Low-pass of the commanded acceleration (the feed-forward): a tenth of the robot rate takes
+  // out cycle-to-cycle noise and delays it by 0.5 ms.
+  double accel_filter_hz = 300.0;
 
   bool IsValid(int num_joints, std::string* why) const;
 
