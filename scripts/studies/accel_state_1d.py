@@ -1,0 +1,145 @@
+"""1-D study: how far can a latency-compensated OTS/IMU filter get with the design's sensors?
+
+One axis of the target, 60 Hz OTS positions (0.165 mm: the 4-marker mean along the line of
+sight), 30 ms latency, a 500 Hz accelerometer with 2 mg/sqrt(Hz) white noise (DESIGN.md
+section 7). The output is the estimate of the present, i.e. a 30-46 ms prediction from the
+newest frame, scored after 10 s against the true position (RMS, mm). Compared:
+
+- input:    the paper's model, the accelerometer as the input of a [p, v] filter (as the EKF);
+- state:    the acceleration as a state with a white-jerk prior, the accelerometer as a
+            measurement, for several jerk densities q_j (m^2/s^5);
+- lowpass:  the input filter, but predicting across the latency with a low-passed accelerometer;
+- cascade:  a [p, v, a] filter on the input filter's output and the accelerometer again.
+
+Two motions: hand-held (25, 20, 15 mm at 0.23, 0.51, 0.79 Hz) and breathing-like (8, 2, 1 mm at
+0.25, 0.5, 0.75 Hz). Run: .venv/bin/python scripts/studies/accel_state_1d.py (about 15 s).
+"""
+
+import numpy as np
+
+DT = 0.002  # IMU period (s)
+DURATION_S = 30.0
+SIGMA_OTS_M = 0.165e-3
+LATENCY_S = 0.030
+ACCEL_DENSITY = 0.02  # m/s^2/sqrt(Hz)
+SCORE_AFTER = 5000  # samples (10 s)
+
+
+def motion(amps_m, freqs_hz, seed=1):
+    rng = np.random.default_rng(seed)
+    n = int(DURATION_S / DT)
+    t = np.arange(n) * DT
+    ph = rng.uniform(0, 2 * np.pi, len(amps_m))[:, None]
+    w = 2 * np.pi * np.asarray(freqs_hz)[:, None]
+    amps = np.asarray(amps_m)[:, None]
+    p = (amps * (np.sin(w * t + ph) - np.sin(ph))).sum(0)
+    a = (-amps * w**2 * np.sin(w * t + ph)).sum(0)
+    accel = a + ACCEL_DENSITY / np.sqrt(DT) * rng.normal(size=n)
+    ots = p + SIGMA_OTS_M * rng.normal(size=n)  # used every 1/60 s
+    return p, accel, ots
+
+
+def rms_mm(estimate, p):
+    m = ~np.isnan(estimate)
+    m[:SCORE_AFTER] = False
+    return 1e3 * np.sqrt(np.mean((estimate[m] - p[m]) ** 2))
+
+
+class InputFilter:
+    """[p, v] with the accelerometer as the input."""
+
+    def __init__(self):
+        self.F = np.array([[1, DT], [0, 1]])
+        self.B = np.array([DT * DT / 2, DT])
+        self.Q = ACCEL_DENSITY**2 * np.array([[DT**3 / 3, DT**2 / 2], [DT**2 / 2, DT]])
+        self.x, self.P = np.zeros(2), np.diag([1e-6, 1.0])
+
+    def predict(self, x, P, accel):
+        return self.F @ x + self.B * accel, self.F @ P @ self.F.T + self.Q
+
+
+class StateFilter:
+    """[p, v, a] with a white-jerk prior and the accelerometer as a measurement."""
+
+    def __init__(self, qj):
+        d = DT
+        self.F = np.array([[1, d, d * d / 2], [0, 1, d], [0, 0, 1]])
+        self.Q = qj * np.array([[d**5 / 20, d**4 / 8, d**3 / 6], [d**4 / 8, d**3 / 3, d**2 / 2],
+                                [d**3 / 6, d**2 / 2, d]])
+        self.r = ACCEL_DENSITY**2 / DT
+        self.x, self.P = np.zeros(3), np.diag([1e-6, 1.0, 4.0])
+
+    def predict(self, x, P, accel):
+        x, P = self.F @ x, self.F @ P @ self.F.T + self.Q
+        h = np.array([0, 0, 1.0])
+        k = P @ h / (h @ P @ h + self.r)
+        return x + k * (accel - x[2]), P - np.outer(k, h @ P)
+
+
+def run(filt, accel, ots, accel_out=None):
+    """The filter fuses each frame at its physical time; the output at now = frame + latency and
+    after it is the prediction from that frame with accel_out (the accelerometer by default)."""
+    accel_out = accel if accel_out is None else accel_out
+    n, every, lag = len(accel), int(round(1 / 60 / DT)), int(round(LATENCY_S / DT))
+    out = np.full(n, np.nan)
+    x, P = filt.x, filt.P
+    for k in range(n):
+        x, P = filt.predict(x, P, accel[k])
+        if k % every:
+            continue
+        h = np.zeros(len(x))
+        h[0] = 1
+        gain = P @ h / (P[0, 0] + SIGMA_OTS_M**2)
+        x, P = x + gain * (ots[k] - x[0]), P - np.outer(gain, h @ P)
+        xx, PP = x.copy(), P.copy()
+        for j in range(1, lag + every + 1):
+            if k + j >= n:
+                break
+            xx, PP = filt.predict(xx, PP, accel_out[k + j])
+            if j >= lag:
+                out[k + j] = xx[0]
+    return out
+
+
+def cascade(output, accel, qj, sigma_p_m):
+    f = StateFilter(qj)
+    H = np.array([[1, 0, 0], [0, 0, 1.0]])
+    R = np.diag([sigma_p_m**2, f.r])
+    x, P = f.x, f.P
+    smoothed = np.full(len(output), np.nan)
+    for k, z in enumerate(np.stack([np.nan_to_num(output), accel], 1)):
+        x, P = f.F @ x, f.F @ P @ f.F.T + f.Q
+        K = P @ H.T @ np.linalg.inv(H @ P @ H.T + R)
+        x, P = x + K @ (z - H @ x), P - K @ H @ P
+        smoothed[k] = x[0]
+    return smoothed
+
+
+def lowpass(x, cutoff_hz):
+    alpha, y, s = 1 - np.exp(-2 * np.pi * cutoff_hz * DT), np.zeros_like(x), 0.0
+    for k, v in enumerate(x):
+        s += alpha * (v - s)
+        y[k] = s
+    return y
+
+
+def main():
+    motions = {"hand-held": ([0.025, 0.02, 0.015], [0.23, 0.51, 0.79]),
+               "breathing": ([0.008, 0.002, 0.001], [0.25, 0.5, 0.75])}
+    for name, (amps, freqs) in motions.items():
+        p, accel, ots = motion(amps, freqs)
+        base = run(InputFilter(), accel, ots)
+        print(f"{name}: input {rms_mm(base, p):.3f} mm")
+        print("  state, q_j " + ", ".join(
+            f"{qj:g}: {rms_mm(run(StateFilter(qj), accel, ots), p):.3f}"
+            for qj in (1e-4, 1e-3, 1e-2, 0.1, 1.0)))
+        print("  lowpass, cutoff Hz " + ", ".join(
+            f"{fc:g}: {rms_mm(run(InputFilter(), accel, ots, lowpass(accel, fc)), p):.3f}"
+            for fc in (0.5, 1, 2, 5)))
+        print("  cascade, q_j " + ", ".join(
+            f"{qj:g}: {rms_mm(cascade(base, accel, qj, 0.24e-3), p):.3f}"
+            for qj in (1e-4, 1e-3, 1e-2, 0.1, 1.0)))
+
+
+if __name__ == "__main__":
+    main()
