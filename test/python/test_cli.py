@@ -37,6 +37,9 @@ def test_main_job_runs_both_modes_and_writes_the_contract_files(mocomp_bin, shar
     assert s["predictive"]["tool_error_mm"]["rms"] < s["paper"]["tool_error_mm"]["rms"]
     assert s["predictive"]["tool_error_deg"]["max"] < 0.3
     assert 50 <= s["paper"]["motion_range_mm"] <= 200
+    # The settings that produced the figures are part of the summary.
+    assert s["compensator"]["adaptive_velocity_gain"] == 0.95
+    assert s["observer"]["lowpass_poles"] == 2
     for name in ("paper.csv", "predictive.csv", "fig6_paper.png", "fig6_predictive.png"):
         assert (out / name).stat().st_size > 0, name
 

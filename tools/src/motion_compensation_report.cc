@@ -82,6 +82,12 @@ void RunMotionCompensationCommand(const sim::MotionCompensationOptions& base, ui
                             {"arm_delay_s", c.arm_delay_s},
                             {"adaptive_velocity", c.adaptive_velocity},
                             {"adaptive_velocity_gain", c.adaptive_velocity_gain}};
+  // And the robot side's observer, which shapes the error as much.
+  const DisplacementObserverOptions& ob = base.controller.observer;
+  summary["observer"] = {{"cutoff_hz", ob.cutoff_hz},
+                         {"speed_gain_hz_per_mps", ob.speed_gain_hz_per_mps},
+                         {"max_cutoff_hz", ob.max_cutoff_hz},
+                         {"lowpass_poles", ob.lowpass_poles}};
   summary["seeds"] = nlohmann::json::array();
   for (int k = 0; k < num_seeds; ++k) summary["seeds"].push_back(seed + k);
   summary["statistic"] = num_seeds > 1 ? "median over seeds (worst under \"worst\")" : "one seed";

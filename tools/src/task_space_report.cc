@@ -81,6 +81,7 @@ void RunTaskSpaceCommand(const sim::TaskSpaceExperimentOptions& base, uint64_t s
   summary["settle_threshold_mm"] = 1e3 * base.settle_threshold_m;
   summary["observer_cutoff_hz"] = base.controller.observer.cutoff_hz;
   summary["observer_speed_gain_hz_per_mps"] = base.controller.observer.speed_gain_hz_per_mps;
+  summary["observer_lowpass_poles"] = base.controller.observer.lowpass_poles;
   summary["seeds"] = nlohmann::json::array();
   for (int k = 0; k < num_seeds; ++k) summary["seeds"].push_back(seed + k);
   summary["statistic"] = num_seeds > 1 ? "median over seeds (worst under \"worst\")" : "one seed";
