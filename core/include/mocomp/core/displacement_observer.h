@@ -17,9 +17,9 @@ struct DisplacementObserverOptions {
   // Speed scheduling (not in the paper): the correction B_T_Bk only changes when the arm moves,
   // so the cutoff rises with the hand's speed, f_c = cutoff_hz + speed_gain * v, up to
   // max_cutoff_hz. At rest the filter is as quiet as the paper's; during a move it lags less,
-  // but lets more of the OTS noise through (1 Hz at 0.1 m/s: the 0.1 m/s move settles in
-  // 0.12 s, and a robot that never rests, as in motion compensation, stays quiet). 0 gives the
-  // paper's fixed low-pass.
+  // but lets more of the OTS noise through, and a robot that follows a moving target never
+  // rests: 5 Hz per m/s (1 Hz at 0.1 m/s) halves the settling after a move and keeps motion
+  // compensation quieter than 20 did (README). 0 gives the paper's fixed low-pass.
   double speed_gain_hz_per_mps = 5.0;
   double max_cutoff_hz = 4.0;
   // 1: the paper's first-order low-pass (eq. 11). 2 (not in the paper): two poles at twice the
