@@ -43,6 +43,7 @@ DisplacementObserver::DisplacementObserver(SerialChain nominal, const Pose& W_T_
       M_T_H_(Inverse(H_T_M)),
       options_(options),
       history_(HistoryCapacity(options), nominal_.num_joints()),
+      lowpass_(options.lowpass_poles),
       cutoff_hz_(options.cutoff_hz) {}
 
 bool DisplacementObserver::AddRobotState(double t_s, const JointVector& q) {
@@ -96,13 +97,7 @@ void DisplacementObserver::Step(double t_s, double dt_s) {
   // Between frames the low-pass keeps converging to the last observation (eq. 11); in a
   // blackout it holds: converging further to one noisy frame would not make it better.
   if (!has_observation_ || !(dt_s > 0.0) || Holding(t_s)) return;
-  if (options_.lowpass_poles == 1) {
-    lowpass_.Step(observation_, cutoff_hz_, dt_s);
-    lowpass2_.Reset(lowpass_.value());
-  } else {
-    lowpass_.Step(observation_, 2.0 * cutoff_hz_, dt_s);
-    lowpass2_.Step(lowpass_.value(), 2.0 * cutoff_hz_, dt_s);
-  }
+  lowpass_.Step(observation_, cutoff_hz_, dt_s);
 }
 
 Pose DisplacementObserver::HandTarget(const Pose& W_T_M_des) const {

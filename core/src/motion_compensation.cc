@@ -40,6 +40,7 @@ bool MotionCompensatorOptions::IsValid(std::string* why) const {
 
 MotionCompensator::MotionCompensator(const MotionCompensatorOptions& options)
     : options_(options),
+      lowpass_(options.mode == CompensationMode::kPredictive ? 2 : 1),
       supervisor_(options.supervisor),
       velocity_filter_(options.velocity_filter) {
   ThrowUnlessValid(options_, "MotionCompensatorOptions");
@@ -47,7 +48,6 @@ MotionCompensator::MotionCompensator(const MotionCompensatorOptions& options)
 
 void MotionCompensator::Reset(const Pose& W_T_M) {
   lowpass_.Reset(W_T_M);
-  lowpass2_.Reset(W_T_M);
   supervisor_.Reset(W_T_M);
   velocity_filter_running_ = false;
   desired_ = W_T_M;
@@ -79,19 +79,17 @@ const Pose& MotionCompensator::Step(double dt, const TargetEstimate& target,
     }
     // Paper eq. (2): W_T_M_des = W_T_O * O_T_M_des.
     desired_ = W_T_O * O_T_M_des;
-    if (options_.mode == CompensationMode::kPredictive) {
-      // Two poles: the command's velocity does not step when the EKF's estimate does.
-      lowpass_.Step(desired_, 2.0 * options_.predictive_cutoff_hz, dt);
-      lowpass2_.Step(lowpass_.value(), 2.0 * options_.predictive_cutoff_hz, dt);
-    } else {
-      lowpass2_.Step(desired_, options_.command_cutoff_hz, dt);
-    }
+    // Two poles in kPredictive: the command's velocity does not step when the estimate does.
+    lowpass_.Step(desired_,
+                  options_.mode == CompensationMode::kPredictive ? options_.predictive_cutoff_hz
+                                                                 : options_.command_cutoff_hz,
+                  dt);
   }
   SafetySupervisor::TargetStatus status;
   status.initialised = target.initialised;
   status.time_since_frame_s = target.time_since_frame_s;
   status.sigma_p_m = target.sigma_p_m;
-  return supervisor_.Step(dt, lowpass2_.value(), desired_, status);
+  return supervisor_.Step(dt, lowpass_.value(), desired_, status);
 }
 
 double MotionCompensator::prediction_horizon_s() const {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "mocomp/core/check.h"
 #include "mocomp/core/se3.h"
 
 namespace mocomp {
@@ -18,6 +19,25 @@ const Pose& Se3LowPass::Step(const Pose& Z, double cutoff_hz, double dt_s) {
   const Eigen::Quaterniond q(X_.linear());
   X_.linear() = q.normalized().toRotationMatrix();
   return X_;
+}
+
+Se3LowPassCascade::Se3LowPassCascade(int poles, const Pose& initial)
+    : poles_(poles), first_(initial), last_(initial) {
+  MOCOMP_THROW_UNLESS(poles == 1 || poles == 2, "Se3LowPassCascade: poles must be 1 or 2");
+}
+
+void Se3LowPassCascade::Reset(const Pose& X) {
+  first_.Reset(X);
+  last_.Reset(X);
+}
+
+const Pose& Se3LowPassCascade::Step(const Pose& Z, double cutoff_hz, double dt_s) {
+  if (poles_ == 1) {
+    last_.Reset(first_.Step(Z, cutoff_hz, dt_s));
+  } else {
+    last_.Step(first_.Step(Z, 2.0 * cutoff_hz, dt_s), 2.0 * cutoff_hz, dt_s);
+  }
+  return last_.value();
 }
 
 }  // namespace mocomp

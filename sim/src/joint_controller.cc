@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "mocomp/core/check.h"
+#include "mocomp/core/se3_lowpass.h"
 
 namespace mocomp::sim {
 namespace {
@@ -76,7 +77,7 @@ JointController::JointController(const ArmModel& model, const JointControllerGai
   kt_ = ToVector(gains_.kt);
   ks_ = ToVector(gains_.ks);
   ki_ = ToVector(gains_.ki);
-  accel_alpha_ = 1.0 - std::exp(-2.0 * M_PI * gains_.accel_filter_hz * dt_s_);
+  accel_alpha_ = LowPassAlpha(gains_.accel_filter_hz, dt_s_);
   link_inertia_.resize(model_.num_joints());
   motor_inertia_.resize(model_.num_joints());
   for (int i = 0; i < model_.num_joints(); ++i) {

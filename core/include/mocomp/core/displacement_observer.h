@@ -85,7 +85,7 @@ class DisplacementObserver {
   void Step(double t_s, double dt_s);
 
   // The filtered correction B_T_Bk* (eq. 11; the second pole's output with two poles).
-  const Pose& B_T_Bk() const { return lowpass2_.value(); }
+  const Pose& B_T_Bk() const { return lowpass_.value(); }
   // The latest accepted raw observation B_T_Bk[i] (eq. 10).
   const Pose& last_observation() const { return observation_; }
 
@@ -103,7 +103,7 @@ class DisplacementObserver {
   Pose W_T_B_, H_T_M_, B_T_W_, M_T_H_;
   DisplacementObserverOptions options_;
   RobotStateHistory history_;
-  Se3LowPass lowpass_, lowpass2_;  // with one pole, lowpass2_ follows lowpass_ exactly
+  Se3LowPassCascade lowpass_;
   Pose observation_ = Pose::Identity();
   bool has_observation_ = false;
   double last_accept_t_ = -1e300;  // physical time of the last accepted frame

@@ -87,7 +87,8 @@ class MotionCompensator {
 
  private:
   MotionCompensatorOptions options_;
-  Se3LowPass lowpass_, lowpass2_;
+  // kPaper: one pole at command_cutoff_hz; kPredictive: two for predictive_cutoff_hz.
+  Se3LowPassCascade lowpass_;
   SafetySupervisor supervisor_;
   AdaptiveVelocityFilter velocity_filter_;
   bool velocity_filter_running_ = false;

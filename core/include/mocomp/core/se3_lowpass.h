@@ -29,6 +29,28 @@ class Se3LowPass {
   Pose X_;
 };
 
+// One or two Se3LowPass poles in series, placed so that either delays a ramp by
+// 1 / (2 pi f_c): one pole at f_c, or two at 2 f_c. Two poles pass about as much noise, but
+// their output moves without a velocity step when the input steps (an OTS frame, an EKF
+// update), so what differentiates it (an acceleration feed-forward, a speed bound) stays quiet.
+class Se3LowPassCascade {
+ public:
+  // Throws std::invalid_argument unless poles is 1 or 2.
+  explicit Se3LowPassCascade(int poles, const Pose& initial = Pose::Identity());
+
+  void Reset(const Pose& X);
+
+  // One step of length dt_s towards Z for the ramp delay of cutoff_hz. Returns the output.
+  const Pose& Step(const Pose& Z, double cutoff_hz, double dt_s);
+
+  const Pose& value() const { return last_.value(); }
+  int poles() const { return poles_; }
+
+ private:
+  int poles_;
+  Se3LowPass first_, last_;  // with one pole, last_ follows first_ exactly
+};
+
 }  // namespace mocomp
 
 #endif  // MOCOMP_CORE_SE3_LOWPASS_H_
