@@ -2,6 +2,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -9,6 +11,16 @@ namespace mocomp::io {
 namespace {
 
 const std::string kScenarios = std::string(MOCOMP_SOURCE_DIR) + "/config/scenarios/";
+
+// The message of the error that loading the scenario file raises, or "" when it loads.
+std::string LoadErrorOf(const std::string& path) {
+  try {
+    LoadMotionCompensationScenario(path);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
 
 bool HaveSharedData() {
   return std::filesystem::is_directory(std::string(MOCOMP_SOURCE_DIR) + "/../shared/data/real");
@@ -44,14 +56,9 @@ TEST(ScenarioConfig, DesiredTrajectoryWithUnorderedTimesNamesTheLine) {
       << "scenario:\n  O_T_M_des:\n"
          "    - {t_s: 2, pose: {translation: [0, 0, 0.1], rotation_xyzw: [0, 0, 0, 1]}}\n"
          "    - {t_s: 1, pose: {translation: [0, 0, 0.1], rotation_xyzw: [0, 0, 0, 1]}}\n";
-  try {
-    LoadMotionCompensationScenario(path);
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find(path + ":4: O_T_M_des: the waypoint times must increase"),
-              std::string::npos)
-        << e.what();
-  }
+  const std::string e = LoadErrorOf(path);
+  EXPECT_NE(e.find(path + ":4: O_T_M_des: the waypoint times must increase"), std::string::npos)
+      << e;
 }
 
 TEST(ScenarioConfig, HandHeldFileStatesTheBuiltInDefault) {
@@ -88,22 +95,12 @@ TEST(ScenarioConfig, BadScenarioNamesFileLineAndProblem) {
   const std::string path =
       (std::filesystem::temp_directory_path() / "mocomp_bad_scenario.yaml").string();
   std::ofstream(path) << "scenario:\n  motion: jogging\n";
-  try {
-    LoadMotionCompensationScenario(path);
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find(path + ":2: motion: hand-held or breathing-trace"),
-              std::string::npos)
-        << e.what();
-  }
+  const std::string motion = LoadErrorOf(path);
+  EXPECT_NE(motion.find(path + ":2: motion: hand-held or breathing-trace"), std::string::npos)
+      << motion;
   std::ofstream(path) << "scenario:\n  motion: breathing-trace\n  trace: {file: nowhere.csv}\n";
-  try {
-    LoadMotionCompensationScenario(path);
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("nowhere.csv: cannot open"), std::string::npos)
-        << e.what();
-  }
+  const std::string trace = LoadErrorOf(path);
+  EXPECT_NE(trace.find("nowhere.csv: cannot open"), std::string::npos) << trace;
 }
 
 TEST(RespiratoryTrace, TakesTimeFromTheFrameCounterAndStopsAtTheTerminator) {
