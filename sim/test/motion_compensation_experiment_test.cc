@@ -62,7 +62,8 @@ TEST(MotionCompensation, DesiredRelativeTrajectoryIsFollowedWithoutLag) {
   const MotionCompensationRun approach = RunMotionCompensation(o, CompensationMode::kPredictive);
   std::printf("predictive RMS %.3f mm with a constant virtual tool, %.3f mm approaching\n",
               constant.summary.tool_error_mm.rms, approach.summary.tool_error_mm.rms);
-  // Without the look-ahead the RMS grows by half (0.995 against 0.648 mm).
+  // Without the look-ahead the RMS grew by half (0.995 against 0.648 mm, measured with the
+  // one-pole observer).
   EXPECT_LT(approach.summary.tool_error_mm.rms, 1.05 * constant.summary.tool_error_mm.rms);
   EXPECT_EQ(approach.summary.holds, 0);
   ExpectBoundedCommand(approach.summary, o.compensator);
