@@ -15,16 +15,23 @@
 namespace mocomp {
 namespace {
 
+// Every benchmark runs with the paper's model (argument 0: the IMU as input) and with the
+// acceleration as a state (1), where each IMU sample is also a 3-D accelerometer update.
+AccelerationModel ModelOf(const benchmark::State& state) {
+  return state.range(0) ? AccelerationModel::kStateWithJerkPrior : AccelerationModel::kImuInput;
+}
+
 // A filter that has run on 3 s of the default simulated session, and that session.
 struct Warm {
   TrackingSession session;
   std::unique_ptr<OtsImuEkf> ekf;
   size_t next_imu = 0, next_ots = 0;
 
-  Warm() {
+  explicit Warm(AccelerationModel model) {
     sim::TrackingScenario sc = sim::TrackingScenario::Default();
     sc.duration_s = 20.0;
     sc.phases.clear();
+    sc.filter_acceleration_model = model;
     session = sim::SimulateTrackingSession(sc);
     // The benchmarks feed frames that do not fit the state; the gate must not skip the work.
     session.filter.gate_chi2 = 1e12;
@@ -41,18 +48,18 @@ struct Warm {
 };
 
 void BM_EkfImuPrediction(benchmark::State& state) {
-  Warm w;
+  Warm w(ModelOf(state));
   ImuSample s = w.session.imu[w.next_imu];
   for (auto _ : state) {
     s.t_s += 0.002;
     benchmark::DoNotOptimize(w.ekf->AddImu(s));
   }
 }
-BENCHMARK(BM_EkfImuPrediction);
+BENCHMARK(BM_EkfImuPrediction)->Arg(0)->Arg(1);
 
 // A frame at the newest IMU time (no latency): the update of 4 markers alone.
 void BM_EkfFourMarkerUpdate(benchmark::State& state) {
-  Warm w;
+  Warm w(ModelOf(state));
   OtsImuEkfOptions o = w.session.filter;
   o.ots_latency_s = 0.0;
   OtsImuEkf ekf(o);
@@ -70,11 +77,11 @@ void BM_EkfFourMarkerUpdate(benchmark::State& state) {
     if (ekf.AddOtsFrame(f) != FrameResult::kFused) state.SkipWithError("frame not fused");
   }
 }
-BENCHMARK(BM_EkfFourMarkerUpdate);
+BENCHMARK(BM_EkfFourMarkerUpdate)->Arg(0)->Arg(1);
 
 // A frame 30 ms old: split the IMU interval, update, re-propagate 15 IMU steps.
 void BM_EkfDelayedUpdate30ms(benchmark::State& state) {
-  Warm w;
+  Warm w(ModelOf(state));
   ImuSample s = w.session.imu[w.next_imu];
   OtsFrame f = w.session.ots[w.next_ots];
   for (int k = 0; k < 20; ++k) {
@@ -94,13 +101,20 @@ void BM_EkfDelayedUpdate30ms(benchmark::State& state) {
     if (w.ekf->AddOtsFrame(f) != FrameResult::kFused) state.SkipWithError("frame not fused");
   }
 }
-BENCHMARK(BM_EkfDelayedUpdate30ms);
+BENCHMARK(BM_EkfDelayedUpdate30ms)->Arg(0)->Arg(1);
+
+std::string HourDir(const benchmark::State& state) {
+  return (std::filesystem::temp_directory_path() /
+          (std::string("mocomp_bench_hour_") + AccelerationModelName(ModelOf(state))))
+      .string();
+}
 
 void BM_EstimateOneHourFromFiles(benchmark::State& state) {
-  const std::string dir = (std::filesystem::temp_directory_path() / "mocomp_bench_hour").string();
+  const std::string dir = HourDir(state);
   if (!std::filesystem::exists(dir + "/imu.csv")) {
     sim::TrackingScenario sc = sim::TrackingScenario::Default();
     sc.duration_s = 3600.0;
+    sc.filter_acceleration_model = ModelOf(state);
     io::WriteSession(dir, sim::SimulateTrackingSession(sc));
   }
   for (auto _ : state) {
@@ -108,14 +122,14 @@ void BM_EstimateOneHourFromFiles(benchmark::State& state) {
     benchmark::DoNotOptimize(ReplayTracking(s, TrackingMode::kTight).t_s.size());
   }
 }
-BENCHMARK(BM_EstimateOneHourFromFiles)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_EstimateOneHourFromFiles)->Arg(0)->Arg(1)->Unit(benchmark::kSecond)->Iterations(1);
 
 void BM_ReadOneHourSession(benchmark::State& state) {
-  const std::string dir = (std::filesystem::temp_directory_path() / "mocomp_bench_hour").string();
+  const std::string dir = HourDir(state);
   if (!std::filesystem::exists(dir + "/imu.csv")) state.SkipWithError("run BM_EstimateOneHour first");
   for (auto _ : state) benchmark::DoNotOptimize(io::ReadSession(dir, false).imu.size());
 }
-BENCHMARK(BM_ReadOneHourSession)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_ReadOneHourSession)->Arg(1)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace
 }  // namespace mocomp

@@ -1,6 +1,7 @@
 #ifndef MOCOMP_BINDINGS_BINDINGS_H_
 #define MOCOMP_BINDINGS_BINDINGS_H_
 
+#include <string>
 #include <vector>
 
 #include <pybind11/numpy.h>
@@ -8,6 +9,7 @@
 #include <Eigen/Core>
 
 #include "mocomp/core/frames.h"
+#include "mocomp/core/ots_imu_ekf.h"
 #include "mocomp/core/tracking_replay.h"
 #include "mocomp/core/tracking_session.h"
 
@@ -29,6 +31,8 @@ inline Eigen::VectorXd ToVector(const std::vector<double>& v) {
 }
 // N x 3 rows of vectors.
 pybind11::array_t<double> VectorsToArray(const std::vector<Eigen::Vector3d>& v);
+// "imu-input" or "acceleration-state"; ValueError for another name.
+AccelerationModel AccelerationModelFromName(const std::string& name);
 
 // The filter's estimate as a Python object with numpy properties.
 void BindTrackingTypes(pybind11::module_& core);

@@ -13,6 +13,15 @@ namespace py = pybind11;
 
 namespace mocomp::bindings {
 
+AccelerationModel AccelerationModelFromName(const std::string& name) {
+  AccelerationModel model;
+  if (!ParseAccelerationModel(name, &model)) {
+    throw std::invalid_argument("acceleration_model: 'imu-input' or 'acceleration-state', not '" +
+                                name + "'");
+  }
+  return model;
+}
+
 Pose PoseFromMatrix(const Eigen::Matrix4d& M) {
   MOCOMP_THROW_UNLESS(M.allFinite(), "pose: non-finite entries");
   MOCOMP_THROW_UNLESS(M.row(3).isApprox(Eigen::RowVector4d(0, 0, 0, 1), 1e-12),

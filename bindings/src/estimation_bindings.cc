@@ -141,6 +141,17 @@ void BindTrackingTypes(py::module_& m) {
       .def_readwrite("gyro_bias_walk", &OtsImuEkfOptions::gyro_bias_walk, "rad/s^2/sqrt(Hz)")
       .def_readwrite("accel_bias_walk", &OtsImuEkfOptions::accel_bias_walk, "m/s^3/sqrt(Hz)")
       .def_readwrite("imu_rate_hz", &OtsImuEkfOptions::imu_rate_hz)
+      .def_property(
+          "acceleration_model",
+          [](const OtsImuEkfOptions& o) { return AccelerationModelName(o.acceleration_model); },
+          [](OtsImuEkfOptions& o, const std::string& name) {
+            o.acceleration_model = AccelerationModelFromName(name);
+          },
+          "'imu-input' (the paper: the accelerometer drives the prediction) or "
+          "'acceleration-state' (the accelerometer measures an acceleration state with a "
+          "white-jerk prior)")
+      .def_readwrite("jerk_density", &OtsImuEkfOptions::jerk_density,
+                     "the acceleration state's white-jerk prior (m/s^3/sqrt(Hz))")
       .def_readwrite("ots_latency_s", &OtsImuEkfOptions::ots_latency_s)
       .def_readwrite("noise_lateral_m", &OtsImuEkfOptions::noise_lateral_m)
       .def_readwrite("noise_along_m", &OtsImuEkfOptions::noise_along_m)
@@ -170,6 +181,7 @@ void BindTrackingTypes(py::module_& m) {
       .def_readwrite("init_sigma_v_mps", &OtsImuEkfOptions::init_sigma_v_mps)
       .def_readwrite("init_sigma_ba_mps2", &OtsImuEkfOptions::init_sigma_ba_mps2)
       .def_readwrite("init_sigma_bw_radps", &OtsImuEkfOptions::init_sigma_bw_radps)
+      .def_readwrite("init_sigma_a_mps2", &OtsImuEkfOptions::init_sigma_a_mps2)
       .def(
           "__copy__", [](const OtsImuEkfOptions& o) { return o; }, "A copy.")
       .def(
@@ -184,7 +196,8 @@ void BindTrackingTypes(py::module_& m) {
           "(ok, why)");
 
   py::class_<EkfState>(m, "EkfState",
-                       "State of paper eq. (13): pose and velocity of U in W, IMU biases in U.")
+                       "State of paper eq. (13): pose and velocity of U in W, IMU biases in U, "
+                       "and the acceleration of U in W.")
       .def(py::init<>())
       .def_readwrite("W_p_U", &EkfState::W_p_U, "m")
       .def_property(
@@ -196,6 +209,7 @@ void BindTrackingTypes(py::module_& m) {
       .def_readwrite("W_v_U", &EkfState::W_v_U, "m/s")
       .def_readwrite("U_b_a", &EkfState::U_b_a, "accelerometer bias (m/s^2)")
       .def_readwrite("U_b_w", &EkfState::U_b_w, "gyro bias (rad/s)")
+      .def_readwrite("W_a_U", &EkfState::W_a_U, "acceleration without gravity (m/s^2)")
       .def_property_readonly(
           "W_T_U", [](const EkfState& x) { return Eigen::Matrix4d(ImuPose(x).matrix()); },
           "4 x 4 pose of U in W");

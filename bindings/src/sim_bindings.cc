@@ -70,6 +70,17 @@ void BindSim(py::module_& m) {
       .def_readwrite("seed", &sim::TrackingScenario::seed)
       .def_readwrite("W_g", &sim::TrackingScenario::W_g)
       .def_property(
+          "filter_acceleration_model",
+          [](const sim::TrackingScenario& s) {
+            return AccelerationModelName(s.filter_acceleration_model);
+          },
+          [](sim::TrackingScenario& s, const std::string& name) {
+            s.filter_acceleration_model = AccelerationModelFromName(name);
+          },
+          "the EKF's use of the accelerometer (see OtsImuEkfOptions.acceleration_model)")
+      .def_readwrite("filter_jerk_density", &sim::TrackingScenario::filter_jerk_density,
+                     "the EKF's white-jerk prior (m/s^3/sqrt(Hz))")
+      .def_property(
           "phases",
           [](const sim::TrackingScenario& s) {
             py::list l;
@@ -113,6 +124,10 @@ void BindSim(py::module_& m) {
             py::dict(py::arg("rms") = s.ots_error_mm.rms, py::arg("max") = s.ots_error_mm.max);
         d["ots_error_deg"] =
             py::dict(py::arg("rms") = s.ots_error_deg.rms, py::arg("max") = s.ots_error_deg.max);
+        d["estimate_error_mm"] = py::dict(py::arg("rms") = s.estimate_error_mm.rms,
+                                          py::arg("max") = s.estimate_error_mm.max);
+        d["command_error_mm"] = py::dict(py::arg("rms") = s.command_error_mm.rms,
+                                         py::arg("max") = s.command_error_mm.max);
         d["motion_range_mm"] = s.motion_range_mm;
         d["motion_range_deg"] = s.motion_range_deg;
         d["holds"] = s.holds;
@@ -147,7 +162,8 @@ void BindSim(py::module_& m) {
       py::arg("duration_s") = 0.0,
       "One motion-compensation run (paper V.B) of a scenario file (config/scenarios/*.yaml; "
       "empty: the default hand-held scenario) in 'paper' or 'predictive' mode. Returns the "
-      "summary (mm, deg) and time series t_s, motion_m / motion_rad (target displacement and "
+      "summary (mm, deg; estimate_error_mm and command_error_mm: the EKF's estimate and the "
+      "target the command implies, against the truth) and time series t_s, motion_m / motion_rad (target displacement and "
       "rotation), error_m / error_rad (tool error), correction (the observer's, 6), holding.");
 
   m.def(

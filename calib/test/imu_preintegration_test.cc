@@ -63,7 +63,8 @@ TEST(ImuPreintegration, PredictsWhatTheEkfPropagationIntegrates) {
     inputs_at(times[k], &w0, &a0);
     inputs_at(times[k + 1], &w1, &a1);
     EkfState next;
-    PropagateNominal(x, 0.5 * (w0 + w1), 0.5 * (a0 + a1), times[k + 1] - times[k], W_g, &next);
+    PropagateNominal(x, 0.5 * (w0 + w1), 0.5 * (a0 + a1), times[k + 1] - times[k], W_g,
+                     AccelerationModel::kImuInput, &next);
     x = next;
   }
   EXPECT_LT((predicted.W_p_U - x.W_p_U).norm(), 1e-10);

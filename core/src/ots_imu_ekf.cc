@@ -10,23 +10,34 @@ namespace mocomp {
 namespace {
 
 // Error-state indices.
-constexpr int kP = 0, kTh = 3, kV = 6, kBa = 9, kBw = 12;
+constexpr int kP = 0, kTh = 3, kV = 6, kBa = 9, kBw = 12, kA = 15;
 
-// The non-identity blocks of the error-state transition F = I + N of one IMU step.
+// The non-identity blocks of the error-state transition of one IMU step. With the IMU as input
+// the position and velocity depend on the attitude and the biases through the specific force;
+// with the acceleration as a state they depend on it alone.
 struct Transition {
   Eigen::Matrix3d F_p_th, F_p_ba, F_p_bw, F_v_th, F_v_ba, F_v_bw, F_th_th, F_th_bw;
   double dt;
+  bool acceleration_state;
 };
 
 // Y = F X for the block structure of F. X and Y must differ.
-void LeftMultiply(const Transition& f, const Matrix15d& X, Matrix15d* Y) {
+void LeftMultiply(const Transition& f, const Matrix18d& X, Matrix18d* Y) {
+  Y->middleRows<3>(kTh) = f.F_th_th * X.middleRows<3>(kTh) + f.F_th_bw * X.middleRows<3>(kBw);
+  Y->middleRows<6>(kBa) = X.middleRows<6>(kBa);
+  if (f.acceleration_state) {
+    Y->middleRows<3>(kP) = X.middleRows<3>(kP) + f.dt * X.middleRows<3>(kV) +
+                           (0.5 * f.dt * f.dt) * X.middleRows<3>(kA);
+    Y->middleRows<3>(kV) = X.middleRows<3>(kV) + f.dt * X.middleRows<3>(kA);
+    Y->middleRows<3>(kA) = X.middleRows<3>(kA);
+    return;
+  }
   Y->middleRows<3>(kP) = X.middleRows<3>(kP) + f.dt * X.middleRows<3>(kV) +
                          f.F_p_th * X.middleRows<3>(kTh) + f.F_p_ba * X.middleRows<3>(kBa) +
                          f.F_p_bw * X.middleRows<3>(kBw);
-  Y->middleRows<3>(kTh) = f.F_th_th * X.middleRows<3>(kTh) + f.F_th_bw * X.middleRows<3>(kBw);
   Y->middleRows<3>(kV) = X.middleRows<3>(kV) + f.F_v_th * X.middleRows<3>(kTh) +
                          f.F_v_ba * X.middleRows<3>(kBa) + f.F_v_bw * X.middleRows<3>(kBw);
-  Y->middleRows<6>(kBa) = X.middleRows<6>(kBa);
+  Y->middleRows<3>(kA).setZero();  // an output, not an estimated state
 }
 
 Eigen::Quaterniond QuatExp(const Eigen::Vector3d& phi) {
@@ -39,22 +50,32 @@ Eigen::Quaterniond QuatExp(const Eigen::Vector3d& phi) {
 
 void PropagateWithTransition(const EkfState& x0, const Eigen::Vector3d& U_w_mean,
                              const Eigen::Vector3d& U_a_mean, double dt, const Eigen::Vector3d& W_g,
-                             EkfState* x1, Transition* f) {
+                             AccelerationModel model, EkfState* x1, Transition* f) {
   const Eigen::Vector3d w = U_w_mean - x0.U_b_w;
+  const Eigen::Vector3d phi = w * dt;
+  x1->W_q_U = (x0.W_q_U * QuatExp(phi)).normalized();
+  x1->U_b_a = x0.U_b_a;
+  x1->U_b_w = x0.U_b_w;
+  f->dt = dt;
+  f->F_th_th = ExpSo3(-phi);
+  f->F_th_bw = -RightJacobianSo3(phi) * dt;
+  f->acceleration_state = model == AccelerationModel::kStateWithJerkPrior;
+  if (f->acceleration_state) {
+    x1->W_p_U = x0.W_p_U + x0.W_v_U * dt + 0.5 * x0.W_a_U * dt * dt;
+    x1->W_v_U = x0.W_v_U + x0.W_a_U * dt;
+    x1->W_a_U = x0.W_a_U;
+    return;
+  }
   const Eigen::Vector3d a = U_a_mean - x0.U_b_a;
   const Eigen::Matrix3d R0 = x0.W_q_U.toRotationMatrix();
-  const Eigen::Vector3d phi = w * dt;
   // The specific force acts at the mid-interval attitude.
   const Eigen::Matrix3d R_mid = R0 * ExpSo3(0.5 * phi);
   const Eigen::Vector3d W_acc = R_mid * a + W_g;
   x1->W_p_U = x0.W_p_U + x0.W_v_U * dt + 0.5 * W_acc * dt * dt;
   x1->W_v_U = x0.W_v_U + W_acc * dt;
-  x1->W_q_U = (x0.W_q_U * QuatExp(phi)).normalized();
-  x1->U_b_a = x0.U_b_a;
-  x1->U_b_w = x0.U_b_w;
+  x1->W_a_U = W_acc;
   // R_mid = R0 Exp(phi/2): a perturbation of R0 reaches R_mid as Exp(-phi/2) dtheta0, and the
   // gyro bias turns the half step by -Jr(phi/2) db_w dt/2.
-  f->dt = dt;
   const Eigen::Matrix3d Rmid_a = R_mid * Hat(a);
   const Eigen::Matrix3d F_mid = ExpSo3(-0.5 * phi);  // dtheta0 seen at the mid attitude
   f->F_v_th = -Rmid_a * F_mid * dt;
@@ -63,11 +84,24 @@ void PropagateWithTransition(const EkfState& x0, const Eigen::Vector3d& U_w_mean
   f->F_p_ba = 0.5 * f->F_v_ba * dt;
   f->F_v_bw = Rmid_a * RightJacobianSo3(0.5 * phi) * (0.5 * dt * dt);
   f->F_p_bw = 0.5 * f->F_v_bw * dt;
-  f->F_th_th = ExpSo3(-phi);
-  f->F_th_bw = -RightJacobianSo3(phi) * dt;
 }
 
 }  // namespace
+
+const char* AccelerationModelName(AccelerationModel model) {
+  return model == AccelerationModel::kStateWithJerkPrior ? "acceleration-state" : "imu-input";
+}
+
+bool ParseAccelerationModel(const std::string& name, AccelerationModel* model) {
+  if (name == "imu-input") {
+    *model = AccelerationModel::kImuInput;
+  } else if (name == "acceleration-state") {
+    *model = AccelerationModel::kStateWithJerkPrior;
+  } else {
+    return false;
+  }
+  return true;
+}
 
 Pose ImuPose(const EkfState& x) {
   Pose W_T_U = Pose::Identity();
@@ -91,17 +125,31 @@ Vector15d OtsImuEkfOptions::InitialSigmas() const {
 
 void PropagateNominal(const EkfState& x0, const Eigen::Vector3d& U_w_mean,
                       const Eigen::Vector3d& U_a_mean, double dt, const Eigen::Vector3d& W_g,
-                      EkfState* x1, Matrix15d* F_dx1_dx0) {
+                      AccelerationModel model, EkfState* x1, Matrix18d* F_dx1_dx0) {
   Transition f;
-  PropagateWithTransition(x0, U_w_mean, U_a_mean, dt, W_g, x1, &f);
+  PropagateWithTransition(x0, U_w_mean, U_a_mean, dt, W_g, model, x1, &f);
   if (F_dx1_dx0) {
-    const Matrix15d I = Matrix15d::Identity();
+    const Matrix18d I = Matrix18d::Identity();
     LeftMultiply(f, I, F_dx1_dx0);
   }
 }
 
+Eigen::Vector3d PredictSpecificForce(const EkfState& x, const Eigen::Vector3d& W_g,
+                                     Eigen::Matrix<double, 3, 18>* J_z_dx) {
+  const Eigen::Matrix3d R = x.W_q_U.toRotationMatrix();
+  const Eigen::Vector3d U_f = R.transpose() * (x.W_a_U - W_g);
+  if (J_z_dx) {
+    // R^T = (R_hat Exp(dtheta))^T ~ (I - [dtheta]x) R_hat^T, so d(U_f)/d(dtheta) = [U_f]x.
+    J_z_dx->setZero();
+    J_z_dx->block<3, 3>(0, kTh) = Hat(U_f);
+    J_z_dx->block<3, 3>(0, kBa).setIdentity();
+    J_z_dx->block<3, 3>(0, kA) = R.transpose();
+  }
+  return U_f + x.U_b_a;
+}
+
 Eigen::Vector3d PredictMarkerPosition(const EkfState& x, const Eigen::Vector3d& U_p,
-                                      Eigen::Matrix<double, 3, 15>* J_z_dx) {
+                                      Eigen::Matrix<double, 3, 18>* J_z_dx) {
   const Eigen::Matrix3d R = x.W_q_U.toRotationMatrix();
   if (J_z_dx) {
     J_z_dx->setZero();
@@ -111,13 +159,14 @@ Eigen::Vector3d PredictMarkerPosition(const EkfState& x, const Eigen::Vector3d& 
   return x.W_p_U + R * U_p;
 }
 
-EkfState BoxPlus(const EkfState& x, const Vector15d& dx) {
+EkfState BoxPlus(const EkfState& x, const Vector18d& dx) {
   EkfState y = x;
   y.W_p_U += dx.segment<3>(kP);
   y.W_q_U = (x.W_q_U * QuatExp(dx.segment<3>(kTh))).normalized();
   y.W_v_U += dx.segment<3>(kV);
   y.U_b_a += dx.segment<3>(kBa);
   y.U_b_w += dx.segment<3>(kBw);
+  y.W_a_U += dx.segment<3>(kA);
   return y;
 }
 
@@ -131,6 +180,11 @@ bool OtsImuEkfOptions::IsValid(std::string* why) const {
     return fail("IMU noise densities must be positive and bias walks >= 0");
   }
   if (!(imu_rate_hz > 0.0)) return fail("imu_rate_hz must be positive");
+  if (acceleration_model != AccelerationModel::kImuInput &&
+      acceleration_model != AccelerationModel::kStateWithJerkPrior) {
+    return fail("unknown acceleration_model");
+  }
+  if (!(jerk_density > 0.0)) return fail("jerk_density must be positive");
   if (!(ots_latency_s >= 0.0)) return fail("ots_latency_s must be >= 0");
   if (!(noise_lateral_m > 0.0 && noise_along_m > 0.0)) return fail("OTS noise must be positive");
   if (!(quality_min >= 0.0 && quality_min <= 1.0)) return fail("quality_min must be in [0, 1]");
@@ -145,7 +199,7 @@ bool OtsImuEkfOptions::IsValid(std::string* why) const {
   }
   if (!O_T_U.matrix().allFinite() || !W_g.allFinite()) return fail("O_T_U and W_g must be finite");
   if (!(init_sigma_p_m > 0.0 && init_sigma_theta_rad > 0.0 && init_sigma_v_mps > 0.0 &&
-        init_sigma_ba_mps2 > 0.0 && init_sigma_bw_radps > 0.0)) {
+        init_sigma_ba_mps2 > 0.0 && init_sigma_bw_radps > 0.0 && init_sigma_a_mps2 > 0.0)) {
     return fail("initial sigmas must be positive");
   }
   return true;
@@ -164,7 +218,7 @@ OtsImuEkf::OtsImuEkf(const OtsImuEkfOptions& options) : options_(options) {
 
 double OtsImuEkf::time_s() const { return size_ ? At(size_ - 1).t_s : std::nan(""); }
 const EkfState& OtsImuEkf::state() const { return At(std::max(0, size_ - 1)).x; }
-const Matrix15d& OtsImuEkf::covariance() const { return At(std::max(0, size_ - 1)).P; }
+const Matrix18d& OtsImuEkf::covariance() const { return At(std::max(0, size_ - 1)).P; }
 
 Pose OtsImuEkf::W_T_O() const { return ImuPose(state()) * U_T_O_; }
 
@@ -176,31 +230,65 @@ Eigen::Vector3d OtsImuEkf::PredictMarker(int j) const {
   return PredictMarkerPosition(state(), U_markers_[j]);
 }
 
-void OtsImuEkf::Propagate(const Entry& from, const Eigen::Vector3d& U_w_next,
-                          const Eigen::Vector3d& U_a_next, double dt, Entry* to) const {
+void OtsImuEkf::Propagate(const Entry& from, Entry* to) const {
+  const double dt = to->t_s - from.t_s;
   Transition f;
   // Inputs averaged over the interval (trapezoidal).
-  PropagateWithTransition(from.x, 0.5 * (from.U_w + U_w_next), 0.5 * (from.U_a + U_a_next), dt,
-                          options_.W_g, &to->x, &f);
-  Matrix15d A;
+  PropagateWithTransition(from.x, 0.5 * (from.U_w + to->U_w), 0.5 * (from.U_a + to->U_a), dt,
+                          options_.W_g, options_.acceleration_model, &to->x, &f);
+  Matrix18d A;
   LeftMultiply(f, from.P, &A);
-  const Matrix15d AT = A.transpose();
+  const Matrix18d AT = A.transpose();
   LeftMultiply(f, AT, &to->P);  // F P F^T = F (F P)^T for symmetric P
 
-  const double qa = options_.accel_noise_density * options_.accel_noise_density;
   const double qg = options_.gyro_noise_density * options_.gyro_noise_density;
   const double qba = options_.accel_bias_walk * options_.accel_bias_walk;
   const double qbw = options_.gyro_bias_walk * options_.gyro_bias_walk;
-  to->P.block<3, 3>(kP, kP).diagonal().array() += qa * dt * dt * dt / 3.0;
-  to->P.block<3, 3>(kP, kV).diagonal().array() += qa * dt * dt / 2.0;
-  to->P.block<3, 3>(kV, kP).diagonal().array() += qa * dt * dt / 2.0;
-  to->P.block<3, 3>(kV, kV).diagonal().array() += qa * dt;
   to->P.block<3, 3>(kTh, kTh).diagonal().array() += qg * dt;
   to->P.block<3, 3>(kBa, kBa).diagonal().array() += qba * dt;
   to->P.block<3, 3>(kBw, kBw).diagonal().array() += qbw * dt;
-  to->t_s = from.t_s + dt;
-  to->U_w = U_w_next;
-  to->U_a = U_a_next;
+  auto add = [&](int i, int j, double q) {
+    to->P.block<3, 3>(i, j).diagonal().array() += q;
+    if (i != j) to->P.block<3, 3>(j, i).diagonal().array() += q;
+  };
+  const double dt2 = dt * dt, dt3 = dt2 * dt;
+  if (!f.acceleration_state) {
+    // White noise of the specific force, integrated once and twice.
+    const double qa = options_.accel_noise_density * options_.accel_noise_density;
+    add(kP, kP, qa * dt3 / 3.0);
+    add(kP, kV, qa * dt2 / 2.0);
+    add(kV, kV, qa * dt);
+    return;
+  }
+  // White jerk, integrated once, twice and three times.
+  const double qj = options_.jerk_density * options_.jerk_density;
+  add(kP, kP, qj * dt3 * dt2 / 20.0);
+  add(kP, kV, qj * dt2 * dt2 / 8.0);
+  add(kP, kA, qj * dt3 / 6.0);
+  add(kV, kV, qj * dt3 / 3.0);
+  add(kV, kA, qj * dt2 / 2.0);
+  add(kA, kA, qj * dt);
+  if (to->imu_sample) FuseAccelerometer(to);
+}
+
+void OtsImuEkf::FuseAccelerometer(Entry* e) const {
+  Eigen::Matrix<double, 3, 18> H;
+  const Eigen::Vector3d r = e->U_a - PredictSpecificForce(e->x, options_.W_g, &H);
+  // H = [0, H_th, 0, I, 0, H_a]: only three column blocks are used.
+  const Eigen::Matrix3d H_th = H.block<3, 3>(0, kTh), H_a = H.block<3, 3>(0, kA);
+  const Eigen::Matrix<double, 18, 3> PHt = e->P.middleCols<3>(kTh) * H_th.transpose() +
+                                           e->P.middleCols<3>(kBa) +
+                                           e->P.middleCols<3>(kA) * H_a.transpose();
+  // The white noise of one sample: the density over the accelerometer's bandwidth.
+  const double r_var =
+      options_.accel_noise_density * options_.accel_noise_density * options_.imu_rate_hz;
+  Eigen::Matrix3d S = H_th * PHt.middleRows<3>(kTh) + PHt.middleRows<3>(kBa) +
+                      H_a * PHt.middleRows<3>(kA);
+  S.diagonal().array() += r_var;
+  const Eigen::Matrix<double, 18, 3> K = PHt * S.inverse();
+  e->x = BoxPlus(e->x, K * r);
+  e->P -= K * PHt.transpose();
+  e->P = 0.5 * (e->P + e->P.transpose()).eval();
 }
 
 bool OtsImuEkf::AddImu(const ImuSample& s) {
@@ -211,13 +299,11 @@ bool OtsImuEkf::AddImu(const ImuSample& s) {
   }
   ++counters_.imu_samples;
   Entry e;
-  if (initialised_) {
-    Propagate(At(size_ - 1), s.U_w, s.U_a, s.t_s - At(size_ - 1).t_s, &e);
-  } else {
-    e.t_s = s.t_s;
-    e.U_w = s.U_w;
-    e.U_a = s.U_a;
-  }
+  e.t_s = s.t_s;
+  e.U_w = s.U_w;
+  e.U_a = s.U_a;
+  e.imu_sample = true;
+  if (initialised_) Propagate(At(size_ - 1), &e);
   InsertAfter(size_ - 1, e);
   ProcessPending();
   return true;
@@ -251,11 +337,7 @@ int OtsImuEkf::FindIndex(double t) const {
 }
 
 void OtsImuEkf::RepropagateFrom(int k) {
-  for (int i = k + 1; i < size_; ++i) {
-    Entry& next = At(i);
-    const Eigen::Vector3d w = next.U_w, a = next.U_a;
-    Propagate(At(i - 1), w, a, next.t_s - At(i - 1).t_s, &next);
-  }
+  for (int i = k + 1; i < size_; ++i) Propagate(At(i - 1), &At(i));
 }
 
 void OtsImuEkf::ProcessPending() {
@@ -279,10 +361,16 @@ bool OtsImuEkf::Initialise(const OtsFrame& frame, double t_phys) {
   double s = 0.0;
   if (after && !at_sample) s = (t_phys - before.t_s) / (after->t_s - before.t_s);
   e.t_s = at_sample ? before.t_s : t_phys;
+  e.imu_sample = at_sample && before.imu_sample;
   e.U_w = after ? Eigen::Vector3d(before.U_w + s * (after->U_w - before.U_w)) : before.U_w;
   e.U_a = after ? Eigen::Vector3d(before.U_a + s * (after->U_a - before.U_a)) : before.U_a;
   SetImuPose(fit.W_T_body * options_.O_T_U, &e.x);
-  e.P = options_.InitialSigmas().cwiseAbs2().asDiagonal();
+  e.P.setZero();
+  e.P.topLeftCorner<15, 15>() = options_.InitialSigmas().cwiseAbs2().asDiagonal();
+  if (options_.acceleration_model == AccelerationModel::kStateWithJerkPrior) {
+    e.P.block<3, 3>(kA, kA).diagonal().setConstant(options_.init_sigma_a_mps2 *
+                                                   options_.init_sigma_a_mps2);
+  }
   if (at_sample) {
     At(k) = e;
   } else if (!InsertAfter(k, e)) {
@@ -304,8 +392,10 @@ FrameResult OtsImuEkf::Fuse(const OtsFrame& frame, double t_phys) {
     const Entry& after = At(k + 1);
     const double s = (t_phys - before.t_s) / (after.t_s - before.t_s);
     Entry e;
-    Propagate(before, before.U_w + s * (after.U_w - before.U_w),
-              before.U_a + s * (after.U_a - before.U_a), t_phys - before.t_s, &e);
+    e.t_s = t_phys;
+    e.U_w = before.U_w + s * (after.U_w - before.U_w);
+    e.U_a = before.U_a + s * (after.U_a - before.U_a);
+    Propagate(before, &e);
     if (!InsertAfter(k, e)) return FrameResult::kTooOld;
     anchor = FindIndex(t_phys);
   }
@@ -318,11 +408,11 @@ FrameResult OtsImuEkf::Fuse(const OtsFrame& frame, double t_phys) {
       ++counters_.markers_dropped;
       continue;
     }
-    Eigen::Matrix<double, 3, 15> H;
+    Eigen::Matrix<double, 3, 18> H;
     const Eigen::Vector3d r = o.W_p - PredictMarkerPosition(a.x, U_markers_[o.marker], &H);
-    // H = [I, H_th, 0, 0, 0]: only the first six columns are used.
+    // H = [I, H_th, 0, 0, 0, 0]: only the first six columns are used.
     const Eigen::Matrix3d H_th = H.block<3, 3>(0, kTh);
-    Eigen::Matrix<double, 15, 3> PHt =
+    Eigen::Matrix<double, 18, 3> PHt =
         a.P.middleCols<3>(kP) + a.P.middleCols<3>(kTh) * H_th.transpose();
     const Eigen::Matrix3d S =
         PHt.middleRows<3>(kP) + H_th * PHt.middleRows<3>(kTh) + noise_.Covariance(o.W_p);
@@ -332,8 +422,8 @@ FrameResult OtsImuEkf::Fuse(const OtsFrame& frame, double t_phys) {
       ++counters_.markers_gated;
       continue;
     }
-    const Eigen::Matrix<double, 15, 3> K = PHt * S_inv;
-    const Vector15d dx = K * r;
+    const Eigen::Matrix<double, 18, 3> K = PHt * S_inv;
+    const Vector18d dx = K * r;
     a.P -= K * PHt.transpose();
     a.P = 0.5 * (a.P + a.P.transpose()).eval();
     a.x = BoxPlus(a.x, dx);
@@ -358,7 +448,15 @@ FrameResult OtsImuEkf::AddOtsFrame(const OtsFrame& frame) {
       frame.num_markers > OtsFrame::kMaxMarkers) {
     return FrameResult::kNotFinite;
   }
-  const double t_phys = frame.t_rx_s - options_.ots_latency_s;
+  double t_phys = frame.t_rx_s - options_.ots_latency_s;
+  // A frame within a nanosecond of a buffered entry is fused at that entry: no near-empty
+  // interval, and the same result whichever side of it rounding puts the frame.
+  const int k = FindIndex(t_phys);
+  if (k + 1 < size_ && At(k + 1).t_s - t_phys < 1e-9) {
+    t_phys = At(k + 1).t_s;
+  } else if (k >= 0 && t_phys - At(k).t_s < 1e-9) {
+    t_phys = At(k).t_s;
+  }
   if (size_ == 0 || t_phys > At(size_ - 1).t_s) {
     if (pending_.size() == pending_.capacity()) {
       pending_.erase(pending_.begin());

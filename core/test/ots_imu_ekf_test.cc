@@ -15,13 +15,14 @@ namespace {
 constexpr double kImuDt = 1.0 / 500.0;
 const Eigen::Vector3d kG(0.3, -9.6, 1.9);  // a tilted OTS world: |g| = 9.81
 
-Vector15d BoxMinus(const EkfState& a, const EkfState& b) {  // a [-] b
-  Vector15d d;
+Vector18d BoxMinus(const EkfState& a, const EkfState& b) {  // a [-] b
+  Vector18d d;
   d.segment<3>(0) = a.W_p_U - b.W_p_U;
   d.segment<3>(3) = LogSo3((b.W_q_U.conjugate() * a.W_q_U).toRotationMatrix());
   d.segment<3>(6) = a.W_v_U - b.W_v_U;
   d.segment<3>(9) = a.U_b_a - b.U_b_a;
   d.segment<3>(12) = a.U_b_w - b.U_b_w;
+  d.segment<3>(15) = a.W_a_U - b.W_a_U;
   return d;
 }
 
@@ -32,6 +33,7 @@ EkfState SomeState() {
   x.W_v_U = {0.3, 0.1, -0.2};
   x.U_b_a = {0.05, -0.02, 0.01};
   x.U_b_w = {0.003, 0.001, -0.002};
+  x.W_a_U = {0.8, -0.4, 1.1};
   return x;
 }
 
@@ -73,8 +75,10 @@ MarkerBody Target() {
   return MarkerBody{{{0.04, 0, 0}, {-0.03, 0.05, 0}, {-0.02, -0.05, 0.01}, {0.0, 0.01, 0.06}}};
 }
 
-OtsImuEkfOptions Options() {
+OtsImuEkfOptions Options(AccelerationModel model = AccelerationModel::kImuInput) {
   OtsImuEkfOptions o;
+  o.acceleration_model = model;
+  o.jerk_density = 10.0;  // Motion's jerk reaches 10 m/s^3
   o.target = Target();
   o.W_g = kG;
   o.W_cameras = {{-0.25, 0, 0}, {0.25, 0, 0}};
@@ -119,44 +123,75 @@ void Feed(OtsImuEkf* ekf, const Motion& m, double t0, double t1, double latency,
 
 const auto kAll = [](double) { return std::vector<int>{0, 1, 2, 3}; };
 
-TEST(OtsImuEkfModel, PropagationJacobianMatchesFiniteDifferences) {
+// The filter tests run with both acceleration models.
+class OtsImuEkfWithModel : public ::testing::TestWithParam<AccelerationModel> {};
+
+void ExpectPropagationJacobianMatchesFiniteDifferences(AccelerationModel model) {
   const EkfState x0 = SomeState();
   const Eigen::Vector3d w(0.5, -1.0, 2.0), a(1.0, 9.0, -2.0);
   const double dt = 0.01;
   EkfState x1;
-  Matrix15d F;
-  PropagateNominal(x0, w, a, dt, kG, &x1, &F);
+  Matrix18d F;
+  PropagateNominal(x0, w, a, dt, kG, model, &x1, &F);
+  // With the IMU as input the acceleration is an output, not an estimated state: its rows are
+  // zero by definition.
+  const int rows = model == AccelerationModel::kImuInput ? 15 : 18;
   const double h = 1e-7;
-  for (int i = 0; i < 15; ++i) {
+  for (int i = 0; i < 18; ++i) {
     EkfState xp, xm;
-    PropagateNominal(BoxPlus(x0, h * Vector15d::Unit(i)), w, a, dt, kG, &xp);
-    PropagateNominal(BoxPlus(x0, -h * Vector15d::Unit(i)), w, a, dt, kG, &xm);
-    const Vector15d col = (BoxMinus(xp, x1) - BoxMinus(xm, x1)) / (2 * h);
-    EXPECT_LT((col - F.col(i)).norm(), 1e-7) << "column " << i << "\n"
-                                             << col.transpose() << "\n"
-                                             << F.col(i).transpose();
+    PropagateNominal(BoxPlus(x0, h * Vector18d::Unit(i)), w, a, dt, kG, model, &xp);
+    PropagateNominal(BoxPlus(x0, -h * Vector18d::Unit(i)), w, a, dt, kG, model, &xm);
+    const Vector18d col = (BoxMinus(xp, x1) - BoxMinus(xm, x1)) / (2 * h);
+    EXPECT_LT((col - F.col(i)).head(rows).norm(), 1e-7) << "column " << i << "\n"
+                                                        << col.transpose() << "\n"
+                                                        << F.col(i).transpose();
   }
+  if (model == AccelerationModel::kImuInput) {
+    EXPECT_EQ(F.bottomRows<3>().norm(), 0.0);
+    EXPECT_LT((x1.W_a_U - (x1.W_v_U - x0.W_v_U) / dt).norm(), 1e-12);
+  }
+}
+
+TEST(OtsImuEkfModel, PropagationJacobianMatchesFiniteDifferencesWithImuInput) {
+  ExpectPropagationJacobianMatchesFiniteDifferences(AccelerationModel::kImuInput);
+}
+
+TEST(OtsImuEkfModel, PropagationJacobianMatchesFiniteDifferencesWithAccelerationState) {
+  ExpectPropagationJacobianMatchesFiniteDifferences(AccelerationModel::kStateWithJerkPrior);
+}
+
+TEST(OtsImuEkfModel, SpecificForceJacobianMatchesFiniteDifferences) {
+  const EkfState x = SomeState();
+  Eigen::Matrix<double, 3, 18> J;
+  const Eigen::Vector3d z = PredictSpecificForce(x, kG, &J);
+  const double h = 1e-7;
+  for (int i = 0; i < 18; ++i) {
+    const Eigen::Vector3d zp = PredictSpecificForce(BoxPlus(x, h * Vector18d::Unit(i)), kG);
+    const Eigen::Vector3d zm = PredictSpecificForce(BoxPlus(x, -h * Vector18d::Unit(i)), kG);
+    EXPECT_LT(((zp - zm) / (2 * h) - J.col(i)).norm(), 1e-7) << "column " << i;
+  }
+  EXPECT_LT((z - (x.W_q_U.conjugate() * (x.W_a_U - kG) + x.U_b_a)).norm(), 1e-12);
 }
 
 TEST(OtsImuEkfModel, MarkerJacobianMatchesFiniteDifferences) {
   const EkfState x = SomeState();
   const Eigen::Vector3d u(0.03, -0.05, 0.02);
-  Eigen::Matrix<double, 3, 15> J;
+  Eigen::Matrix<double, 3, 18> J;
   const Eigen::Vector3d z = PredictMarkerPosition(x, u, &J);
   const double h = 1e-7;
-  for (int i = 0; i < 15; ++i) {
-    const Eigen::Vector3d zp = PredictMarkerPosition(BoxPlus(x, h * Vector15d::Unit(i)), u);
-    const Eigen::Vector3d zm = PredictMarkerPosition(BoxPlus(x, -h * Vector15d::Unit(i)), u);
+  for (int i = 0; i < 18; ++i) {
+    const Eigen::Vector3d zp = PredictMarkerPosition(BoxPlus(x, h * Vector18d::Unit(i)), u);
+    const Eigen::Vector3d zm = PredictMarkerPosition(BoxPlus(x, -h * Vector18d::Unit(i)), u);
     EXPECT_LT(((zp - zm) / (2 * h) - J.col(i)).norm(), 1e-8) << "column " << i;
   }
   EXPECT_LT((z - (x.W_p_U + x.W_q_U * u)).norm(), 1e-15);
 }
 
-TEST(OtsImuEkf, DelayedUpdateMatchesInOrderFilter) {
+TEST_P(OtsImuEkfWithModel, DelayedUpdateMatchesInOrderFilter) {
   const Motion m;
-  OtsImuEkfOptions delayed_opt = Options();
+  OtsImuEkfOptions delayed_opt = Options(GetParam());
   OtsImuEkf delayed(delayed_opt);
-  OtsImuEkfOptions in_order_opt = Options();
+  OtsImuEkfOptions in_order_opt = Options(GetParam());
   in_order_opt.ots_latency_s = 0.0;
   OtsImuEkf in_order(in_order_opt);
   std::mt19937_64 rng1(5), rng2(5);
@@ -171,9 +206,9 @@ TEST(OtsImuEkf, DelayedUpdateMatchesInOrderFilter) {
   EXPECT_LT((delayed.covariance() - in_order.covariance()).norm(), 1e-15);
 }
 
-TEST(OtsImuEkf, TracksExactDataWithLatencyCompensated) {
+TEST_P(OtsImuEkfWithModel, TracksExactDataWithLatencyCompensated) {
   const Motion m;
-  OtsImuEkf ekf(Options());
+  OtsImuEkf ekf(Options(GetParam()));
   Feed(&ekf, m, 0.0, 5.0, 0.030, kAll);
   ASSERT_TRUE(ekf.initialised());
   // The output is at the newest IMU time, 30 ms after the newest frame's physical time.
@@ -186,11 +221,11 @@ TEST(OtsImuEkf, TracksExactDataWithLatencyCompensated) {
   EXPECT_EQ(ekf.counters().markers_gated, 0);
 }
 
-TEST(OtsImuEkf, OneOrTwoMarkersStillConstrainTheState) {
+TEST_P(OtsImuEkfWithModel, OneOrTwoMarkersStillConstrainTheState) {
   const Motion m;
   std::mt19937_64 rng(9);
   auto run = [&](const std::vector<int>& later) {
-    OtsImuEkf ekf(Options());
+    OtsImuEkf ekf(Options(GetParam()));
     Feed(&ekf, m, 0.0, 3.0, 0.030, kAll, &rng, 2e-4);
     Feed(&ekf, m, 3.0 + kImuDt, 6.0, 0.030, [&](double) { return later; }, &rng, 2e-4);
     return std::make_pair(Distance(ekf.W_T_O(), m.W_T_O(ekf.time_s())).translation_m,
@@ -206,10 +241,10 @@ TEST(OtsImuEkf, OneOrTwoMarkersStillConstrainTheState) {
   (void)err0;
 }
 
-TEST(OtsImuEkf, GatesAReflectionThatLooksLikeAMarker) {
+TEST_P(OtsImuEkfWithModel, GatesAReflectionThatLooksLikeAMarker) {
   const Motion m;
   std::mt19937_64 rng(3);
-  OtsImuEkf with_outlier(Options()), without(Options());
+  OtsImuEkf with_outlier(Options(GetParam())), without(Options(GetParam()));
   Feed(&with_outlier, m, 0.0, 2.0, 0.030, kAll);
   Feed(&without, m, 0.0, 2.0, 0.030, kAll);
   const double t_phys = with_outlier.time_s() - 0.01;
@@ -224,9 +259,9 @@ TEST(OtsImuEkf, GatesAReflectionThatLooksLikeAMarker) {
   EXPECT_LT(BoxMinus(with_outlier.state(), without.state()).norm(), 1e-15);
 }
 
-TEST(OtsImuEkf, BadInputIsCountedAndNeverFatal) {
+TEST_P(OtsImuEkfWithModel, BadInputIsCountedAndNeverFatal) {
   const Motion m;
-  OtsImuEkf ekf(Options());
+  OtsImuEkf ekf(Options(GetParam()));
   Feed(&ekf, m, 0.0, 1.0, 0.030, kAll);
   ASSERT_TRUE(ekf.initialised());
   const EkfState before = ekf.state();
@@ -263,10 +298,10 @@ TEST(OtsImuEkf, BadInputIsCountedAndNeverFatal) {
   EXPECT_LT(Distance(ekf.W_T_O(), m.W_T_O(ekf.time_s())).translation_m, 1e-4);
 }
 
-TEST(OtsImuEkf, CovarianceStaysSymmetricPositiveDefinite) {
+TEST_P(OtsImuEkfWithModel, CovarianceStaysSymmetricPositiveDefinite) {
   const Motion m;
   std::mt19937_64 rng(21);
-  OtsImuEkf ekf(Options());
+  OtsImuEkf ekf(Options(GetParam()));
   std::uniform_int_distribution<int> count(0, 4);
   auto random_subset = [&](double) {
     std::vector<int> v{0, 1, 2, 3};
@@ -277,13 +312,72 @@ TEST(OtsImuEkf, CovarianceStaysSymmetricPositiveDefinite) {
   for (int chunk = 0; chunk < 6; ++chunk) {
     Feed(&ekf, m, chunk * 10.0 + (chunk ? kImuDt : 0.0), (chunk + 1) * 10.0, 0.030,
          chunk == 0 ? std::function<std::vector<int>(double)>(kAll) : random_subset, &rng, 2e-4);
-    const Matrix15d& P = ekf.covariance();
+    // With the IMU as input the acceleration's rows and columns are zero.
+    const int n = GetParam() == AccelerationModel::kImuInput ? 15 : 18;
+    const Eigen::MatrixXd P = ekf.covariance().topLeftCorner(n, n);
     EXPECT_LT((P - P.transpose()).norm(), 1e-15 * P.norm());
-    const Eigen::SelfAdjointEigenSolver<Matrix15d> eig(P);
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(P);
     EXPECT_GT(eig.eigenvalues().minCoeff(), 0.0) << "after " << (chunk + 1) * 10 << " s";
   }
   EXPECT_LT(Distance(ekf.W_T_O(), m.W_T_O(ekf.time_s())).translation_m, 1e-3);
 }
+
+// Breathing-like motion (10 mm at 0.25 Hz along x, no rotation) seen by the design's sensors:
+// 2 mg/sqrt(Hz) accelerometer noise, 0.2 mm marker noise at 60 Hz, 30 ms latency. The
+// RMS position error of the latency-compensated output over the last 8 of 12 s.
+double SmoothMotionRmsError(AccelerationModel model) {
+  OtsImuEkfOptions o = Options(model);
+  o.jerk_density = 0.1;  // the motion's jerk is 0.1 m/s^3 at most
+  o.noise_lateral_m = o.noise_along_m = 2e-4;
+  o.W_cameras.clear();
+  OtsImuEkf ekf(o);
+  Motion m;
+  m.w_body.setZero();
+  m.amp = {0.01, 0.0, 0.0};
+  m.freq = {0.25, 1.0, 1.0};
+  std::mt19937_64 rng(17);
+  std::normal_distribution<double> n(0.0, 1.0);
+  const double accel_sigma = o.accel_noise_density / std::sqrt(kImuDt);
+  std::vector<OtsFrame> queue;
+  double next_frame = 0.0, sum_sq = 0.0;
+  int count = 0;
+  for (int k = 0; k <= 6000; ++k) {
+    const double t = k * kImuDt;
+    while (next_frame <= t + 1e-12) {
+      queue.push_back(Frame(m, next_frame, 0.030, {0, 1, 2, 3}, &rng, 2e-4));
+      next_frame += 1.0 / 60.0;
+    }
+    ImuSample s = m.Imu(t);
+    s.U_a += accel_sigma * Eigen::Vector3d(n(rng), n(rng), n(rng));
+    ekf.AddImu(s);
+    while (!queue.empty() && queue.front().t_rx_s <= t + 1e-12) {
+      ekf.AddOtsFrame(queue.front());
+      queue.erase(queue.begin());
+    }
+    if (t >= 4.0) {
+      sum_sq += (ekf.W_T_O().translation() - m.W_T_O(t).translation()).squaredNorm();
+      ++count;
+    }
+  }
+  return std::sqrt(sum_sq / count);
+}
+
+TEST(OtsImuEkf, AccelerationStateFiltersTheAccelerometerNoiseOfSmoothMotion) {
+  const double input = SmoothMotionRmsError(AccelerationModel::kImuInput);
+  const double state = SmoothMotionRmsError(AccelerationModel::kStateWithJerkPrior);
+  // The 1-D study (scripts/studies/accel_state_1d.py) gives a third less on such motion.
+  EXPECT_LT(state, 0.8 * input) << "input " << input << " m, state " << state << " m";
+  EXPECT_LT(input, 1e-3);
+}
+
+INSTANTIATE_TEST_SUITE_P(AccelerationModels, OtsImuEkfWithModel,
+                         ::testing::Values(AccelerationModel::kImuInput,
+                                           AccelerationModel::kStateWithJerkPrior),
+                         [](const ::testing::TestParamInfo<AccelerationModel>& info) {
+                           return info.param == AccelerationModel::kImuInput
+                                      ? std::string("ImuInput")
+                                      : std::string("AccelerationState");
+                         });
 
 }  // namespace
 }  // namespace mocomp

@@ -83,7 +83,8 @@ sim::MotionCompensationOptions LoadMotionCompensationScenario(
   const Reader r(path);
   sim::MotionCompensationOptions o = defaults;
   if (root.IsNull()) return o;
-  r.OnlyKeys(root, "the scenario", {"description", "scenario", "compensator", "supervisor"});
+  r.OnlyKeys(root, "the scenario",
+             {"description", "scenario", "filter", "compensator", "supervisor"});
   sim::MotionCompensationScenario& sc = o.scenario;
   if (const YAML::Node d = root["description"]) sc.description = d.as<std::string>();
   if (const YAML::Node n = root["scenario"]) {
@@ -164,6 +165,12 @@ sim::MotionCompensationOptions LoadMotionCompensationScenario(
       if (j["offset_m"]) sc.jump_m = r.Vector3(j["offset_m"], "offset_m");
     }
     if (const YAML::Node d = n["O_T_M_des"]) sc.O_T_M_des = ReadDesiredRelativePose(r, d);
+  }
+  if (const YAML::Node f = root["filter"]) {
+    r.OnlyKeys(f, "filter", {"acceleration_model", "jerk_density"});
+    r.GetNamed(f, "acceleration_model", ParseAccelerationModel, "imu-input or acceleration-state",
+               &sc.target.filter_acceleration_model);
+    r.Get(f, "jerk_density", &sc.target.filter_jerk_density);
   }
   if (const YAML::Node c = root["compensator"]) {
     r.OnlyKeys(c, "compensator",

@@ -114,6 +114,18 @@ class Reader {
     return T;
   }
 
+  // Reads the name at map[key], if any, into *out with parse(name, out); a name that parse
+  // refuses fails with the names `expected`.
+  template <class T, class Parse>
+  void GetNamed(const YAML::Node& map, const char* key, Parse parse, const char* expected,
+                T* out) const {
+    if (const YAML::Node n = map[key]) {
+      const std::string name = n.as<std::string>();
+      if (!parse(name, out))
+        Fail(n, std::string(key) + ": " + expected + " expected, not '" + name + "'");
+    }
+  }
+
   const std::string& name() const { return name_; }
 
  private:

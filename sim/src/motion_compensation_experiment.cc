@@ -121,7 +121,7 @@ MotionCompensationRun RunMotionCompensation(const MotionCompensationOptions& o,
   run.samples.reserve(static_cast<size_t>(steps / log_every + 1));
   std::deque<OtsFrame> pending;
   double next_frame_s = 0.0;
-  ErrorAccumulator tool_p, tool_r, ots_p, ots_r, final_p;
+  ErrorAccumulator tool_p, tool_r, ots_p, ots_r, final_p, estimate_p, command_p;
   Eigen::Vector3d motion_min = Eigen::Vector3d::Zero(), motion_max = Eigen::Vector3d::Zero();
   Eigen::Vector3d rot_min = Eigen::Vector3d::Zero(), rot_max = Eigen::Vector3d::Zero();
   Vector6d last_twist = Vector6d::Zero();
@@ -181,6 +181,12 @@ MotionCompensationRun RunMotionCompensation(const MotionCompensationOptions& o,
     if (t_motion >= 0.0) {
       tool_p.Add(e.translation_m);
       tool_r.Add(e.rotation_rad);
+      if (estimate.initialised) {
+        const Pose W_T_O_at_estimate = target.motion().W_T_O(ekf.time_s());
+        estimate_p.Add((estimate.W_T_O.translation() - W_T_O_at_estimate.translation()).norm());
+      }
+      command_p.Add(
+          Distance(W_T_O_true, cmd * Inverse(sc.O_T_M_des.At(t_motion))).translation_m);
       if (t_motion >= sc.duration_s - 0.5) final_p.Add(e.translation_m);
       const Pose rel = O0_T_W * W_T_O_true;
       const Eigen::Vector3d W_d = W_T_O_true.translation() - W_T_O0.translation();
@@ -216,6 +222,8 @@ MotionCompensationRun RunMotionCompensation(const MotionCompensationOptions& o,
   s.tool_error_deg = tool_r.Get(kDeg);
   s.ots_error_mm = ots_p.Get(1e3);
   s.ots_error_deg = ots_r.Get(kDeg);
+  s.estimate_error_mm = estimate_p.Get(1e3);
+  s.command_error_mm = command_p.Get(1e3);
   s.final_error_mm = final_p.Get(1e3).max;
   s.motion_range_mm = 1e3 * (motion_max - motion_min).maxCoeff();
   s.motion_range_deg = kDeg * (rot_max - rot_min).maxCoeff();

@@ -39,6 +39,7 @@ bool TrackingScenario::IsValid(std::string* why) const {
   if (!imu.IsValid(&inner)) return fail("imu: " + inner);
   if (!ots.IsValid(&inner)) return fail("ots: " + inner);
   if (!(ots_rate_hz > 0.0 && ots_latency_s >= 0.0)) return fail("ots rate/latency invalid");
+  if (!(filter_jerk_density > 0.0)) return fail("filter_jerk_density must be positive");
   if (!(std::abs(W_g.norm() - 9.81) < 0.1)) return fail("|W_g| must be about 9.81 m/s^2");
   for (const OcclusionPhase& p : phases) {
     if (!(p.end_s > p.start_s)) return fail("an occlusion phase must end after it starts");
@@ -89,6 +90,8 @@ OtsImuEkfOptions TargetSensors::FilterOptions() const {
   f.target = sc_.target;
   f.O_T_U = sc_.O_T_U;
   f.W_g = sc_.W_g;
+  f.acceleration_model = sc_.filter_acceleration_model;
+  f.jerk_density = sc_.filter_jerk_density;
   return f;
 }
 

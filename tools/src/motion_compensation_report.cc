@@ -54,6 +54,10 @@ void RunMotionCompensationCommand(const sim::MotionCompensationOptions& base, ui
           {"tool_error_deg.rms", s.tool_error_deg.rms}, {"tool_error_deg.max", s.tool_error_deg.max},
           {"ots_error_mm.rms", s.ots_error_mm.rms},    {"ots_error_mm.max", s.ots_error_mm.max},
           {"ots_error_deg.rms", s.ots_error_deg.rms},  {"ots_error_deg.max", s.ots_error_deg.max},
+          {"estimate_error_mm.rms", s.estimate_error_mm.rms},
+          {"estimate_error_mm.max", s.estimate_error_mm.max},
+          {"command_error_mm.rms", s.command_error_mm.rms},
+          {"command_error_mm.max", s.command_error_mm.max},
           {"motion_range_mm", s.motion_range_mm},      {"motion_range_deg", s.motion_range_deg},
           {"max_command_speed_mps", s.max_command_speed_mps},
           {"max_command_accel_mps2", s.max_command_accel_mps2},
@@ -82,6 +86,9 @@ void RunMotionCompensationCommand(const sim::MotionCompensationOptions& base, ui
                             {"arm_delay_s", c.arm_delay_s},
                             {"adaptive_velocity", c.adaptive_velocity},
                             {"adaptive_velocity_gain", c.adaptive_velocity_gain}};
+  // The EKF's model of the target's motion.
+  summary["filter"] = FilterModelJson(base.scenario.target.filter_acceleration_model,
+                                      base.scenario.target.filter_jerk_density);
   // And the robot side's observer, which shapes the error as much.
   const DisplacementObserverOptions& ob = base.controller.observer;
   summary["observer"] = {{"cutoff_hz", ob.cutoff_hz},
@@ -99,6 +106,9 @@ void RunMotionCompensationCommand(const sim::MotionCompensationOptions& base, ui
       << sc.duration_s << " s, motion range " << stats.Cell("paper.motion_range_mm", 0) << " mm and "
       << stats.Cell("paper.motion_range_deg", 1) << " deg, seeds " << seed << ".."
       << seed + num_seeds - 1 << (num_seeds > 1 ? ", median (worst)" : "") << "\n";
+  out << "EKF motion model: "
+      << FilterModelText(sc.target.filter_acceleration_model, sc.target.filter_jerk_density)
+      << "\n";
   out << "virtual-tool error against the true target (and against the OTS, as in the paper)\n\n";
   out << std::left << std::setw(12) << "mode" << std::setw(18) << "RMS mm" << std::setw(18)
       << "max mm" << std::setw(18) << "RMS deg" << std::setw(18) << "max deg" << std::setw(18)
@@ -115,6 +125,9 @@ void RunMotionCompensationCommand(const sim::MotionCompensationOptions& base, ui
   out << "\nsupervisor holds " << stats.Cell("supervisor.holds", 0) << "; largest command speed "
       << stats.Cell("predictive.max_command_speed_mps", 3) << " m/s, acceleration "
       << stats.Cell("predictive.max_command_accel_mps2", 2) << " m/s^2\n";
+  out << "predictive RMS mm by stage: EKF estimate " << stats.Cell("predictive.estimate_error_mm.rms", 3)
+      << ", command " << stats.Cell("predictive.command_error_mm.rms", 3) << ", tool "
+      << stats.Cell("predictive.tool_error_mm.rms", 3) << "\n";
   out << "\nwrote " << out_dir << "/summary.json, paper.csv, predictive.csv (seed " << seed << ")\n";
   if (plots && RunPlotScript("motion-comp", out_dir)) {
     out << "wrote " << out_dir << "/fig6_paper.png, fig6_predictive.png\n";

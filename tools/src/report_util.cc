@@ -22,6 +22,22 @@ std::string Format(double x, int precision) {
 
 }  // namespace
 
+nlohmann::json FilterModelJson(AccelerationModel model, double jerk_density) {
+  nlohmann::json j = {{"acceleration_model", AccelerationModelName(model)}};
+  if (model == AccelerationModel::kStateWithJerkPrior) j["jerk_density"] = jerk_density;
+  return j;
+}
+
+std::string FilterModelText(AccelerationModel model, double jerk_density) {
+  std::string text = AccelerationModelName(model);
+  if (model == AccelerationModel::kStateWithJerkPrior) {
+    std::ostringstream os;
+    os << " (jerk " << jerk_density << " m/s^3/sqrt(Hz))";
+    text += os.str();
+  }
+  return text;
+}
+
 nlohmann::json::json_pointer DottedPointer(const std::string& key, const std::string& prefix) {
   std::string p = prefix;
   std::stringstream ss(key);

@@ -7,6 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "mocomp/core/ots_imu_ekf.h"
+
 namespace mocomp::tools {
 
 // A finite number, or JSON null for NaN and infinities.
@@ -18,6 +20,12 @@ nlohmann::json::json_pointer DottedPointer(const std::string& dotted, const std:
 // Runs `python -m mocomp.plot KIND DIR` (the plots of every experiment). Returns false, and
 // says why on stderr, when it fails; the data files are written before.
 bool RunPlotScript(const std::string& kind, const std::string& dir);
+
+// The EKF's model of the target's motion, for a summary: {acceleration_model, jerk_density}
+// (the density only with the acceleration as a state).
+nlohmann::json FilterModelJson(AccelerationModel model, double jerk_density);
+// The same as text: "imu-input" or "acceleration-state (jerk 0.5 m/s^3/sqrt(Hz))".
+std::string FilterModelText(AccelerationModel model, double jerk_density);
 
 // Writes JSON to a file; throws std::runtime_error when writing fails.
 void WriteJson(const std::string& path, const nlohmann::json& j);

@@ -27,7 +27,17 @@ struct SimulateArgs {
   bool smoother = false;
   bool kinematic_error = false;
   int samples = 0;
+  std::string acceleration_model;  // empty: the scenario's
+  double jerk_density = 0.0;       // 0: the scenario's
 };
+
+// --acceleration-model and --jerk-density over the scenario's filter settings.
+void ApplyFilterArgs(const SimulateArgs& args, sim::TrackingScenario* target) {
+  if (!args.acceleration_model.empty()) {
+    ParseAccelerationModel(args.acceleration_model, &target->filter_acceleration_model);
+  }
+  if (args.jerk_density > 0.0) target->filter_jerk_density = args.jerk_density;
+}
 
 sim::TaskSpaceExperimentOptions TaskSpaceOptions(const std::string& config) {
   return config.empty() ? sim::TaskSpaceExperimentOptions() : io::LoadTaskSpaceConfig(config);
@@ -63,12 +73,24 @@ void AddSimulateCommand(CLI::App& app) {
                   "calibration: number of samples, 80 % calibrate and 20 % are held out "
                   "(default 40, or 100 with --kinematic-error)")
       ->check(CLI::Range(5, 100000));
+  cmd->add_option("--acceleration-model", args->acceleration_model,
+                  "motion-comp, tracking: the EKF's use of the accelerometer, the paper's input or "
+                  "a measurement of an acceleration state (default: the scenario's)")
+      ->check(CLI::IsMember({"imu-input", "acceleration-state"}));
+  cmd->add_option("--jerk-density", args->jerk_density,
+                  "motion-comp, tracking: the acceleration state's white-jerk prior, "
+                  "m/s^3/sqrt(Hz) (default: the scenario's)")
+      ->check(CLI::PositiveNumber);
   cmd->callback([args, seed_option]() {
     MOCOMP_THROW_UNLESS(!args->smoother || args->experiment == "tracking",
                         "--smoother is for --experiment tracking");
     MOCOMP_THROW_UNLESS(
         (!args->kinematic_error && args->samples == 0) || args->experiment == "calibration",
         "--kinematic-error and --samples are for --experiment calibration");
+    MOCOMP_THROW_UNLESS(
+        (args->acceleration_model.empty() && args->jerk_density == 0.0) ||
+            args->experiment == "motion-comp" || args->experiment == "tracking",
+        "--acceleration-model and --jerk-density are for --experiment motion-comp and tracking");
     std::filesystem::create_directories(args->out);
     if (args->experiment == "motion-comp") {
       // The configuration's robot side (arm, controllers, OTS of the robot, observer, IK,
@@ -83,6 +105,7 @@ void AddSimulateCommand(CLI::App& app) {
       if (!args->scenario.empty()) {
         options = io::LoadMotionCompensationScenario(args->scenario, options);
       }
+      ApplyFilterArgs(*args, &options.scenario.target);
       const uint64_t seed = seed_option->count() ? args->seed : options.scenario.seed;
       RunMotionCompensationCommand(options, seed, args->seeds, args->out, args->plots, std::cout);
       return;
@@ -101,7 +124,8 @@ void AddSimulateCommand(CLI::App& app) {
     if (args->experiment == "tracking") {
       MOCOMP_THROW_UNLESS(args->config.empty(),
                           "--config is not read by the tracking experiment yet");
-      const sim::TrackingScenario scenario = sim::TrackingScenario::Default();
+      sim::TrackingScenario scenario = sim::TrackingScenario::Default();
+      ApplyFilterArgs(*args, &scenario);
       const uint64_t seed = seed_option->count() ? args->seed : scenario.seed;
       RunTrackingCommand(scenario, seed, args->seeds, args->out, args->plots, args->smoother,
                          std::cout);

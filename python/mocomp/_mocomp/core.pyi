@@ -114,6 +114,7 @@ class OtsImuEkfOptions:
     buffer_s: float
     gate_chi2: float
     imu_rate_hz: float
+    init_sigma_a_mps2: float
     init_sigma_ba_mps2: float
     init_sigma_bw_radps: float
     init_sigma_p_m: float
@@ -178,6 +179,14 @@ class OtsImuEkfOptions:
     def accel_noise_density(self, arg0: float) -> None:
         ...
     @property
+    def acceleration_model(self) -> str:
+        """
+        'imu-input' (the paper: the accelerometer drives the prediction) or 'acceleration-state' (the accelerometer measures an acceleration state with a white-jerk prior)
+        """
+    @acceleration_model.setter
+    def acceleration_model(self, arg1: str) -> None:
+        ...
+    @property
     def gyro_bias_walk(self) -> float:
         """
         rad/s^2/sqrt(Hz)
@@ -194,6 +203,14 @@ class OtsImuEkfOptions:
     def gyro_noise_density(self, arg0: float) -> None:
         ...
     @property
+    def jerk_density(self) -> float:
+        """
+        the acceleration state's white-jerk prior (m/s^3/sqrt(Hz))
+        """
+    @jerk_density.setter
+    def jerk_density(self, arg0: float) -> None:
+        ...
+    @property
     def target_markers(self) -> numpy.ndarray:
         """
         marker geometry of the target in O (N x 3, m)
@@ -203,7 +220,7 @@ class OtsImuEkfOptions:
         ...
 class EkfState:
     """
-    State of paper eq. (13): pose and velocity of U in W, IMU biases in U.
+    State of paper eq. (13): pose and velocity of U in W, IMU biases in U, and the acceleration of U in W.
     """
     def __init__(self) -> None:
         ...
@@ -236,6 +253,14 @@ class EkfState:
         """
         4 x 4 pose of U in W
         """
+    @property
+    def W_a_U(self) -> numpy.ndarray:
+        """
+        acceleration without gravity (m/s^2)
+        """
+    @W_a_U.setter
+    def W_a_U(self, arg0: numpy.ndarray) -> None:
+        ...
     @property
     def W_p_U(self) -> numpy.ndarray:
         """

@@ -24,6 +24,22 @@ class TrackingScenario:
         The default 30 s hand-held session.
         """
     @property
+    def filter_acceleration_model(self) -> str:
+        """
+        the EKF's use of the accelerometer (see OtsImuEkfOptions.acceleration_model)
+        """
+    @filter_acceleration_model.setter
+    def filter_acceleration_model(self, arg1: str) -> None:
+        ...
+    @property
+    def filter_jerk_density(self) -> float:
+        """
+        the EKF's white-jerk prior (m/s^3/sqrt(Hz))
+        """
+    @filter_jerk_density.setter
+    def filter_jerk_density(self, arg0: float) -> None:
+        ...
+    @property
     def phases(self) -> list:
         ...
     @phases.setter
@@ -31,7 +47,7 @@ class TrackingScenario:
         ...
 def RunMotionCompensation(scenario_file: str = '', mode: str = 'predictive', seed: int = -1, duration_s: float = 0.0) -> dict:
     """
-    One motion-compensation run (paper V.B) of a scenario file (config/scenarios/*.yaml; empty: the default hand-held scenario) in 'paper' or 'predictive' mode. Returns the summary (mm, deg) and time series t_s, motion_m / motion_rad (target displacement and rotation), error_m / error_rad (tool error), correction (the observer's, 6), holding.
+    One motion-compensation run (paper V.B) of a scenario file (config/scenarios/*.yaml; empty: the default hand-held scenario) in 'paper' or 'predictive' mode. Returns the summary (mm, deg; estimate_error_mm and command_error_mm: the EKF's estimate and the target the command implies, against the truth) and time series t_s, motion_m / motion_rad (target displacement and rotation), error_m / error_rad (tool error), correction (the observer's, 6), holding.
     """
 def RunTaskSpaceMove(speed_mps: float = 0.1, use_observer: bool = True, seed: int = 1, perfect_model: bool = False) -> dict:
     """

@@ -17,16 +17,38 @@ namespace mocomp {
 
 using Matrix15d = Eigen::Matrix<double, 15, 15>;
 using Vector15d = Eigen::Matrix<double, 15, 1>;
+using Matrix18d = Eigen::Matrix<double, 18, 18>;
+using Vector18d = Eigen::Matrix<double, 18, 1>;
+
+// How the filter uses the accelerometer.
+enum class AccelerationModel {
+  // Paper eq. (14): the specific force is the input of the prediction; the state is the
+  // paper's 15 error states and the acceleration is an output only.
+  kImuInput,
+  // The acceleration of U in W is a state with a white-jerk prior and every accelerometer
+  // sample is a 3-D measurement of it. With the prior the filter can trust the OTS instead of
+  // a noisy accelerometer when the motion is smooth (breathing); the paper's input model has
+  // no such prior and passes the accelerometer's white noise to the position.
+  kStateWithJerkPrior,
+};
+
+// The names used in config files: "imu-input" and "acceleration-state". Parse returns false for
+// another name.
+const char* AccelerationModelName(AccelerationModel model);
+bool ParseAccelerationModel(const std::string& name, AccelerationModel* model);
 
 // The state of paper eq. (13): pose and velocity of the IMU frame U in the OTS world W and the
-// IMU biases in U. The error state is [dp, dtheta, dv, db_a, db_w] (15), with the orientation
-// error on the right: W_R_U = W_R_U_hat * Exp(dtheta).
+// IMU biases in U, plus the acceleration of U in W. The error state is
+// [dp, dtheta, dv, db_a, db_w, da] (18), with the orientation error on the right:
+// W_R_U = W_R_U_hat * Exp(dtheta). The first 15 are the paper's; with
+// AccelerationModel::kImuInput the acceleration's rows and columns of the covariance are zero.
 struct EkfState {
   Eigen::Vector3d W_p_U = Eigen::Vector3d::Zero();
   Eigen::Quaterniond W_q_U = Eigen::Quaterniond::Identity();
   Eigen::Vector3d W_v_U = Eigen::Vector3d::Zero();
   Eigen::Vector3d U_b_a = Eigen::Vector3d::Zero();  // accelerometer bias (m/s^2)
   Eigen::Vector3d U_b_w = Eigen::Vector3d::Zero();  // gyro bias (rad/s)
+  Eigen::Vector3d W_a_U = Eigen::Vector3d::Zero();  // acceleration without gravity (m/s^2)
 };
 
 // The pose W_T_U of a state, and a state's pose set from W_T_U (velocity and biases kept).
@@ -34,19 +56,26 @@ Pose ImuPose(const EkfState& x);
 void SetImuPose(const Pose& W_T_U, EkfState* x);
 
 // The process model of one IMU interval of length dt: the nominal state x0 moves to x1 with the
-// interval's mean angular rate and specific force (bias corrected inside), gravity W_g. When
-// F_dx1_dx0 is given it receives the error-state transition (right perturbations).
+// interval's mean angular rate (bias corrected inside). With kImuInput the interval's mean
+// specific force moves the position and velocity (gravity W_g) and x1.W_a_U is that
+// acceleration; with kStateWithJerkPrior the acceleration state does and U_a_mean is unused.
+// When F_dx1_dx0 is given it receives the error-state transition (right perturbations).
 void PropagateNominal(const EkfState& x0, const Eigen::Vector3d& U_w_mean,
                       const Eigen::Vector3d& U_a_mean, double dt, const Eigen::Vector3d& W_g,
-                      EkfState* x1, Matrix15d* F_dx1_dx0 = nullptr);
+                      AccelerationModel model, EkfState* x1, Matrix18d* F_dx1_dx0 = nullptr);
 
 // The measurement model of one marker at U_p (in U): W_p = W_p_U + W_R_U U_p, with its Jacobian
-// J_z_dx = [I, -W_R_U [U_p]x, 0, 0, 0] when requested.
+// J_z_dx = [I, -W_R_U [U_p]x, 0, 0, 0, 0] when requested.
 Eigen::Vector3d PredictMarkerPosition(const EkfState& x, const Eigen::Vector3d& U_p,
-                                      Eigen::Matrix<double, 3, 15>* J_z_dx = nullptr);
+                                      Eigen::Matrix<double, 3, 18>* J_z_dx = nullptr);
 
-// x [+] dx: p + dp, R Exp(dtheta), v + dv, biases + db.
-EkfState BoxPlus(const EkfState& x, const Vector15d& dx);
+// The accelerometer's measurement model (kStateWithJerkPrior): the specific force in U,
+// U_f = W_R_U^T (W_a_U - W_g) + U_b_a, with J_z_dx = [0, [U_f - U_b_a]x, 0, I, 0, W_R_U^T].
+Eigen::Vector3d PredictSpecificForce(const EkfState& x, const Eigen::Vector3d& W_g,
+                                     Eigen::Matrix<double, 3, 18>* J_z_dx = nullptr);
+
+// x [+] dx: p + dp, R Exp(dtheta), v + dv, biases + db, a + da.
+EkfState BoxPlus(const EkfState& x, const Vector18d& dx);
 
 struct OtsImuEkfOptions {
   // IMU noise: white noise densities and bias random walks (DESIGN.md section 7).
@@ -54,7 +83,12 @@ struct OtsImuEkfOptions {
   double accel_noise_density = 2.0e-2;  // m/s^2/sqrt(Hz)
   double gyro_bias_walk = 3.5e-5;       // rad/s^2/sqrt(Hz)
   double accel_bias_walk = 2.0e-4;      // m/s^3/sqrt(Hz)
-  double imu_rate_hz = 500.0;           // sizes the buffer only
+  double imu_rate_hz = 500.0;           // sizes the buffer; the accelerometer's bandwidth
+  // The accelerometer as the prediction's input (the paper) or as a measurement of an
+  // acceleration state whose prior is white jerk of this density: the smaller, the smoother
+  // the motion is assumed to be (about 0.5 for hand-held motion, 0.05-0.1 for breathing).
+  AccelerationModel acceleration_model = AccelerationModel::kImuInput;
+  double jerk_density = 0.5;  // m/s^3/sqrt(Hz)
   // The OTS: latency, per-marker noise (larger along the line of sight from the cameras) and
   // the quality below which a marker counts as not seen.
   double ots_latency_s = 0.030;
@@ -76,8 +110,9 @@ struct OtsImuEkfOptions {
   double init_sigma_v_mps = 0.5;
   double init_sigma_ba_mps2 = 0.1;
   double init_sigma_bw_radps = 0.01;
+  double init_sigma_a_mps2 = 1.0;  // kStateWithJerkPrior only
 
-  // The initial standard deviations in the error-state order [dp, dtheta, dv, db_a, db_w].
+  // The initial standard deviations of the paper's error states [dp, dtheta, dv, db_a, db_w].
   Vector15d InitialSigmas() const;
   bool IsValid(std::string* why) const;
 };
@@ -128,7 +163,8 @@ class OtsImuEkf {
   // Time of the newest state (the newest IMU sample), s.
   double time_s() const;
   const EkfState& state() const;
-  const Matrix15d& covariance() const;
+  // The error-state covariance [dp, dtheta, dv, db_a, db_w, da] (see EkfState).
+  const Matrix18d& covariance() const;
   // The latency-compensated target pose W_T_O = W_T_U * U_T_O at time_s().
   Pose W_T_O() const;
   // The NIS of the last fused frame (sum over its markers) and its degrees of freedom.
@@ -147,13 +183,18 @@ class OtsImuEkf {
  private:
   struct Entry {
     double t_s = 0.0;
+    // An IMU sample (its accelerometer reading can be a measurement), not an entry inserted at
+    // a frame's time.
+    bool imu_sample = false;
     Eigen::Vector3d U_w = Eigen::Vector3d::Zero(), U_a = Eigen::Vector3d::Zero();
     EkfState x;
-    Matrix15d P = Matrix15d::Zero();
+    Matrix18d P = Matrix18d::Zero();
   };
 
-  void Propagate(const Entry& from, const Eigen::Vector3d& U_w, const Eigen::Vector3d& U_a,
-                 double dt, Entry* to) const;
+  // Predicts from `from` to `to` (whose time, inputs and imu_sample are set), then fuses the
+  // accelerometer of `to` when it is a sample and the acceleration is a state.
+  void Propagate(const Entry& from, Entry* to) const;
+  void FuseAccelerometer(Entry* e) const;
   bool Initialise(const OtsFrame& frame, double t_phys);
   FrameResult Fuse(const OtsFrame& frame, double t_phys);
   int FindIndex(double t) const;  // last buffer index with t_s <= t, or -1

@@ -68,6 +68,11 @@ struct MotionCompensationSummary {
   // The same against the target as the OTS measures it (the paper's figure), at OTS frames
   // with 3+ markers.
   ErrorSummary ots_error_mm, ots_error_deg;
+  // Where the tool error comes from, over the same samples: the EKF's estimate against the
+  // true target at the estimate's time, and the target that the compensator's command implies
+  // (the commanded marker pose through the desired relative pose) against the true target: the
+  // tool adds the arm's and the observer's share to the command's.
+  ErrorSummary estimate_error_mm, command_error_mm;
   double motion_range_mm = 0.0;  // largest extent of the target's motion along any axis
   double motion_range_deg = 0.0;
   int64_t holds = 0;                      // times the supervisor started to hold
