@@ -1,4 +1,6 @@
-# A fast hand-held motion: up to 1.2 Hz, peak speeds about three times the default's.
+# A fast hand-held motion: up to 1.2 Hz, peak speeds about three times the default's. Its jerk
+# is larger too: the EKF's prior is 1 m/s^3/sqrt(Hz) (0.645 mm RMS against 0.710 with the
+# default 0.5 and 0.662 with the paper's IMU input, seeds 1-5).
 description: fast hand-held motion
 scenario:
   duration_s: 30
@@ -9,3 +11,6 @@ scenario:
     min_frequency_hz: 0.3
     max_frequency_hz: 1.2
   occlusions: []
+filter:
+  acceleration_model: acceleration-state
+  jerk_density: 1.0

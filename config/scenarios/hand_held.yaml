@@ -14,3 +14,7 @@ scenario:
     - {start_s: 8, end_s: 11, visible: [0, 1]}
     - {start_s: 15, end_s: 17, visible: [2]}
     - {start_s: 21, end_s: 24, visible: [1, 3]}
+# The EKF's model of the motion: the acceleration as a state with a white-jerk prior.
+filter:
+  acceleration_model: acceleration-state
+  jerk_density: 0.5

@@ -74,6 +74,9 @@ TEST(ScenarioConfig, HandHeldFileStatesTheBuiltInDefault) {
     EXPECT_EQ(f.scenario.target.phases[i].start_s, d.scenario.target.phases[i].start_s);
   }
   EXPECT_EQ(f.scenario.duration_s, d.scenario.duration_s);
+  EXPECT_EQ(f.scenario.target.filter_acceleration_model,
+            d.scenario.target.filter_acceleration_model);
+  EXPECT_EQ(f.scenario.target.filter_jerk_density, d.scenario.target.filter_jerk_density);
 }
 
 TEST(ScenarioConfig, BreathingScenarioReadsTheRealTrace) {
@@ -89,6 +92,10 @@ TEST(ScenarioConfig, BreathingScenarioReadsTheRealTrace) {
     hi = std::max(hi, p.z());
   }
   EXPECT_NEAR(hi - lo, 0.023, 0.006);
+  // A chest moves smoothly: the scenario sets the EKF's smaller jerk prior.
+  EXPECT_EQ(t.filter_acceleration_model, AccelerationModel::kStateWithJerkPrior);
+  EXPECT_NEAR(t.filter_jerk_density, 0.1, 1e-12);
+  EXPECT_NEAR(o.compensator.predictive_cutoff_hz, 5.0, 1e-12);
 }
 
 TEST(ScenarioConfig, BadScenarioNamesFileLineAndProblem) {
@@ -101,6 +108,14 @@ TEST(ScenarioConfig, BadScenarioNamesFileLineAndProblem) {
   std::ofstream(path) << "scenario:\n  motion: breathing-trace\n  trace: {file: nowhere.csv}\n";
   const std::string trace = LoadErrorOf(path);
   EXPECT_NE(trace.find("nowhere.csv: cannot open"), std::string::npos) << trace;
+  std::ofstream(path) << "filter:\n  jerk_density: -1\n";
+  const std::string jerk = LoadErrorOf(path);
+  EXPECT_NE(jerk.find("jerk_density must be positive"), std::string::npos) << jerk;
+  std::ofstream(path) << "filter: {acceleration_model: kalman}\n";
+  const std::string model = LoadErrorOf(path);
+  EXPECT_NE(model.find(path + ":1: acceleration_model: imu-input or acceleration-state"),
+            std::string::npos)
+      << model;
 }
 
 TEST(RespiratoryTrace, TakesTimeFromTheFrameCounterAndStopsAtTheTerminator) {

@@ -60,6 +60,9 @@ TEST(SessionIo, WriteThenReadGivesTheSameSession) {
   EXPECT_LT((a.filter.W_g - b.filter.W_g).norm(), 1e-9);
   EXPECT_TRUE(a.filter.O_T_U.isApprox(b.filter.O_T_U, 1e-11));
   EXPECT_EQ(a.filter.W_cameras.size(), b.filter.W_cameras.size());
+  EXPECT_EQ(a.filter.acceleration_model, b.filter.acceleration_model);
+  EXPECT_EQ(b.filter.acceleration_model, AccelerationModel::kStateWithJerkPrior);
+  EXPECT_NEAR(a.filter.jerk_density, b.filter.jerk_density, 1e-12);
 }
 
 TEST(SessionIo, MalformedFilesNameFileLineAndProblem) {
@@ -81,6 +84,13 @@ TEST(SessionIo, MalformedFilesNameFileLineAndProblem) {
             std::string::npos);
   std::filesystem::remove(dir + "/imu.csv");
   EXPECT_NE(ErrorOf(dir).find("imu.csv: cannot open"), std::string::npos);
+  WriteFile(dir + "/config.yaml",
+            "bodies: {target: {markers: [[0, 0, 0], [1, 0, 0], [0, 1, 0]]}}\n"
+            "filter:\n  acceleration_model: constant-velocity\n");
+  EXPECT_NE(ErrorOf(dir).find("config.yaml:3: acceleration_model: imu-input or "
+                              "acceleration-state expected, not 'constant-velocity'"),
+            std::string::npos)
+      << ErrorOf(dir);
   WriteFile(dir + "/config.yaml", "bodies: {target: {markers: [[0, 0, 0], [1, 0, 0]]}}\n");
   EXPECT_NE(ErrorOf(dir).find("config.yaml"), std::string::npos);
   EXPECT_NE(ErrorOf(dir).find("3 to 16 markers"), std::string::npos) << ErrorOf(dir);
