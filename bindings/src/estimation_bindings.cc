@@ -37,6 +37,8 @@ const char* FrameResultName(FrameResult r) {
       return "fused";
     case FrameResult::kInitialised:
       return "initialised";
+    case FrameResult::kReacquired:
+      return "reacquired";
     case FrameResult::kNoUsableMarker:
       return "no_usable_marker";
     case FrameResult::kWaitingForInit:
@@ -65,6 +67,7 @@ py::dict Counters(const OtsImuEkfCounters& c) {
   d["markers_used"] = c.markers_used;
   d["markers_dropped"] = c.markers_dropped;
   d["markers_gated"] = c.markers_gated;
+  d["reacquisitions"] = c.reacquisitions;
   return d;
 }
 
@@ -158,6 +161,9 @@ void BindTrackingTypes(py::module_& m) {
       .def_readwrite("quality_min", &OtsImuEkfOptions::quality_min)
       .def_readwrite("gate_chi2", &OtsImuEkfOptions::gate_chi2)
       .def_readwrite("buffer_s", &OtsImuEkfOptions::buffer_s)
+      .def_readwrite("reacquire_after_frames", &OtsImuEkfOptions::reacquire_after_frames,
+                     "frames in a row with all of their 3+ markers gated after which the filter "
+                     "starts again from the frame (0: never)")
       .def_readwrite("W_g", &OtsImuEkfOptions::W_g, "gravity in the OTS world W (m/s^2)")
       .def_property(
           "target_markers",

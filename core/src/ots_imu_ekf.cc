@@ -190,6 +190,7 @@ bool OtsImuEkfOptions::IsValid(std::string* why) const {
   if (!(quality_min >= 0.0 && quality_min <= 1.0)) return fail("quality_min must be in [0, 1]");
   if (!(gate_chi2 > 0.0)) return fail("gate_chi2 must be positive");
   if (!(buffer_s > ots_latency_s)) return fail("buffer_s must exceed ots_latency_s");
+  if (reacquire_after_frames < 0) return fail("reacquire_after_frames must be >= 0");
   if (target.markers.size() < 3 ||
       static_cast<int>(target.markers.size()) > OtsFrame::kMaxMarkers) {
     return fail("the target needs 3 to 16 markers");
@@ -364,13 +365,7 @@ bool OtsImuEkf::Initialise(const OtsFrame& frame, double t_phys) {
   e.imu_sample = at_sample && before.imu_sample;
   e.U_w = after ? Eigen::Vector3d(before.U_w + s * (after->U_w - before.U_w)) : before.U_w;
   e.U_a = after ? Eigen::Vector3d(before.U_a + s * (after->U_a - before.U_a)) : before.U_a;
-  SetImuPose(fit.W_T_body * options_.O_T_U, &e.x);
-  e.P.setZero();
-  e.P.topLeftCorner<15, 15>() = options_.InitialSigmas().cwiseAbs2().asDiagonal();
-  if (options_.acceleration_model == AccelerationModel::kStateWithJerkPrior) {
-    e.P.block<3, 3>(kA, kA).diagonal().setConstant(options_.init_sigma_a_mps2 *
-                                                   options_.init_sigma_a_mps2);
-  }
+  StartFrom(fit.W_T_body, &e);
   if (at_sample) {
     At(k) = e;
   } else if (!InsertAfter(k, e)) {
@@ -381,6 +376,18 @@ bool OtsImuEkf::Initialise(const OtsFrame& frame, double t_phys) {
   last_fused_t_ = t_phys;
   RepropagateFrom(anchor);
   return true;
+}
+
+void OtsImuEkf::StartFrom(const Pose& W_T_O, Entry* e) const {
+  SetImuPose(W_T_O * options_.O_T_U, &e->x);
+  e->x.W_v_U.setZero();
+  e->x.W_a_U.setZero();
+  e->P.setZero();
+  e->P.topLeftCorner<15, 15>() = options_.InitialSigmas().cwiseAbs2().asDiagonal();
+  if (options_.acceleration_model == AccelerationModel::kStateWithJerkPrior) {
+    e->P.block<3, 3>(kA, kA).diagonal().setConstant(options_.init_sigma_a_mps2 *
+                                                    options_.init_sigma_a_mps2);
+  }
 }
 
 FrameResult OtsImuEkf::Fuse(const OtsFrame& frame, double t_phys) {
@@ -401,13 +408,14 @@ FrameResult OtsImuEkf::Fuse(const OtsFrame& frame, double t_phys) {
   }
   Entry& a = At(anchor);
   double nis_sum = 0.0;
-  int used = 0;
+  int used = 0, usable = 0;
   for (int m = 0; m < frame.num_markers; ++m) {
     const MarkerObservation& o = frame.markers[m];
     if (!IsUsableMarker(o, static_cast<int>(U_markers_.size()), options_.quality_min)) {
       ++counters_.markers_dropped;
       continue;
     }
+    ++usable;
     Eigen::Matrix<double, 3, 18> H;
     const Eigen::Vector3d r = o.W_p - PredictMarkerPosition(a.x, U_markers_[o.marker], &H);
     // H = [I, H_th, 0, 0, 0, 0]: only the first six columns are used.
@@ -432,9 +440,24 @@ FrameResult OtsImuEkf::Fuse(const OtsFrame& frame, double t_phys) {
     ++counters_.markers_used;
   }
   if (used == 0) {
+    // Fewer than 3 usable markers cannot restart the filter; they neither count nor reset.
+    if (usable >= 3 && options_.reacquire_after_frames > 0 &&
+        ++gated_frames_in_a_row_ >= options_.reacquire_after_frames) {
+      const PointSetFitResult fit = FitPointSet(options_.target, frame.markers.data(),
+                                                frame.num_markers, options_.quality_min);
+      if (fit.ok) {
+        StartFrom(fit.W_T_body, &a);
+        gated_frames_in_a_row_ = 0;
+        last_fused_t_ = t_phys;
+        ++counters_.reacquisitions;
+        RepropagateFrom(anchor);
+        return FrameResult::kReacquired;
+      }
+    }
     ++counters_.frames_without_markers;
     return FrameResult::kNoUsableMarker;
   }
+  gated_frames_in_a_row_ = 0;
   last_nis_ = nis_sum;
   last_nis_dof_ = 3 * used;
   last_fused_t_ = t_phys;

@@ -42,11 +42,12 @@ EkfState SomeState() {
 struct Motion {
   Eigen::Vector3d w_body{0.4, -0.3, 0.6};
   Eigen::Vector3d amp{0.05, 0.03, 0.04}, freq{0.7, 1.1, 0.5};
+  Eigen::Vector3d origin{0.1, 0.2, 1.6};
   Pose W_T_O(double t) const {
     Pose T = Pose::Identity();
     T.linear() = ExpSo3({0.2, 0.1, -0.3}) * ExpSo3(w_body * t);
     for (int i = 0; i < 3; ++i) T.translation()[i] = amp[i] * std::sin(2 * M_PI * freq[i] * t);
-    T.translation() += Eigen::Vector3d(0.1, 0.2, 1.6);
+    T.translation() += origin;
     return T;
   }
   Eigen::Vector3d Velocity(double t) const {
@@ -257,6 +258,30 @@ TEST_P(OtsImuEkfWithModel, GatesAReflectionThatLooksLikeAMarker) {
   EXPECT_EQ(without.AddOtsFrame(good), FrameResult::kFused);
   EXPECT_EQ(with_outlier.counters().markers_gated, 1);
   EXPECT_LT(BoxMinus(with_outlier.state(), without.state()).norm(), 1e-15);
+}
+
+TEST_P(OtsImuEkfWithModel, StartsAgainWhenEveryMarkerIsGatedForSixFrames) {
+  const Motion m;
+  Motion moved = m;  // the platform knocked 5 cm aside: the estimate is lost
+  moved.origin.x() += 0.05;
+  OtsImuEkf ekf(Options(GetParam()));
+  Feed(&ekf, m, 0.0, 2.0, 0.030, kAll);
+  ASSERT_EQ(ekf.counters().reacquisitions, 0);
+  // Five frames (83 ms) are gated and the estimate coasts; the sixth restarts the filter.
+  Feed(&ekf, moved, 2.0 + kImuDt, 2.08, 0.030, kAll);
+  EXPECT_EQ(ekf.counters().reacquisitions, 0);
+  EXPECT_GT(Distance(ekf.W_T_O(), moved.W_T_O(ekf.time_s())).translation_m, 0.04);
+  Feed(&ekf, moved, 2.08 + kImuDt, 4.0, 0.030, kAll);
+  EXPECT_EQ(ekf.counters().reacquisitions, 1);
+  EXPECT_LT(Distance(ekf.W_T_O(), moved.W_T_O(ekf.time_s())).translation_m, 1e-4);
+  // With reacquisition off the filter stays lost.
+  OtsImuEkfOptions never = Options(GetParam());
+  never.reacquire_after_frames = 0;
+  OtsImuEkf lost(never);
+  Feed(&lost, m, 0.0, 2.0, 0.030, kAll);
+  Feed(&lost, moved, 2.0 + kImuDt, 4.0, 0.030, kAll);
+  EXPECT_EQ(lost.counters().reacquisitions, 0);
+  EXPECT_GT(Distance(lost.W_T_O(), moved.W_T_O(lost.time_s())).translation_m, 0.01);
 }
 
 TEST_P(OtsImuEkfWithModel, BadInputIsCountedAndNeverFatal) {

@@ -64,7 +64,8 @@ OtsImuEkfOptions ReadSessionConfig(const std::string& path, double* ots_rate_hz)
   if (root["O_T_U"]) o.O_T_U = r.ReadPose(root["O_T_U"], "O_T_U");
   if (const YAML::Node f = root["filter"]) {
     r.OnlyKeys(f, "filter",
-               {"acceleration_model", "jerk_density", "gate_chi2", "buffer_s", "init_sigma_p_m",
+               {"acceleration_model", "jerk_density", "gate_chi2", "reacquire_after_frames",
+                "buffer_s", "init_sigma_p_m",
                 "init_sigma_theta_rad", "init_sigma_v_mps", "init_sigma_ba_mps2",
                 "init_sigma_bw_radps", "init_sigma_a_mps2"});
     r.GetNamed(f, "acceleration_model", ParseAccelerationModel, "imu-input or acceleration-state",
@@ -72,6 +73,7 @@ OtsImuEkfOptions ReadSessionConfig(const std::string& path, double* ots_rate_hz)
     r.Get(f, "jerk_density", &o.jerk_density);
     r.Get(f, "init_sigma_a_mps2", &o.init_sigma_a_mps2);
     r.Get(f, "gate_chi2", &o.gate_chi2);
+    r.Get(f, "reacquire_after_frames", &o.reacquire_after_frames);
     r.Get(f, "buffer_s", &o.buffer_s);
     r.Get(f, "init_sigma_p_m", &o.init_sigma_p_m);
     r.Get(f, "init_sigma_theta_rad", &o.init_sigma_theta_rad);
@@ -299,13 +301,14 @@ void WriteEstimateCsv(const std::string& path, const TrackingEstimate& est,
   CsvWriter counters(stem + "_counters.csv",
                      {"imu_samples", "imu_rejected", "frames_fused", "frames_too_old",
                       "frames_out_of_order", "frames_pending_dropped", "frames_without_markers",
-                      "markers_used", "markers_dropped", "markers_gated"});
+                      "markers_used", "markers_dropped", "markers_gated", "reacquisitions"});
   counters.Row({static_cast<double>(c.imu_samples), static_cast<double>(c.imu_rejected),
                 static_cast<double>(c.frames_fused), static_cast<double>(c.frames_too_old),
                 static_cast<double>(c.frames_out_of_order),
                 static_cast<double>(c.frames_pending_dropped),
                 static_cast<double>(c.frames_without_markers), static_cast<double>(c.markers_used),
-                static_cast<double>(c.markers_dropped), static_cast<double>(c.markers_gated)});
+                static_cast<double>(c.markers_dropped), static_cast<double>(c.markers_gated),
+                static_cast<double>(c.reacquisitions)});
   counters.Close();
 }
 

@@ -211,6 +211,14 @@ class OtsImuEkfOptions:
     def jerk_density(self, arg0: float) -> None:
         ...
     @property
+    def reacquire_after_frames(self) -> int:
+        """
+        frames in a row with all of their 3+ markers gated after which the filter starts again from the frame (0: never)
+        """
+    @reacquire_after_frames.setter
+    def reacquire_after_frames(self, arg0: int) -> None:
+        ...
+    @property
     def target_markers(self) -> numpy.ndarray:
         """
         marker geometry of the target in O (N x 3, m)

@@ -100,6 +100,11 @@ struct OtsImuEkfOptions {
   double gate_chi2 = 16.27;
   // How far back (s) delayed frames can be fused; must exceed the latency.
   double buffer_s = 0.25;
+  // After this many frames in a row whose 3+ usable markers the gate all rejected, the estimate
+  // is taken as lost (a jerk prior too stiff for the motion, a knock beyond the IMU's range)
+  // and the filter starts again from the frame's point-set fit, keeping its biases. A
+  // reflection replaces one marker; it does not move all of them. 0: never. 6 is 0.1 s at 60 Hz.
+  int reacquire_after_frames = 6;
   // The target: its marker geometry in O, and the IMU pose on it.
   MarkerBody target;
   Pose O_T_U = Pose::Identity();
@@ -121,6 +126,7 @@ struct OtsImuEkfOptions {
 enum class FrameResult {
   kFused,           // one or more markers updated the filter
   kInitialised,     // the filter started from this frame (3+ markers)
+  kReacquired,      // the filter started again from this frame (see reacquire_after_frames)
   kNoUsableMarker,  // all markers dropped (quality, NaN) or gated
   kWaitingForInit,  // fewer than 3 markers before initialisation
   kTooOld,          // older than the buffer
@@ -140,6 +146,7 @@ struct OtsImuEkfCounters {
   int64_t markers_used = 0;
   int64_t markers_dropped = 0;  // quality below the threshold, NaN, unknown index
   int64_t markers_gated = 0;    // rejected by the chi-square gate (outliers)
+  int64_t reacquisitions = 0;   // restarts from a frame after the estimate was lost
 };
 
 // The tightly coupled OTS/IMU error-state Kalman filter of paper IV: IMU samples drive the
@@ -196,6 +203,9 @@ class OtsImuEkf {
   void Propagate(const Entry& from, Entry* to) const;
   void FuseAccelerometer(Entry* e) const;
   bool Initialise(const OtsFrame& frame, double t_phys);
+  // Sets e's pose to W_T_O, its velocity and acceleration to zero and its covariance to the
+  // initial one; the biases stay.
+  void StartFrom(const Pose& W_T_O, Entry* e) const;
   FrameResult Fuse(const OtsFrame& frame, double t_phys);
   int FindIndex(double t) const;  // last buffer index with t_s <= t, or -1
   void RepropagateFrom(int k);
@@ -214,6 +224,7 @@ class OtsImuEkf {
   double last_fused_t_ = -1e300;
   double last_nis_ = 0.0;
   int last_nis_dof_ = 0;
+  int gated_frames_in_a_row_ = 0;
   std::vector<OtsFrame> pending_;  // reserved, bounded
   OtsImuEkfCounters counters_;
 };
