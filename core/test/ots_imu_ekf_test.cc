@@ -260,18 +260,18 @@ TEST_P(OtsImuEkfWithModel, GatesAReflectionThatLooksLikeAMarker) {
   EXPECT_LT(BoxMinus(with_outlier.state(), without.state()).norm(), 1e-15);
 }
 
-TEST_P(OtsImuEkfWithModel, StartsAgainWhenEveryMarkerIsGatedForSixFrames) {
+TEST_P(OtsImuEkfWithModel, StartsAgainWhenEveryMarkerIsGatedForFifteenFrames) {
   const Motion m;
   Motion moved = m;  // the platform knocked 5 cm aside: the estimate is lost
   moved.origin.x() += 0.05;
   OtsImuEkf ekf(Options(GetParam()));
   Feed(&ekf, m, 0.0, 2.0, 0.030, kAll);
   ASSERT_EQ(ekf.counters().reacquisitions, 0);
-  // Five frames (83 ms) are gated and the estimate coasts; the sixth restarts the filter.
-  Feed(&ekf, moved, 2.0 + kImuDt, 2.08, 0.030, kAll);
+  // 14 frames (0.23 s) are gated and the estimate coasts; the 15th restarts the filter.
+  Feed(&ekf, moved, 2.0 + kImuDt, 2.23, 0.030, kAll);
   EXPECT_EQ(ekf.counters().reacquisitions, 0);
   EXPECT_GT(Distance(ekf.W_T_O(), moved.W_T_O(ekf.time_s())).translation_m, 0.04);
-  Feed(&ekf, moved, 2.08 + kImuDt, 4.0, 0.030, kAll);
+  Feed(&ekf, moved, 2.23 + kImuDt, 4.0, 0.030, kAll);
   EXPECT_EQ(ekf.counters().reacquisitions, 1);
   EXPECT_LT(Distance(ekf.W_T_O(), moved.W_T_O(ekf.time_s())).translation_m, 1e-4);
   // With reacquisition off the filter stays lost.

@@ -103,8 +103,10 @@ struct OtsImuEkfOptions {
   // After this many frames in a row whose 3+ usable markers the gate all rejected, the estimate
   // is taken as lost (a jerk prior too stiff for the motion, a knock beyond the IMU's range)
   // and the filter starts again from the frame's point-set fit, keeping its biases. A
-  // reflection replaces one marker; it does not move all of them. 0: never. 6 is 0.1 s at 60 Hz.
-  int reacquire_after_frames = 6;
+  // reflection replaces one marker; it does not move all of them. 0: never. 15 is 0.25 s at
+  // 60 Hz, when the safety supervisor already holds for want of a fused frame: the robot is at
+  // rest before the estimate jumps.
+  int reacquire_after_frames = 15;
   // The target: its marker geometry in O, and the IMU pose on it.
   MarkerBody target;
   Pose O_T_U = Pose::Identity();
