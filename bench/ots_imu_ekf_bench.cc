@@ -126,7 +126,8 @@ BENCHMARK(BM_EstimateOneHourFromFiles)->Arg(0)->Arg(1)->Unit(benchmark::kSecond)
 
 void BM_ReadOneHourSession(benchmark::State& state) {
   const std::string dir = HourDir(state);
-  if (!std::filesystem::exists(dir + "/imu.csv")) state.SkipWithError("run BM_EstimateOneHour first");
+  if (!std::filesystem::exists(dir + "/imu.csv"))
+    state.SkipWithError("run BM_EstimateOneHour first");
   for (auto _ : state) benchmark::DoNotOptimize(io::ReadSession(dir, false).imu.size());
 }
 BENCHMARK(BM_ReadOneHourSession)->Arg(1)->Unit(benchmark::kSecond)->Iterations(1);

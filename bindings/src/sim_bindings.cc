@@ -163,8 +163,9 @@ void BindSim(py::module_& m) {
       "One motion-compensation run (paper V.B) of a scenario file (config/scenarios/*.yaml; "
       "empty: the default hand-held scenario) in 'paper' or 'predictive' mode. Returns the "
       "summary (mm, deg; estimate_error_mm and command_error_mm: the EKF's estimate and the "
-      "target the command implies, against the truth) and time series t_s, motion_m / motion_rad (target displacement and "
-      "rotation), error_m / error_rad (tool error), correction (the observer's, 6), holding.");
+      "target the command implies, against the truth) and time series t_s, motion_m / "
+      "motion_rad (target displacement and rotation), error_m / error_rad (tool error), "
+      "correction (the observer's, 6), holding.");
 
   m.def(
       "SimulateCalibration",

@@ -283,8 +283,8 @@ void OtsImuEkf::FuseAccelerometer(Entry* e) const {
   // The white noise of one sample: the density over the accelerometer's bandwidth.
   const double r_var =
       options_.accel_noise_density * options_.accel_noise_density * options_.imu_rate_hz;
-  Eigen::Matrix3d S = H_th * PHt.middleRows<3>(kTh) + PHt.middleRows<3>(kBa) +
-                      H_a * PHt.middleRows<3>(kA);
+  Eigen::Matrix3d S =
+      H_th * PHt.middleRows<3>(kTh) + PHt.middleRows<3>(kBa) + H_a * PHt.middleRows<3>(kA);
   S.diagonal().array() += r_var;
   const Eigen::Matrix<double, 18, 3> K = PHt * S.inverse();
   e->x = BoxPlus(e->x, K * r);

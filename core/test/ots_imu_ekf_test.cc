@@ -1,10 +1,11 @@
 #include "mocomp/core/ots_imu_ekf.h"
 
+#include <functional>
 #include <random>
 #include <vector>
 
-#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
 
 #include "mocomp/core/se3.h"
 #include "mocomp_testing.h"
@@ -161,31 +162,41 @@ TEST(OtsImuEkfModel, PropagationJacobianMatchesFiniteDifferencesWithAcceleration
   ExpectPropagationJacobianMatchesFiniteDifferences(AccelerationModel::kStateWithJerkPrior);
 }
 
-TEST(OtsImuEkfModel, SpecificForceJacobianMatchesFiniteDifferences) {
+// A 3-D measurement model z = h(x) against central differences of its error-state Jacobian.
+using MeasurementModel =
+    std::function<Eigen::Vector3d(const EkfState&, Eigen::Matrix<double, 3, 18>*)>;
+void ExpectJacobianMatchesFiniteDifferences(const MeasurementModel& h, double tolerance) {
   const EkfState x = SomeState();
   Eigen::Matrix<double, 3, 18> J;
-  const Eigen::Vector3d z = PredictSpecificForce(x, kG, &J);
-  const double h = 1e-7;
+  h(x, &J);
+  const double step = 1e-7;
   for (int i = 0; i < 18; ++i) {
-    const Eigen::Vector3d zp = PredictSpecificForce(BoxPlus(x, h * Vector18d::Unit(i)), kG);
-    const Eigen::Vector3d zm = PredictSpecificForce(BoxPlus(x, -h * Vector18d::Unit(i)), kG);
-    EXPECT_LT(((zp - zm) / (2 * h) - J.col(i)).norm(), 1e-7) << "column " << i;
+    const Eigen::Vector3d zp = h(BoxPlus(x, step * Vector18d::Unit(i)), nullptr);
+    const Eigen::Vector3d zm = h(BoxPlus(x, -step * Vector18d::Unit(i)), nullptr);
+    EXPECT_LT(((zp - zm) / (2 * step) - J.col(i)).norm(), tolerance) << "column " << i;
   }
-  EXPECT_LT((z - (x.W_q_U.conjugate() * (x.W_a_U - kG) + x.U_b_a)).norm(), 1e-12);
+}
+
+TEST(OtsImuEkfModel, SpecificForceJacobianMatchesFiniteDifferences) {
+  ExpectJacobianMatchesFiniteDifferences(
+      [](const EkfState& x, Eigen::Matrix<double, 3, 18>* J) {
+        return PredictSpecificForce(x, kG, J);
+      },
+      1e-7);
+  const EkfState x = SomeState();
+  EXPECT_LT((PredictSpecificForce(x, kG) - (x.W_q_U.conjugate() * (x.W_a_U - kG) + x.U_b_a)).norm(),
+            1e-12);
 }
 
 TEST(OtsImuEkfModel, MarkerJacobianMatchesFiniteDifferences) {
-  const EkfState x = SomeState();
   const Eigen::Vector3d u(0.03, -0.05, 0.02);
-  Eigen::Matrix<double, 3, 18> J;
-  const Eigen::Vector3d z = PredictMarkerPosition(x, u, &J);
-  const double h = 1e-7;
-  for (int i = 0; i < 18; ++i) {
-    const Eigen::Vector3d zp = PredictMarkerPosition(BoxPlus(x, h * Vector18d::Unit(i)), u);
-    const Eigen::Vector3d zm = PredictMarkerPosition(BoxPlus(x, -h * Vector18d::Unit(i)), u);
-    EXPECT_LT(((zp - zm) / (2 * h) - J.col(i)).norm(), 1e-8) << "column " << i;
-  }
-  EXPECT_LT((z - (x.W_p_U + x.W_q_U * u)).norm(), 1e-15);
+  ExpectJacobianMatchesFiniteDifferences(
+      [&u](const EkfState& x, Eigen::Matrix<double, 3, 18>* J) {
+        return PredictMarkerPosition(x, u, J);
+      },
+      1e-8);
+  const EkfState x = SomeState();
+  EXPECT_LT((PredictMarkerPosition(x, u) - (x.W_p_U + x.W_q_U * u)).norm(), 1e-15);
 }
 
 TEST_P(OtsImuEkfWithModel, DelayedUpdateMatchesInOrderFilter) {
@@ -228,7 +239,8 @@ TEST_P(OtsImuEkfWithModel, OneOrTwoMarkersStillConstrainTheState) {
   auto run = [&](const std::vector<int>& later) {
     OtsImuEkf ekf(Options(GetParam()));
     Feed(&ekf, m, 0.0, 3.0, 0.030, kAll, &rng, 2e-4);
-    Feed(&ekf, m, 3.0 + kImuDt, 6.0, 0.030, [&](double) { return later; }, &rng, 2e-4);
+    Feed(
+        &ekf, m, 3.0 + kImuDt, 6.0, 0.030, [&](double) { return later; }, &rng, 2e-4);
     return std::make_pair(Distance(ekf.W_T_O(), m.W_T_O(ekf.time_s())).translation_m,
                           ekf.covariance().block<3, 3>(0, 0).trace());
   };

@@ -65,9 +65,8 @@ OtsImuEkfOptions ReadSessionConfig(const std::string& path, double* ots_rate_hz)
   if (const YAML::Node f = root["filter"]) {
     r.OnlyKeys(f, "filter",
                {"acceleration_model", "jerk_density", "gate_chi2", "reacquire_after_frames",
-                "buffer_s", "init_sigma_p_m",
-                "init_sigma_theta_rad", "init_sigma_v_mps", "init_sigma_ba_mps2",
-                "init_sigma_bw_radps", "init_sigma_a_mps2"});
+                "buffer_s", "init_sigma_p_m", "init_sigma_theta_rad", "init_sigma_v_mps",
+                "init_sigma_ba_mps2", "init_sigma_bw_radps", "init_sigma_a_mps2"});
     r.GetNamed(f, "acceleration_model", ParseAccelerationModel, "imu-input or acceleration-state",
                &o.acceleration_model);
     r.Get(f, "jerk_density", &o.jerk_density);

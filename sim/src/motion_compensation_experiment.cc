@@ -185,8 +185,7 @@ MotionCompensationRun RunMotionCompensation(const MotionCompensationOptions& o,
         const Pose W_T_O_at_estimate = target.motion().W_T_O(ekf.time_s());
         estimate_p.Add((estimate.W_T_O.translation() - W_T_O_at_estimate.translation()).norm());
       }
-      command_p.Add(
-          Distance(W_T_O_true, cmd * Inverse(sc.O_T_M_des.At(t_motion))).translation_m);
+      command_p.Add(Distance(W_T_O_true, cmd * Inverse(sc.O_T_M_des.At(t_motion))).translation_m);
       if (t_motion >= sc.duration_s - 0.5) final_p.Add(e.translation_m);
       const Pose rel = O0_T_W * W_T_O_true;
       const Eigen::Vector3d W_d = W_T_O_true.translation() - W_T_O0.translation();
