@@ -152,9 +152,10 @@ struct OtsImuEkfCounters {
 };
 
 // The tightly coupled OTS/IMU error-state Kalman filter of paper IV: IMU samples drive the
-// prediction, every visible marker is a 3-D measurement W_p_j = W_p_U + W_R_U U_p_j, delayed
-// frames are fused at their physical time and the filter re-propagates to the newest IMU
-// sample, so the output is latency compensated at the IMU rate.
+// prediction (the gyro always; the accelerometer as an input or as a measurement of the
+// acceleration state, see AccelerationModel), every visible marker is a 3-D measurement
+// W_p_j = W_p_U + W_R_U U_p_j, delayed frames are fused at their physical time and the filter
+// re-propagates to the newest IMU sample, so the output is latency compensated at the IMU rate.
 //
 // AddImu and AddOtsFrame do not allocate and do not throw; bad input is counted.
 class OtsImuEkf {
