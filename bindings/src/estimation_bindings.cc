@@ -423,7 +423,10 @@ void BindEstimation(py::module_& m) {
       .def_readwrite("predictive_cutoff_hz", &MotionCompensatorOptions::predictive_cutoff_hz)
       .def_readwrite("arm_delay_s", &MotionCompensatorOptions::arm_delay_s)
       .def_readwrite("adaptive_velocity", &MotionCompensatorOptions::adaptive_velocity)
-      .def_readwrite("adaptive_velocity_gain", &MotionCompensatorOptions::adaptive_velocity_gain);
+      .def_readwrite("adaptive_velocity_gain", &MotionCompensatorOptions::adaptive_velocity_gain)
+      .def_readwrite("velocity_noise_mps", &MotionCompensatorOptions::velocity_noise_mps,
+                     "the prediction's velocity v is shrunk by |v|^2 / (|v|^2 + s^2) (m/s; 0: "
+                     "off)");
 
   py::class_<MotionCompensator>(
       m, "MotionCompensator",

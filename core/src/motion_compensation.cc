@@ -22,6 +22,10 @@ bool MotionCompensatorOptions::IsValid(std::string* why) const {
     if (why) *why = "command_cutoff_hz, predictive_cutoff_hz must be positive, arm_delay_s >= 0";
     return false;
   }
+  if (!(velocity_noise_mps >= 0.0)) {
+    if (why) *why = "velocity_noise_mps must be >= 0";
+    return false;
+  }
   if (!(adaptive_velocity_gain > 0.0 && adaptive_velocity_gain <= 2.0)) {
     if (why) *why = "adaptive_velocity_gain must be in (0, 2]";
     return false;
@@ -72,6 +76,10 @@ const Pose& MotionCompensator::Step(double dt, const TargetEstimate& target,
         velocity_filter_running_ = true;
         last_W_p_now_ = W_p_now;
         W_v = options_.adaptive_velocity_gain * velocity_filter_.Step(dt, W_p_now, target.W_v_O);
+      }
+      if (options_.velocity_noise_mps > 0.0) {
+        const double v2 = W_v.squaredNorm();
+        W_v *= v2 / (v2 + options_.velocity_noise_mps * options_.velocity_noise_mps);
       }
       const double ahead = prediction_horizon_s();
       W_T_O.translation() = W_p_now + W_v * ahead;

@@ -175,12 +175,13 @@ sim::MotionCompensationOptions LoadMotionCompensationScenario(
   if (const YAML::Node c = root["compensator"]) {
     r.OnlyKeys(c, "compensator",
                {"command_cutoff_hz", "predictive_cutoff_hz", "arm_delay_s", "adaptive_velocity",
-                "adaptive_velocity_gain"});
+                "adaptive_velocity_gain", "velocity_noise_mps"});
     r.Get(c, "command_cutoff_hz", &o.compensator.command_cutoff_hz);
     r.Get(c, "predictive_cutoff_hz", &o.compensator.predictive_cutoff_hz);
     r.Get(c, "arm_delay_s", &o.compensator.arm_delay_s);
     r.Get(c, "adaptive_velocity", &o.compensator.adaptive_velocity);
     r.Get(c, "adaptive_velocity_gain", &o.compensator.adaptive_velocity_gain);
+    r.Get(c, "velocity_noise_mps", &o.compensator.velocity_noise_mps);
   }
   if (const YAML::Node s = root["supervisor"]) {
     SafetySupervisorOptions& so = o.compensator.supervisor;

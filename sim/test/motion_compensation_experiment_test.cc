@@ -40,6 +40,7 @@ TEST(MotionCompensation, PredictiveModeBeatsThePapersStructure) {
 TEST(MotionCompensation, AdaptiveVelocityHelpsOnBreathingMotion) {
   MotionCompensationOptions o = Short();
   o.scenario.target.breathing = true;
+  o.compensator.velocity_noise_mps = 0.0;  // the adaptive velocity alone
   o.compensator.adaptive_velocity = false;
   const MotionCompensationRun ekf_velocity =
       RunMotionCompensation(o, CompensationMode::kPredictive);
@@ -50,6 +51,18 @@ TEST(MotionCompensation, AdaptiveVelocityHelpsOnBreathingMotion) {
   // The EKF's velocity noise times the 40 ms prediction is most of the error on slow motion.
   EXPECT_LT(adaptive.summary.tool_error_mm.rms, 0.8 * ekf_velocity.summary.tool_error_mm.rms);
   ExpectBoundedCommand(adaptive.summary, o.compensator);
+}
+
+TEST(MotionCompensation, ShrinkingASlowVelocityHelpsOnBreathingMotion) {
+  MotionCompensationOptions o = Short();
+  o.scenario.target.breathing = true;
+  o.compensator.velocity_noise_mps = 0.0;
+  const MotionCompensationRun full = RunMotionCompensation(o, CompensationMode::kPredictive);
+  o.compensator.velocity_noise_mps = MotionCompensatorOptions().velocity_noise_mps;
+  const MotionCompensationRun shrunk = RunMotionCompensation(o, CompensationMode::kPredictive);
+  std::printf("breathing, predictive: RMS %.3f mm with the whole velocity, %.3f mm shrunk\n",
+              full.summary.tool_error_mm.rms, shrunk.summary.tool_error_mm.rms);
+  EXPECT_LT(shrunk.summary.tool_error_mm.rms, 0.97 * full.summary.tool_error_mm.rms);
 }
 
 TEST(MotionCompensation, DesiredRelativeTrajectoryIsFollowedWithoutLag) {

@@ -85,7 +85,8 @@ void RunMotionCompensationCommand(const sim::MotionCompensationOptions& base, ui
                             {"predictive_cutoff_hz", c.predictive_cutoff_hz},
                             {"arm_delay_s", c.arm_delay_s},
                             {"adaptive_velocity", c.adaptive_velocity},
-                            {"adaptive_velocity_gain", c.adaptive_velocity_gain}};
+                            {"adaptive_velocity_gain", c.adaptive_velocity_gain},
+                            {"velocity_noise_mps", c.velocity_noise_mps}};
   // The EKF's model of the target's motion.
   summary["filter"] = FilterModelJson(base.scenario.target.filter_acceleration_model,
                                       base.scenario.target.filter_jerk_density);

@@ -438,6 +438,14 @@ class MotionCompensatorOptions:
     @mode.setter
     def mode(self, arg1: str) -> None:
         ...
+    @property
+    def velocity_noise_mps(self) -> float:
+        """
+        the prediction's velocity v is shrunk by |v|^2 / (|v|^2 + s^2) (m/s; 0: off)
+        """
+    @velocity_noise_mps.setter
+    def velocity_noise_mps(self, arg0: float) -> None:
+        ...
 class MotionCompensator:
     """
     Paper V.B: target estimate -> commanded marker pose W_T_M through the virtual tool O_T_M_des, the command low-pass and the safety supervisor.

@@ -45,6 +45,12 @@ struct MotionCompensatorOptions {
   // the blend came out 4-7 % fast on the default scenario, so the tool led the target by 2-3 ms
   // (measured by regressing the tool error on the true velocity). 0.95 takes that out.
   double adaptive_velocity_gain = 0.95;
+  // kPredictive: the velocity v is shrunk by |v|^2 / (|v|^2 + s^2) with s this (m/s), the
+  // Wiener gain of a velocity known to s: where the target moves slower than its velocity is
+  // known, predicting with it adds more noise than lag it removes (breathing: 0.298 mm RMS
+  // without, 0.292, 0.287, 0.285 mm with 3, 6, 10 mm/s; hand-held motion moves at 100 mm/s and
+  // does not notice, though its maximum rises from 1.16 to 1.19 and 1.25 mm). 0: off.
+  double velocity_noise_mps = 0.006;
   AdaptiveVelocityFilterOptions velocity_filter;
   SafetySupervisorOptions supervisor;
 
