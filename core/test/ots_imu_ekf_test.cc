@@ -410,8 +410,8 @@ TEST(OtsImuEkf, AccelerationStateFiltersTheAccelerometerNoiseOfSmoothMotion) {
 INSTANTIATE_TEST_SUITE_P(AccelerationModels, OtsImuEkfWithModel,
                          ::testing::Values(AccelerationModel::kImuInput,
                                            AccelerationModel::kStateWithJerkPrior),
-                         [](const ::testing::TestParamInfo<AccelerationModel>& info) {
-                           return info.param == AccelerationModel::kImuInput
+                         [](const ::testing::TestParamInfo<AccelerationModel>& param) {
+                           return param.param == AccelerationModel::kImuInput
                                       ? std::string("ImuInput")
                                       : std::string("AccelerationState");
                          });
