@@ -102,11 +102,15 @@ OtsFrame Frame(const Motion& m, double t_phys, double latency, const std::vector
 }
 
 // Feeds IMU at 500 Hz and frames at 60 Hz (taken at t_phys, delivered latency later) from
-// t0 to t1. `visible(t)` chooses the markers of each frame.
+// t0 to t1. `visible(t)` chooses the markers of each frame; their noise is sigma (m), the
+// accelerometer's accel_sigma (m/s^2 per sample), both drawn from rng. after_step(t) is called
+// after each IMU sample and the frames it delivered.
 void Feed(OtsImuEkf* ekf, const Motion& m, double t0, double t1, double latency,
           const std::function<std::vector<int>(double)>& visible, std::mt19937_64* rng = nullptr,
-          double sigma = 0.0) {
+          double sigma = 0.0, double accel_sigma = 0.0,
+          const std::function<void(double)>& after_step = nullptr) {
   std::vector<OtsFrame> queue;
+  std::normal_distribution<double> n(0.0, 1.0);
   const int n_imu = static_cast<int>(std::lround((t1 - t0) / kImuDt));
   double next_frame = std::ceil(t0 * 60.0) / 60.0;
   for (int k = 0; k <= n_imu; ++k) {
@@ -115,11 +119,14 @@ void Feed(OtsImuEkf* ekf, const Motion& m, double t0, double t1, double latency,
       queue.push_back(Frame(m, next_frame, latency, visible(next_frame), rng, sigma));
       next_frame += 1.0 / 60.0;
     }
-    ekf->AddImu(m.Imu(t));
+    ImuSample s = m.Imu(t);
+    if (accel_sigma > 0.0) s.U_a += accel_sigma * Eigen::Vector3d(n(*rng), n(*rng), n(*rng));
+    ekf->AddImu(s);
     while (!queue.empty() && queue.front().t_rx_s <= t + 1e-12) {
       ekf->AddOtsFrame(queue.front());
       queue.erase(queue.begin());
     }
+    if (after_step) after_step(t);
   }
 }
 
@@ -373,29 +380,14 @@ double SmoothMotionRmsError(AccelerationModel model) {
   m.amp = {0.01, 0.0, 0.0};
   m.freq = {0.25, 1.0, 1.0};
   std::mt19937_64 rng(17);
-  std::normal_distribution<double> n(0.0, 1.0);
-  const double accel_sigma = o.accel_noise_density / std::sqrt(kImuDt);
-  std::vector<OtsFrame> queue;
-  double next_frame = 0.0, sum_sq = 0.0;
+  double sum_sq = 0.0;
   int count = 0;
-  for (int k = 0; k <= 6000; ++k) {
-    const double t = k * kImuDt;
-    while (next_frame <= t + 1e-12) {
-      queue.push_back(Frame(m, next_frame, 0.030, {0, 1, 2, 3}, &rng, 2e-4));
-      next_frame += 1.0 / 60.0;
-    }
-    ImuSample s = m.Imu(t);
-    s.U_a += accel_sigma * Eigen::Vector3d(n(rng), n(rng), n(rng));
-    ekf.AddImu(s);
-    while (!queue.empty() && queue.front().t_rx_s <= t + 1e-12) {
-      ekf.AddOtsFrame(queue.front());
-      queue.erase(queue.begin());
-    }
-    if (t >= 4.0) {
-      sum_sq += (ekf.W_T_O().translation() - m.W_T_O(t).translation()).squaredNorm();
-      ++count;
-    }
-  }
+  Feed(&ekf, m, 0.0, 12.0, 0.030, kAll, &rng, 2e-4, o.accel_noise_density / std::sqrt(kImuDt),
+       [&](double t) {
+         if (t < 4.0) return;
+         sum_sq += (ekf.W_T_O().translation() - m.W_T_O(t).translation()).squaredNorm();
+         ++count;
+       });
   return std::sqrt(sum_sq / count);
 }
 

@@ -133,7 +133,8 @@ MotionCompensationRun RunMotionCompensation(const MotionCompensationOptions& o,
     const Pose& W_T_M_true = robot.Sense(t, false);
     const Pose W_T_O_true = target.motion().W_T_O(t);
     // Where the virtual tool puts the target.
-    const Pose tool = W_T_M_true * Inverse(sc.O_T_M_des.At(t_motion));
+    const Pose M_T_O_des = Inverse(sc.O_T_M_des.At(t_motion));
+    const Pose tool = W_T_M_true * M_T_O_des;
 
     if (k % imu_every == 0) ekf.AddImu(target.Imu(t));
     if (t + 1e-12 >= next_frame_s) {
@@ -185,7 +186,7 @@ MotionCompensationRun RunMotionCompensation(const MotionCompensationOptions& o,
         const Pose W_T_O_at_estimate = target.motion().W_T_O(ekf.time_s());
         estimate_p.Add((estimate.W_T_O.translation() - W_T_O_at_estimate.translation()).norm());
       }
-      command_p.Add(Distance(W_T_O_true, cmd * Inverse(sc.O_T_M_des.At(t_motion))).translation_m);
+      command_p.Add(Distance(W_T_O_true, cmd * M_T_O_des).translation_m);
       if (t_motion >= sc.duration_s - 0.5) final_p.Add(e.translation_m);
       const Pose rel = O0_T_W * W_T_O_true;
       const Eigen::Vector3d W_d = W_T_O_true.translation() - W_T_O0.translation();
