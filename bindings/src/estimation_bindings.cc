@@ -74,6 +74,8 @@ py::dict Counters(const OtsImuEkfCounters& c) {
 py::dict Stats(const PoseErrorStats& s) {
   py::dict d;
   d["rms_mm"] = 1e3 * s.rms_m;
+  d["rms_along_mm"] = 1e3 * s.rms_along_m;  // NaN without camera centres
+  d["rms_across_mm"] = 1e3 * s.rms_across_m;
   d["max_mm"] = 1e3 * s.max_m;
   d["rms_deg"] = s.rms_rad * 180.0 / M_PI;
   d["max_deg"] = s.max_rad * 180.0 / M_PI;

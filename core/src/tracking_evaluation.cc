@@ -33,21 +33,32 @@ double NormalQuantile(double p) {
          (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1);
 }
 
+// One sample's errors: position (m, in W, and its part along the line of sight, NaN without
+// cameras) and orientation (rad).
+struct SampleError {
+  double position_m, along_m, rotation_rad;
+};
+
 struct Accumulator {
   PoseErrorStats s;
-  double sum_m2 = 0.0, sum_rad2 = 0.0;
-  void Add(double e_m, double e_rad) {
+  double sum_m2 = 0.0, sum_rad2 = 0.0, sum_along2 = 0.0;
+  void Add(const SampleError& e) {
     ++s.n;
-    sum_m2 += e_m * e_m;
-    sum_rad2 += e_rad * e_rad;
-    s.max_m = std::max(s.max_m, e_m);
-    s.max_rad = std::max(s.max_rad, e_rad);
+    sum_m2 += e.position_m * e.position_m;
+    sum_rad2 += e.rotation_rad * e.rotation_rad;
+    sum_along2 += e.along_m * e.along_m;
+    s.max_m = std::max(s.max_m, e.position_m);
+    s.max_rad = std::max(s.max_rad, e.rotation_rad);
   }
   PoseErrorStats Get() const {
     PoseErrorStats r = s;
     if (s.n) {
       r.rms_m = std::sqrt(sum_m2 / s.n);
       r.rms_rad = std::sqrt(sum_rad2 / s.n);
+      if (std::isfinite(sum_along2)) {  // NaN without cameras
+        r.rms_along_m = std::sqrt(sum_along2 / s.n);
+        r.rms_across_m = std::sqrt(std::max(0.0, sum_m2 - sum_along2) / (2.0 * s.n));
+      }
     }
     return r;
   }
@@ -116,6 +127,17 @@ TrackingEvaluation EvaluateTracking(const TrackingSession& session, const Tracki
     return (it - 1)->second;
   };
 
+  // The error's component along the line of sight from the cameras' centre to the truth.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  Eigen::Vector3d W_camera_center = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& c : fo.W_cameras)
+    W_camera_center += c / static_cast<double>(fo.W_cameras.size());
+  auto along = [&](const Eigen::Vector3d& W_p_true, const Eigen::Vector3d& W_p_est) {
+    const Eigen::Vector3d u = W_p_true - W_camera_center;
+    if (fo.W_cameras.empty() || !(u.norm() > 1e-9)) return nan;
+    return u.normalized().dot(W_p_est - W_p_true);
+  };
+
   Accumulator all, three, onetwo, black, after;
   double worst_ratio = 0.0;
   bool any_cov = !est.P_pose.empty();
@@ -129,9 +151,11 @@ TrackingEvaluation EvaluateTracking(const TrackingSession& session, const Tracki
     Pose truth;
     if (t < opt.startup_s || !TruthAt(session.truth_W_T_O, t, &truth)) continue;
     const PoseDistance d = Distance(truth, est.W_T_O[k]);
+    const SampleError err{d.translation_m, along(truth.translation(), est.W_T_O[k].translation()),
+                          d.rotation_rad};
     const int n = visible_at(t);
     if (n == 0) {
-      black.Add(d.translation_m, d.rotation_rad);
+      black.Add(err);
       in_blackout = true;
     } else {
       if (in_blackout) {
@@ -139,11 +163,11 @@ TrackingEvaluation EvaluateTracking(const TrackingSession& session, const Tracki
         in_blackout = false;
         recovering = true;
       }
-      all.Add(d.translation_m, d.rotation_rad);
+      all.Add(err);
       if (blackout_end >= 0.0 && t - blackout_end < opt.recovery_window_s) {
-        after.Add(d.translation_m, d.rotation_rad);
+        after.Add(err);
       } else {
-        (n >= 3 ? three : onetwo).Add(d.translation_m, d.rotation_rad);
+        (n >= 3 ? three : onetwo).Add(err);
       }
       if (recovering && d.translation_m < opt.recovery_threshold_m) {
         recovery = std::max(recovery, t - blackout_end);
@@ -175,7 +199,6 @@ TrackingEvaluation EvaluateTracking(const TrackingSession& session, const Tracki
   ev.blackout = black.Get();
   ev.after_blackout = after.Get();
   ev.recovery_s = recovery;
-  const double nan = std::numeric_limits<double>::quiet_NaN();
   ev.blackout_sigma_ratio = (any_cov && black.s.n) ? worst_ratio : nan;
   ev.nees_in_bounds = nees_n ? static_cast<double>(nees_in) / nees_n : nan;
   ev.nees_mean = nees_n ? nees_sum / nees_n : nan;

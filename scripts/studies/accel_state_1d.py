@@ -1,31 +1,38 @@
 """1-D study: how far can a latency-compensated OTS/IMU filter get with the design's sensors?
 
-One axis of the target, 60 Hz OTS positions (0.165 mm: the 4-marker mean along the line of
-sight), 30 ms latency, a 500 Hz accelerometer with 2 mg/sqrt(Hz) white noise (DESIGN.md
+One axis of the target, 60 Hz OTS positions with white noise, 30 ms latency, a 500 Hz accelerometer with 2 mg/sqrt(Hz) white noise (DESIGN.md
 section 7). The output is the estimate of the present, i.e. a 30-46 ms prediction from the
 newest frame, scored after 10 s against the true position (RMS, mm). Compared:
 
 - input:    the paper's model, the accelerometer as the input of a [p, v] filter (as the EKF);
 - state:    the acceleration as a state with a white-jerk prior, the accelerometer as a
             measurement, for several jerk densities q_j (m^2/s^5);
+- snap:     the same with the jerk as a state too and a white-snap prior (q_s, m^2/s^7): a
+            smoother motion model than the EKF's;
 - lowpass:  the input filter, but predicting across the latency with a low-passed accelerometer;
 - cascade:  a [p, v, a] filter on the input filter's output and the accelerometer again.
 
 Two motions: hand-held (25, 20, 15 mm at 0.23, 0.51, 0.79 Hz) and breathing-like (8, 2, 1 mm at
-0.25, 0.5, 0.75 Hz). Run: .venv/bin/python scripts/studies/accel_state_1d.py (about 15 s).
+0.25, 0.5, 0.75 Hz), first with 0.165 mm per frame. Then the floor in 3-D for the hand-held
+motion: the simulated tracker's 4-marker mean has 0.145 mm along the line of sight and 0.052 mm
+across it on each of the two other axes (0.29 and 0.104 mm per marker, the noise_along and
+noise_lateral of a simulated session, over sqrt(4)); the axes are independent, so the best RMS in
+3-D is sqrt(along^2 + 2 across^2) of the best 1-D filters.
+Run: .venv/bin/python scripts/studies/accel_state_1d.py (about 25 s).
 """
+
+import math
 
 import numpy as np
 
 DT = 0.002  # IMU period (s)
 DURATION_S = 30.0
-SIGMA_OTS_M = 0.165e-3
 LATENCY_S = 0.030
 ACCEL_DENSITY = 0.02  # m/s^2/sqrt(Hz)
 SCORE_AFTER = 5000  # samples (10 s)
 
 
-def motion(amps_m, freqs_hz, seed=1):
+def motion(amps_m, freqs_hz, sigma_ots_m, seed=1):
     rng = np.random.default_rng(seed)
     n = int(DURATION_S / DT)
     t = np.arange(n) * DT
@@ -35,7 +42,7 @@ def motion(amps_m, freqs_hz, seed=1):
     p = (amps * (np.sin(w * t + ph) - np.sin(ph))).sum(0)
     a = (-amps * w**2 * np.sin(w * t + ph)).sum(0)
     accel = a + ACCEL_DENSITY / np.sqrt(DT) * rng.normal(size=n)
-    ots = p + SIGMA_OTS_M * rng.normal(size=n)  # used every 1/60 s
+    ots = p + sigma_ots_m * rng.normal(size=n)  # used every 1/60 s
     return p, accel, ots
 
 
@@ -59,24 +66,27 @@ class InputFilter:
 
 
 class StateFilter:
-    """[p, v, a] with a white-jerk prior and the accelerometer as a measurement."""
+    """[p, v, a] (order 3) or [p, v, a, j] (order 4) with white noise on the next derivative
+    (density q) and the accelerometer as a measurement."""
 
-    def __init__(self, qj):
-        d = DT
-        self.F = np.array([[1, d, d * d / 2], [0, 1, d], [0, 0, 1]])
-        self.Q = qj * np.array([[d**5 / 20, d**4 / 8, d**3 / 6], [d**4 / 8, d**3 / 3, d**2 / 2],
-                                [d**3 / 6, d**2 / 2, d]])
+    def __init__(self, q, order=3):
+        d, f = DT, math.factorial
+        self.F = np.array([[d ** (c - r) / f(c - r) if c >= r else 0.0 for c in range(order)]
+                           for r in range(order)])
+        # Q_rc = q d^(m_r + m_c + 1) / (m_r! m_c! (m_r + m_c + 1)), m = order - 1 - index.
+        m = [order - 1 - i for i in range(order)]
+        self.Q = q * np.array([[d ** (a + b + 1) / (f(a) * f(b) * (a + b + 1)) for b in m] for a in m])
+        self.h = np.eye(order)[2]
         self.r = ACCEL_DENSITY**2 / DT
-        self.x, self.P = np.zeros(3), np.diag([1e-6, 1.0, 4.0])
+        self.x, self.P = np.zeros(order), np.diag([1e-6, 1.0, 4.0, 10.0][:order])
 
     def predict(self, x, P, accel):
         x, P = self.F @ x, self.F @ P @ self.F.T + self.Q
-        h = np.array([0, 0, 1.0])
-        k = P @ h / (h @ P @ h + self.r)
-        return x + k * (accel - x[2]), P - np.outer(k, h @ P)
+        k = P @ self.h / (self.h @ P @ self.h + self.r)
+        return x + k * (accel - x[2]), P - np.outer(k, self.h @ P)
 
 
-def run(filt, accel, ots, accel_out=None):
+def run(filt, accel, ots, sigma_ots_m, accel_out=None):
     """The filter fuses each frame at its physical time; the output at now = frame + latency and
     after it is the prediction from that frame with accel_out (the accelerometer by default)."""
     accel_out = accel if accel_out is None else accel_out
@@ -89,7 +99,7 @@ def run(filt, accel, ots, accel_out=None):
             continue
         h = np.zeros(len(x))
         h[0] = 1
-        gain = P @ h / (P[0, 0] + SIGMA_OTS_M**2)
+        gain = P @ h / (P[0, 0] + sigma_ots_m**2)
         x, P = x + gain * (ots[k] - x[0]), P - np.outer(gain, h @ P)
         xx, PP = x.copy(), P.copy()
         for j in range(1, lag + every + 1):
@@ -123,22 +133,43 @@ def lowpass(x, cutoff_hz):
     return y
 
 
+def best(filters, accel, ots, sigma_ots_m, p):
+    """{label: RMS mm} of each (label, filter) and the label of the smallest."""
+    scores = {label: rms_mm(run(f, accel, ots, sigma_ots_m), p) for label, f in filters}
+    return scores, min(scores, key=scores.get)
+
+
 def main():
-    motions = {"hand-held": ([0.025, 0.02, 0.015], [0.23, 0.51, 0.79]),
-               "breathing": ([0.008, 0.002, 0.001], [0.25, 0.5, 0.75])}
+    hand_held = ([0.025, 0.02, 0.015], [0.23, 0.51, 0.79])
+    motions = {"hand-held": hand_held, "breathing": ([0.008, 0.002, 0.001], [0.25, 0.5, 0.75])}
+    sigma = 0.165e-3
     for name, (amps, freqs) in motions.items():
-        p, accel, ots = motion(amps, freqs)
-        base = run(InputFilter(), accel, ots)
+        p, accel, ots = motion(amps, freqs, sigma)
+        base = run(InputFilter(), accel, ots, sigma)
         print(f"{name}: input {rms_mm(base, p):.3f} mm")
         print("  state, q_j " + ", ".join(
-            f"{qj:g}: {rms_mm(run(StateFilter(qj), accel, ots), p):.3f}"
+            f"{qj:g}: {rms_mm(run(StateFilter(qj), accel, ots, sigma), p):.3f}"
             for qj in (1e-4, 1e-3, 1e-2, 0.1, 1.0)))
         print("  lowpass, cutoff Hz " + ", ".join(
-            f"{fc:g}: {rms_mm(run(InputFilter(), accel, ots, lowpass(accel, fc)), p):.3f}"
+            f"{fc:g}: {rms_mm(run(InputFilter(), accel, ots, sigma, lowpass(accel, fc)), p):.3f}"
             for fc in (0.5, 1, 2, 5)))
         print("  cascade, q_j " + ", ".join(
             f"{qj:g}: {rms_mm(cascade(base, accel, qj, 0.24e-3), p):.3f}"
             for qj in (1e-4, 1e-3, 1e-2, 0.1, 1.0)))
+
+    print("hand-held in 3-D (best of each model per axis; RMS mm):")
+    models = {"input": lambda: [("input", InputFilter())],
+              "jerk": lambda: [(f"q_j {q:g}", StateFilter(q)) for q in (0.1, 0.25, 0.5, 1.0)],
+              "snap": lambda: [(f"q_s {q:g}", StateFilter(q, order=4)) for q in (3, 10, 30, 100)]}
+    for model, filters in models.items():
+        axes = []
+        for axis, sigma_axis in (("along", 0.145e-3), ("across", 0.052e-3)):
+            p, accel, ots = motion(*hand_held, sigma_axis)
+            scores, label = best(filters(), accel, ots, sigma_axis, p)
+            axes.append((axis, label, scores[label]))
+        along, across = axes[0][2], axes[1][2]
+        print(f"  {model}: " + ", ".join(f"{a} {v:.3f} ({l})" for a, l, v in axes) +
+              f"; 3-D {np.hypot(along, np.sqrt(2) * across):.3f}")
 
 
 if __name__ == "__main__":

@@ -35,9 +35,13 @@ void PrintStats(std::ostream& out, const char* name, const PoseErrorStats& s) {
     out << "no samples\n";
     return;
   }
-  out << std::fixed << std::setprecision(3) << "RMS " << 1e3 * s.rms_m << " mm, max "
-      << 1e3 * s.max_m << " mm; RMS " << std::setprecision(4) << kDeg * s.rms_rad << " deg, max "
-      << kDeg * s.max_rad << " deg (" << s.n << " samples)\n";
+  out << std::fixed << std::setprecision(3) << "RMS " << 1e3 * s.rms_m << " mm";
+  if (std::isfinite(s.rms_along_m)) {
+    out << " (" << 1e3 * s.rms_along_m << " along the line of sight, " << 1e3 * s.rms_across_m
+        << " across)";
+  }
+  out << ", max " << 1e3 * s.max_m << " mm; RMS " << std::setprecision(4) << kDeg * s.rms_rad
+      << " deg, max " << kDeg * s.max_rad << " deg (" << s.n << " samples)\n";
 }
 
 }  // namespace
@@ -234,6 +238,8 @@ void AddEvaluateCommand(CLI::App& app) {
     nlohmann::json j;
     auto stats = [](const PoseErrorStats& s) {
       return nlohmann::json{{"rms_mm", 1e3 * s.rms_m},
+                            {"rms_along_mm", JsonNumber(1e3 * s.rms_along_m)},
+                            {"rms_across_mm", JsonNumber(1e3 * s.rms_across_m)},
                             {"max_mm", 1e3 * s.max_m},
                             {"rms_deg", s.rms_rad * 180 / M_PI},
                             {"max_deg", s.max_rad * 180 / M_PI},

@@ -25,6 +25,10 @@ constexpr double kDeg = 180.0 / M_PI;
 
 std::map<std::string, double> Figures(const TrackingEvaluation& e) {
   return {{"rms_mm", 1e3 * e.outside_blackout.rms_m},
+          {"rms_along_mm", 1e3 * e.outside_blackout.rms_along_m},
+          {"rms_across_mm", 1e3 * e.outside_blackout.rms_across_m},
+          {"three_plus_rms_along_mm", 1e3 * e.three_plus.rms_along_m},
+          {"three_plus_rms_across_mm", 1e3 * e.three_plus.rms_across_m},
           {"max_mm", 1e3 * e.outside_blackout.max_m},
           {"rms_deg", kDeg * e.outside_blackout.rms_rad},
           {"max_deg", kDeg * e.outside_blackout.max_rad},
@@ -161,7 +165,11 @@ void RunTrackingCommand(const sim::TrackingScenario& base, uint64_t seed, int nu
     out << "(batch: the whole session; window: 1 s fixed lag, each state as it leaves the "
            "window; both at the OTS frame times)\n";
   }
-  out << "\ntight: blackout error / own 3 sigma " << stats.Cell("tight.blackout_sigma_ratio", 2)
+  out << "\ntight: RMS " << stats.Cell("tight.rms_along_mm", 3) << " mm along the line of sight, "
+      << stats.Cell("tight.rms_across_mm", 3) << " mm across (per axis); with 3+ markers "
+      << stats.Cell("tight.three_plus_rms_along_mm", 3) << " / "
+      << stats.Cell("tight.three_plus_rms_across_mm", 3) << " mm\n";
+  out << "tight: blackout error / own 3 sigma " << stats.Cell("tight.blackout_sigma_ratio", 2)
       << ", back below 0.2 mm after " << stats.Cell("tight.recovery_s", 3) << " s"
       << "; NEES in 95% bounds " << stats.Cell("tight.nees_in_bounds", 3) << " (mean "
       << stats.Cell("tight.nees_mean", 2) << ", expected 6), NIS in bounds "

@@ -2,6 +2,7 @@
 #define MOCOMP_CORE_TRACKING_EVALUATION_H_
 
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,11 @@ struct PoseErrorStats {
   int64_t n = 0;
   double rms_m = 0.0, max_m = 0.0;
   double rms_rad = 0.0, max_rad = 0.0;
+  // The position error along the line of sight from the centre of the session's cameras and
+  // across it (RMS per axis of the other two): a stereo tracker is worst in depth, and this
+  // says how much of the error is its. NaN without camera centres.
+  double rms_along_m = std::numeric_limits<double>::quiet_NaN();
+  double rms_across_m = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct TrackingEvaluationOptions {
