@@ -388,7 +388,9 @@ void BindEstimation(py::module_& m) {
       },
       py::arg("session"), py::arg("estimate"), py::arg("startup_s") = 2.0,
       "Errors of an estimate against the session's truth (mm, deg) by phase, lag (s), NEES/NIS "
-      "consistency. ValueError without truth.");
+      "consistency; rms_along_mm / rms_across_mm: the position error along the line of sight "
+      "from the cameras' centre and across it (per axis), NaN without camera centres. "
+      "ValueError without truth.");
 
   m.def("ChiSquareQuantile", &ChiSquareQuantile, py::arg("p"), py::arg("dof"),
         "p-quantile of the chi-square distribution (Wilson-Hilferty).");

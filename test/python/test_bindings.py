@@ -58,6 +58,11 @@ def test_evaluation_and_smoother_and_cross_check(short_session):
     e_sm = core.EvaluateTracking(s, smoothed.estimate)["outside_blackout"]
     # As in the C++ tests: the batch is below 0.12 mm and clearly better than the EKF.
     assert e_sm["rms_mm"] < 0.12 and e_sm["rms_mm"] < 0.5 * e_ekf["rms_mm"]
+    # The simulated session has camera centres: the error splits along and across the line of
+    # sight, and a stereo tracker's depth is its worst axis.
+    split = e_ekf["rms_along_mm"] ** 2 + 2 * e_ekf["rms_across_mm"] ** 2
+    assert split == pytest.approx(e_ekf["rms_mm"] ** 2, rel=1e-9)
+    assert e_ekf["rms_along_mm"] > e_ekf["rms_across_mm"]
     assert smoothed.summary["failed_solves"] == 0
     cc = mceval.cross_check(s, ekf=ekf)
     assert not cc["flagged"], cc["message"]

@@ -530,7 +530,7 @@ def ChiSquareQuantile(p: float, dof: int) -> float:
     """
 def EvaluateTracking(session: TrackingSession, estimate: TrackingEstimate, startup_s: float = 2.0) -> dict:
     """
-    Errors of an estimate against the session's truth (mm, deg) by phase, lag (s), NEES/NIS consistency. ValueError without truth.
+    Errors of an estimate against the session's truth (mm, deg) by phase, lag (s), NEES/NIS consistency; rms_along_mm / rms_across_mm: the position error along the line of sight from the cameras' centre and across it (per axis), NaN without camera centres. ValueError without truth.
     """
 def ExpSe3(xi: numpy.ndarray) -> numpy.ndarray:
     """
