@@ -375,6 +375,8 @@ void BindEstimation(py::module_& m) {
         d["outside_blackout"] = Stats(ev.outside_blackout);
         d["three_plus"] = Stats(ev.three_plus);
         d["one_two"] = Stats(ev.one_two);
+        d["one"] = Stats(ev.one);
+        d["two"] = Stats(ev.two);
         d["blackout"] = Stats(ev.blackout);
         d["after_blackout"] = Stats(ev.after_blackout);
         d["blackout_sigma_ratio"] = ev.blackout_sigma_ratio;

@@ -138,7 +138,7 @@ TrackingEvaluation EvaluateTracking(const TrackingSession& session, const Tracki
     return u.normalized().dot(W_p_est - W_p_true);
   };
 
-  Accumulator all, three, onetwo, black, after;
+  Accumulator all, three, onetwo, one, two, black, after;
   double worst_ratio = 0.0;
   bool any_cov = !est.P_pose.empty();
   int64_t nees_in = 0, nees_n = 0;
@@ -167,7 +167,12 @@ TrackingEvaluation EvaluateTracking(const TrackingSession& session, const Tracki
       if (blackout_end >= 0.0 && t - blackout_end < opt.recovery_window_s) {
         after.Add(err);
       } else {
-        (n >= 3 ? three : onetwo).Add(err);
+        if (n >= 3) {
+          three.Add(err);
+        } else {
+          onetwo.Add(err);
+          (n == 1 ? one : two).Add(err);
+        }
       }
       if (recovering && d.translation_m < opt.recovery_threshold_m) {
         recovery = std::max(recovery, t - blackout_end);
@@ -196,6 +201,8 @@ TrackingEvaluation EvaluateTracking(const TrackingSession& session, const Tracki
   ev.outside_blackout = all.Get();
   ev.three_plus = three.Get();
   ev.one_two = onetwo.Get();
+  ev.one = one.Get();
+  ev.two = two.Get();
   ev.blackout = black.Get();
   ev.after_blackout = after.Get();
   ev.recovery_s = recovery;

@@ -14,11 +14,12 @@ newest frame, scored after 10 s against the true position (RMS, mm). Compared:
 
 Two motions: hand-held (25, 20, 15 mm at 0.23, 0.51, 0.79 Hz) and breathing-like (8, 2, 1 mm at
 0.25, 0.5, 0.75 Hz), first with 0.165 mm per frame. Then the floor in 3-D for the hand-held
-motion: the simulated tracker's 4-marker mean has 0.145 mm along the line of sight and 0.052 mm
-across it on each of the two other axes (0.29 and 0.104 mm per marker, the noise_along and
-noise_lateral of a simulated session, over sqrt(4)); the axes are independent, so the best RMS in
-3-D is sqrt(along^2 + 2 across^2) of the best 1-D filters.
-Run: .venv/bin/python scripts/studies/accel_state_1d.py (about 25 s).
+motion with 4, 2 and 1 markers in view: the mean of n markers has 0.29 / sqrt(n) mm along the
+line of sight and 0.104 / sqrt(n) mm across it on each of the two other axes (the noise_along
+and noise_lateral of a simulated session); the axes are independent, so the best RMS in 3-D is
+sqrt(along^2 + 2 across^2) of the best 1-D filters. (With fewer than 3 markers the attitude
+comes from the gyro too; its share is not in this floor.)
+Run: .venv/bin/python scripts/studies/accel_state_1d.py (about 35 s).
 """
 
 import math
@@ -157,19 +158,24 @@ def main():
             f"{qj:g}: {rms_mm(cascade(base, accel, qj, 0.24e-3), p):.3f}"
             for qj in (1e-4, 1e-3, 1e-2, 0.1, 1.0)))
 
-    print("hand-held in 3-D (best of each model per axis; RMS mm):")
+    print("hand-held in 3-D, by markers in view (best prior of each model per axis; RMS mm):")
     models = {"input": lambda: [("input", InputFilter())],
               "jerk": lambda: [(f"q_j {q:g}", StateFilter(q)) for q in (0.1, 0.25, 0.5, 1.0)],
               "snap": lambda: [(f"q_s {q:g}", StateFilter(q, order=4)) for q in (3, 10, 30, 100)]}
-    for model, filters in models.items():
-        axes = []
-        for axis, sigma_axis in (("along", 0.145e-3), ("across", 0.052e-3)):
-            p, accel, ots = motion(*hand_held, sigma_axis)
-            scores, label = best(filters(), accel, ots, sigma_axis, p)
-            axes.append((axis, label, scores[label]))
-        along, across = axes[0][2], axes[1][2]
-        print(f"  {model}: " + ", ".join(f"{a} {v:.3f} ({l})" for a, l, v in axes) +
-              f"; 3-D {np.hypot(along, np.sqrt(2) * across):.3f}")
+    for markers in (4, 2, 1):
+        for model, filters in models.items():
+            if markers < 4 and model != "jerk":
+                continue
+            axes = []
+            for axis, sigma_marker in (("along", 0.29e-3), ("across", 0.104e-3)):
+                sigma_axis = sigma_marker / np.sqrt(markers)
+                p, accel, ots = motion(*hand_held, sigma_axis)
+                scores, label = best(filters(), accel, ots, sigma_axis, p)
+                axes.append((axis, label, scores[label]))
+            along, across = axes[0][2], axes[1][2]
+            print(f"  {markers} markers, {model}: " +
+                  ", ".join(f"{a} {v:.3f} ({l})" for a, l, v in axes) +
+                  f"; 3-D {np.hypot(along, np.sqrt(2) * across):.3f}")
 
 
 if __name__ == "__main__":

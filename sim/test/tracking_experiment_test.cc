@@ -66,6 +66,20 @@ TEST_F(TrackingOnAShortSession, FilterIsConsistent) {
   EXPECT_GT(e.blackout.n, 150);
 }
 
+TEST_F(TrackingOnAShortSession, ErrorGrowsAsMarkersAreHiddenAndIsWorstInDepth) {
+  const TrackingEvaluation& e = Eval(TrackingMode::kTight);
+  ASSERT_GT(e.two.n, 1000);  // 3 s of two markers, 2 s of one
+  ASSERT_GT(e.one.n, 700);
+  EXPECT_EQ(e.one.n + e.two.n, e.one_two.n);
+  // The floors of the 1-D study (scripts/studies/accel_state_1d.py) are 0.27, 0.32 and 0.38 mm
+  // with 4, 2 and 1 markers; each phase is seconds long, so only the order is asserted.
+  EXPECT_LT(e.three_plus.rms_m, e.two.rms_m);
+  EXPECT_LT(e.two.rms_m, e.one.rms_m);
+  for (const PoseErrorStats* s : {&e.three_plus, &e.two, &e.one}) {
+    EXPECT_GT(s->rms_along_m, 1.2 * s->rms_across_m);  // 1-D floors: 1.65-1.75 x
+  }
+}
+
 TEST_F(TrackingOnAShortSession, SessionHasTheScheduledOcclusions) {
   int few = 0, none = 0, all = 0;
   for (const OtsFrame& f : session_->ots) {

@@ -270,12 +270,16 @@ void AddEvaluateCommand(CLI::App& app) {
       PrintStats(std::cout, "outside blackouts", ev.outside_blackout);
       PrintStats(std::cout, "3+ markers", ev.three_plus);
       PrintStats(std::cout, "1-2 markers", ev.one_two);
+      PrintStats(std::cout, "  2 markers", ev.two);
+      PrintStats(std::cout, "  1 marker", ev.one);
       PrintStats(std::cout, "total blackout", ev.blackout);
       PrintStats(std::cout, "0.2 s after blackout", ev.after_blackout);
       std::cout << "  lag " << std::setprecision(1) << 1e3 * ev.lag_s << " ms\n";
       j["outside_blackout"] = stats(ev.outside_blackout);
       j["three_plus"] = stats(ev.three_plus);
       j["one_two"] = stats(ev.one_two);
+      j["two"] = stats(ev.two);
+      j["one"] = stats(ev.one);
       j["blackout"] = stats(ev.blackout);
       j["after_blackout"] = stats(ev.after_blackout);
       j["lag_ms"] = 1e3 * ev.lag_s;

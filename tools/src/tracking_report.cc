@@ -36,6 +36,10 @@ std::map<std::string, double> Figures(const TrackingEvaluation& e) {
           {"three_plus_rms_mm", 1e3 * e.three_plus.rms_m},
           {"one_two_max_mm", 1e3 * e.one_two.max_m},
           {"one_two_rms_mm", 1e3 * e.one_two.rms_m},
+          {"two_rms_mm", 1e3 * e.two.rms_m},
+          {"two_max_mm", 1e3 * e.two.max_m},
+          {"one_rms_mm", 1e3 * e.one.rms_m},
+          {"one_max_mm", 1e3 * e.one.max_m},
           {"blackout_max_mm", 1e3 * e.blackout.max_m},
           {"after_blackout_max_mm", 1e3 * e.after_blackout.max_m},
           {"blackout_sigma_ratio", e.blackout_sigma_ratio},
@@ -169,6 +173,9 @@ void RunTrackingCommand(const sim::TrackingScenario& base, uint64_t seed, int nu
       << stats.Cell("tight.rms_across_mm", 3) << " mm across (per axis); with 3+ markers "
       << stats.Cell("tight.three_plus_rms_along_mm", 3) << " / "
       << stats.Cell("tight.three_plus_rms_across_mm", 3) << " mm\n";
+  out << "tight with 2 / 1 markers: RMS " << stats.Cell("tight.two_rms_mm", 3) << " / "
+      << stats.Cell("tight.one_rms_mm", 3) << " mm, max " << stats.Cell("tight.two_max_mm", 3)
+      << " / " << stats.Cell("tight.one_max_mm", 3) << " mm\n";
   out << "tight: blackout error / own 3 sigma " << stats.Cell("tight.blackout_sigma_ratio", 2)
       << ", back below 0.2 mm after " << stats.Cell("tight.recovery_s", 3) << " s"
       << "; NEES in 95% bounds " << stats.Cell("tight.nees_in_bounds", 3) << " (mean "

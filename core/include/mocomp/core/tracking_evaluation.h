@@ -41,6 +41,7 @@ struct TrackingEvaluation {
   PoseErrorStats outside_blackout;  // after start-up, every sample not in a total blackout
   PoseErrorStats three_plus;        // 3 or more markers seen
   PoseErrorStats one_two;           // 1 or 2 markers seen
+  PoseErrorStats one, two;          // of one_two: exactly 1, exactly 2 markers seen
   PoseErrorStats blackout;          // no marker seen
   PoseErrorStats after_blackout;    // within recovery_window_s after a blackout
   // Largest |error_i| / (3 sigma_i) over the blackout samples, per position axis (<= 1: inside
