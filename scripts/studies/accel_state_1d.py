@@ -1,8 +1,9 @@
 """1-D study: how far can a latency-compensated OTS/IMU filter get with the design's sensors?
 
-One axis of the target, 60 Hz OTS positions with white noise, 30 ms latency, a 500 Hz accelerometer with 2 mg/sqrt(Hz) white noise (DESIGN.md
-section 7). The output is the estimate of the present, i.e. a 30-46 ms prediction from the
-newest frame, scored after 10 s against the true position (RMS, mm). Compared:
+One axis of the target, 60 Hz OTS positions with white noise, 30 ms latency, a 500 Hz
+accelerometer with 2 mg/sqrt(Hz) white noise (DESIGN.md section 7). The output is the estimate
+of the present, i.e. a 30-46 ms prediction from the newest frame, scored after 10 s against the
+true position (RMS, mm). Compared:
 
 - input:    the paper's model, the accelerometer as the input of a [p, v] filter (as the EKF);
 - state:    the acceleration as a state with a white-jerk prior, the accelerometer as a
@@ -19,7 +20,7 @@ line of sight and 0.104 / sqrt(n) mm across it on each of the two other axes (th
 and noise_lateral of a simulated session); the axes are independent, so the best RMS in 3-D is
 sqrt(along^2 + 2 across^2) of the best 1-D filters. (With fewer than 3 markers the attitude
 comes from the gyro too; its share is not in this floor.)
-Run: .venv/bin/python scripts/studies/accel_state_1d.py (about 35 s).
+Run: .venv/bin/python scripts/studies/accel_state_1d.py (about 30 s).
 """
 
 import math
@@ -76,7 +77,8 @@ class StateFilter:
                            for r in range(order)])
         # Q_rc = q d^(m_r + m_c + 1) / (m_r! m_c! (m_r + m_c + 1)), m = order - 1 - index.
         m = [order - 1 - i for i in range(order)]
-        self.Q = q * np.array([[d ** (a + b + 1) / (f(a) * f(b) * (a + b + 1)) for b in m] for a in m])
+        self.Q = q * np.array([[d ** (a + b + 1) / (f(a) * f(b) * (a + b + 1)) for b in m]
+                               for a in m])
         self.h = np.eye(order)[2]
         self.r = ACCEL_DENSITY**2 / DT
         self.x, self.P = np.zeros(order), np.diag([1e-6, 1.0, 4.0, 10.0][:order])

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <vector>
@@ -24,24 +25,29 @@ namespace {
 constexpr double kDeg = 180.0 / M_PI;
 
 std::map<std::string, double> Figures(const TrackingEvaluation& e) {
-  return {{"rms_mm", 1e3 * e.outside_blackout.rms_m},
-          {"rms_along_mm", 1e3 * e.outside_blackout.rms_along_m},
-          {"rms_across_mm", 1e3 * e.outside_blackout.rms_across_m},
-          {"three_plus_rms_along_mm", 1e3 * e.three_plus.rms_along_m},
-          {"three_plus_rms_across_mm", 1e3 * e.three_plus.rms_across_m},
-          {"max_mm", 1e3 * e.outside_blackout.max_m},
-          {"rms_deg", kDeg * e.outside_blackout.rms_rad},
-          {"max_deg", kDeg * e.outside_blackout.max_rad},
-          {"three_plus_max_mm", 1e3 * e.three_plus.max_m},
-          {"three_plus_rms_mm", 1e3 * e.three_plus.rms_m},
-          {"one_two_max_mm", 1e3 * e.one_two.max_m},
-          {"one_two_rms_mm", 1e3 * e.one_two.rms_m},
-          {"two_rms_mm", 1e3 * e.two.rms_m},
-          {"two_max_mm", 1e3 * e.two.max_m},
-          {"one_rms_mm", 1e3 * e.one.rms_m},
-          {"one_max_mm", 1e3 * e.one.max_m},
-          {"blackout_max_mm", 1e3 * e.blackout.max_m},
-          {"after_blackout_max_mm", 1e3 * e.after_blackout.max_m},
+  // A phase without samples (no 1-marker phase in the scenario, say) has no figures, not zeros.
+  auto mm = [](const PoseErrorStats& s, double m) {
+    return s.n ? 1e3 * m : std::numeric_limits<double>::quiet_NaN();
+  };
+  const PoseErrorStats &all = e.outside_blackout, &three = e.three_plus;
+  return {{"rms_mm", mm(all, all.rms_m)},
+          {"rms_along_mm", mm(all, all.rms_along_m)},
+          {"rms_across_mm", mm(all, all.rms_across_m)},
+          {"three_plus_rms_along_mm", mm(three, three.rms_along_m)},
+          {"three_plus_rms_across_mm", mm(three, three.rms_across_m)},
+          {"max_mm", mm(all, all.max_m)},
+          {"rms_deg", kDeg * all.rms_rad},
+          {"max_deg", kDeg * all.max_rad},
+          {"three_plus_max_mm", mm(three, three.max_m)},
+          {"three_plus_rms_mm", mm(three, three.rms_m)},
+          {"one_two_max_mm", mm(e.one_two, e.one_two.max_m)},
+          {"one_two_rms_mm", mm(e.one_two, e.one_two.rms_m)},
+          {"two_rms_mm", mm(e.two, e.two.rms_m)},
+          {"two_max_mm", mm(e.two, e.two.max_m)},
+          {"one_rms_mm", mm(e.one, e.one.rms_m)},
+          {"one_max_mm", mm(e.one, e.one.max_m)},
+          {"blackout_max_mm", mm(e.blackout, e.blackout.max_m)},
+          {"after_blackout_max_mm", mm(e.after_blackout, e.after_blackout.max_m)},
           {"blackout_sigma_ratio", e.blackout_sigma_ratio},
           {"recovery_s", e.recovery_s},
           {"lag_ms", 1e3 * e.lag_s},
