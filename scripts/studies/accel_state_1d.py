@@ -91,15 +91,19 @@ class StateFilter:
 
 def run(filt, accel, ots, sigma_ots_m, accel_out=None):
     """The filter fuses each frame at its physical time; the output at now = frame + latency and
-    after it is the prediction from that frame with accel_out (the accelerometer by default)."""
+    after it is the prediction from that frame with accel_out (the accelerometer by default).
+    Frames come at 60 Hz, each at the IMU sample nearest to its time (8 or 9 samples apart)."""
     accel_out = accel if accel_out is None else accel_out
-    n, every, lag = len(accel), int(round(1 / 60 / DT)), int(round(LATENCY_S / DT))
+    n, lag = len(accel), int(round(LATENCY_S / DT))
+    frames = np.round(np.arange(0, n * DT * 60) / 60 / DT).astype(int)
+    next_frame = dict(zip(frames[:-1], frames[1:]))
     out = np.full(n, np.nan)
     x, P = filt.x, filt.P
     for k in range(n):
         x, P = filt.predict(x, P, accel[k])
-        if k % every:
+        if k not in next_frame:
             continue
+        every = next_frame[k] - k
         h = np.zeros(len(x))
         h[0] = 1
         gain = P @ h / (P[0, 0] + sigma_ots_m**2)

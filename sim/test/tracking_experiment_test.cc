@@ -71,7 +71,7 @@ TEST_F(TrackingOnAShortSession, ErrorGrowsAsMarkersAreHiddenAndIsWorstInDepth) {
   ASSERT_GT(e.two.n, 1000);  // 3 s of two markers, 2 s of one
   ASSERT_GT(e.one.n, 700);
   EXPECT_EQ(e.one.n + e.two.n, e.one_two.n);
-  // The floors of the 1-D study (scripts/studies/accel_state_1d.py) are 0.27, 0.32 and 0.38 mm
+  // The floors of the 1-D study (scripts/studies/accel_state_1d.py) are 0.28, 0.33 and 0.40 mm
   // with 4, 2 and 1 markers; each phase is seconds long, so only the order is asserted.
   EXPECT_LT(e.three_plus.rms_m, e.two.rms_m);
   EXPECT_LT(e.two.rms_m, e.one.rms_m);
