@@ -38,7 +38,8 @@ Pose ReadSensorExtrinsic(const std::string& path) {
   for (int i = 0; i < 16; ++i) M(i / 4, i % 4) = d[i];
   Pose P = Pose::Identity();
   // Re-orthonormalise: the file carries 5 digits.
-  P.linear() = Eigen::Quaterniond(Eigen::Matrix3d(M.topLeftCorner<3, 3>())).normalized().toRotationMatrix();
+  P.linear() =
+      Eigen::Quaterniond(Eigen::Matrix3d(M.topLeftCorner<3, 3>())).normalized().toRotationMatrix();
   P.translation() = M.topRightCorner<3, 1>();
   return P;
 }
@@ -46,7 +47,9 @@ Pose ReadSensorExtrinsic(const std::string& path) {
 Pose PoseWxyz(const std::vector<double>& v, size_t at) {  // p(3) then q(w, x, y, z)
   Pose T = Pose::Identity();
   T.translation() << v[at], v[at + 1], v[at + 2];
-  T.linear() = Eigen::Quaterniond(v[at + 3], v[at + 4], v[at + 5], v[at + 6]).normalized().toRotationMatrix();
+  T.linear() = Eigen::Quaterniond(v[at + 3], v[at + 4], v[at + 5], v[at + 6])
+                   .normalized()
+                   .toRotationMatrix();
   return T;
 }
 
@@ -55,56 +58,84 @@ struct Stamped {
   Pose T;
 };
 
-// The pose of a stamped series at time t (nearest sample); false outside it.
-bool Nearest(const std::vector<Stamped>& s, double t, Pose* T) {
-  auto it = std::lower_bound(s.begin(), s.end(), t, [](const Stamped& a, double x) { return a.t < x; });
+// The pose of a stamped series at time t, interpolated on SE(3) between its two neighbours;
+// false outside the series or across a gap of more than 20 ms.
+bool PoseAt(const std::vector<Stamped>& s, double t, Pose* T) {
+  auto it =
+      std::lower_bound(s.begin(), s.end(), t, [](const Stamped& a, double x) { return a.t < x; });
   if (it == s.end() || it == s.begin()) return false;
-  if (std::abs((it - 1)->t - t) < std::abs(it->t - t)) --it;
-  if (std::abs(it->t - t) > 0.02) return false;
-  *T = it->T;
+  const Stamped &a = *(it - 1), &b = *it;
+  if (b.t - a.t > 0.02) return false;
+  *T = Interpolate(a.T, b.T, (t - a.t) / (b.t - a.t));
   return true;
 }
 
-// Finds the Vicon time offset that makes U_R_V = W_R_U^-1 W_R_V most constant, then U_T_V as
-// the average over the sequence.
-EurocAlignment AlignToGroundTruth(const std::vector<Stamped>& vicon, const std::vector<Stamped>& W_T_U) {
-  EurocAlignment best;
-  double best_spread = std::numeric_limits<double>::infinity();
-  const size_t step = std::max<size_t>(1, W_T_U.size() / 400);
-  for (int ms = -500; ms <= 500; ++ms) {
-    const double off = 1e-3 * ms;
-    std::vector<Eigen::Matrix3d> C;
-    for (size_t k = 0; k < W_T_U.size(); k += step) {
-      Pose V;
-      if (Nearest(vicon, W_T_U[k].t - off, &V)) C.push_back(W_T_U[k].T.linear().transpose() * V.linear());
-    }
-    if (C.size() < 50) continue;
-    std::vector<double> spread;
-    const Eigen::Matrix3d& C0 = C[C.size() / 2];
-    for (const auto& c : C) spread.push_back(LogSo3(C0.transpose() * c).norm());
-    std::nth_element(spread.begin(), spread.begin() + spread.size() / 2, spread.end());
-    if (spread[spread.size() / 2] < best_spread) {
-      best_spread = spread[spread.size() / 2];
-      best.vicon_time_offset_s = off;
-    }
-  }
-  best.rotation_spread_rad = best_spread;
-  // U_T_V at that offset: rotations averaged on the manifold, translations in U averaged.
-  Eigen::Vector3d phi = Eigen::Vector3d::Zero(), p = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d C0 = Eigen::Matrix3d::Identity();
-  int n = 0;
+// The Vicon origin seen from the ground-truth IMU pose, U_p_O = W_R_U^T (W_p_O - W_p_U), at a
+// trial time offset: constant for the right offset. Its RMS scatter (m) and its mean.
+struct OffsetFit {
+  double scatter_m = std::numeric_limits<double>::infinity();
+  Eigen::Vector3d U_p_O = Eigen::Vector3d::Zero();
+};
+
+OffsetFit FitOffset(const std::vector<Stamped>& vicon, const std::vector<Stamped>& W_T_U,
+                    size_t step, double offset_s) {
+  std::vector<Eigen::Vector3d> c;
   for (size_t k = 0; k < W_T_U.size(); k += step) {
     Pose V;
-    if (!Nearest(vicon, W_T_U[k].t - best.vicon_time_offset_s, &V)) continue;
-    const Eigen::Matrix3d C = W_T_U[k].T.linear().transpose() * V.linear();
-    if (n == 0) C0 = C;
-    phi += LogSo3(C0.transpose() * C);
-    p += W_T_U[k].T.linear().transpose() * (V.translation() - W_T_U[k].T.translation());
-    ++n;
+    if (!PoseAt(vicon, W_T_U[k].t - offset_s, &V)) continue;
+    c.push_back(W_T_U[k].T.linear().transpose() * (V.translation() - W_T_U[k].T.translation()));
   }
-  best.U_T_O.linear() = C0 * ExpSo3(phi / n);
-  best.U_T_O.translation() = p / n;
-  return best;
+  OffsetFit fit;
+  if (c.size() < 50) return fit;
+  for (const auto& x : c) fit.U_p_O += x / static_cast<double>(c.size());
+  double sum2 = 0.0;
+  for (const auto& x : c) sum2 += (x - fit.U_p_O).squaredNorm();
+  fit.scatter_m = std::sqrt(sum2 / c.size());
+  return fit;
+}
+
+// The Vicon time offset is the one that makes the Vicon origin stand still in the IMU frame of
+// the ground truth (a moving MAV gives about 1 mm per ms of error); Vicon poses are interpolated
+// between their 10 ms samples, searched in 1 ms steps within +-0.5 s, then in 0.1 ms steps
+// around the best. U_R_O is the average of W_R_U^T W_R_O at that offset.
+EurocAlignment AlignToGroundTruth(const std::vector<Stamped>& vicon,
+                                  const std::vector<Stamped>& W_T_U, const std::string& dir) {
+  const size_t step = std::max<size_t>(1, W_T_U.size() / 400);
+  double best_offset = 0.0;
+  OffsetFit best;
+  auto consider = [&](double offset_s) {
+    const OffsetFit f = FitOffset(vicon, W_T_U, step, offset_s);
+    if (f.scatter_m < best.scatter_m) {
+      best = f;
+      best_offset = offset_s;
+    }
+  };
+  for (int ms = -500; ms <= 500; ++ms) consider(1e-3 * ms);
+  const double coarse = best_offset;
+  for (int tenth = -10; tenth <= 10; ++tenth) consider(coarse + 1e-4 * tenth);
+
+  EurocAlignment a;
+  a.vicon_time_offset_s = best_offset;
+  a.position_scatter_m = best.scatter_m;
+  std::vector<Eigen::Matrix3d> C;
+  for (size_t k = 0; k < W_T_U.size(); k += step) {
+    Pose V;
+    if (PoseAt(vicon, W_T_U[k].t - best_offset, &V))
+      C.push_back(W_T_U[k].T.linear().transpose() * V.linear());
+  }
+  MOCOMP_THROW_UNLESS(C.size() >= 50, dir << ": the Vicon poses and the ground truth do not "
+                                             "overlap within +-0.5 s (50 common samples needed)");
+  // Rotations averaged on the manifold about the middle one.
+  const Eigen::Matrix3d C0 = C[C.size() / 2];
+  Eigen::Vector3d phi = Eigen::Vector3d::Zero();
+  for (const auto& c : C) phi += LogSo3(C0.transpose() * c) / static_cast<double>(C.size());
+  a.U_T_O.linear() = C0 * ExpSo3(phi);
+  a.U_T_O.translation() = best.U_p_O;
+  std::vector<double> spread;
+  for (const auto& c : C) spread.push_back(LogSo3(a.U_T_O.linear().transpose() * c).norm());
+  std::nth_element(spread.begin(), spread.begin() + spread.size() / 2, spread.end());
+  a.rotation_spread_rad = spread[spread.size() / 2];
+  return a;
 }
 
 }  // namespace
@@ -147,7 +178,8 @@ TrackingSession ReadEuroc(const std::string& dir, const EurocConversionOptions& 
     s.imu.push_back(x);
   }
   std::vector<Stamped> vicon, W_T_U;
-  for (const auto& v : ReadNumericRows(dir + "/vicon0/data.csv", 8)) vicon.push_back({1e-9 * v[0], PoseWxyz(v, 1)});
+  for (const auto& v : ReadNumericRows(dir + "/vicon0/data.csv", 8))
+    vicon.push_back({1e-9 * v[0], PoseWxyz(v, 1)});
   const std::string gt = dir + "/state_groundtruth_estimate0/data.csv";
   if (std::filesystem::is_regular_file(gt)) {
     for (const auto& v : ReadNumericRows(gt, 17)) W_T_U.push_back({1e-9 * v[0], PoseWxyz(v, 1)});
@@ -156,7 +188,7 @@ TrackingSession ReadEuroc(const std::string& dir, const EurocConversionOptions& 
   double offset = 0.0;
   EurocAlignment a;
   if (o.align_to_ground_truth && !W_T_U.empty()) {
-    a = AlignToGroundTruth(vicon, W_T_U);
+    a = AlignToGroundTruth(vicon, W_T_U, dir);
     offset = a.vicon_time_offset_s;
     U_T_V = a.U_T_O;
     f.O_T_U = Inverse(U_T_V);

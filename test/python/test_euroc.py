@@ -23,7 +23,12 @@ def estimate_and_evaluate(mocomp_bin, session, out, command):
     r = run([mocomp_bin, "evaluate", "--session", session, "--estimate", out / "e.tum",
              "--out", out, "--no-plots"])
     assert r.returncode == 0, r.stderr
-    return json.loads((out / "evaluation.json").read_text())["outside_blackout"]
+    figures = json.loads((out / "evaluation.json").read_text())["outside_blackout"]
+    counters = out / "e_counters.csv"
+    if counters.exists():  # filters write their counters (the smoother does not)
+        names, values = counters.read_text().split()
+        figures["counters"] = dict(zip(names.split(","), map(int, values.split(","))))
+    return figures
 
 
 @pytest.fixture(scope="module")
@@ -36,15 +41,18 @@ def euroc_ekf(mocomp_bin, euroc, tmp_path_factory):
 def test_euroc_end_to_end(mocomp_bin, shared_dir, euroc, euroc_ekf, tmp_path):
     session, converted = euroc
     assert converted.returncode == 0, converted.stderr
-    assert "Vicon time offset 0.18" in converted.stdout
+    # The Vicon origin stands still in the ground truth's IMU frame to 1.9 mm RMS at 0.1925 s.
+    assert "Vicon time offset 0.192" in converted.stdout
     check = shared_dir / "tools" / "check_contracts.py"
     assert run(["python3", check, "session", session]).returncode == 0
     tight = euroc_ekf
     ots = estimate_and_evaluate(mocomp_bin, session, tmp_path, ["estimate", "--mode", "ots-only"])
-    # Measured 8.4 mm / 0.51 deg RMS (the Vicon alone: 4.3 mm / 0.69 deg) against EuRoC's own
-    # batch ground truth: the filter stays on the trajectory for the whole 117 s.
-    assert tight["rms_mm"] < 12.0 and tight["max_mm"] < 40.0
-    assert tight["rms_deg"] < ots["rms_deg"]
+    # Measured 2.1 mm / 0.34 deg RMS, max 9.3 mm, against EuRoC's own batch ground truth; the
+    # Vicon alone, held between its 100 Hz poses, 6.1 mm / 0.50 deg. With the Vicon stamps 10 ms
+    # off (the alignment before) the EKF had 8.4 mm and restarted twice.
+    assert tight["rms_mm"] < 3.0 and tight["max_mm"] < 14.0
+    assert tight["rms_mm"] < 0.5 * ots["rms_mm"] and tight["rms_deg"] < ots["rms_deg"]
+    assert tight["counters"]["reacquisitions"] == 0, tight["counters"]
 
 
 def test_euroc_smoother_follows_and_beats_the_ekf_in_orientation(mocomp_bin, euroc, euroc_ekf, tmp_path):
@@ -52,8 +60,8 @@ def test_euroc_smoother_follows_and_beats_the_ekf_in_orientation(mocomp_bin, eur
     assert converted.returncode == 0, converted.stderr
     ekf = euroc_ekf
     smoothed = estimate_and_evaluate(mocomp_bin, session, tmp_path, ["smooth", "--batch"])
-    # Measured: smoother 8.2 mm / 0.39 deg, EKF 8.4 mm / 0.51 deg against EuRoC's ground truth
-    # (itself a batch estimate of the same data, with the Vicon 4.3 mm away). The smoother must
-    # follow the whole 117 s and be better in orientation.
-    assert smoothed["rms_mm"] < 12.0 and smoothed["max_mm"] < 40.0
-    assert smoothed["rms_deg"] < ekf["rms_deg"]
+    # Measured: smoother 1.8 mm / 0.27 deg, EKF 2.1 mm / 0.34 deg against EuRoC's ground truth
+    # (itself a batch estimate of the same data). The smoother, which also sees the future
+    # measurements, must follow the whole 117 s and beat the EKF in both.
+    assert smoothed["rms_mm"] < 3.0 and smoothed["max_mm"] < 14.0
+    assert smoothed["rms_mm"] < ekf["rms_mm"] and smoothed["rms_deg"] < ekf["rms_deg"]

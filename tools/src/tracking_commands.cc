@@ -151,9 +151,10 @@ void AddConvertCommand(CLI::App& app) {
     if (std::isfinite(al.vicon_time_offset_s)) {
       const Eigen::Vector3d p = al.U_T_O.translation();
       std::cout << "  aligned to the ground truth: Vicon time offset " << std::fixed
-                << std::setprecision(3) << al.vicon_time_offset_s << " s, U_p_O [" << p.transpose()
-                << "] m, scatter of U_R_O " << std::setprecision(2)
-                << al.rotation_spread_rad * 180 / M_PI << " deg (median)\n";
+                << std::setprecision(4) << al.vicon_time_offset_s << " s, U_p_O "
+                << std::setprecision(3) << "[" << p.transpose() << "] m (scatter "
+                << std::setprecision(2) << 1e3 * al.position_scatter_m << " mm RMS), U_R_O "
+                << "scatter " << al.rotation_spread_rad * 180 / M_PI << " deg (median)\n";
     }
     std::cout << "wrote " << a->out << "\n";
   });
