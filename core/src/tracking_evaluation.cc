@@ -87,7 +87,7 @@ double ChiSquareQuantile(double p, int dof) {
   return k * std::max(0.0, c * c * c);
 }
 
-bool TruthAt(const std::vector<StampedPose>& truth, double t, Pose* T) {
+bool TruthAt(const std::vector<StampedPose>& truth, double t, Pose* T, double max_gap_s) {
   if (truth.empty() || t < truth.front().t_s || t > truth.back().t_s) return false;
   auto it = std::lower_bound(truth.begin(), truth.end(), t,
                              [](const StampedPose& a, double x) { return a.t_s < x; });
@@ -101,6 +101,7 @@ bool TruthAt(const std::vector<StampedPose>& truth, double t, Pose* T) {
     *T = b.T;
     return true;
   }
+  if (b.t_s - a.t_s > max_gap_s) return false;  // a gap in the truth
   *T = Interpolate(a.T, b.T, (t - a.t_s) / (b.t_s - a.t_s));
   return true;
 }
@@ -149,7 +150,8 @@ TrackingEvaluation EvaluateTracking(const TrackingSession& session, const Tracki
   for (size_t k = 0; k < est.t_s.size(); ++k) {
     const double t = est.t_s[k];
     Pose truth;
-    if (t < opt.startup_s || !TruthAt(session.truth_W_T_O, t, &truth)) continue;
+    if (t < opt.startup_s || !TruthAt(session.truth_W_T_O, t, &truth, opt.truth_max_gap_s))
+      continue;
     const PoseDistance d = Distance(truth, est.W_T_O[k]);
     const SampleError err{d.translation_m, along(truth.translation(), est.W_T_O[k].translation()),
                           d.rotation_rad};
@@ -230,7 +232,7 @@ TrackingEvaluation EvaluateTracking(const TrackingSession& session, const Tracki
       Pose truth;
       const double t = est.t_s[k] - 1e-3 * ms;
       if (est.t_s[k] < opt.startup_s || visible_at(est.t_s[k]) < 3 ||
-          !TruthAt(session.truth_W_T_O, t, &truth)) {
+          !TruthAt(session.truth_W_T_O, t, &truth, opt.truth_max_gap_s)) {
         continue;
       }
       sum += (truth.translation() - est.W_T_O[k].translation()).squaredNorm();

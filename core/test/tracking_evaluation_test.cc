@@ -1,5 +1,6 @@
 #include "mocomp/core/tracking_evaluation.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -56,6 +57,19 @@ TEST(TrackingEvaluation, HasNoLineOfSightSplitWithoutCameraCentres) {
   EXPECT_NEAR(s.rms_m, 1e-3, 1e-12);
   EXPECT_TRUE(std::isnan(s.rms_along_m));
   EXPECT_TRUE(std::isnan(s.rms_across_m));
+}
+
+TEST(TrackingEvaluation, DoesNotScoreAcrossAGapInTheTruth) {
+  RestingTarget r(Eigen::Vector3d(1e-3, 0.0, 0.0));
+  const int all = EvaluateTracking(r.session, r.estimate).outside_blackout.n;
+  // The reference lost the target for 0.5 s (2.5-3.0 s): those 250 IMU-rate samples go unscored.
+  auto& truth = r.session.truth_W_T_O;
+  truth.erase(std::remove_if(truth.begin(), truth.end(),
+                             [](const StampedPose& p) { return p.t_s > 2.5 && p.t_s < 3.0; }),
+              truth.end());
+  const PoseErrorStats s = EvaluateTracking(r.session, r.estimate).outside_blackout;
+  EXPECT_NEAR(s.n, all - 250, 2);
+  EXPECT_NEAR(s.rms_m, 1e-3, 1e-12);
 }
 
 }  // namespace

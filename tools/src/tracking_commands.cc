@@ -260,7 +260,9 @@ void AddEvaluateCommand(CLI::App& app) {
       io::CsvWriter series(dir + "/evaluation_series.csv", {"t_s", "error_mm", "error_deg"});
       for (size_t k = 0; k < est.t_s.size(); ++k) {
         Pose truth;
-        if (!TruthAt(session.truth_W_T_O, est.t_s[k], &truth)) continue;
+        if (!TruthAt(session.truth_W_T_O, est.t_s[k], &truth,
+                     TrackingEvaluationOptions{}.truth_max_gap_s))
+          continue;
         const PoseDistance d = Distance(truth, est.W_T_O[k]);
         series.Row({est.t_s[k], 1e3 * d.translation_m, d.rotation_rad * 180 / M_PI});
       }

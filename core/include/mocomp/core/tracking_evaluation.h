@@ -33,6 +33,9 @@ struct TrackingEvaluationOptions {
   // Samples this long after a total blackout are kept out of the 3+ and 1-2 statistics: they
   // are the recovery, judged by recovery_s.
   double recovery_window_s = 0.2;
+  // Truth samples further apart than this are a gap (the reference lost the target): the
+  // estimate is not scored there rather than against an interpolated truth.
+  double truth_max_gap_s = 0.05;
 };
 
 // Errors of an estimate against the session's truth, split by what the estimator has seen (the
@@ -89,8 +92,10 @@ struct HiddenMarkerScore {
 HiddenMarkerScore ScoreByHiddenMarkers(const TrackingSession& session, TrackingMode mode,
                                        const HiddenMarkerOptions& options = {});
 
-// The truth at time t (interpolated on SE(3)); false outside the truth's time range.
-bool TruthAt(const std::vector<StampedPose>& truth, double t_s, Pose* W_T_O);
+// The truth at time t (interpolated on SE(3)); false outside the truth's time range and between
+// two samples more than max_gap_s apart.
+bool TruthAt(const std::vector<StampedPose>& truth, double t_s, Pose* W_T_O,
+             double max_gap_s = std::numeric_limits<double>::infinity());
 
 }  // namespace mocomp
 
