@@ -12,7 +12,7 @@ echo "check_pip_install: pip install $here (into $work/venv)"
 CMAKE_BUILD_PARALLEL_LEVEL="${CMAKE_BUILD_PARALLEL_LEVEL:-2}" \
   "$work/venv/bin/python" -m pip install -q "$here" --config-settings=build-dir="$work/build"
 cd "$work"  # nothing of the source tree on the path
-"$work/venv/bin/python" -c "import mocomp.core, mocomp.calib, mocomp.sim, mocomp.io, mocomp.eval, mocomp.plot, mocomp.report"
+"$work/venv/bin/python" -c "import mocomp.core, mocomp.calib, mocomp.sim, mocomp.io, mocomp.eval, mocomp.plot, mocomp.report, mocomp.broad"
 "$work/venv/bin/python" "$here/examples/calibrate_from_python.py" >/dev/null
 "$work/venv/bin/python" "$here/examples/default_experiment.py" --duration 2 --out "$work/out" >/dev/null
 euroc="${MOCOMP_SHARED_DIR:-$here/../shared}/data/real/euroc_v2_03_difficult"

@@ -34,6 +34,19 @@ def test_ekf_on_euroc(shared_dir):
     assert "tight EKF" in r.stdout and "batch smoother" in r.stdout and "cross-check" in r.stdout
 
 
+def test_ekf_on_broad(shared_dir):
+    trial = shared_dir / "data" / "real" / "broad" / "15_undisturbed_fast_translation_A.hdf5"
+    if not trial.is_file():
+        pytest.skip(f"{trial} not found: the BROAD example is not run")
+    pytest.importorskip("h5py", reason="h5py (requirements.txt) is needed to read BROAD")
+    r = run([sys.executable, ROOT / "examples" / "ekf_on_broad.py", "--trial", trial,
+             "--calibration-s", "10"], env=ENV)
+    assert r.returncode == 0, r.stderr
+    assert "tight, calibrated" in r.stdout and "tracker as received" in r.stdout
+
+
 def test_examples_say_when_the_data_is_missing(tmp_path):
     r = run([sys.executable, ROOT / "examples" / "ekf_on_euroc.py", "--euroc", tmp_path / "none"], env=ENV)
+    assert r.returncode == 2 and "not found" in r.stderr
+    r = run([sys.executable, ROOT / "examples" / "ekf_on_broad.py", "--trial", tmp_path / "none"], env=ENV)
     assert r.returncode == 2 and "not found" in r.stderr
