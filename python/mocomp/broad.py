@@ -76,6 +76,8 @@ def read_broad(path, ots_rate_hz=60.0, latency_s=0.03, marker_noise_m=5e-4,
     frames = frames[seen[frames]]  # a frame without the body has no markers
     rows = [[t[i] + latency_s, j, *(W_T_O[i, :3, :3] @ markers[j] + W_T_O[i, :3, 3]), 1.0]
             for i in frames for j in range(3)]
+    if not rows:
+        raise ValueError(f"{path}: the OptiTrack never saw the body")
     s.ots = np.array(rows)
     s.ots_rate_hz = ots_rate_hz
     truth = seen & moving
@@ -110,6 +112,8 @@ def calibrate(session, duration_s=30.0):
     duration_s of the movement phase and returns (the session with it, the calibration, the
     offset of the tracker's clock behind the IMU's in s). The latency takes up that offset, so
     the truth, the tracker's own pose, is moved onto the IMU's clock by it."""
+    if len(session.truth_t_s) == 0:
+        raise ValueError("broad.calibrate: the session has no movement phase (no truth)")
     start = float(session.truth_t_s[0])
     result = calib.CalibrateTarget(excerpt(session, start, start + duration_s))
     c = copy.copy(session)
