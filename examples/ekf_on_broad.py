@@ -1,7 +1,7 @@
 """Latency compensation on real, fast motion: BROAD trial 15 (Laidig et al., Data 2021;
 ../shared/data/real/broad), an IMU and an OptiTrack pose at 285.7 Hz of a hand-held body moved
-at up to 3.8 m/s and 4 g. The EKF gets the pose as a 60 Hz tracker 30 ms late would give it
-(mocomp.broad) and is scored against the pose at every sample of the movement phase.
+at up to 3.8 m/s and 5.5 g. The EKF gets the pose as a 60 Hz tracker 30 ms late would give
+it (mocomp.broad) and is scored against the pose at every sample of the movement phase.
 
 The setup is calibrated first on the first 30 s of movement (calib.CalibrateTarget: O_T_U,
 gravity and the latency, which also takes up the offset between the IMU's and the OptiTrack's
@@ -23,7 +23,8 @@ DEFAULT = os.path.join(ROOT, "..", "shared", "data", "real", "broad",
 
 
 def main():
-    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p = argparse.ArgumentParser(description=__doc__,
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--trial", default=os.environ.get("MOCOMP_BROAD_TRIAL", DEFAULT))
     p.add_argument("--calibration-s", type=float, default=30.0,
                    help="length of the calibration excerpt (s)")

@@ -16,7 +16,8 @@ so the session is what an optical tracker with a latency would have delivered:
 
 So the filter sees 60 Hz poses 30 ms late and is scored against the pose at the IMU rate: the
 test of its latency compensation on real, fast motion. BROAD does not give the IMU's noise; the
-defaults (0.01 rad/s/sqrt(Hz), 0.1 m/s^2/sqrt(Hz)) are wide, for motion of up to 4 g and 7 rad/s.
+defaults (0.01 rad/s/sqrt(Hz), 0.1 m/s^2/sqrt(Hz)) are wide, for motion of up to 5.5 g and
+7.6 rad/s.
 
     python -m mocomp.broad --in TRIAL.hdf5 --out SESSION [--ots-rate 60] [--latency 0.03]
 
@@ -65,7 +66,8 @@ def read_broad(path, ots_rate_hz=60.0, latency_s=0.03, marker_noise_m=5e-4,
     seen = np.isfinite(pos).all(1) & np.isfinite(quat).all(1)
     imu_ok = np.isfinite(acc).all(1) & np.isfinite(gyr).all(1)
     W_T_O = np.tile(np.eye(4), (n, 1, 1))
-    W_T_O[seen, :3, :3] = _rotation_matrices(quat[seen] / np.linalg.norm(quat[seen], axis=1)[:, None])
+    q = quat[seen] / np.linalg.norm(quat[seen], axis=1)[:, None]
+    W_T_O[seen, :3, :3] = _rotation_matrices(q)
     W_T_O[seen, :3, 3] = pos[seen]
 
     s = core.TrackingSession()
