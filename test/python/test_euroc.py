@@ -55,7 +55,7 @@ def test_euroc_end_to_end(mocomp_bin, shared_dir, euroc, euroc_ekf, tmp_path):
     assert tight["counters"]["reacquisitions"] == 0, tight["counters"]
 
 
-def test_euroc_smoother_follows_and_beats_the_ekf_in_orientation(mocomp_bin, euroc, euroc_ekf, tmp_path):
+def test_euroc_smoother_follows_and_beats_the_ekf(mocomp_bin, euroc, euroc_ekf, tmp_path):
     session, converted = euroc
     assert converted.returncode == 0, converted.stderr
     ekf = euroc_ekf

@@ -18,7 +18,7 @@ struct EurocConversionOptions {
   double imu_noise_scale = 10.0;
   double latency_s = 0.0;
   // The Vicon stamps of V2_03 are about 0.2 s off the IMU's clock and vicon0/sensor.yaml's
-  // extrinsic is off by about 3 deg and 1.5 cm (measured against EuRoC's own ground truth).
+  // extrinsic is off by about 3.6 deg and 1.5 cm (measured against EuRoC's own ground truth).
   // When true and the ground truth is there, the time offset (searched within +-0.5 s: the
   // one that makes the Vicon origin stand still in the ground truth's IMU frame) and O_T_U are
   // taken from it; the filter still sees only the IMU and the Vicon markers.
