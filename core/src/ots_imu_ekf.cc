@@ -355,16 +355,10 @@ bool OtsImuEkf::Initialise(const OtsFrame& frame, double t_phys) {
       FitPointSet(options_.target, frame.markers.data(), frame.num_markers, options_.quality_min);
   if (!fit.ok) return false;
   const int k = FindIndex(t_phys);
-  Entry e;
   const Entry& before = At(k);
   const bool at_sample = std::abs(t_phys - before.t_s) < 1e-9;
-  const Entry* after = k + 1 < size_ ? &At(k + 1) : nullptr;
-  double s = 0.0;
-  if (after && !at_sample) s = (t_phys - before.t_s) / (after->t_s - before.t_s);
-  e.t_s = at_sample ? before.t_s : t_phys;
+  Entry e = InputsAt(before, k + 1 < size_ ? &At(k + 1) : nullptr, at_sample ? before.t_s : t_phys);
   e.imu_sample = at_sample && before.imu_sample;
-  e.U_w = after ? Eigen::Vector3d(before.U_w + s * (after->U_w - before.U_w)) : before.U_w;
-  e.U_a = after ? Eigen::Vector3d(before.U_a + s * (after->U_a - before.U_a)) : before.U_a;
   StartFrom(fit.W_T_body, &e);
   if (at_sample) {
     At(k) = e;
@@ -376,6 +370,19 @@ bool OtsImuEkf::Initialise(const OtsFrame& frame, double t_phys) {
   last_fused_t_ = t_phys;
   RepropagateFrom(anchor);
   return true;
+}
+
+OtsImuEkf::Entry OtsImuEkf::InputsAt(const Entry& before, const Entry* after, double t_s) {
+  Entry e;
+  e.t_s = t_s;
+  e.U_w = before.U_w;
+  e.U_a = before.U_a;
+  if (after && t_s != before.t_s) {
+    const double s = (t_s - before.t_s) / (after->t_s - before.t_s);
+    e.U_w += s * (after->U_w - before.U_w);
+    e.U_a += s * (after->U_a - before.U_a);
+  }
+  return e;
 }
 
 void OtsImuEkf::StartFrom(const Pose& W_T_O, Entry* e) const {
@@ -396,12 +403,7 @@ FrameResult OtsImuEkf::Fuse(const OtsFrame& frame, double t_phys) {
   int anchor = k;
   if (std::abs(t_phys - At(k).t_s) > 1e-9) {
     const Entry& before = At(k);
-    const Entry& after = At(k + 1);
-    const double s = (t_phys - before.t_s) / (after.t_s - before.t_s);
-    Entry e;
-    e.t_s = t_phys;
-    e.U_w = before.U_w + s * (after.U_w - before.U_w);
-    e.U_a = before.U_a + s * (after.U_a - before.U_a);
+    Entry e = InputsAt(before, &At(k + 1), t_phys);
     Propagate(before, &e);
     if (!InsertAfter(k, e)) return FrameResult::kTooOld;
     anchor = FindIndex(t_phys);

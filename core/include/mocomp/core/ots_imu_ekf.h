@@ -206,6 +206,9 @@ class OtsImuEkf {
   void Propagate(const Entry& from, Entry* to) const;
   void FuseAccelerometer(Entry* e) const;
   bool Initialise(const OtsFrame& frame, double t_phys);
+  // An entry at t_s in [before.t_s, after->t_s] (after null: at before) with the IMU inputs
+  // interpolated there: where a frame splits an IMU interval. Not an IMU sample.
+  static Entry InputsAt(const Entry& before, const Entry* after, double t_s);
   // Sets e's pose to W_T_O, its velocity and acceleration to zero and its covariance to the
   // initial one; the biases stay.
   void StartFrom(const Pose& W_T_O, Entry* e) const;
