@@ -9,6 +9,7 @@
 #include "mocomp/core/se3.h"
 #include "mocomp/sim/calibration_experiment.h"
 #include "mocomp/sim/ots_model.h"
+#include "mocomp_testing.h"
 
 namespace mocomp::calib {
 namespace {
@@ -88,20 +89,12 @@ TEST(RobotWorldHandEye, BadInputIsAClearError) {
   EXPECT_THROW(SolveRobotWorldHandEye(empty), std::invalid_argument);
   CalibrationSession two = p;
   two.robot_markers.markers.resize(2);
-  try {
-    SolveRobotWorldHandEye(two);
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("3 or more markers"), std::string::npos);
-  }
+  const std::string few = testing::InvalidArgumentMessage([&] { SolveRobotWorldHandEye(two); });
+  EXPECT_NE(few.find("3 or more markers"), std::string::npos) << few;
   CalibrationSession nan = p;
   nan.samples[2].q[3] = std::nan("");
-  try {
-    SolveRobotWorldHandEye(nan);
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("sample 2 has non-finite joints"), std::string::npos);
-  }
+  const std::string bad = testing::InvalidArgumentMessage([&] { SolveRobotWorldHandEye(nan); });
+  EXPECT_NE(bad.find("sample 2 has non-finite joints"), std::string::npos) << bad;
   CalibrationSession short_q = p;
   short_q.samples[1].q.resize(6);
   EXPECT_THROW(SolveRobotWorldHandEye(short_q), std::invalid_argument);

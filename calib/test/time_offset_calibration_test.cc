@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "mocomp/core/se3.h"
+#include "mocomp_testing.h"
 
 namespace mocomp::calib {
 namespace {
@@ -81,12 +82,9 @@ TEST(TimeOffsetCalibration, BadStreamsAreAClearError) {
   EXPECT_THROW(SolveAxZbWithTimeOffset(s.A, few), std::invalid_argument);
   std::vector<StampedPose> unordered = s.B;
   std::swap(unordered[10], unordered[11]);
-  try {
-    SolveAxZbWithTimeOffset(s.A, unordered);
-    FAIL() << "no error";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("does not increase"), std::string::npos) << e.what();
-  }
+  const std::string e =
+      testing::InvalidArgumentMessage([&] { SolveAxZbWithTimeOffset(s.A, unordered); });
+  EXPECT_NE(e.find("does not increase"), std::string::npos) << e;
   std::vector<StampedPose> later = s.B;
   for (auto& b : later) b.t_s += 100.0;
   EXPECT_THROW(SolveAxZbWithTimeOffset(s.A, later), std::invalid_argument);

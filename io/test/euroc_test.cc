@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "mocomp/core/se3.h"
+#include "mocomp_testing.h"
 
 namespace mocomp::io {
 namespace {
@@ -73,15 +74,10 @@ TEST(EurocAlignment, RecoversTheViconTimeOffsetAndExtrinsicBetweenSamples) {
 
 TEST(EurocAlignment, GroundTruthThatDoesNotOverlapTheViconIsAnError) {
   const std::string dir = WriteEuroc("disjoint", Pose::Identity(), 30.0);
-  try {
-    ReadEuroc(dir);
-    FAIL() << "no error";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(
-        std::string(e.what()).find(dir + ": the Vicon poses and the ground truth do not overlap"),
-        std::string::npos)
-        << e.what();
-  }
+  const std::string e = testing::InvalidArgumentMessage([&] { ReadEuroc(dir); });
+  EXPECT_NE(e.find(dir + ": the Vicon poses and the ground truth do not overlap"),
+            std::string::npos)
+      << e;
 }
 
 }  // namespace

@@ -2,10 +2,11 @@
 
 #include <filesystem>
 #include <fstream>
-#include <stdexcept>
 #include <string>
 
 #include <gtest/gtest.h>
+
+#include "mocomp_testing.h"
 
 namespace mocomp::io {
 namespace {
@@ -14,12 +15,7 @@ const std::string kScenarios = std::string(MOCOMP_SOURCE_DIR) + "/config/scenari
 
 // The message of the error that loading the scenario file raises, or "" when it loads.
 std::string LoadErrorOf(const std::string& path) {
-  try {
-    LoadMotionCompensationScenario(path);
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
+  return testing::InvalidArgumentMessage([&] { LoadMotionCompensationScenario(path); });
 }
 
 bool HaveSharedData() {

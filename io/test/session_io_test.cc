@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "mocomp/sim/tracking_experiment.h"
+#include "mocomp_testing.h"
 
 namespace mocomp::io {
 namespace {
@@ -30,12 +31,7 @@ void WriteFile(const std::string& path, const std::string& text) {
 }
 
 std::string ErrorOf(const std::string& dir) {
-  try {
-    ReadSession(dir);
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
+  return testing::InvalidArgumentMessage([&] { ReadSession(dir); });
 }
 
 TEST(SessionIo, WriteThenReadGivesTheSameSession) {
@@ -111,12 +107,8 @@ TEST(SessionIo, NaNAndTimeGoingBackwardsArePassedOnToTheEstimator) {
 TEST(Tum, MalformedRowsAreNamed) {
   const std::string dir = TempDir("tum");
   WriteFile(dir + "/a.tum", "# t x y z qx qy qz qw\n0 0 0 0 0 0 0 1\n1 0 0 0 0 0 1\n");
-  try {
-    ReadTum(dir + "/a.tum");
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("a.tum:3: TUM rows are"), std::string::npos);
-  }
+  const std::string e = testing::InvalidArgumentMessage([&] { ReadTum(dir + "/a.tum"); });
+  EXPECT_NE(e.find("a.tum:3: TUM rows are"), std::string::npos) << e;
 }
 
 }  // namespace

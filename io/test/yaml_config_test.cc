@@ -2,16 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include "mocomp_testing.h"
+
 namespace mocomp::io {
 namespace {
 
 std::string ErrorOf(const std::string& yaml) {
-  try {
-    ParseTaskSpaceConfig(yaml, "test.yaml");
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
+  return testing::InvalidArgumentMessage([&] { ParseTaskSpaceConfig(yaml, "test.yaml"); });
 }
 
 TEST(YamlConfig, ShippedDefaultFileEqualsTheBuiltInDefaults) {
@@ -62,13 +59,9 @@ TEST(YamlConfig, BadValuesAreClearErrors) {
 }
 
 TEST(YamlConfig, MissingFileIsNamed) {
-  try {
-    LoadTaskSpaceConfig("/nonexistent/config.yaml");
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("/nonexistent/config.yaml: no such file"),
-              std::string::npos);
-  }
+  const std::string e =
+      testing::InvalidArgumentMessage([] { LoadTaskSpaceConfig("/nonexistent/config.yaml"); });
+  EXPECT_NE(e.find("/nonexistent/config.yaml: no such file"), std::string::npos) << e;
 }
 
 }  // namespace

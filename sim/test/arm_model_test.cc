@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "mocomp_testing.h"
+
 namespace mocomp::sim {
 namespace {
 
@@ -48,12 +50,8 @@ TEST(GravityModel, TorquesMatchTheChangeOfPotentialEnergy) {
 TEST(ArmModel, ValidateNamesTheBadEntry) {
   ArmModel arm = ArmModel::MiroLike();
   arm.stiffness_nm_per_rad[3] = -1.0;
-  try {
-    arm.Validate();
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("joint 4 stiffness"), std::string::npos);
-  }
+  const std::string e = testing::InvalidArgumentMessage([&] { arm.Validate(); });
+  EXPECT_NE(e.find("joint 4 stiffness"), std::string::npos) << e;
 }
 
 }  // namespace

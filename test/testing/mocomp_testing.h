@@ -2,6 +2,7 @@
 #define MOCOMP_TEST_TESTING_MOCOMP_TESTING_H_
 
 #include <random>
+#include <stdexcept>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -26,6 +27,18 @@ JointVector MidPosture();
 
 // The shared/ folder with data/real, or "" when it is absent (the caller skips and says so).
 std::string SharedDir();
+
+// The message of the std::invalid_argument that f() throws, or "" when it returns: bad input
+// must fail with a message that names the problem, and a test looks for it there.
+template <class F>
+std::string InvalidArgumentMessage(F&& f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
 
 }  // namespace mocomp::testing
 
