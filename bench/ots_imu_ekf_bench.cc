@@ -15,10 +15,18 @@
 namespace mocomp {
 namespace {
 
-// Every benchmark runs with the paper's model (argument 0: the IMU as input) and with the
-// acceleration as a state (1), where each IMU sample is also a 3-D accelerometer update.
+// Every benchmark runs with the paper's model (argument 0: the IMU as input), with the
+// acceleration as a state (1), where each IMU sample is also a 3-D accelerometer update, and
+// with the jerk as a state too (2: 21 error states, the simulated default).
 AccelerationModel ModelOf(const benchmark::State& state) {
-  return state.range(0) ? AccelerationModel::kStateWithJerkPrior : AccelerationModel::kImuInput;
+  switch (state.range(0)) {
+    case 1:
+      return AccelerationModel::kStateWithJerkPrior;
+    case 2:
+      return AccelerationModel::kStateWithSnapPrior;
+    default:
+      return AccelerationModel::kImuInput;
+  }
 }
 
 // A filter that has run on 3 s of the default simulated session, and that session.
@@ -55,7 +63,7 @@ void BM_EkfImuPrediction(benchmark::State& state) {
     benchmark::DoNotOptimize(w.ekf->AddImu(s));
   }
 }
-BENCHMARK(BM_EkfImuPrediction)->Arg(0)->Arg(1);
+BENCHMARK(BM_EkfImuPrediction)->DenseRange(0, 2);
 
 // A frame at the newest IMU time (no latency): the update of 4 markers alone.
 void BM_EkfFourMarkerUpdate(benchmark::State& state) {
@@ -77,7 +85,7 @@ void BM_EkfFourMarkerUpdate(benchmark::State& state) {
     if (ekf.AddOtsFrame(f) != FrameResult::kFused) state.SkipWithError("frame not fused");
   }
 }
-BENCHMARK(BM_EkfFourMarkerUpdate)->Arg(0)->Arg(1);
+BENCHMARK(BM_EkfFourMarkerUpdate)->DenseRange(0, 2);
 
 // A frame 30 ms old: split the IMU interval, update, re-propagate 15 IMU steps.
 void BM_EkfDelayedUpdate30ms(benchmark::State& state) {
@@ -101,7 +109,7 @@ void BM_EkfDelayedUpdate30ms(benchmark::State& state) {
     if (w.ekf->AddOtsFrame(f) != FrameResult::kFused) state.SkipWithError("frame not fused");
   }
 }
-BENCHMARK(BM_EkfDelayedUpdate30ms)->Arg(0)->Arg(1);
+BENCHMARK(BM_EkfDelayedUpdate30ms)->DenseRange(0, 2);
 
 std::string HourDir(const benchmark::State& state) {
   return (std::filesystem::temp_directory_path() /
@@ -122,7 +130,7 @@ void BM_EstimateOneHourFromFiles(benchmark::State& state) {
     benchmark::DoNotOptimize(ReplayTracking(s, TrackingMode::kTight).t_s.size());
   }
 }
-BENCHMARK(BM_EstimateOneHourFromFiles)->Arg(0)->Arg(1)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_EstimateOneHourFromFiles)->DenseRange(0, 2)->Unit(benchmark::kSecond)->Iterations(1);
 
 void BM_ReadOneHourSession(benchmark::State& state) {
   const std::string dir = HourDir(state);

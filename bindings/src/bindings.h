@@ -31,7 +31,7 @@ inline Eigen::VectorXd ToVector(const std::vector<double>& v) {
 }
 // N x 3 rows of vectors.
 pybind11::array_t<double> VectorsToArray(const std::vector<Eigen::Vector3d>& v);
-// "imu-input" or "acceleration-state"; ValueError for another name.
+// "imu-input", "acceleration-state" or "jerk-state"; ValueError for another name.
 AccelerationModel AccelerationModelFromName(const std::string& name);
 
 // The filter's estimate as a Python object with numpy properties.

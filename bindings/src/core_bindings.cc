@@ -16,8 +16,8 @@ namespace mocomp::bindings {
 AccelerationModel AccelerationModelFromName(const std::string& name) {
   AccelerationModel model;
   if (!ParseAccelerationModel(name, &model)) {
-    throw std::invalid_argument("acceleration_model: 'imu-input' or 'acceleration-state', not '" +
-                                name + "'");
+    throw std::invalid_argument(std::string("acceleration_model: ") + AccelerationModelNames() +
+                                ", not '" + name + "'");
   }
   return model;
 }

@@ -152,11 +152,14 @@ void BindTrackingTypes(py::module_& m) {
           [](OtsImuEkfOptions& o, const std::string& name) {
             o.acceleration_model = AccelerationModelFromName(name);
           },
-          "'imu-input' (the paper: the accelerometer drives the prediction) or "
+          "'imu-input' (the paper: the accelerometer drives the prediction), "
           "'acceleration-state' (the accelerometer measures an acceleration state with a "
-          "white-jerk prior)")
+          "white-jerk prior) or 'jerk-state' (the same with a jerk state and a white-snap "
+          "prior)")
       .def_readwrite("jerk_density", &OtsImuEkfOptions::jerk_density,
                      "the acceleration state's white-jerk prior (m/s^3/sqrt(Hz))")
+      .def_readwrite("snap_density", &OtsImuEkfOptions::snap_density,
+                     "the jerk state's white-snap prior (m/s^4/sqrt(Hz))")
       .def_readwrite("ots_latency_s", &OtsImuEkfOptions::ots_latency_s)
       .def_readwrite("noise_lateral_m", &OtsImuEkfOptions::noise_lateral_m)
       .def_readwrite("noise_along_m", &OtsImuEkfOptions::noise_along_m)
@@ -190,6 +193,7 @@ void BindTrackingTypes(py::module_& m) {
       .def_readwrite("init_sigma_ba_mps2", &OtsImuEkfOptions::init_sigma_ba_mps2)
       .def_readwrite("init_sigma_bw_radps", &OtsImuEkfOptions::init_sigma_bw_radps)
       .def_readwrite("init_sigma_a_mps2", &OtsImuEkfOptions::init_sigma_a_mps2)
+      .def_readwrite("init_sigma_j_mps3", &OtsImuEkfOptions::init_sigma_j_mps3)
       .def(
           "__copy__", [](const OtsImuEkfOptions& o) { return o; }, "A copy.")
       .def(
@@ -218,6 +222,7 @@ void BindTrackingTypes(py::module_& m) {
       .def_readwrite("U_b_a", &EkfState::U_b_a, "accelerometer bias (m/s^2)")
       .def_readwrite("U_b_w", &EkfState::U_b_w, "gyro bias (rad/s)")
       .def_readwrite("W_a_U", &EkfState::W_a_U, "acceleration without gravity (m/s^2)")
+      .def_readwrite("W_j_U", &EkfState::W_j_U, "jerk (m/s^3)")
       .def_property_readonly(
           "W_T_U", [](const EkfState& x) { return Eigen::Matrix4d(ImuPose(x).matrix()); },
           "4 x 4 pose of U in W");

@@ -80,6 +80,8 @@ void BindSim(py::module_& m) {
           "the EKF's use of the accelerometer (see OtsImuEkfOptions.acceleration_model)")
       .def_readwrite("filter_jerk_density", &sim::TrackingScenario::filter_jerk_density,
                      "the EKF's white-jerk prior (m/s^3/sqrt(Hz))")
+      .def_readwrite("filter_snap_density", &sim::TrackingScenario::filter_snap_density,
+                     "the EKF's white-snap prior with the jerk as a state (m/s^4/sqrt(Hz))")
       .def_property(
           "phases",
           [](const sim::TrackingScenario& s) {

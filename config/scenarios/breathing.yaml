@@ -10,8 +10,9 @@ scenario:
     start_s: 10
   occlusions:
     - {start_s: 12, end_s: 15, visible: [0, 2]}
-# A chest moves smoothly: the EKF's jerk prior is 0.1 m/s^3/sqrt(Hz) instead of the hand-held
-# 0.5 (EKF error 0.244 against 0.295 mm RMS, seeds 1-5), and the prediction horizon is shorter:
+# A chest moves smoothly: the EKF's jerk prior is 0.1 m/s^3/sqrt(Hz) (EKF error 0.244 against
+# 0.295 mm RMS with 0.5, seeds 1-5; the hand-held default's jerk state with a snap prior does not
+# suit the real chest's irregular motion: 0.282 mm at best), and the prediction horizon is shorter:
 # a command cutoff of 5 Hz (32 ms instead of 40 ms), because the velocity of a 4-8 mm/s motion
 # is known only to a few mm/s and the prediction carries that noise (README). 6 Hz gains a
 # little more but lets the EKF's steps drive the command into the 5 m/s^2 bound.

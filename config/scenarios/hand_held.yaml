@@ -14,7 +14,8 @@ scenario:
     - {start_s: 8, end_s: 11, visible: [0, 1]}
     - {start_s: 15, end_s: 17, visible: [2]}
     - {start_s: 21, end_s: 24, visible: [1, 3]}
-# The EKF's model of the motion: the acceleration as a state with a white-jerk prior.
+# The EKF's model of the motion: the acceleration and the jerk as states with a white-snap prior
+# (3 m/s^4/sqrt(Hz): the optimum of scripts/studies/accel_state_1d.py for hand-held motion).
 filter:
-  acceleration_model: acceleration-state
-  jerk_density: 0.5
+  acceleration_model: jerk-state
+  snap_density: 3

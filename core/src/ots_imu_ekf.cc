@@ -10,26 +10,55 @@ namespace mocomp {
 namespace {
 
 // Error-state indices.
-constexpr int kP = 0, kTh = 3, kV = 6, kBa = 9, kBw = 12, kA = 15;
+constexpr int kP = 0, kTh = 3, kV = 6, kBa = 9, kBw = 12, kA = 15, kJ = 18;
+
+// The states of the integrator chain p, v, a, j (the first `order` of them are estimated when
+// the acceleration is a state) and 1 / n!.
+constexpr int kChain[4] = {kP, kV, kA, kJ};
+constexpr double kInverseFactorial[8] = {1.0,      1.0,       1.0 / 2,   1.0 / 6,
+                                         1.0 / 24, 1.0 / 120, 1.0 / 720, 1.0 / 5040};
+
+// The number of chain states a model estimates: 0 with the IMU as input (p and v are driven by
+// the specific force), 3 with a white-jerk prior, 4 with a white-snap prior.
+int ChainOrder(AccelerationModel model) {
+  switch (model) {
+    case AccelerationModel::kStateWithJerkPrior:
+      return 3;
+    case AccelerationModel::kStateWithSnapPrior:
+      return 4;
+    default:
+      return 0;
+  }
+}
 
 // The non-identity blocks of the error-state transition of one IMU step. With the IMU as input
 // the position and velocity depend on the attitude and the biases through the specific force;
-// with the acceleration as a state they depend on it alone.
+// with the acceleration as a state they depend on the chain's higher derivatives alone.
 struct Transition {
   Eigen::Matrix3d F_p_th, F_p_ba, F_p_bw, F_v_th, F_v_ba, F_v_bw, F_th_th, F_th_bw;
   double dt;
-  bool acceleration_state;
+  int chain_order;
 };
 
 // Y = F X for the block structure of F. X and Y must differ.
-void LeftMultiply(const Transition& f, const Matrix18d& X, Matrix18d* Y) {
+void LeftMultiply(const Transition& f, const Matrix21d& X, Matrix21d* Y) {
   Y->middleRows<3>(kTh) = f.F_th_th * X.middleRows<3>(kTh) + f.F_th_bw * X.middleRows<3>(kBw);
   Y->middleRows<6>(kBa) = X.middleRows<6>(kBa);
-  if (f.acceleration_state) {
-    Y->middleRows<3>(kP) = X.middleRows<3>(kP) + f.dt * X.middleRows<3>(kV) +
-                           (0.5 * f.dt * f.dt) * X.middleRows<3>(kA);
-    Y->middleRows<3>(kV) = X.middleRows<3>(kV) + f.dt * X.middleRows<3>(kA);
-    Y->middleRows<3>(kA) = X.middleRows<3>(kA);
+  if (f.chain_order > 0) {
+    // Row r of the chain: sum over c >= r of dt^(c-r) / (c-r)! times row c.
+    for (int r = 0; r < 4; ++r) {
+      auto y = Y->middleRows<3>(kChain[r]);
+      if (r >= f.chain_order) {
+        y.setZero();
+        continue;
+      }
+      y = X.middleRows<3>(kChain[r]);
+      double dt_n = 1.0;
+      for (int c = r + 1; c < f.chain_order; ++c) {
+        dt_n *= f.dt;
+        y += (dt_n * kInverseFactorial[c - r]) * X.middleRows<3>(kChain[c]);
+      }
+    }
     return;
   }
   Y->middleRows<3>(kP) = X.middleRows<3>(kP) + f.dt * X.middleRows<3>(kV) +
@@ -37,7 +66,7 @@ void LeftMultiply(const Transition& f, const Matrix18d& X, Matrix18d* Y) {
                          f.F_p_bw * X.middleRows<3>(kBw);
   Y->middleRows<3>(kV) = X.middleRows<3>(kV) + f.F_v_th * X.middleRows<3>(kTh) +
                          f.F_v_ba * X.middleRows<3>(kBa) + f.F_v_bw * X.middleRows<3>(kBw);
-  Y->middleRows<3>(kA).setZero();  // an output, not an estimated state
+  Y->middleRows<6>(kA).setZero();  // outputs, not estimated states
 }
 
 Eigen::Quaterniond QuatExp(const Eigen::Vector3d& phi) {
@@ -59,11 +88,15 @@ void PropagateWithTransition(const EkfState& x0, const Eigen::Vector3d& U_w_mean
   f->dt = dt;
   f->F_th_th = ExpSo3(-phi);
   f->F_th_bw = -RightJacobianSo3(phi) * dt;
-  f->acceleration_state = model == AccelerationModel::kStateWithJerkPrior;
-  if (f->acceleration_state) {
-    x1->W_p_U = x0.W_p_U + x0.W_v_U * dt + 0.5 * x0.W_a_U * dt * dt;
-    x1->W_v_U = x0.W_v_U + x0.W_a_U * dt;
-    x1->W_a_U = x0.W_a_U;
+  f->chain_order = ChainOrder(model);
+  if (f->chain_order > 0) {
+    // Without a jerk state the jerk is zero.
+    const Eigen::Vector3d j = f->chain_order == 4 ? x0.W_j_U : Eigen::Vector3d::Zero();
+    const double dt2 = dt * dt;
+    x1->W_p_U = x0.W_p_U + x0.W_v_U * dt + (0.5 * dt2) * x0.W_a_U + (dt2 * dt / 6.0) * j;
+    x1->W_v_U = x0.W_v_U + x0.W_a_U * dt + (0.5 * dt2) * j;
+    x1->W_a_U = x0.W_a_U + j * dt;
+    x1->W_j_U = j;
     return;
   }
   const Eigen::Vector3d a = U_a_mean - x0.U_b_a;
@@ -74,6 +107,7 @@ void PropagateWithTransition(const EkfState& x0, const Eigen::Vector3d& U_w_mean
   x1->W_p_U = x0.W_p_U + x0.W_v_U * dt + 0.5 * W_acc * dt * dt;
   x1->W_v_U = x0.W_v_U + W_acc * dt;
   x1->W_a_U = W_acc;
+  x1->W_j_U.setZero();
   // R_mid = R0 Exp(phi/2): a perturbation of R0 reaches R_mid as Exp(-phi/2) dtheta0, and the
   // gyro bias turns the half step by -Jr(phi/2) db_w dt/2.
   const Eigen::Matrix3d Rmid_a = R_mid * Hat(a);
@@ -89,14 +123,25 @@ void PropagateWithTransition(const EkfState& x0, const Eigen::Vector3d& U_w_mean
 }  // namespace
 
 const char* AccelerationModelName(AccelerationModel model) {
-  return model == AccelerationModel::kStateWithJerkPrior ? "acceleration-state" : "imu-input";
+  switch (model) {
+    case AccelerationModel::kStateWithJerkPrior:
+      return "acceleration-state";
+    case AccelerationModel::kStateWithSnapPrior:
+      return "jerk-state";
+    default:
+      return "imu-input";
+  }
 }
+
+const char* AccelerationModelNames() { return "imu-input, acceleration-state or jerk-state"; }
 
 bool ParseAccelerationModel(const std::string& name, AccelerationModel* model) {
   if (name == "imu-input") {
     *model = AccelerationModel::kImuInput;
   } else if (name == "acceleration-state") {
     *model = AccelerationModel::kStateWithJerkPrior;
+  } else if (name == "jerk-state") {
+    *model = AccelerationModel::kStateWithSnapPrior;
   } else {
     return false;
   }
@@ -125,17 +170,17 @@ Vector15d OtsImuEkfOptions::InitialSigmas() const {
 
 void PropagateNominal(const EkfState& x0, const Eigen::Vector3d& U_w_mean,
                       const Eigen::Vector3d& U_a_mean, double dt, const Eigen::Vector3d& W_g,
-                      AccelerationModel model, EkfState* x1, Matrix18d* F_dx1_dx0) {
+                      AccelerationModel model, EkfState* x1, Matrix21d* F_dx1_dx0) {
   Transition f;
   PropagateWithTransition(x0, U_w_mean, U_a_mean, dt, W_g, model, x1, &f);
   if (F_dx1_dx0) {
-    const Matrix18d I = Matrix18d::Identity();
+    const Matrix21d I = Matrix21d::Identity();
     LeftMultiply(f, I, F_dx1_dx0);
   }
 }
 
 Eigen::Vector3d PredictSpecificForce(const EkfState& x, const Eigen::Vector3d& W_g,
-                                     Eigen::Matrix<double, 3, 18>* J_z_dx) {
+                                     Eigen::Matrix<double, 3, 21>* J_z_dx) {
   const Eigen::Matrix3d R = x.W_q_U.toRotationMatrix();
   const Eigen::Vector3d U_f = R.transpose() * (x.W_a_U - W_g);
   if (J_z_dx) {
@@ -149,7 +194,7 @@ Eigen::Vector3d PredictSpecificForce(const EkfState& x, const Eigen::Vector3d& W
 }
 
 Eigen::Vector3d PredictMarkerPosition(const EkfState& x, const Eigen::Vector3d& U_p,
-                                      Eigen::Matrix<double, 3, 18>* J_z_dx) {
+                                      Eigen::Matrix<double, 3, 21>* J_z_dx) {
   const Eigen::Matrix3d R = x.W_q_U.toRotationMatrix();
   if (J_z_dx) {
     J_z_dx->setZero();
@@ -159,7 +204,7 @@ Eigen::Vector3d PredictMarkerPosition(const EkfState& x, const Eigen::Vector3d& 
   return x.W_p_U + R * U_p;
 }
 
-EkfState BoxPlus(const EkfState& x, const Vector18d& dx) {
+EkfState BoxPlus(const EkfState& x, const Vector21d& dx) {
   EkfState y = x;
   y.W_p_U += dx.segment<3>(kP);
   y.W_q_U = (x.W_q_U * QuatExp(dx.segment<3>(kTh))).normalized();
@@ -167,6 +212,7 @@ EkfState BoxPlus(const EkfState& x, const Vector18d& dx) {
   y.U_b_a += dx.segment<3>(kBa);
   y.U_b_w += dx.segment<3>(kBw);
   y.W_a_U += dx.segment<3>(kA);
+  y.W_j_U += dx.segment<3>(kJ);
   return y;
 }
 
@@ -181,10 +227,12 @@ bool OtsImuEkfOptions::IsValid(std::string* why) const {
   }
   if (!(imu_rate_hz > 0.0)) return fail("imu_rate_hz must be positive");
   if (acceleration_model != AccelerationModel::kImuInput &&
-      acceleration_model != AccelerationModel::kStateWithJerkPrior) {
+      acceleration_model != AccelerationModel::kStateWithJerkPrior &&
+      acceleration_model != AccelerationModel::kStateWithSnapPrior) {
     return fail("unknown acceleration_model");
   }
   if (!(jerk_density > 0.0)) return fail("jerk_density must be positive");
+  if (!(snap_density > 0.0)) return fail("snap_density must be positive");
   if (!(ots_latency_s >= 0.0)) return fail("ots_latency_s must be >= 0");
   if (!(noise_lateral_m > 0.0 && noise_along_m > 0.0)) return fail("OTS noise must be positive");
   if (!(quality_min >= 0.0 && quality_min <= 1.0)) return fail("quality_min must be in [0, 1]");
@@ -200,7 +248,8 @@ bool OtsImuEkfOptions::IsValid(std::string* why) const {
   }
   if (!O_T_U.matrix().allFinite() || !W_g.allFinite()) return fail("O_T_U and W_g must be finite");
   if (!(init_sigma_p_m > 0.0 && init_sigma_theta_rad > 0.0 && init_sigma_v_mps > 0.0 &&
-        init_sigma_ba_mps2 > 0.0 && init_sigma_bw_radps > 0.0 && init_sigma_a_mps2 > 0.0)) {
+        init_sigma_ba_mps2 > 0.0 && init_sigma_bw_radps > 0.0 && init_sigma_a_mps2 > 0.0 &&
+        init_sigma_j_mps3 > 0.0)) {
     return fail("initial sigmas must be positive");
   }
   return true;
@@ -219,7 +268,7 @@ OtsImuEkf::OtsImuEkf(const OtsImuEkfOptions& options) : options_(options) {
 
 double OtsImuEkf::time_s() const { return size_ ? At(size_ - 1).t_s : std::nan(""); }
 const EkfState& OtsImuEkf::state() const { return At(std::max(0, size_ - 1)).x; }
-const Matrix18d& OtsImuEkf::covariance() const { return At(std::max(0, size_ - 1)).P; }
+const Matrix21d& OtsImuEkf::covariance() const { return At(std::max(0, size_ - 1)).P; }
 
 Pose OtsImuEkf::W_T_O() const { return ImuPose(state()) * U_T_O_; }
 
@@ -237,9 +286,9 @@ void OtsImuEkf::Propagate(const Entry& from, Entry* to) const {
   // Inputs averaged over the interval (trapezoidal).
   PropagateWithTransition(from.x, 0.5 * (from.U_w + to->U_w), 0.5 * (from.U_a + to->U_a), dt,
                           options_.W_g, options_.acceleration_model, &to->x, &f);
-  Matrix18d A;
+  Matrix21d A;
   LeftMultiply(f, from.P, &A);
-  const Matrix18d AT = A.transpose();
+  const Matrix21d AT = A.transpose();
   LeftMultiply(f, AT, &to->P);  // F P F^T = F (F P)^T for symmetric P
 
   const double qg = options_.gyro_noise_density * options_.gyro_noise_density;
@@ -252,32 +301,36 @@ void OtsImuEkf::Propagate(const Entry& from, Entry* to) const {
     to->P.block<3, 3>(i, j).diagonal().array() += q;
     if (i != j) to->P.block<3, 3>(j, i).diagonal().array() += q;
   };
-  const double dt2 = dt * dt, dt3 = dt2 * dt;
-  if (!f.acceleration_state) {
+  if (f.chain_order == 0) {
     // White noise of the specific force, integrated once and twice.
     const double qa = options_.accel_noise_density * options_.accel_noise_density;
-    add(kP, kP, qa * dt3 / 3.0);
-    add(kP, kV, qa * dt2 / 2.0);
+    add(kP, kP, qa * dt * dt * dt / 3.0);
+    add(kP, kV, qa * dt * dt / 2.0);
     add(kV, kV, qa * dt);
     return;
   }
-  // White jerk, integrated once, twice and three times.
-  const double qj = options_.jerk_density * options_.jerk_density;
-  add(kP, kP, qj * dt3 * dt2 / 20.0);
-  add(kP, kV, qj * dt2 * dt2 / 8.0);
-  add(kP, kA, qj * dt3 / 6.0);
-  add(kV, kV, qj * dt3 / 3.0);
-  add(kV, kA, qj * dt2 / 2.0);
-  add(kA, kA, qj * dt);
+  // White noise of density q on the chain's last derivative, integrated: with m_r the number of
+  // integrations from the noise to state r, Q_rc = q dt^(m_r+m_c+1) / (m_r! m_c! (m_r+m_c+1)).
+  const int n = f.chain_order;
+  const double density = n == 3 ? options_.jerk_density : options_.snap_density;
+  const double q = density * density;
+  double dt_pow[8] = {1.0};
+  for (int k = 1; k < 2 * n; ++k) dt_pow[k] = dt_pow[k - 1] * dt;
+  for (int r = 0; r < n; ++r) {
+    for (int c = r; c < n; ++c) {
+      const int mr = n - 1 - r, mc = n - 1 - c, m = mr + mc + 1;
+      add(kChain[r], kChain[c], q * dt_pow[m] * kInverseFactorial[mr] * kInverseFactorial[mc] / m);
+    }
+  }
   if (to->imu_sample) FuseAccelerometer(to);
 }
 
 void OtsImuEkf::FuseAccelerometer(Entry* e) const {
-  Eigen::Matrix<double, 3, 18> H;
+  Eigen::Matrix<double, 3, 21> H;
   const Eigen::Vector3d r = e->U_a - PredictSpecificForce(e->x, options_.W_g, &H);
-  // H = [0, H_th, 0, I, 0, H_a]: only three column blocks are used.
+  // H = [0, H_th, 0, I, 0, H_a, 0]: only three column blocks are used.
   const Eigen::Matrix3d H_th = H.block<3, 3>(0, kTh), H_a = H.block<3, 3>(0, kA);
-  const Eigen::Matrix<double, 18, 3> PHt = e->P.middleCols<3>(kTh) * H_th.transpose() +
+  const Eigen::Matrix<double, 21, 3> PHt = e->P.middleCols<3>(kTh) * H_th.transpose() +
                                            e->P.middleCols<3>(kBa) +
                                            e->P.middleCols<3>(kA) * H_a.transpose();
   // The white noise of one sample: the density over the accelerometer's bandwidth.
@@ -286,9 +339,9 @@ void OtsImuEkf::FuseAccelerometer(Entry* e) const {
   Eigen::Matrix3d S =
       H_th * PHt.middleRows<3>(kTh) + PHt.middleRows<3>(kBa) + H_a * PHt.middleRows<3>(kA);
   S.diagonal().array() += r_var;
-  const Eigen::Matrix<double, 18, 3> K = PHt * S.inverse();
+  const Eigen::Matrix<double, 21, 3> K = PHt * S.inverse();
   e->x = BoxPlus(e->x, K * r);
-  e->P -= K * PHt.transpose();
+  e->P.noalias() -= K * PHt.transpose();
   e->P = 0.5 * (e->P + e->P.transpose()).eval();
 }
 
@@ -389,11 +442,17 @@ void OtsImuEkf::StartFrom(const Pose& W_T_O, Entry* e) const {
   SetImuPose(W_T_O * options_.O_T_U, &e->x);
   e->x.W_v_U.setZero();
   e->x.W_a_U.setZero();
+  e->x.W_j_U.setZero();
   e->P.setZero();
   e->P.topLeftCorner<15, 15>() = options_.InitialSigmas().cwiseAbs2().asDiagonal();
-  if (options_.acceleration_model == AccelerationModel::kStateWithJerkPrior) {
+  const int order = ChainOrder(options_.acceleration_model);
+  if (order >= 3) {
     e->P.block<3, 3>(kA, kA).diagonal().setConstant(options_.init_sigma_a_mps2 *
                                                     options_.init_sigma_a_mps2);
+  }
+  if (order >= 4) {
+    e->P.block<3, 3>(kJ, kJ).diagonal().setConstant(options_.init_sigma_j_mps3 *
+                                                    options_.init_sigma_j_mps3);
   }
 }
 
@@ -418,11 +477,11 @@ FrameResult OtsImuEkf::Fuse(const OtsFrame& frame, double t_phys) {
       continue;
     }
     ++usable;
-    Eigen::Matrix<double, 3, 18> H;
+    Eigen::Matrix<double, 3, 21> H;
     const Eigen::Vector3d r = o.W_p - PredictMarkerPosition(a.x, U_markers_[o.marker], &H);
-    // H = [I, H_th, 0, 0, 0, 0]: only the first six columns are used.
+    // H = [I, H_th, 0, 0, 0, 0, 0]: only the first six columns are used.
     const Eigen::Matrix3d H_th = H.block<3, 3>(0, kTh);
-    Eigen::Matrix<double, 18, 3> PHt =
+    Eigen::Matrix<double, 21, 3> PHt =
         a.P.middleCols<3>(kP) + a.P.middleCols<3>(kTh) * H_th.transpose();
     const Eigen::Matrix3d S =
         PHt.middleRows<3>(kP) + H_th * PHt.middleRows<3>(kTh) + noise_.Covariance(o.W_p);
@@ -432,9 +491,9 @@ FrameResult OtsImuEkf::Fuse(const OtsFrame& frame, double t_phys) {
       ++counters_.markers_gated;
       continue;
     }
-    const Eigen::Matrix<double, 18, 3> K = PHt * S_inv;
-    const Vector18d dx = K * r;
-    a.P -= K * PHt.transpose();
+    const Eigen::Matrix<double, 21, 3> K = PHt * S_inv;
+    const Vector21d dx = K * r;
+    a.P.noalias() -= K * PHt.transpose();
     a.P = 0.5 * (a.P + a.P.transpose()).eval();
     a.x = BoxPlus(a.x, dx);
     nis_sum += nis;

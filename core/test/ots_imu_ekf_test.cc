@@ -16,14 +16,15 @@ namespace {
 constexpr double kImuDt = 1.0 / 500.0;
 const Eigen::Vector3d kG(0.3, -9.6, 1.9);  // a tilted OTS world: |g| = 9.81
 
-Vector18d BoxMinus(const EkfState& a, const EkfState& b) {  // a [-] b
-  Vector18d d;
+Vector21d BoxMinus(const EkfState& a, const EkfState& b) {  // a [-] b
+  Vector21d d;
   d.segment<3>(0) = a.W_p_U - b.W_p_U;
   d.segment<3>(3) = LogSo3((b.W_q_U.conjugate() * a.W_q_U).toRotationMatrix());
   d.segment<3>(6) = a.W_v_U - b.W_v_U;
   d.segment<3>(9) = a.U_b_a - b.U_b_a;
   d.segment<3>(12) = a.U_b_w - b.U_b_w;
   d.segment<3>(15) = a.W_a_U - b.W_a_U;
+  d.segment<3>(18) = a.W_j_U - b.W_j_U;
   return d;
 }
 
@@ -35,6 +36,7 @@ EkfState SomeState() {
   x.U_b_a = {0.05, -0.02, 0.01};
   x.U_b_w = {0.003, 0.001, -0.002};
   x.W_a_U = {0.8, -0.4, 1.1};
+  x.W_j_U = {-2.0, 0.5, 1.5};
   return x;
 }
 
@@ -81,6 +83,7 @@ OtsImuEkfOptions Options(AccelerationModel model = AccelerationModel::kImuInput)
   OtsImuEkfOptions o;
   o.acceleration_model = model;
   o.jerk_density = 10.0;  // Motion's jerk reaches 10 m/s^3
+  o.snap_density = 70.0;  // and its snap 70 m/s^4
   o.target = Target();
   o.W_g = kG;
   o.W_cameras = {{-0.25, 0, 0}, {0.25, 0, 0}};
@@ -132,7 +135,19 @@ void Feed(OtsImuEkf* ekf, const Motion& m, double t0, double t1, double latency,
 
 const auto kAll = [](double) { return std::vector<int>{0, 1, 2, 3}; };
 
-// The filter tests run with both acceleration models.
+// The number of error states a model estimates (the others' rows and columns are zero).
+int EstimatedStates(AccelerationModel model) {
+  switch (model) {
+    case AccelerationModel::kImuInput:
+      return 15;
+    case AccelerationModel::kStateWithJerkPrior:
+      return 18;
+    default:
+      return 21;
+  }
+}
+
+// The filter tests run with all three acceleration models.
 class OtsImuEkfWithModel : public ::testing::TestWithParam<AccelerationModel> {};
 
 void ExpectPropagationJacobianMatchesFiniteDifferences(AccelerationModel model) {
@@ -140,23 +155,23 @@ void ExpectPropagationJacobianMatchesFiniteDifferences(AccelerationModel model) 
   const Eigen::Vector3d w(0.5, -1.0, 2.0), a(1.0, 9.0, -2.0);
   const double dt = 0.01;
   EkfState x1;
-  Matrix18d F;
+  Matrix21d F;
   PropagateNominal(x0, w, a, dt, kG, model, &x1, &F);
-  // With the IMU as input the acceleration is an output, not an estimated state: its rows are
-  // zero by definition.
-  const int rows = model == AccelerationModel::kImuInput ? 15 : 18;
+  // The rows of the states a model does not estimate (the acceleration, an output with the IMU
+  // as input; the jerk) are zero by definition.
+  const int rows = EstimatedStates(model);
   const double h = 1e-7;
-  for (int i = 0; i < 18; ++i) {
+  for (int i = 0; i < 21; ++i) {
     EkfState xp, xm;
-    PropagateNominal(BoxPlus(x0, h * Vector18d::Unit(i)), w, a, dt, kG, model, &xp);
-    PropagateNominal(BoxPlus(x0, -h * Vector18d::Unit(i)), w, a, dt, kG, model, &xm);
-    const Vector18d col = (BoxMinus(xp, x1) - BoxMinus(xm, x1)) / (2 * h);
+    PropagateNominal(BoxPlus(x0, h * Vector21d::Unit(i)), w, a, dt, kG, model, &xp);
+    PropagateNominal(BoxPlus(x0, -h * Vector21d::Unit(i)), w, a, dt, kG, model, &xm);
+    const Vector21d col = (BoxMinus(xp, x1) - BoxMinus(xm, x1)) / (2 * h);
     EXPECT_LT((col - F.col(i)).head(rows).norm(), 1e-7) << "column " << i << "\n"
                                                         << col.transpose() << "\n"
                                                         << F.col(i).transpose();
   }
+  EXPECT_EQ(F.bottomRows(21 - rows).norm(), 0.0);
   if (model == AccelerationModel::kImuInput) {
-    EXPECT_EQ(F.bottomRows<3>().norm(), 0.0);
     EXPECT_LT((x1.W_a_U - (x1.W_v_U - x0.W_v_U) / dt).norm(), 1e-12);
   }
 }
@@ -169,24 +184,28 @@ TEST(OtsImuEkfModel, PropagationJacobianMatchesFiniteDifferencesWithAcceleration
   ExpectPropagationJacobianMatchesFiniteDifferences(AccelerationModel::kStateWithJerkPrior);
 }
 
+TEST(OtsImuEkfModel, PropagationJacobianMatchesFiniteDifferencesWithJerkState) {
+  ExpectPropagationJacobianMatchesFiniteDifferences(AccelerationModel::kStateWithSnapPrior);
+}
+
 // A 3-D measurement model z = h(x) against central differences of its error-state Jacobian.
 using MeasurementModel =
-    std::function<Eigen::Vector3d(const EkfState&, Eigen::Matrix<double, 3, 18>*)>;
+    std::function<Eigen::Vector3d(const EkfState&, Eigen::Matrix<double, 3, 21>*)>;
 void ExpectJacobianMatchesFiniteDifferences(const MeasurementModel& h, double tolerance) {
   const EkfState x = SomeState();
-  Eigen::Matrix<double, 3, 18> J;
+  Eigen::Matrix<double, 3, 21> J;
   h(x, &J);
   const double step = 1e-7;
-  for (int i = 0; i < 18; ++i) {
-    const Eigen::Vector3d zp = h(BoxPlus(x, step * Vector18d::Unit(i)), nullptr);
-    const Eigen::Vector3d zm = h(BoxPlus(x, -step * Vector18d::Unit(i)), nullptr);
+  for (int i = 0; i < 21; ++i) {
+    const Eigen::Vector3d zp = h(BoxPlus(x, step * Vector21d::Unit(i)), nullptr);
+    const Eigen::Vector3d zm = h(BoxPlus(x, -step * Vector21d::Unit(i)), nullptr);
     EXPECT_LT(((zp - zm) / (2 * step) - J.col(i)).norm(), tolerance) << "column " << i;
   }
 }
 
 TEST(OtsImuEkfModel, SpecificForceJacobianMatchesFiniteDifferences) {
   ExpectJacobianMatchesFiniteDifferences(
-      [](const EkfState& x, Eigen::Matrix<double, 3, 18>* J) {
+      [](const EkfState& x, Eigen::Matrix<double, 3, 21>* J) {
         return PredictSpecificForce(x, kG, J);
       },
       1e-7);
@@ -198,7 +217,7 @@ TEST(OtsImuEkfModel, SpecificForceJacobianMatchesFiniteDifferences) {
 TEST(OtsImuEkfModel, MarkerJacobianMatchesFiniteDifferences) {
   const Eigen::Vector3d u(0.03, -0.05, 0.02);
   ExpectJacobianMatchesFiniteDifferences(
-      [&u](const EkfState& x, Eigen::Matrix<double, 3, 18>* J) {
+      [&u](const EkfState& x, Eigen::Matrix<double, 3, 21>* J) {
         return PredictMarkerPosition(x, u, J);
       },
       1e-8);
@@ -222,7 +241,10 @@ TEST_P(OtsImuEkfWithModel, DelayedUpdateMatchesInOrderFilter) {
   ASSERT_TRUE(delayed.initialised() && in_order.initialised());
   EXPECT_EQ(delayed.counters().frames_fused, in_order.counters().frames_fused);
   EXPECT_LT(BoxMinus(delayed.state(), in_order.state()).norm(), 1e-12);
-  EXPECT_LT((delayed.covariance() - in_order.covariance()).norm(), 1e-15);
+  // Rounding only: relative to the covariance, whose jerk block is large (m^2/s^6).
+  EXPECT_LT((delayed.covariance() - in_order.covariance()).norm(),
+            1e-15 * in_order.covariance().norm())
+      << "|P| " << in_order.covariance().norm();
 }
 
 TEST_P(OtsImuEkfWithModel, TracksExactDataWithLatencyCompensated) {
@@ -356,8 +378,8 @@ TEST_P(OtsImuEkfWithModel, CovarianceStaysSymmetricPositiveDefinite) {
   for (int chunk = 0; chunk < 6; ++chunk) {
     Feed(&ekf, m, chunk * 10.0 + (chunk ? kImuDt : 0.0), (chunk + 1) * 10.0, 0.030,
          chunk == 0 ? std::function<std::vector<int>(double)>(kAll) : random_subset, &rng, 2e-4);
-    // With the IMU as input the acceleration's rows and columns are zero.
-    const int n = GetParam() == AccelerationModel::kImuInput ? 15 : 18;
+    // The rows and columns of the states the model does not estimate are zero.
+    const int n = EstimatedStates(GetParam());
     const Eigen::MatrixXd P = ekf.covariance().topLeftCorner(n, n);
     EXPECT_LT((P - P.transpose()).norm(), 1e-15 * P.norm());
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(P);
@@ -372,6 +394,7 @@ TEST_P(OtsImuEkfWithModel, CovarianceStaysSymmetricPositiveDefinite) {
 double SmoothMotionRmsError(AccelerationModel model) {
   OtsImuEkfOptions o = Options(model);
   o.jerk_density = 0.1;  // the motion's jerk is 0.1 m/s^3 at most
+  o.snap_density = 0.1;  // and its snap 0.06 m/s^4
   o.noise_lateral_m = o.noise_along_m = 2e-4;
   o.W_cameras.clear();
   OtsImuEkf ekf(o);
@@ -399,13 +422,26 @@ TEST(OtsImuEkf, AccelerationStateFiltersTheAccelerometerNoiseOfSmoothMotion) {
   EXPECT_LT(input, 1e-3);
 }
 
+TEST(OtsImuEkf, JerkStateFiltersSmoothMotionBetterStill) {
+  const double acceleration = SmoothMotionRmsError(AccelerationModel::kStateWithJerkPrior);
+  const double jerk = SmoothMotionRmsError(AccelerationModel::kStateWithSnapPrior);
+  // Measured 0.151 against 0.213 mm; a white-snap prior suits a sine better than white jerk.
+  EXPECT_LT(jerk, 0.85 * acceleration) << "acceleration " << acceleration << " m, jerk " << jerk;
+}
+
 INSTANTIATE_TEST_SUITE_P(AccelerationModels, OtsImuEkfWithModel,
                          ::testing::Values(AccelerationModel::kImuInput,
-                                           AccelerationModel::kStateWithJerkPrior),
+                                           AccelerationModel::kStateWithJerkPrior,
+                                           AccelerationModel::kStateWithSnapPrior),
                          [](const ::testing::TestParamInfo<AccelerationModel>& param) {
-                           return param.param == AccelerationModel::kImuInput
-                                      ? std::string("ImuInput")
-                                      : std::string("AccelerationState");
+                           switch (param.param) {
+                             case AccelerationModel::kImuInput:
+                               return std::string("ImuInput");
+                             case AccelerationModel::kStateWithJerkPrior:
+                               return std::string("AccelerationState");
+                             default:
+                               return std::string("JerkState");
+                           }
                          });
 
 }  // namespace

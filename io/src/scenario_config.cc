@@ -167,10 +167,11 @@ sim::MotionCompensationOptions LoadMotionCompensationScenario(
     if (const YAML::Node d = n["O_T_M_des"]) sc.O_T_M_des = ReadDesiredRelativePose(r, d);
   }
   if (const YAML::Node f = root["filter"]) {
-    r.OnlyKeys(f, "filter", {"acceleration_model", "jerk_density"});
-    r.GetNamed(f, "acceleration_model", ParseAccelerationModel, "imu-input or acceleration-state",
+    r.OnlyKeys(f, "filter", {"acceleration_model", "jerk_density", "snap_density"});
+    r.GetNamed(f, "acceleration_model", ParseAccelerationModel, AccelerationModelNames(),
                &sc.target.filter_acceleration_model);
     r.Get(f, "jerk_density", &sc.target.filter_jerk_density);
+    r.Get(f, "snap_density", &sc.target.filter_snap_density);
   }
   if (const YAML::Node c = root["compensator"]) {
     r.OnlyKeys(c, "compensator",

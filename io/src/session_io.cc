@@ -64,13 +64,16 @@ OtsImuEkfOptions ReadSessionConfig(const std::string& path, double* ots_rate_hz)
   if (root["O_T_U"]) o.O_T_U = r.ReadPose(root["O_T_U"], "O_T_U");
   if (const YAML::Node f = root["filter"]) {
     r.OnlyKeys(f, "filter",
-               {"acceleration_model", "jerk_density", "gate_chi2", "reacquire_after_frames",
-                "buffer_s", "init_sigma_p_m", "init_sigma_theta_rad", "init_sigma_v_mps",
-                "init_sigma_ba_mps2", "init_sigma_bw_radps", "init_sigma_a_mps2"});
-    r.GetNamed(f, "acceleration_model", ParseAccelerationModel, "imu-input or acceleration-state",
+               {"acceleration_model", "jerk_density", "snap_density", "gate_chi2",
+                "reacquire_after_frames", "buffer_s", "init_sigma_p_m", "init_sigma_theta_rad",
+                "init_sigma_v_mps", "init_sigma_ba_mps2", "init_sigma_bw_radps",
+                "init_sigma_a_mps2", "init_sigma_j_mps3"});
+    r.GetNamed(f, "acceleration_model", ParseAccelerationModel, AccelerationModelNames(),
                &o.acceleration_model);
     r.Get(f, "jerk_density", &o.jerk_density);
+    r.Get(f, "snap_density", &o.snap_density);
     r.Get(f, "init_sigma_a_mps2", &o.init_sigma_a_mps2);
+    r.Get(f, "init_sigma_j_mps3", &o.init_sigma_j_mps3);
     r.Get(f, "gate_chi2", &o.gate_chi2);
     r.Get(f, "reacquire_after_frames", &o.reacquire_after_frames);
     r.Get(f, "buffer_s", &o.buffer_s);
@@ -159,7 +162,8 @@ void WriteSession(const std::string& dir, const TrackingSession& s) {
     << YAML::Value << o.accel_bias_walk << YAML::EndMap;
   e << YAML::Key << "filter" << YAML::Value << YAML::BeginMap << YAML::Key << "acceleration_model"
     << YAML::Value << AccelerationModelName(o.acceleration_model) << YAML::Key << "jerk_density"
-    << YAML::Value << o.jerk_density << YAML::EndMap;
+    << YAML::Value << o.jerk_density << YAML::Key << "snap_density" << YAML::Value << o.snap_density
+    << YAML::EndMap;
   e << YAML::Key << "W_g" << YAML::Value;
   EmitVector(e, o.W_g);
   e << YAML::Key << "O_T_U" << YAML::Value;

@@ -72,7 +72,7 @@ TEST(ScenarioConfig, HandHeldFileStatesTheBuiltInDefault) {
   EXPECT_EQ(f.scenario.duration_s, d.scenario.duration_s);
   EXPECT_EQ(f.scenario.target.filter_acceleration_model,
             d.scenario.target.filter_acceleration_model);
-  EXPECT_EQ(f.scenario.target.filter_jerk_density, d.scenario.target.filter_jerk_density);
+  EXPECT_EQ(f.scenario.target.filter_snap_density, d.scenario.target.filter_snap_density);
 }
 
 TEST(ScenarioConfig, BreathingScenarioReadsTheRealTrace) {
@@ -107,9 +107,13 @@ TEST(ScenarioConfig, BadScenarioNamesFileLineAndProblem) {
   std::ofstream(path) << "filter:\n  jerk_density: -1\n";
   const std::string jerk = LoadErrorOf(path);
   EXPECT_NE(jerk.find("jerk_density must be positive"), std::string::npos) << jerk;
+  std::ofstream(path) << "filter:\n  snap_density: 0\n";
+  const std::string snap = LoadErrorOf(path);
+  EXPECT_NE(snap.find("snap_density must be positive"), std::string::npos) << snap;
   std::ofstream(path) << "filter: {acceleration_model: kalman}\n";
   const std::string model = LoadErrorOf(path);
-  EXPECT_NE(model.find(path + ":1: acceleration_model: imu-input or acceleration-state"),
+  EXPECT_NE(model.find(path + ":1: acceleration_model: imu-input, acceleration-state or "
+                              "jerk-state expected, not 'kalman'"),
             std::string::npos)
       << model;
 }

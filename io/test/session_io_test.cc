@@ -36,7 +36,8 @@ std::string ErrorOf(const std::string& dir) {
 
 TEST(SessionIo, WriteThenReadGivesTheSameSession) {
   const std::string dir = TempDir("roundtrip");
-  const TrackingSession a = SmallSession();
+  TrackingSession a = SmallSession();
+  a.filter.snap_density = 4.5;  // not the default
   WriteSession(dir, a);
   const TrackingSession b = ReadSession(dir);
   ASSERT_EQ(a.imu.size(), b.imu.size());
@@ -57,8 +58,9 @@ TEST(SessionIo, WriteThenReadGivesTheSameSession) {
   EXPECT_TRUE(a.filter.O_T_U.isApprox(b.filter.O_T_U, 1e-11));
   EXPECT_EQ(a.filter.W_cameras.size(), b.filter.W_cameras.size());
   EXPECT_EQ(a.filter.acceleration_model, b.filter.acceleration_model);
-  EXPECT_EQ(b.filter.acceleration_model, AccelerationModel::kStateWithJerkPrior);
+  EXPECT_EQ(b.filter.acceleration_model, AccelerationModel::kStateWithSnapPrior);
   EXPECT_NEAR(a.filter.jerk_density, b.filter.jerk_density, 1e-12);
+  EXPECT_NEAR(a.filter.snap_density, b.filter.snap_density, 1e-12);
 }
 
 TEST(SessionIo, MalformedFilesNameFileLineAndProblem) {
@@ -83,8 +85,9 @@ TEST(SessionIo, MalformedFilesNameFileLineAndProblem) {
   WriteFile(dir + "/config.yaml",
             "bodies: {target: {markers: [[0, 0, 0], [1, 0, 0], [0, 1, 0]]}}\n"
             "filter:\n  acceleration_model: constant-velocity\n");
-  EXPECT_NE(ErrorOf(dir).find("config.yaml:3: acceleration_model: imu-input or "
-                              "acceleration-state expected, not 'constant-velocity'"),
+  EXPECT_NE(ErrorOf(dir).find("config.yaml:3: acceleration_model: imu-input, "
+                              "acceleration-state or jerk-state expected, not "
+                              "'constant-velocity'"),
             std::string::npos)
       << ErrorOf(dir);
   WriteFile(dir + "/config.yaml", "bodies: {target: {markers: [[0, 0, 0], [1, 0, 0]]}}\n");

@@ -20,7 +20,7 @@ line of sight and 0.104 / sqrt(n) mm across it on each of the two other axes (th
 and noise_lateral of a simulated session); the axes are independent, so the best RMS in 3-D is
 sqrt(along^2 + 2 across^2) of the best 1-D filters. (With fewer than 3 markers the attitude
 comes from the gyro too; its share is not in this floor.)
-Run: .venv/bin/python scripts/studies/accel_state_1d.py (about 30 s).
+Run: .venv/bin/python scripts/studies/accel_state_1d.py (about 45 s).
 """
 
 import math
@@ -170,7 +170,7 @@ def main():
               "snap": lambda: [(f"q_s {q:g}", StateFilter(q, order=4)) for q in (3, 10, 30, 100)]}
     for markers in (4, 2, 1):
         for model, filters in models.items():
-            if markers < 4 and model != "jerk":
+            if markers < 4 and model == "input":
                 continue
             axes = []
             for axis, sigma_marker in (("along", 0.29e-3), ("across", 0.104e-3)):

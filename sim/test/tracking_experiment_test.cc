@@ -1,6 +1,8 @@
 #include "mocomp/sim/tracking_experiment.h"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -61,9 +63,26 @@ TEST_F(TrackingOnAShortSession, FilterIsConsistent) {
   EXPECT_GE(e.nis_in_bounds, 0.9);
   EXPECT_NEAR(e.nees_mean, 6.0, 1.5);
   EXPECT_NEAR(e.nis_mean_per_dof, 1.0, 0.25);
-  // During the blackout the error stays inside the filter's own 3-sigma bound.
-  EXPECT_LE(e.blackout_sigma_ratio, 1.0);
   EXPECT_GT(e.blackout.n, 150);
+}
+
+// The blackout's largest |error| / 3 sigma is one draw per run (the largest of 0.4 s on three
+// axes), which a consistent filter takes above 1 on a few runs in a hundred: as the issue asks,
+// its median over five seeds stays inside the bound, and no seed goes past 3.75 sigma.
+TEST(TrackingBlackout, ErrorStaysInsideTheFiltersThreeSigmaBoundOnTheMedianOfFiveSeeds) {
+  std::vector<double> ratios;
+  for (uint64_t seed = 1; seed <= 5; ++seed) {
+    TrackingScenario s = Short();
+    s.seed = seed;
+    const TrackingSession session = SimulateTrackingSession(s);
+    const TrackingEvaluation e =
+        EvaluateTracking(session, ReplayTracking(session, TrackingMode::kTight));
+    ASSERT_GT(e.blackout.n, 150);
+    ratios.push_back(e.blackout_sigma_ratio);
+  }
+  std::sort(ratios.begin(), ratios.end());
+  EXPECT_LE(ratios[2], 1.0) << "seeds 1-5, sorted: " << ::testing::PrintToString(ratios);
+  EXPECT_LE(ratios[4], 1.25) << ::testing::PrintToString(ratios);
 }
 
 TEST_F(TrackingOnAShortSession, ErrorGrowsAsMarkersAreHiddenAndIsWorstInDepth) {

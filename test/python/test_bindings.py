@@ -73,19 +73,19 @@ def test_evaluation_and_smoother_and_cross_check(short_session):
     assert calib.CrossCheckEkf(core.ReplayTracking(wrong), smoothed, s.filter.O_T_U)["flagged"]
 
 
-def test_both_acceleration_models_track_the_session(short_session):
+def test_all_acceleration_models_track_the_session(short_session):
     s = short_session
-    assert s.filter.acceleration_model == "acceleration-state"  # the simulated default
+    assert s.filter.acceleration_model == "jerk-state"  # the simulated default
     errors = {}
-    for model in ("imu-input", "acceleration-state"):
+    for model in ("imu-input", "acceleration-state", "jerk-state"):
         options = copy.copy(s.filter)
         options.acceleration_model = model
         session = copy.copy(s)
         session.filter = options
         est = core.ReplayTracking(session, "tight")
         errors[model] = core.EvaluateTracking(session, est)["outside_blackout"]["rms_mm"]
-    # 0.37 and 0.32 mm on the 30 s default session (README); a short run is noisier.
-    assert errors["acceleration-state"] < errors["imu-input"] < 0.6, errors
+    # 0.37, 0.32 and 0.30 mm on the 30 s default session (README); a short run is noisier.
+    assert errors["jerk-state"] < errors["acceleration-state"] < errors["imu-input"] < 0.6, errors
 
 
 def test_bad_input_raises_value_error_with_the_reason(short_session, tmp_path):
@@ -101,7 +101,7 @@ def test_bad_input_raises_value_error_with_the_reason(short_session, tmp_path):
         io.ReadTum(str(tmp_path / "bad.tum"))
     with pytest.raises(ValueError, match="a K x 3 array"):
         core.OtsImuEkf(short_session.filter).AddOtsFrame(0.0, np.zeros((2, 2)), [0, 1])
-    with pytest.raises(ValueError, match="'imu-input' or 'acceleration-state', not 'kalman'"):
+    with pytest.raises(ValueError, match="imu-input, acceleration-state or jerk-state, not 'kalman'"):
         short_session.filter.acceleration_model = "kalman"
     # NaN is not an error inside the filter: it is counted.
     ekf = core.OtsImuEkf(short_session.filter)

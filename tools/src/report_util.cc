@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
-#include <iostream>
 #include <iomanip>
+#include <iostream>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -22,20 +22,27 @@ std::string Format(double x, int precision) {
 
 }  // namespace
 
-nlohmann::json FilterModelJson(AccelerationModel model, double jerk_density) {
+nlohmann::json FilterModelJson(const sim::TrackingScenario& target) {
+  const AccelerationModel model = target.filter_acceleration_model;
   nlohmann::json j = {{"acceleration_model", AccelerationModelName(model)}};
-  if (model == AccelerationModel::kStateWithJerkPrior) j["jerk_density"] = jerk_density;
+  if (model == AccelerationModel::kStateWithJerkPrior) {
+    j["jerk_density"] = target.filter_jerk_density;
+  } else if (model == AccelerationModel::kStateWithSnapPrior) {
+    j["snap_density"] = target.filter_snap_density;
+  }
   return j;
 }
 
-std::string FilterModelText(AccelerationModel model, double jerk_density) {
-  std::string text = AccelerationModelName(model);
+std::string FilterModelText(const sim::TrackingScenario& target) {
+  const AccelerationModel model = target.filter_acceleration_model;
+  std::ostringstream os;
+  os << AccelerationModelName(model);
   if (model == AccelerationModel::kStateWithJerkPrior) {
-    std::ostringstream os;
-    os << " (jerk " << jerk_density << " m/s^3/sqrt(Hz))";
-    text += os.str();
+    os << " (jerk " << target.filter_jerk_density << " m/s^3/sqrt(Hz))";
+  } else if (model == AccelerationModel::kStateWithSnapPrior) {
+    os << " (snap " << target.filter_snap_density << " m/s^4/sqrt(Hz))";
   }
-  return text;
+  return os.str();
 }
 
 nlohmann::json::json_pointer DottedPointer(const std::string& key, const std::string& prefix) {
@@ -46,7 +53,9 @@ nlohmann::json::json_pointer DottedPointer(const std::string& key, const std::st
   return nlohmann::json::json_pointer(p);
 }
 
-nlohmann::json JsonNumber(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
+nlohmann::json JsonNumber(double x) {
+  return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json();
+}
 
 void WriteJson(const std::string& path, const nlohmann::json& j) {
   std::ofstream f(path);

@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "mocomp/core/ots_imu_ekf.h"
+#include "mocomp/sim/tracking_experiment.h"
 
 namespace mocomp::tools {
 
@@ -15,17 +15,19 @@ namespace mocomp::tools {
 nlohmann::json JsonNumber(double x);
 
 // The JSON pointer of a dotted key: "fast.observer.settle_time_s" -> /fast/observer/settle_time_s.
-nlohmann::json::json_pointer DottedPointer(const std::string& dotted, const std::string& prefix = "");
+nlohmann::json::json_pointer DottedPointer(const std::string& dotted,
+                                           const std::string& prefix = "");
 
 // Runs `python -m mocomp.plot KIND DIR` (the plots of every experiment). Returns false, and
 // says why on stderr, when it fails; the data files are written before.
 bool RunPlotScript(const std::string& kind, const std::string& dir);
 
-// The EKF's model of the target's motion, for a summary: {acceleration_model, jerk_density}
-// (the density only with the acceleration as a state).
-nlohmann::json FilterModelJson(AccelerationModel model, double jerk_density);
-// The same as text: "imu-input" or "acceleration-state (jerk 0.5 m/s^3/sqrt(Hz))".
-std::string FilterModelText(AccelerationModel model, double jerk_density);
+// The EKF's model of the target's motion, for a summary: {acceleration_model, jerk_density} or
+// {acceleration_model, snap_density} (a density only with the acceleration as a state).
+nlohmann::json FilterModelJson(const sim::TrackingScenario& target);
+// The same as text: "imu-input", "acceleration-state (jerk 0.5 m/s^3/sqrt(Hz))" or
+// "jerk-state (snap 3 m/s^4/sqrt(Hz))".
+std::string FilterModelText(const sim::TrackingScenario& target);
 
 // Writes JSON to a file; throws std::runtime_error when writing fails.
 void WriteJson(const std::string& path, const nlohmann::json& j);

@@ -29,14 +29,16 @@ struct SimulateArgs {
   int samples = 0;
   std::string acceleration_model;  // empty: the scenario's
   double jerk_density = 0.0;       // 0: the scenario's
+  double snap_density = 0.0;       // 0: the scenario's
 };
 
-// --acceleration-model and --jerk-density over the scenario's filter settings.
+// --acceleration-model, --jerk-density and --snap-density over the scenario's filter settings.
 void ApplyFilterArgs(const SimulateArgs& args, sim::TrackingScenario* target) {
   if (!args.acceleration_model.empty()) {
     ParseAccelerationModel(args.acceleration_model, &target->filter_acceleration_model);
   }
   if (args.jerk_density > 0.0) target->filter_jerk_density = args.jerk_density;
+  if (args.snap_density > 0.0) target->filter_snap_density = args.snap_density;
 }
 
 sim::TaskSpaceExperimentOptions TaskSpaceOptions(const std::string& config) {
@@ -75,11 +77,16 @@ void AddSimulateCommand(CLI::App& app) {
       ->check(CLI::Range(5, 100000));
   cmd->add_option("--acceleration-model", args->acceleration_model,
                   "motion-comp, tracking: the EKF's use of the accelerometer, the paper's input or "
-                  "a measurement of an acceleration state (default: the scenario's)")
-      ->check(CLI::IsMember({"imu-input", "acceleration-state"}));
+                  "a measurement of an acceleration state, alone (white-jerk prior) or with a "
+                  "jerk state (white-snap prior) (default: the scenario's)")
+      ->check(CLI::IsMember({"imu-input", "acceleration-state", "jerk-state"}));
   cmd->add_option("--jerk-density", args->jerk_density,
                   "motion-comp, tracking: the acceleration state's white-jerk prior, "
                   "m/s^3/sqrt(Hz) (default: the scenario's)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--snap-density", args->snap_density,
+                  "motion-comp, tracking: the jerk state's white-snap prior, m/s^4/sqrt(Hz) "
+                  "(default: the scenario's)")
       ->check(CLI::PositiveNumber);
   cmd->callback([args, seed_option]() {
     MOCOMP_THROW_UNLESS(!args->smoother || args->experiment == "tracking",
@@ -88,9 +95,11 @@ void AddSimulateCommand(CLI::App& app) {
         (!args->kinematic_error && args->samples == 0) || args->experiment == "calibration",
         "--kinematic-error and --samples are for --experiment calibration");
     MOCOMP_THROW_UNLESS(
-        (args->acceleration_model.empty() && args->jerk_density == 0.0) ||
+        (args->acceleration_model.empty() && args->jerk_density == 0.0 &&
+         args->snap_density == 0.0) ||
             args->experiment == "motion-comp" || args->experiment == "tracking",
-        "--acceleration-model and --jerk-density are for --experiment motion-comp and tracking");
+        "--acceleration-model, --jerk-density and --snap-density are for --experiment "
+        "motion-comp and tracking");
     std::filesystem::create_directories(args->out);
     if (args->experiment == "motion-comp") {
       // The configuration's robot side (arm, controllers, OTS of the robot, observer, IK,

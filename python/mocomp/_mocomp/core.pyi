@@ -117,6 +117,7 @@ class OtsImuEkfOptions:
     init_sigma_a_mps2: float
     init_sigma_ba_mps2: float
     init_sigma_bw_radps: float
+    init_sigma_j_mps3: float
     init_sigma_p_m: float
     init_sigma_theta_rad: float
     init_sigma_v_mps: float
@@ -181,7 +182,7 @@ class OtsImuEkfOptions:
     @property
     def acceleration_model(self) -> str:
         """
-        'imu-input' (the paper: the accelerometer drives the prediction) or 'acceleration-state' (the accelerometer measures an acceleration state with a white-jerk prior)
+        'imu-input' (the paper: the accelerometer drives the prediction), 'acceleration-state' (the accelerometer measures an acceleration state with a white-jerk prior) or 'jerk-state' (the same with a jerk state and a white-snap prior)
         """
     @acceleration_model.setter
     def acceleration_model(self, arg1: str) -> None:
@@ -217,6 +218,14 @@ class OtsImuEkfOptions:
         """
     @reacquire_after_frames.setter
     def reacquire_after_frames(self, arg0: int) -> None:
+        ...
+    @property
+    def snap_density(self) -> float:
+        """
+        the jerk state's white-snap prior (m/s^4/sqrt(Hz))
+        """
+    @snap_density.setter
+    def snap_density(self, arg0: float) -> None:
         ...
     @property
     def target_markers(self) -> numpy.ndarray:
@@ -268,6 +277,14 @@ class EkfState:
         """
     @W_a_U.setter
     def W_a_U(self, arg0: numpy.ndarray) -> None:
+        ...
+    @property
+    def W_j_U(self) -> numpy.ndarray:
+        """
+        jerk (m/s^3)
+        """
+    @W_j_U.setter
+    def W_j_U(self, arg0: numpy.ndarray) -> None:
         ...
     @property
     def W_p_U(self) -> numpy.ndarray:

@@ -40,6 +40,14 @@ class TrackingScenario:
     def filter_jerk_density(self, arg0: float) -> None:
         ...
     @property
+    def filter_snap_density(self) -> float:
+        """
+        the EKF's white-snap prior with the jerk as a state (m/s^4/sqrt(Hz))
+        """
+    @filter_snap_density.setter
+    def filter_snap_density(self, arg0: float) -> None:
+        ...
+    @property
     def phases(self) -> list:
         ...
     @phases.setter

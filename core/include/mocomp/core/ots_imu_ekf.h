@@ -17,8 +17,8 @@ namespace mocomp {
 
 using Matrix15d = Eigen::Matrix<double, 15, 15>;
 using Vector15d = Eigen::Matrix<double, 15, 1>;
-using Matrix18d = Eigen::Matrix<double, 18, 18>;
-using Vector18d = Eigen::Matrix<double, 18, 1>;
+using Matrix21d = Eigen::Matrix<double, 21, 21>;
+using Vector21d = Eigen::Matrix<double, 21, 1>;
 
 // How the filter uses the accelerometer.
 enum class AccelerationModel {
@@ -30,18 +30,25 @@ enum class AccelerationModel {
   // a noisy accelerometer when the motion is smooth (breathing); the paper's input model has
   // no such prior and passes the accelerometer's white noise to the position.
   kStateWithJerkPrior,
+  // The acceleration and the jerk are states with a white-snap prior: a smoother motion model
+  // still, for motion whose jerk changes slowly too (0.297 against 0.322 mm RMS on the
+  // simulated hand-held session, 0.55 against 0.62 mm on DIODEM's real human motion; not on
+  // the real breathing trace, whose irregular motion suits the jerk prior better; README).
+  kStateWithSnapPrior,
 };
 
-// The names used in config files: "imu-input" and "acceleration-state". Parse returns false for
-// another name.
+// The names used in config files: "imu-input", "acceleration-state" and "jerk-state". Parse
+// returns false for another name; AccelerationModelNames() lists them for an error message.
 const char* AccelerationModelName(AccelerationModel model);
 bool ParseAccelerationModel(const std::string& name, AccelerationModel* model);
+const char* AccelerationModelNames();
 
 // The state of paper eq. (13): pose and velocity of the IMU frame U in the OTS world W and the
-// IMU biases in U, plus the acceleration of U in W. The error state is
-// [dp, dtheta, dv, db_a, db_w, da] (18), with the orientation error on the right:
-// W_R_U = W_R_U_hat * Exp(dtheta). The first 15 are the paper's; with
-// AccelerationModel::kImuInput the acceleration's rows and columns of the covariance are zero.
+// IMU biases in U, plus the acceleration and the jerk of U in W. The error state is
+// [dp, dtheta, dv, db_a, db_w, da, dj] (21), with the orientation error on the right:
+// W_R_U = W_R_U_hat * Exp(dtheta). The first 15 are the paper's; the covariance's rows and
+// columns of the states a model does not estimate are zero (a and j with
+// AccelerationModel::kImuInput, j with kStateWithJerkPrior), and so are those states.
 struct EkfState {
   Eigen::Vector3d W_p_U = Eigen::Vector3d::Zero();
   Eigen::Quaterniond W_q_U = Eigen::Quaterniond::Identity();
@@ -49,6 +56,7 @@ struct EkfState {
   Eigen::Vector3d U_b_a = Eigen::Vector3d::Zero();  // accelerometer bias (m/s^2)
   Eigen::Vector3d U_b_w = Eigen::Vector3d::Zero();  // gyro bias (rad/s)
   Eigen::Vector3d W_a_U = Eigen::Vector3d::Zero();  // acceleration without gravity (m/s^2)
+  Eigen::Vector3d W_j_U = Eigen::Vector3d::Zero();  // jerk (m/s^3)
 };
 
 // The pose W_T_U of a state, and a state's pose set from W_T_U (velocity and biases kept).
@@ -58,24 +66,25 @@ void SetImuPose(const Pose& W_T_U, EkfState* x);
 // The process model of one IMU interval of length dt: the nominal state x0 moves to x1 with the
 // interval's mean angular rate (bias corrected inside). With kImuInput the interval's mean
 // specific force moves the position and velocity (gravity W_g) and x1.W_a_U is that
-// acceleration; with kStateWithJerkPrior the acceleration state does and U_a_mean is unused.
+// acceleration; with the acceleration as a state, the acceleration and the jerk states move
+// them (p += v dt + a dt^2/2 + j dt^3/6, ...) and U_a_mean is unused.
 // When F_dx1_dx0 is given it receives the error-state transition (right perturbations).
 void PropagateNominal(const EkfState& x0, const Eigen::Vector3d& U_w_mean,
                       const Eigen::Vector3d& U_a_mean, double dt, const Eigen::Vector3d& W_g,
-                      AccelerationModel model, EkfState* x1, Matrix18d* F_dx1_dx0 = nullptr);
+                      AccelerationModel model, EkfState* x1, Matrix21d* F_dx1_dx0 = nullptr);
 
 // The measurement model of one marker at U_p (in U): W_p = W_p_U + W_R_U U_p, with its Jacobian
-// J_z_dx = [I, -W_R_U [U_p]x, 0, 0, 0, 0] when requested.
+// J_z_dx = [I, -W_R_U [U_p]x, 0, 0, 0, 0, 0] when requested.
 Eigen::Vector3d PredictMarkerPosition(const EkfState& x, const Eigen::Vector3d& U_p,
-                                      Eigen::Matrix<double, 3, 18>* J_z_dx = nullptr);
+                                      Eigen::Matrix<double, 3, 21>* J_z_dx = nullptr);
 
-// The accelerometer's measurement model (kStateWithJerkPrior): the specific force in U,
-// U_f = W_R_U^T (W_a_U - W_g) + U_b_a, with J_z_dx = [0, [U_f - U_b_a]x, 0, I, 0, W_R_U^T].
+// The accelerometer's measurement model (acceleration as a state): the specific force in U,
+// U_f = W_R_U^T (W_a_U - W_g) + U_b_a, with J_z_dx = [0, [U_f - U_b_a]x, 0, I, 0, W_R_U^T, 0].
 Eigen::Vector3d PredictSpecificForce(const EkfState& x, const Eigen::Vector3d& W_g,
-                                     Eigen::Matrix<double, 3, 18>* J_z_dx = nullptr);
+                                     Eigen::Matrix<double, 3, 21>* J_z_dx = nullptr);
 
-// x [+] dx: p + dp, R Exp(dtheta), v + dv, biases + db, a + da.
-EkfState BoxPlus(const EkfState& x, const Vector18d& dx);
+// x [+] dx: p + dp, R Exp(dtheta), v + dv, biases + db, a + da, j + dj.
+EkfState BoxPlus(const EkfState& x, const Vector21d& dx);
 
 struct OtsImuEkfOptions {
   // IMU noise: white noise densities and bias random walks (DESIGN.md section 7).
@@ -85,10 +94,13 @@ struct OtsImuEkfOptions {
   double accel_bias_walk = 2.0e-4;      // m/s^3/sqrt(Hz)
   double imu_rate_hz = 500.0;           // sizes the buffer; the accelerometer's bandwidth
   // The accelerometer as the prediction's input (the paper) or as a measurement of an
-  // acceleration state whose prior is white jerk of this density: the smaller, the smoother
-  // the motion is assumed to be (about 0.5 for hand-held motion, 0.05-0.1 for breathing).
+  // acceleration state whose prior is white jerk of jerk_density (kStateWithJerkPrior) or, with
+  // the jerk a state too, white snap of snap_density (kStateWithSnapPrior): the smaller, the
+  // smoother the motion is assumed to be (jerk about 0.5 for hand-held motion, 0.05-0.1 for
+  // breathing; snap about 3 for hand-held motion, 5 for fast, 300-3000 for DIODEM's).
   AccelerationModel acceleration_model = AccelerationModel::kImuInput;
   double jerk_density = 0.5;  // m/s^3/sqrt(Hz)
+  double snap_density = 3.0;  // m/s^4/sqrt(Hz)
   // The OTS: latency, per-marker noise (larger along the line of sight from the cameras) and
   // the quality below which a marker counts as not seen.
   double ots_latency_s = 0.030;
@@ -117,7 +129,8 @@ struct OtsImuEkfOptions {
   double init_sigma_v_mps = 0.5;
   double init_sigma_ba_mps2 = 0.1;
   double init_sigma_bw_radps = 0.01;
-  double init_sigma_a_mps2 = 1.0;  // kStateWithJerkPrior only
+  double init_sigma_a_mps2 = 1.0;  // with the acceleration as a state
+  double init_sigma_j_mps3 = 5.0;  // kStateWithSnapPrior only
 
   // The initial standard deviations of the paper's error states [dp, dtheta, dv, db_a, db_w].
   Vector15d InitialSigmas() const;
@@ -173,8 +186,8 @@ class OtsImuEkf {
   // Time of the newest state (the newest IMU sample), s.
   double time_s() const;
   const EkfState& state() const;
-  // The error-state covariance [dp, dtheta, dv, db_a, db_w, da] (see EkfState).
-  const Matrix18d& covariance() const;
+  // The error-state covariance [dp, dtheta, dv, db_a, db_w, da, dj] (see EkfState).
+  const Matrix21d& covariance() const;
   // The latency-compensated target pose W_T_O = W_T_U * U_T_O at time_s().
   Pose W_T_O() const;
   // The NIS of the last fused frame (sum over its markers) and its degrees of freedom.
@@ -198,7 +211,7 @@ class OtsImuEkf {
     bool imu_sample = false;
     Eigen::Vector3d U_w = Eigen::Vector3d::Zero(), U_a = Eigen::Vector3d::Zero();
     EkfState x;
-    Matrix18d P = Matrix18d::Zero();
+    Matrix21d P = Matrix21d::Zero();
   };
 
   // Predicts from `from` to `to` (whose time, inputs and imu_sample are set), then fuses the

@@ -44,12 +44,13 @@ struct TrackingScenario {
   double quality_min = 0.5;
   std::vector<OcclusionPhase> phases;
   uint64_t seed = 1;
-  // The filter's model of the motion (OtsImuEkfOptions). The acceleration as a state with a
-  // white-jerk prior of 0.5 m/s^3/sqrt(Hz) suits hand-held motion: 0.32 mm RMS on the default
-  // tracking session against 0.37 mm with the paper's IMU input (README); a smoother motion
-  // (breathing) takes a smaller density.
-  AccelerationModel filter_acceleration_model = AccelerationModel::kStateWithJerkPrior;
-  double filter_jerk_density = 0.5;  // m/s^3/sqrt(Hz)
+  // The filter's model of the motion (OtsImuEkfOptions). The acceleration and the jerk as
+  // states with a white-snap prior of 3 m/s^4/sqrt(Hz) suit hand-held motion: 0.297 mm RMS on
+  // the default tracking session against 0.322 mm with a white-jerk prior of 0.5 and 0.37 mm
+  // with the paper's IMU input (README); other motion takes other densities (scenario files).
+  AccelerationModel filter_acceleration_model = AccelerationModel::kStateWithSnapPrior;
+  double filter_jerk_density = 0.5;  // m/s^3/sqrt(Hz), kStateWithJerkPrior
+  double filter_snap_density = 3.0;  // m/s^4/sqrt(Hz), kStateWithSnapPrior
 
   // 30 s of hand-held motion 1.9 m in front of the OTS in a tilted world, with phases of two
   // markers (8-12 s), one marker (15-18 s), a total blackout (21.0-21.4 s) and two markers
