@@ -137,3 +137,14 @@ def test_diodem_convert_calibrate_estimate_and_score_without_truth(mocomp_bin, s
     # Measured 0.66 mm (hidden markers) and 0.57 mm (dropped frames) against 29 and 23 mm.
     assert scores["tight"]["hidden_rms_mm"] < 1.0 and scores["tight"]["dropped_rms_mm"] < 1.0
     assert scores["tight"]["hidden_rms_mm"] < 0.1 * scores["ots-only"]["hidden_rms_mm"]
+    # On this real, fast human motion the jerk as a state with a loose snap prior beats the
+    # paper's model too (measured 0.55 against 0.66 mm on the hidden markers).
+    config = yaml.safe_load((cal / "config.yaml").read_text())
+    config["filter"].update(acceleration_model="jerk-state", snap_density=1000)
+    (cal / "config.yaml").write_text(yaml.safe_dump(config))
+    r = run([mocomp_bin, "evaluate", "--session", cal, "--hidden-markers", "--out",
+             tmp_path / "jerk-state"])
+    assert r.returncode == 0, r.stderr
+    jerk = json.loads((tmp_path / "jerk-state" / "evaluation.json").read_text())["hidden_markers"]
+    assert jerk["hidden_rms_mm"] < 0.9 * scores["tight"]["hidden_rms_mm"], (jerk, scores["tight"])
+    assert jerk["dropped_rms_mm"] < scores["tight"]["dropped_rms_mm"]
