@@ -5,11 +5,12 @@ accelerometer with 2 mg/sqrt(Hz) white noise (DESIGN.md section 7). The output i
 of the present, i.e. a 30-46 ms prediction from the newest frame, scored after 10 s against the
 true position (RMS, mm). Compared:
 
-- input:    the paper's model, the accelerometer as the input of a [p, v] filter (as the EKF);
+- input:    the paper's model, the accelerometer as the input of a [p, v] filter (the EKF's
+            imu-input);
 - state:    the acceleration as a state with a white-jerk prior, the accelerometer as a
-            measurement, for several jerk densities q_j (m^2/s^5);
-- snap:     the same with the jerk as a state too and a white-snap prior (q_s, m^2/s^7): a
-            smoother motion model than the EKF's;
+            measurement, for several jerk densities q_j (m^2/s^5; the EKF's acceleration-state);
+- snap:     the same with the jerk as a state too and a white-snap prior (q_s, m^2/s^7; the
+            EKF's jerk-state, whose snap_density is sqrt(q_s): 3 m/s^4/sqrt(Hz) from q_s 10);
 - lowpass:  the input filter, but predicting across the latency with a low-passed accelerometer;
 - cascade:  a [p, v, a] filter on the input filter's output and the accelerometer again.
 
@@ -18,9 +19,11 @@ Two motions: hand-held (25, 20, 15 mm at 0.23, 0.51, 0.79 Hz) and breathing-like
 motion with 4, 2 and 1 markers in view: the mean of n markers has 0.29 / sqrt(n) mm along the
 line of sight and 0.104 / sqrt(n) mm across it on each of the two other axes (the noise_along
 and noise_lateral of a simulated session); the axes are independent, so the best RMS in 3-D is
-sqrt(along^2 + 2 across^2) of the best 1-D filters. (With fewer than 3 markers the attitude
-comes from the gyro too; its share is not in this floor.)
-Run: .venv/bin/python scripts/studies/accel_state_1d.py (about 45 s).
+sqrt(along^2 + 2 across^2) of the best 1-D filters; with 4 markers also for longer chains
+(white noise on the fifth or sixth derivative), which show where smoother priors stop gaining.
+(With fewer than 3 markers the attitude comes from the gyro too; its share is not in this
+floor.)
+Run: .venv/bin/python scripts/studies/accel_state_1d.py (about a minute).
 """
 
 import math
@@ -68,8 +71,8 @@ class InputFilter:
 
 
 class StateFilter:
-    """[p, v, a] (order 3) or [p, v, a, j] (order 4) with white noise on the next derivative
-    (density q) and the accelerometer as a measurement."""
+    """[p, v, a] (order 3), [p, v, a, j] (order 4) or a longer chain of derivatives (5, 6) with
+    white noise on the next derivative (density q) and the accelerometer as a measurement."""
 
     def __init__(self, q, order=3):
         d, f = DT, math.factorial
@@ -81,7 +84,7 @@ class StateFilter:
                                for a in m])
         self.h = np.eye(order)[2]
         self.r = ACCEL_DENSITY**2 / DT
-        self.x, self.P = np.zeros(order), np.diag([1e-6, 1.0, 4.0, 10.0][:order])
+        self.x, self.P = np.zeros(order), np.diag([1e-6, 1.0, 4.0, 10.0, 1e2, 1e3][:order])
 
     def predict(self, x, P, accel):
         x, P = self.F @ x, self.F @ P @ self.F.T + self.Q
@@ -167,10 +170,12 @@ def main():
     print("hand-held in 3-D, by markers in view (best prior of each model per axis; RMS mm):")
     models = {"input": lambda: [("input", InputFilter())],
               "jerk": lambda: [(f"q_j {q:g}", StateFilter(q)) for q in (0.1, 0.25, 0.5, 1.0)],
-              "snap": lambda: [(f"q_s {q:g}", StateFilter(q, order=4)) for q in (3, 10, 30, 100)]}
+              "snap": lambda: [(f"q_s {q:g}", StateFilter(q, order=4)) for q in (3, 10, 30, 100)],
+              "order 5": lambda: [(f"q {q:g}", StateFilter(q, order=5)) for q in (100, 300, 1000)],
+              "order 6": lambda: [(f"q {q:g}", StateFilter(q, order=6)) for q in (3e3, 1e4, 3e4)]}
     for markers in (4, 2, 1):
         for model, filters in models.items():
-            if markers < 4 and model == "input":
+            if markers < 4 and model not in ("jerk", "snap"):
                 continue
             axes = []
             for axis, sigma_marker in (("along", 0.29e-3), ("across", 0.104e-3)):
