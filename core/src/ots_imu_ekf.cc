@@ -341,7 +341,7 @@ void OtsImuEkf::FuseAccelerometer(Entry* e) const {
   S.diagonal().array() += r_var;
   const Eigen::Matrix<double, 21, 3> K = PHt * S.inverse();
   e->x = BoxPlus(e->x, K * r);
-  e->P.noalias() -= K * PHt.transpose();
+  e->P.noalias() -= K.lazyProduct(PHt.transpose());
   e->P = 0.5 * (e->P + e->P.transpose()).eval();
 }
 
@@ -493,7 +493,7 @@ FrameResult OtsImuEkf::Fuse(const OtsFrame& frame, double t_phys) {
     }
     const Eigen::Matrix<double, 21, 3> K = PHt * S_inv;
     const Vector21d dx = K * r;
-    a.P.noalias() -= K * PHt.transpose();
+    a.P.noalias() -= K.lazyProduct(PHt.transpose());
     a.P = 0.5 * (a.P + a.P.transpose()).eval();
     a.x = BoxPlus(a.x, dx);
     nis_sum += nis;
