@@ -1,6 +1,6 @@
 // Cost of the OTS/IMU EKF (issue 3 targets: prediction < 2 us, 4-marker update < 10 us, a
 // delayed update that re-propagates 30 ms < 40 us) and of `mocomp estimate` on one hour of
-// 500 Hz IMU + 60 Hz OTS data, file reading included (< 10 s).
+// 500 Hz IMU + 60 Hz OTS data, file reading included (< 10 s), and with its outputs written.
 //
 //   build/bench/ots_imu_ekf_bench
 #include <filesystem>
@@ -131,6 +131,24 @@ void BM_EstimateOneHourFromFiles(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_EstimateOneHourFromFiles)->DenseRange(0, 2)->Unit(benchmark::kSecond)->Iterations(1);
+
+// The whole `mocomp estimate` command: as above, then its outputs written (the TUM trajectory and
+// the CSV of states at 500 Hz, 0.6 GB of text), with the simulated default model.
+void BM_EstimateCommandOneHour(benchmark::State& state) {
+  const std::string dir = HourDir(state);
+  if (!std::filesystem::exists(dir + "/imu.csv"))
+    state.SkipWithError("run BM_EstimateOneHourFromFiles first");
+  const std::string out =
+      (std::filesystem::temp_directory_path() / "mocomp_bench_estimate").string();
+  for (auto _ : state) {
+    const TrackingSession s = io::ReadSession(dir, /*read_truth=*/false);
+    const TrackingEstimate est = ReplayTracking(s, TrackingMode::kTight);
+    io::WriteEstimate(out + ".tum", out + ".csv", est, /*with_filter_files=*/true);
+  }
+  for (const char* suffix : {".tum", ".csv", "_nis.csv", "_counters.csv"})
+    std::filesystem::remove(out + suffix);
+}
+BENCHMARK(BM_EstimateCommandOneHour)->Arg(2)->Unit(benchmark::kSecond)->Iterations(1);
 
 void BM_ReadOneHourSession(benchmark::State& state) {
   const std::string dir = HourDir(state);

@@ -9,6 +9,7 @@ mocomp_add_library(io
     src/scenario_config.cc
     src/session_io.cc
     src/tabb.cc
+    src/text_writer.cc
     src/yaml_config.cc
   PUBLIC_DEPS mocomp::calib mocomp::sim mocomp::core
-  PRIVATE_DEPS yaml-cpp)
+  PRIVATE_DEPS yaml-cpp Threads::Threads)

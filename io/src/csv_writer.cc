@@ -1,8 +1,6 @@
 #include "mocomp/io/csv_writer.h"
 
 #include <cmath>
-#include <iomanip>
-#include <stdexcept>
 
 #include "mocomp/core/check.h"
 
@@ -10,10 +8,8 @@ namespace mocomp::io {
 
 CsvWriter::CsvWriter(const std::string& path, std::vector<std::string> header)
     : path_(path), columns_(header.size()), out_(path) {
-  MOCOMP_THROW_UNLESS(out_.is_open(), path << ": cannot open for writing");
-  out_ << std::setprecision(10);
-  for (size_t i = 0; i < header.size(); ++i) out_ << (i ? "," : "") << header[i];
-  out_ << "\n";
+  for (size_t i = 0; i < header.size(); ++i) out_.Text(i ? "," : "").Text(header[i]);
+  out_.Text("\n");
 }
 
 CsvWriter::~CsvWriter() = default;
@@ -21,15 +17,11 @@ CsvWriter::~CsvWriter() = default;
 void CsvWriter::Row(const std::vector<double>& values) {
   MOCOMP_THROW_UNLESS(values.size() == columns_, path_ << ": " << columns_ << " values expected, "
                                                        << values.size() << " given");
-  for (size_t i = 0; i < values.size(); ++i) out_ << (i ? "," : "") << values[i];
-  out_ << "\n";
+  for (size_t i = 0; i < values.size(); ++i) out_.Text(i ? "," : "").General(values[i], 10);
+  out_.Text("\n");
 }
 
-void CsvWriter::Close() {
-  out_.flush();
-  if (!out_) throw std::runtime_error(path_ + ": writing failed");
-  out_.close();
-}
+void CsvWriter::Close() { out_.Close(); }
 
 void WriteTaskSpaceRunCsv(const std::string& path, const sim::TaskSpaceRun& run) {
   constexpr double kDeg = 180.0 / M_PI;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <iomanip>
 #include <sstream>
 #include <string_view>
@@ -14,6 +15,7 @@
 #include "csv_reader.h"
 #include "mocomp/core/check.h"
 #include "mocomp/io/csv_writer.h"
+#include "mocomp/io/text_writer.h"
 #include "yaml_reader.h"
 
 namespace mocomp::io {
@@ -175,25 +177,28 @@ void WriteSession(const std::string& dir, const TrackingSession& s) {
     MOCOMP_THROW_UNLESS(f.good(), dir << "/config.yaml: writing failed");
   }
   {
-    std::ofstream f(dir + "/imu.csv");
-    f << "t_ns,wx,wy,wz,ax,ay,az\n" << std::setprecision(12);
+    TextWriter f(dir + "/imu.csv");
+    f.Text("t_ns,wx,wy,wz,ax,ay,az\n");
     for (const ImuSample& x : s.imu) {
-      f << ToNs(x.t_s) << "," << x.U_w.x() << "," << x.U_w.y() << "," << x.U_w.z() << ","
-        << x.U_a.x() << "," << x.U_a.y() << "," << x.U_a.z() << "\n";
+      f.Integer(ToNs(x.t_s));
+      for (int k = 0; k < 3; ++k) f.Text(",").General(x.U_w[k], 12);
+      for (int k = 0; k < 3; ++k) f.Text(",").General(x.U_a[k], 12);
+      f.Text("\n");
     }
-    MOCOMP_THROW_UNLESS(f.good(), dir << "/imu.csv: writing failed");
+    f.Close();
   }
   {
-    std::ofstream f(dir + "/ots.csv");
-    f << "t_ns,body,marker,x,y,z,quality\n" << std::setprecision(12);
+    TextWriter f(dir + "/ots.csv");
+    f.Text("t_ns,body,marker,x,y,z,quality\n");
     for (const OtsFrame& fr : s.ots) {
       for (int k = 0; k < fr.num_markers; ++k) {
         const MarkerObservation& m = fr.markers[k];
-        f << ToNs(fr.t_rx_s) << ",target," << m.marker << "," << m.W_p.x() << "," << m.W_p.y()
-          << "," << m.W_p.z() << "," << m.quality << "\n";
+        f.Integer(ToNs(fr.t_rx_s)).Text(",target,").Integer(m.marker);
+        for (int a = 0; a < 3; ++a) f.Text(",").General(m.W_p[a], 12);
+        f.Text(",").General(m.quality, 12).Text("\n");
       }
     }
-    MOCOMP_THROW_UNLESS(f.good(), dir << "/ots.csv: writing failed");
+    f.Close();
   }
   if (!s.truth_W_T_O.empty()) {
     std::vector<double> t;
@@ -208,17 +213,16 @@ void WriteSession(const std::string& dir, const TrackingSession& s) {
 
 void WriteTum(const std::string& path, const std::vector<double>& t, const std::vector<Pose>& T) {
   MOCOMP_THROW_UNLESS(t.size() == T.size(), "WriteTum: as many times as poses needed");
-  std::ofstream f(path);
-  MOCOMP_THROW_UNLESS(f.is_open(), path << ": cannot open for writing");
-  f << "# t x y z qx qy qz qw\n" << std::setprecision(12);
+  TextWriter f(path);
+  f.Text("# t x y z qx qy qz qw\n");
   for (size_t i = 0; i < t.size(); ++i) {
     const Eigen::Quaterniond q = Eigen::Quaterniond(T[i].linear()).normalized();
-    f << std::fixed << std::setprecision(9) << t[i] << std::defaultfloat << std::setprecision(12)
-      << " " << T[i].translation().x() << " " << T[i].translation().y() << " "
-      << T[i].translation().z() << " " << q.x() << " " << q.y() << " " << q.z() << " " << q.w()
-      << "\n";
+    f.Fixed(t[i], 9);
+    for (int k = 0; k < 3; ++k) f.Text(" ").General(T[i].translation()[k], 12);
+    for (const double c : {q.x(), q.y(), q.z(), q.w()}) f.Text(" ").General(c, 12);
+    f.Text("\n");
   }
-  MOCOMP_THROW_UNLESS(f.good(), path << ": writing failed");
+  f.Close();
 }
 
 std::vector<StampedPose> ReadTum(const std::string& path) {
@@ -257,6 +261,19 @@ std::vector<StampedPose> ReadTum(const std::string& path) {
     out.push_back(sp);
   }
   return out;
+}
+
+void WriteEstimate(const std::string& tum_path, const std::string& csv_path,
+                   const TrackingEstimate& est, bool with_filter_files) {
+  std::future<void> tum =
+      std::async(std::launch::async, [&] { WriteTum(tum_path, est.t_s, est.W_T_O); });
+  try {
+    WriteEstimateCsv(csv_path, est, with_filter_files);
+  } catch (...) {
+    tum.wait();
+    throw;
+  }
+  tum.get();
 }
 
 void WriteEstimateCsv(const std::string& path, const TrackingEstimate& est,

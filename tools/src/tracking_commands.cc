@@ -66,8 +66,7 @@ void AddEstimateCommand(CLI::App& app) {
                                                         "with 3 or more usable target markers)");
     const std::filesystem::path out(a->out);
     if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
-    io::WriteTum(a->out, est.t_s, est.W_T_O);
-    io::WriteEstimateCsv(Stem(a->out) + ".csv", est);
+    io::WriteEstimate(a->out, Stem(a->out) + ".csv", est, /*with_filter_files=*/true);
     const OtsImuEkfCounters& c = est.counters;
     std::cout << "mocomp estimate (" << a->mode << "): " << est.t_s.size() << " poses from "
               << std::fixed << std::setprecision(3) << est.t_s.front() << " to " << est.t_s.back()
@@ -116,8 +115,7 @@ void AddSmoothCommand(CLI::App& app) {
     MOCOMP_THROW_UNLESS(!r.estimate.t_s.empty(), a->session << ": no state could be smoothed");
     const std::filesystem::path out(a->out);
     if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
-    io::WriteTum(a->out, r.estimate.t_s, r.estimate.W_T_O);
-    io::WriteEstimateCsv(Stem(a->out) + ".csv", r.estimate, /*with_filter_files=*/false);
+    io::WriteEstimate(a->out, Stem(a->out) + ".csv", r.estimate, /*with_filter_files=*/false);
     std::cout << "mocomp smooth ("
               << (o.batch() ? std::string("batch") : "window " + std::to_string(o.window_s) + " s")
               << "): " << r.summary.BriefReport() << "\nwrote " << a->out << ", " << Stem(a->out)

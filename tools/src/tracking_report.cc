@@ -75,8 +75,8 @@ void RunSmoothers(const TrackingSession& session, const TrackingEstimate& tight,
     stats->Add(std::string(name) + ".ceres_s", r->summary.solve_time_s);
     if (write) {
       const std::string base_name = out_dir + "/smoothed_" + name;
-      io::WriteTum(base_name + ".tum", r->estimate.t_s, r->estimate.W_T_O);
-      io::WriteEstimateCsv(base_name + ".csv", r->estimate, /*with_filter_files=*/false);
+      io::WriteEstimate(base_name + ".tum", base_name + ".csv", r->estimate,
+                        /*with_filter_files=*/false);
     }
   }
   struct Check {
@@ -128,8 +128,7 @@ void RunTrackingCommand(const sim::TrackingScenario& base, uint64_t seed, int nu
       }
       if (k == 0) {
         const std::string base_name = out_dir + "/estimate_" + TrackingModeName(mode);
-        io::WriteTum(base_name + ".tum", est.t_s, est.W_T_O);
-        io::WriteEstimateCsv(base_name + ".csv", est);
+        io::WriteEstimate(base_name + ".tum", base_name + ".csv", est, /*with_filter_files=*/true);
       }
     }
     if (smoother) RunSmoothers(session, tight, k == 0, out_dir, &stats, &js);

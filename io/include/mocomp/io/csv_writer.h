@@ -1,10 +1,10 @@
 #ifndef MOCOMP_IO_CSV_WRITER_H_
 #define MOCOMP_IO_CSV_WRITER_H_
 
-#include <fstream>
 #include <string>
 #include <vector>
 
+#include "mocomp/io/text_writer.h"
 #include "mocomp/sim/task_space_experiment.h"
 
 namespace mocomp::io {
@@ -23,7 +23,7 @@ class CsvWriter {
  private:
   std::string path_;
   size_t columns_;
-  std::ofstream out_;
+  TextWriter out_;
 };
 
 // One task-space run as CSV: time, desired and true marker positions (m), position error (mm),

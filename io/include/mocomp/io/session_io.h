@@ -36,6 +36,11 @@ std::vector<StampedPose> ReadTum(const std::string& path);
 void WriteEstimateCsv(const std::string& path, const TrackingEstimate& est,
                       bool with_filter_files = true);
 
+// Both: the trajectory W_T_O as TUM (WriteTum) and the CSV of WriteEstimateCsv, the TUM file on a
+// second thread: an hour at 500 Hz is 0.6 GB of text. Throws what either writer throws.
+void WriteEstimate(const std::string& tum_path, const std::string& csv_path,
+                   const TrackingEstimate& est, bool with_filter_files);
+
 }  // namespace mocomp::io
 
 #endif  // MOCOMP_IO_SESSION_IO_H_
