@@ -7,6 +7,7 @@
 #include "csv_reader.h"
 #include "mocomp/core/check.h"
 #include "mocomp/core/se3.h"
+#include "mocomp/core/tracking_evaluation.h"
 #include "yaml_reader.h"
 
 namespace mocomp::io {
@@ -53,22 +54,8 @@ Pose PoseWxyz(const std::vector<double>& v, size_t at) {  // p(3) then q(w, x, y
   return T;
 }
 
-struct Stamped {
-  double t;
-  Pose T;
-};
-
-// The pose of a stamped series at time t, interpolated on SE(3) between its two neighbours;
-// false outside the series or across a gap of more than 20 ms.
-bool PoseAt(const std::vector<Stamped>& s, double t, Pose* T) {
-  auto it =
-      std::lower_bound(s.begin(), s.end(), t, [](const Stamped& a, double x) { return a.t < x; });
-  if (it == s.end() || it == s.begin()) return false;
-  const Stamped &a = *(it - 1), &b = *it;
-  if (b.t - a.t > 0.02) return false;
-  *T = Interpolate(a.T, b.T, (t - a.t) / (b.t - a.t));
-  return true;
-}
+// Vicon poses are 10 ms apart; a longer gap is a dropout, not interpolated across.
+constexpr double kViconMaxGapS = 0.02;
 
 // The Vicon origin seen from the ground-truth IMU pose, U_p_O = W_R_U^T (W_p_O - W_p_U), at a
 // trial time offset: constant for the right offset. Its RMS scatter (m) and its mean.
@@ -77,12 +64,12 @@ struct OffsetFit {
   Eigen::Vector3d U_p_O = Eigen::Vector3d::Zero();
 };
 
-OffsetFit FitOffset(const std::vector<Stamped>& vicon, const std::vector<Stamped>& W_T_U,
+OffsetFit FitOffset(const std::vector<StampedPose>& vicon, const std::vector<StampedPose>& W_T_U,
                     size_t step, double offset_s) {
   std::vector<Eigen::Vector3d> c;
   for (size_t k = 0; k < W_T_U.size(); k += step) {
     Pose V;
-    if (!PoseAt(vicon, W_T_U[k].t - offset_s, &V)) continue;
+    if (!TruthAt(vicon, W_T_U[k].t_s - offset_s, &V, kViconMaxGapS)) continue;
     c.push_back(W_T_U[k].T.linear().transpose() * (V.translation() - W_T_U[k].T.translation()));
   }
   OffsetFit fit;
@@ -98,8 +85,8 @@ OffsetFit FitOffset(const std::vector<Stamped>& vicon, const std::vector<Stamped
 // the ground truth (a moving MAV gives about 1 mm per ms of error); Vicon poses are interpolated
 // between their 10 ms samples, searched in 1 ms steps within +-0.5 s, then in 0.1 ms steps
 // around the best. U_R_O is the average of W_R_U^T W_R_O at that offset.
-EurocAlignment AlignToGroundTruth(const std::vector<Stamped>& vicon,
-                                  const std::vector<Stamped>& W_T_U, const std::string& dir) {
+EurocAlignment AlignToGroundTruth(const std::vector<StampedPose>& vicon,
+                                  const std::vector<StampedPose>& W_T_U, const std::string& dir) {
   const size_t step = std::max<size_t>(1, W_T_U.size() / 400);
   double best_offset = 0.0;
   OffsetFit best;
@@ -120,7 +107,7 @@ EurocAlignment AlignToGroundTruth(const std::vector<Stamped>& vicon,
   std::vector<Eigen::Matrix3d> C;
   for (size_t k = 0; k < W_T_U.size(); k += step) {
     Pose V;
-    if (PoseAt(vicon, W_T_U[k].t - best_offset, &V))
+    if (TruthAt(vicon, W_T_U[k].t_s - best_offset, &V, kViconMaxGapS))
       C.push_back(W_T_U[k].T.linear().transpose() * V.linear());
   }
   MOCOMP_THROW_UNLESS(C.size() >= 50, dir << ": the Vicon poses and the ground truth do not "
@@ -177,7 +164,7 @@ TrackingSession ReadEuroc(const std::string& dir, const EurocConversionOptions& 
     x.U_a << v[4], v[5], v[6];
     s.imu.push_back(x);
   }
-  std::vector<Stamped> vicon, W_T_U;
+  std::vector<StampedPose> vicon, W_T_U;
   for (const auto& v : ReadNumericRows(dir + "/vicon0/data.csv", 8))
     vicon.push_back({1e-9 * v[0], PoseWxyz(v, 1)});
   const std::string gt = dir + "/state_groundtruth_estimate0/data.csv";
@@ -196,14 +183,14 @@ TrackingSession ReadEuroc(const std::string& dir, const EurocConversionOptions& 
     a.U_T_O = U_T_O;
   }
   if (alignment) *alignment = a;
-  for (const Stamped& v : vicon) {
+  for (const StampedPose& v : vicon) {
     OtsFrame frame;
-    frame.t_rx_s = v.t + offset + o.latency_s;
+    frame.t_rx_s = v.t_s + offset + o.latency_s;
     for (int j = 0; j < 3; ++j) frame.Add({j, v.T * f.target.markers[j], 1.0});
     s.ots.push_back(frame);
   }
-  if (vicon.size() > 1) s.ots_rate_hz = (vicon.size() - 1) / (vicon.back().t - vicon.front().t);
-  for (const Stamped& x : W_T_U) s.truth_W_T_O.push_back({x.t, x.T * U_T_V});
+  if (vicon.size() > 1) s.ots_rate_hz = (vicon.size() - 1) / (vicon.back().t_s - vicon.front().t_s);
+  for (const StampedPose& x : W_T_U) s.truth_W_T_O.push_back({x.t_s, x.T * U_T_V});
   // The sequence's clock starts at its first IMU sample (double seconds keep ns precision then).
   const double t0 = s.imu.empty() ? 0.0 : s.imu.front().t_s;
   for (auto& x : s.imu) x.t_s -= t0;
