@@ -253,14 +253,13 @@ void AddEvaluateCommand(CLI::App& app) {
         est.t_s.push_back(p.t_s);
         est.W_T_O.push_back(p.T);
       }
-      const TrackingEvaluation ev = EvaluateTracking(session, est);
+      const TrackingEvaluationOptions options;
+      const TrackingEvaluation ev = EvaluateTracking(session, est, options);
       // The error over time, for the plot (and for users' own analysis).
       io::CsvWriter series(dir + "/evaluation_series.csv", {"t_s", "error_mm", "error_deg"});
       for (size_t k = 0; k < est.t_s.size(); ++k) {
         Pose truth;
-        if (!TruthAt(session.truth_W_T_O, est.t_s[k], &truth,
-                     TrackingEvaluationOptions{}.truth_max_gap_s))
-          continue;
+        if (!TruthAt(session.truth_W_T_O, est.t_s[k], &truth, options.truth_max_gap_s)) continue;
         const PoseDistance d = Distance(truth, est.W_T_O[k]);
         series.Row({est.t_s[k], 1e3 * d.translation_m, d.rotation_rad * 180 / M_PI});
       }
