@@ -9,6 +9,7 @@
 
 #include "mocomp/core/ots_imu_ekf.h"
 #include "mocomp/core/tracking_replay.h"
+#include "mocomp/io/estimate_writer.h"
 #include "mocomp/io/session_io.h"
 #include "mocomp/sim/tracking_experiment.h"
 
@@ -132,8 +133,9 @@ void BM_EstimateOneHourFromFiles(benchmark::State& state) {
 }
 BENCHMARK(BM_EstimateOneHourFromFiles)->DenseRange(0, 2)->Unit(benchmark::kSecond)->Iterations(1);
 
-// The whole `mocomp estimate` command: as above, then its outputs written (the TUM trajectory and
-// the CSV of states at 500 Hz, 0.6 GB of text), with the simulated default model.
+// The whole `mocomp estimate` command: as above, its outputs (the TUM trajectory and the CSV of
+// states at 500 Hz, 0.6 GB of text) written on a second thread while the filter runs, with the
+// simulated default model.
 void BM_EstimateCommandOneHour(benchmark::State& state) {
   const std::string dir = HourDir(state);
   if (!std::filesystem::exists(dir + "/imu.csv"))
@@ -142,8 +144,8 @@ void BM_EstimateCommandOneHour(benchmark::State& state) {
       (std::filesystem::temp_directory_path() / "mocomp_bench_estimate").string();
   for (auto _ : state) {
     const TrackingSession s = io::ReadSession(dir, /*read_truth=*/false);
-    const TrackingEstimate est = ReplayTracking(s, TrackingMode::kTight);
-    io::WriteEstimate(out + ".tum", out + ".csv", est, /*with_filter_files=*/true);
+    benchmark::DoNotOptimize(
+        io::ReplayTrackingToFiles(s, TrackingMode::kTight, out + ".tum", out + ".csv").rows);
   }
   for (const char* suffix : {".tum", ".csv", "_nis.csv", "_counters.csv"})
     std::filesystem::remove(out + suffix);

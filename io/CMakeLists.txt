@@ -5,6 +5,7 @@ mocomp_add_library(io
     src/calibration_io.cc
     src/csv_writer.cc
     src/diodem.cc
+    src/estimate_writer.cc
     src/euroc.cc
     src/scenario_config.cc
     src/session_io.cc

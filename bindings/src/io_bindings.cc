@@ -7,6 +7,7 @@
 #include "mocomp/core/check.h"
 #include "mocomp/io/calibration_io.h"
 #include "mocomp/io/diodem.h"
+#include "mocomp/io/estimate_writer.h"
 #include "mocomp/io/euroc.h"
 #include "mocomp/io/session_io.h"
 #include "mocomp/io/tabb.h"

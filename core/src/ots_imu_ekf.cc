@@ -40,33 +40,43 @@ struct Transition {
   int chain_order;
 };
 
-// Y = F X for the block structure of F. X and Y must differ.
-void LeftMultiply(const Transition& f, const Matrix21d& X, Matrix21d* Y) {
-  Y->middleRows<3>(kTh) = f.F_th_th * X.middleRows<3>(kTh) + f.F_th_bw * X.middleRows<3>(kBw);
-  Y->middleRows<6>(kBa) = X.middleRows<6>(kBa);
-  if (f.chain_order > 0) {
-    // Row r of the chain: sum over c >= r of dt^(c-r) / (c-r)! times row c.
-    for (int r = 0; r < 4; ++r) {
-      auto y = Y->middleRows<3>(kChain[r]);
-      if (r >= f.chain_order) {
-        y.setZero();
-        continue;
-      }
-      y = X.middleRows<3>(kChain[r]);
-      double dt_n = 1.0;
-      for (int c = r + 1; c < f.chain_order; ++c) {
-        dt_n *= f.dt;
-        y += (dt_n * kInverseFactorial[c - r]) * X.middleRows<3>(kChain[c]);
-      }
-    }
-    return;
+// Y = X F^T for the block structure of F. X and Y must differ. F P F^T of a symmetric P is
+// formed as (P F^T)^T F^T: two passes over column blocks, which are contiguous in Eigen's
+// column-major storage (row blocks, of F X, are strided).
+void RightMultiplyByTransposed(const Transition& f, const Matrix21d& X, Matrix21d* Y) {
+  const auto col = [&X](int k) { return X.middleCols<3>(k); };
+  Y->middleCols<3>(kTh) = col(kTh) * f.F_th_th.transpose() + col(kBw) * f.F_th_bw.transpose();
+  Y->middleCols<6>(kBa) = X.middleCols<6>(kBa);
+  const double dt = f.dt, c2 = dt * dt * kInverseFactorial[2],
+               c3 = dt * dt * dt * kInverseFactorial[3];
+  switch (f.chain_order) {
+    case 4:  // column r of the chain: the sum over c >= r of dt^(c-r) / (c-r)! times column c
+      Y->middleCols<3>(kP) = col(kP) + dt * col(kV) + c2 * col(kA) + c3 * col(kJ);
+      Y->middleCols<3>(kV) = col(kV) + dt * col(kA) + c2 * col(kJ);
+      Y->middleCols<3>(kA) = col(kA) + dt * col(kJ);
+      Y->middleCols<3>(kJ) = col(kJ);
+      return;
+    case 3:
+      Y->middleCols<3>(kP) = col(kP) + dt * col(kV) + c2 * col(kA);
+      Y->middleCols<3>(kV) = col(kV) + dt * col(kA);
+      Y->middleCols<3>(kA) = col(kA);
+      Y->middleCols<3>(kJ).setZero();
+      return;
+    default:
+      break;
   }
-  Y->middleRows<3>(kP) = X.middleRows<3>(kP) + f.dt * X.middleRows<3>(kV) +
-                         f.F_p_th * X.middleRows<3>(kTh) + f.F_p_ba * X.middleRows<3>(kBa) +
-                         f.F_p_bw * X.middleRows<3>(kBw);
-  Y->middleRows<3>(kV) = X.middleRows<3>(kV) + f.F_v_th * X.middleRows<3>(kTh) +
-                         f.F_v_ba * X.middleRows<3>(kBa) + f.F_v_bw * X.middleRows<3>(kBw);
-  Y->middleRows<6>(kA).setZero();  // outputs, not estimated states
+  Y->middleCols<3>(kP) = col(kP) + dt * col(kV) + col(kTh) * f.F_p_th.transpose() +
+                         col(kBa) * f.F_p_ba.transpose() + col(kBw) * f.F_p_bw.transpose();
+  Y->middleCols<3>(kV) = col(kV) + col(kTh) * f.F_v_th.transpose() +
+                         col(kBa) * f.F_v_ba.transpose() + col(kBw) * f.F_v_bw.transpose();
+  Y->middleCols<6>(kA).setZero();  // outputs, not estimated states
+}
+
+// An update's P - K S K^T is symmetric but for rounding: the lower triangle is copied up.
+void MirrorLowerTriangle(Matrix21d* P) {
+  for (int c = 1; c < 21; ++c) {
+    for (int r = 0; r < c; ++r) (*P)(r, c) = (*P)(c, r);
+  }
 }
 
 Eigen::Quaterniond QuatExp(const Eigen::Vector3d& phi) {
@@ -174,8 +184,9 @@ void PropagateNominal(const EkfState& x0, const Eigen::Vector3d& U_w_mean,
   Transition f;
   PropagateWithTransition(x0, U_w_mean, U_a_mean, dt, W_g, model, x1, &f);
   if (F_dx1_dx0) {
-    const Matrix21d I = Matrix21d::Identity();
-    LeftMultiply(f, I, F_dx1_dx0);
+    Matrix21d Ft;
+    RightMultiplyByTransposed(f, Matrix21d::Identity(), &Ft);
+    *F_dx1_dx0 = Ft.transpose();
   }
 }
 
@@ -286,10 +297,10 @@ void OtsImuEkf::Propagate(const Entry& from, Entry* to) const {
   // Inputs averaged over the interval (trapezoidal).
   PropagateWithTransition(from.x, 0.5 * (from.U_w + to->U_w), 0.5 * (from.U_a + to->U_a), dt,
                           options_.W_g, options_.acceleration_model, &to->x, &f);
-  Matrix21d A;
-  LeftMultiply(f, from.P, &A);
-  const Matrix21d AT = A.transpose();
-  LeftMultiply(f, AT, &to->P);  // F P F^T = F (F P)^T for symmetric P
+  Matrix21d B;
+  RightMultiplyByTransposed(f, from.P, &B);  // P F^T
+  const Matrix21d Bt = B.transpose();        // F P
+  RightMultiplyByTransposed(f, Bt, &to->P);  // F P F^T
 
   const double qg = options_.gyro_noise_density * options_.gyro_noise_density;
   const double qba = options_.accel_bias_walk * options_.accel_bias_walk;
@@ -342,7 +353,7 @@ void OtsImuEkf::FuseAccelerometer(Entry* e) const {
   const Eigen::Matrix<double, 21, 3> K = PHt * S.inverse();
   e->x = BoxPlus(e->x, K * r);
   e->P.noalias() -= K.lazyProduct(PHt.transpose());
-  e->P = 0.5 * (e->P + e->P.transpose()).eval();
+  MirrorLowerTriangle(&e->P);
 }
 
 bool OtsImuEkf::AddImu(const ImuSample& s) {
@@ -494,7 +505,7 @@ FrameResult OtsImuEkf::Fuse(const OtsFrame& frame, double t_phys) {
     const Eigen::Matrix<double, 21, 3> K = PHt * S_inv;
     const Vector21d dx = K * r;
     a.P.noalias() -= K.lazyProduct(PHt.transpose());
-    a.P = 0.5 * (a.P + a.P.transpose()).eval();
+    MirrorLowerTriangle(&a.P);
     a.x = BoxPlus(a.x, dx);
     nis_sum += nis;
     ++used;

@@ -16,6 +16,7 @@
 #include "mocomp/core/check.h"
 #include "mocomp/io/csv_writer.h"
 #include "mocomp/io/text_writer.h"
+#include "tum_rows.h"
 #include "yaml_reader.h"
 
 namespace mocomp::io {
@@ -90,48 +91,64 @@ OtsImuEkfOptions ReadSessionConfig(const std::string& path, double* ots_rate_hz)
   return o;
 }
 
-TrackingSession ReadSession(const std::string& dir, bool read_truth) {
-  MOCOMP_THROW_UNLESS(std::filesystem::is_directory(dir), dir << ": not a session folder");
-  TrackingSession s;
-  s.filter = ReadSessionConfig(dir + "/config.yaml", &s.ots_rate_hz);
-  const std::string imu_path = dir + "/imu.csv";
-  ReadCsv(imu_path, {"t_ns", "wx", "wy", "wz", "ax", "ay", "az"},
+namespace {
+
+std::vector<ImuSample> ReadImuCsv(const std::string& path) {
+  std::vector<ImuSample> imu;
+  ReadCsv(path, {"t_ns", "wx", "wy", "wz", "ax", "ay", "az"},
           [&](const std::vector<std::string_view>& f, int line) {
             ImuSample x;
-            x.t_s = 1e-9 * static_cast<double>(ParseNs(f[0], imu_path, line));
+            x.t_s = 1e-9 * static_cast<double>(ParseNs(f[0], path, line));
             const char* names[] = {"wx", "wy", "wz", "ax", "ay", "az"};
+            for (int k = 0; k < 3; ++k) x.U_w[k] = ParseCsvNumber(f[1 + k], path, line, names[k]);
             for (int k = 0; k < 3; ++k)
-              x.U_w[k] = ParseCsvNumber(f[1 + k], imu_path, line, names[k]);
-            for (int k = 0; k < 3; ++k)
-              x.U_a[k] = ParseCsvNumber(f[4 + k], imu_path, line, names[3 + k]);
-            s.imu.push_back(x);
+              x.U_a[k] = ParseCsvNumber(f[4 + k], path, line, names[3 + k]);
+            imu.push_back(x);
           });
-  const std::string ots_path = dir + "/ots.csv";
+  return imu;
+}
+
+std::vector<OtsFrame> ReadOtsCsv(const std::string& path) {
+  std::vector<OtsFrame> ots;
   int64_t current_ns = 0;
   bool open = false;
-  ReadCsv(ots_path, {"t_ns", "body", "marker", "x", "y", "z", "quality"},
+  ReadCsv(path, {"t_ns", "body", "marker", "x", "y", "z", "quality"},
           [&](const std::vector<std::string_view>& f, int line) {
-            const int64_t t_ns = ParseNs(f[0], ots_path, line);
+            const int64_t t_ns = ParseNs(f[0], path, line);
             if (f[1] != "target") return;
             if (!open || t_ns != current_ns) {
-              s.ots.emplace_back();
-              s.ots.back().t_rx_s = 1e-9 * static_cast<double>(t_ns);
+              ots.emplace_back();
+              ots.back().t_rx_s = 1e-9 * static_cast<double>(t_ns);
               current_ns = t_ns;
               open = true;
             }
             MarkerObservation m;
-            const double idx = ParseCsvNumber(f[2], ots_path, line, "marker");
+            const double idx = ParseCsvNumber(f[2], path, line, "marker");
             MOCOMP_THROW_UNLESS(idx >= 0 && idx == std::floor(idx),
-                                ots_path << ":" << line << ": marker must be an index >= 0");
+                                path << ":" << line << ": marker must be an index >= 0");
             m.marker = static_cast<int>(idx);
-            m.W_p << ParseCsvNumber(f[3], ots_path, line, "x"),
-                ParseCsvNumber(f[4], ots_path, line, "y"),
-                ParseCsvNumber(f[5], ots_path, line, "z");
-            m.quality = ParseCsvNumber(f[6], ots_path, line, "quality");
-            MOCOMP_THROW_UNLESS(s.ots.back().Add(m), ots_path << ":" << line << ": more than "
-                                                              << OtsFrame::kMaxMarkers
-                                                              << " markers in one frame");
+            m.W_p << ParseCsvNumber(f[3], path, line, "x"), ParseCsvNumber(f[4], path, line, "y"),
+                ParseCsvNumber(f[5], path, line, "z");
+            m.quality = ParseCsvNumber(f[6], path, line, "quality");
+            MOCOMP_THROW_UNLESS(ots.back().Add(m), path << ":" << line << ": more than "
+                                                        << OtsFrame::kMaxMarkers
+                                                        << " markers in one frame");
           });
+  return ots;
+}
+
+}  // namespace
+
+TrackingSession ReadSession(const std::string& dir, bool read_truth) {
+  MOCOMP_THROW_UNLESS(std::filesystem::is_directory(dir), dir << ": not a session folder");
+  TrackingSession s;
+  s.filter = ReadSessionConfig(dir + "/config.yaml", &s.ots_rate_hz);
+  // The two files on two threads (an hour is 1.8 M IMU rows and 0.9 M marker rows); a fault in
+  // imu.csv is reported first, as when they were read one after the other.
+  std::future<std::vector<OtsFrame>> ots =
+      std::async(std::launch::async, ReadOtsCsv, dir + "/ots.csv");
+  s.imu = ReadImuCsv(dir + "/imu.csv");
+  s.ots = ots.get();
   const std::string truth = dir + "/truth/target.tum";
   if (read_truth && std::filesystem::is_regular_file(truth)) s.truth_W_T_O = ReadTum(truth);
   return s;
@@ -212,16 +229,9 @@ void WriteSession(const std::string& dir, const TrackingSession& s) {
 }
 
 void WriteTum(const std::string& path, const std::vector<double>& t, const std::vector<Pose>& T) {
-  MOCOMP_THROW_UNLESS(t.size() == T.size(), "WriteTum: as many times as poses needed");
   TextWriter f(path);
-  f.Text("# t x y z qx qy qz qw\n");
-  for (size_t i = 0; i < t.size(); ++i) {
-    const Eigen::Quaterniond q = Eigen::Quaterniond(T[i].linear()).normalized();
-    f.Fixed(t[i], 9);
-    for (int k = 0; k < 3; ++k) f.Text(" ").General(T[i].translation()[k], 12);
-    for (const double c : {q.x(), q.y(), q.z(), q.w()}) f.Text(" ").General(c, 12);
-    f.Text("\n");
-  }
+  f.Text(kTumHeader);
+  WriteTumRows(f, t, T);
   f.Close();
 }
 
@@ -261,75 +271,6 @@ std::vector<StampedPose> ReadTum(const std::string& path) {
     out.push_back(sp);
   }
   return out;
-}
-
-void WriteEstimate(const std::string& tum_path, const std::string& csv_path,
-                   const TrackingEstimate& est, bool with_filter_files) {
-  std::future<void> tum =
-      std::async(std::launch::async, [&] { WriteTum(tum_path, est.t_s, est.W_T_O); });
-  try {
-    WriteEstimateCsv(csv_path, est, with_filter_files);
-  } catch (...) {
-    tum.wait();
-    throw;
-  }
-  tum.get();
-}
-
-void WriteEstimateCsv(const std::string& path, const TrackingEstimate& est,
-                      bool with_filter_files) {
-  constexpr double kDeg = 180.0 / M_PI;
-  const bool states = !est.W_v_U.empty();
-  const bool sigmas = !est.P_pose.empty();
-  std::vector<std::string> header{"t_s", "x_m", "y_m", "z_m", "qx", "qy", "qz", "qw"};
-  if (states) {
-    for (const char* h : {"vx_mps", "vy_mps", "vz_mps", "bax_mps2", "bay_mps2", "baz_mps2",
-                          "bwx_radps", "bwy_radps", "bwz_radps"}) {
-      header.push_back(h);
-    }
-  }
-  if (sigmas) {
-    for (const char* h : {"sigma_x_mm", "sigma_y_mm", "sigma_z_mm", "sigma_rx_deg", "sigma_ry_deg",
-                          "sigma_rz_deg"}) {
-      header.push_back(h);
-    }
-  }
-  CsvWriter csv(path, header);
-  for (size_t i = 0; i < est.t_s.size(); ++i) {
-    const Eigen::Quaterniond q = Eigen::Quaterniond(est.W_T_O[i].linear()).normalized();
-    const Eigen::Vector3d& p = est.W_T_O[i].translation();
-    std::vector<double> row{est.t_s[i], p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), q.w()};
-    if (states) {
-      for (const Eigen::Vector3d* v : {&est.W_v_U[i], &est.U_b_a[i], &est.U_b_w[i]}) {
-        row.insert(row.end(), {v->x(), v->y(), v->z()});
-      }
-    }
-    if (sigmas) {
-      for (int k = 0; k < 3; ++k) row.push_back(1e3 * std::sqrt(est.P_pose[i](k, k)));
-      for (int k = 3; k < 6; ++k) row.push_back(kDeg * std::sqrt(est.P_pose[i](k, k)));
-    }
-    csv.Row(row);
-  }
-  csv.Close();
-  if (!with_filter_files) return;
-  const std::string stem = path.substr(
-      0, path.size() - (path.size() > 4 && path.substr(path.size() - 4) == ".csv" ? 4 : 0));
-  CsvWriter nis(stem + "_nis.csv", {"t_s", "nis", "dof"});
-  for (const NisSample& s : est.nis) nis.Row({s.t_s, s.nis, static_cast<double>(s.dof)});
-  nis.Close();
-  const OtsImuEkfCounters& c = est.counters;
-  CsvWriter counters(stem + "_counters.csv",
-                     {"imu_samples", "imu_rejected", "frames_fused", "frames_too_old",
-                      "frames_out_of_order", "frames_pending_dropped", "frames_without_markers",
-                      "markers_used", "markers_dropped", "markers_gated", "reacquisitions"});
-  counters.Row({static_cast<double>(c.imu_samples), static_cast<double>(c.imu_rejected),
-                static_cast<double>(c.frames_fused), static_cast<double>(c.frames_too_old),
-                static_cast<double>(c.frames_out_of_order),
-                static_cast<double>(c.frames_pending_dropped),
-                static_cast<double>(c.frames_without_markers), static_cast<double>(c.markers_used),
-                static_cast<double>(c.markers_dropped), static_cast<double>(c.markers_gated),
-                static_cast<double>(c.reacquisitions)});
-  counters.Close();
 }
 
 }  // namespace mocomp::io

@@ -16,6 +16,7 @@
 #include "mocomp/core/tracking_replay.h"
 #include "mocomp/io/csv_writer.h"
 #include "mocomp/io/diodem.h"
+#include "mocomp/io/estimate_writer.h"
 #include "mocomp/io/euroc.h"
 #include "mocomp/io/session_io.h"
 #include "report_util.h"
@@ -61,15 +62,15 @@ void AddEstimateCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->callback([a]() {
     const TrackingSession session = io::ReadSession(a->session, /*read_truth=*/false);
-    const TrackingEstimate est = ReplayTracking(session, ParseTrackingMode(a->mode));
-    MOCOMP_THROW_UNLESS(!est.t_s.empty(), a->session << ": the filter never started (no frame "
-                                                        "with 3 or more usable target markers)");
     const std::filesystem::path out(a->out);
     if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
-    io::WriteEstimate(a->out, Stem(a->out) + ".csv", est, /*with_filter_files=*/true);
+    const io::EstimateFilesSummary est = io::ReplayTrackingToFiles(
+        session, ParseTrackingMode(a->mode), a->out, Stem(a->out) + ".csv");
+    MOCOMP_THROW_UNLESS(est.rows > 0, a->session << ": the filter never started (no frame "
+                                                    "with 3 or more usable target markers)");
     const OtsImuEkfCounters& c = est.counters;
-    std::cout << "mocomp estimate (" << a->mode << "): " << est.t_s.size() << " poses from "
-              << std::fixed << std::setprecision(3) << est.t_s.front() << " to " << est.t_s.back()
+    std::cout << "mocomp estimate (" << a->mode << "): " << est.rows << " poses from " << std::fixed
+              << std::setprecision(3) << est.t_first_s << " to " << est.t_last_s
               << " s\n  IMU samples " << c.imu_samples << " (rejected " << c.imu_rejected
               << "), frames fused " << c.frames_fused << ", too old " << c.frames_too_old
               << ", out of order " << c.frames_out_of_order << ", without markers "

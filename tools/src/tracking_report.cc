@@ -16,6 +16,7 @@
 #include "mocomp/calib/windowed_smoother.h"
 #include "mocomp/core/tracking_evaluation.h"
 #include "mocomp/core/tracking_replay.h"
+#include "mocomp/io/estimate_writer.h"
 #include "mocomp/io/session_io.h"
 #include "report_util.h"
 

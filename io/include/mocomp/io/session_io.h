@@ -4,7 +4,6 @@
 #include <string>
 #include <vector>
 
-#include "mocomp/core/tracking_replay.h"
 #include "mocomp/core/tracking_session.h"
 
 namespace mocomp::io {
@@ -29,17 +28,6 @@ OtsImuEkfOptions ReadSessionConfig(const std::string& path, double* ots_rate_hz 
 // hand-eye data sets).
 void WriteTum(const std::string& path, const std::vector<double>& t_s, const std::vector<Pose>& T);
 std::vector<StampedPose> ReadTum(const std::string& path);
-
-// The estimate as CSV: time, pose of O, velocity and biases of U, position and orientation
-// standard deviations (mm, deg); and beside it FILE_nis.csv (time, NIS, dof) and a line of
-// counters in FILE_counters.csv (with_filter_files; a smoother has neither).
-void WriteEstimateCsv(const std::string& path, const TrackingEstimate& est,
-                      bool with_filter_files = true);
-
-// Both: the trajectory W_T_O as TUM (WriteTum) and the CSV of WriteEstimateCsv, the TUM file on a
-// second thread: an hour at 500 Hz is 0.6 GB of text. Throws what either writer throws.
-void WriteEstimate(const std::string& tum_path, const std::string& csv_path,
-                   const TrackingEstimate& est, bool with_filter_files);
 
 }  // namespace mocomp::io
 
