@@ -352,7 +352,9 @@ void BindEstimation(py::module_& m) {
       .def_property_readonly("state", &OtsImuEkf::state)
       .def_property_readonly(
           "covariance", [](const OtsImuEkf& f) { return Eigen::MatrixXd(f.covariance()); },
-          "15 x 15, error state [dp, dtheta, dv, db_a, db_w]")
+          "21 x 21, error state [dp, dtheta, dv, db_a, db_w, da, dj]; the rows of the states a "
+          "model does not estimate (da and dj with the paper's model, dj with the acceleration "
+          "state) are zero")
       .def_property_readonly(
           "W_T_O", [](const OtsImuEkf& f) { return Eigen::Matrix4d(f.W_T_O().matrix()); },
           "latency-compensated target pose at time_s (4 x 4)")

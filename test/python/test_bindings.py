@@ -31,20 +31,26 @@ def test_session_arrays_have_the_documented_shapes(short_session):
     assert s.filter.target_markers.shape == (4, 3)
 
 
-def test_ekf_step_by_step_equals_the_whole_session_call(short_session):
-    s = short_session
-    whole = core.ReplayTracking(s, "tight")
-    ekf = core.OtsImuEkf(s.filter)
-    imu, ots = s.imu, s.ots
-    frames = np.split(ots, np.nonzero(np.diff(ots[:, 0]))[0] + 1)
+def feed(ekf, s, until_s=float("inf")):
+    """Feeds the session's IMU samples and frames in time order, as ReplayTracking does; returns
+    the last output pose."""
+    frames = np.split(s.ots, np.nonzero(np.diff(s.ots[:, 0]))[0] + 1)
     j, last = 0, None
-    for row in imu:
+    for row in s.imu[s.imu[:, 0] <= until_s]:
         while j < len(frames) and frames[j][0, 0] <= row[0]:
             f = frames[j]
             ekf.AddOtsFrame(f[0, 0], f[:, 2:5], f[:, 1].astype(int).tolist(), f[:, 5].tolist())
             j += 1
         if ekf.AddImu(row[0], row[1:4], row[4:7]) and ekf.initialised:
             last = ekf.W_T_O
+    return last
+
+
+def test_ekf_step_by_step_equals_the_whole_session_call(short_session):
+    s = short_session
+    whole = core.ReplayTracking(s, "tight")
+    ekf = core.OtsImuEkf(s.filter)
+    last = feed(ekf, s)
     np.testing.assert_allclose(last, whole.W_T_O[-1], atol=1e-12)
     assert ekf.counters == whole.counters
     assert whole.P_pose.shape == (len(whole), 6, 6)
@@ -86,6 +92,21 @@ def test_all_acceleration_models_track_the_session(short_session):
         errors[model] = core.EvaluateTracking(session, est)["outside_blackout"]["rms_mm"]
     # 0.37, 0.32 and 0.30 mm on the 30 s default session (README); a short run is noisier.
     assert errors["jerk-state"] < errors["acceleration-state"] < errors["imu-input"] < 0.6, errors
+
+
+def test_ekf_covariance_has_the_rows_of_its_model(short_session):
+    # [dp, dtheta, dv, db_a, db_w, da, dj]: da and dj are estimated by the chain models only.
+    estimated = {"imu-input": 15, "acceleration-state": 18, "jerk-state": 21}
+    for model, n in estimated.items():
+        options = copy.copy(short_session.filter)
+        options.acceleration_model = model
+        ekf = core.OtsImuEkf(options)
+        feed(ekf, short_session, until_s=1.0)
+        P = ekf.covariance
+        assert P.shape == (21, 21)
+        np.testing.assert_allclose(P, P.T, rtol=0, atol=1e-12 * np.abs(P).max())
+        assert np.all(np.linalg.eigvalsh(P[:n, :n]) > 0), model
+        assert not P[n:].any() and not P[:, n:].any(), model
 
 
 def test_bad_input_raises_value_error_with_the_reason(short_session, tmp_path):

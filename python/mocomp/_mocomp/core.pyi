@@ -392,7 +392,7 @@ class OtsImuEkf:
     @property
     def covariance(self) -> numpy.ndarray:
         """
-        15 x 15, error state [dp, dtheta, dv, db_a, db_w]
+        21 x 21, error state [dp, dtheta, dv, db_a, db_w, da, dj]; the rows of the states a model does not estimate (da and dj with the paper's model, dj with the acceleration state) are zero
         """
     @property
     def initialised(self) -> bool:
