@@ -134,8 +134,10 @@ void EstimateWriter::Wait() {
 
 void EstimateWriter::Append(TrackingEstimate&& piece) {
   const size_t rows = states_ ? piece.t_s.size() : 0;
-  MOCOMP_THROW_UNLESS(piece.W_v_U.size() == rows && piece.P_pose.size() == rows,
-                      csv_path_ << ": a piece without the columns of the first");
+  MOCOMP_THROW_UNLESS(piece.W_T_O.size() == piece.t_s.size() && piece.W_v_U.size() == rows &&
+                          piece.U_b_a.size() == rows && piece.U_b_w.size() == rows &&
+                          piece.P_pose.size() == rows,
+                      csv_path_ << ": a piece without the columns of its mode's estimate");
   Wait();
   writing_ = std::move(piece);
   pending_ = std::async(std::launch::async, [this] { Write(writing_); });

@@ -229,6 +229,7 @@ void WriteSession(const std::string& dir, const TrackingSession& s) {
 }
 
 void WriteTum(const std::string& path, const std::vector<double>& t, const std::vector<Pose>& T) {
+  MOCOMP_THROW_UNLESS(t.size() == T.size(), "WriteTum: as many times as poses needed");
   TextWriter f(path);
   f.Text(kTumHeader);
   WriteTumRows(f, t, T);

@@ -5,7 +5,6 @@
 
 #include <vector>
 
-#include "mocomp/core/check.h"
 #include "mocomp/core/se3.h"
 #include "mocomp/io/text_writer.h"
 
@@ -13,8 +12,8 @@ namespace mocomp::io {
 
 constexpr char kTumHeader[] = "# t x y z qx qy qz qw\n";
 
+// t and T of the same length (checked by the callers before they open a file).
 inline void WriteTumRows(TextWriter& f, const std::vector<double>& t, const std::vector<Pose>& T) {
-  MOCOMP_THROW_UNLESS(t.size() == T.size(), "WriteTum: as many times as poses needed");
   for (size_t i = 0; i < t.size(); ++i) {
     const Eigen::Quaterniond q = Eigen::Quaterniond(T[i].linear()).normalized();
     f.Fixed(t[i], 9);
