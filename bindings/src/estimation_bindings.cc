@@ -55,22 +55,6 @@ const char* FrameResultName(FrameResult r) {
   return "unknown";
 }
 
-py::dict Counters(const OtsImuEkfCounters& c) {
-  py::dict d;
-  d["imu_samples"] = c.imu_samples;
-  d["imu_rejected"] = c.imu_rejected;
-  d["frames_fused"] = c.frames_fused;
-  d["frames_too_old"] = c.frames_too_old;
-  d["frames_out_of_order"] = c.frames_out_of_order;
-  d["frames_pending_dropped"] = c.frames_pending_dropped;
-  d["frames_without_markers"] = c.frames_without_markers;
-  d["markers_used"] = c.markers_used;
-  d["markers_dropped"] = c.markers_dropped;
-  d["markers_gated"] = c.markers_gated;
-  d["reacquisitions"] = c.reacquisitions;
-  return d;
-}
-
 py::dict Stats(const PoseErrorStats& s) {
   py::dict d;
   d["rms_mm"] = 1e3 * s.rms_m;
@@ -133,6 +117,22 @@ std::vector<OtsFrame> RowsToFrames(const Eigen::MatrixXd& a) {
 }
 
 }  // namespace
+
+py::dict CountersToDict(const OtsImuEkfCounters& c) {
+  py::dict d;
+  d["imu_samples"] = c.imu_samples;
+  d["imu_rejected"] = c.imu_rejected;
+  d["frames_fused"] = c.frames_fused;
+  d["frames_too_old"] = c.frames_too_old;
+  d["frames_out_of_order"] = c.frames_out_of_order;
+  d["frames_pending_dropped"] = c.frames_pending_dropped;
+  d["frames_without_markers"] = c.frames_without_markers;
+  d["markers_used"] = c.markers_used;
+  d["markers_dropped"] = c.markers_dropped;
+  d["markers_gated"] = c.markers_gated;
+  d["reacquisitions"] = c.reacquisitions;
+  return d;
+}
 
 void BindTrackingTypes(py::module_& m) {
   py::class_<OtsImuEkfOptions>(
@@ -316,7 +316,7 @@ void BindTrackingTypes(py::module_& m) {
                                return a;
                              })
       .def_property_readonly("counters",
-                             [](const TrackingEstimate& e) { return Counters(e.counters); })
+                             [](const TrackingEstimate& e) { return CountersToDict(e.counters); })
       .def("__len__", [](const TrackingEstimate& e) { return e.t_s.size(); });
 }
 
@@ -360,7 +360,7 @@ void BindEstimation(py::module_& m) {
           "latency-compensated target pose at time_s (4 x 4)")
       .def_property_readonly("last_nis", &OtsImuEkf::last_nis)
       .def_property_readonly("last_nis_dof", &OtsImuEkf::last_nis_dof)
-      .def_property_readonly("counters", [](const OtsImuEkf& f) { return Counters(f.counters()); });
+      .def_property_readonly("counters", [](const OtsImuEkf& f) { return CountersToDict(f.counters()); });
 
   m.def(
       "ReplayTracking",

@@ -50,6 +50,37 @@ void BindIo(py::module_& m) {
         "The estimate as CSV (states, standard deviations) and, for a filter, FILE_nis.csv and "
         "FILE_counters.csv.");
   m.def(
+      "WriteEstimate",
+      [](const std::string& tum_path, const std::string& csv_path, const TrackingEstimate& est,
+         bool with_filter_files) {
+        py::gil_scoped_release release;
+        io::WriteEstimate(tum_path, csv_path, est, with_filter_files);
+      },
+      py::arg("tum_path"), py::arg("csv_path"), py::arg("estimate"),
+      py::arg("with_filter_files") = true,
+      "WriteTum of the trajectory and WriteEstimateCsv, the two files on two threads.");
+  m.def(
+      "ReplayTrackingToFiles",
+      [](const TrackingSession& session, const std::string& mode, const std::string& tum_path,
+         const std::string& csv_path) {
+        io::EstimateFilesSummary s;
+        {
+          py::gil_scoped_release release;
+          s = io::ReplayTrackingToFiles(session, ParseTrackingMode(mode), tum_path, csv_path);
+        }
+        py::dict d;
+        d["rows"] = s.rows;
+        d["t_first_s"] = s.t_first_s;
+        d["t_last_s"] = s.t_last_s;
+        d["counters"] = CountersToDict(s.counters);
+        return d;
+      },
+      py::arg("session"), py::arg("mode"), py::arg("tum_path"), py::arg("csv_path"),
+      "What `mocomp estimate` does: ReplayTracking in 'tight', 'loose' or 'ots-only' mode, the "
+      "estimate written as it is produced (the files of WriteEstimate with the filter files), "
+      "without holding it; for sessions of hours. Returns rows, t_first_s, t_last_s, counters; "
+      "rows is 0 (and nothing is written) when the filter never starts.");
+  m.def(
       "ReadEuroc",
       [](const std::string& dir, double marker_noise_m) {
         io::EurocConversionOptions o;

@@ -143,6 +143,19 @@ def test_session_folder_and_tum_round_trip(short_session, tmp_path):
     np.testing.assert_allclose(T2, est.W_T_O, atol=1e-8)
 
 
+def test_replay_to_files_writes_what_the_whole_estimate_writes(short_session, tmp_path):
+    est = core.ReplayTracking(short_session, "tight")
+    io.WriteEstimate(str(tmp_path / "whole.tum"), str(tmp_path / "whole.csv"), est)
+    s = io.ReplayTrackingToFiles(short_session, "tight", str(tmp_path / "streamed.tum"),
+                                 str(tmp_path / "streamed.csv"))
+    assert s["rows"] == len(est) and s["t_last_s"] == est.t_s[-1]
+    assert s["counters"] == est.counters
+    for suffix in (".tum", ".csv", "_nis.csv", "_counters.csv"):
+        assert (tmp_path / f"streamed{suffix}").read_bytes() == (tmp_path / f"whole{suffix}").read_bytes()
+    with pytest.raises(ValueError, match="unknown tracking mode 'kalman'"):
+        io.ReplayTrackingToFiles(short_session, "kalman", str(tmp_path / "x.tum"), str(tmp_path / "x.csv"))
+
+
 def test_calibration_recovers_the_simulated_registration():
     data = sim.SimulateCalibration(num_samples=30, seed=2)
     r = calib.SolveRobotWorldHandEye(data["session"])

@@ -5,7 +5,7 @@ from __future__ import annotations
 import mocomp._mocomp.calib
 import mocomp._mocomp.core
 import numpy
-__all__: list[str] = ['ReadCalibrationSession', 'ReadDiodem', 'ReadEuroc', 'ReadSession', 'ReadSessionConfig', 'ReadTabb', 'ReadTum', 'WriteCalibrationSession', 'WriteEstimateCsv', 'WriteSession', 'WriteTum']
+__all__: list[str] = ['ReadCalibrationSession', 'ReadDiodem', 'ReadEuroc', 'ReadSession', 'ReadSessionConfig', 'ReadTabb', 'ReadTum', 'ReplayTrackingToFiles', 'WriteCalibrationSession', 'WriteEstimate', 'WriteEstimateCsv', 'WriteSession', 'WriteTum']
 def ReadCalibrationSession(dir: str) -> mocomp._mocomp.calib.CalibrationSession:
     """
     A calibration session folder (config.yaml, samples.csv, ots.csv).
@@ -34,9 +34,17 @@ def ReadTum(path: str) -> tuple:
     """
     A TUM trajectory as (t_s (N), poses (N x 4 x 4)).
     """
+def ReplayTrackingToFiles(session: mocomp._mocomp.core.TrackingSession, mode: str, tum_path: str, csv_path: str) -> dict:
+    """
+    What `mocomp estimate` does: ReplayTracking in 'tight', 'loose' or 'ots-only' mode, the estimate written as it is produced (the files of WriteEstimate with the filter files), without holding it; for sessions of hours. Returns rows, t_first_s, t_last_s, counters; rows is 0 (and nothing is written) when the filter never starts.
+    """
 def WriteCalibrationSession(dir: str, session: mocomp._mocomp.calib.CalibrationSession) -> None:
     """
     Writes a calibration session folder (config.yaml, samples.csv, ots.csv).
+    """
+def WriteEstimate(tum_path: str, csv_path: str, estimate: mocomp._mocomp.core.TrackingEstimate, with_filter_files: bool = True) -> None:
+    """
+    WriteTum of the trajectory and WriteEstimateCsv, the two files on two threads.
     """
 def WriteEstimateCsv(path: str, estimate: mocomp._mocomp.core.TrackingEstimate, with_filter_files: bool = True) -> None:
     """
