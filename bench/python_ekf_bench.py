@@ -1,7 +1,9 @@
 """The EKF over a whole session from Python against the `mocomp estimate` command (issue 7: at
-most 1.2 times the CLI). Both read the same session folder, run the tightly coupled EKF and
-write the trajectory (TUM) and the states (CSV); Python also gets every output as numpy arrays.
-Median of 5 runs each.
+most 1.2 times the CLI). All read the same session folder, run the tightly coupled EKF and
+write the trajectory (TUM) and the states (CSV). Two Python scripts: the command's work
+(`io.ReplayTrackingToFiles`, the estimate written while the filter runs) and one that also gets
+every output as numpy arrays (`core.ReplayTracking`, then `io.WriteEstimate`). Median of 5 runs
+each.
 
     PYTHONPATH=python .venv/bin/python bench/python_ekf_bench.py [--duration 600] [--build build]
 """
@@ -33,12 +35,16 @@ def main():
         subprocess.run([cli, "estimate", "--session", session_dir, "--out", os.path.join(work, "cli.tum")],
                        check=True, capture_output=True)
 
-    def run_python():
+    def run_python_streamed():
+        session = io.ReadSession(session_dir, False)
+        io.ReplayTrackingToFiles(session, "tight", os.path.join(work, "py.tum"),
+                                 os.path.join(work, "py.csv"))
+
+    def run_python_arrays():
         session = io.ReadSession(session_dir, False)
         est = core.ReplayTracking(session, "tight")
         poses, t = est.W_T_O, est.t_s  # the arrays a script works with
-        io.WriteTum(os.path.join(work, "py.tum"), t.tolist(), poses)
-        io.WriteEstimateCsv(os.path.join(work, "py.csv"), est)
+        io.WriteEstimate(os.path.join(work, "py.tum"), os.path.join(work, "py.csv"), est)
 
     def median_time(f):
         times = []
@@ -49,9 +55,11 @@ def main():
         return statistics.median(times)
 
     t_cli = median_time(run_cli)
-    t_py = median_time(run_python)
-    print(f"{a.duration:.0f} s session: mocomp estimate {t_cli:.3f} s, Python {t_py:.3f} s, "
-          f"ratio {t_py / t_cli:.2f} (target <= 1.2)")
+    t_streamed = median_time(run_python_streamed)
+    t_arrays = median_time(run_python_arrays)
+    print(f"{a.duration:.0f} s session: mocomp estimate {t_cli:.3f} s; Python, the same work "
+          f"{t_streamed:.3f} s (ratio {t_streamed / t_cli:.2f}, target <= 1.2); Python with every "
+          f"output as arrays {t_arrays:.3f} s (ratio {t_arrays / t_cli:.2f})")
     return 0
 
 
