@@ -29,10 +29,8 @@ void WriteEstimate(const std::string& tum_path, const std::string& csv_path,
 // the filter runs on while the previous piece is formatted; at most one piece waits there.
 //
 //   EstimateWriter w("est.tum", "est.csv", TrackingMode::kTight);
-//   const OtsImuEkfCounters c = ReplayTracking(session, TrackingMode::kTight, 1 << 14,
-//                                              [&](TrackingEstimate& p) { w.Append(std::move(p));
-//                                              });
-//   w.Close(c);
+//   auto take = [&w](TrackingEstimate& piece) { w.Append(std::move(piece)); };
+//   w.Close(ReplayTracking(session, TrackingMode::kTight, 1 << 14, take));
 class EstimateWriter {
  public:
   // Opens the files with their header lines (the CSV's columns are those of `mode`'s estimate);
