@@ -58,7 +58,7 @@ OtsImuEkfCounters ReplayTracking(const TrackingSession& session, TrackingMode mo
   const OtsImuEkfOptions& options = session.filter;
   OtsImuEkf ekf(options);
   TrackingEstimate piece;
-  // At a piece's first row (not after the last piece: the whole-estimate overload's piece is 1 GB
+  // At a piece's first row (not after the last piece: the whole-estimate overload's piece is 0.9 GB
   // for an hour).
   const auto reserve = [&] {
     if (!piece.t_s.empty()) return;

@@ -160,7 +160,7 @@ void EstimateWriter::Close(const OtsImuEkfCounters& counters) {
 EstimateFilesSummary ReplayTrackingToFiles(const TrackingSession& session, TrackingMode mode,
                                            const std::string& tum_path,
                                            const std::string& csv_path) {
-  // A piece of 16384 rows (33 s at 500 Hz, 6 MB with the covariances) keeps both threads busy.
+  // A piece of 16384 rows (33 s at 500 Hz, 8 MB with the covariances) keeps both threads busy.
   constexpr size_t kPieceRows = 1 << 14;
   EstimateFilesSummary summary;
   std::optional<EstimateWriter> writer;  // opened at the first row: no files when nothing starts

@@ -46,7 +46,7 @@ TrackingEstimate ReplayTracking(const TrackingSession& session, TrackingMode mod
 
 // The same replay, its estimate handed over in pieces of at most `piece_rows` rows (> 0) as it is
 // produced, so that a caller can write an hour at 500 Hz while the filter runs instead of holding
-// it (1 GB with the covariances). Each piece holds the NIS of the frames fused during it and the
+// it (0.9 GB with the covariances). Each piece holds the NIS of the frames fused during it and the
 // counters so far; `take` may move the piece's contents away, the replay clears it after the call.
 // Pieces without rows are not handed over. Returns the final counters. The concatenated pieces are
 // the estimate of the overload above.
