@@ -48,7 +48,8 @@ const char* AccelerationModelNames();
 // [dp, dtheta, dv, db_a, db_w, da, dj] (21), with the orientation error on the right:
 // W_R_U = W_R_U_hat * Exp(dtheta). The first 15 are the paper's; the covariance's rows and
 // columns of the states a model does not estimate are zero (a and j with
-// AccelerationModel::kImuInput, j with kStateWithJerkPrior), and so are those states.
+// AccelerationModel::kImuInput, j with kStateWithJerkPrior). The jerk is then zero too; with
+// kImuInput the acceleration is an output, the last interval's specific force without gravity.
 struct EkfState {
   Eigen::Vector3d W_p_U = Eigen::Vector3d::Zero();
   Eigen::Quaterniond W_q_U = Eigen::Quaterniond::Identity();
