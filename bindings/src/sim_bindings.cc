@@ -55,6 +55,23 @@ void BindSim(py::module_& m) {
       "Returns a dict with the summary (mm, deg, s) and the time series t_s (N), error_m (N x 3,\n"
       "true minus desired marker position in W) and error_rad (N x 3, rotation vector).");
 
+  py::class_<sim::ImuModelOptions>(
+      m, "ImuModelOptions",
+      "The simulated IMU (DESIGN.md section 7): white noise and bias random walks per sqrt(Hz), "
+      "an initial bias drawn once. The EKF of a simulated session models it as it is.")
+      .def(py::init<>())
+      .def_readwrite("rate_hz", &sim::ImuModelOptions::rate_hz)
+      .def_readwrite("gyro_noise_density", &sim::ImuModelOptions::gyro_noise_density,
+                     "rad/s/sqrt(Hz)")
+      .def_readwrite("accel_noise_density", &sim::ImuModelOptions::accel_noise_density,
+                     "m/s^2/sqrt(Hz)")
+      .def_readwrite("gyro_bias_walk", &sim::ImuModelOptions::gyro_bias_walk, "rad/s^2/sqrt(Hz)")
+      .def_readwrite("accel_bias_walk", &sim::ImuModelOptions::accel_bias_walk, "m/s^3/sqrt(Hz)")
+      .def_readwrite("initial_gyro_bias_sigma", &sim::ImuModelOptions::initial_gyro_bias_sigma,
+                     "rad/s")
+      .def_readwrite("initial_accel_bias_sigma", &sim::ImuModelOptions::initial_accel_bias_sigma,
+                     "m/s^2");
+
   py::class_<sim::TrackingScenario>(
       m, "TrackingScenario",
       "A simulated target-tracking session (paper IV): hand-held or breathing motion of a "
@@ -69,6 +86,7 @@ void BindSim(py::module_& m) {
       .def_readwrite("quality_min", &sim::TrackingScenario::quality_min)
       .def_readwrite("seed", &sim::TrackingScenario::seed)
       .def_readwrite("W_g", &sim::TrackingScenario::W_g)
+      .def_readwrite("imu", &sim::TrackingScenario::imu, "the target's IMU (ImuModelOptions)")
       .def_property(
           "filter_acceleration_model",
           [](const sim::TrackingScenario& s) {

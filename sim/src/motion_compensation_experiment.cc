@@ -78,6 +78,14 @@ bool MotionCompensationOptions::IsValid(std::string* why) const {
   return true;
 }
 
+TrackingScenario MotionCompensationScenario::Target() const {
+  TrackingScenario t = target;
+  t.seed = seed;
+  t.ots_rate_hz = robot.ots.rate_hz;
+  t.ots_latency_s = robot.ots.latency_s;
+  return t;
+}
+
 MotionCompensationRun RunMotionCompensation(const MotionCompensationOptions& o,
                                             CompensationMode mode) {
   ThrowUnlessValid(o, "MotionCompensationOptions");
@@ -86,8 +94,7 @@ MotionCompensationRun RunMotionCompensation(const MotionCompensationOptions& o,
   const double dt = robot.dt_s();
 
   // The target starts where the virtual tool of the resting robot points.
-  TrackingScenario target_sc = sc.target;
-  target_sc.seed = sc.seed;
+  TrackingScenario target_sc = sc.Target();
   target_sc.duration_s = sc.settle_s + sc.duration_s;
   const Pose& W_T_M0 = robot.Sense(0.0, false);
   target_sc.hand_held.W_T_O0 = W_T_M0 * Inverse(sc.O_T_M_des.At(-sc.settle_s));

@@ -24,6 +24,20 @@ void ExpectBoundedCommand(const MotionCompensationSummary& s, const MotionCompen
   EXPECT_LE(s.max_joint_speed_radps, 2.0 + 1e-9);  // the IK's joint speed limit
 }
 
+TEST(MotionCompensationScenario, TargetIsSeenByTheRobotsOts) {
+  MotionCompensationScenario sc = MotionCompensationScenario::Default();
+  sc.robot.ots.rate_hz = 120.0;
+  sc.robot.ots.latency_s = 0.012;
+  sc.target.ots_latency_s = 0.5;  // not read: one OTS sees both bodies
+  sc.seed = 9;
+  const TrackingScenario target = sc.Target();
+  EXPECT_EQ(target.ots_rate_hz, 120.0);
+  EXPECT_EQ(target.ots_latency_s, 0.012);
+  EXPECT_EQ(target.seed, 9u);
+  // The filter models the frames' latency as the OTS has it.
+  EXPECT_EQ(TargetSensors(target).FilterOptions().ots_latency_s, 0.012);
+}
+
 TEST(MotionCompensation, PredictiveModeBeatsThePapersStructure) {
   const MotionCompensationOptions o = Short();
   const MotionCompensationRun paper = RunMotionCompensation(o, CompensationMode::kPaper);

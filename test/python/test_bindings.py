@@ -79,6 +79,23 @@ def test_evaluation_and_smoother_and_cross_check(short_session):
     assert calib.CrossCheckEkf(core.ReplayTracking(wrong), smoothed, s.filter.O_T_U)["flagged"]
 
 
+def test_a_scenario_with_a_better_accelerometer_simulates_and_models_it():
+    sc = sim.TrackingScenario()
+    sc.duration_s, sc.phases, sc.seed = 8.0, [], 3
+    assert sc.imu.accel_noise_density == pytest.approx(0.02)  # DESIGN.md section 7
+    rms = {}
+    for density in (0.02, 0.002):
+        sc.imu.accel_noise_density = density
+        s = sim.SimulateTrackingSession(sc)
+        assert s.filter.accel_noise_density == pytest.approx(density)
+        rms[density] = core.EvaluateTracking(s, core.ReplayTracking(s))["outside_blackout"][
+            "rms_mm"]
+    # The output is a 30-46 ms prediction that integrates the accelerometer's noise: with a ten
+    # times better one the error falls by about half (seeds 1-4 of this 8 s session: 0.24-0.27 ->
+    # 0.11-0.13 mm; the 30 s session, seeds 1-5: 0.297 -> 0.137 mm).
+    assert rms[0.002] < 0.7 * rms[0.02]
+
+
 def test_all_acceleration_models_track_the_session(short_session):
     s = short_session
     assert s.filter.acceleration_model == "jerk-state"  # the simulated default

@@ -56,6 +56,28 @@ def test_estimate_then_evaluate_from_the_folder(tracking_run, mocomp_bin, tmp_pa
     assert e["outside_blackout"]["rms_mm"] == pytest.approx(s["tight"]["rms_mm"], rel=0.01)
 
 
+def test_better_sensors_are_simulated_modelled_and_stated(tracking_run, mocomp_bin, tmp_path):
+    out, _ = tracking_run
+    better = tmp_path / "better"
+    r = run([mocomp_bin, "simulate", "--experiment", "tracking", "--seed", "2", "--no-plots",
+             "--accel-noise-density", "0.002", "--ots-latency", "0.01", "--out", better])
+    assert r.returncode == 0, r.stderr
+    assert "accelerometer 0.204 mg/sqrt(Hz)" in r.stdout and "10 ms late" in r.stdout
+    s = json.loads((better / "summary.json").read_text())
+    assert s["sensors"]["accel_noise_density"] == 0.002 and s["sensors"]["ots_latency_s"] == 0.01
+    config = yaml.safe_load((better / "session" / "config.yaml").read_text())
+    assert config["ots"]["latency_s"] == 0.01
+    assert config["imu"]["accel_noise_density"] == 0.002
+    # A shorter prediction through a ten times quieter accelerometer: less than half the error
+    # of the default sensors (seed 2: 0.306 -> 0.115 mm), still without lag.
+    default = json.loads((out / "summary.json").read_text())
+    assert s["tight"]["rms_mm"] < 0.5 * default["tight"]["rms_mm"]
+    assert abs(s["tight"]["lag_ms"]) <= 2
+    r = run([mocomp_bin, "simulate", "--experiment", "task-space", "--ots-latency", "0.01",
+             "--out", tmp_path / "no"])
+    assert r.returncode == 2 and "--ots-latency are for --experiment motion-comp" in r.stderr
+
+
 def test_bad_session_names_the_file_and_line(mocomp_bin, tracking_run, tmp_path):
     out, _ = tracking_run
     bad = tmp_path / "bad"

@@ -89,6 +89,7 @@ void RunMotionCompensationCommand(const sim::MotionCompensationOptions& base, ui
                             {"velocity_noise_mps", c.velocity_noise_mps}};
   // The EKF's model of the target's motion.
   summary["filter"] = FilterModelJson(base.scenario.target);
+  summary["sensors"] = TargetSensorsJson(base.scenario.Target());
   // And the robot side's observer, which shapes the error as much.
   const DisplacementObserverOptions& ob = base.controller.observer;
   summary["observer"] = {{"cutoff_hz", ob.cutoff_hz},
@@ -107,6 +108,7 @@ void RunMotionCompensationCommand(const sim::MotionCompensationOptions& base, ui
       << stats.Cell("paper.motion_range_deg", 1) << " deg, seeds " << seed << ".."
       << seed + num_seeds - 1 << (num_seeds > 1 ? ", median (worst)" : "") << "\n";
   out << "EKF motion model: " << FilterModelText(sc.target) << "\n";
+  out << "target sensors: " << TargetSensorsText(sc.Target()) << "\n";
   out << "virtual-tool error against the true target (and against the OTS, as in the paper)\n\n";
   out << std::left << std::setw(12) << "mode" << std::setw(18) << "RMS mm" << std::setw(18)
       << "max mm" << std::setw(18) << "RMS deg" << std::setw(18) << "max deg" << std::setw(18)

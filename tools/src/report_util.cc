@@ -45,6 +45,24 @@ std::string FilterModelText(const sim::TrackingScenario& target) {
   return os.str();
 }
 
+nlohmann::json TargetSensorsJson(const sim::TrackingScenario& target) {
+  return {{"imu_rate_hz", target.imu.rate_hz},
+          {"accel_noise_density", target.imu.accel_noise_density},
+          {"gyro_noise_density", target.imu.gyro_noise_density},
+          {"ots_rate_hz", target.ots_rate_hz},
+          {"ots_latency_s", target.ots_latency_s}};
+}
+
+std::string TargetSensorsText(const sim::TrackingScenario& target) {
+  constexpr double kStandardGravity = 9.80665;  // m/s^2 per g
+  std::ostringstream os;
+  os << std::setprecision(3) << "IMU " << target.imu.rate_hz << " Hz, accelerometer "
+     << 1e3 * target.imu.accel_noise_density / kStandardGravity << " mg/sqrt(Hz), gyro "
+     << target.imu.gyro_noise_density * 180.0 / M_PI << " deg/s/sqrt(Hz); OTS "
+     << target.ots_rate_hz << " Hz, " << 1e3 * target.ots_latency_s << " ms late";
+  return os.str();
+}
+
 nlohmann::json::json_pointer DottedPointer(const std::string& key, const std::string& prefix) {
   std::string p = prefix;
   std::stringstream ss(key);

@@ -29,6 +29,14 @@ nlohmann::json FilterModelJson(const sim::TrackingScenario& target);
 // "jerk-state (snap 3 m/s^4/sqrt(Hz))".
 std::string FilterModelText(const sim::TrackingScenario& target);
 
+// The target's sensors, for a summary: {imu_rate_hz, accel_noise_density (m/s^2/sqrt(Hz)),
+// gyro_noise_density (rad/s/sqrt(Hz)), ots_rate_hz, ots_latency_s}; the filter models them as
+// they are (TargetSensors::FilterOptions).
+nlohmann::json TargetSensorsJson(const sim::TrackingScenario& target);
+// The same as text: "IMU 500 Hz, accelerometer 2.04 mg/sqrt(Hz), gyro 0.0498 deg/s/sqrt(Hz); OTS
+// 60 Hz, 30 ms late".
+std::string TargetSensorsText(const sim::TrackingScenario& target);
+
 // Writes JSON to a file; throws std::runtime_error when writing fails.
 void WriteJson(const std::string& path, const nlohmann::json& j);
 

@@ -27,9 +27,11 @@ struct SimulateArgs {
   bool smoother = false;
   bool kinematic_error = false;
   int samples = 0;
-  std::string acceleration_model;  // empty: the scenario's
-  double jerk_density = 0.0;       // 0: the scenario's
-  double snap_density = 0.0;       // 0: the scenario's
+  std::string acceleration_model;    // empty: the scenario's
+  double jerk_density = 0.0;         // 0: the scenario's
+  double snap_density = 0.0;         // 0: the scenario's
+  double accel_noise_density = 0.0;  // m/s^2/sqrt(Hz); 0: the scenario's
+  double ots_latency_s = -1.0;       // s; negative: the scenario's
 };
 
 // --acceleration-model, --jerk-density and --snap-density over the scenario's filter settings.
@@ -39,6 +41,19 @@ void ApplyFilterArgs(const SimulateArgs& args, sim::TrackingScenario* target) {
   }
   if (args.jerk_density > 0.0) target->filter_jerk_density = args.jerk_density;
   if (args.snap_density > 0.0) target->filter_snap_density = args.snap_density;
+}
+
+// --accel-noise-density and --ots-latency over the target's sensors, for sensitivity studies;
+// the filter models the sensors as they are (TargetSensors::FilterOptions).
+void ApplySensorArgs(const SimulateArgs& args, sim::TrackingScenario* target) {
+  if (args.accel_noise_density > 0.0) target->imu.accel_noise_density = args.accel_noise_density;
+  if (args.ots_latency_s >= 0.0) target->ots_latency_s = args.ots_latency_s;
+}
+
+// The same for the main job, where one OTS sees the target and the robot's markers.
+void ApplySensorArgs(const SimulateArgs& args, sim::MotionCompensationScenario* scenario) {
+  ApplySensorArgs(args, &scenario->target);
+  if (args.ots_latency_s >= 0.0) scenario->robot.ots.latency_s = args.ots_latency_s;
 }
 
 sim::TaskSpaceExperimentOptions TaskSpaceOptions(const std::string& config) {
@@ -88,6 +103,13 @@ void AddSimulateCommand(CLI::App& app) {
                   "motion-comp, tracking: the jerk state's white-snap prior, m/s^4/sqrt(Hz) "
                   "(default: the scenario's)")
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--accel-noise-density", args->accel_noise_density,
+                  "motion-comp, tracking: the target IMU's accelerometer white noise, "
+                  "m/s^2/sqrt(Hz) (default 0.02, DESIGN.md section 7)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--ots-latency", args->ots_latency_s,
+                  "motion-comp, tracking: the OTS latency, s (default 0.030, or the config's)")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->callback([args, seed_option]() {
     MOCOMP_THROW_UNLESS(!args->smoother || args->experiment == "tracking",
                         "--smoother is for --experiment tracking");
@@ -100,6 +122,10 @@ void AddSimulateCommand(CLI::App& app) {
             args->experiment == "motion-comp" || args->experiment == "tracking",
         "--acceleration-model, --jerk-density and --snap-density are for --experiment "
         "motion-comp and tracking");
+    MOCOMP_THROW_UNLESS(
+        (args->accel_noise_density == 0.0 && args->ots_latency_s < 0.0) ||
+            args->experiment == "motion-comp" || args->experiment == "tracking",
+        "--accel-noise-density and --ots-latency are for --experiment motion-comp and tracking");
     std::filesystem::create_directories(args->out);
     if (args->experiment == "motion-comp") {
       // The configuration's robot side (arm, controllers, OTS of the robot, observer, IK,
@@ -115,6 +141,7 @@ void AddSimulateCommand(CLI::App& app) {
         options = io::LoadMotionCompensationScenario(args->scenario, options);
       }
       ApplyFilterArgs(*args, &options.scenario.target);
+      ApplySensorArgs(*args, &options.scenario);
       const uint64_t seed = seed_option->count() ? args->seed : options.scenario.seed;
       RunMotionCompensationCommand(options, seed, args->seeds, args->out, args->plots, std::cout);
       return;
@@ -135,6 +162,7 @@ void AddSimulateCommand(CLI::App& app) {
                           "--config is not read by the tracking experiment yet");
       sim::TrackingScenario scenario = sim::TrackingScenario::Default();
       ApplyFilterArgs(*args, &scenario);
+      ApplySensorArgs(*args, &scenario);
       const uint64_t seed = seed_option->count() ? args->seed : scenario.seed;
       RunTrackingCommand(scenario, seed, args->seeds, args->out, args->plots, args->smoother,
                          std::cout);

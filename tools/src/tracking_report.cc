@@ -140,6 +140,7 @@ void RunTrackingCommand(const sim::TrackingScenario& base, uint64_t seed, int nu
   nlohmann::json summary = stats.ToJson();
   summary["experiment"] = "tracking";
   summary["filter"] = FilterModelJson(base);
+  summary["sensors"] = TargetSensorsJson(base);
   summary["seeds"] = nlohmann::json::array();
   for (int k = 0; k < num_seeds; ++k) summary["seeds"].push_back(seed + k);
   summary["per_seed"] = per_seed;
@@ -149,6 +150,7 @@ void RunTrackingCommand(const sim::TrackingScenario& base, uint64_t seed, int nu
       << (base.breathing ? "breathing" : "hand-held") << " motion, seeds " << seed << ".."
       << seed + num_seeds - 1 << (num_seeds > 1 ? ", median (worst)" : "") << "\n";
   out << "EKF motion model: " << FilterModelText(base) << "\n";
+  out << "target sensors: " << TargetSensorsText(base) << "\n";
   out << "errors after a 2 s start-up outside total blackouts; 3+ / 1-2: by markers seen\n\n";
   out << std::left << std::setw(10) << "mode" << std::setw(18) << "RMS mm" << std::setw(18)
       << "max mm" << std::setw(18) << "max 3+ mm" << std::setw(18) << "max 1-2 mm" << std::setw(18)

@@ -4,7 +4,62 @@ mocomp::sim (Bullet arm, OTS, IMU, experiments)
 from __future__ import annotations
 import mocomp._mocomp.core
 import numpy
-__all__: list[str] = ['RunMotionCompensation', 'RunTaskSpaceMove', 'SimulateCalibration', 'SimulateTrackingSession', 'TrackingScenario']
+__all__: list[str] = ['ImuModelOptions', 'RunMotionCompensation', 'RunTaskSpaceMove', 'SimulateCalibration', 'SimulateTrackingSession', 'TrackingScenario']
+class ImuModelOptions:
+    """
+    The simulated IMU (DESIGN.md section 7): white noise and bias random walks per sqrt(Hz), an initial bias drawn once. The EKF of a simulated session models it as it is.
+    """
+    rate_hz: float
+    def __init__(self) -> None:
+        ...
+    @property
+    def accel_bias_walk(self) -> float:
+        """
+        m/s^3/sqrt(Hz)
+        """
+    @accel_bias_walk.setter
+    def accel_bias_walk(self, arg0: float) -> None:
+        ...
+    @property
+    def accel_noise_density(self) -> float:
+        """
+        m/s^2/sqrt(Hz)
+        """
+    @accel_noise_density.setter
+    def accel_noise_density(self, arg0: float) -> None:
+        ...
+    @property
+    def gyro_bias_walk(self) -> float:
+        """
+        rad/s^2/sqrt(Hz)
+        """
+    @gyro_bias_walk.setter
+    def gyro_bias_walk(self, arg0: float) -> None:
+        ...
+    @property
+    def gyro_noise_density(self) -> float:
+        """
+        rad/s/sqrt(Hz)
+        """
+    @gyro_noise_density.setter
+    def gyro_noise_density(self, arg0: float) -> None:
+        ...
+    @property
+    def initial_accel_bias_sigma(self) -> float:
+        """
+        m/s^2
+        """
+    @initial_accel_bias_sigma.setter
+    def initial_accel_bias_sigma(self, arg0: float) -> None:
+        ...
+    @property
+    def initial_gyro_bias_sigma(self) -> float:
+        """
+        rad/s
+        """
+    @initial_gyro_bias_sigma.setter
+    def initial_gyro_bias_sigma(self, arg0: float) -> None:
+        ...
 class TrackingScenario:
     """
     A simulated target-tracking session (paper IV): hand-held or breathing motion of a 4-marker platform with an IMU, a stereo OTS with latency, occlusion phases [(start_s, end_s, [visible markers])].
@@ -46,6 +101,14 @@ class TrackingScenario:
         """
     @filter_snap_density.setter
     def filter_snap_density(self, arg0: float) -> None:
+        ...
+    @property
+    def imu(self) -> ImuModelOptions:
+        """
+        the target's IMU (ImuModelOptions)
+        """
+    @imu.setter
+    def imu(self, arg0: ImuModelOptions) -> None:
         ...
     @property
     def phases(self) -> list:

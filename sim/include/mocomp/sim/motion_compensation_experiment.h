@@ -15,7 +15,8 @@ namespace mocomp::sim {
 
 // Paper V.B: the robot holds a virtual tool O_T_M_des on a freely moving target. The robot side
 // is the task-space experiment's (true arm with kinematic errors, observer), the target side the
-// tracking experiment's (IMU, stereo OTS with occlusions, EKF).
+// tracking experiment's (IMU, stereo OTS with occlusions, EKF). One OTS sees both: the target's
+// frames come at robot.ots's rate and latency (target.ots_rate_hz and ots_latency_s are not read).
 struct MotionCompensationScenario {
   std::string description = "hand-held platform, paper V.B";
   TaskSpaceScenario robot = TaskSpaceScenario::Default();
@@ -37,6 +38,9 @@ struct MotionCompensationScenario {
   // for 30 s, partial occlusions down to a single marker, no total blackout.
   static MotionCompensationScenario Default();
   bool IsValid(std::string* why) const;
+  // target with this scenario's seed and robot.ots's rate and latency; the run places it where
+  // the resting robot's virtual tool points and shifts its times by settle_s.
+  TrackingScenario Target() const;
 };
 
 struct MotionCompensationOptions {
