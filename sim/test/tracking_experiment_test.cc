@@ -57,6 +57,22 @@ TEST_F(TrackingOnAShortSession, LatencyIsCompensated) {
   EXPECT_GT(Eval(TrackingMode::kOtsOnly).lag_s, 0.025);
 }
 
+TEST(TrackingLatency, ALatencyLongerThanTheDefaultBufferIsCompensatedToo) {
+  TrackingScenario sc = Short();
+  sc.duration_s = 8.0;
+  sc.phases.clear();
+  sc.seed = 3;
+  sc.ots_latency_s = 0.3;  // the EKF's default buffer is 0.25 s
+  const TrackingSession session = SimulateTrackingSession(sc);
+  EXPECT_GT(session.filter.buffer_s, sc.ots_latency_s);
+  const TrackingEvaluation e =
+      EvaluateTracking(session, ReplayTracking(session, TrackingMode::kTight));
+  // The 0.3 s prediction costs accuracy (3 mm RMS, seeds 1-5) but neither lag nor consistency
+  // (lag 0-6 ms over seeds 1-5 against 300 ms uncompensated; NEES 95-98 % in bounds).
+  EXPECT_LE(std::abs(e.lag_s), 0.01);
+  EXPECT_GE(e.nees_in_bounds, 0.9);
+}
+
 TEST_F(TrackingOnAShortSession, FilterIsConsistent) {
   const TrackingEvaluation& e = Eval(TrackingMode::kTight);
   EXPECT_GE(e.nees_in_bounds, 0.9);
