@@ -126,6 +126,13 @@ sim::TaskSpaceExperimentOptions Apply(const Reader& r, const YAML::Node& root,
   if (const YAML::Node b = root["bodies"]) {
     r.OnlyKeys(b, "bodies", {"robot", "target"});
     if (b["robot"]) ReadMarkers(r, b["robot"], &sc.robot_markers, "robot");
+    // A session's config.yaml has the target too; here it would be silently unused.
+    if (b["target"]) {
+      r.Fail(b["target"],
+             "bodies.target is not read from this file: it configures the robot side; the "
+             "simulated target is the experiment's, a recorded one is in its session's "
+             "config.yaml");
+    }
   }
   if (root["W_T_B"]) sc.W_T_B = r.ReadPose(root["W_T_B"], "W_T_B");
   if (root["H_T_M"]) sc.H_T_M = r.ReadPose(root["H_T_M"], "H_T_M");

@@ -30,8 +30,8 @@ TEST(YamlConfig, DumpThenParseRoundTrips) {
 }
 
 TEST(YamlConfig, PartialFileKeepsTheOtherDefaults) {
-  const auto o = ParseTaskSpaceConfig("observer: {cutoff_hz: 1.5}\nots:\n  latency_s: 0.02\n",
-                                      "partial.yaml");
+  const auto o =
+      ParseTaskSpaceConfig("observer: {cutoff_hz: 1.5}\nots:\n  latency_s: 0.02\n", "partial.yaml");
   EXPECT_DOUBLE_EQ(o.controller.observer.cutoff_hz, 1.5);
   EXPECT_DOUBLE_EQ(o.scenario.ots.latency_s, 0.02);
   EXPECT_DOUBLE_EQ(o.scenario.ots.rate_hz, 60.0);
@@ -45,8 +45,7 @@ TEST(YamlConfig, UnknownKeyNamesTheFileLineAndKey) {
 }
 
 TEST(YamlConfig, BadValuesAreClearErrors) {
-  EXPECT_NE(ErrorOf("ots: {rate_hz: fast}").find("rate_hz: a number expected"),
-            std::string::npos);
+  EXPECT_NE(ErrorOf("ots: {rate_hz: fast}").find("rate_hz: a number expected"), std::string::npos);
   EXPECT_NE(ErrorOf("W_T_B: {translation: [0, 0, 0], rotation_xyzw: [0, 0, 0, 2]}")
                 .find("unit quaternion"),
             std::string::npos);
@@ -56,6 +55,13 @@ TEST(YamlConfig, BadValuesAreClearErrors) {
   EXPECT_NE(ErrorOf("ots: [1, 2").find("test.yaml:"), std::string::npos);
   EXPECT_NE(ErrorOf("bodies: {robot: {markers: [[0, 0, 0]]}}").find("3 or more"),
             std::string::npos);
+}
+
+TEST(YamlConfig, TargetBodyIsRefusedRatherThanIgnored) {
+  const std::string e =
+      ErrorOf("bodies:\n  target: {markers: [[0, 0, 0], [1, 0, 0], [0, 1, 0]]}\n");
+  EXPECT_NE(e.find("test.yaml:2:"), std::string::npos) << e;
+  EXPECT_NE(e.find("bodies.target is not read"), std::string::npos) << e;
 }
 
 TEST(YamlConfig, MissingFileIsNamed) {
