@@ -1,7 +1,9 @@
 """End-to-end tests of the `mocomp` command."""
 import json
 
-from conftest import run
+import pytest
+
+from conftest import ROOT, run
 
 
 def test_task_space_experiment_writes_the_contract_files(mocomp_bin, shared_dir, tmp_path):
@@ -67,3 +69,17 @@ def test_malformed_config_names_file_and_line_and_exits_2(mocomp_bin, tmp_path):
 def test_unknown_experiment_is_refused(mocomp_bin, tmp_path):
     r = run([mocomp_bin, "simulate", "--experiment", "nope", "--out", tmp_path])
     assert r.returncode == 2
+
+
+@pytest.mark.parametrize("experiment,option,says", [
+    ("calibration", ["--seeds", "3"], "--seeds is not read by --experiment calibration"),
+    ("tracking", ["--scenario", ROOT / "config" / "scenarios" / "fast.yaml"], "--scenario is for"),
+    ("task-space", ["--snap-density", "2"], "--snap-density are for --experiment motion-comp"),
+    ("task-space", ["--ots-latency", "0.01"], "--ots-latency are for --experiment motion-comp"),
+    ("calibration", ["--accel-noise-density", "0.002"], "--accel-noise-density and"),
+])
+def test_an_option_the_experiment_does_not_read_is_refused(mocomp_bin, tmp_path, experiment,
+                                                           option, says):
+    """Never a run that silently ignores what it was asked."""
+    r = run([mocomp_bin, "simulate", "--experiment", experiment, *option, "--out", tmp_path])
+    assert r.returncode == 2 and says in r.stderr, r.stderr

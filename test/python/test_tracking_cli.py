@@ -73,9 +73,6 @@ def test_better_sensors_are_simulated_modelled_and_stated(tracking_run, mocomp_b
     default = json.loads((out / "summary.json").read_text())
     assert s["tight"]["rms_mm"] < 0.5 * default["tight"]["rms_mm"]
     assert abs(s["tight"]["lag_ms"]) <= 2
-    r = run([mocomp_bin, "simulate", "--experiment", "task-space", "--ots-latency", "0.01",
-             "--out", tmp_path / "no"])
-    assert r.returncode == 2 and "--ots-latency are for --experiment motion-comp" in r.stderr
 
 
 def test_bad_session_names_the_file_and_line(mocomp_bin, tracking_run, tmp_path):

@@ -76,7 +76,9 @@ void AddSimulateCommand(CLI::App& app) {
   cmd->add_option("--out", args->out, "Output folder")->capture_default_str();
   CLI::Option* seed_option =
       cmd->add_option("--seed", args->seed, "Seed of the first run (default: the config's, 1)");
-  cmd->add_option("--seeds", args->seeds, "Number of seeds (seed, seed+1, ...): median and worst")
+  cmd->add_option("--seeds", args->seeds,
+                  "motion-comp, task-space, tracking: number of seeds (seed, seed+1, ...): "
+                  "median and worst")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
   cmd->add_flag("!--no-plots", args->plots, "Do not write PNG plots");
@@ -148,6 +150,8 @@ void AddSimulateCommand(CLI::App& app) {
     }
     MOCOMP_THROW_UNLESS(args->scenario.empty(), "--scenario is for --experiment motion-comp");
     if (args->experiment == "calibration") {
+      MOCOMP_THROW_UNLESS(args->seeds == 1,
+                          "--seeds is not read by --experiment calibration (one run, --seed N)");
       sim::CalibrationScenario scenario;
       if (!args->config.empty()) scenario.robot = TaskSpaceOptions(args->config).scenario;
       if (seed_option->count()) scenario.seed = args->seed;
