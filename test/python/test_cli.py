@@ -83,3 +83,24 @@ def test_an_option_the_experiment_does_not_read_is_refused(mocomp_bin, tmp_path,
     """Never a run that silently ignores what it was asked."""
     r = run([mocomp_bin, "simulate", "--experiment", experiment, *option, "--out", tmp_path])
     assert r.returncode == 2 and says in r.stderr, r.stderr
+
+
+@pytest.mark.parametrize("args,says", [
+    (["evaluate", "--session", "s", "--estimate", "e.tum", "--window", "1"],
+     "--window requires --cross-check"),
+    (["evaluate", "--session", "s", "--estimate", "e.tum", "--mode", "loose"],
+     "--mode requires --hidden-markers"),
+    (["evaluate", "--session", "s", "--cross-check", "--hide-every", "2"],
+     "--hide-every requires --hidden-markers"),
+    (["smooth", "--session", "s", "--out", "s.tum", "--solve-every", "0.5"],
+     "--solve-every requires --window"),
+    (["calibrate", "--target-session", "t", "--holdout", "0.2", "--out", "c.yaml"],
+     "--holdout requires --session"),
+    (["calibrate", "--unknown-geometry", "--out", "c.yaml"],
+     "--unknown-geometry requires --target-session"),
+    (["calibrate", "--tabb", "t", "--invert-a", "--out", "c.yaml"], "--invert-a requires --a-poses"),
+])
+def test_an_option_without_the_one_it_qualifies_is_refused(mocomp_bin, tmp_path, args, says):
+    """Refused while parsing, before any file is read (the paths here do not exist)."""
+    r = run([mocomp_bin, *args], cwd=tmp_path)
+    assert r.returncode == 2 and says in r.stderr, r.stderr

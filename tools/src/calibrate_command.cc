@@ -245,29 +245,40 @@ void AddCalibrateCommand(CLI::App& app) {
   auto* tabb = cmd->add_option("--tabb", a->tabb, "Pose pairs of the Tabb data set (folder)");
   auto* a_poses =
       cmd->add_option("--a-poses", a->a_poses, "Pose stream A (TUM, or CSV t,x,y,z,qx,qy,qz,qw)");
-  cmd->add_option("--b-poses", a->b_poses, "Pose stream B, paired with A by time (interpolated)");
-  cmd->add_flag("--invert-a", a->invert_a, "Use the inverses of A's poses");
-  cmd->add_flag("--invert-b", a->invert_b, "Use the inverses of B's poses");
+  cmd->add_option("--b-poses", a->b_poses, "Pose stream B, paired with A by time (interpolated)")
+      ->needs(a_poses);
+  cmd->add_flag("--invert-a", a->invert_a, "Use the inverses of A's poses")->needs(a_poses);
+  cmd->add_flag("--invert-b", a->invert_b, "Use the inverses of B's poses")->needs(a_poses);
   cmd->add_flag("--time-offset", a->time_offset,
-                "The streams are not synchronised: estimate the offset of B against A too");
+                "The streams are not synchronised: estimate the offset of B against A too")
+      ->needs(a_poses);
   auto* target =
       cmd->add_option("--target-session", a->target_session,
                       "A tracking session with the target moved by hand: calibrate O_T_U, "
                       "gravity and the OTS latency");
   cmd->add_flag("--unknown-geometry", a->unknown_geometry,
-                "--target-session: estimate the marker geometry too (O from markers 0, 1, 2)");
-  cmd->add_flag("--no-latency", a->no_latency, "--target-session: keep the session's latency");
+                "--target-session: estimate the marker geometry too (O from markers 0, 1, 2)")
+      ->needs(target);
+  cmd->add_flag("--no-latency", a->no_latency, "--target-session: keep the session's latency")
+      ->needs(target);
   cmd->add_option("--write-session", a->write_session,
-                  "--target-session: write the session again with the calibrated setup");
+                  "--target-session: write the session again with the calibrated setup")
+      ->needs(target);
   session->excludes(tabb)->excludes(a_poses)->excludes(target);
   tabb->excludes(a_poses)->excludes(target);
   a_poses->excludes(target);
   cmd->add_option("--out", a->out, "Result YAML")->required();
-  cmd->add_option("--holdout", a->holdout, "Fraction of the samples (the last ones) held out")
-      ->check(CLI::Range(0.0, 0.9));
-  cmd->add_flag("--compare-opencv", a->compare_opencv, "Print OpenCV's SHAH and LI beside ours");
+  cmd->add_option("--holdout", a->holdout,
+                  "--session: fraction of the samples (the last ones) held out")
+      ->check(CLI::Range(0.0, 0.9))
+      ->needs(session);
+  cmd->add_flag("--compare-opencv", a->compare_opencv,
+                "--session, pose pairs: print OpenCV's SHAH and LI beside ours")
+      ->excludes(target);
   cmd->add_flag("--kinematics", a->kinematics,
-                "Estimate DH and joint-offset corrections too (priors 0.5 mm, 0.05 deg)");
+                "--session: estimate DH and joint-offset corrections too (priors 0.5 mm, "
+                "0.05 deg)")
+      ->needs(session);
   cmd->callback([a]() {
     if (!a->target_session.empty()) {
       CalibrateTargetSession(a->target_session, a->unknown_geometry, !a->no_latency, a->out,
@@ -278,8 +289,6 @@ void AddCalibrateCommand(CLI::App& app) {
       MOCOMP_THROW_UNLESS(!a->tabb.empty() || (!a->a_poses.empty() && !a->b_poses.empty()),
                           "calibrate: give --session DIR, --tabb DIR, --target-session DIR, or "
                           "--a-poses and --b-poses");
-      MOCOMP_THROW_UNLESS(!a->kinematics && a->holdout == 0.0,
-                          "calibrate: --kinematics and --holdout are for --session");
       CalibratePosePairs(a->tabb, a->a_poses, a->b_poses, a->invert_a, a->invert_b, a->time_offset,
                          a->compare_opencv, a->out);
       return;

@@ -104,7 +104,8 @@ void AddSmoothCommand(CLI::App& app) {
   cmd->add_option("--solve-every", a->solve_every_s,
                   "Window mode: solve when a frame is this long after the last solve (s)")
       ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
+      ->capture_default_str()
+      ->needs(window);
   cmd->add_flag("!--no-covariance", a->covariance, "Do not compute the states' covariances");
   cmd->callback([a]() {
     const TrackingSession session = io::ReadSession(a->session, /*read_truth=*/false);
@@ -198,29 +199,35 @@ void AddEvaluateCommand(CLI::App& app) {
       "the smoother");
   cmd->add_option("--session", a->session, "Session folder")->required();
   cmd->add_option("--estimate", a->estimate, "Trajectory W_T_O (TUM) to score against truth/");
-  cmd->add_flag("--cross-check", a->cross_check,
-                "Run the EKF and the smoother on the session and compare them (no truth needed)");
+  auto* cross_check = cmd->add_flag(
+      "--cross-check", a->cross_check,
+      "Run the EKF and the smoother on the session and compare them (no truth needed)");
   cmd->add_option("--window", a->window_s,
                   "Cross-check against the fixed-lag smoother with this "
                   "window (s) instead of the batch")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::PositiveNumber)
+      ->needs(cross_check);
   cmd->add_option("--ekf-config", a->ekf_config,
                   "Run the EKF with this config.yaml's filter settings instead of the session's "
                   "(the smoother keeps the session's)")
-      ->check(CLI::ExistingFile);
-  cmd->add_flag("--hidden-markers", a->hidden,
-                "Score without truth: hide markers (and drop frames) on purpose, run the filter "
-                "and compare its predictions with what the OTS saw");
+      ->check(CLI::ExistingFile)
+      ->needs(cross_check);
+  auto* hidden = cmd->add_flag("--hidden-markers", a->hidden,
+                               "Score without truth: hide markers (and drop frames) on purpose, "
+                               "run the filter and compare its predictions with what the OTS saw");
   cmd->add_option("--hide-every", a->hide_every, "--hidden-markers: one marker of every N-th frame")
       ->check(CLI::PositiveNumber)
-      ->capture_default_str();
+      ->capture_default_str()
+      ->needs(hidden);
   cmd->add_option("--drop-every", a->drop_every,
                   "--hidden-markers: every N-th frame whole (0: none)")
       ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
+      ->capture_default_str()
+      ->needs(hidden);
   cmd->add_option("--mode", a->mode, "--hidden-markers: the estimator (tight, loose, ots-only)")
       ->check(CLI::IsMember({"tight", "loose", "ots-only"}))
-      ->capture_default_str();
+      ->capture_default_str()
+      ->needs(hidden);
   cmd->add_option("--out", a->out, "Folder for evaluation.json and plots (default: beside FILE)");
   cmd->add_flag("!--no-plots", a->plots, "Do not write PNG plots");
   cmd->callback([a]() {
