@@ -72,6 +72,27 @@ void BindSim(py::module_& m) {
       .def_readwrite("initial_accel_bias_sigma", &sim::ImuModelOptions::initial_accel_bias_sigma,
                      "m/s^2");
 
+  py::class_<sim::HandHeldMotionOptions>(
+      m, "HandHeldMotionOptions",
+      "A target moved by hand: on every translation and rotation axis a sum of sines_per_axis "
+      "sines with random phases and frequencies in [min_frequency_hz, max_frequency_hz]; their "
+      "sum peaks at the axis' amplitude and starts at W_T_O0 (each sine starts at zero).")
+      .def(py::init<>())
+      .def_property(
+          "W_T_O0",
+          [](const sim::HandHeldMotionOptions& o) { return Eigen::Matrix4d(o.W_T_O0.matrix()); },
+          [](sim::HandHeldMotionOptions& o, const Eigen::Matrix4d& M) {
+            o.W_T_O0 = PoseFromMatrix(M);
+          },
+          "where the motion starts (4 x 4)")
+      .def_readwrite("translation_amplitude_m",
+                     &sim::HandHeldMotionOptions::translation_amplitude_m, "peak per axis of W (m)")
+      .def_readwrite("rotation_amplitude_rad", &sim::HandHeldMotionOptions::rotation_amplitude_rad,
+                     "peak per axis of O (rad)")
+      .def_readwrite("min_frequency_hz", &sim::HandHeldMotionOptions::min_frequency_hz)
+      .def_readwrite("max_frequency_hz", &sim::HandHeldMotionOptions::max_frequency_hz)
+      .def_readwrite("sines_per_axis", &sim::HandHeldMotionOptions::sines_per_axis);
+
   py::class_<sim::TrackingScenario>(
       m, "TrackingScenario",
       "A simulated target-tracking session (paper IV): hand-held or breathing motion of a "
@@ -87,6 +108,8 @@ void BindSim(py::module_& m) {
       .def_readwrite("seed", &sim::TrackingScenario::seed)
       .def_readwrite("W_g", &sim::TrackingScenario::W_g)
       .def_readwrite("imu", &sim::TrackingScenario::imu, "the target's IMU (ImuModelOptions)")
+      .def_readwrite("hand_held", &sim::TrackingScenario::hand_held,
+                     "the target's motion unless breathing (HandHeldMotionOptions)")
       .def_property(
           "filter_acceleration_model",
           [](const sim::TrackingScenario& s) {

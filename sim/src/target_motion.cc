@@ -3,6 +3,7 @@
 #include <cmath>
 #include <random>
 
+#include "mocomp/core/check.h"
 #include "mocomp/core/se3.h"
 
 namespace mocomp::sim {
@@ -25,7 +26,26 @@ Eigen::Vector3d TargetMotion::Acceleration(double t, const Pose& O_T_X, double h
   return (p2 - 2.0 * p1 + p0) / (h * h);
 }
 
+bool HandHeldMotionOptions::IsValid(std::string* why) const {
+  auto fail = [why](const std::string& m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (!(translation_amplitude_m.allFinite() && (translation_amplitude_m.array() >= 0.0).all() &&
+        rotation_amplitude_rad.allFinite() && (rotation_amplitude_rad.array() >= 0.0).all())) {
+    return fail("amplitudes must be finite and not negative");
+  }
+  if (!(min_frequency_hz > 0.0 && max_frequency_hz >= min_frequency_hz &&
+        std::isfinite(max_frequency_hz))) {
+    return fail("0 < min_frequency_hz <= max_frequency_hz required");
+  }
+  if (sines_per_axis < 1) return fail("sines_per_axis must be at least 1");
+  if (!(start_s >= 0.0 && ramp_s >= 0.0)) return fail("start_s and ramp_s must not be negative");
+  return true;
+}
+
 HandHeldMotion::HandHeldMotion(const HandHeldMotionOptions& o) : options_(o) {
+  ThrowUnlessValid(o, "HandHeldMotionOptions");
   std::mt19937_64 rng(o.seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   for (int axis = 0; axis < 6; ++axis) {

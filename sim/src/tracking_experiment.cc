@@ -38,6 +38,7 @@ bool TrackingScenario::IsValid(std::string* why) const {
   std::string inner;
   if (!imu.IsValid(&inner)) return fail("imu: " + inner);
   if (!ots.IsValid(&inner)) return fail("ots: " + inner);
+  if (!hand_held.IsValid(&inner)) return fail("hand_held: " + inner);
   if (!(ots_rate_hz > 0.0 && ots_latency_s >= 0.0)) return fail("ots rate/latency invalid");
   if (!(filter_jerk_density > 0.0)) return fail("filter_jerk_density must be positive");
   if (!(filter_snap_density > 0.0)) return fail("filter_snap_density must be positive");

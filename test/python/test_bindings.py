@@ -96,6 +96,22 @@ def test_a_scenario_with_a_better_accelerometer_simulates_and_models_it():
     assert rms[0.002] < 0.7 * rms[0.02]
 
 
+def test_hand_held_motion_is_scriptable_and_checked():
+    sc = sim.TrackingScenario()
+    sc.duration_s, sc.phases = 4.0, []
+    sc.hand_held.translation_amplitude_m = [0.01, 0.02, 0.0]
+    sc.hand_held.max_frequency_hz = 1.5
+    p = sim.SimulateTrackingSession(sc).truth_W_T_O[:, :3, 3]
+    # The sum of an axis' sines peaks at its amplitude and starts at W_T_O0: the axis stays
+    # within twice the amplitude of the start.
+    start = sc.hand_held.W_T_O0[:3, 3]
+    assert np.all(np.abs(p - start).max(axis=0) <= [0.02 + 1e-12, 0.04 + 1e-12, 1e-12])
+    assert np.ptp(p[:, 1]) > np.ptp(p[:, 0]) > 0.0
+    sc.hand_held.sines_per_axis = 0
+    with pytest.raises(ValueError, match="hand_held: sines_per_axis must be at least 1"):
+        sim.SimulateTrackingSession(sc)
+
+
 def test_all_acceleration_models_track_the_session(short_session):
     s = short_session
     assert s.filter.acceleration_model == "jerk-state"  # the simulated default

@@ -4,7 +4,7 @@ mocomp::sim (Bullet arm, OTS, IMU, experiments)
 from __future__ import annotations
 import mocomp._mocomp.core
 import numpy
-__all__: list[str] = ['ImuModelOptions', 'RunMotionCompensation', 'RunTaskSpaceMove', 'SimulateCalibration', 'SimulateTrackingSession', 'TrackingScenario']
+__all__: list[str] = ['HandHeldMotionOptions', 'ImuModelOptions', 'RunMotionCompensation', 'RunTaskSpaceMove', 'SimulateCalibration', 'SimulateTrackingSession', 'TrackingScenario']
 class ImuModelOptions:
     """
     The simulated IMU (DESIGN.md section 7): white noise and bias random walks per sqrt(Hz), an initial bias drawn once. The EKF of a simulated session models it as it is.
@@ -60,6 +60,39 @@ class ImuModelOptions:
     @initial_gyro_bias_sigma.setter
     def initial_gyro_bias_sigma(self, arg0: float) -> None:
         ...
+class HandHeldMotionOptions:
+    """
+    A target moved by hand: on every translation and rotation axis a sum of sines_per_axis sines with random phases and frequencies in [min_frequency_hz, max_frequency_hz]; their sum peaks at the axis' amplitude and starts at W_T_O0 (each sine starts at zero).
+    """
+    max_frequency_hz: float
+    min_frequency_hz: float
+    sines_per_axis: int
+    def __init__(self) -> None:
+        ...
+    @property
+    def W_T_O0(self) -> numpy.ndarray:
+        """
+        where the motion starts (4 x 4)
+        """
+    @W_T_O0.setter
+    def W_T_O0(self, arg1: numpy.ndarray) -> None:
+        ...
+    @property
+    def rotation_amplitude_rad(self) -> numpy.ndarray:
+        """
+        peak per axis of O (rad)
+        """
+    @rotation_amplitude_rad.setter
+    def rotation_amplitude_rad(self, arg0: numpy.ndarray) -> None:
+        ...
+    @property
+    def translation_amplitude_m(self) -> numpy.ndarray:
+        """
+        peak per axis of W (m)
+        """
+    @translation_amplitude_m.setter
+    def translation_amplitude_m(self, arg0: numpy.ndarray) -> None:
+        ...
 class TrackingScenario:
     """
     A simulated target-tracking session (paper IV): hand-held or breathing motion of a 4-marker platform with an IMU, a stereo OTS with latency, occlusion phases [(start_s, end_s, [visible markers])].
@@ -101,6 +134,14 @@ class TrackingScenario:
         """
     @filter_snap_density.setter
     def filter_snap_density(self, arg0: float) -> None:
+        ...
+    @property
+    def hand_held(self) -> HandHeldMotionOptions:
+        """
+        the target's motion unless breathing (HandHeldMotionOptions)
+        """
+    @hand_held.setter
+    def hand_held(self, arg0: HandHeldMotionOptions) -> None:
         ...
     @property
     def imu(self) -> ImuModelOptions:

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -28,7 +29,7 @@ class TargetMotion {
 // A target moved by hand: sums of sines with random phases on every translation and rotation
 // axis, within an amplitude and a bandwidth (paper V.B: 50-150 mm and about 15 deg).
 struct HandHeldMotionOptions {
-  Pose W_T_O0 = Pose::Identity();     // the centre of the motion
+  Pose W_T_O0 = Pose::Identity();  // where the motion starts (each sine starts at zero)
   Eigen::Vector3d translation_amplitude_m = Eigen::Vector3d::Constant(0.06);  // per axis, peak
   Eigen::Vector3d rotation_amplitude_rad = Eigen::Vector3d::Constant(0.15);   // per axis
   double min_frequency_hz = 0.1;
@@ -39,6 +40,8 @@ struct HandHeldMotionOptions {
   double start_s = 0.0;
   double ramp_s = 0.0;
   uint64_t seed = 1;
+
+  bool IsValid(std::string* why) const;
 };
 
 class HandHeldMotion : public TargetMotion {

@@ -74,7 +74,7 @@ class TargetSensors {
   // (the robot, say) block lines of sight too.
   OtsFrame Frame(double t_capture_s, const std::vector<Occluder>& extra_occluders = {});
   // The filter setup that a config.yaml would carry (noise from the stereo geometry at the
-  // centre of the motion).
+  // target's start position).
   OtsImuEkfOptions FilterOptions() const;
   StereoOts& ots() { return ots_; }
 
