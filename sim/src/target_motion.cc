@@ -70,7 +70,9 @@ double HandHeldMotion::Eval(int axis, double t) const {
 
 Pose HandHeldMotion::W_T_O(double t_s) const {
   const double t = t_s - options_.start_s;
-  if (t <= 0.0) return options_.W_T_O0;
+  // Without a ramp the sines run at all times: a rest before start_s would end in a velocity
+  // step, an acceleration spike in the IMU's samples.
+  if (t <= 0.0 && options_.ramp_s > 0.0) return options_.W_T_O0;
   double fade = 1.0;
   if (options_.ramp_s > 0.0 && t < options_.ramp_s) {
     const double x = t / options_.ramp_s;

@@ -36,7 +36,8 @@ struct HandHeldMotionOptions {
   double max_frequency_hz = 0.8;
   int sines_per_axis = 3;
   // The motion starts at start_s and fades in over ramp_s (a C2 smoothstep, so that the IMU
-  // sees no step in acceleration); before start_s the target is at rest at W_T_O0.
+  // sees no step in acceleration); before start_s the target is at rest at W_T_O0. Without a
+  // ramp (ramp_s 0) there is no rest: the sines pass W_T_O0 at start_s and run before it too.
   double start_s = 0.0;
   double ramp_s = 0.0;
   uint64_t seed = 1;
