@@ -15,8 +15,7 @@ Eigen::Vector3d TargetMotion::AngularRate(double t, const Pose& O_T_X, double h)
 }
 
 Eigen::Vector3d TargetMotion::Velocity(double t, const Pose& O_T_X, double h) const {
-  return ((W_T_O(t + h) * O_T_X).translation() - (W_T_O(t - h) * O_T_X).translation()) /
-         (2.0 * h);
+  return ((W_T_O(t + h) * O_T_X).translation() - (W_T_O(t - h) * O_T_X).translation()) / (2.0 * h);
 }
 
 Eigen::Vector3d TargetMotion::Acceleration(double t, const Pose& O_T_X, double h) const {
@@ -49,7 +48,8 @@ HandHeldMotion::HandHeldMotion(const HandHeldMotionOptions& o) : options_(o) {
   std::mt19937_64 rng(o.seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   for (int axis = 0; axis < 6; ++axis) {
-    const double total = axis < 3 ? o.translation_amplitude_m[axis] : o.rotation_amplitude_rad[axis - 3];
+    const double total =
+        axis < 3 ? o.translation_amplitude_m[axis] : o.rotation_amplitude_rad[axis - 3];
     // Random weights that sum to the amplitude, so the peak stays within it.
     std::vector<double> w(o.sines_per_axis);
     double sum = 0.0;
@@ -64,7 +64,8 @@ HandHeldMotion::HandHeldMotion(const HandHeldMotionOptions& o) : options_(o) {
 double HandHeldMotion::Eval(int axis, double t) const {
   double v = 0.0;
   // Each sine starts at zero displacement so that the motion begins at W_T_O0.
-  for (const Sine& s : sines_[axis]) v += s.amplitude * (std::sin(s.omega * t + s.phase) - std::sin(s.phase));
+  for (const Sine& s : sines_[axis])
+    v += s.amplitude * (std::sin(s.omega * t + s.phase) - std::sin(s.phase));
   return v;
 }
 
