@@ -227,6 +227,11 @@ EkfState BoxPlus(const EkfState& x, const Vector21d& dx) {
   return y;
 }
 
+void OtsImuEkfOptions::SetOtsLatency(double latency_s) {
+  ots_latency_s = latency_s;
+  buffer_s = std::max(buffer_s, latency_s + 0.1);
+}
+
 bool OtsImuEkfOptions::IsValid(std::string* why) const {
   auto fail = [why](const char* m) {
     if (why) *why = m;

@@ -1,6 +1,5 @@
 #include "mocomp/io/diodem.h"
 
-#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -148,8 +147,7 @@ TrackingSession ReadDiodem(const std::string& omc_csv, const std::string& imu_cs
   fo.accel_noise_density = o.accel_noise_density;
   fo.gyro_bias_walk = o.gyro_bias_walk;
   fo.accel_bias_walk = o.accel_bias_walk;
-  fo.ots_latency_s = o.latency_s;
-  fo.buffer_s = std::max(0.25, o.latency_s + 0.1);
+  fo.SetOtsLatency(o.latency_s);
   fo.noise_lateral_m = fo.noise_along_m = o.marker_noise_m;
   fo.W_g = Eigen::Vector3d(0.0, 0.0, -9.81);
   fo.O_T_U = Pose::Identity();

@@ -83,9 +83,7 @@ OtsImuEkfOptions TargetSensors::FilterOptions() const {
   f.gyro_bias_walk = sc_.imu.gyro_bias_walk;
   f.accel_bias_walk = sc_.imu.accel_bias_walk;
   f.imu_rate_hz = sc_.imu.rate_hz;
-  f.ots_latency_s = sc_.ots_latency_s;
-  // The state buffer spans the latency and a few frame intervals more.
-  f.buffer_s = std::max(f.buffer_s, sc_.ots_latency_s + 0.1);
+  f.SetOtsLatency(sc_.ots_latency_s);
   f.quality_min = sc_.quality_min;
   const Eigen::Vector2d noise = ots_.NoiseAt(motion_->W_T_O(0.0).translation());
   f.noise_lateral_m = noise.x();

@@ -219,8 +219,7 @@ void CalibrateTargetSession(const std::string& dir, bool unknown_geometry, bool 
   if (!write_session.empty()) {
     s.filter.O_T_U = r.O_T_U;
     s.filter.W_g = r.W_g;
-    s.filter.ots_latency_s = r.latency_s;
-    s.filter.buffer_s = std::max(s.filter.buffer_s, r.latency_s + 0.1);
+    s.filter.SetOtsLatency(r.latency_s);
     s.filter.target = r.target;
     io::WriteSession(write_session, s);
     std::cout << "wrote " << write_session << " (the session with the calibrated setup)\n";

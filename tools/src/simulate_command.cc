@@ -50,9 +50,12 @@ void ApplySensorArgs(const SimulateArgs& args, sim::TrackingScenario* target) {
   if (args.ots_latency_s >= 0.0) target->ots_latency_s = args.ots_latency_s;
 }
 
-// The same for the main job, where one OTS sees the target and the robot's markers.
+// The same for the main job, where one OTS sees the target and the robot's markers: the latency
+// is the robot OTS's (MotionCompensationScenario::Target).
 void ApplySensorArgs(const SimulateArgs& args, sim::MotionCompensationScenario* scenario) {
-  ApplySensorArgs(args, &scenario->target);
+  if (args.accel_noise_density > 0.0) {
+    scenario->target.imu.accel_noise_density = args.accel_noise_density;
+  }
   if (args.ots_latency_s >= 0.0) scenario->robot.ots.latency_s = args.ots_latency_s;
 }
 

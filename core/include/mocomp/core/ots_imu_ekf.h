@@ -135,6 +135,8 @@ struct OtsImuEkfOptions {
 
   // The initial standard deviations of the paper's error states [dp, dtheta, dv, db_a, db_w].
   Vector15d InitialSigmas() const;
+  // Sets ots_latency_s and grows buffer_s to span it and a few frame intervals more (0.1 s).
+  void SetOtsLatency(double latency_s);
   bool IsValid(std::string* why) const;
 };
 
