@@ -360,7 +360,8 @@ void BindEstimation(py::module_& m) {
           "latency-compensated target pose at time_s (4 x 4)")
       .def_property_readonly("last_nis", &OtsImuEkf::last_nis)
       .def_property_readonly("last_nis_dof", &OtsImuEkf::last_nis_dof)
-      .def_property_readonly("counters", [](const OtsImuEkf& f) { return CountersToDict(f.counters()); });
+      .def_property_readonly("counters",
+                             [](const OtsImuEkf& f) { return CountersToDict(f.counters()); });
 
   m.def(
       "ReplayTracking",
