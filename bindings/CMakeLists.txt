@@ -2,7 +2,8 @@
 find_package(pybind11 2.10 CONFIG REQUIRED)
 pybind11_add_module(_mocomp NO_EXTRAS src/module.cc src/core_bindings.cc
   src/estimation_bindings.cc src/calib_bindings.cc src/sim_bindings.cc src/io_bindings.cc)
-target_link_libraries(_mocomp PRIVATE mocomp::io mocomp::calib mocomp::sim mocomp::core
+target_link_libraries(_mocomp PRIVATE mocomp::sim_config mocomp::calib_io mocomp::io
+  mocomp::calib mocomp::sim mocomp::core
   mocomp_compile_options)
 # In the CMake build the extension lands inside the package source folder, so that
 # PYTHONPATH=python works from the source tree; `pip install .` (scikit-build-core, SKBUILD set)

@@ -12,3 +12,4 @@ mocomp_add_library(calib
     src/windowed_smoother.cc
   PUBLIC_DEPS mocomp::core
   PRIVATE_DEPS Ceres::ceres ${OpenCV_LIBS})
+add_subdirectory(io)

@@ -2,6 +2,7 @@
 mocomp_add_library(core
   SOURCES
     src/adaptive_velocity_filter.cc
+    src/arm_model.cc
     src/differential_ik.cc
     src/displacement_observer.cc
     src/marker_noise_model.cc

@@ -1,7 +1,6 @@
 # mocomp::sim: core + Bullet (double precision) + OpenCV. The simulated arm, OTS and experiments.
 mocomp_add_library(sim
   SOURCES
-    src/arm_model.cc
     src/calibration_experiment.cc
     src/joint_controller.cc
     src/kinematic_errors.cc
@@ -17,3 +16,4 @@ mocomp_add_library(sim
     src/task_space_experiment.cc
   PUBLIC_DEPS mocomp::core
   PRIVATE_DEPS mocomp_bullet ${OpenCV_LIBS})
+add_subdirectory(config)

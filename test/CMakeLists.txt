@@ -12,9 +12,28 @@ mocomp_add_test(sim_test SOURCES ${MOCOMP_SIM_TESTS} DEPS mocomp::sim)
 file(GLOB MOCOMP_IO_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/io/test/*_test.cc)
 mocomp_add_test(io_test SOURCES ${MOCOMP_IO_TESTS} DEPS mocomp::io)
 target_compile_definitions(io_test PRIVATE MOCOMP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# Reading a session needs neither the simulator nor the solvers: io_test, which reads and writes
+# session folders, must not load Bullet, Ceres or OpenCV.
+add_test(NAME io_links_core_only
+  COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:io_test> -P ${CMAKE_SOURCE_DIR}/cmake/CheckNoSolverLibraries.cmake)
+
+# The README's picture of the targets is CMake's (generated; it must not drift from the build).
+if(Python3_Interpreter_FOUND)
+  add_test(NAME readme_target_graph
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/docs/target_graph.py
+      --configure ${CMAKE_SOURCE_DIR} --check ${CMAKE_SOURCE_DIR}/README.md)
+endif()
+
+file(GLOB MOCOMP_SIM_CONFIG_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/sim/config/test/*_test.cc)
+mocomp_add_test(sim_config_test SOURCES ${MOCOMP_SIM_CONFIG_TESTS} DEPS mocomp::sim_config)
+target_compile_definitions(sim_config_test PRIVATE MOCOMP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+file(GLOB MOCOMP_CALIB_IO_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/calib/io/test/*_test.cc)
+mocomp_add_test(calib_io_test SOURCES ${MOCOMP_CALIB_IO_TESTS} DEPS mocomp::calib_io)
+target_compile_definitions(calib_io_test PRIVATE MOCOMP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # The pytest suite (bindings, plots, end-to-end CLI) runs as one CTest test.
-if(Python3_Interpreter_FOUND)
+if(Python3_Interpreter_FOUND AND TARGET mocomp AND TARGET _mocomp)
   add_test(NAME pytest
     COMMAND ${Python3_EXECUTABLE} -m pytest -q -rs ${CMAKE_SOURCE_DIR}/test/python)
   set_tests_properties(pytest PROPERTIES

@@ -3,13 +3,15 @@ add_executable(mocomp
   src/calibrate_command.cc
   src/main.cc
   src/motion_compensation_report.cc
-  src/simulate_command.cc
   src/report_util.cc
+  src/simulate_command.cc
+  src/subprocess.cc
   src/task_space_report.cc
   src/tracking_commands.cc
   src/tracking_report.cc)
 target_include_directories(mocomp PRIVATE src)
-target_link_libraries(mocomp PRIVATE mocomp::io mocomp::calib mocomp::sim mocomp::core CLI11::CLI11
+target_link_libraries(mocomp PRIVATE mocomp::sim_config mocomp::calib_io mocomp::io mocomp::calib
+  mocomp::sim mocomp::core CLI11::CLI11
   nlohmann_json::nlohmann_json mocomp_compile_options)
 target_compile_definitions(mocomp PRIVATE
   MOCOMP_PYTHON_EXECUTABLE="${Python3_EXECUTABLE}"

@@ -3,8 +3,8 @@
 
 #include "bindings.h"
 #include "mocomp/core/check.h"
-#include "mocomp/io/scenario_config.h"
 #include "mocomp/sim/calibration_experiment.h"
+#include "mocomp/sim/config/scenario_config.h"
 #include "mocomp/sim/motion_compensation_experiment.h"
 #include "mocomp/sim/task_space_experiment.h"
 #include "mocomp/sim/tracking_experiment.h"
@@ -149,7 +149,7 @@ void BindSim(py::module_& m) {
       [](const std::string& scenario_file, const std::string& mode, int64_t seed,
          double duration_s) {
         sim::MotionCompensationOptions o;
-        if (!scenario_file.empty()) o = io::LoadMotionCompensationScenario(scenario_file, o);
+        if (!scenario_file.empty()) o = sim::LoadMotionCompensationScenario(scenario_file, o);
         if (seed >= 0) o.scenario.seed = static_cast<uint64_t>(seed);
         if (duration_s > 0.0) o.scenario.duration_s = duration_s;
         sim::MotionCompensationRun run;
@@ -174,6 +174,7 @@ void BindSim(py::module_& m) {
         d["motion_range_mm"] = s.motion_range_mm;
         d["motion_range_deg"] = s.motion_range_deg;
         d["holds"] = s.holds;
+        d["hold_time_s"] = s.hold_time_s;
         d["hold_reasons"] = s.hold_reasons;
         d["max_command_speed_mps"] = s.max_command_speed_mps;
         d["max_command_accel_mps2"] = s.max_command_accel_mps2;

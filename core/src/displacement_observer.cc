@@ -4,9 +4,14 @@
 #include <cmath>
 
 #include "mocomp/core/check.h"
+#include "mocomp/core/latency_span.h"
 #include "mocomp/core/se3.h"
 
 namespace mocomp {
+
+double DisplacementObserverOptions::HistorySpan() const {
+  return LatencySpan(ots_latency_s, history_s);
+}
 
 bool DisplacementObserverOptions::IsValid(std::string* why) const {
   auto fail = [why](const char* m) {
@@ -20,7 +25,7 @@ bool DisplacementObserverOptions::IsValid(std::string* why) const {
   if (!(characteristic_length_m >= 0.0)) return fail("characteristic_length_m must be >= 0");
   if (!(ots_latency_s >= 0.0)) return fail("ots_latency_s must be >= 0");
   if (!(robot_rate_hz > 0.0)) return fail("robot_rate_hz must be positive");
-  if (!(history_s > ots_latency_s)) return fail("history_s must exceed ots_latency_s");
+  if (!(history_s > 0.0)) return fail("history_s must be positive");
   if (!(max_jump_m > 0.0 && max_jump_rad > 0.0)) return fail("max_jump_m/rad must be positive");
   if (!(hold_after_s > 0.0)) return fail("hold_after_s must be positive");
   return true;
@@ -29,7 +34,7 @@ bool DisplacementObserverOptions::IsValid(std::string* why) const {
 namespace {
 int HistoryCapacity(const DisplacementObserverOptions& o) {
   ThrowUnlessValid(o, "DisplacementObserverOptions");
-  return std::max(2, static_cast<int>(std::ceil(o.history_s * o.robot_rate_hz)) + 2);
+  return std::max(2, static_cast<int>(std::ceil(o.HistorySpan() * o.robot_rate_hz)) + 2);
 }
 }  // namespace
 

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "mocomp/core/check.h"
+#include "mocomp/core/latency_span.h"
 #include "mocomp/core/se3.h"
 
 namespace mocomp {
@@ -227,10 +228,9 @@ EkfState BoxPlus(const EkfState& x, const Vector21d& dx) {
   return y;
 }
 
-void OtsImuEkfOptions::SetOtsLatency(double latency_s) {
-  ots_latency_s = latency_s;
-  buffer_s = std::max(buffer_s, latency_s + 0.1);
-}
+void OtsImuEkfOptions::SetOtsLatency(double latency_s) { ots_latency_s = latency_s; }
+
+double OtsImuEkfOptions::BufferSpan() const { return LatencySpan(ots_latency_s, buffer_s); }
 
 bool OtsImuEkfOptions::IsValid(std::string* why) const {
   auto fail = [why](const char* m) {
@@ -253,7 +253,7 @@ bool OtsImuEkfOptions::IsValid(std::string* why) const {
   if (!(noise_lateral_m > 0.0 && noise_along_m > 0.0)) return fail("OTS noise must be positive");
   if (!(quality_min >= 0.0 && quality_min <= 1.0)) return fail("quality_min must be in [0, 1]");
   if (!(gate_chi2 > 0.0)) return fail("gate_chi2 must be positive");
-  if (!(buffer_s > ots_latency_s)) return fail("buffer_s must exceed ots_latency_s");
+  if (!(buffer_s > 0.0)) return fail("buffer_s must be positive");
   if (reacquire_after_frames < 0) return fail("reacquire_after_frames must be >= 0");
   if (target.markers.size() < 3 ||
       static_cast<int>(target.markers.size()) > OtsFrame::kMaxMarkers) {
@@ -277,7 +277,7 @@ OtsImuEkf::OtsImuEkf(const OtsImuEkfOptions& options) : options_(options) {
   for (const auto& m : options_.target.markers) U_markers_.push_back(U_T_O_ * m);
   noise_ = MarkerNoiseModel(options_.noise_lateral_m, options_.noise_along_m, options_.W_cameras);
   // IMU samples plus one inserted entry per OTS frame (up to 120 Hz) over the buffer length.
-  capacity_ = static_cast<int>(std::ceil(options_.buffer_s * (options_.imu_rate_hz + 120.0))) + 16;
+  capacity_ = static_cast<int>(std::ceil(options_.BufferSpan() * (options_.imu_rate_hz + 120.0))) + 16;
   buffer_.resize(capacity_);
   pending_.reserve(8);
 }

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "mocomp/core/latency_span.h"
 #include "mocomp/core/se3.h"
 #include "mocomp_testing.h"
 
@@ -91,6 +92,24 @@ TEST(DisplacementObserver, LatencyMatchingRemovesTheFakeErrorWhileTheRobotMoves)
   EXPECT_LT(Distance(good.last_observation(), Pose::Identity()).translation_m, 1e-9);
   EXPECT_GT(Distance(bad.last_observation(), Pose::Identity()).translation_m, 3e-3);
   EXPECT_EQ(good.counters().accepted, bad.counters().accepted);
+}
+
+TEST(DisplacementObserver, HistoryFollowsALatencyLongerThanItsDefaultLength) {
+  // The latency is set once: the history (0.25 s by default) grows to span it.
+  const ObserverRig s;
+  const Pose E = MakePose({0.8e-3, -0.5e-3, 0.3e-3}, {0.001, -0.002, 0.0015});
+  DisplacementObserverOptions o;
+  o.ots_latency_s = 1.0;
+  std::string why;
+  ASSERT_TRUE(o.IsValid(&why)) << why;
+  EXPECT_GE(o.HistorySpan(), 1.0 + kLatencyMarginS);
+  DisplacementObserver obs(s.chain, s.W_T_B, s.H_T_M, o);
+  const JointVector q = testing::MidPosture();
+  RunObserver(s, &obs, E, 0.0, 6 * 3000, o.ots_latency_s, [&](double) { return q; });
+  // Every frame received after the first second found its robot state.
+  EXPECT_EQ(obs.counters().outside_history, 0);
+  EXPECT_GT(obs.counters().accepted, 250);
+  EXPECT_TRUE(testing::IsNearPose(obs.B_T_Bk(), E, 1e-6, 1e-5));
 }
 
 TEST(DisplacementObserver, HoldsTheLastCorrectionDuringABlackout) {

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <Eigen/Eigenvalues>
 
+#include "mocomp/core/latency_span.h"
 #include "mocomp/core/se3.h"
 #include "mocomp_testing.h"
 
@@ -14,7 +15,7 @@ namespace mocomp {
 namespace {
 
 constexpr double kImuDt = 1.0 / 500.0;
-const Eigen::Vector3d kG(0.3, -9.6, 1.9);  // a tilted OTS world: |g| = 9.81
+const Eigen::Vector3d kG = testing::kTiltedGravity;
 
 Vector21d BoxMinus(const EkfState& a, const EkfState& b) {  // a [-] b
   Vector21d d;
@@ -40,44 +41,8 @@ EkfState SomeState() {
   return x;
 }
 
-// A target turning at a constant body rate while its origin moves on sines. The IMU sits at
-// the origin of O (O_T_U = I), so its readings are exact and analytic.
-struct Motion {
-  Eigen::Vector3d w_body{0.4, -0.3, 0.6};
-  Eigen::Vector3d amp{0.05, 0.03, 0.04}, freq{0.7, 1.1, 0.5};
-  Eigen::Vector3d origin{0.1, 0.2, 1.6};
-  Pose W_T_O(double t) const {
-    Pose T = Pose::Identity();
-    T.linear() = ExpSo3({0.2, 0.1, -0.3}) * ExpSo3(w_body * t);
-    for (int i = 0; i < 3; ++i) T.translation()[i] = amp[i] * std::sin(2 * M_PI * freq[i] * t);
-    T.translation() += origin;
-    return T;
-  }
-  Eigen::Vector3d Velocity(double t) const {
-    Eigen::Vector3d v;
-    for (int i = 0; i < 3; ++i) {
-      const double w = 2 * M_PI * freq[i];
-      v[i] = amp[i] * w * std::cos(w * t);
-    }
-    return v;
-  }
-  ImuSample Imu(double t) const {
-    Eigen::Vector3d acc;
-    for (int i = 0; i < 3; ++i) {
-      const double w = 2 * M_PI * freq[i];
-      acc[i] = -amp[i] * w * w * std::sin(w * t);
-    }
-    ImuSample s;
-    s.t_s = t;
-    s.U_w = w_body;
-    s.U_a = W_T_O(t).linear().transpose() * (acc - kG);
-    return s;
-  }
-};
-
-MarkerBody Target() {
-  return MarkerBody{{{0.04, 0, 0}, {-0.03, 0.05, 0}, {-0.02, -0.05, 0.01}, {0.0, 0.01, 0.06}}};
-}
+using Motion = testing::AnalyticMotion;
+MarkerBody Target() { return testing::AnalyticTarget(); }
 
 OtsImuEkfOptions Options(AccelerationModel model = AccelerationModel::kImuInput) {
   OtsImuEkfOptions o;
@@ -260,6 +225,18 @@ TEST_P(OtsImuEkfWithModel, TracksExactDataWithLatencyCompensated) {
   EXPECT_LT(d.rotation_rad, 1e-4);
   EXPECT_LT((ekf.state().W_v_U - m.Velocity(t)).norm(), 2e-3);
   EXPECT_EQ(ekf.counters().markers_gated, 0);
+}
+
+TEST(OtsImuEkfOptions, TheBufferFollowsTheLatency) {
+  OtsImuEkfOptions o = Options();
+  o.ots_latency_s = 1.0;  // four times the default buffer_s
+  std::string why;
+  ASSERT_TRUE(o.IsValid(&why)) << why;
+  EXPECT_DOUBLE_EQ(o.BufferSpan(), 1.0 + kLatencyMarginS);
+  o.buffer_s = 2.0;  // a longer span asked for is kept
+  EXPECT_DOUBLE_EQ(o.BufferSpan(), 2.0);
+  o.buffer_s = 0.0;
+  EXPECT_FALSE(o.IsValid(&why));
 }
 
 TEST_P(OtsImuEkfWithModel, OneOrTwoMarkersStillConstrainTheState) {

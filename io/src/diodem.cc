@@ -5,9 +5,9 @@
 #include <map>
 #include <vector>
 
-#include "csv_reader.h"
 #include "mocomp/core/check.h"
 #include "mocomp/core/se3.h"
+#include "mocomp/io/csv_reader.h"
 
 namespace mocomp::io {
 namespace {

@@ -4,11 +4,11 @@
 #include <filesystem>
 #include <limits>
 
-#include "csv_reader.h"
 #include "mocomp/core/check.h"
 #include "mocomp/core/se3.h"
 #include "mocomp/core/tracking_evaluation.h"
-#include "yaml_reader.h"
+#include "mocomp/io/csv_reader.h"
+#include "mocomp/io/yaml_reader.h"
 
 namespace mocomp::io {
 namespace {

@@ -12,12 +12,12 @@
 #include <fast_float/fast_float.h>
 #include <yaml-cpp/yaml.h>
 
-#include "csv_reader.h"
 #include "mocomp/core/check.h"
+#include "mocomp/io/csv_reader.h"
 #include "mocomp/io/csv_writer.h"
 #include "mocomp/io/text_writer.h"
+#include "mocomp/io/yaml_reader.h"
 #include "tum_rows.h"
-#include "yaml_reader.h"
 
 namespace mocomp::io {
 namespace {

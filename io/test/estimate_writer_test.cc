@@ -6,7 +6,6 @@
 
 #include <gtest/gtest.h>
 
-#include "mocomp/sim/tracking_experiment.h"
 #include "mocomp_testing.h"
 
 namespace mocomp::io {
@@ -29,12 +28,7 @@ std::string ReadAll(const std::string& path) {
 
 // Two seconds with an occlusion phase, so that the NIS rows are not uniform.
 const TrackingSession& ShortSession() {
-  static const TrackingSession session = [] {
-    sim::TrackingScenario s = sim::TrackingScenario::Default();
-    s.duration_s = 2.0;
-    s.phases = {{0.8, 1.2, {0, 1}}};
-    return sim::SimulateTrackingSession(s);
-  }();
+  static const TrackingSession session = testing::AnalyticSession(2.0, 0.8, 1.2);
   return session;
 }
 

@@ -5,7 +5,6 @@
 
 #include <gtest/gtest.h>
 
-#include "mocomp/sim/tracking_experiment.h"
 #include "mocomp_testing.h"
 
 namespace mocomp::io {
@@ -19,10 +18,10 @@ std::string TempDir(const std::string& name) {
 }
 
 TrackingSession SmallSession() {
-  sim::TrackingScenario s = sim::TrackingScenario::Default();
-  s.duration_s = 1.0;
-  s.phases.clear();
-  return sim::SimulateTrackingSession(s);
+  TrackingSession s = testing::AnalyticSession(1.0);
+  s.filter.W_cameras = {{-0.25, 0, 0}, {0.25, 0, 0}};
+  s.filter.acceleration_model = AccelerationModel::kStateWithSnapPrior;
+  return s;
 }
 
 void WriteFile(const std::string& path, const std::string& text) {

@@ -189,6 +189,7 @@ MotionCompensationRun RunMotionCompensation(const MotionCompensationOptions& o,
     if (t_motion >= 0.0) {
       tool_p.Add(e.translation_m);
       tool_r.Add(e.rotation_rad);
+      if (sup.holding()) s.hold_time_s += dt;
       if (estimate.initialised) {
         const Pose W_T_O_at_estimate = target.motion().W_T_O(ekf.time_s());
         estimate_p.Add((estimate.W_T_O.translation() - W_T_O_at_estimate.translation()).norm());

@@ -75,8 +75,8 @@ def test_unknown_experiment_is_refused(mocomp_bin, tmp_path):
     ("calibration", ["--seeds", "3"], "--seeds is not read by --experiment calibration"),
     ("tracking", ["--scenario", ROOT / "config" / "scenarios" / "fast.yaml"], "--scenario is for"),
     ("task-space", ["--snap-density", "2"], "--snap-density are for --experiment motion-comp"),
-    ("task-space", ["--ots-latency", "0.01"], "--ots-latency are for --experiment motion-comp"),
-    ("calibration", ["--accel-noise-density", "0.002"], "--accel-noise-density and"),
+    ("calibration", ["--ots-latency", "0.01"], "--ots-latency is not read by --experiment calib"),
+    ("task-space", ["--accel-noise-density", "0.002"], "--accel-noise-density is for"),
 ])
 def test_an_option_the_experiment_does_not_read_is_refused(mocomp_bin, tmp_path, experiment,
                                                            option, says):
@@ -104,3 +104,42 @@ def test_an_option_without_the_one_it_qualifies_is_refused(mocomp_bin, tmp_path,
     """Refused while parsing, before any file is read (the paths here do not exist)."""
     r = run([mocomp_bin, *args], cwd=tmp_path)
     assert r.returncode == 2 and says in r.stderr, r.stderr
+
+
+def test_plots_are_made_without_a_shell_whatever_the_folder_is_called(mocomp_bin, tmp_path):
+    # Quotes, a command separator, `$`, spaces and non-ASCII: a shell would run `touch injected`.
+    out = tmp_path / 'x"; touch injected; " $HOME ü'
+    r = run([mocomp_bin, "simulate", "--experiment", "task-space", "--out", out], cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    assert "plots not written" not in r.stderr
+    assert (out / "fig4_task_space.png").stat().st_size > 0
+    assert not (tmp_path / "injected").exists()
+
+
+@pytest.mark.parametrize("latency_s", [0.0, 0.3, 1.0])
+def test_every_experiment_runs_with_an_ots_latency_from_0_to_1_s(mocomp_bin, tmp_path, latency_s):
+    """The latency is set once; every buffer that must span it follows (EKF, observer)."""
+    lat = ["--ots-latency", str(latency_s), "--no-plots"]
+    out = {e: tmp_path / e for e in ("task-space", "tracking", "motion-comp")}
+    for e, d in out.items():
+        r = run([mocomp_bin, "simulate", "--experiment", e, *lat, "--out", d])
+        assert r.returncode == 0, (e, r.stderr)
+    # The observer's history spans the latency: frames are matched, the error converges.
+    ts = json.loads((out["task-space"] / "summary.json").read_text())
+    assert ts["fast"]["observer"]["steady_error_mm"] < 0.05
+    # The EKF's buffer spans it: every frame is fused at its time, the filter stays consistent
+    # and beats the OTS alone.
+    tr = json.loads((out["tracking"] / "summary.json").read_text())
+    assert tr["tight"]["nees_in_bounds"] >= 0.9
+    assert tr["tight"]["rms_mm"] < tr["ots-only"]["rms_mm"]
+    # The compensator: within its bounds at any latency; with a long prediction the target is
+    # too uncertain (sigma > 2 mm) and the supervisor holds the robot instead of following.
+    mc = json.loads((out["motion-comp"] / "summary.json").read_text())
+    for mode in ("paper", "predictive"):
+        assert mc[mode]["max_command_speed_mps"] <= 0.5
+        assert mc[mode]["max_command_accel_mps2"] <= 5.0 + 1e-9
+    if latency_s == 0.0:
+        assert mc["predictive"]["hold_time_s"] == 0.0
+        assert mc["predictive"]["tool_error_mm"]["rms"] < mc["paper"]["tool_error_mm"]["rms"]
+    else:
+        assert mc["predictive"]["hold_time_s"] > 25.0  # of the 30 s

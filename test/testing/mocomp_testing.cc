@@ -1,5 +1,6 @@
 #include "mocomp_testing.h"
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 
@@ -7,8 +8,78 @@
 
 namespace mocomp::testing {
 
-::testing::AssertionResult IsNearPose(const Pose& A, const Pose& B, double tol_m,
-                                      double tol_rad) {
+Pose AnalyticMotion::W_T_O(double t) const {
+  Pose T = Pose::Identity();
+  T.linear() = ExpSo3({0.2, 0.1, -0.3}) * ExpSo3(w_body * t);
+  for (int i = 0; i < 3; ++i) T.translation()[i] = amp[i] * std::sin(2 * M_PI * freq[i] * t);
+  T.translation() += origin;
+  return T;
+}
+
+Eigen::Vector3d AnalyticMotion::Velocity(double t) const {
+  Eigen::Vector3d v;
+  for (int i = 0; i < 3; ++i) {
+    const double w = 2 * M_PI * freq[i];
+    v[i] = amp[i] * w * std::cos(w * t);
+  }
+  return v;
+}
+
+ImuSample AnalyticMotion::Imu(double t) const {
+  Eigen::Vector3d acc;
+  for (int i = 0; i < 3; ++i) {
+    const double w = 2 * M_PI * freq[i];
+    acc[i] = -amp[i] * w * w * std::sin(w * t);
+  }
+  ImuSample s;
+  s.t_s = t;
+  s.U_w = w_body;
+  s.U_a = W_T_O(t).linear().transpose() * (acc - W_g);
+  return s;
+}
+
+MarkerBody AnalyticTarget() {
+  return MarkerBody{{{0.04, 0, 0}, {-0.03, 0.05, 0}, {-0.02, -0.05, 0.01}, {0.0, 0.01, 0.06}}};
+}
+
+TrackingSession AnalyticSession(double duration_s, double hide_from_s, double hide_to_s) {
+  constexpr double kImuRateHz = 500.0, kOtsRateHz = 60.0, kLatencyS = 0.030;
+  const AnalyticMotion m;
+  const MarkerBody body = AnalyticTarget();
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> n(0.0, 1.0);
+  const auto noise = [&](double sigma) {
+    return Eigen::Vector3d(sigma * n(rng), sigma * n(rng), sigma * n(rng));
+  };
+  TrackingSession s;
+  s.filter.target = body;
+  s.filter.W_g = m.W_g;
+  s.filter.SetOtsLatency(kLatencyS);
+  s.ots_rate_hz = kOtsRateHz;
+  const int n_imu = static_cast<int>(std::lround(duration_s * kImuRateHz));
+  for (int k = 0; k <= n_imu; ++k) {
+    const double t = k / kImuRateHz;
+    ImuSample imu = m.Imu(t);
+    imu.U_a += noise(0.02);
+    s.imu.push_back(imu);
+    s.truth_W_T_O.push_back({t, m.W_T_O(t)});
+  }
+  const int n_ots = static_cast<int>(std::floor(duration_s * kOtsRateHz));
+  for (int k = 0; k <= n_ots; ++k) {
+    const double t = k / kOtsRateHz;
+    const bool hidden = t >= hide_from_s && t < hide_to_s;
+    OtsFrame f;
+    f.t_rx_s = t + kLatencyS;
+    for (int j = 0; j < static_cast<int>(body.markers.size()); ++j) {
+      if (hidden && j >= 2) continue;
+      f.Add({j, m.W_T_O(t) * body.markers[j] + noise(1e-4), 1.0});
+    }
+    s.ots.push_back(f);
+  }
+  return s;
+}
+
+::testing::AssertionResult IsNearPose(const Pose& A, const Pose& B, double tol_m, double tol_rad) {
   const PoseDistance d = Distance(A, B);
   if (d.translation_m <= tol_m && d.rotation_rad <= tol_rad) {
     return ::testing::AssertionSuccess();

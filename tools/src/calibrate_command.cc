@@ -7,6 +7,8 @@
 #include <iostream>
 #include <memory>
 
+#include "mocomp/calib/io/calibration_io.h"
+#include "mocomp/calib/io/tabb.h"
 #include "mocomp/calib/pose_pair_calibration.h"
 #include "mocomp/calib/robot_world_hand_eye.h"
 #include "mocomp/calib/target_calibration.h"
@@ -14,9 +16,7 @@
 #include "mocomp/core/check.h"
 #include "mocomp/core/se3.h"
 #include "mocomp/core/tracking_evaluation.h"
-#include "mocomp/io/calibration_io.h"
 #include "mocomp/io/session_io.h"
-#include "mocomp/io/tabb.h"
 
 namespace mocomp::tools {
 namespace {
@@ -124,7 +124,7 @@ void CalibratePosePairs(const std::string& tabb, const std::string& a_path,
   calib::PosePairSummary s;
   std::unique_ptr<calib::TimeOffsetSummary> t;
   if (!tabb.empty()) {
-    const io::TabbData d = io::ReadTabb(tabb);
+    const calib::TabbData d = calib::ReadTabb(tabb);
     p = d.pairs;
     p.sigma_m = 5e-3;  // the data fit to about 10 mm / 0.3 deg
     p.sigma_rad = 5e-3;
@@ -189,7 +189,7 @@ void CalibratePosePairs(const std::string& tabb, const std::string& a_path,
   }
   const std::filesystem::path out(out_path);
   if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
-  io::WritePosePairResult(out_path, s, t.get());
+  calib::WritePosePairResult(out_path, s, t.get());
   std::cout << "wrote " << out_path << "\n";
 }
 
@@ -214,7 +214,7 @@ void CalibrateTargetSession(const std::string& dir, bool unknown_geometry, bool 
   for (const auto& w : r.warnings) std::cout << "  warning: " << w << "\n";
   const std::filesystem::path out(out_path);
   if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
-  io::WriteTargetCalibrationResult(out_path, r);
+  calib::WriteTargetCalibrationResult(out_path, r);
   std::cout << "wrote " << out_path << "\n";
   if (!write_session.empty()) {
     s.filter.O_T_U = r.O_T_U;
@@ -292,12 +292,12 @@ void AddCalibrateCommand(CLI::App& app) {
                          a->compare_opencv, a->out);
       return;
     }
-    const CalibrationSession p = io::ReadCalibrationSession(a->session);
+    const CalibrationSession p = calib::ReadCalibrationSession(a->session);
     const CalibrationRun run =
         Calibrate(p, a->holdout, a->compare_opencv, a->kinematics, std::cout);
     const std::filesystem::path out(a->out);
     if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
-    io::WriteCalibrationResult(a->out, run.summary);
+    calib::WriteCalibrationResult(a->out, run.summary);
     std::cout << "wrote " << a->out << "\n";
   });
 }
@@ -306,12 +306,12 @@ void RunCalibrationCommand(const sim::CalibrationScenario& sc, const std::string
                            std::ostream& out) {
   const sim::CalibrationData d = sim::SimulateCalibration(sc);
   const CalibrationSession& p = d.session;
-  io::WriteCalibrationSession(out_dir + "/session", p);
+  calib::WriteCalibrationSession(out_dir + "/session", p);
   calib::RobotWorldHandEyeSummary truth;
   truth.W_T_B = d.W_T_B;
   truth.H_T_M = d.H_T_M;
   truth.start = "truth";
-  io::WriteCalibrationResult(out_dir + "/truth.yaml", truth);
+  calib::WriteCalibrationResult(out_dir + "/truth.yaml", truth);
   out << "mocomp calibration experiment: " << sc.num_samples << " samples"
       << (sc.kinematic_error ? ", DH errors of 0.5 mm and 0.05 deg (1 sigma)" : "")
       << ", bumped samples:";
@@ -331,7 +331,7 @@ void RunCalibrationCommand(const sim::CalibrationScenario& sc, const std::string
   out << std::setprecision(4) << "\n  error against the truth: W_T_B " << 1e3 * eB.translation_m
       << " mm, " << kDeg * eB.rotation_rad << " deg; H_T_M " << 1e3 * eM.translation_m << " mm, "
       << kDeg * eM.rotation_rad << " deg\n";
-  io::WriteCalibrationResult(out_dir + "/calibration.yaml", s);
+  calib::WriteCalibrationResult(out_dir + "/calibration.yaml", s);
   out << "wrote " << out_dir << "/calibration.yaml\n";
 }
 

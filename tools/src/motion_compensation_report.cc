@@ -62,7 +62,8 @@ void RunMotionCompensationCommand(const sim::MotionCompensationOptions& base, ui
           {"max_command_speed_mps", s.max_command_speed_mps},
           {"max_command_accel_mps2", s.max_command_accel_mps2},
           {"max_joint_speed_radps", s.max_joint_speed_radps},
-          {"holds", static_cast<double>(s.holds)},     {"stable", s.stable ? 1.0 : 0.0}};
+          {"holds", static_cast<double>(s.holds)},     {"hold_time_s", s.hold_time_s},
+          {"stable", s.stable ? 1.0 : 0.0}};
       for (const auto& [key, value] : figures) {
         stats.Add(m + "." + key, value);
         js[DottedPointer(m + "." + key)] = JsonNumber(value);
@@ -122,7 +123,8 @@ void RunMotionCompensationCommand(const sim::MotionCompensationOptions& base, ui
         << stats.Cell(p + "ots_error_mm.max", 3)
         << (std::string(m) == "paper" ? "< 5 mm, within +-1 deg" : "") << "\n";
   }
-  out << "\nsupervisor holds " << stats.Cell("supervisor.holds", 0) << "; largest command speed "
+  out << "\nsupervisor holds " << stats.Cell("supervisor.holds", 0) << " (predictive held for "
+      << stats.Cell("predictive.hold_time_s", 2) << " s); largest command speed "
       << stats.Cell("predictive.max_command_speed_mps", 3) << " m/s, acceleration "
       << stats.Cell("predictive.max_command_accel_mps2", 2) << " m/s^2\n";
   out << "predictive RMS mm by stage: EKF estimate " << stats.Cell("predictive.estimate_error_mm.rms", 3)

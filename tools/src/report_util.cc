@@ -10,6 +10,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "subprocess.h"
+
 namespace mocomp::tools {
 namespace {
 
@@ -82,12 +84,17 @@ void WriteJson(const std::string& path, const nlohmann::json& j) {
 }
 
 bool RunPlotScript(const std::string& kind, const std::string& dir) {
-  const std::string cmd = std::string("PYTHONPATH=\"") + MOCOMP_PYTHON_DIR +
-                          "${PYTHONPATH:+:$PYTHONPATH}\" \"" + MOCOMP_PYTHON_EXECUTABLE +
-                          "\" -m mocomp.plot " + kind + " \"" + dir + "\"";
-  const int rc = std::system(cmd.c_str());
+  // The package's source folder goes first on PYTHONPATH, so the plots come from the same
+  // version of mocomp as this command.
+  const char* old_path = std::getenv("PYTHONPATH");
+  std::string path = MOCOMP_PYTHON_DIR;
+  if (old_path != nullptr && *old_path != '\0') path += std::string(":") + old_path;
+  std::string why;
+  const int rc = RunProgram({MOCOMP_PYTHON_EXECUTABLE, "-m", "mocomp.plot", kind, dir},
+                            {{"PYTHONPATH", path}}, &why);
   if (rc != 0) {
-    std::cerr << "mocomp: plots not written (" << cmd << " exited with " << rc
+    std::cerr << "mocomp: plots not written (" << MOCOMP_PYTHON_EXECUTABLE << " -m mocomp.plot "
+              << kind << " " << dir << ": " << (rc < 0 ? why : "exit status " + std::to_string(rc))
               << "); the data files are complete\n";
     return false;
   }

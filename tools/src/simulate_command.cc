@@ -7,8 +7,8 @@
 
 #include "calibrate_command.h"
 #include "mocomp/core/check.h"
-#include "mocomp/io/scenario_config.h"
-#include "mocomp/io/yaml_config.h"
+#include "mocomp/sim/config/scenario_config.h"
+#include "mocomp/sim/config/task_space_config.h"
 #include "motion_compensation_report.h"
 #include "task_space_report.h"
 #include "tracking_report.h"
@@ -60,7 +60,7 @@ void ApplySensorArgs(const SimulateArgs& args, sim::MotionCompensationScenario* 
 }
 
 sim::TaskSpaceExperimentOptions TaskSpaceOptions(const std::string& config) {
-  return config.empty() ? sim::TaskSpaceExperimentOptions() : io::LoadTaskSpaceConfig(config);
+  return config.empty() ? sim::TaskSpaceExperimentOptions() : sim::LoadTaskSpaceConfig(config);
 }
 
 }  // namespace
@@ -113,7 +113,7 @@ void AddSimulateCommand(CLI::App& app) {
                   "m/s^2/sqrt(Hz) (default 0.02, DESIGN.md section 7)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--ots-latency", args->ots_latency_s,
-                  "motion-comp, tracking: the OTS latency, s (default 0.030, or the config's)")
+                  "motion-comp, tracking, task-space: the OTS latency, s (default 0.030, or the config's)")
       ->check(CLI::Range(0.0, 1.0));
   cmd->callback([args, seed_option]() {
     MOCOMP_THROW_UNLESS(!args->smoother || args->experiment == "tracking",
@@ -127,10 +127,11 @@ void AddSimulateCommand(CLI::App& app) {
             args->experiment == "motion-comp" || args->experiment == "tracking",
         "--acceleration-model, --jerk-density and --snap-density are for --experiment "
         "motion-comp and tracking");
-    MOCOMP_THROW_UNLESS(
-        (args->accel_noise_density == 0.0 && args->ots_latency_s < 0.0) ||
-            args->experiment == "motion-comp" || args->experiment == "tracking",
-        "--accel-noise-density and --ots-latency are for --experiment motion-comp and tracking");
+    MOCOMP_THROW_UNLESS(args->accel_noise_density == 0.0 || args->experiment == "motion-comp" ||
+                            args->experiment == "tracking",
+                        "--accel-noise-density is for --experiment motion-comp and tracking");
+    MOCOMP_THROW_UNLESS(args->ots_latency_s < 0.0 || args->experiment != "calibration",
+                        "--ots-latency is not read by --experiment calibration (static samples)");
     std::filesystem::create_directories(args->out);
     if (args->experiment == "motion-comp") {
       // The configuration's robot side (arm, controllers, OTS of the robot, observer, IK,
@@ -143,7 +144,7 @@ void AddSimulateCommand(CLI::App& app) {
         options.scenario.seed = robot.seed;
       }
       if (!args->scenario.empty()) {
-        options = io::LoadMotionCompensationScenario(args->scenario, options);
+        options = sim::LoadMotionCompensationScenario(args->scenario, options);
       }
       ApplyFilterArgs(*args, &options.scenario.target);
       ApplySensorArgs(*args, &options.scenario);
@@ -175,7 +176,8 @@ void AddSimulateCommand(CLI::App& app) {
                          std::cout);
       return;
     }
-    const sim::TaskSpaceExperimentOptions options = TaskSpaceOptions(args->config);
+    sim::TaskSpaceExperimentOptions options = TaskSpaceOptions(args->config);
+    if (args->ots_latency_s >= 0.0) options.scenario.ots.latency_s = args->ots_latency_s;
     const uint64_t seed = seed_option->count() ? args->seed : options.seed;
     RunTaskSpaceCommand(options, seed, args->seeds, args->out, args->plots, std::cout);
   });
@@ -187,7 +189,7 @@ void AddConfigCommand(CLI::App& app) {
       app.add_subcommand("config", "Print the full configuration (the defaults, or a file's)");
   cmd->add_option("--config", *config, "YAML configuration over the defaults")
       ->check(CLI::ExistingFile);
-  cmd->callback([config]() { std::cout << io::DumpTaskSpaceConfig(TaskSpaceOptions(*config)); });
+  cmd->callback([config]() { std::cout << sim::DumpTaskSpaceConfig(TaskSpaceOptions(*config)); });
 }
 
 }  // namespace mocomp::tools

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "mocomp/io/csv_writer.h"
+#include "mocomp/sim/config/task_space_run_csv.h"
 #include "report_util.h"
 
 namespace mocomp::tools {
@@ -66,7 +67,7 @@ void RunTaskSpaceCommand(const sim::TaskSpaceExperimentOptions& base, uint64_t s
         js[r.speed][r.observer][key] = JsonNumber(value);
       }
       if (k == 0) {
-        io::WriteTaskSpaceRunCsv(out_dir + "/" + r.speed + "_" + r.observer + ".csv", r.run);
+        sim::WriteTaskSpaceRunCsv(out_dir + "/" + r.speed + "_" + r.observer + ".csv", r.run);
       }
     }
     per_seed.push_back(js);

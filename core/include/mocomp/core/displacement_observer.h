@@ -32,7 +32,8 @@ struct DisplacementObserverOptions {
   double characteristic_length_m = 0.1;
   // OTS latency: a frame received at t_rx was taken at t_rx - ots_latency_s (eq. 7).
   double ots_latency_s = 0.030;
-  // Length of the robot-state history (s) and the robot rate that fills it.
+  // Length of the robot-state history (s), at least: it always spans the latency and 0.1 s more
+  // (HistorySpan(), latency_span.h), as the EKF's buffer does. The robot rate fills it.
   double history_s = 0.25;
   double robot_rate_hz = 3000.0;
   // An observation further than this from the current correction is rejected as implausible
@@ -42,6 +43,8 @@ struct DisplacementObserverOptions {
   // Without an accepted frame for this long the observer reports that it holds its correction.
   double hold_after_s = 0.1;
 
+  // The span (s) of the robot-state history: LatencySpan(ots_latency_s, history_s).
+  double HistorySpan() const;
   bool IsValid(std::string* why) const;
 };
 

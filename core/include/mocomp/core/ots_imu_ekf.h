@@ -111,7 +111,8 @@ struct OtsImuEkfOptions {
   std::vector<Eigen::Vector3d> W_cameras;  // camera centres; empty: noise_along in every direction
   // Chi-square gate per marker (3 dof); 16.27 keeps 99.9 % of good markers.
   double gate_chi2 = 16.27;
-  // How far back (s) delayed frames can be fused; must exceed the latency.
+  // How far back (s) delayed frames can be fused, at least: the buffer always spans the latency
+  // and 0.1 s more (BufferSpan(), latency_span.h), so only a longer span needs setting.
   double buffer_s = 0.25;
   // After this many frames in a row whose 3+ usable markers the gate all rejected, the estimate
   // is taken as lost (a jerk prior too stiff for the motion, a knock beyond the IMU's range)
@@ -135,8 +136,10 @@ struct OtsImuEkfOptions {
 
   // The initial standard deviations of the paper's error states [dp, dtheta, dv, db_a, db_w].
   Vector15d InitialSigmas() const;
-  // Sets ots_latency_s and grows buffer_s to span it and a few frame intervals more (0.1 s).
+  // Sets ots_latency_s; the buffer follows it (BufferSpan()).
   void SetOtsLatency(double latency_s);
+  // The span (s) of the delayed-state buffer: LatencySpan(ots_latency_s, buffer_s).
+  double BufferSpan() const;
   bool IsValid(std::string* why) const;
 };
 

@@ -5,7 +5,6 @@
 #include <vector>
 
 #include "mocomp/io/text_writer.h"
-#include "mocomp/sim/task_space_experiment.h"
 
 namespace mocomp::io {
 
@@ -25,11 +24,6 @@ class CsvWriter {
   size_t columns_;
   TextWriter out_;
 };
-
-// One task-space run as CSV: time, desired and true marker positions (m), position error (mm),
-// orientation error (deg, rotation vector), the correction in use (mm, deg) and the observer's
-// hold flag.
-void WriteTaskSpaceRunCsv(const std::string& path, const sim::TaskSpaceRun& run);
 
 }  // namespace mocomp::io
 

@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "mocomp/core/arm_model.h"
 #include "mocomp/core/frames.h"
-#include "mocomp/sim/arm_model.h"
 
 namespace mocomp::sim {
 

@@ -80,6 +80,7 @@ struct MotionCompensationSummary {
   double motion_range_mm = 0.0;  // largest extent of the target's motion along any axis
   double motion_range_deg = 0.0;
   int64_t holds = 0;                      // times the supervisor started to hold
+  double hold_time_s = 0.0;               // time it held (or never started to follow), from the start
   std::vector<std::string> hold_reasons;  // each change of the reason, in order
   double max_command_speed_mps = 0.0;
   double max_command_accel_mps2 = 0.0;

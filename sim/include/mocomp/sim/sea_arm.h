@@ -3,8 +3,8 @@
 
 #include <memory>
 
+#include "mocomp/core/arm_model.h"
 #include "mocomp/core/frames.h"
-#include "mocomp/sim/arm_model.h"
 
 namespace mocomp::sim {
 

@@ -7,8 +7,8 @@
 #include <random>
 #include <vector>
 
+#include "mocomp/core/arm_model.h"
 #include "mocomp/core/task_space_controller.h"
-#include "mocomp/sim/arm_model.h"
 #include "mocomp/sim/joint_controller.h"
 #include "mocomp/sim/ots_model.h"
 #include "mocomp/sim/sea_arm.h"

@@ -5,10 +5,10 @@
 #include <string>
 #include <vector>
 
+#include "mocomp/core/arm_model.h"
 #include "mocomp/core/frames.h"
 #include "mocomp/core/point_set_fit.h"
 #include "mocomp/core/task_space_controller.h"
-#include "mocomp/sim/arm_model.h"
 #include "mocomp/sim/joint_controller.h"
 #include "mocomp/sim/kinematic_errors.h"
 #include "mocomp/sim/ots_model.h"

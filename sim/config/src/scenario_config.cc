@@ -1,4 +1,4 @@
-#include "mocomp/io/scenario_config.h"
+#include "mocomp/sim/config/scenario_config.h"
 
 #include <cmath>
 #include <filesystem>
@@ -6,13 +6,16 @@
 #include <sstream>
 
 #include "mocomp/core/check.h"
-#include "yaml_reader.h"
+#include "mocomp/io/respiratory_trace.h"
+#include "mocomp/io/yaml_reader.h"
 
-namespace mocomp::io {
+namespace mocomp::sim {
 namespace {
 
+using io::LoadFile;
+using io::Reader;
+
 constexpr double kDeg = M_PI / 180.0;
-constexpr double kFrameRateHz = 60.0;  // the trace's frame counter
 
 // O_T_M_des: a pose, or waypoints [{t_s: T, pose: POSE}, ...] in motion time.
 PoseTrajectory ReadDesiredRelativePose(const Reader& r, const YAML::Node& n) {
@@ -34,58 +37,15 @@ PoseTrajectory ReadDesiredRelativePose(const Reader& r, const YAML::Node& n) {
 
 }  // namespace
 
-Trace ReadRespiratoryTrace(const std::string& path) {
-  std::ifstream f(path);
-  MOCOMP_THROW_UNLESS(f.is_open(), path << ": cannot open (the respiratory traces are in "
-                                           "shared/data/real/resp_krilavicius_extmarkers)");
-  Trace trace;
-  std::string line;
-  int n = 0;
-  while (std::getline(f, line)) {
-    ++n;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (n == 1) {
-      MOCOMP_THROW_UNLESS(line.find("Frame") != std::string::npos,
-                          path << ":1: header \"Frame\";\"Timestamp\";\"x\";\"y\";\"z\" expected");
-      continue;
-    }
-    if (line.empty()) continue;
-    for (char& c : line) {
-      if (c == ',') c = '.';
-    }
-    std::stringstream ss(line);
-    std::string field;
-    std::vector<double> v;
-    while (std::getline(ss, field, ';')) {
-      try {
-        size_t used = 0;
-        v.push_back(std::stod(field, &used));
-      } catch (const std::exception&) {
-        throw std::invalid_argument(path + ":" + std::to_string(n) + ": '" + field +
-                                    "' is not a number");
-      }
-    }
-    MOCOMP_THROW_UNLESS(v.size() == 5,
-                        path << ":" << n << ": 5 fields expected, " << v.size() << " found");
-    if (v[0] == 0 && v[1] == 0 && v[2] == 0 && v[3] == 0 && v[4] == 0) break;  // terminator
-    const double t = v[0] / kFrameRateHz;
-    if (!trace.t_s.empty() && !(t > trace.t_s.back())) continue;  // a repeated frame
-    trace.t_s.push_back(t);
-    trace.p_m.push_back(1e-3 * Eigen::Vector3d(v[2], v[3], v[4]));
-  }
-  MOCOMP_THROW_UNLESS(trace.t_s.size() >= 4, path << ": fewer than 4 samples");
-  return trace;
-}
-
-sim::MotionCompensationOptions LoadMotionCompensationScenario(
-    const std::string& path, const sim::MotionCompensationOptions& defaults) {
+MotionCompensationOptions LoadMotionCompensationScenario(
+    const std::string& path, const MotionCompensationOptions& defaults) {
   const YAML::Node root = LoadFile(path);
   const Reader r(path);
-  sim::MotionCompensationOptions o = defaults;
+  MotionCompensationOptions o = defaults;
   if (root.IsNull()) return o;
   r.OnlyKeys(root, "the scenario",
              {"description", "scenario", "filter", "compensator", "supervisor"});
-  sim::MotionCompensationScenario& sc = o.scenario;
+  MotionCompensationScenario& sc = o.scenario;
   if (const YAML::Node d = root["description"]) sc.description = d.as<std::string>();
   if (const YAML::Node n = root["scenario"]) {
     r.OnlyKeys(n, "scenario",
@@ -104,7 +64,7 @@ sim::MotionCompensationOptions LoadMotionCompensationScenario(
       r.OnlyKeys(h, "hand_held",
                  {"translation_amplitude_m", "rotation_amplitude_deg", "min_frequency_hz",
                   "max_frequency_hz", "sines_per_axis"});
-      sim::HandHeldMotionOptions& hh = sc.target.hand_held;
+      HandHeldMotionOptions& hh = sc.target.hand_held;
       if (h["translation_amplitude_m"]) {
         hh.translation_amplitude_m =
             r.Vector3(h["translation_amplitude_m"], "translation_amplitude_m");
@@ -127,7 +87,7 @@ sim::MotionCompensationOptions LoadMotionCompensationScenario(
       double from_s = 0.0, scale = 1.0;
       r.Get(t, "start_s", &from_s);
       r.Get(t, "scale", &scale);
-      const Trace trace = ReadRespiratoryTrace(file.lexically_normal().string());
+      const io::Trace trace = io::ReadRespiratoryTrace(file.lexically_normal().string());
       sc.target.trace_t_s.clear();
       sc.target.trace_W_displacement_m.clear();
       for (size_t i = 0; i < trace.t_s.size(); ++i) {
@@ -143,7 +103,7 @@ sim::MotionCompensationOptions LoadMotionCompensationScenario(
       sc.target.phases.clear();
       for (const auto& p : occ) {
         r.OnlyKeys(p, "occlusions[]", {"start_s", "end_s", "visible"});
-        sim::OcclusionPhase phase;
+        OcclusionPhase phase;
         r.Get(p, "start_s", &phase.start_s);
         r.Get(p, "end_s", &phase.end_s);
         if (p["visible"]) {
@@ -208,4 +168,4 @@ sim::MotionCompensationOptions LoadMotionCompensationScenario(
   return o;
 }
 
-}  // namespace mocomp::io
+}  // namespace mocomp::sim

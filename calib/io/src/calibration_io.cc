@@ -1,4 +1,4 @@
-#include "mocomp/io/calibration_io.h"
+#include "mocomp/calib/io/calibration_io.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,14 +10,21 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "csv_reader.h"
+#include "mocomp/core/arm_model.h"
 #include "mocomp/core/check.h"
-#include "mocomp/io/yaml_config.h"
-#include "mocomp/sim/arm_model.h"
-#include "yaml_reader.h"
+#include "mocomp/io/arm_model_io.h"
+#include "mocomp/io/csv_reader.h"
+#include "mocomp/io/yaml_reader.h"
 
-namespace mocomp::io {
+namespace mocomp::calib {
 namespace {
+
+using io::EmitPose;
+using io::EmitVector;
+using io::LoadFile;
+using io::ParseCsvNumber;
+using io::ReadCsv;
+using io::Reader;
 
 // Writes an emitted YAML document to path; throws when writing fails.
 void WriteYamlFile(const std::string& path, const YAML::Emitter& e) {
@@ -38,13 +45,13 @@ CalibrationSession ReadCalibrationSession(const std::string& dir) {
   const Reader r(cfg_path);
   r.OnlyKeys(root, "config.yaml", {"robot", "bodies", "ots", "W_T_B", "H_T_M", "source"});
   CalibrationSession p;
-  sim::ArmModel arm = sim::ArmModel::MiroLike();
+  ArmModel arm = ArmModel::MiroLike();
   if (const YAML::Node robot = root["robot"]) {
     const std::string v = robot.as<std::string>();
     if (v != "default") {
       std::filesystem::path f(v);
       if (f.is_relative()) f = std::filesystem::path(dir) / f;
-      arm = LoadArmModel(f.string());
+      arm = io::LoadArmModel(f.string());
     }
   }
   p.chain = arm.dh;
@@ -137,7 +144,7 @@ void WriteCalibrationSession(const std::string& dir, const CalibrationSession& p
   MOCOMP_THROW_UNLESS(s.good() && o.good(), dir << ": writing the calibration session failed");
 }
 
-void WriteCalibrationResult(const std::string& path, const calib::RobotWorldHandEyeSummary& r) {
+void WriteCalibrationResult(const std::string& path, const RobotWorldHandEyeSummary& r) {
   YAML::Emitter e;
   e.SetDoublePrecision(10);
   e << YAML::BeginMap;
@@ -198,8 +205,7 @@ void WriteCalibrationResult(const std::string& path, const calib::RobotWorldHand
   WriteYamlFile(path, e);
 }
 
-void WriteTargetCalibrationResult(const std::string& path,
-                                  const calib::TargetCalibrationSummary& r) {
+void WriteTargetCalibrationResult(const std::string& path, const TargetCalibrationSummary& r) {
   YAML::Emitter e;
   e.SetDoublePrecision(10);
   e << YAML::BeginMap;
@@ -236,8 +242,8 @@ void WriteTargetCalibrationResult(const std::string& path,
   WriteYamlFile(path, e);
 }
 
-void WritePosePairResult(const std::string& path, const calib::PosePairSummary& r,
-                         const calib::TimeOffsetSummary* t) {
+void WritePosePairResult(const std::string& path, const PosePairSummary& r,
+                         const TimeOffsetSummary* t) {
   YAML::Emitter e;
   e.SetDoublePrecision(10);
   e << YAML::BeginMap;
@@ -260,4 +266,4 @@ void WritePosePairResult(const std::string& path, const calib::PosePairSummary& 
   WriteYamlFile(path, e);
 }
 
-}  // namespace mocomp::io
+}  // namespace mocomp::calib

@@ -1,13 +1,12 @@
-#ifndef MOCOMP_IO_YAML_CONFIG_H_
-#define MOCOMP_IO_YAML_CONFIG_H_
+#ifndef MOCOMP_SIM_CONFIG_TASK_SPACE_CONFIG_H_
+#define MOCOMP_SIM_CONFIG_TASK_SPACE_CONFIG_H_
 
 #include <string>
 
 #include "mocomp/core/frames.h"
-#include "mocomp/sim/arm_model.h"
 #include "mocomp/sim/task_space_experiment.h"
 
-namespace mocomp::io {
+namespace mocomp::sim {
 
 // YAML configuration of mocomp (DESIGN.md section 5 keys, plus the arm model, the controllers
 // and the experiment). Every key is optional: what a file leaves out keeps its default. A key
@@ -18,21 +17,18 @@ namespace mocomp::io {
 // {translation: [x, y, z], rotation_xyzw: [x, y, z, w]}.
 
 // Reads a task-space experiment configuration over `defaults`.
-sim::TaskSpaceExperimentOptions LoadTaskSpaceConfig(
+TaskSpaceExperimentOptions LoadTaskSpaceConfig(
     const std::string& path,
-    const sim::TaskSpaceExperimentOptions& defaults = sim::TaskSpaceExperimentOptions());
+    const TaskSpaceExperimentOptions& defaults = TaskSpaceExperimentOptions());
 
 // The same from YAML text; `name` is used in error messages in place of a file name.
-sim::TaskSpaceExperimentOptions ParseTaskSpaceConfig(
+TaskSpaceExperimentOptions ParseTaskSpaceConfig(
     const std::string& yaml_text, const std::string& name,
-    const sim::TaskSpaceExperimentOptions& defaults = sim::TaskSpaceExperimentOptions());
+    const TaskSpaceExperimentOptions& defaults = TaskSpaceExperimentOptions());
 
 // The whole configuration as YAML, every key written: `mocomp config` prints the defaults.
-std::string DumpTaskSpaceConfig(const sim::TaskSpaceExperimentOptions& options);
+std::string DumpTaskSpaceConfig(const TaskSpaceExperimentOptions& options);
 
-// An arm model file (the `arm:` section on its own, as `robot: PATH` refers to).
-sim::ArmModel LoadArmModel(const std::string& path);
+}  // namespace mocomp::sim
 
-}  // namespace mocomp::io
-
-#endif  // MOCOMP_IO_YAML_CONFIG_H_
+#endif  // MOCOMP_SIM_CONFIG_TASK_SPACE_CONFIG_H_

@@ -7,7 +7,7 @@
 #include "mocomp/core/se3.h"
 #include "mocomp/io/session_io.h"
 
-namespace mocomp::io {
+namespace mocomp::calib {
 namespace {
 
 const std::string kEth = std::string(MOCOMP_SOURCE_DIR) +
@@ -18,14 +18,15 @@ const std::string kEth = std::string(MOCOMP_SOURCE_DIR) +
 // inverse of the camera stream), B_i = H_T_B (the inverse of the arm's): X = W_T_B, Z = E_T_H.
 TEST(EthHandEye, TimeOffsetIsFoundByCorrelationAndByTheCalibrationCostAlike) {
   if (!std::filesystem::is_directory(kEth)) GTEST_SKIP() << kEth << " not found: ETH not run";
-  std::vector<StampedPose> A = ReadTum(kEth + "/robot_arm_complete_bag_color_and_ir_target_ir.csv");
+  std::vector<StampedPose> A =
+      io::ReadTum(kEth + "/robot_arm_complete_bag_color_and_ir_target_ir.csv");
   std::vector<StampedPose> B =
-      ReadTum(kEth + "/robot_arm_complete_bag_color_and_ir_base_link_sr300_hinge.csv");
+      io::ReadTum(kEth + "/robot_arm_complete_bag_color_and_ir_base_link_sr300_hinge.csv");
   ASSERT_EQ(A.size(), 1703u);
   ASSERT_EQ(B.size(), 2817u);
   for (auto& a : A) a.T = Inverse(a.T);
   for (auto& b : B) b.T = Inverse(b.T);
-  const calib::TimeOffsetSummary s = calib::SolveAxZbWithTimeOffset(A, B);
+  const TimeOffsetSummary s = SolveAxZbWithTimeOffset(A, B);
   printf(
       "ETH: correlation %.4f s (peak %.3f), refined %.4f +- %.4f s, %d pairs: RMS %.2f mm "
       "%.3f deg (synchronised as stamped: %.2f mm %.3f deg), %zu outliers\n",
@@ -45,4 +46,4 @@ TEST(EthHandEye, TimeOffsetIsFoundByCorrelationAndByTheCalibrationCostAlike) {
 }
 
 }  // namespace
-}  // namespace mocomp::io
+}  // namespace mocomp::calib

@@ -1,5 +1,5 @@
-#ifndef MOCOMP_IO_CALIBRATION_IO_H_
-#define MOCOMP_IO_CALIBRATION_IO_H_
+#ifndef MOCOMP_CALIB_IO_CALIBRATION_IO_H_
+#define MOCOMP_CALIB_IO_CALIBRATION_IO_H_
 
 #include <string>
 
@@ -8,7 +8,7 @@
 #include "mocomp/calib/target_calibration.h"
 #include "mocomp/calib/time_offset_calibration.h"
 
-namespace mocomp::io {
+namespace mocomp::calib {
 
 // Calibration sessions (DESIGN.md section 5): config.yaml (robot: default or an arm file,
 // bodies.robot.markers, ots noise and cameras), samples.csv (sample,q1..q7, link side, rad) and
@@ -20,19 +20,18 @@ void WriteCalibrationSession(const std::string& dir, const CalibrationSession& p
 // The result: W_T_B and H_T_M as poses, their standard deviations (mm, deg), the correlation of
 // the 12 parameters, residual RMS and max (mm), per-sample residuals with outlier flags, the
 // start, convergence and the warnings.
-void WriteCalibrationResult(const std::string& path, const calib::RobotWorldHandEyeSummary& s);
+void WriteCalibrationResult(const std::string& path, const RobotWorldHandEyeSummary& s);
+
+// The target platform: the marker geometry in O, O_T_U, W_g and the OTS latency with their
+// standard deviations (mm, deg, m/s^2, ms), the marker residual RMS and the warnings.
+void WriteTargetCalibrationResult(const std::string& path, const TargetCalibrationSummary& s);
 
 // The result of a pose-pair calibration A_i X = Z B_i: X and Z as poses, residual RMS (mm, deg),
 // the outlier pairs and, when the streams were not synchronised, the time offset (s) and its
 // standard deviation.
-// The target platform: the marker geometry in O, O_T_U, W_g and the OTS latency with their
-// standard deviations (mm, deg, m/s^2, ms), the marker residual RMS and the warnings.
-void WriteTargetCalibrationResult(const std::string& path,
-                                  const calib::TargetCalibrationSummary& s);
+void WritePosePairResult(const std::string& path, const PosePairSummary& s,
+                         const TimeOffsetSummary* time_offset = nullptr);
 
-void WritePosePairResult(const std::string& path, const calib::PosePairSummary& s,
-                         const calib::TimeOffsetSummary* time_offset = nullptr);
+}  // namespace mocomp::calib
 
-}  // namespace mocomp::io
-
-#endif  // MOCOMP_IO_CALIBRATION_IO_H_
+#endif  // MOCOMP_CALIB_IO_CALIBRATION_IO_H_

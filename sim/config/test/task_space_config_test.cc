@@ -1,10 +1,10 @@
-#include "mocomp/io/yaml_config.h"
+#include "mocomp/sim/config/task_space_config.h"
 
 #include <gtest/gtest.h>
 
 #include "mocomp_testing.h"
 
-namespace mocomp::io {
+namespace mocomp::sim {
 namespace {
 
 std::string ErrorOf(const std::string& yaml) {
@@ -12,15 +12,15 @@ std::string ErrorOf(const std::string& yaml) {
 }
 
 TEST(YamlConfig, ShippedDefaultFileEqualsTheBuiltInDefaults) {
-  const sim::TaskSpaceExperimentOptions defaults;
-  const sim::TaskSpaceExperimentOptions shipped =
+  const TaskSpaceExperimentOptions defaults;
+  const TaskSpaceExperimentOptions shipped =
       LoadTaskSpaceConfig(std::string(MOCOMP_SOURCE_DIR) + "/config/task_space.yaml");
   // Both dumps must agree key by key: the shipped file documents the defaults exactly.
   EXPECT_EQ(DumpTaskSpaceConfig(shipped), DumpTaskSpaceConfig(defaults));
 }
 
 TEST(YamlConfig, DumpThenParseRoundTrips) {
-  sim::TaskSpaceExperimentOptions o;
+  TaskSpaceExperimentOptions o;
   o.controller.observer.cutoff_hz = 0.7;
   o.scenario.ots.latency_s = 0.025;
   o.scenario.nominal_arm.dh[2].d_m = 0.41;
@@ -71,4 +71,4 @@ TEST(YamlConfig, MissingFileIsNamed) {
 }
 
 }  // namespace
-}  // namespace mocomp::io
+}  // namespace mocomp::sim

@@ -1,7 +1,8 @@
-#ifndef MOCOMP_IO_SRC_CSV_READER_H_
-#define MOCOMP_IO_SRC_CSV_READER_H_
+#ifndef MOCOMP_IO_CSV_READER_H_
+#define MOCOMP_IO_CSV_READER_H_
 
-// Private to mocomp::io: fast CSV reading with "FILE:LINE: problem" errors.
+// Fast CSV reading with "FILE:LINE: problem" errors, for the readers of mocomp::io and of the
+// formats beside the modules (calib/io).
 
 #include <charconv>
 #include <cstdint>
@@ -49,8 +50,8 @@ void ForEachCsvLine(const std::string& path, LineFn line_fn) {
     size_t start = 0;
     while (true) {
       const size_t comma = line.find(',', start);
-      fields.push_back(line.substr(start, comma == std::string_view::npos ? std::string_view::npos
-                                                                         : comma - start));
+      fields.push_back(line.substr(
+          start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
       if (comma == std::string_view::npos) break;
       start = comma + 1;
     }
@@ -69,11 +70,12 @@ void ReadCsv(const std::string& path, const std::vector<std::string>& header, Ro
         while (!h.empty() && (h.front() == ' ' || h.front() == '#')) h.remove_prefix(1);
         same = h == header[k];
       }
-      MOCOMP_THROW_UNLESS(same, path << ":1: header must be " << [&] {
-        std::string s;
-        for (const auto& h : header) s += (s.empty() ? "" : ",") + h;
-        return s;
-      }());
+      MOCOMP_THROW_UNLESS(
+          same, path << ":1: header must be " << [&] {
+            std::string s;
+            for (const auto& h : header) s += (s.empty() ? "" : ",") + h;
+            return s;
+          }());
       return;
     }
     MOCOMP_THROW_UNLESS(fields.size() == header.size(), path << ":" << n << ": " << header.size()
@@ -83,7 +85,8 @@ void ReadCsv(const std::string& path, const std::vector<std::string>& header, Ro
   });
 }
 
-inline double ParseCsvNumber(std::string_view s, const std::string& path, int line, const char* column) {
+inline double ParseCsvNumber(std::string_view s, const std::string& path, int line,
+                             const char* column) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
   while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
   double v = 0.0;
@@ -97,11 +100,12 @@ inline double ParseCsvNumber(std::string_view s, const std::string& path, int li
 inline int64_t ParseNs(std::string_view s, const std::string& path, int line) {
   int64_t v = 0;
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  MOCOMP_THROW_UNLESS(!s.empty() && ec == std::errc() && end == s.data() + s.size(),
-                      path << ":" << line << ": t_ns: '" << s << "' is not an integer of nanoseconds");
+  MOCOMP_THROW_UNLESS(
+      !s.empty() && ec == std::errc() && end == s.data() + s.size(),
+      path << ":" << line << ": t_ns: '" << s << "' is not an integer of nanoseconds");
   return v;
 }
 
 }  // namespace mocomp::io
 
-#endif  // MOCOMP_IO_SRC_CSV_READER_H_
+#endif  // MOCOMP_IO_CSV_READER_H_

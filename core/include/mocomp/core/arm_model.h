@@ -1,5 +1,5 @@
-#ifndef MOCOMP_SIM_ARM_MODEL_H_
-#define MOCOMP_SIM_ARM_MODEL_H_
+#ifndef MOCOMP_CORE_ARM_MODEL_H_
+#define MOCOMP_CORE_ARM_MODEL_H_
 
 #include <string>
 #include <vector>
@@ -9,13 +9,13 @@
 #include "mocomp/core/frames.h"
 #include "mocomp/core/serial_chain.h"
 
-namespace mocomp::sim {
+namespace mocomp {
 
 // Mass properties of one link. Link i moves with joint i; its frame L_i is DH frame i-1 turned
 // by q_i about z (so L_i's origin is on the joint axis and frame i = L_i * Tz(d) Tx(a) Rx(alpha)).
 struct LinkDynamics {
   double mass_kg = 1.0;
-  Eigen::Vector3d L_p_com_m = Eigen::Vector3d::Zero();          // centre of mass in L_i
+  Eigen::Vector3d L_p_com_m = Eigen::Vector3d::Zero();             // centre of mass in L_i
   Eigen::Vector3d inertia_kgm2 = Eigen::Vector3d::Constant(0.01);  // principal, axes of L_i
 };
 
@@ -26,7 +26,7 @@ struct ArmModel {
   std::vector<double> stiffness_nm_per_rad;        // joint spring K
   std::vector<double> spring_damping_nms_per_rad;  // structural damping of the spring
   std::vector<double> motor_inertia_kgm2;          // rotor inertia, reflected to the link side
-  Eigen::Vector3d B_g_mps2{0.0, 0.0, -9.81};        // gravity in the base frame
+  Eigen::Vector3d B_g_mps2{0.0, 0.0, -9.81};       // gravity in the base frame
 
   int num_joints() const { return static_cast<int>(dh.size()); }
   SerialChain Chain() const { return SerialChain(dh); }
@@ -55,6 +55,6 @@ class GravityModel {
   Eigen::Vector3d B_g_;
 };
 
-}  // namespace mocomp::sim
+}  // namespace mocomp
 
-#endif  // MOCOMP_SIM_ARM_MODEL_H_
+#endif  // MOCOMP_CORE_ARM_MODEL_H_

@@ -1,10 +1,10 @@
-#include "mocomp/sim/arm_model.h"
+#include "mocomp/core/arm_model.h"
 
 #include <cmath>
 
 #include "mocomp/core/check.h"
 
-namespace mocomp::sim {
+namespace mocomp {
 namespace {
 constexpr double kDeg = M_PI / 180.0;
 
@@ -25,12 +25,12 @@ void ArmModel::Validate() const {
   const size_t n = dh.size();
   MOCOMP_THROW_UNLESS(n >= 1 && static_cast<int>(n) <= kMaxJoints,
                       "arm model: 1 to " << kMaxJoints << " joints expected, got " << n);
-  MOCOMP_THROW_UNLESS(links.size() == n, "arm model: " << n << " links expected, got "
-                                                       << links.size());
-  MOCOMP_THROW_UNLESS(stiffness_nm_per_rad.size() == n && spring_damping_nms_per_rad.size() == n &&
-                          motor_inertia_kgm2.size() == n,
-                      "arm model: stiffness, spring_damping and motor_inertia need " << n
-                                                                                      << " entries");
+  MOCOMP_THROW_UNLESS(links.size() == n,
+                      "arm model: " << n << " links expected, got " << links.size());
+  MOCOMP_THROW_UNLESS(
+      stiffness_nm_per_rad.size() == n && spring_damping_nms_per_rad.size() == n &&
+          motor_inertia_kgm2.size() == n,
+      "arm model: stiffness, spring_damping and motor_inertia need " << n << " entries");
   for (size_t i = 0; i < n; ++i) {
     MOCOMP_THROW_UNLESS(links[i].mass_kg > 0.0 && (links[i].inertia_kgm2.array() > 0.0).all() &&
                             links[i].L_p_com_m.allFinite(),
@@ -53,8 +53,8 @@ ArmModel ArmModel::MiroLike() {
   const double limit[7] = {170, 120, 170, 120, 170, 120, 170};
   // Masses (kg) and centres of mass in L_i: along the link towards the next joint.
   const double mass[7] = {2.0, 2.0, 1.8, 1.6, 1.2, 0.8, 0.6};
-  const Eigen::Vector3d com[7] = {{0, 0, 0.20},  {0, 0.10, 0}, {0, 0, 0.22}, {0, -0.10, 0},
-                                  {0, 0, 0.20},  {0, 0.03, 0}, {0, 0, 0.10}};
+  const Eigen::Vector3d com[7] = {{0, 0, 0.20}, {0, 0.10, 0}, {0, 0, 0.22}, {0, -0.10, 0},
+                                  {0, 0, 0.20}, {0, 0.03, 0}, {0, 0, 0.10}};
   const double length[7] = {0.30, 0.20, 0.40, 0.20, 0.39, 0.10, 0.20};
   const double stiffness[7] = {1.5e4, 1.5e4, 1.0e4, 1.0e4, 8.0e3, 5.0e3, 5.0e3};
   const double motor[7] = {0.6, 0.6, 0.3, 0.3, 0.15, 0.10, 0.10};
@@ -104,4 +104,4 @@ JointVector GravityModel::Torques(const JointVector& q) const {
   return g;
 }
 
-}  // namespace mocomp::sim
+}  // namespace mocomp

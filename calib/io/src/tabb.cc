@@ -1,4 +1,4 @@
-#include "mocomp/io/tabb.h"
+#include "mocomp/calib/io/tabb.h"
 
 #include <fstream>
 #include <sstream>
@@ -6,7 +6,7 @@
 
 #include "mocomp/core/check.h"
 
-namespace mocomp::io {
+namespace mocomp::calib {
 namespace {
 
 // All whitespace-separated numbers of a file, with the line of each; words are skipped.
@@ -51,7 +51,8 @@ Pose FromRowMajor(const double* R, const double* tr, double scale) {
 }
 
 Pose From4x4(const std::vector<double>& v, size_t at, double scale) {
-  const double R[9] = {v[at], v[at + 1], v[at + 2], v[at + 4], v[at + 5], v[at + 6], v[at + 8], v[at + 9], v[at + 10]};
+  const double R[9] = {v[at],     v[at + 1], v[at + 2], v[at + 4], v[at + 5],
+                       v[at + 6], v[at + 8], v[at + 9], v[at + 10]};
   const double t[3] = {v[at + 3], v[at + 7], v[at + 11]};
   return FromRowMajor(R, t, scale);
 }
@@ -64,9 +65,8 @@ TabbData ReadTabb(const std::string& dir) {
   const Tokens r = Numbers(robot);
   MOCOMP_THROW_UNLESS(!r.v.empty(), robot << ": empty");
   const size_t n = static_cast<size_t>(r.v[0]);
-  MOCOMP_THROW_UNLESS(r.v.size() == 1 + 16 * n,
-                      robot << ": " << n << " 4x4 matrices announced, " << (r.v.size() - 1) / 16.0
-                            << " found");
+  MOCOMP_THROW_UNLESS(r.v.size() == 1 + 16 * n, robot << ": " << n << " 4x4 matrices announced, "
+                                                      << (r.v.size() - 1) / 16.0 << " found");
   for (size_t i = 0; i < n; ++i) d.pairs.B.push_back(From4x4(r.v, 1 + 16 * i, 1e-3));
   const std::string cam = dir + "/cali.txt";
   std::ifstream f(cam);
@@ -86,11 +86,13 @@ TabbData ReadTabb(const std::string& dir) {
     std::vector<double> v;
     double x;
     while (ss >> x) v.push_back(x);
-    MOCOMP_THROW_UNLESS(v.size() >= 21, cam << ":" << ln << ": intrinsics (9), R (9), t (3) expected");
+    MOCOMP_THROW_UNLESS(v.size() >= 21,
+                        cam << ":" << ln << ": intrinsics (9), R (9), t (3) expected");
     d.pairs.A.push_back(FromRowMajor(&v[9], &v[18], 1e-3));
   }
-  MOCOMP_THROW_UNLESS(d.pairs.A.size() == count && count == n,
-                      cam << ": " << d.pairs.A.size() << " camera poses for " << n << " robot poses");
+  MOCOMP_THROW_UNLESS(d.pairs.A.size() == count && count == n, cam << ": " << d.pairs.A.size()
+                                                                   << " camera poses for " << n
+                                                                   << " robot poses");
   const std::string ref = dir + "/transformations_reference_XZ.txt";
   const Tokens x = Numbers(ref);
   // "X" then 16 numbers, "Z 0" then 16 numbers.
@@ -100,4 +102,4 @@ TabbData ReadTabb(const std::string& dir) {
   return d;
 }
 
-}  // namespace mocomp::io
+}  // namespace mocomp::calib

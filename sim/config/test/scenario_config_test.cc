@@ -1,4 +1,4 @@
-#include "mocomp/io/scenario_config.h"
+#include "mocomp/sim/config/scenario_config.h"
 
 #include <filesystem>
 #include <fstream>
@@ -6,9 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include "mocomp/io/respiratory_trace.h"
 #include "mocomp_testing.h"
 
-namespace mocomp::io {
+namespace mocomp::sim {
 namespace {
 
 const std::string kScenarios = std::string(MOCOMP_SOURCE_DIR) + "/config/scenarios/";
@@ -24,8 +25,7 @@ bool HaveSharedData() {
 
 TEST(ScenarioConfig, ShippedScenariosLoad) {
   for (const char* name : {"hand_held", "fast", "long_occlusion", "approach"}) {
-    const sim::MotionCompensationOptions o =
-        LoadMotionCompensationScenario(kScenarios + name + ".yaml");
+    const MotionCompensationOptions o = LoadMotionCompensationScenario(kScenarios + name + ".yaml");
     std::string why;
     EXPECT_TRUE(o.IsValid(&why)) << name << ": " << why;
   }
@@ -58,7 +58,7 @@ TEST(ScenarioConfig, DesiredTrajectoryWithUnorderedTimesNamesTheLine) {
 }
 
 TEST(ScenarioConfig, HandHeldFileStatesTheBuiltInDefault) {
-  const sim::MotionCompensationOptions d;
+  const MotionCompensationOptions d;
   const auto f = LoadMotionCompensationScenario(kScenarios + "hand_held.yaml");
   EXPECT_EQ(f.scenario.target.hand_held.translation_amplitude_m,
             d.scenario.target.hand_held.translation_amplitude_m);
@@ -123,11 +123,11 @@ TEST(RespiratoryTrace, TakesTimeFromTheFrameCounterAndStopsAtTheTerminator) {
   std::ofstream(path) << "\"Frame\";\"Timestamp\";\"x\";\"y\";\"z\"\n0;0;-490,7;4,1;64,7\n"
                          "6;99999;-490,7;4,3;64,2\n12;200;-490,6;4,2;63,9\n18;300;-490,5;4,2;63,7\n"
                          "0;0;0;0;0\n";
-  const Trace t = ReadRespiratoryTrace(path);
+  const io::Trace t = io::ReadRespiratoryTrace(path);
   ASSERT_EQ(t.t_s.size(), 4u);
   EXPECT_DOUBLE_EQ(t.t_s[1], 0.1);  // frame 6 at 60 Hz, not the corrupt time stamp
   EXPECT_NEAR(t.p_m[3].z(), 0.0637, 1e-12);
 }
 
 }  // namespace
-}  // namespace mocomp::io
+}  // namespace mocomp::sim

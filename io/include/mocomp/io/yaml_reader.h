@@ -1,8 +1,8 @@
-#ifndef MOCOMP_IO_SRC_YAML_READER_H_
-#define MOCOMP_IO_SRC_YAML_READER_H_
+#ifndef MOCOMP_IO_YAML_READER_H_
+#define MOCOMP_IO_YAML_READER_H_
 
-// Private to mocomp::io: typed reads from yaml-cpp nodes with "FILE:LINE: problem" errors, and
-// the writers of the same forms.
+// Typed reads from yaml-cpp nodes with "FILE:LINE: problem" errors, and the writers of the same
+// forms: the building blocks of every YAML format of mocomp (io, sim/config, calib/io).
 
 #include <cmath>
 #include <filesystem>
@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Geometry>
 #include <yaml-cpp/yaml.h>
+#include <Eigen/Geometry>
 
 #include "mocomp/core/check.h"
 #include "mocomp/core/frames.h"
@@ -156,7 +156,6 @@ inline YAML::Node LoadFile(const std::string& path) {
   }
 }
 
-
 }  // namespace mocomp::io
 
-#endif  // MOCOMP_IO_SRC_YAML_READER_H_
+#endif  // MOCOMP_IO_YAML_READER_H_

@@ -1,10 +1,10 @@
-#include "mocomp/sim/arm_model.h"
+#include "mocomp/core/arm_model.h"
 
 #include <gtest/gtest.h>
 
 #include "mocomp_testing.h"
 
-namespace mocomp::sim {
+namespace mocomp {
 namespace {
 
 TEST(ArmModel, MiroLikeIsTheArmOfTheDesign) {
@@ -30,10 +30,9 @@ TEST(GravityModel, TorquesMatchTheChangeOfPotentialEnergy) {
     arm.Chain().AllFrames(qq, &F);
     double V = 0.0;
     for (int i = 0; i < 7; ++i) {
-      const Eigen::Vector3d p = F[i].translation() +
-                                F[i].linear() *
-                                    Eigen::AngleAxisd(qq[i], Eigen::Vector3d::UnitZ()) *
-                                    arm.links[i].L_p_com_m;
+      const Eigen::Vector3d p =
+          F[i].translation() + F[i].linear() * Eigen::AngleAxisd(qq[i], Eigen::Vector3d::UnitZ()) *
+                                   arm.links[i].L_p_com_m;
       V -= arm.links[i].mass_kg * arm.B_g_mps2.dot(p);
     }
     return V;
@@ -55,4 +54,4 @@ TEST(ArmModel, ValidateNamesTheBadEntry) {
 }
 
 }  // namespace
-}  // namespace mocomp::sim
+}  // namespace mocomp

@@ -1,0 +1,25 @@
+# cmake -DBINARY=PATH -P CheckNoSolverLibraries.cmake: fails when PATH loads Bullet, Ceres or
+# OpenCV, as a shared library (ldd) or linked in statically (Debian's Ceres is a static
+# library: its symbols, nm). io_test runs it: reading a session must not need the simulator or
+# the solvers.
+execute_process(COMMAND ldd ${BINARY} OUTPUT_VARIABLE deps RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "ldd ${BINARY} failed (${rc})")
+endif()
+foreach(lib Bullet LinearMath ceres glog opencv)
+  string(REGEX MATCH "lib${lib}[^ ]*" hit "${deps}")
+  if(hit)
+    message(FATAL_ERROR "${BINARY} loads ${hit}: io must depend on core only")
+  endif()
+endforeach()
+execute_process(COMMAND nm -C ${BINARY} OUTPUT_VARIABLE symbols RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "nm ${BINARY} failed (${rc})")
+endif()
+foreach(ns "ceres::" "cv::" "btCollisionWorld" "mocomp::sim::" "mocomp::calib::")
+  string(FIND "${symbols}" "${ns}" at)
+  if(NOT at EQUAL -1)
+    message(FATAL_ERROR "${BINARY} contains ${ns} code: io must depend on core only")
+  endif()
+endforeach()
+message(STATUS "${BINARY}: no Bullet, Ceres, OpenCV, sim or calib code in it")
