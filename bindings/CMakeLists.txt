@@ -2,6 +2,7 @@
 find_package(pybind11 2.10 CONFIG REQUIRED)
 pybind11_add_module(_mocomp NO_EXTRAS src/module.cc src/core_bindings.cc
   src/estimation_bindings.cc src/calib_bindings.cc src/sim_bindings.cc src/io_bindings.cc)
+target_compile_definitions(_mocomp PRIVATE MOCOMP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(_mocomp PRIVATE mocomp::sim_config mocomp::calib_io mocomp::io
   mocomp::calib mocomp::sim mocomp::core
   mocomp_compile_options)
@@ -11,4 +12,7 @@ target_link_libraries(_mocomp PRIVATE mocomp::sim_config mocomp::calib_io mocomp
 if(NOT SKBUILD)
   set_target_properties(_mocomp PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_SOURCE_DIR}/python/mocomp)
 endif()
-install(TARGETS _mocomp LIBRARY DESTINATION mocomp)
+# The extension is installed by `pip install .` only (into the wheel), not by `cmake --install`.
+if(SKBUILD)
+  install(TARGETS _mocomp LIBRARY DESTINATION mocomp COMPONENT python)
+endif()

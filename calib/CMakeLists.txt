@@ -10,6 +10,6 @@ mocomp_add_library(calib
     src/time_offset_calibration.cc
     src/tracking_cross_check.cc
     src/windowed_smoother.cc
-  PUBLIC_DEPS mocomp::core
-  PRIVATE_DEPS Ceres::ceres ${OpenCV_LIBS})
+  PUBLIC_DEPS mocomp::core Ceres::ceres  # the residuals' public headers are Ceres cost functions
+  PRIVATE_DEPS ${OpenCV_LIBS})
 add_subdirectory(io)

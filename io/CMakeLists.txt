@@ -5,6 +5,7 @@
 mocomp_add_library(io
   SOURCES
     src/arm_model_io.cc
+    src/calibration_session_io.cc
     src/csv_writer.cc
     src/diodem.cc
     src/estimate_writer.cc

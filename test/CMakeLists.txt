@@ -32,6 +32,14 @@ file(GLOB MOCOMP_CALIB_IO_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/calib/io/t
 mocomp_add_test(calib_io_test SOURCES ${MOCOMP_CALIB_IO_TESTS} DEPS mocomp::calib_io)
 target_compile_definitions(calib_io_test PRIVATE MOCOMP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
+# The installed package as another project uses it (issue 25).
+if(TARGET mocomp)
+  add_test(NAME install_and_consume
+    COMMAND bash ${CMAKE_SOURCE_DIR}/test/install/check_install.sh ${CMAKE_BINARY_DIR}
+      ${CMAKE_SOURCE_DIR})
+  set_tests_properties(install_and_consume PROPERTIES TIMEOUT 600)
+endif()
+
 # The pytest suite (bindings, plots, end-to-end CLI) runs as one CTest test.
 if(Python3_Interpreter_FOUND AND TARGET mocomp AND TARGET _mocomp)
   add_test(NAME pytest
@@ -43,3 +51,4 @@ endif()
 
 file(GLOB MOCOMP_CALIB_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/calib/test/*_test.cc)
 mocomp_add_test(calib_test SOURCES ${MOCOMP_CALIB_TESTS} DEPS mocomp::calib mocomp::sim Ceres::ceres)
+add_subdirectory(fuzz)

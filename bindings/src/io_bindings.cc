@@ -7,6 +7,7 @@
 #include "mocomp/calib/io/calibration_io.h"
 #include "mocomp/calib/io/tabb.h"
 #include "mocomp/core/check.h"
+#include "mocomp/io/calibration_session_io.h"
 #include "mocomp/io/diodem.h"
 #include "mocomp/io/estimate_writer.h"
 #include "mocomp/io/euroc.h"
@@ -100,10 +101,9 @@ void BindIo(py::module_& m) {
       py::arg("omc_csv"), py::arg("imu_csv"), py::arg("segment") = 1,
       "One DIODEM segment (4 markers and its IMU) as a session; the tracker's straight-line fills "
       "left out; O_T_U, gravity and the offset still to calibrate (mocomp.calib.CalibrateTarget).");
-  m.def("ReadCalibrationSession", &calib::ReadCalibrationSession, py::arg("dir"),
+  m.def("ReadCalibrationSession", &io::ReadCalibrationSession, py::arg("dir"),
         "A calibration session folder (config.yaml, samples.csv, ots.csv).");
-  m.def("WriteCalibrationSession", &calib::WriteCalibrationSession, py::arg("dir"),
-        py::arg("session"),
+  m.def("WriteCalibrationSession", &io::WriteCalibrationSession, py::arg("dir"), py::arg("session"),
         "Writes a calibration session folder (config.yaml, samples.csv, ots.csv).");
   m.def(
       "ReadTabb",

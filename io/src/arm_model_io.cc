@@ -91,12 +91,14 @@ void EmitArmModel(YAML::Emitter* out, const ArmModel& arm) {
 }
 
 ArmModel LoadArmModel(const std::string& path) {
-  const YAML::Node root = LoadFile(path);
-  const Reader r(path);
-  ArmModel arm;
-  // An arm file may hold the section itself or {arm: ...}.
-  ReadArmModel(r, root["arm"] ? root["arm"] : root, &arm);
-  return arm;
+  return WithYamlErrors(path, [&] {
+    const YAML::Node root = LoadFile(path);
+    const Reader r(path);
+    ArmModel arm;
+    // An arm file may hold the section itself or {arm: ...}.
+    ReadArmModel(r, root.IsMap() && root["arm"] ? root["arm"] : root, &arm);
+    return arm;
+  });
 }
 
 }  // namespace mocomp::io

@@ -29,7 +29,7 @@ std::vector<std::vector<double>> ReadNumericRows(const std::string& path, size_t
   return rows;
 }
 
-Pose ReadSensorExtrinsic(const std::string& path) {
+Pose ReadSensorExtrinsicYaml(const std::string& path) {
   const YAML::Node root = LoadFile(path);
   const Reader r(path);
   const YAML::Node T = root["T_BS"];
@@ -43,6 +43,10 @@ Pose ReadSensorExtrinsic(const std::string& path) {
       Eigen::Quaterniond(Eigen::Matrix3d(M.topLeftCorner<3, 3>())).normalized().toRotationMatrix();
   P.translation() = M.topRightCorner<3, 1>();
   return P;
+}
+
+Pose ReadSensorExtrinsic(const std::string& path) {
+  return WithYamlErrors(path, [&] { return ReadSensorExtrinsicYaml(path); });
 }
 
 Pose PoseWxyz(const std::vector<double>& v, size_t at) {  // p(3) then q(w, x, y, z)
@@ -135,14 +139,18 @@ TrackingSession ReadEuroc(const std::string& dir, const EurocConversionOptions& 
   TrackingSession s;
   // vicon0 T_BS: the Vicon body in the body frame B = S (the IMU): U_T_O.
   const Pose U_T_O = ReadSensorExtrinsic(dir + "/vicon0/sensor.yaml");
-  const YAML::Node imu_yaml = LoadFile(dir + "/imu0/sensor.yaml");
   OtsImuEkfOptions& f = s.filter;
-  const Reader yaml(dir + "/imu0/sensor.yaml");
-  yaml.Get(imu_yaml, "gyroscope_noise_density", &f.gyro_noise_density);
-  yaml.Get(imu_yaml, "accelerometer_noise_density", &f.accel_noise_density);
-  yaml.Get(imu_yaml, "gyroscope_random_walk", &f.gyro_bias_walk);
-  yaml.Get(imu_yaml, "accelerometer_random_walk", &f.accel_bias_walk);
-  yaml.Get(imu_yaml, "rate_hz", &f.imu_rate_hz);
+  const std::string imu_sensor = dir + "/imu0/sensor.yaml";
+  WithYamlErrors(imu_sensor, [&] {
+    const YAML::Node imu_yaml = LoadFile(imu_sensor);
+    const Reader yaml(imu_sensor);
+    if (!imu_yaml.IsMap()) yaml.Fail(imu_yaml, "a map of the IMU's noise figures expected");
+    yaml.Get(imu_yaml, "gyroscope_noise_density", &f.gyro_noise_density);
+    yaml.Get(imu_yaml, "accelerometer_noise_density", &f.accel_noise_density);
+    yaml.Get(imu_yaml, "gyroscope_random_walk", &f.gyro_bias_walk);
+    yaml.Get(imu_yaml, "accelerometer_random_walk", &f.accel_bias_walk);
+    yaml.Get(imu_yaml, "rate_hz", &f.imu_rate_hz);
+  });
   f.gyro_noise_density *= o.imu_noise_scale;
   f.accel_noise_density *= o.imu_noise_scale;
   f.gyro_bias_walk *= o.imu_noise_scale;

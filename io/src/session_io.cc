@@ -1,5 +1,7 @@
 #include "mocomp/io/session_io.h"
 
+#include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -26,7 +28,9 @@ int64_t ToNs(double t_s) { return static_cast<int64_t>(std::llround(t_s * 1e9));
 
 }  // namespace
 
-OtsImuEkfOptions ReadSessionConfig(const std::string& path, double* ots_rate_hz) {
+namespace {
+
+OtsImuEkfOptions ReadSessionConfigYaml(const std::string& path, double* ots_rate_hz) {
   const YAML::Node root = LoadFile(path);
   const Reader r(path);
   r.OnlyKeys(
@@ -91,6 +95,12 @@ OtsImuEkfOptions ReadSessionConfig(const std::string& path, double* ots_rate_hz)
   return o;
 }
 
+}  // namespace
+
+OtsImuEkfOptions ReadSessionConfig(const std::string& path, double* ots_rate_hz) {
+  return WithYamlErrors(path, [&] { return ReadSessionConfigYaml(path, ots_rate_hz); });
+}
+
 namespace {
 
 std::vector<ImuSample> ReadImuCsv(const std::string& path) {
@@ -123,10 +133,7 @@ std::vector<OtsFrame> ReadOtsCsv(const std::string& path) {
               open = true;
             }
             MarkerObservation m;
-            const double idx = ParseCsvNumber(f[2], path, line, "marker");
-            MOCOMP_THROW_UNLESS(idx >= 0 && idx == std::floor(idx),
-                                path << ":" << line << ": marker must be an index >= 0");
-            m.marker = static_cast<int>(idx);
+            m.marker = ParseCsvIndex(f[2], path, line, "marker");
             m.W_p << ParseCsvNumber(f[3], path, line, "x"), ParseCsvNumber(f[4], path, line, "y"),
                 ParseCsvNumber(f[5], path, line, "z");
             m.quality = ParseCsvNumber(f[6], path, line, "quality");
@@ -250,6 +257,10 @@ std::vector<StampedPose> ReadTum(const std::string& path) {
     ++n;
     while (p < line_end && (*p == ' ' || *p == '\t' || *p == '\r')) ++p;
     if (p == line_end || *p == '#') continue;
+    // A CSV's header line ("t,x,y,z,qx,qy,qz,qw": before the first row, without a digit).
+    if (out.empty() && std::none_of(p, line_end, [](char c) { return std::isdigit(c) != 0; })) {
+      continue;
+    }
     double v[8];
     int k = 0;
     while (k < 8 && p < line_end) {

@@ -94,6 +94,19 @@ TEST(SessionIo, MalformedFilesNameFileLineAndProblem) {
   EXPECT_NE(ErrorOf(dir).find("3 to 16 markers"), std::string::npos) << ErrorOf(dir);
 }
 
+// Found by fuzzing (test/fuzz/crashes): yaml-cpp's own exceptions and a cast of a huge index
+// escaped the readers as crashes.
+TEST(SessionIo, ANodeOfTheWrongKindOrAHugeIndexIsAnErrorWithFileAndLine) {
+  const std::string dir = TempDir("fuzz_found");
+  WriteSession(dir, SmallSession());
+  WriteFile(dir + "/config.yaml", "bodies:\n  target: 3\n");
+  EXPECT_NE(ErrorOf(dir).find("config.yaml:2: "), std::string::npos) << ErrorOf(dir);
+  WriteSession(dir, SmallSession());
+  WriteFile(dir + "/ots.csv", "t_ns,body,marker,x,y,z,quality\n1000,target,1e300,0,0,1,1\n");
+  EXPECT_NE(ErrorOf(dir).find("ots.csv:2: marker: '1e300' is not an index"), std::string::npos)
+      << ErrorOf(dir);
+}
+
 TEST(SessionIo, NaNAndTimeGoingBackwardsArePassedOnToTheEstimator) {
   const std::string dir = TempDir("nan");
   WriteSession(dir, SmallSession());
@@ -111,6 +124,19 @@ TEST(Tum, MalformedRowsAreNamed) {
   WriteFile(dir + "/a.tum", "# t x y z qx qy qz qw\n0 0 0 0 0 0 0 1\n1 0 0 0 0 0 1\n");
   const std::string e = testing::InvalidArgumentMessage([&] { ReadTum(dir + "/a.tum"); });
   EXPECT_NE(e.find("a.tum:3: TUM rows are"), std::string::npos) << e;
+}
+
+TEST(Tum, ACsvPoseStreamMayNameItsColumns) {
+  const std::string dir = TempDir("tum_csv");
+  WriteFile(dir + "/a.csv", "t,x,y,z,qx,qy,qz,qw\n0,1,2,3,0,0,0,1\n0.1,1,2,3,0,0,1,0\n");
+  const std::vector<StampedPose> p = ReadTum(dir + "/a.csv");
+  ASSERT_EQ(p.size(), 2u);
+  EXPECT_DOUBLE_EQ(p[1].t_s, 0.1);
+  EXPECT_DOUBLE_EQ(p[1].T.translation().z(), 3.0);
+  // Only before the first row: a line without numbers later is an error.
+  WriteFile(dir + "/b.csv", "0,1,2,3,0,0,0,1\nt,x,y,z,qx,qy,qz,qw\n");
+  const std::string e = testing::InvalidArgumentMessage([&] { ReadTum(dir + "/b.csv"); });
+  EXPECT_NE(e.find("b.csv:2: TUM rows are"), std::string::npos) << e;
 }
 
 }  // namespace

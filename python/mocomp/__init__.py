@@ -6,4 +6,12 @@ paper's figures), report (`python -m mocomp.report RUN_DIR`) and broad (BROAD's 
 sessions, `python -m mocomp.broad`).
 """
 
-__version__ = "0.1.0"
+
+
+def __getattr__(name):
+    # The version is CMake's project version, compiled into the extension (one place).
+    if name == "__version__":
+        from ._mocomp import __version__
+
+        return __version__
+    raise AttributeError(f"module 'mocomp' has no attribute {name!r}")

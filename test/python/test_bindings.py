@@ -301,3 +301,13 @@ def test_time_offset_and_kinematics_from_python():
     k = calib.SolveRobotWorldHandEye(data["session"], estimate_kinematics=True)
     assert k["dh_correction"].shape == (28,)
     assert "joint 7 d" in k["fixed_kinematic_parameters"]
+
+
+def test_the_version_is_cmakes_project_version():
+    import re
+
+    import mocomp
+    from conftest import ROOT
+
+    cmake = (ROOT / "CMakeLists.txt").read_text()
+    assert mocomp.__version__ == re.search(r"project\(mocomp VERSION ([0-9.]+)", cmake).group(1)

@@ -16,6 +16,7 @@
 #include "mocomp/core/check.h"
 #include "mocomp/core/se3.h"
 #include "mocomp/core/tracking_evaluation.h"
+#include "mocomp/io/calibration_session_io.h"
 #include "mocomp/io/session_io.h"
 
 namespace mocomp::tools {
@@ -292,7 +293,7 @@ void AddCalibrateCommand(CLI::App& app) {
                          a->compare_opencv, a->out);
       return;
     }
-    const CalibrationSession p = calib::ReadCalibrationSession(a->session);
+    const CalibrationSession p = io::ReadCalibrationSession(a->session);
     const CalibrationRun run =
         Calibrate(p, a->holdout, a->compare_opencv, a->kinematics, std::cout);
     const std::filesystem::path out(a->out);
@@ -306,7 +307,7 @@ void RunCalibrationCommand(const sim::CalibrationScenario& sc, const std::string
                            std::ostream& out) {
   const sim::CalibrationData d = sim::SimulateCalibration(sc);
   const CalibrationSession& p = d.session;
-  calib::WriteCalibrationSession(out_dir + "/session", p);
+  io::WriteCalibrationSession(out_dir + "/session", p);
   calib::RobotWorldHandEyeSummary truth;
   truth.W_T_B = d.W_T_B;
   truth.H_T_M = d.H_T_M;

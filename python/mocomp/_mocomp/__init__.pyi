@@ -7,3 +7,4 @@ from . import calib
 from . import sim
 from . import io
 __all__: list[str] = ['calib', 'core', 'io', 'sim']
+__version__: str = '0.1.0'

@@ -37,8 +37,10 @@ PoseTrajectory ReadDesiredRelativePose(const Reader& r, const YAML::Node& n) {
 
 }  // namespace
 
-MotionCompensationOptions LoadMotionCompensationScenario(
-    const std::string& path, const MotionCompensationOptions& defaults) {
+namespace {
+
+MotionCompensationOptions LoadScenarioYaml(const std::string& path,
+                                           const MotionCompensationOptions& defaults) {
   const YAML::Node root = LoadFile(path);
   const Reader r(path);
   MotionCompensationOptions o = defaults;
@@ -107,8 +109,10 @@ MotionCompensationOptions LoadMotionCompensationScenario(
         r.Get(p, "start_s", &phase.start_s);
         r.Get(p, "end_s", &phase.end_s);
         if (p["visible"]) {
-          for (double v : r.Numbers(p["visible"], "visible"))
-            phase.visible.push_back(static_cast<int>(v));
+          if (!p["visible"].IsSequence())
+            r.Fail(p["visible"], "visible: a list of markers expected");
+          for (const YAML::Node& v : p["visible"])
+            phase.visible.push_back(r.Integer(v, "visible", 0, OtsFrame::kMaxMarkers - 1));
         }
         sc.target.phases.push_back(phase);
       }
@@ -166,6 +170,13 @@ MotionCompensationOptions LoadMotionCompensationScenario(
   std::string why;
   if (!o.IsValid(&why)) r.Fail(root, why);
   return o;
+}
+
+}  // namespace
+
+MotionCompensationOptions LoadMotionCompensationScenario(
+    const std::string& path, const MotionCompensationOptions& defaults) {
+  return io::WithYamlErrors(path, [&] { return LoadScenarioYaml(path, defaults); });
 }
 
 }  // namespace mocomp::sim

@@ -181,12 +181,12 @@ TaskSpaceExperimentOptions ParseTaskSpaceConfig(const std::string& text, const s
   } catch (const YAML::ParserException& e) {
     throw std::invalid_argument(name + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }
-  return Apply(Reader(name), root, defaults);
+  return io::WithYamlErrors(name, [&] { return Apply(Reader(name), root, defaults); });
 }
 
 TaskSpaceExperimentOptions LoadTaskSpaceConfig(const std::string& path,
                                                const TaskSpaceExperimentOptions& defaults) {
-  return Apply(Reader(path), LoadFile(path), defaults);
+  return io::WithYamlErrors(path, [&] { return Apply(Reader(path), LoadFile(path), defaults); });
 }
 
 std::string DumpTaskSpaceConfig(const TaskSpaceExperimentOptions& o) {

@@ -5,6 +5,7 @@
 // formats beside the modules (calib/io).
 
 #include <charconv>
+#include <cmath>
 #include <cstdint>
 #include <fstream>
 #include <string>
@@ -95,6 +96,16 @@ inline double ParseCsvNumber(std::string_view s, const std::string& path, int li
   MOCOMP_THROW_UNLESS(!s.empty() && ec == std::errc() && end == s.data() + s.size(),
                       path << ":" << line << ": " << column << ": '" << s << "' is not a number");
   return v;
+}
+
+// An index or an id: an integer in [0, 2^31).
+inline int ParseCsvIndex(std::string_view s, const std::string& path, int line,
+                         const char* column) {
+  const double v = ParseCsvNumber(s, path, line, column);
+  MOCOMP_THROW_UNLESS(
+      v >= 0.0 && v < 2147483648.0 && v == std::floor(v),
+      path << ":" << line << ": " << column << ": '" << s << "' is not an index (an integer >= 0)");
+  return static_cast<int>(v);
 }
 
 inline int64_t ParseNs(std::string_view s, const std::string& path, int line) {

@@ -73,11 +73,18 @@ class Reader {
     }
   }
   void Get(const YAML::Node& map, const char* key, int* out) const {
-    if (const YAML::Node n = map[key]) {
-      const double v = Number(n, key);
-      if (v != std::floor(v)) Fail(n, std::string(key) + ": an integer expected");
-      *out = static_cast<int>(v);
+    if (const YAML::Node n = map[key]) *out = Integer(n, key);
+  }
+
+  // An integer in [min, max].
+  int Integer(const YAML::Node& n, const std::string& key, int min = -2147483647,
+              int max = 2147483647) const {
+    const double v = Number(n, key);
+    if (v != std::floor(v) || v < min || v > max) {
+      Fail(n, key + ": an integer in [" + std::to_string(min) + ", " + std::to_string(max) +
+                  "] expected");
     }
+    return static_cast<int>(v);
   }
 
   std::vector<double> Numbers(const YAML::Node& n, const std::string& key,
@@ -144,6 +151,20 @@ inline void EmitPose(YAML::Emitter& e, const Pose& T) {
   EmitVector(e, T.translation());
   e << YAML::Key << "rotation_xyzw" << YAML::Value << YAML::Flow
     << std::vector<double>{q.x(), q.y(), q.z(), q.w()} << YAML::EndMap;
+}
+
+// Runs f(), the reading of a YAML document named `name`: an exception of yaml-cpp's for a node of
+// the wrong kind (a scalar where a map is expected, a key that is not text) becomes
+// std::invalid_argument "NAME:LINE: problem", as every other problem of the file is.
+template <class F>
+auto WithYamlErrors(const std::string& name, F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const YAML::Exception& e) {
+    std::string where = name;
+    if (e.mark.line >= 0) where += ":" + std::to_string(e.mark.line + 1);
+    throw std::invalid_argument(where + ": " + e.msg);
+  }
 }
 
 // Loads a YAML file; a missing file or a syntax error names the file (and line).

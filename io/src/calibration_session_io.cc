@@ -1,0 +1,133 @@
+#include "mocomp/io/calibration_session_io.h"
+
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <map>
+
+#include <yaml-cpp/yaml.h>
+
+#include "mocomp/core/arm_model.h"
+#include "mocomp/core/check.h"
+#include "mocomp/io/arm_model_io.h"
+#include "mocomp/io/csv_reader.h"
+#include "mocomp/io/yaml_reader.h"
+
+namespace mocomp::io {
+
+namespace {
+
+CalibrationSession ReadCalibrationSessionFiles(const std::string& dir) {
+  MOCOMP_THROW_UNLESS(std::filesystem::is_directory(dir),
+                      dir << ": not a calibration session folder");
+  const std::string cfg_path = dir + "/config.yaml";
+  const YAML::Node root = LoadFile(cfg_path);
+  const Reader r(cfg_path);
+  r.OnlyKeys(root, "config.yaml", {"robot", "bodies", "ots", "W_T_B", "H_T_M", "source"});
+  CalibrationSession p;
+  ArmModel arm = ArmModel::MiroLike();
+  if (const YAML::Node robot = root["robot"]) {
+    const std::string v = robot.as<std::string>();
+    if (v != "default") {
+      std::filesystem::path f(v);
+      if (f.is_relative()) f = std::filesystem::path(dir) / f;
+      arm = LoadArmModel(f.string());
+    }
+  }
+  p.chain = arm.dh;
+  const YAML::Node bodies = root["bodies"];
+  if (!bodies || !bodies["robot"] || !bodies["robot"]["markers"]) {
+    r.Fail(root, "bodies.robot.markers is needed: the robot body's marker geometry in M");
+  }
+  for (const auto& m : bodies["robot"]["markers"])
+    p.robot_markers.markers.push_back(r.Vector3(m, "markers[]"));
+  if (p.robot_markers.markers.size() < 3)
+    r.Fail(bodies["robot"], "the robot body needs 3 or more markers");
+  if (const YAML::Node ots = root["ots"]) {
+    r.Get(ots, "noise_lateral", &p.noise_lateral_m);
+    r.Get(ots, "noise_along", &p.noise_along_m);
+    r.Get(ots, "quality_min", &p.quality_min);
+    if (const YAML::Node c = ots["cameras"]) {
+      for (const auto& x : c) p.W_cameras.push_back(r.Vector3(x, "ots.cameras[]"));
+    }
+  }
+  const int n = static_cast<int>(p.chain.size());
+  std::vector<std::string> header{"sample"};
+  for (int i = 1; i <= n; ++i) header.push_back("q" + std::to_string(i));
+  std::map<int, int> index;  // sample id -> position
+  const std::string samples_path = dir + "/samples.csv";
+  ReadCsv(samples_path, header, [&](const std::vector<std::string_view>& f, int line) {
+    const int id = ParseCsvIndex(f[0], samples_path, line, "sample");
+    MOCOMP_THROW_UNLESS(!index.count(id),
+                        samples_path << ":" << line << ": sample ids must be distinct integers");
+    CalibrationSample s;
+    s.q.resize(n);
+    for (int i = 0; i < n; ++i)
+      s.q[i] = ParseCsvNumber(f[1 + i], samples_path, line, header[1 + i].c_str());
+    MOCOMP_THROW_UNLESS(s.q.allFinite(),
+                        samples_path << ":" << line << ": joint values must be finite");
+    index[id] = static_cast<int>(p.samples.size());
+    p.samples.push_back(s);
+  });
+  const std::string ots_path = dir + "/ots.csv";
+  ReadCsv(ots_path, {"sample", "body", "marker", "x", "y", "z", "quality"},
+          [&](const std::vector<std::string_view>& f, int line) {
+            if (f[1] != "robot") return;
+            const int id = ParseCsvIndex(f[0], ots_path, line, "sample");
+            MOCOMP_THROW_UNLESS(index.count(id), ots_path << ":" << line << ": sample " << id
+                                                          << " is not in samples.csv");
+            MarkerObservation m;
+            m.marker = ParseCsvIndex(f[2], ots_path, line, "marker");
+            m.W_p << ParseCsvNumber(f[3], ots_path, line, "x"),
+                ParseCsvNumber(f[4], ots_path, line, "y"),
+                ParseCsvNumber(f[5], ots_path, line, "z");
+            m.quality = ParseCsvNumber(f[6], ots_path, line, "quality");
+            p.samples[index[id]].markers.push_back(m);
+          });
+  return p;
+}
+
+}  // namespace
+
+CalibrationSession ReadCalibrationSession(const std::string& dir) {
+  return WithYamlErrors(dir + "/config.yaml", [&] { return ReadCalibrationSessionFiles(dir); });
+}
+
+void WriteCalibrationSession(const std::string& dir, const CalibrationSession& p) {
+  std::filesystem::create_directories(dir);
+  YAML::Emitter e;
+  e.SetDoublePrecision(12);
+  e << YAML::BeginMap << YAML::Key << "robot" << YAML::Value << "default";
+  e << YAML::Key << "bodies" << YAML::Value << YAML::BeginMap << YAML::Key << "robot" << YAML::Value
+    << YAML::BeginMap << YAML::Key << "markers" << YAML::Value << YAML::BeginSeq;
+  for (const auto& m : p.robot_markers.markers) EmitVector(e, m);
+  e << YAML::EndSeq << YAML::EndMap << YAML::EndMap;
+  e << YAML::Key << "ots" << YAML::Value << YAML::BeginMap << YAML::Key << "noise_lateral"
+    << YAML::Value << p.noise_lateral_m << YAML::Key << "noise_along" << YAML::Value
+    << p.noise_along_m << YAML::Key << "quality_min" << YAML::Value << p.quality_min;
+  if (!p.W_cameras.empty()) {
+    e << YAML::Key << "cameras" << YAML::Value << YAML::BeginSeq;
+    for (const auto& c : p.W_cameras) EmitVector(e, c);
+    e << YAML::EndSeq;
+  }
+  e << YAML::EndMap << YAML::EndMap;
+  std::ofstream(dir + "/config.yaml") << e.c_str() << "\n";
+  std::ofstream s(dir + "/samples.csv");
+  s << "sample";
+  for (size_t i = 1; i <= p.chain.size(); ++i) s << ",q" << i;
+  s << "\n" << std::setprecision(15);
+  std::ofstream o(dir + "/ots.csv");
+  o << "sample,body,marker,x,y,z,quality\n" << std::setprecision(12);
+  for (size_t k = 0; k < p.samples.size(); ++k) {
+    s << k;
+    for (int i = 0; i < p.samples[k].q.size(); ++i) s << "," << p.samples[k].q[i];
+    s << "\n";
+    for (const MarkerObservation& m : p.samples[k].markers) {
+      o << k << ",robot," << m.marker << "," << m.W_p.x() << "," << m.W_p.y() << "," << m.W_p.z()
+        << "," << m.quality << "\n";
+    }
+  }
+  MOCOMP_THROW_UNLESS(s.good() && o.good(), dir << ": writing the calibration session failed");
+}
+
+}  // namespace mocomp::io
