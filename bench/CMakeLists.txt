@@ -18,3 +18,7 @@ target_link_libraries(calibration_bench PRIVATE mocomp::calib mocomp::sim mocomp
 add_executable(smoother_bench smoother_bench.cc)
 target_link_libraries(smoother_bench PRIVATE mocomp::calib mocomp::sim mocomp::core
   benchmark::benchmark mocomp_compile_options)
+
+add_executable(live_server_bench live_server_bench.cc)
+target_link_libraries(live_server_bench PRIVATE mocomp::net mocomp::sim mocomp::core
+  benchmark::benchmark Threads::Threads mocomp_compile_options)

@@ -14,6 +14,20 @@ add_library(mocomp_bullet INTERFACE)
 target_link_libraries(mocomp_bullet INTERFACE PkgConfig::BULLET_F64)
 target_compile_definitions(mocomp_bullet INTERFACE BT_USE_DOUBLE_PRECISION)
 
+# OpenIGTLink 1.11 from Debian (the live server, net/): an old-style config file without targets,
+# wrapped here in one.
+# (no version file: the version is checked from the variables it sets).
+find_package(OpenIGTLink REQUIRED HINTS /usr/lib/openigtlink)
+if(OpenIGTLink_VERSION_MAJOR LESS 1 OR
+   (OpenIGTLink_VERSION_MAJOR EQUAL 1 AND OpenIGTLink_VERSION_MINOR LESS 11))
+  message(FATAL_ERROR "OpenIGTLink 1.11 or later needed, found "
+    "${OpenIGTLink_VERSION_MAJOR}.${OpenIGTLink_VERSION_MINOR}")
+endif()
+add_library(mocomp_openigtlink INTERFACE)
+find_library(MOCOMP_OPENIGTLINK_LIBRARY NAMES OpenIGTLink HINTS ${OpenIGTLink_LIBRARY_DIRS} REQUIRED)
+target_include_directories(mocomp_openigtlink SYSTEM INTERFACE ${OpenIGTLink_INCLUDE_DIRS})
+target_link_libraries(mocomp_openigtlink INTERFACE ${MOCOMP_OPENIGTLINK_LIBRARY})
+
 if(MOCOMP_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()

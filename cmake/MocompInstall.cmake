@@ -1,6 +1,6 @@
 # Installation (issue 25): `cmake --install build --prefix P` gives P/lib/libmocomp_*.a, the
 # headers under P/include/mocomp/, P/bin/mocomp, the relocatable CMake package
-# P/lib/cmake/mocomp (components core, io, calib, calib_io, sim, sim_config) and
+# P/lib/cmake/mocomp (components core, io, net, calib, calib_io, sim, sim_config) and
 # P/lib/pkgconfig/mocomp-core.pc. The libraries are static and position-independent: mocomp
 # has no stable ABI yet (0.x), a robot controller links what it uses into one binary that needs
 # no library path at run time, and the Python extension is built from the same objects.
@@ -9,6 +9,7 @@ include(CMakePackageConfigHelpers)
 # The static libraries name these in their link interface (link-only): they go with core and sim.
 install(TARGETS mocomp_compile_options EXPORT mocomp_core_targets)
 install(TARGETS mocomp_bullet EXPORT mocomp_sim_targets)
+install(TARGETS mocomp_openigtlink EXPORT mocomp_net_targets)
 
 configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/mocompConfig.cmake.in
   ${CMAKE_BINARY_DIR}/mocompConfig.cmake INSTALL_DESTINATION ${MOCOMP_INSTALL_CMAKEDIR})
@@ -32,6 +33,6 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS
-  "libeigen3-dev (>= 3.4), libyaml-cpp-dev, libfast-float-dev, libceres-dev (>= 2.1), libopencv-dev (>= 4.6), libbullet-dev (>= 3.24), libbullet-extras-dev, pkg-config")
+  "libeigen3-dev (>= 3.4), libyaml-cpp-dev, libfast-float-dev, libceres-dev (>= 2.1), libopencv-dev (>= 4.6), libbullet-dev (>= 3.24), libbullet-extras-dev, libopenigtlink-dev, pkg-config")
 set(CPACK_GENERATOR DEB)
 include(CPack)

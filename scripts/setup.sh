@@ -10,7 +10,7 @@ apt_packages=(
   libopencv-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfast-float-dev libbenchmark-dev libgtest-dev libgmock-dev
   pybind11-dev python3-dev python3-venv
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev libopenigtlink-dev
 )
 
 missing=()

@@ -24,6 +24,9 @@ if(Python3_Interpreter_FOUND)
       --configure ${CMAKE_SOURCE_DIR} --check ${CMAKE_SOURCE_DIR}/README.md)
 endif()
 
+file(GLOB MOCOMP_NET_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/net/test/*_test.cc)
+mocomp_add_test(net_test SOURCES ${MOCOMP_NET_TESTS} DEPS mocomp::net)
+
 file(GLOB MOCOMP_SIM_CONFIG_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/sim/config/test/*_test.cc)
 mocomp_add_test(sim_config_test SOURCES ${MOCOMP_SIM_CONFIG_TESTS} DEPS mocomp::sim_config)
 target_compile_definitions(sim_config_test PRIVATE MOCOMP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

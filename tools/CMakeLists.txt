@@ -1,6 +1,7 @@
 # The `mocomp` command: one executable with subcommands (CLI11).
 add_executable(mocomp
   src/calibrate_command.cc
+  src/live_commands.cc
   src/main.cc
   src/motion_compensation_report.cc
   src/report_util.cc
@@ -11,7 +12,7 @@ add_executable(mocomp
   src/tracking_report.cc)
 target_include_directories(mocomp PRIVATE src)
 target_link_libraries(mocomp PRIVATE mocomp::sim_config mocomp::calib_io mocomp::io mocomp::calib
-  mocomp::sim mocomp::core CLI11::CLI11
+  mocomp::sim mocomp::net mocomp::core CLI11::CLI11
   nlohmann_json::nlohmann_json mocomp_compile_options)
 target_compile_definitions(mocomp PRIVATE
   MOCOMP_PYTHON_EXECUTABLE="${Python3_EXECUTABLE}"

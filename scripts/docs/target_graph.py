@@ -17,11 +17,12 @@ import tempfile
 
 # The programs and libraries shown, in the order of the layers (top depends on lower).
 SHOWN = ["mocomp", "_mocomp", "mocomp_sim_config", "mocomp_calib_io", "mocomp_calib",
-         "mocomp_sim", "mocomp_io", "mocomp_core"]
+         "mocomp_sim", "mocomp_net", "mocomp_io", "mocomp_core"]
 # Third-party names as a user knows them.
 EXTERNAL = [("Ceres", "Ceres"), ("opencv", "OpenCV"), ("Bullet", "Bullet"),
             ("mocomp_bullet", "Bullet"), ("yaml-cpp", "yaml-cpp"), ("Eigen", "Eigen"),
-            ("CLI11", "CLI11"), ("nlohmann", "nlohmann_json"), ("pybind11", "pybind11")]
+            ("CLI11", "CLI11"), ("nlohmann", "nlohmann_json"), ("pybind11", "pybind11"),
+            ("openigtlink", "OpenIGTLink")]
 BEGIN, END = "<!-- target-graph -->", "<!-- /target-graph -->"
 
 

@@ -2,13 +2,13 @@
 # programs (scripts/fuzz.sh runs them); otherwise each replays its corpus and the inputs that
 # once failed, as a CTest test of every build.
 add_library(mocomp_fuzz_targets STATIC fuzz_targets.cc)
-target_link_libraries(mocomp_fuzz_targets PUBLIC mocomp::io mocomp::sim_config
+target_link_libraries(mocomp_fuzz_targets PUBLIC mocomp::io mocomp::net mocomp::sim_config
   PRIVATE mocomp_compile_options)
 
-# The names of fuzz_targets.h's MOCOMP_FUZZ_TARGETS.
+# One Fuzz_NAME in fuzz_targets.h for each.
 set(MOCOMP_FUZZ_NAMES session_config session_imu session_ots tum euroc_imu euroc_vicon
   diodem_omc diodem_imu calibration_config calibration_samples calibration_ots scenario_yaml
-  task_space_yaml arm_model_yaml respiratory_trace)
+  task_space_yaml arm_model_yaml respiratory_trace igtl_messages)
 set(MOCOMP_FUZZ_NAMES ${MOCOMP_FUZZ_NAMES} PARENT_SCOPE)
 
 foreach(name ${MOCOMP_FUZZ_NAMES})

@@ -15,6 +15,8 @@
 #include "mocomp/io/euroc.h"
 #include "mocomp/io/respiratory_trace.h"
 #include "mocomp/io/session_io.h"
+#include "mocomp/net/igtl_messages.h"
+#include "mocomp/net/live_tracker.h"
 #include "mocomp/sim/config/scenario_config.h"
 #include "mocomp/sim/config/task_space_config.h"
 
@@ -193,6 +195,30 @@ void Fuzz_task_space_yaml(const std::string& b) {
 void Fuzz_arm_model_yaml(const std::string& b) {
   const std::string path = Write("arm.yaml", b);
   Read([&] { io::LoadArmModel(path); });
+}
+
+// A stream of OpenIGTLink messages as `mocomp serve` reads it from a socket: headers, bodies of
+// any announced size up to the limit, and the decoded samples through the live tracker's EKF.
+void Fuzz_igtl_messages(const std::string& b) {
+  static const OtsImuEkfOptions filter = [] {
+    OtsImuEkfOptions o;
+    o.target.markers = {{0.04, 0, 0}, {-0.03, 0.05, 0}, {-0.02, -0.05, 0.01}, {0, 0.01, 0.06}};
+    return o;
+  }();
+  net::LiveTracker tracker(filter);
+  const auto* p = reinterpret_cast<const uint8_t*>(b.data());
+  size_t at = 0;
+  while (b.size() - at >= net::kHeaderBytes) {
+    const net::MessageHeader h = net::ParseHeader(p + at);
+    if (h.body_bytes > net::kMaxBodyBytes) return;  // the server closes the connection
+    const size_t whole = net::kHeaderBytes + static_cast<size_t>(h.body_bytes);
+    if (b.size() - at < whole) return;  // waits for the rest
+    const net::DecodedMessage m =
+        net::DecodeMessage(h, p + at + net::kHeaderBytes, static_cast<size_t>(h.body_bytes));
+    if (m.kind == net::MessageKind::kImu) tracker.AddImu(m.imu);
+    if (m.kind == net::MessageKind::kMarkers) tracker.AddOtsFrame(m.frame);
+    at += whole;
+  }
 }
 
 void Fuzz_respiratory_trace(const std::string& b) {

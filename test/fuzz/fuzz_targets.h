@@ -9,15 +9,23 @@ namespace mocomp::fuzz {
 // other files of a folder format are fixed and valid) and reads it. A reader may refuse the
 // input only with std::invalid_argument (a message that names the file and line); any other
 // exception, a crash, a hang or a sanitizer report is a bug that the fuzzer reports.
-#define MOCOMP_FUZZ_TARGETS(X)                                                                 \
-  X(session_config)                                                                            \
-  X(session_imu) X(session_ots) X(tum) X(euroc_imu) X(euroc_vicon) X(diodem_omc) X(diodem_imu) \
-      X(calibration_config) X(calibration_samples) X(calibration_ots) X(scenario_yaml)         \
-          X(task_space_yaml) X(arm_model_yaml) X(respiratory_trace)
-
-#define MOCOMP_DECLARE_FUZZ_TARGET(name) void Fuzz_##name(const std::string& bytes);
-MOCOMP_FUZZ_TARGETS(MOCOMP_DECLARE_FUZZ_TARGET)
-#undef MOCOMP_DECLARE_FUZZ_TARGET
+// The names are MOCOMP_FUZZ_NAMES of test/fuzz/CMakeLists.txt.
+void Fuzz_session_config(const std::string& bytes);
+void Fuzz_session_imu(const std::string& bytes);
+void Fuzz_session_ots(const std::string& bytes);
+void Fuzz_tum(const std::string& bytes);
+void Fuzz_euroc_imu(const std::string& bytes);
+void Fuzz_euroc_vicon(const std::string& bytes);
+void Fuzz_diodem_omc(const std::string& bytes);
+void Fuzz_diodem_imu(const std::string& bytes);
+void Fuzz_calibration_config(const std::string& bytes);
+void Fuzz_calibration_samples(const std::string& bytes);
+void Fuzz_calibration_ots(const std::string& bytes);
+void Fuzz_scenario_yaml(const std::string& bytes);
+void Fuzz_task_space_yaml(const std::string& bytes);
+void Fuzz_arm_model_yaml(const std::string& bytes);
+void Fuzz_respiratory_trace(const std::string& bytes);
+void Fuzz_igtl_messages(const std::string& bytes);
 
 }  // namespace mocomp::fuzz
 

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include "calibrate_command.h"
+#include "live_commands.h"
 #include "simulate_command.h"
 #include "tracking_commands.h"
 
@@ -21,6 +22,8 @@ int main(int argc, char** argv) {
   mocomp::tools::AddSmoothCommand(app);
   mocomp::tools::AddEvaluateCommand(app);
   mocomp::tools::AddConvertCommand(app);
+  mocomp::tools::AddServeCommand(app);
+  mocomp::tools::AddStreamCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
