@@ -8,6 +8,7 @@ mocomp_add_library(sim
     src/ots_model.cc
     src/imu_model.cc
     src/sea_arm.cc
+    src/sensor_faults.cc
     src/simulated_robot.cc
     src/stereo_ots.cc
     src/target_motion.cc

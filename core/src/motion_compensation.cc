@@ -95,7 +95,9 @@ const Pose& MotionCompensator::Step(double dt, const TargetEstimate& target,
   }
   SafetySupervisor::TargetStatus status;
   status.initialised = target.initialised;
-  status.time_since_frame_s = target.time_since_frame_s;
+  // Both counted to now: the estimate itself is age_s old.
+  status.time_since_frame_s = target.time_since_frame_s + target.age_s;
+  status.age_s = target.age_s;
   status.sigma_p_m = target.sigma_p_m;
   return supervisor_.Step(dt, lowpass_.value(), desired_, status);
 }

@@ -472,6 +472,31 @@ void OtsImuEkf::StartFrom(const Pose& W_T_O, Entry* e) const {
   }
 }
 
+OtsImuEkf::MarkerInnovation OtsImuEkf::Innovate(const Entry& e, const MarkerObservation& o) const {
+  MarkerInnovation in;
+  Eigen::Matrix<double, 3, 21> H;
+  in.r = o.W_p - PredictMarkerPosition(e.x, U_markers_[o.marker], &H);
+  // H = [I, H_th, 0, 0, 0, 0, 0]: only the first six columns are used.
+  const Eigen::Matrix3d H_th = H.block<3, 3>(0, kTh);
+  in.PHt = e.P.middleCols<3>(kP) + e.P.middleCols<3>(kTh) * H_th.transpose();
+  const Eigen::Matrix3d S =
+      in.PHt.middleRows<3>(kP) + H_th * in.PHt.middleRows<3>(kTh) + noise_.Covariance(o.W_p);
+  in.S_inv = S.inverse();
+  in.nis = in.r.dot(in.S_inv * in.r);
+  return in;
+}
+
+bool OtsImuEkf::MostMarkersOutsideTheGate(const OtsFrame& frame, const Entry& e) const {
+  int usable = 0, outside = 0;
+  for (int m = 0; m < frame.num_markers; ++m) {
+    const MarkerObservation& o = frame.markers[m];
+    if (!IsUsableMarker(o, static_cast<int>(U_markers_.size()), options_.quality_min)) continue;
+    ++usable;
+    if (!(Innovate(e, o).nis <= options_.gate_chi2)) ++outside;
+  }
+  return usable >= 3 && 2 * outside > usable;
+}
+
 FrameResult OtsImuEkf::Fuse(const OtsFrame& frame, double t_phys) {
   // The anchor: the state at the frame's physical time, splitting the IMU interval there.
   const int k = FindIndex(t_phys);
@@ -486,6 +511,10 @@ FrameResult OtsImuEkf::Fuse(const OtsFrame& frame, double t_phys) {
   Entry& a = At(anchor);
   double nis_sum = 0.0;
   int used = 0, usable = 0;
+  // A reflection takes one marker's place; when most of a frame's markers disagree with the
+  // state, the frame is wrong as a whole (a clock glitch, a knock), and fusing the few that
+  // pass one after the other would pull the state and its biases towards it.
+  const bool frame_outside = MostMarkersOutsideTheGate(frame, a);
   for (int m = 0; m < frame.num_markers; ++m) {
     const MarkerObservation& o = frame.markers[m];
     if (!IsUsableMarker(o, static_cast<int>(U_markers_.size()), options_.quality_min)) {
@@ -493,26 +522,17 @@ FrameResult OtsImuEkf::Fuse(const OtsFrame& frame, double t_phys) {
       continue;
     }
     ++usable;
-    Eigen::Matrix<double, 3, 21> H;
-    const Eigen::Vector3d r = o.W_p - PredictMarkerPosition(a.x, U_markers_[o.marker], &H);
-    // H = [I, H_th, 0, 0, 0, 0, 0]: only the first six columns are used.
-    const Eigen::Matrix3d H_th = H.block<3, 3>(0, kTh);
-    Eigen::Matrix<double, 21, 3> PHt =
-        a.P.middleCols<3>(kP) + a.P.middleCols<3>(kTh) * H_th.transpose();
-    const Eigen::Matrix3d S =
-        PHt.middleRows<3>(kP) + H_th * PHt.middleRows<3>(kTh) + noise_.Covariance(o.W_p);
-    const Eigen::Matrix3d S_inv = S.inverse();
-    const double nis = r.dot(S_inv * r);
-    if (!(nis <= options_.gate_chi2)) {
+    const MarkerInnovation in = frame_outside ? MarkerInnovation() : Innovate(a, o);
+    if (frame_outside || !(in.nis <= options_.gate_chi2)) {
       ++counters_.markers_gated;
       continue;
     }
-    const Eigen::Matrix<double, 21, 3> K = PHt * S_inv;
-    const Vector21d dx = K * r;
-    a.P.noalias() -= K.lazyProduct(PHt.transpose());
+    const Eigen::Matrix<double, 21, 3> K = in.PHt * in.S_inv;
+    const Vector21d dx = K * in.r;
+    a.P.noalias() -= K.lazyProduct(in.PHt.transpose());
     MirrorLowerTriangle(&a.P);
     a.x = BoxPlus(a.x, dx);
-    nis_sum += nis;
+    nis_sum += in.nis;
     ++used;
     ++counters_.markers_used;
   }

@@ -13,6 +13,8 @@ const char* HoldReasonName(HoldReason r) {
     case HoldReason::kNone: return "none";
     case HoldReason::kNotInitialised: return "target not initialised";
     case HoldReason::kNoFrames: return "no target frame for too long";
+    case HoldReason::kStaleEstimate:
+      return "target estimate too old or from the future";
     case HoldReason::kCovariance: return "target uncertainty too large";
     case HoldReason::kImplausibleJump: return "implausible jump of the target";
     case HoldReason::kWorkspace: return "command outside the workspace";
@@ -21,10 +23,11 @@ const char* HoldReasonName(HoldReason r) {
 }
 
 bool SafetySupervisorOptions::IsValid(std::string* why) const {
-  const bool ok = max_time_without_frame_s > 0.0 && max_sigma_p_m > 0.0 &&
-                  max_jump_m > 0.0 && (workspace_half_extent_m.array() > 0.0).all() &&
-                  W_workspace_center.allFinite() && max_speed_mps > 0.0 && max_accel_mps2 > 0.0 &&
-                  max_rate_radps > 0.0 && max_angular_accel_radps2 > 0.0 && resume_after_s >= 0.0 &&
+  const bool ok = max_time_without_frame_s > 0.0 && max_estimate_age_s > 0.0 &&
+                  max_estimate_lead_s >= 0.0 && max_sigma_p_m > 0.0 && max_jump_m > 0.0 &&
+                  (workspace_half_extent_m.array() > 0.0).all() && W_workspace_center.allFinite() &&
+                  max_speed_mps > 0.0 && max_accel_mps2 > 0.0 && max_rate_radps > 0.0 &&
+                  max_angular_accel_radps2 > 0.0 && resume_after_s >= 0.0 &&
                   follow_time_constant_s > 0.0;
   if (!ok && why) *why = "limits must be positive and the workspace box finite";
   return ok;
@@ -49,6 +52,10 @@ HoldReason SafetySupervisor::Check(const Pose& goal, const Pose& des,
   if (!des.matrix().allFinite() || !goal.matrix().allFinite()) return HoldReason::kImplausibleJump;
   // The first reason in this order is the one reported: the root cause comes first (without
   // frames the uncertainty grows too).
+  if (!(target.age_s <= options_.max_estimate_age_s &&
+        target.age_s >= -options_.max_estimate_lead_s)) {
+    return HoldReason::kStaleEstimate;
+  }
   if (target.time_since_frame_s > options_.max_time_without_frame_s) return HoldReason::kNoFrames;
   if (!(target.sigma_p_m <= options_.max_sigma_p_m)) return HoldReason::kCovariance;
   if (has_last_des_ && (des.translation() - last_des_.translation()).norm() > options_.max_jump_m) {

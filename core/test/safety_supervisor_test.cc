@@ -89,6 +89,13 @@ TEST(SafetySupervisor, HoldsForEachUntrustworthyTarget) {
   s = Good();
   s.sigma_p_m = 5e-3;
   EXPECT_EQ(reason_for(s, here, here), HoldReason::kCovariance);
+  s = Good();
+  s.age_s = 0.2;  // no IMU sample for 0.2 s: the estimate stands still
+  EXPECT_EQ(reason_for(s, here, here), HoldReason::kStaleEstimate);
+  s.age_s = -0.1;  // stamped 0.1 s ahead of now: the IMU's clock jumped
+  EXPECT_EQ(reason_for(s, here, here), HoldReason::kStaleEstimate);
+  s.age_s = std::nan("");
+  EXPECT_EQ(reason_for(s, here, here), HoldReason::kStaleEstimate);
   EXPECT_EQ(reason_for(Good(), here, MakePose({0.07, 0.0, 0.0})), HoldReason::kImplausibleJump);
   // The workspace is checked on the (smoothed) goal, the jump on the raw desired pose.
   EXPECT_EQ(reason_for(Good(), MakePose({0.25, 0.0, 0.0}), here), HoldReason::kWorkspace);

@@ -18,8 +18,7 @@ namespace mocomp::io {
 namespace {
 
 CalibrationSession ReadCalibrationSessionFiles(const std::string& dir) {
-  MOCOMP_THROW_UNLESS(std::filesystem::is_directory(dir),
-                      dir << ": not a calibration session folder");
+  MOCOMP_THROW_UNLESS(IsFolder(dir), dir << ": not a calibration session folder");
   const std::string cfg_path = dir + "/config.yaml";
   const YAML::Node root = LoadFile(cfg_path);
   const Reader r(cfg_path);

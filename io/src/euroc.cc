@@ -133,8 +133,7 @@ EurocAlignment AlignToGroundTruth(const std::vector<StampedPose>& vicon,
 
 TrackingSession ReadEuroc(const std::string& dir, const EurocConversionOptions& o,
                           EurocAlignment* alignment) {
-  MOCOMP_THROW_UNLESS(std::filesystem::is_directory(dir + "/imu0") &&
-                          std::filesystem::is_directory(dir + "/vicon0"),
+  MOCOMP_THROW_UNLESS(IsFolder(dir + "/imu0") && IsFolder(dir + "/vicon0"),
                       dir << ": not an EuRoC sequence folder (imu0/ and vicon0/ expected)");
   TrackingSession s;
   // vicon0 T_BS: the Vicon body in the body frame B = S (the IMU): U_T_O.
@@ -176,7 +175,7 @@ TrackingSession ReadEuroc(const std::string& dir, const EurocConversionOptions& 
   for (const auto& v : ReadNumericRows(dir + "/vicon0/data.csv", 8))
     vicon.push_back({1e-9 * v[0], PoseWxyz(v, 1)});
   const std::string gt = dir + "/state_groundtruth_estimate0/data.csv";
-  if (std::filesystem::is_regular_file(gt)) {
+  if (IsFile(gt)) {
     for (const auto& v : ReadNumericRows(gt, 17)) W_T_U.push_back({1e-9 * v[0], PoseWxyz(v, 1)});
   }
   Pose U_T_V = U_T_O;

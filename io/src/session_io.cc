@@ -147,7 +147,7 @@ std::vector<OtsFrame> ReadOtsCsv(const std::string& path) {
 }  // namespace
 
 TrackingSession ReadSession(const std::string& dir, bool read_truth) {
-  MOCOMP_THROW_UNLESS(std::filesystem::is_directory(dir), dir << ": not a session folder");
+  MOCOMP_THROW_UNLESS(IsFolder(dir), dir << ": not a session folder");
   TrackingSession s;
   s.filter = ReadSessionConfig(dir + "/config.yaml", &s.ots_rate_hz);
   // The two files on two threads (an hour is 1.8 M IMU rows and 0.9 M marker rows); a fault in
@@ -157,7 +157,7 @@ TrackingSession ReadSession(const std::string& dir, bool read_truth) {
   s.imu = ReadImuCsv(dir + "/imu.csv");
   s.ots = ots.get();
   const std::string truth = dir + "/truth/target.tum";
-  if (read_truth && std::filesystem::is_regular_file(truth)) s.truth_W_T_O = ReadTum(truth);
+  if (read_truth && IsFile(truth)) s.truth_W_T_O = ReadTum(truth);
   return s;
 }
 

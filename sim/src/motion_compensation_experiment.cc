@@ -1,8 +1,9 @@
 #include "mocomp/sim/motion_compensation_experiment.h"
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
-#include <deque>
 
 #include "mocomp/core/check.h"
 #include "mocomp/core/ots_imu_ekf.h"
@@ -54,6 +55,9 @@ bool MotionCompensationScenario::IsValid(std::string* why) const {
     return fail("settle_s >= 0.5, ramp_in_s >= 0 and duration_s > 0 required");
   }
   if (!jump_m.allFinite()) return fail("jump_m must be finite");
+  for (const SensorFault& f : faults) {
+    if (!f.IsValid(&inner)) return fail(std::string("faults: ") + inner);
+  }
   const double ratio = robot.robot_rate_hz / target.imu.rate_hz;
   if (std::abs(ratio - std::round(ratio)) > 1e-9) {
     return fail("the robot rate must be a multiple of the IMU rate");
@@ -126,8 +130,11 @@ MotionCompensationRun RunMotionCompensation(const MotionCompensationOptions& o,
   MotionCompensationRun run;
   MotionCompensationSummary& s = run.summary;
   run.samples.reserve(static_cast<size_t>(steps / log_every + 1));
-  std::deque<OtsFrame> pending;
+  SensorFaultInjector faults(sc.faults, sc.settle_s, target_sc.ots_latency_s,
+                             target_sc.ots_rate_hz);
   double next_frame_s = 0.0;
+  int64_t signal_at_start = 0;
+  const int64_t check_every = static_cast<int64_t>(std::lround(1.0 / dt));
   ErrorAccumulator tool_p, tool_r, ots_p, ots_r, final_p, estimate_p, command_p;
   Eigen::Vector3d motion_min = Eigen::Vector3d::Zero(), motion_max = Eigen::Vector3d::Zero();
   Eigen::Vector3d rot_min = Eigen::Vector3d::Zero(), rot_max = Eigen::Vector3d::Zero();
@@ -143,7 +150,10 @@ MotionCompensationRun RunMotionCompensation(const MotionCompensationOptions& o,
     const Pose M_T_O_des = Inverse(sc.O_T_M_des.At(t_motion));
     const Pose tool = W_T_M_true * M_T_O_des;
 
-    if (k % imu_every == 0) ekf.AddImu(target.Imu(t));
+    if (k % imu_every == 0) {
+      ImuSample imu = target.Imu(t);
+      if (faults.Imu(t, &imu)) ekf.AddImu(imu);
+    }
     if (t + 1e-12 >= next_frame_s) {
       next_frame_s += 1.0 / target_sc.ots_rate_hz;
       OtsFrame f = target.Frame(t);
@@ -163,11 +173,18 @@ MotionCompensationRun RunMotionCompensation(const MotionCompensationOptions& o,
         ots_p.Add(d.translation_m);
         ots_r.Add(d.rotation_rad);
       }
-      pending.push_back(f);
+      faults.Frame(f);
     }
-    while (!pending.empty() && pending.front().t_rx_s <= t + 1e-12) {
-      ekf.AddOtsFrame(pending.front());
-      pending.pop_front();
+    faults.DeliverDue(t, [&ekf](const OtsFrame& f) { ekf.AddOtsFrame(f); });
+    if (k % check_every == 0 && ekf.initialised()) {
+      const auto& P = ekf.covariance();
+      const double scale = P.cwiseAbs().maxCoeff();
+      const Eigen::SelfAdjointEigenSolver<Matrix21d> eig(P, Eigen::EigenvaluesOnly);
+      // The states a model does not estimate have zero rows; the others must be positive.
+      if ((P - P.transpose()).cwiseAbs().maxCoeff() > 1e-9 * scale ||
+          eig.eigenvalues().minCoeff() < -1e-12 * scale) {
+        s.covariance_ok = false;
+      }
     }
 
     TargetEstimate estimate = TargetEstimateFromEkf(ekf);
@@ -176,6 +193,18 @@ MotionCompensationRun RunMotionCompensation(const MotionCompensationOptions& o,
     const Pose& cmd = compensator.Step(
         dt, estimate, sc.O_T_M_des.At(t_motion + compensator.prediction_horizon_s()));
     const SafetySupervisor& sup = compensator.supervisor();
+    if (!sc.faults.empty()) {
+      const SensorFault& f0 = sc.faults[0];
+      const int64_t signal =
+          SensorFaultInjector::DetectionSignal(f0.kind, ekf.counters(), sup.holding());
+      // The signal as it was in the last cycle before the fault began.
+      if (t_motion < f0.start_s) signal_at_start = signal;
+      const bool fault_started = t_motion >= f0.start_s;
+      if (fault_started && std::isnan(s.fault_detected_after_s) && signal > signal_at_start &&
+          t_motion <= f0.start_s + f0.duration_s + 1.0) {
+        s.fault_detected_after_s = t_motion - f0.start_s;
+      }
+    }
     if (sup.reason() != last_reason && sup.reason() != HoldReason::kNone &&
         t_motion >= -sc.settle_s + 1.0) {
       s.hold_reasons.push_back(HoldReasonName(sup.reason()));

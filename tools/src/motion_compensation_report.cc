@@ -50,19 +50,28 @@ void RunMotionCompensationCommand(const sim::MotionCompensationOptions& base, ui
       const sim::MotionCompensationSummary& s = run.summary;
       const std::string m = CompensationModeName(mode);
       const std::pair<const char*, double> figures[] = {
-          {"tool_error_mm.rms", s.tool_error_mm.rms},  {"tool_error_mm.max", s.tool_error_mm.max},
-          {"tool_error_deg.rms", s.tool_error_deg.rms}, {"tool_error_deg.max", s.tool_error_deg.max},
-          {"ots_error_mm.rms", s.ots_error_mm.rms},    {"ots_error_mm.max", s.ots_error_mm.max},
-          {"ots_error_deg.rms", s.ots_error_deg.rms},  {"ots_error_deg.max", s.ots_error_deg.max},
+          {"tool_error_mm.rms", s.tool_error_mm.rms},
+          {"tool_error_mm.max", s.tool_error_mm.max},
+          {"tool_error_deg.rms", s.tool_error_deg.rms},
+          {"tool_error_deg.max", s.tool_error_deg.max},
+          {"ots_error_mm.rms", s.ots_error_mm.rms},
+          {"ots_error_mm.max", s.ots_error_mm.max},
+          {"ots_error_deg.rms", s.ots_error_deg.rms},
+          {"ots_error_deg.max", s.ots_error_deg.max},
           {"estimate_error_mm.rms", s.estimate_error_mm.rms},
           {"estimate_error_mm.max", s.estimate_error_mm.max},
           {"command_error_mm.rms", s.command_error_mm.rms},
           {"command_error_mm.max", s.command_error_mm.max},
-          {"motion_range_mm", s.motion_range_mm},      {"motion_range_deg", s.motion_range_deg},
+          {"motion_range_mm", s.motion_range_mm},
+          {"motion_range_deg", s.motion_range_deg},
           {"max_command_speed_mps", s.max_command_speed_mps},
           {"max_command_accel_mps2", s.max_command_accel_mps2},
           {"max_joint_speed_radps", s.max_joint_speed_radps},
-          {"holds", static_cast<double>(s.holds)},     {"hold_time_s", s.hold_time_s},
+          {"holds", static_cast<double>(s.holds)},
+          {"hold_time_s", s.hold_time_s},
+          {"fault_detected_after_s", s.fault_detected_after_s},
+          {"covariance_ok", s.covariance_ok ? 1.0 : 0.0},
+          {"final_error_mm", s.final_error_mm},
           {"stable", s.stable ? 1.0 : 0.0}};
       for (const auto& [key, value] : figures) {
         stats.Add(m + "." + key, value);
@@ -97,6 +106,13 @@ void RunMotionCompensationCommand(const sim::MotionCompensationOptions& base, ui
                          {"speed_gain_hz_per_mps", ob.speed_gain_hz_per_mps},
                          {"max_cutoff_hz", ob.max_cutoff_hz},
                          {"lowpass_poles", ob.lowpass_poles}};
+  summary["faults"] = nlohmann::json::array();
+  for (const sim::SensorFault& f : base.scenario.faults) {
+    summary["faults"].push_back({{"kind", sim::SensorFaultKindName(f.kind)},
+                                 {"start_s", f.start_s},
+                                 {"duration_s", f.duration_s},
+                                 {"magnitude", f.magnitude}});
+  }
   summary["seeds"] = nlohmann::json::array();
   for (int k = 0; k < num_seeds; ++k) summary["seeds"].push_back(seed + k);
   summary["statistic"] = num_seeds > 1 ? "median over seeds (worst under \"worst\")" : "one seed";
@@ -127,6 +143,12 @@ void RunMotionCompensationCommand(const sim::MotionCompensationOptions& base, ui
       << stats.Cell("predictive.hold_time_s", 2) << " s); largest command speed "
       << stats.Cell("predictive.max_command_speed_mps", 3) << " m/s, acceleration "
       << stats.Cell("predictive.max_command_accel_mps2", 2) << " m/s^2\n";
+  for (const sim::SensorFault& f : sc.faults) {
+    out << "fault " << sim::SensorFaultKindName(f.kind) << " at " << f.start_s << " s for "
+        << f.duration_s << " s: predictive detected after "
+        << stats.Cell("predictive.fault_detected_after_s", 3) << " s (n/a: absorbed), final error "
+        << stats.Cell("predictive.final_error_mm", 3) << " mm\n";
+  }
   out << "predictive RMS mm by stage: EKF estimate " << stats.Cell("predictive.estimate_error_mm.rms", 3)
       << ", command " << stats.Cell("predictive.command_error_mm.rms", 3) << ", tool "
       << stats.Cell("predictive.tool_error_mm.rms", 3) << "\n";

@@ -52,7 +52,7 @@ MotionCompensationOptions LoadScenarioYaml(const std::string& path,
   if (const YAML::Node n = root["scenario"]) {
     r.OnlyKeys(n, "scenario",
                {"duration_s", "settle_s", "ramp_in_s", "seed", "motion", "hand_held", "trace",
-                "occlusions", "blackout", "jump", "O_T_M_des"});
+                "occlusions", "blackout", "jump", "faults", "O_T_M_des"});
     r.Get(n, "duration_s", &sc.duration_s);
     r.Get(n, "settle_s", &sc.settle_s);
     r.Get(n, "ramp_in_s", &sc.ramp_in_s);
@@ -127,6 +127,24 @@ MotionCompensationOptions LoadScenarioYaml(const std::string& path,
       r.Get(j, "start_s", &sc.jump_start_s);
       r.Get(j, "duration_s", &sc.jump_duration_s);
       if (j["offset_m"]) sc.jump_m = r.Vector3(j["offset_m"], "offset_m");
+    }
+    if (const YAML::Node faults = n["faults"]) {
+      if (!faults.IsSequence()) r.Fail(faults, "faults: a list expected");
+      for (const YAML::Node& f : faults) {
+        r.OnlyKeys(f, "faults[]", {"kind", "start_s", "duration_s", "magnitude"});
+        SensorFault fault;
+        if (!f["kind"]) r.Fail(f, "faults[]: a kind is needed");
+        r.GetNamed(f, "kind", ParseSensorFaultKind,
+                   "imu-dropout, imu-clock-jump, imu-nan, ots-duplicate, ots-out-of-order, "
+                   "ots-late, ots-nan, marker-swap or reflection",
+                   &fault.kind);
+        r.Get(f, "start_s", &fault.start_s);
+        r.Get(f, "duration_s", &fault.duration_s);
+        r.Get(f, "magnitude", &fault.magnitude);
+        std::string why;
+        if (!fault.IsValid(&why)) r.Fail(f, why);
+        sc.faults.push_back(fault);
+      }
     }
     if (const YAML::Node d = n["O_T_M_des"]) sc.O_T_M_des = ReadDesiredRelativePose(r, d);
   }

@@ -232,6 +232,16 @@ class OtsImuEkf {
   // initial one; the biases stay.
   void StartFrom(const Pose& W_T_O, Entry* e) const;
   FrameResult Fuse(const OtsFrame& frame, double t_phys);
+  // A marker against the state of e: the innovation, P H^T, S^-1 and the NIS.
+  struct MarkerInnovation {
+    Eigen::Vector3d r;
+    Eigen::Matrix<double, 21, 3> PHt;
+    Eigen::Matrix3d S_inv;
+    double nis = 0.0;
+  };
+  MarkerInnovation Innovate(const Entry& e, const MarkerObservation& o) const;
+  // More than half of the frame's usable markers (3 or more) outside the gate of the state e.
+  bool MostMarkersOutsideTheGate(const OtsFrame& frame, const Entry& e) const;
   int FindIndex(double t) const;  // last buffer index with t_s <= t, or -1
   void RepropagateFrom(int k);
   Entry& At(int k) { return buffer_[(head_ + k) % capacity_]; }

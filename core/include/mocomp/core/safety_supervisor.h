@@ -15,6 +15,7 @@ enum class HoldReason {
   kNone,
   kNotInitialised,   // no target estimate yet
   kNoFrames,         // no target frame fused for too long (occlusion, outliers only)
+  kStaleEstimate,    // the estimate is too old (no IMU samples) or from the future (IMU clock)
   kCovariance,       // the target's position uncertainty is too large
   kImplausibleJump,  // the target estimate moved faster than a target can
   kWorkspace,        // the command left the workspace box
@@ -23,6 +24,11 @@ const char* HoldReasonName(HoldReason reason);
 
 struct SafetySupervisorOptions {
   double max_time_without_frame_s = 0.25;
+  // An estimate older than this is not followed: without IMU samples it does not move, and a
+  // robot following it would stand still against a moving target.
+  double max_estimate_age_s = 0.1;
+  // Nor one stamped later than now by more than this: the IMU's clock is off.
+  double max_estimate_lead_s = 0.01;
   double max_sigma_p_m = 2e-3;
   // A step of the target estimate larger than this within one cycle is a jump, not a target
   // (the EKF's updates move it by a fraction of a millimetre).
@@ -53,6 +59,7 @@ class SafetySupervisor {
     bool initialised = false;
     double time_since_frame_s = 0.0;
     double sigma_p_m = 0.0;
+    double age_s = 0.0;  // of the estimate at this cycle
   };
 
   explicit SafetySupervisor(const SafetySupervisorOptions& options);

@@ -7,6 +7,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <string>
 #include <string_view>
@@ -18,11 +19,24 @@
 
 namespace mocomp::io {
 
+// Whether a path is a file or a folder; false (never an exception) for a path the system refuses
+// (too long, not allowed), which the caller then reports as missing.
+inline bool IsFile(const std::string& path) {
+  std::error_code ignored;
+  return std::filesystem::is_regular_file(path, ignored);
+}
+inline bool IsFolder(const std::string& path) {
+  std::error_code ignored;
+  return std::filesystem::is_directory(path, ignored);
+}
+
 inline std::string ReadWholeFile(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
   MOCOMP_THROW_UNLESS(f.is_open(), path << ": cannot open (missing?)");
   f.seekg(0, std::ios::end);
-  std::string text(static_cast<size_t>(f.tellg()), '\0');
+  const std::streamoff size = f.tellg();  // -1 for a folder, which opens but cannot be read
+  MOCOMP_THROW_UNLESS(size >= 0 && IsFile(path), path << ": not a file that can be read");
+  std::string text(static_cast<size_t>(size), '\0');
   f.seekg(0, std::ios::beg);
   f.read(text.data(), static_cast<std::streamsize>(text.size()));
   MOCOMP_THROW_UNLESS(f.good(), path << ": reading failed");

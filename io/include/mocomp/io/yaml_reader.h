@@ -17,6 +17,7 @@
 
 #include "mocomp/core/check.h"
 #include "mocomp/core/frames.h"
+#include "mocomp/io/csv_reader.h"
 
 namespace mocomp::io {
 
@@ -169,7 +170,7 @@ auto WithYamlErrors(const std::string& name, F&& f) -> decltype(f()) {
 
 // Loads a YAML file; a missing file or a syntax error names the file (and line).
 inline YAML::Node LoadFile(const std::string& path) {
-  MOCOMP_THROW_UNLESS(std::filesystem::is_regular_file(path), path << ": no such file");
+  MOCOMP_THROW_UNLESS(IsFile(path), path << ": no such file");
   try {
     return YAML::LoadFile(path);
   } catch (const YAML::ParserException& e) {

@@ -1,6 +1,7 @@
 #ifndef MOCOMP_SIM_MOTION_COMPENSATION_EXPERIMENT_H_
 #define MOCOMP_SIM_MOTION_COMPENSATION_EXPERIMENT_H_
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -8,6 +9,7 @@
 #include "mocomp/core/motion_compensation.h"
 #include "mocomp/core/pose_trajectory.h"
 #include "mocomp/core/task_space_controller.h"
+#include "mocomp/sim/sensor_faults.h"
 #include "mocomp/sim/task_space_experiment.h"
 #include "mocomp/sim/tracking_experiment.h"
 
@@ -32,6 +34,8 @@ struct MotionCompensationScenario {
   double blackout_start_s = -1.0, blackout_duration_s = 0.0;
   double jump_start_s = -1.0, jump_duration_s = 0.0;
   Eigen::Vector3d jump_m = Eigen::Vector3d(0.02, 0.0, 0.0);
+  // Faults of the target's sensors between the simulator and the EKF (sensor_faults.h).
+  std::vector<SensorFault> faults;
   uint64_t seed = 1;
 
   // The default of `mocomp simulate`: a hand-held platform moved by 50-150 mm and +-15 deg
@@ -81,6 +85,11 @@ struct MotionCompensationSummary {
   double motion_range_deg = 0.0;
   int64_t holds = 0;                      // times the supervisor started to hold
   double hold_time_s = 0.0;               // time it held (or never started to follow), from the start
+  // With faults: from the first fault's start until the EKF's counters or the supervisor
+  // showed it (SensorFaultInjector::DetectionSignal); NaN when nothing did (absorbed).
+  double fault_detected_after_s = std::nan("");
+  // The EKF's covariance was symmetric and positive definite at every check (once a second).
+  bool covariance_ok = true;
   std::vector<std::string> hold_reasons;  // each change of the reason, in order
   double max_command_speed_mps = 0.0;
   double max_command_accel_mps2 = 0.0;
