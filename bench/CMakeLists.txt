@@ -22,3 +22,7 @@ target_link_libraries(smoother_bench PRIVATE mocomp::calib mocomp::sim mocomp::c
 add_executable(live_server_bench live_server_bench.cc)
 target_link_libraries(live_server_bench PRIVATE mocomp::net mocomp::sim mocomp::core
   benchmark::benchmark Threads::Threads mocomp_compile_options)
+
+# Not a benchmark: the one-hour soak of issue 20 (build/bench/soak [--minutes 60]).
+add_executable(soak soak.cc)
+target_link_libraries(soak PRIVATE mocomp::sim mocomp::core mocomp_compile_options)

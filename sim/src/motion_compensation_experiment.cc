@@ -176,6 +176,7 @@ MotionCompensationRun RunMotionCompensation(const MotionCompensationOptions& o,
       faults.Frame(f);
     }
     faults.DeliverDue(t, [&ekf](const OtsFrame& f) { ekf.AddOtsFrame(f); });
+    if (k % check_every == 0 && o.each_second) o.each_second(t);
     if (k % check_every == 0 && ekf.initialised()) {
       const auto& P = ekf.covariance();
       const double scale = P.cwiseAbs().maxCoeff();
@@ -208,6 +209,7 @@ MotionCompensationRun RunMotionCompensation(const MotionCompensationOptions& o,
     if (sup.reason() != last_reason && sup.reason() != HoldReason::kNone &&
         t_motion >= -sc.settle_s + 1.0) {
       s.hold_reasons.push_back(HoldReasonName(sup.reason()));
+      s.hold_reason_times_s.push_back(t_motion);
     }
     last_reason = sup.reason();
     const TaskSpaceController::Command& joint_cmd = robot.Act(t, cmd);

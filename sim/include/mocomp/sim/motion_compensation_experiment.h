@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,8 @@ struct MotionCompensationOptions {
   TaskSpaceControllerOptions controller;
   MotionCompensatorOptions compensator;
   double log_rate_hz = 200.0;
+  // Called once per simulated second with the simulation time (long runs: bench/soak.cc).
+  std::function<void(double t_s)> each_second;
 
   bool IsValid(std::string* why) const;
 };
@@ -91,6 +94,7 @@ struct MotionCompensationSummary {
   // The EKF's covariance was symmetric and positive definite at every check (once a second).
   bool covariance_ok = true;
   std::vector<std::string> hold_reasons;  // each change of the reason, in order
+  std::vector<double> hold_reason_times_s;  // when each came (motion time)
   double max_command_speed_mps = 0.0;
   double max_command_accel_mps2 = 0.0;
   double max_joint_speed_radps = 0.0;  // of the joint command (the IK's output)
