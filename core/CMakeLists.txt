@@ -3,8 +3,10 @@ mocomp_add_library(core
   SOURCES
     src/adaptive_velocity_filter.cc
     src/arm_model.cc
+    src/delayed_state_buffer.cc
     src/differential_ik.cc
     src/displacement_observer.cc
+    src/ekf_model.cc
     src/marker_noise_model.cc
     src/motion_compensation.cc
     src/ots_imu_ekf.cc

@@ -8,84 +8,14 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "mocomp/core/delayed_state_buffer.h"
+#include "mocomp/core/ekf_model.h"
 #include "mocomp/core/frames.h"
 #include "mocomp/core/marker_noise_model.h"
 #include "mocomp/core/point_set_fit.h"
 #include "mocomp/core/sensor_samples.h"
 
 namespace mocomp {
-
-using Matrix15d = Eigen::Matrix<double, 15, 15>;
-using Vector15d = Eigen::Matrix<double, 15, 1>;
-using Matrix21d = Eigen::Matrix<double, 21, 21>;
-using Vector21d = Eigen::Matrix<double, 21, 1>;
-
-// How the filter uses the accelerometer.
-enum class AccelerationModel {
-  // Paper eq. (14): the specific force is the input of the prediction; the state is the
-  // paper's 15 error states and the acceleration is an output only.
-  kImuInput,
-  // The acceleration of U in W is a state with a white-jerk prior and every accelerometer
-  // sample is a 3-D measurement of it. With the prior the filter can trust the OTS instead of
-  // a noisy accelerometer when the motion is smooth (breathing); the paper's input model has
-  // no such prior and passes the accelerometer's white noise to the position.
-  kStateWithJerkPrior,
-  // The acceleration and the jerk are states with a white-snap prior: a smoother motion model
-  // still, for motion whose jerk changes slowly too (0.297 against 0.322 mm RMS on the
-  // simulated hand-held session, 0.55 against 0.62 mm on DIODEM's real human motion; not on
-  // the real breathing trace, whose irregular motion suits the jerk prior better; README).
-  kStateWithSnapPrior,
-};
-
-// The names used in config files: "imu-input", "acceleration-state" and "jerk-state". Parse
-// returns false for another name; AccelerationModelNames() lists them for an error message.
-const char* AccelerationModelName(AccelerationModel model);
-bool ParseAccelerationModel(const std::string& name, AccelerationModel* model);
-const char* AccelerationModelNames();
-
-// The state of paper eq. (13): pose and velocity of the IMU frame U in the OTS world W and the
-// IMU biases in U, plus the acceleration and the jerk of U in W. The error state is
-// [dp, dtheta, dv, db_a, db_w, da, dj] (21), with the orientation error on the right:
-// W_R_U = W_R_U_hat * Exp(dtheta). The first 15 are the paper's; the covariance's rows and
-// columns of the states a model does not estimate are zero (a and j with
-// AccelerationModel::kImuInput, j with kStateWithJerkPrior). The jerk is then zero too; with
-// kImuInput the acceleration is an output, the last interval's specific force without gravity.
-struct EkfState {
-  Eigen::Vector3d W_p_U = Eigen::Vector3d::Zero();
-  Eigen::Quaterniond W_q_U = Eigen::Quaterniond::Identity();
-  Eigen::Vector3d W_v_U = Eigen::Vector3d::Zero();
-  Eigen::Vector3d U_b_a = Eigen::Vector3d::Zero();  // accelerometer bias (m/s^2)
-  Eigen::Vector3d U_b_w = Eigen::Vector3d::Zero();  // gyro bias (rad/s)
-  Eigen::Vector3d W_a_U = Eigen::Vector3d::Zero();  // acceleration without gravity (m/s^2)
-  Eigen::Vector3d W_j_U = Eigen::Vector3d::Zero();  // jerk (m/s^3)
-};
-
-// The pose W_T_U of a state, and a state's pose set from W_T_U (velocity and biases kept).
-Pose ImuPose(const EkfState& x);
-void SetImuPose(const Pose& W_T_U, EkfState* x);
-
-// The process model of one IMU interval of length dt: the nominal state x0 moves to x1 with the
-// interval's mean angular rate (bias corrected inside). With kImuInput the interval's mean
-// specific force moves the position and velocity (gravity W_g) and x1.W_a_U is that
-// acceleration; with the acceleration as a state, the acceleration and the jerk states move
-// them (p += v dt + a dt^2/2 + j dt^3/6, ...) and U_a_mean is unused.
-// When F_dx1_dx0 is given it receives the error-state transition (right perturbations).
-void PropagateNominal(const EkfState& x0, const Eigen::Vector3d& U_w_mean,
-                      const Eigen::Vector3d& U_a_mean, double dt, const Eigen::Vector3d& W_g,
-                      AccelerationModel model, EkfState* x1, Matrix21d* F_dx1_dx0 = nullptr);
-
-// The measurement model of one marker at U_p (in U): W_p = W_p_U + W_R_U U_p, with its Jacobian
-// J_z_dx = [I, -W_R_U [U_p]x, 0, 0, 0, 0, 0] when requested.
-Eigen::Vector3d PredictMarkerPosition(const EkfState& x, const Eigen::Vector3d& U_p,
-                                      Eigen::Matrix<double, 3, 21>* J_z_dx = nullptr);
-
-// The accelerometer's measurement model (acceleration as a state): the specific force in U,
-// U_f = W_R_U^T (W_a_U - W_g) + U_b_a, with J_z_dx = [0, [U_f - U_b_a]x, 0, I, 0, W_R_U^T, 0].
-Eigen::Vector3d PredictSpecificForce(const EkfState& x, const Eigen::Vector3d& W_g,
-                                     Eigen::Matrix<double, 3, 21>* J_z_dx = nullptr);
-
-// x [+] dx: p + dp, R Exp(dtheta), v + dv, biases + db, a + da, j + dj.
-EkfState BoxPlus(const EkfState& x, const Vector21d& dx);
 
 struct OtsImuEkfOptions {
   // IMU noise: white noise densities and bias random walks (DESIGN.md section 7).
@@ -210,15 +140,7 @@ class OtsImuEkf {
   Eigen::Vector3d PredictMarker(int j) const;
 
  private:
-  struct Entry {
-    double t_s = 0.0;
-    // An IMU sample (its accelerometer reading can be a measurement), not an entry inserted at
-    // a frame's time.
-    bool imu_sample = false;
-    Eigen::Vector3d U_w = Eigen::Vector3d::Zero(), U_a = Eigen::Vector3d::Zero();
-    EkfState x;
-    Matrix21d P = Matrix21d::Zero();
-  };
+  using Entry = EkfBufferEntry;
 
   // Predicts from `from` to `to` (whose time, inputs and imu_sample are set), then fuses the
   // accelerometer of `to` when it is a sample and the acceleration is a state.
@@ -242,19 +164,15 @@ class OtsImuEkf {
   MarkerInnovation Innovate(const Entry& e, const MarkerObservation& o) const;
   // More than half of the frame's usable markers (3 or more) outside the gate of the state e.
   bool MostMarkersOutsideTheGate(const OtsFrame& frame, const Entry& e) const;
-  int FindIndex(double t) const;  // last buffer index with t_s <= t, or -1
   void RepropagateFrom(int k);
-  Entry& At(int k) { return buffer_[(head_ + k) % capacity_]; }
-  const Entry& At(int k) const { return buffer_[(head_ + k) % capacity_]; }
-  bool InsertAfter(int k, const Entry& e);  // keeps the buffer sorted, drops the oldest if full
   void ProcessPending();
 
   OtsImuEkfOptions options_;
   std::vector<Eigen::Vector3d> U_markers_;  // marker j in U
   Pose U_T_O_;
   MarkerNoiseModel noise_;
-  std::vector<Entry> buffer_;
-  int capacity_ = 0, head_ = 0, size_ = 0;
+  EkfProcessNoise noise_q_;
+  DelayedStateBuffer buffer_;
   bool initialised_ = false;
   double last_fused_t_ = -1e300;
   double last_nis_ = 0.0;
