@@ -1,7 +1,7 @@
 # The pybind11 extension mocomp._mocomp behind the Python package in python/mocomp.
 find_package(pybind11 2.10 CONFIG REQUIRED)
 pybind11_add_module(_mocomp NO_EXTRAS src/module.cc src/core_bindings.cc
-  src/estimation_bindings.cc src/calib_bindings.cc src/sim_bindings.cc src/io_bindings.cc)
+  src/estimation_bindings.cc src/compensation_bindings.cc src/calib_bindings.cc src/sim_bindings.cc src/io_bindings.cc)
 target_compile_definitions(_mocomp PRIVATE MOCOMP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(_mocomp PRIVATE mocomp::sim_config mocomp::calib_io mocomp::io
   mocomp::calib mocomp::sim mocomp::core

@@ -36,6 +36,9 @@ pybind11::dict CountersToDict(const OtsImuEkfCounters& c);
 // "imu-input", "acceleration-state" or "jerk-state"; ValueError for another name.
 AccelerationModel AccelerationModelFromName(const std::string& name);
 
+// The compensator, its supervisor, trajectories and the adaptive velocity filter.
+void BindCompensation(pybind11::module_& core);
+
 // The filter's estimate as a Python object with numpy properties.
 void BindTrackingTypes(pybind11::module_& core);
 

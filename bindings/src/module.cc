@@ -12,6 +12,7 @@ PYBIND11_MODULE(_mocomp, m) {
   pybind11::module_ io = m.def_submodule("io", "mocomp::io (session folders, TUM, converters)");
   mocomp::bindings::BindCore(core);
   mocomp::bindings::BindEstimation(core);
+  mocomp::bindings::BindCompensation(core);
   mocomp::bindings::BindCalib(calib);
   mocomp::bindings::BindSim(sim);
   mocomp::bindings::BindIo(io);
