@@ -32,4 +32,8 @@ if [ ! -x "$venv/bin/python" ]; then
 fi
 "$venv/bin/python" -m pip install -q --upgrade pip
 "$venv/bin/python" -m pip install -q -r "$here/requirements.txt"
+# The source tree's package in development mode: `.venv/bin/python -m mocomp.report RUN` works
+# without PYTHONPATH (the CMake build puts the extension into python/mocomp).
+site="$("$venv/bin/python" -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])')"
+echo "$here/python" > "$site/mocomp-source-tree.pth"
 echo "setup: ok ($(cmake --version | head -1), venv at $venv)"

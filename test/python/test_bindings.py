@@ -1,6 +1,7 @@
 """The extension's submodules core, calib, sim and io, as a researcher scripts them: numpy in,
 numpy out, ValueError with the C++ message on bad input, docstrings and stubs for everything."""
 import copy
+import json
 import os
 import pathlib
 import subprocess
@@ -280,6 +281,26 @@ def test_report_writes_one_page_with_the_table_and_figures(tmp_path):
     r = subprocess.run([sys.executable, "-m", "mocomp.report", str(tmp_path / "missing")],
                        capture_output=True, text=True, env={**os.environ, "PYTHONPATH": str(ROOT / "python")})
     assert r.returncode == 2 and "summary.json" in r.stderr
+
+
+def test_report_compares_the_modes_against_the_goals(tmp_path):
+    summary = {"experiment": "motion-comp", "seeds": [1, 2],
+               "paper": {"tool_error_mm": {"rms": 1.07, "max": 2.08}},
+               "predictive": {"tool_error_mm": {"rms": 0.40, "max": 1.16}},
+               "worst": {"paper": {"tool_error_mm": {"rms": 1.49, "max": 2.45}},
+                         "predictive": {"tool_error_mm": {"rms": 0.44, "max": 1.6}}}}
+    (tmp_path / "summary.json").write_text(json.dumps(summary))
+    heading, header, rows, note = report.comparison(summary)
+    assert header[:3] == ["run", "tool RMS mm", "tool max mm"]
+    assert rows[0][:3] == ["paper", "1.07 (1.49)", "2.08 (2.45)"]  # no goal for the paper mode
+    # The goal is judged on the worst seed: RMS met, max (1.6 > 1.5) not.
+    assert rows[1][1] == "0.4 (0.44) ✓" and rows[1][2] == "1.16 (1.6) ✗"
+    if pathlib.Path(sys.prefix) == ROOT / ".venv":  # the development install of scripts/setup.sh
+        env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
+        r = subprocess.run([sys.executable, "-m", "mocomp.report", str(tmp_path)], cwd=tmp_path,
+                           capture_output=True, text=True, env=env)
+        assert r.returncode == 0, r.stderr
+        assert "0.4 (0.44) ✓" in (tmp_path / "report.html").read_text()
 
 
 def test_time_offset_and_kinematics_from_python():
