@@ -43,7 +43,9 @@ bool OtsImuEkfOptions::IsValid(std::string* why) const {
   }
   if (!(jerk_density > 0.0)) return fail("jerk_density must be positive");
   if (!(snap_density > 0.0)) return fail("snap_density must be positive");
-  if (!(ots_latency_s >= 0.0)) return fail("ots_latency_s must be >= 0");
+  // Either sign: a tracker whose clock is ahead of the IMU's looks like a negative latency, and
+  // its frames wait (pending) until the IMU reaches their physical time.
+  if (!(std::abs(ots_latency_s) <= 10.0)) return fail("ots_latency_s must be finite (|.| <= 10 s)");
   if (!(noise_lateral_m > 0.0 && noise_along_m > 0.0)) return fail("OTS noise must be positive");
   if (!(quality_min >= 0.0 && quality_min <= 1.0)) return fail("quality_min must be in [0, 1]");
   if (!(gate_chi2 > 0.0)) return fail("gate_chi2 must be positive");

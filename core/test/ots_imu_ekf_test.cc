@@ -227,6 +227,24 @@ TEST_P(OtsImuEkfWithModel, TracksExactDataWithLatencyCompensated) {
   EXPECT_EQ(ekf.counters().markers_gated, 0);
 }
 
+TEST_P(OtsImuEkfWithModel, ATrackerClockAheadOfTheImuIsANegativeLatency) {
+  // Frames stamped 12 ms before they were taken (the OTS's clock runs ahead): each waits until
+  // the IMU reaches its physical time, then it is fused there.
+  const Motion m;
+  OtsImuEkfOptions o = Options(GetParam());
+  o.ots_latency_s = -0.012;
+  std::string why;
+  ASSERT_TRUE(o.IsValid(&why)) << why;
+  OtsImuEkf ekf(o);
+  Feed(&ekf, m, 0.0, 5.0, o.ots_latency_s, kAll);
+  ASSERT_TRUE(ekf.initialised());
+  const PoseDistance d = Distance(ekf.W_T_O(), m.W_T_O(ekf.time_s()));
+  EXPECT_LT(d.translation_m, 2e-5);
+  EXPECT_LT(d.rotation_rad, 1e-4);
+  EXPECT_GT(ekf.counters().frames_fused, 290);  // 60 Hz for 5 s
+  EXPECT_EQ(ekf.counters().frames_pending_dropped, 0);
+}
+
 TEST(OtsImuEkfOptions, TheBufferFollowsTheLatency) {
   OtsImuEkfOptions o = Options();
   o.ots_latency_s = 1.0;  // four times the default buffer_s

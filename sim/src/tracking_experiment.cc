@@ -39,7 +39,10 @@ bool TrackingScenario::IsValid(std::string* why) const {
   if (!imu.IsValid(&inner)) return fail("imu: " + inner);
   if (!ots.IsValid(&inner)) return fail("ots: " + inner);
   if (!hand_held.IsValid(&inner)) return fail("hand_held: " + inner);
-  if (!(ots_rate_hz > 0.0 && ots_latency_s >= 0.0)) return fail("ots rate/latency invalid");
+  // A negative latency: the OTS's clock is ahead of the IMU's (its stamps come before the frame).
+  if (!(ots_rate_hz > 0.0 && std::abs(ots_latency_s) <= 1.0)) {
+    return fail("ots_rate_hz must be positive and |ots_latency_s| <= 1 s");
+  }
   if (!(filter_jerk_density > 0.0)) return fail("filter_jerk_density must be positive");
   if (!(filter_snap_density > 0.0)) return fail("filter_snap_density must be positive");
   if (!(std::abs(W_g.norm() - 9.81) < 0.1)) return fail("|W_g| must be about 9.81 m/s^2");
@@ -137,6 +140,7 @@ TrackingSession SimulateTrackingSession(const TrackingScenario& sc) {
   for (int64_t i = 0;; ++i) {
     const double t = i * ots_dt;  // capture time
     if (t + sc.ots_latency_s > sc.duration_s) break;
+    if (t + sc.ots_latency_s < 0.0) continue;  // stamped before the session's clock starts
     session.ots.push_back(sensors.Frame(t));
   }
   return session;

@@ -167,3 +167,33 @@ def test_diodem_convert_calibrate_estimate_and_score_without_truth(mocomp_bin, s
     jerk = json.loads((tmp_path / "jerk-state" / "evaluation.json").read_text())["hidden_markers"]
     assert jerk["hidden_rms_mm"] < 0.9 * scores["tight"]["hidden_rms_mm"], (jerk, scores["tight"])
     assert jerk["dropped_rms_mm"] < scores["tight"]["dropped_rms_mm"]
+
+
+def test_a_tracker_clock_ahead_of_the_imu_is_estimated_and_evaluated(mocomp_bin, tmp_path):
+    """A negative latency (the OTS stamps its frames before they are taken, on the IMU's clock)
+    is a valid setup: simulated, estimated, smoothed and evaluated, without lag."""
+    out = tmp_path / "ahead"
+    r = run([mocomp_bin, "simulate", "--experiment", "tracking", "--seed", "2", "--no-plots",
+             "--ots-latency", "-0.012", "--out", out])
+    assert r.returncode == 0, r.stderr
+    s = json.loads((out / "summary.json").read_text())
+    assert s["sensors"]["ots_latency_s"] == -0.012
+    assert abs(s["tight"]["lag_ms"]) <= 2 and s["tight"]["nees_in_bounds"] >= 0.9
+    assert s["tight"]["rms_mm"] < s["ots-only"]["rms_mm"]
+    config = yaml.safe_load((out / "session" / "config.yaml").read_text())
+    assert config["ots"]["latency_s"] == -0.012
+    tum = tmp_path / "est.tum"
+    for cmd in (["estimate", "--session", out / "session", "--out", tum],
+                ["evaluate", "--session", out / "session", "--estimate", tum, "--no-plots"],
+                ["smooth", "--session", out / "session", "--out", tmp_path / "sm.tum", "--window", "1"]):
+        r = run([mocomp_bin, *cmd])
+        assert r.returncode == 0, (cmd, r.stderr)
+    e = json.loads((tmp_path / "evaluation.json").read_text())
+    # The file round trip (ns stamps, 10 digits) flips a few gating decisions: 0.2-1 % of the
+    # RMS, for either sign of the latency (measured on seed 2 at +-12 ms).
+    assert e["outside_blackout"]["rms_mm"] == pytest.approx(s["tight"]["rms_mm"], rel=0.03)
+
+
+def test_a_negative_latency_is_refused_where_the_observer_needs_one(mocomp_bin, tmp_path):
+    r = run([mocomp_bin, "simulate", "--ots-latency", "-0.01", "--out", tmp_path])
+    assert r.returncode == 2 and "for --experiment tracking" in r.stderr

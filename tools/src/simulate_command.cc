@@ -1,5 +1,6 @@
 #include "simulate_command.h"
 
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -31,7 +32,7 @@ struct SimulateArgs {
   double jerk_density = 0.0;         // 0: the scenario's
   double snap_density = 0.0;         // 0: the scenario's
   double accel_noise_density = 0.0;  // m/s^2/sqrt(Hz); 0: the scenario's
-  double ots_latency_s = -1.0;       // s; negative: the scenario's
+  double ots_latency_s = std::nan("");  // s; NaN: the scenario's
 };
 
 // --acceleration-model, --jerk-density and --snap-density over the scenario's filter settings.
@@ -47,7 +48,7 @@ void ApplyFilterArgs(const SimulateArgs& args, sim::TrackingScenario* target) {
 // the filter models the sensors as they are (TargetSensors::FilterOptions).
 void ApplySensorArgs(const SimulateArgs& args, sim::TrackingScenario* target) {
   if (args.accel_noise_density > 0.0) target->imu.accel_noise_density = args.accel_noise_density;
-  if (args.ots_latency_s >= 0.0) target->ots_latency_s = args.ots_latency_s;
+  if (!std::isnan(args.ots_latency_s)) target->ots_latency_s = args.ots_latency_s;
 }
 
 // The same for the main job, where one OTS sees the target and the robot's markers: the latency
@@ -56,7 +57,7 @@ void ApplySensorArgs(const SimulateArgs& args, sim::MotionCompensationScenario* 
   if (args.accel_noise_density > 0.0) {
     scenario->target.imu.accel_noise_density = args.accel_noise_density;
   }
-  if (args.ots_latency_s >= 0.0) scenario->robot.ots.latency_s = args.ots_latency_s;
+  if (!std::isnan(args.ots_latency_s)) scenario->robot.ots.latency_s = args.ots_latency_s;
 }
 
 sim::TaskSpaceExperimentOptions TaskSpaceOptions(const std::string& config) {
@@ -113,8 +114,9 @@ void AddSimulateCommand(CLI::App& app) {
                   "m/s^2/sqrt(Hz) (default 0.02, DESIGN.md section 7)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--ots-latency", args->ots_latency_s,
-                  "motion-comp, tracking, task-space: the OTS latency, s (default 0.030, or the config's)")
-      ->check(CLI::Range(0.0, 1.0));
+                  "motion-comp, tracking, task-space: the OTS latency, s (default 0.030, or the "
+                  "config's); tracking also below 0: the tracker's clock ahead of the IMU's")
+      ->check(CLI::Range(-1.0, 1.0));
   cmd->callback([args, seed_option]() {
     MOCOMP_THROW_UNLESS(!args->smoother || args->experiment == "tracking",
                         "--smoother is for --experiment tracking");
@@ -130,8 +132,14 @@ void AddSimulateCommand(CLI::App& app) {
     MOCOMP_THROW_UNLESS(args->accel_noise_density == 0.0 || args->experiment == "motion-comp" ||
                             args->experiment == "tracking",
                         "--accel-noise-density is for --experiment motion-comp and tracking");
-    MOCOMP_THROW_UNLESS(args->ots_latency_s < 0.0 || args->experiment != "calibration",
+    const bool latency_given = !std::isnan(args->ots_latency_s);
+    MOCOMP_THROW_UNLESS(!latency_given || args->experiment != "calibration",
                         "--ots-latency is not read by --experiment calibration (static samples)");
+    // The robot's OTS feeds the observer, whose robot-state history cannot look ahead.
+    MOCOMP_THROW_UNLESS(!latency_given || args->ots_latency_s >= 0.0 ||
+                            args->experiment == "tracking",
+                        "--ots-latency below 0 (a tracker clock ahead of the IMU's) is for "
+                        "--experiment tracking; the robot's OTS has a latency >= 0");
     std::filesystem::create_directories(args->out);
     if (args->experiment == "motion-comp") {
       // The configuration's robot side (arm, controllers, OTS of the robot, observer, IK,
@@ -177,7 +185,7 @@ void AddSimulateCommand(CLI::App& app) {
       return;
     }
     sim::TaskSpaceExperimentOptions options = TaskSpaceOptions(args->config);
-    if (args->ots_latency_s >= 0.0) options.scenario.ots.latency_s = args->ots_latency_s;
+    if (latency_given) options.scenario.ots.latency_s = args->ots_latency_s;
     const uint64_t seed = seed_option->count() ? args->seed : options.seed;
     RunTaskSpaceCommand(options, seed, args->seeds, args->out, args->plots, std::cout);
   });

@@ -32,8 +32,9 @@ struct OtsImuEkfOptions {
   AccelerationModel acceleration_model = AccelerationModel::kImuInput;
   double jerk_density = 0.5;  // m/s^3/sqrt(Hz)
   double snap_density = 3.0;  // m/s^4/sqrt(Hz)
-  // The OTS: latency, per-marker noise (larger along the line of sight from the cameras) and
-  // the quality below which a marker counts as not seen.
+  // The OTS: latency (of either sign: negative when the tracker's clock is ahead of the IMU's),
+  // per-marker noise (larger along the line of sight from the cameras) and the quality below
+  // which a marker counts as not seen.
   double ots_latency_s = 0.030;
   double noise_lateral_m = 1.0e-4;
   double noise_along_m = 3.0e-4;
