@@ -12,6 +12,7 @@ mocomp_add_library(core
     src/ots_imu_ekf.cc
     src/point_set_fit.cc
     src/pose_trajectory.cc
+    src/repeated_stamps.cc
     src/robot_state_history.cc
     src/safety_supervisor.cc
     src/se3.cc

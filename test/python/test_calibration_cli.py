@@ -71,3 +71,40 @@ def test_tabb_pose_pairs_from_the_command(mocomp_bin, shared_dir, tmp_path):
 def test_calibrate_needs_one_input(mocomp_bin, tmp_path):
     r = run([mocomp_bin, "calibrate", "--out", tmp_path / "x.yaml"])
     assert r.returncode == 2 and "--session DIR, --tabb DIR, --target-session DIR, or --a-poses" in r.stderr
+
+
+def test_pose_streams_with_repeated_time_stamps_are_merged_and_counted(mocomp_bin, tmp_path):
+    """A pose stream printed at 10 ms resolution (Vicon CSVs) repeats the previous row's time
+    stamp now and then; those rows are data: merged into one pose at that stamp, and counted."""
+    import numpy as np
+    import yaml
+
+    from mocomp import core
+
+    X = core.ExpSe3(np.array([0.05, 0.0, 0.1, 0.1, 0.2, -0.3]))
+    Z = core.ExpSe3(np.array([0.3, 0.4, 1.2, 1.0, -0.5, 0.2]))
+    t = np.arange(0.0, 20.0, 0.01)
+    rows_a, rows_b = [], []
+    for k, tk in enumerate(t):
+        B = core.ExpSe3(np.array([0.1 * np.sin(0.7 * tk), 0.08 * np.cos(0.5 * tk), 0.05 * np.sin(1.1 * tk),
+                                  0.6 * np.sin(0.9 * tk), 0.5 * np.cos(0.6 * tk), 0.4 * np.sin(1.3 * tk)]))
+        A = Z @ B @ np.linalg.inv(X)
+        for T, rows, stamp in ((A, rows_a, tk), (B, rows_b, tk - 0.01 if k % 17 == 5 else tk)):
+            q = core.QuaternionFromRotation(T[:3, :3]) if hasattr(core, "QuaternionFromRotation") else None
+            if q is None:  # x, y, z, w from the rotation matrix
+                R = T[:3, :3]
+                w = np.sqrt(max(1e-12, 1 + R[0, 0] + R[1, 1] + R[2, 2])) / 2
+                q = [(R[2, 1] - R[1, 2]) / (4 * w), (R[0, 2] - R[2, 0]) / (4 * w), (R[1, 0] - R[0, 1]) / (4 * w), w]
+            rows.append(f"{stamp:.2f}," + ",".join(f"{v:.9f}" for v in (*T[:3, 3], *q)))
+    (tmp_path / "a.csv").write_text("t,x,y,z,qx,qy,qz,qw\n" + "\n".join(rows_a) + "\n")
+    (tmp_path / "b.csv").write_text("t,x,y,z,qx,qy,qz,qw\n" + "\n".join(rows_b) + "\n")
+    r = run([mocomp_bin, "calibrate", "--a-poses", tmp_path / "a.csv", "--b-poses", tmp_path / "b.csv",
+             "--out", tmp_path / "r.yaml"])
+    assert r.returncode == 0, r.stderr
+    repeats = sum(1 for k in range(len(t)) if k % 17 == 5 and k > 0)
+    assert f"{repeats} rows with the previous row's time stamp merged" in r.stdout
+    result = yaml.safe_load((tmp_path / "r.yaml").read_text())
+    assert result["streams"]["b_repeated_stamps_merged"] == repeats
+    assert result["streams"]["a_repeated_stamps_merged"] == 0
+    # The merged rows are within one resolution step: the fit stays at the millimetre level.
+    assert result["residual_rms_mm"] < 5.0

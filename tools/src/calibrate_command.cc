@@ -14,6 +14,7 @@
 #include "mocomp/calib/target_calibration.h"
 #include "mocomp/calib/time_offset_calibration.h"
 #include "mocomp/core/check.h"
+#include "mocomp/core/repeated_stamps.h"
 #include "mocomp/core/se3.h"
 #include "mocomp/core/tracking_evaluation.h"
 #include "mocomp/io/calibration_session_io.h"
@@ -124,6 +125,7 @@ void CalibratePosePairs(const std::string& tabb, const std::string& a_path,
   calib::PosePairProblem p;
   calib::PosePairSummary s;
   std::unique_ptr<calib::TimeOffsetSummary> t;
+  std::unique_ptr<calib::PoseStreamsRead> streams;
   if (!tabb.empty()) {
     const calib::TabbData d = calib::ReadTabb(tabb);
     p = d.pairs;
@@ -140,6 +142,18 @@ void CalibratePosePairs(const std::string& tabb, const std::string& a_path,
               << " deg\n";
   } else {
     std::vector<StampedPose> A = io::ReadTum(a_path), B = io::ReadTum(b_path);
+    streams = std::make_unique<calib::PoseStreamsRead>();
+    streams->a_repeated_stamps_merged = MergeRepeatedStamps(&A);
+    streams->b_repeated_stamps_merged = MergeRepeatedStamps(&B);
+    streams->a_poses = static_cast<int>(A.size());
+    streams->b_poses = static_cast<int>(B.size());
+    for (const auto& [name, n] : {std::pair{a_path, streams->a_repeated_stamps_merged},
+                                  std::pair{b_path, streams->b_repeated_stamps_merged}}) {
+      if (n > 0) {
+        std::cout << "mocomp calibrate: " << name << ": " << n
+                  << " rows with the previous row's time stamp merged into it (their mean)\n";
+      }
+    }
     if (invert_a)
       for (StampedPose& x : A) x.T = Inverse(x.T);
     if (invert_b)
@@ -190,7 +204,7 @@ void CalibratePosePairs(const std::string& tabb, const std::string& a_path,
   }
   const std::filesystem::path out(out_path);
   if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
-  calib::WritePosePairResult(out_path, s, t.get());
+  calib::WritePosePairResult(out_path, s, t.get(), streams.get());
   std::cout << "wrote " << out_path << "\n";
 }
 

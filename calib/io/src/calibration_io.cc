@@ -129,7 +129,7 @@ void WriteTargetCalibrationResult(const std::string& path, const TargetCalibrati
 }
 
 void WritePosePairResult(const std::string& path, const PosePairSummary& r,
-                         const TimeOffsetSummary* t) {
+                         const TimeOffsetSummary* t, const PoseStreamsRead* streams) {
   YAML::Emitter e;
   e.SetDoublePrecision(10);
   e << YAML::BeginMap;
@@ -146,6 +146,13 @@ void WritePosePairResult(const std::string& path, const PosePairSummary& r,
     e << YAML::Key << "time_offset_s" << YAML::Value << t->offset_s;
     e << YAML::Key << "sigma_time_offset_s" << YAML::Value << t->sigma_offset_s;
     e << YAML::Key << "time_offset_from_speeds_s" << YAML::Value << t->correlation_offset_s;
+  }
+  if (streams) {
+    e << YAML::Key << "streams" << YAML::Value << YAML::BeginMap << YAML::Key << "a_poses"
+      << YAML::Value << streams->a_poses << YAML::Key << "b_poses" << YAML::Value
+      << streams->b_poses << YAML::Key << "a_repeated_stamps_merged" << YAML::Value
+      << streams->a_repeated_stamps_merged << YAML::Key << "b_repeated_stamps_merged" << YAML::Value
+      << streams->b_repeated_stamps_merged << YAML::EndMap;
   }
   e << YAML::Key << "start" << YAML::Value << r.start << YAML::Key << "converged" << YAML::Value
     << r.converged << YAML::EndMap;

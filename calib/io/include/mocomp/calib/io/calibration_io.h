@@ -22,8 +22,14 @@ void WriteTargetCalibrationResult(const std::string& path, const TargetCalibrati
 // The result of a pose-pair calibration A_i X = Z B_i: X and Z as poses, residual RMS (mm, deg),
 // the outlier pairs and, when the streams were not synchronised, the time offset (s) and its
 // standard deviation.
+// How the pose streams were read: rows with a repeated time stamp merged (MergeRepeatedStamps).
+struct PoseStreamsRead {
+  int a_poses = 0, b_poses = 0;
+  int a_repeated_stamps_merged = 0, b_repeated_stamps_merged = 0;
+};
 void WritePosePairResult(const std::string& path, const PosePairSummary& s,
-                         const TimeOffsetSummary* time_offset = nullptr);
+                         const TimeOffsetSummary* time_offset = nullptr,
+                         const PoseStreamsRead* streams = nullptr);
 
 }  // namespace mocomp::calib
 
