@@ -1,5 +1,6 @@
 #include "mocomp/calib/pose_pair_calibration.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <ceres/ceres.h>
@@ -116,24 +117,12 @@ std::pair<double, double> AxZbResidualRms(const PosePairProblem& p, const Pose& 
   return {std::sqrt(st / n), std::sqrt(sr / n)};
 }
 
-PosePairSummary SolveAxZb(const PosePairProblem& p, const PosePairOptions& o) {
-  ThrowUnlessValid(o, "PosePairOptions");
-  MOCOMP_THROW_UNLESS(p.A.size() == p.B.size(),
-                      "pose pairs: " << p.A.size() << " A and " << p.B.size() << " B poses");
-  MOCOMP_THROW_UNLESS(p.A.size() >= 3, "pose pairs: 3 or more pairs are needed");
-  for (size_t i = 0; i < p.A.size(); ++i) {
-    MOCOMP_THROW_UNLESS(p.A[i].matrix().allFinite() && p.B[i].matrix().allFinite(),
-                        "pose pairs: pair " << i << " is not finite");
-  }
-  MOCOMP_THROW_UNLESS(p.sigma_m > 0 && p.sigma_rad > 0, "pose pairs: sigmas must be positive");
+namespace {
+
+// One solve with the problem's sigmas, from X and Z.
+PosePairSummary SolveAtScale(const PosePairProblem& p, const PosePairOptions& o, const Pose& X,
+                             const Pose& Z) {
   PosePairSummary s;
-  Pose X = Pose::Identity(), Z = Pose::Identity();
-  s.start = "fallback";
-  if (o.opencv_start && ClosedFormAxZb(p.A, p.B, "shah", &X, &Z)) {
-    s.start = "opencv-shah";
-  } else {
-    Z = p.A[0] * Inverse(p.B[0]);  // X = I
-  }
   Eigen::Quaterniond qx(X.linear()), qz(Z.linear());
   double qX[4] = {qx.x(), qx.y(), qx.z(), qx.w()}, qZ[4] = {qz.x(), qz.y(), qz.z(), qz.w()};
   double pX[3] = {X.translation().x(), X.translation().y(), X.translation().z()};
@@ -167,10 +156,65 @@ PosePairSummary SolveAxZb(const PosePairProblem& p, const PosePairOptions& o) {
     st += d.translation_m * d.translation_m;
     sr += d.rotation_rad * d.rotation_rad;
     const double white = std::hypot(d.translation_m / p.sigma_m, d.rotation_rad / p.sigma_rad);
+    s.pair_normalised.push_back(white);
     if (white > o.outlier_sigmas) s.outliers.push_back(static_cast<int>(i));
   }
   s.rms_translation_m = std::sqrt(st / p.A.size());
   s.rms_rotation_rad = std::sqrt(sr / p.A.size());
+  s.sigma_m = p.sigma_m;
+  s.sigma_rad = p.sigma_rad;
+  return s;
+}
+
+double Median(std::vector<double> v) {
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+}  // namespace
+
+PosePairSummary SolveAxZb(const PosePairProblem& p, const PosePairOptions& o) {
+  ThrowUnlessValid(o, "PosePairOptions");
+  MOCOMP_THROW_UNLESS(p.A.size() == p.B.size(),
+                      "pose pairs: " << p.A.size() << " A and " << p.B.size() << " B poses");
+  MOCOMP_THROW_UNLESS(p.A.size() >= 3, "pose pairs: 3 or more pairs are needed");
+  for (size_t i = 0; i < p.A.size(); ++i) {
+    MOCOMP_THROW_UNLESS(p.A[i].matrix().allFinite() && p.B[i].matrix().allFinite(),
+                        "pose pairs: pair " << i << " is not finite");
+  }
+  MOCOMP_THROW_UNLESS(p.sigma_m > 0 && p.sigma_rad > 0, "pose pairs: sigmas must be positive");
+  PosePairSummary s;
+  Pose X = Pose::Identity(), Z = Pose::Identity();
+  s.start = "fallback";
+  if (o.opencv_start && ClosedFormAxZb(p.A, p.B, "shah", &X, &Z)) {
+    s.start = "opencv-shah";
+  } else {
+    Z = p.A[0] * Inverse(p.B[0]);  // X = I
+  }
+  PosePairProblem scaled = p;
+  const std::string start = s.start;
+  for (int it = 1;; ++it) {
+    s = SolveAtScale(scaled, o, X, Z);
+    s.start = start;
+    s.scale_iterations = it;
+    if (!o.scale_from_data || it == 8) break;
+    // A 3-D Gaussian residual of per-axis sigma has a norm with median 1.5382 sigma.
+    const double kNormMedian = 1.5382;
+    const double sm = std::max(Median(s.pair_translation_m) / kNormMedian, 1e-9);
+    const double sr = std::max(Median(s.pair_rotation_rad) / kNormMedian, 1e-9);
+    const bool settled =
+        std::abs(sm / scaled.sigma_m - 1.0) < 0.02 && std::abs(sr / scaled.sigma_rad - 1.0) < 0.02;
+    scaled.sigma_m = sm;
+    scaled.sigma_rad = sr;
+    X = s.X;
+    Z = s.Z;
+    if (settled) {
+      s = SolveAtScale(scaled, o, X, Z);  // the outliers judged at the settled scale
+      s.start = start;
+      s.scale_iterations = it + 1;
+      break;
+    }
+  }
   return s;
 }
 

@@ -22,6 +22,12 @@ bool TimeOffsetOptions::IsValid(std::string* why) const {
 
 namespace {
 
+// The offset search compares the costs of nearby problems: one scale for all of them.
+PosePairOptions AtFixedScale(PosePairOptions o) {
+  o.scale_from_data = false;
+  return o;
+}
+
 void CheckStream(const std::vector<StampedPose>& s, const char* name) {
   MOCOMP_THROW_UNLESS(s.size() >= 10, "time offset: stream " << name << " has " << s.size()
                                                              << " poses, 10 or more needed");
@@ -75,7 +81,7 @@ struct Profile {
 
   double Cost(double offset, PosePairSummary* out = nullptr) const {
     PosePairProblem p = Pairs(A_used, B, offset, o);
-    const PosePairSummary s = SolveAxZb(p, o.solver);
+    const PosePairSummary s = SolveAxZb(p, AtFixedScale(o.solver));
     double c = 0.0;
     for (size_t i = 0; i < s.pair_translation_m.size(); ++i) {
       const double et = s.pair_translation_m[i] / o.sigma_m,
@@ -157,7 +163,8 @@ TimeOffsetSummary SolveAxZbWithTimeOffset(const std::vector<StampedPose>& A,
   // norms over sqrt(3)).
   TimeOffsetOptions scaled = o;
   {
-    const PosePairSummary first = SolveAxZb(Pairs(A, B, r.correlation_offset_s, o), o.solver);
+    const PosePairSummary first =
+        SolveAxZb(Pairs(A, B, r.correlation_offset_s, o), AtFixedScale(o.solver));
     if (first.rms_translation_m > 0.0 && first.rms_rotation_rad > 0.0) {
       scaled.sigma_m = first.rms_translation_m / std::sqrt(3.0);
       scaled.sigma_rad = first.rms_rotation_rad / std::sqrt(3.0);
@@ -188,7 +195,7 @@ TimeOffsetSummary SolveAxZbWithTimeOffset(const std::vector<StampedPose>& A,
   const double dof = 6.0 * r.num_pairs - 13.0;
   const double s2 = dof > 0 ? 2.0 * c0 / dof : 1.0;
   r.sigma_offset_s = curvature > 0 ? std::sqrt(s2 / curvature) : std::nan("");
-  r.without_offset = SolveAxZb(Pairs(A, B, 0.0, scaled), scaled.solver);
+  r.without_offset = SolveAxZb(Pairs(A, B, 0.0, scaled), AtFixedScale(scaled.solver));
   return r;
 }
 

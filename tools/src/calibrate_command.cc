@@ -189,7 +189,15 @@ void CalibratePosePairs(const std::string& tabb, const std::string& a_path,
   std::cout << std::fixed << std::setprecision(3) << "  ours (Ceres): pair RMS "
             << 1e3 * s.rms_translation_m << " mm, " << kDeg * s.rms_rotation_rad << " deg; "
             << s.outliers.size() << " outlier pairs; "
-            << (s.converged ? "converged" : "NOT converged") << "\n";
+            << (s.converged ? "converged" : "NOT converged") << "\n  noise per pair (per axis, "
+            << "whitened with"
+            << "): " << 1e3 * s.sigma_m << " mm, " << kDeg * s.sigma_rad << " deg\n";
+  for (int i : s.outliers) {
+    std::cout << "  outlier pair " << i << ": " << std::setprecision(1) << s.pair_normalised[i]
+              << " sigma (" << std::setprecision(2) << 1e3 * s.pair_translation_m[i] << " mm, "
+              << kDeg * s.pair_rotation_rad[i] << " deg)\n"
+              << std::setprecision(3);
+  }
   if (compare_opencv) {
     for (const char* m : {"shah", "li"}) {
       Pose X, Z;

@@ -142,6 +142,13 @@ void WritePosePairResult(const std::string& path, const PosePairSummary& r,
   e << YAML::Key << "residual_rms_deg" << YAML::Value << kDeg * r.rms_rotation_rad;
   e << YAML::Key << "pairs" << YAML::Value << r.pair_translation_m.size();
   e << YAML::Key << "outlier_pairs" << YAML::Value << YAML::Flow << r.outliers;
+  // Each outlier's whitened residual norm: how far it stands out, at the scale below.
+  std::vector<double> normalised;
+  for (int i : r.outliers) normalised.push_back(r.pair_normalised[i]);
+  e << YAML::Key << "outlier_normalised_residuals" << YAML::Value << YAML::Flow << normalised;
+  e << YAML::Key << "pair_sigma_mm" << YAML::Value << 1e3 * r.sigma_m;
+  e << YAML::Key << "pair_sigma_deg" << YAML::Value << kDeg * r.sigma_rad;
+  e << YAML::Key << "scale_iterations" << YAML::Value << r.scale_iterations;
   if (t) {
     e << YAML::Key << "time_offset_s" << YAML::Value << t->offset_s;
     e << YAML::Key << "sigma_time_offset_s" << YAML::Value << t->sigma_offset_s;

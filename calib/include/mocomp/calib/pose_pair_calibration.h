@@ -13,6 +13,8 @@ namespace mocomp::calib {
 // its translation divided by sigma_m and its rotation by sigma_rad.
 struct PosePairProblem {
   std::vector<Pose> A, B;
+  // The per-axis noise of a pair's residual; with PosePairOptions::scale_from_data only where
+  // the scale estimate starts.
   double sigma_m = 1e-3;
   double sigma_rad = 1e-3;
 };
@@ -20,6 +22,11 @@ struct PosePairProblem {
 struct PosePairOptions {
   double huber_sigmas = 3.0;
   double outlier_sigmas = 5.0;  // a pair whose whitened residual norm exceeds this is flagged
+  // The noise scale from the data: the solve is repeated with sigma_m and sigma_rad set from
+  // the median residuals (a 3-D residual's norm has median 1.538 sigma for Gaussian noise),
+  // robust to the outliers, until they change by less than 2 %. Otherwise the problem's
+  // sigmas are taken as known (the time-offset search compares costs at one scale).
+  bool scale_from_data = true;
   bool opencv_start = true;
   int max_iterations = 200;
   bool IsValid(std::string* why) const;
@@ -32,6 +39,11 @@ struct PosePairSummary {
   double rms_translation_m = 0.0, rms_rotation_rad = 0.0;
   std::vector<double> pair_translation_m, pair_rotation_rad;
   std::vector<int> outliers;
+  // The scale the residuals were whitened with (fitted when scale_from_data), and each pair's
+  // whitened residual norm sqrt((d_t / sigma_m)^2 + (d_r / sigma_rad)^2).
+  double sigma_m = 0.0, sigma_rad = 0.0;
+  int scale_iterations = 0;
+  std::vector<double> pair_normalised;
 };
 
 // Throws std::invalid_argument for fewer than 3 pairs, A and B of different sizes, or

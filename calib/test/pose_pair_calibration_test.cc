@@ -1,0 +1,60 @@
+#include "mocomp/calib/pose_pair_calibration.h"
+
+#include <algorithm>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "mocomp/core/se3.h"
+#include "mocomp_testing.h"
+
+namespace mocomp::calib {
+namespace {
+
+// 42 noisy pairs as from an AR tag seen by a camera on an arm (3.3 mm and 2.3 deg per axis and
+// pair, about 5.7 mm / 4 deg in norm), three of them gross outliers (50 mm, 20 deg off).
+PosePairProblem NoisyPairs(const Pose& X, const Pose& Z, std::vector<int>* outliers) {
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> n(0.0, 1.0);
+  PosePairProblem p;
+  *outliers = {7, 19, 33};
+  for (int i = 0; i < 42; ++i) {
+    const Pose B = testing::RandomPose(&rng, 0.3);
+    Vector6d e;
+    for (int k = 0; k < 3; ++k) e[k] = 3.3e-3 * n(rng);
+    for (int k = 3; k < 6; ++k) e[k] = 0.04 * n(rng);
+    if (std::count(outliers->begin(), outliers->end(), i)) {
+      e.head<3>() = Eigen::Vector3d(0.05, 0.0, 0.0);
+      e.tail<3>() = Eigen::Vector3d(0.0, 0.35, 0.0);
+    }
+    p.A.push_back(Z * B * ExpSe3(e) * Inverse(X));  // the residual (Z B)^-1 A X is Exp(e)
+    p.B.push_back(B);
+  }
+  p.sigma_m = 5e-3;  // a scale for other data: 5 mm / 0.29 deg per pair
+  p.sigma_rad = 5e-3;
+  return p;
+}
+
+TEST(PosePairCalibration, TheNoiseScaleComesFromTheDataAndOnlyRealOutliersStandOut) {
+  const Pose X = MakePose({0.05, 0.0, 0.1}, {0.1, 0.2, -0.3});
+  const Pose Z = MakePose({0.3, 0.4, 1.2}, {1.0, -0.5, 0.2});
+  std::vector<int> injected;
+  const PosePairProblem p = NoisyPairs(X, Z, &injected);
+  const PosePairSummary s = SolveAxZb(p);
+  ASSERT_TRUE(s.converged);
+  EXPECT_EQ(s.outliers, injected);
+  // The fitted per-axis scale is the simulated one (3.3 mm, 0.04 rad) to the sampling error of
+  // 39 good pairs and the fit's own degrees of freedom.
+  EXPECT_NEAR(s.sigma_m, 3.3e-3, 0.8e-3);
+  EXPECT_NEAR(s.sigma_rad, 0.04, 0.01);
+  for (int i : injected) EXPECT_GT(s.pair_normalised[i], 5.0);
+  EXPECT_TRUE(testing::IsNearPose(s.X, X, 0.01, 0.02));
+  // At a scale fixed for other data nearly every pair is an "outlier": that is what a fixed
+  // scale did to such data.
+  PosePairOptions fixed;
+  fixed.scale_from_data = false;
+  EXPECT_GT(SolveAxZb(p, fixed).outliers.size(), 30u);
+}
+
+}  // namespace
+}  // namespace mocomp::calib
