@@ -197,3 +197,32 @@ def test_a_tracker_clock_ahead_of_the_imu_is_estimated_and_evaluated(mocomp_bin,
 def test_a_negative_latency_is_refused_where_the_observer_needs_one(mocomp_bin, tmp_path):
     r = run([mocomp_bin, "simulate", "--ots-latency", "-0.01", "--out", tmp_path])
     assert r.returncode == 2 and "for --experiment tracking" in r.stderr
+
+
+@pytest.mark.parametrize("option,seconds", [("--blackout", "0.2"), ("--single-marker", "2")])
+def test_occlusion_test_of_a_recording_without_truth(tracking_run, mocomp_bin, tmp_path, option, seconds):
+    """What a user runs on a real recording: every marker (or all but one) hidden in windows,
+    scored on the markers the filter was not given, against holding the last pose."""
+    out, _ = tracking_run
+    r = run([mocomp_bin, "evaluate", "--session", out / "session", "--hidden-markers", option, seconds,
+             "--out", tmp_path, "--no-plots"])
+    assert r.returncode == 0, r.stderr
+    assert "occlusion test" in r.stdout
+    o = json.loads((tmp_path / "evaluation.json").read_text())["occlusion_test"]
+    # A window starting at every second from 2 s on (one replay per phase of the 5 s period);
+    # those in the session's own blackout have no marker to hide and are not listed.
+    assert o["window_s"] == float(seconds) and len(o["windows"]) >= 20
+    starts = [w["start_s"] for w in o["windows"]]
+    assert len(set(starts)) == len(starts) and starts == sorted(starts)
+    assert all(abs(t - round(t)) < 1e-9 for t in starts)
+    # Bridging on the IMU beats holding the last pose by far, in every window.
+    assert o["rms_mm"] < 0.3 * o["hold_rms_mm"]
+    for w in o["windows"]:
+        assert w["n"] > 0 and w["rms_mm"] < w["hold_rms_mm"]
+
+
+def test_blackout_and_single_marker_are_not_given_together(tracking_run, mocomp_bin, tmp_path):
+    out, _ = tracking_run
+    r = run([mocomp_bin, "evaluate", "--session", out / "session", "--hidden-markers", "--blackout", "0.2",
+             "--single-marker", "1", "--out", tmp_path])
+    assert r.returncode == 2 and "excludes" in r.stderr

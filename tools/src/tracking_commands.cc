@@ -11,6 +11,7 @@
 #include "mocomp/calib/tracking_cross_check.h"
 #include "mocomp/calib/windowed_smoother.h"
 #include "mocomp/core/check.h"
+#include "mocomp/core/occlusion_test.h"
 #include "mocomp/core/se3.h"
 #include "mocomp/core/tracking_evaluation.h"
 #include "mocomp/core/tracking_replay.h"
@@ -189,7 +190,7 @@ void AddEvaluateCommand(CLI::App& app) {
   struct Args {
     std::string session, estimate, out, ekf_config, mode = "tight";
     bool cross_check = false, plots = true, hidden = false;
-    double window_s = 0.0;
+    double window_s = 0.0, blackout_s = 0.0, single_marker_s = 0.0;
     int hide_every = 5, drop_every = 20;
   };
   auto a = std::make_shared<Args>();
@@ -224,6 +225,19 @@ void AddEvaluateCommand(CLI::App& app) {
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str()
       ->needs(hidden);
+  auto* blackout =
+      cmd->add_option(
+             "--blackout", a->blackout_s,
+             "--hidden-markers: also the occlusion test, every marker "
+             "hidden for S s, a window every 5 s, in 5 replays whose windows start 1 s apart")
+          ->check(CLI::Range(1e-3, 4.0))
+          ->needs(hidden);
+  cmd->add_option(
+         "--single-marker", a->single_marker_s,
+         "--hidden-markers: also the occlusion test with all but one marker hidden for S s")
+      ->check(CLI::Range(1e-3, 4.0))
+      ->needs(hidden)
+      ->excludes(blackout);
   cmd->add_option("--mode", a->mode, "--hidden-markers: the estimator (tight, loose, ots-only)")
       ->check(CLI::IsMember({"tight", "loose", "ots-only"}))
       ->capture_default_str()
@@ -343,6 +357,38 @@ void AddEvaluateCommand(CLI::App& app) {
                              {"dropped_rms_mm", JsonNumber(1e3 * hs.dropped_rms_m)},
                              {"dropped_max_mm", JsonNumber(1e3 * hs.dropped_max_m)},
                              {"dropped_n", hs.dropped_n}};
+      if (a->blackout_s > 0.0 || a->single_marker_s > 0.0) {
+        OcclusionTestOptions oo;
+        oo.kind = a->blackout_s > 0.0 ? OcclusionTestOptions::Kind::kBlackout
+                                      : OcclusionTestOptions::Kind::kSingleMarker;
+        oo.window_s = a->blackout_s > 0.0 ? a->blackout_s : a->single_marker_s;
+        const OcclusionTestScore os =
+            ScoreByOcclusionWindows(session, ParseTrackingMode(a->mode), oo);
+        const char* kind = a->blackout_s > 0.0 ? "blackout" : "single-marker";
+        std::cout << "  occlusion test (" << kind << " " << oo.window_s << " s, "
+                  << os.windows.size() << " windows): RMS " << 1e3 * os.rms_m << " mm, max "
+                  << 1e3 * os.max_m << " mm; holding the last pose: RMS " << 1e3 * os.hold_rms_m
+                  << " mm, max " << 1e3 * os.hold_max_m << " mm (" << os.n << " markers)\n";
+        nlohmann::json windows = nlohmann::json::array();
+        for (const OcclusionWindowScore& w : os.windows) {
+          windows.push_back({{"start_s", w.start_s},
+                             {"end_s", w.end_s},
+                             {"n", w.n},
+                             {"rms_mm", 1e3 * w.rms_m},
+                             {"max_mm", 1e3 * w.max_m},
+                             {"hold_rms_mm", 1e3 * w.hold_rms_m},
+                             {"hold_max_mm", 1e3 * w.hold_max_m}});
+        }
+        j["occlusion_test"] = {{"kind", kind},
+                               {"window_s", oo.window_s},
+                               {"period_s", oo.period_s},
+                               {"n", os.n},
+                               {"rms_mm", 1e3 * os.rms_m},
+                               {"max_mm", 1e3 * os.max_m},
+                               {"hold_rms_mm", 1e3 * os.hold_rms_m},
+                               {"hold_max_mm", 1e3 * os.hold_max_m},
+                               {"windows", windows}};
+      }
     }
     const std::string json_path = dir + "/evaluation.json";
     WriteJson(json_path, j);
