@@ -226,3 +226,41 @@ def test_blackout_and_single_marker_are_not_given_together(tracking_run, mocomp_
     r = run([mocomp_bin, "evaluate", "--session", out / "session", "--hidden-markers", "--blackout", "0.2",
              "--single-marker", "1", "--out", tmp_path])
     assert r.returncode == 2 and "excludes" in r.stderr
+
+
+def test_a_diodem_excerpt_shifted_ahead_of_the_imu_calibrates_to_a_negative_latency(
+        mocomp_bin, shared_dir, tmp_path):
+    """The tracker's stamps of DIODEM segment 1 moved 40 ms earlier: its clock is then ahead of
+    the IMU's. The calibration finds the latency with its sign (16 ms - 40 ms), writes a session
+    that every command runs, and the filter scores as on the original."""
+    d = shared_dir / "data" / "real" / "diodem_ring"
+    if not d.is_dir():
+        pytest.skip(f"{d} not found: the DIODEM excerpt is not run")
+    raw, ahead = tmp_path / "raw", tmp_path / "ahead"
+    r = run([mocomp_bin, "convert", "diodem", "--omc", d / "trial1_omc.csv", "--imu",
+             d / "trial1_imu_rigid.csv", "--segment", "1", "--out", raw])
+    assert r.returncode == 0, r.stderr
+    ahead.mkdir()
+    for name in ("config.yaml", "imu.csv"):
+        (ahead / name).write_text((raw / name).read_text())
+    lines = (raw / "ots.csv").read_text().splitlines()
+    shifted = [lines[0]] + [",".join([str(int(f[0]) - 40_000_000)] + f[1:])
+                            for f in (line.split(",") for line in lines[1:])]
+    (ahead / "ots.csv").write_text("\n".join(shifted) + "\n")
+    scores = {}
+    for name, session in (("original", raw), ("ahead", ahead)):
+        cal = tmp_path / f"cal_{name}"
+        r = run([mocomp_bin, "calibrate", "--target-session", session, "--unknown-geometry",
+                 "--out", tmp_path / f"{name}.yaml", "--write-session", cal])
+        assert r.returncode == 0, r.stderr
+        scores[name] = yaml.safe_load((tmp_path / f"{name}.yaml").read_text())
+        r = run([mocomp_bin, "evaluate", "--session", cal, "--hidden-markers", "--out", cal,
+                 "--no-plots"])
+        assert r.returncode == 0, r.stderr
+        scores[name]["hidden"] = json.loads((cal / "evaluation.json").read_text())["hidden_markers"]
+        assert run([mocomp_bin, "estimate", "--session", cal, "--out", cal / "e.tum"]).returncode == 0
+    lat = {k: 1e3 * v["latency_s"] for k, v in scores.items()}
+    assert lat["ahead"] < 0
+    assert lat["ahead"] == pytest.approx(lat["original"] - 40.0, abs=0.5)
+    assert scores["ahead"]["hidden"]["hidden_rms_mm"] == pytest.approx(
+        scores["original"]["hidden"]["hidden_rms_mm"], rel=0.15)
