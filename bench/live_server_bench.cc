@@ -1,6 +1,6 @@
 // The live server (issue 18 targets: round trip from sending an IMU SENSOR to receiving its
-// TRANSFORM on loopback, median < 0.5 ms and 99th percentile < 2 ms) and its own work per
-// message, without the sockets.
+// TRANSFORM on loopback, median < 0.5 ms and 99th percentile < 2 ms; the same to its Command with
+// --compensate) and its own work per message, without the sockets.
 //
 //   build/bench/live_server_bench
 #include <algorithm>
@@ -42,11 +42,15 @@ std::vector<std::pair<bool, std::vector<uint8_t>>> Messages() {
 }
 
 // Send an IMU sample, wait for its answer: wall time per round trip, with the median and the
-// 99th percentile over the run as counters (us).
+// 99th percentile over the run as counters (us). Argument 1: `serve --compensate`, the answer
+// waited for is the Command (after the Target).
 void BM_RoundTripImuToTransform(benchmark::State& state) {
   const std::vector<std::pair<bool, std::vector<uint8_t>>> messages = Messages();
+  const bool compensate = state.range(0) == 1;
   TrackingServerOptions o;
   o.port = 0;
+  o.compensation.enabled = compensate;
+  o.compensation.O_T_M_des = Pose(Eigen::Translation3d(0.0, 0.0, 0.15));
   TrackingServer server(Session().filter, o);
   std::atomic<bool> stop{false};
   std::thread serving([&] { server.Run(stop); });
@@ -55,13 +59,23 @@ void BM_RoundTripImuToTransform(benchmark::State& state) {
     IgtlClient client("127.0.0.1", server.port());
     size_t k = 0;
     DecodedMessage m;
+    const auto start = [&] {  // a new session: the robot where the tool points at the start
+      client.Send(EncodeString("Reset", 0.0, ""));
+      const Pose W_T_M = Session().truth_W_T_O.front().T * o.compensation.O_T_M_des;
+      if (compensate) client.Send(EncodeTransform("Robot", 0.0, W_T_M));
+    };
+    start();
     for (auto _ : state) {
-      if (k == messages.size()) k = 0;  // a new lap (the filter sees time going back once)
+      if (k == messages.size()) {  // a new lap
+        k = 0;
+        start();
+      }
       while (!messages[k].first) client.Send(messages[k++].second);
       const auto t0 = std::chrono::steady_clock::now();
       client.Send(messages[k++].second);
       while (client.Receive(5.0, &m) &&
-             !(m.kind == MessageKind::kTransform || m.header.device == "NoEstimate")) {
+             !(compensate ? m.header.device == "Command"
+                          : m.kind == MessageKind::kTransform || m.header.device == "NoEstimate")) {
       }
       us.push_back(
           std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
@@ -74,6 +88,8 @@ void BM_RoundTripImuToTransform(benchmark::State& state) {
   state.counters["p99_us"] = us[static_cast<size_t>(0.99 * static_cast<double>(us.size() - 1))];
 }
 BENCHMARK(BM_RoundTripImuToTransform)
+    ->Arg(0)
+    ->Arg(1)
     ->Iterations(8000)
     ->UseRealTime()
     ->Unit(benchmark::kMicrosecond);

@@ -8,6 +8,7 @@ mocomp_add_library(core
     src/displacement_observer.cc
     src/ekf_model.cc
     src/marker_noise_model.cc
+    src/imu_rate_compensator.cc
     src/motion_compensation.cc
     src/ots_imu_ekf.cc
     src/occlusion_test.cc

@@ -6,6 +6,7 @@ mocomp_add_library(io
   SOURCES
     src/arm_model_io.cc
     src/calibration_session_io.cc
+    src/compensator_config.cc
     src/csv_writer.cc
     src/diodem.cc
     src/estimate_writer.cc

@@ -2,6 +2,7 @@
 mocomp_add_library(sim
   SOURCES
     src/calibration_experiment.cc
+    src/compensation_link.cc
     src/joint_controller.cc
     src/kinematic_errors.cc
     src/motion_compensation_experiment.cc

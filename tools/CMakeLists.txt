@@ -2,8 +2,10 @@
 add_executable(mocomp
   src/calibrate_command.cc
   src/live_commands.cc
+  src/live_simulate_report.cc
   src/main.cc
   src/motion_compensation_report.cc
+  src/remote_compensation_link.cc
   src/report_util.cc
   src/simulate_command.cc
   src/subprocess.cc

@@ -15,6 +15,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "mocomp/core/check.h"
+#include "mocomp/io/compensator_config.h"
 #include "mocomp/io/csv_reader.h"
 #include "mocomp/io/csv_writer.h"
 #include "mocomp/io/text_writer.h"
@@ -35,7 +36,8 @@ OtsImuEkfOptions ReadSessionConfigYaml(const std::string& path, double* ots_rate
   const Reader r(path);
   r.OnlyKeys(
       root, "config.yaml",
-      {"robot", "bodies", "ots", "imu", "W_g", "O_T_U", "W_T_B", "H_T_M", "filter", "source"});
+      {"robot", "bodies", "ots", "imu", "W_g", "O_T_U", "W_T_B", "H_T_M", "filter", "source",
+       "compensator", "supervisor", "O_T_M_des"});
   OtsImuEkfOptions o;
   const YAML::Node bodies = root["bodies"];
   if (!bodies || !bodies["target"] || !bodies["target"]["markers"]) {
@@ -161,10 +163,9 @@ TrackingSession ReadSession(const std::string& dir, bool read_truth) {
   return s;
 }
 
-void WriteSession(const std::string& dir, const TrackingSession& s) {
-  std::filesystem::create_directories(dir + "/truth");
-  const OtsImuEkfOptions& o = s.filter;
-  YAML::Emitter e;
+namespace {
+
+void EmitSessionConfig(YAML::Emitter& e, const OtsImuEkfOptions& o, double ots_rate_hz) {
   e.SetDoublePrecision(12);
   e << YAML::BeginMap;
   e << YAML::Key << "bodies" << YAML::Value << YAML::BeginMap << YAML::Key << "target"
@@ -172,7 +173,7 @@ void WriteSession(const std::string& dir, const TrackingSession& s) {
   for (const auto& m : o.target.markers) EmitVector(e, m);
   e << YAML::EndSeq << YAML::EndMap << YAML::EndMap;
   e << YAML::Key << "ots" << YAML::Value << YAML::BeginMap << YAML::Key << "rate_hz" << YAML::Value
-    << s.ots_rate_hz << YAML::Key << "latency_s" << YAML::Value << o.ots_latency_s << YAML::Key
+    << ots_rate_hz << YAML::Key << "latency_s" << YAML::Value << o.ots_latency_s << YAML::Key
     << "quality_min" << YAML::Value << o.quality_min << YAML::Key << "noise_lateral" << YAML::Value
     << o.noise_lateral_m << YAML::Key << "noise_along" << YAML::Value << o.noise_along_m;
   if (!o.W_cameras.empty()) {
@@ -194,12 +195,32 @@ void WriteSession(const std::string& dir, const TrackingSession& s) {
   EmitVector(e, o.W_g);
   e << YAML::Key << "O_T_U" << YAML::Value;
   EmitPose(e, o.O_T_U);
-  e << YAML::EndMap;
-  {
-    std::ofstream f(dir + "/config.yaml");
-    f << e.c_str() << "\n";
-    MOCOMP_THROW_UNLESS(f.good(), dir << "/config.yaml: writing failed");
+}
+
+void WriteYaml(const std::string& path, const YAML::Emitter& e) {
+  std::ofstream f(path);
+  f << e.c_str() << "\n";
+  MOCOMP_THROW_UNLESS(f.good(), path << ": writing failed");
+}
+
+}  // namespace
+
+void WriteSessionConfig(const std::string& path, const OtsImuEkfOptions& filter,
+                        double ots_rate_hz, const CompensatorConfig* compensator) {
+  YAML::Emitter e;
+  EmitSessionConfig(e, filter, ots_rate_hz);
+  if (compensator) {
+    EmitCompensatorSections(e, compensator->compensator);
+    e << YAML::Key << "O_T_M_des" << YAML::Value;
+    EmitPose(e, compensator->O_T_M_des);
   }
+  e << YAML::EndMap;
+  WriteYaml(path, e);
+}
+
+void WriteSession(const std::string& dir, const TrackingSession& s) {
+  std::filesystem::create_directories(dir + "/truth");
+  WriteSessionConfig(dir + "/config.yaml", s.filter, s.ots_rate_hz);
   {
     TextWriter f(dir + "/imu.csv");
     f.Text("t_ns,wx,wy,wz,ax,ay,az\n");

@@ -38,8 +38,12 @@ uint64_t PackTime(double t_s) {
   return (sec << 32) | static_cast<uint64_t>(frac);
 }
 
+// To the nearest whole nanosecond (the fraction resolves 0.23 ns), as 1e-9 * t_ns: a sample has
+// the time it has when read from a session folder's t_ns, bit for bit.
 double UnpackTime(uint64_t ts) {
-  return static_cast<double>(ts >> 32) + static_cast<double>(ts & 0xffffffffu) / kTwoTo32;
+  const uint64_t ns = (ts >> 32) * 1000000000u + (((ts & 0xffffffffu) * 1000000000u +
+                                                   (uint64_t{1} << 31)) >> 32);
+  return 1e-9 * static_cast<double>(ns);
 }
 
 std::vector<uint8_t> Message(const char* type, const std::string& device, double t_s,
@@ -130,10 +134,17 @@ DecodedMessage DecodeTransform(DecodedMessage m, const uint8_t* body, size_t n) 
   igtl_transform_convert_byte_order(t);
   m.kind = MessageKind::kTransform;
   // Column-major: the three columns of the rotation, then the translation (mm).
+  Eigen::Matrix3d R;
   for (int c = 0; c < 3; ++c) {
-    for (int r = 0; r < 3; ++r) m.pose.linear()(r, c) = t[3 * c + r];
+    for (int r = 0; r < 3; ++r) R(r, c) = t[3 * c + r];
   }
-  m.pose.translation() = 1e-3 * Eigen::Vector3d(t[9], t[10], t[11]);
+  const Eigen::Vector3d p_mm(t[9], t[10], t[11]);
+  if (!R.allFinite() || !p_mm.allFinite() || std::abs(R.determinant() - 1.0) > 1e-3) {
+    return Bad(m, MessageKind::kMalformed, "TRANSFORM: not a finite rigid transform");
+  }
+  // float32 leaves the rotation orthonormal to 1e-7 only: the nearest rotation, exactly one.
+  m.pose.linear() = Eigen::Quaterniond(R).normalized().toRotationMatrix();
+  m.pose.translation() = 1e-3 * p_mm;
   return m;
 }
 

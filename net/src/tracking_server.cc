@@ -14,11 +14,13 @@
 #include <chrono>
 #include <cstring>
 #include <deque>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
 
 #include "mocomp/core/check.h"
+#include "mocomp/core/imu_rate_compensator.h"
 
 namespace mocomp::net {
 namespace {
@@ -66,7 +68,16 @@ bool TrackingServerOptions::IsValid(std::string* why) const {
   if (max_clients < 1) return fail("max_clients must be positive");
   if (socket_send_buffer_bytes < 0) return fail("socket_send_buffer_bytes must be >= 0");
   if (!(status_period_s > 0.0)) return fail("status_period_s must be positive");
-  return tracker.IsValid(why);
+  return tracker.IsValid(why) && compensation.IsValid(why);
+}
+
+bool LiveCompensationOptions::IsValid(std::string* why) const {
+  if (!enabled) return true;
+  if (!O_T_M_des.matrix().allFinite()) {
+    if (why) *why = "compensation: O_T_M_des must be finite";
+    return false;
+  }
+  return compensator.IsValid(why);
 }
 
 std::string TrackingServerSummary::ToString() const {
@@ -78,7 +89,8 @@ std::string TrackingServerSummary::ToString() const {
      << c.dropped_unknown_device << ", malformed " << c.dropped_malformed << ", for slow clients "
      << c.dropped_for_slow_clients << "; connections " << c.connections
      << " (closed for an oversize body " << c.connections_closed_oversize << ", refused "
-     << c.connections_refused << "); filter: frames fused " << filter.frames_fused
+     << c.connections_refused << "); robot poses " << c.robot_poses << ", commands "
+     << c.commands << ", resets " << c.resets << "; filter: frames fused " << filter.frames_fused
      << ", markers gated " << filter.markers_gated << "; answer latency us: median "
      << latency_p50_us << ", p90 " << latency_p90_us << ", p99 " << latency_p99_us << ", max "
      << latency_max_us;
@@ -86,11 +98,17 @@ std::string TrackingServerSummary::ToString() const {
 }
 
 struct TrackingServer::Impl {
-  Impl(const OtsImuEkfOptions& filter, const TrackingServerOptions& o)
-      : options(o), tracker(filter, o.tracker), latency_bins(kLatencyBins, 0) {}
+  Impl(const OtsImuEkfOptions& filter_options, const TrackingServerOptions& o)
+      : options(o),
+        filter(filter_options),
+        tracker(std::in_place, filter_options, o.tracker),
+        latency_bins(kLatencyBins, 0) {}
 
   TrackingServerOptions options;
-  LiveTracker tracker;
+  OtsImuEkfOptions filter;
+  std::optional<LiveTracker> tracker;  // re-made by a Reset
+  std::optional<ImuRateCompensator> compensator;  // made at the first Robot pose
+  std::optional<HoldReason> supervisor_reason;  // as last told; none: not yet
   int listen_fd = -1;
   int port = 0;
   std::vector<Client> clients;
@@ -196,7 +214,47 @@ struct TrackingServer::Impl {
   }
 
   void SendStatusIfChanged() {
-    if (tracker.status_changed()) Broadcast(EncodeString("Status", last_t_s, tracker.StatusText()));
+    if (tracker->status_changed()) {
+      Broadcast(EncodeString("Status", last_t_s, tracker->StatusText()));
+    }
+  }
+
+  // The compensator's answer to the IMU sample of time t_s that the filter has just taken.
+  void Compensate(double t_s) {
+    if (!compensator) {
+      Broadcast(EncodeString("NoCommand", t_s, "no robot pose yet"));
+      return;
+    }
+    const Pose& W_T_M = compensator->Step(t_s, tracker->filter(), options.compensation.O_T_M_des);
+    const SafetySupervisor& sup = compensator->compensator().supervisor();
+    if (!supervisor_reason || *supervisor_reason != sup.reason()) {
+      supervisor_reason = sup.reason();
+      Broadcast(EncodeString("Status", t_s,
+                             sup.holding() ? std::string("supervisor: holding (") +
+                                                 HoldReasonName(sup.reason()) + ")"
+                                           : std::string("supervisor: following")));
+    }
+    Broadcast(EncodeTransform("Command", t_s, W_T_M));
+    ++counters.commands;
+  }
+
+  void StartCompensator(double t_s, const Pose& W_T_M) {
+    ++counters.robot_poses;
+    if (compensator) return;
+    MotionCompensatorOptions c = options.compensation.compensator;
+    if (options.compensation.center_on_robot) {
+      c.supervisor.W_workspace_center = W_T_M.translation();
+    }
+    compensator.emplace(c);
+    compensator->Reset(t_s, W_T_M);
+    supervisor_reason.reset();
+  }
+
+  void Reset() {
+    ++counters.resets;
+    tracker.emplace(filter, options.tracker);
+    compensator.reset();
+    supervisor_reason.reset();
   }
 
   void Handle(const DecodedMessage& m, Clock::time_point arrived) {
@@ -206,11 +264,12 @@ struct TrackingServer::Impl {
       case MessageKind::kImu: {
         ++counters.imu_samples;
         last_t_s = m.imu.t_s;
-        const LiveReply r = tracker.AddImu(m.imu);
+        const LiveReply r = tracker->AddImu(m.imu);
         // The answer carries the sample's own time stamp (the filter's time is the sample's).
         Broadcast(r.has_pose ? EncodeTransform("Target", m.header.t_s, r.W_T_O)
                              : EncodeString("NoEstimate", m.header.t_s, "no estimate yet"));
         SendStatusIfChanged();
+        if (options.compensation.enabled) Compensate(m.imu.t_s);
         FlushAll();
         RecordLatency(arrived);
         return;
@@ -218,7 +277,7 @@ struct TrackingServer::Impl {
       case MessageKind::kMarkers:
         ++counters.frames;
         last_t_s = m.frame.t_rx_s;
-        tracker.AddOtsFrame(m.frame);
+        tracker->AddOtsFrame(m.frame);
         SendStatusIfChanged();
         return;
       case MessageKind::kBadCrc:
@@ -230,10 +289,19 @@ struct TrackingServer::Impl {
       case MessageKind::kUnknownDevice:
         ++counters.dropped_unknown_device;
         return;
-      // TRANSFORM and STRING are outputs of this service; as inputs they are unknown.
       case MessageKind::kTransform:
+        if (m.header.device == "Robot" && options.compensation.enabled) {
+          StartCompensator(m.header.t_s, m.pose);
+        } else {
+          ++counters.dropped_unknown_device;
+        }
+        return;
       case MessageKind::kString:
-        ++counters.dropped_unknown_type;
+        if (m.header.device == "Reset") {
+          Reset();
+        } else {
+          ++counters.dropped_unknown_device;
+        }
         return;
       case MessageKind::kMalformed:
         ++counters.dropped_malformed;
@@ -282,13 +350,13 @@ struct TrackingServer::Impl {
 
   std::string CountersText() const {
     const TrackingServerCounters& k = counters;
-    const OtsImuEkfCounters& f = tracker.filter().counters();
+    const OtsImuEkfCounters& f = tracker->filter().counters();
     std::ostringstream os;
     os << "counters: in " << k.messages_in << " out " << k.messages_out << " imu " << k.imu_samples
        << " frames " << k.frames << " fused " << f.frames_fused << " gated " << f.markers_gated
        << " dropped crc " << k.dropped_bad_crc << " type " << k.dropped_unknown_type << " device "
        << k.dropped_unknown_device << " malformed " << k.dropped_malformed << " slow "
-       << k.dropped_for_slow_clients << " state " << LiveStateName(tracker.state());
+       << k.dropped_for_slow_clients << " state " << LiveStateName(tracker->state());
     return os.str();
   }
 };
@@ -354,7 +422,7 @@ TrackingServerSummary TrackingServer::Summary() const {
   const Impl& s = *impl_;
   TrackingServerSummary out;
   out.counters = s.counters;
-  out.filter = s.tracker.filter().counters();
+  out.filter = s.tracker->filter().counters();
   out.latency_p50_us = Percentile(s.latency_bins, s.latency_count, s.latency_max_us, 0.50);
   out.latency_p90_us = Percentile(s.latency_bins, s.latency_count, s.latency_max_us, 0.90);
   out.latency_p99_us = Percentile(s.latency_bins, s.latency_count, s.latency_max_us, 0.99);

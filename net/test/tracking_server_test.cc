@@ -3,10 +3,12 @@
 #include <sys/socket.h>
 
 #include <atomic>
+#include <optional>
 #include <thread>
 
 #include <gtest/gtest.h>
 
+#include "mocomp/core/imu_rate_compensator.h"
 #include "mocomp/core/se3.h"
 #include "mocomp/core/tracking_replay.h"
 #include "mocomp/net/igtl_client.h"
@@ -165,6 +167,99 @@ TEST(TrackingServer, EveryClientGetsTheAnswersAndASlowOneDelaysNobody) {
   EXPECT_EQ(heard, a.t_s.size());
   const TrackingServerCounters c = server.Summary().counters;
   EXPECT_GT(c.dropped_for_slow_clients, 0);
+}
+
+// What a client's message becomes at the server: decoded from its bytes (float32 millimetres).
+DecodedMessage AsReceived(const std::vector<uint8_t>& bytes) {
+  return DecodeMessage(ParseHeader(bytes.data()), bytes.data() + kHeaderBytes,
+                       bytes.size() - kHeaderBytes);
+}
+
+TEST(TrackingServer, CompensatesOnceTheRobotPoseCameAndAResetStartsOver) {
+  const TrackingSession session = testing::AnalyticSession(1.5);
+  TrackingServerOptions o;
+  o.compensation.enabled = true;
+  o.compensation.O_T_M_des = MakePose(Eigen::Vector3d(0.0, 0.0, 0.15));
+  ServerOnAThread server(session.filter, o);
+  IgtlClient client("127.0.0.1", server.port());
+  // The server's loop, replayed here on what it receives.
+  OtsImuEkf ekf(session.filter);
+  std::optional<ImuRateCompensator> here;
+  const Pose W_T_M0 = MakePose(Eigen::Vector3d(0.02, -0.01, 0.16));
+  const size_t robot_after = 5;
+  size_t j = 0, commands = 0, no_command = 0;
+  int following = 0;
+  double worst_m = 0.0;
+  for (size_t i = 0; i < session.imu.size(); ++i) {
+    while (j < session.ots.size() && session.ots[j].t_rx_s < session.imu[i].t_s) {
+      const std::vector<uint8_t> frame = EncodeMarkers(session.ots[j++]);
+      client.Send(frame);
+      ekf.AddOtsFrame(AsReceived(frame).frame);
+    }
+    if (i == robot_after) {
+      const std::vector<uint8_t> robot = EncodeTransform("Robot", session.imu[i].t_s, W_T_M0);
+      client.Send(robot);
+      MotionCompensatorOptions c = o.compensation.compensator;
+      c.supervisor.W_workspace_center = AsReceived(robot).pose.translation();
+      here.emplace(c);
+      here->Reset(AsReceived(robot).header.t_s, AsReceived(robot).pose);
+    }
+    const std::vector<uint8_t> imu = EncodeImu(session.imu[i]);
+    client.Send(imu);
+    const DecodedMessage in = AsReceived(imu);
+    ekf.AddImu(in.imu);
+    DecodedMessage m;
+    for (;;) {  // Target or NoEstimate, Status, then Command or NoCommand
+      ASSERT_TRUE(client.Receive(5.0, &m)) << "no answer to IMU sample " << i;
+      if (m.kind == MessageKind::kString && m.text == "supervisor: following") ++following;
+      if (m.header.device == "NoCommand") {
+        ++no_command;
+        break;
+      }
+      if (m.header.device == "Command") {
+        ++commands;
+        ASSERT_TRUE(here.has_value());
+        EXPECT_EQ(m.header.t_s, in.imu.t_s);
+        const Pose& expected = here->Step(in.imu.t_s, ekf, o.compensation.O_T_M_des);
+        worst_m = std::max(worst_m, Distance(m.pose, expected).translation_m);
+        break;
+      }
+    }
+  }
+  EXPECT_EQ(no_command, robot_after);
+  EXPECT_EQ(commands, session.imu.size() - robot_after);
+  EXPECT_EQ(following, 1);  // told once, when the supervisor started to follow
+  // The same code on the same inputs: only the command's float32 millimetres differ.
+  EXPECT_LT(worst_m, 1e-6);
+
+  // A new session: the filter and the compensator start from scratch (the time goes back).
+  client.Send(EncodeString("Reset", 0.0, ""));
+  client.Send(EncodeImu(session.imu[0]));
+  std::vector<std::string> devices;
+  DecodedMessage m;
+  while (devices.size() < 2 && client.Receive(5.0, &m)) {
+    if (m.header.device != "Status") devices.push_back(m.header.device);
+  }
+  EXPECT_EQ(devices, (std::vector<std::string>{"NoEstimate", "NoCommand"}));
+  const TrackingServerCounters c = server.Summary().counters;
+  EXPECT_EQ(c.robot_poses, 1);
+  EXPECT_EQ(c.resets, 1);
+  EXPECT_EQ(c.commands, static_cast<int64_t>(commands));
+  EXPECT_EQ(c.dropped_unknown_device, 0);
+}
+
+TEST(TrackingServer, WithoutCompensateARobotPoseIsAnUnknownDevice) {
+  const TrackingSession session = testing::AnalyticSession(0.3);
+  ServerOnAThread server(session.filter);
+  IgtlClient client("127.0.0.1", server.port());
+  client.Send(EncodeTransform("Robot", 0.0, Pose::Identity()));
+  client.Send(EncodeString("Hello", 0.0, "?"));
+  const Answers a = Stream(&client, session, 10);
+  EXPECT_EQ(a.no_estimate + a.t_s.size(), 10u);
+  const TrackingServerCounters c = server.Summary().counters;
+  EXPECT_EQ(c.dropped_unknown_device, 2);
+  EXPECT_EQ(c.robot_poses, 0);
+  EXPECT_EQ(c.commands, 0);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "mocomp/core/check.h"
+#include "mocomp/core/imu_rate_compensator.h"
 #include "mocomp/core/ots_imu_ekf.h"
 #include "mocomp/core/se3.h"
 #include "mocomp/sim/simulated_robot.h"
@@ -90,34 +91,117 @@ TrackingScenario MotionCompensationScenario::Target() const {
   return t;
 }
 
+namespace {
+
+// The target's scenario of a run: its motion starts where the virtual tool of the resting robot
+// points, its times shifted by settle_s.
+TrackingScenario PlacedTarget(const MotionCompensationScenario& sc, const Pose& W_T_M0) {
+  TrackingScenario t = sc.Target();
+  t.duration_s = sc.settle_s + sc.duration_s;
+  t.hand_held.W_T_O0 = W_T_M0 * Inverse(sc.O_T_M_des.At(-sc.settle_s));
+  t.breathing_motion.W_T_O0 = t.hand_held.W_T_O0;
+  t.hand_held.start_s = sc.settle_s;
+  t.hand_held.ramp_s = sc.ramp_in_s;
+  t.trace_start_s = sc.settle_s;
+  for (OcclusionPhase& p : t.phases) {
+    p.start_s += sc.settle_s;
+    p.end_s += sc.settle_s;
+  }
+  return t;
+}
+
+MotionCompensatorOptions CompensatorFor(const MotionCompensationOptions& o,
+                                        CompensationMode mode, const Pose& W_T_M_start) {
+  MotionCompensatorOptions c = o.compensator;
+  c.mode = mode;
+  c.supervisor.W_workspace_center = W_T_M_start.translation();
+  return c;
+}
+
+// The command of every robot cycle when it comes once per IMU sample: continued between samples
+// (ExtrapolateCommand), with the command's velocity and acceleration from sample to sample.
+struct ImuRateCommand {
+  Pose prev = Pose::Identity(), last = Pose::Identity();
+  double t_prev_s = 0.0, t_last_s = 0.0;
+  int received = 0;
+  Eigen::Vector3d v = Eigen::Vector3d::Zero();
+  double speed_mps = 0.0, accel_mps2 = 0.0;
+
+  void Take(double t_s, const Pose& W_T_M) {
+    prev = last;
+    t_prev_s = t_last_s;
+    last = W_T_M;
+    t_last_s = t_s;
+    if (++received >= 2 && t_last_s > t_prev_s) {
+      const double dt = t_last_s - t_prev_s;
+      const Eigen::Vector3d v_new = (last.translation() - prev.translation()) / dt;
+      speed_mps = v_new.norm();
+      accel_mps2 = received >= 3 ? (v_new - v).norm() / dt : 0.0;
+      v = v_new;
+    }
+  }
+  Pose At(double t_s, const Pose& before_any) const {
+    if (received == 0) return before_any;
+    if (received == 1) return last;
+    return ExtrapolateCommand(prev, t_prev_s, last, t_last_s, t_s);
+  }
+};
+
+double WholeNanoseconds(double t_s) { return 1e-9 * static_cast<double>(std::llround(t_s * 1e9)); }
+
+}  // namespace
+
+LiveCompensationSetup LiveCompensationSetupFor(const MotionCompensationOptions& o,
+                                               CompensationMode mode) {
+  ThrowUnlessValid(o, "MotionCompensationOptions");
+  const MotionCompensationScenario& sc = o.scenario;
+  MOCOMP_THROW_UNLESS(sc.O_T_M_des.poses().size() == 1,
+                      "one command per IMU sample needs a constant O_T_M_des");
+  SimulatedRobot robot(sc.robot, o.controller, sc.seed, sc.seed * 1000003u + 7u);
+  const TrackingScenario target_sc = PlacedTarget(sc, robot.Sense(0.0, false));
+  LiveCompensationSetup setup;
+  setup.filter = TargetSensors(target_sc).FilterOptions();
+  setup.ots_rate_hz = target_sc.ots_rate_hz;
+  setup.compensator = CompensatorFor(o, mode, robot.W_T_M_start_nominal());
+  setup.O_T_M_des = sc.O_T_M_des.At(0.0);
+  return setup;
+}
+
 MotionCompensationRun RunMotionCompensation(const MotionCompensationOptions& o,
                                             CompensationMode mode) {
+  if (!o.command_per_imu_sample) return RunMotionCompensation(o, mode, nullptr);
+  const LiveCompensationSetup setup = LiveCompensationSetupFor(o, mode);
+  InProcessCompensationLink link(setup.filter, setup.compensator, setup.O_T_M_des);
+  return RunMotionCompensation(o, mode, &link);
+}
+
+MotionCompensationRun RunMotionCompensation(const MotionCompensationOptions& o,
+                                            CompensationMode mode, CompensationLink* link) {
   ThrowUnlessValid(o, "MotionCompensationOptions");
   const MotionCompensationScenario& sc = o.scenario;
   SimulatedRobot robot(sc.robot, o.controller, sc.seed, sc.seed * 1000003u + 7u);
   const double dt = robot.dt_s();
 
-  // The target starts where the virtual tool of the resting robot points.
-  TrackingScenario target_sc = sc.Target();
-  target_sc.duration_s = sc.settle_s + sc.duration_s;
   const Pose& W_T_M0 = robot.Sense(0.0, false);
-  target_sc.hand_held.W_T_O0 = W_T_M0 * Inverse(sc.O_T_M_des.At(-sc.settle_s));
-  target_sc.breathing_motion.W_T_O0 = target_sc.hand_held.W_T_O0;
-  target_sc.hand_held.start_s = sc.settle_s;
-  target_sc.hand_held.ramp_s = sc.ramp_in_s;
-  target_sc.trace_start_s = sc.settle_s;
-  for (OcclusionPhase& p : target_sc.phases) {
-    p.start_s += sc.settle_s;
-    p.end_s += sc.settle_s;
-  }
+  const TrackingScenario target_sc = PlacedTarget(sc, W_T_M0);
   TargetSensors target(target_sc);
+  // Per robot cycle: the EKF and the compensator here. Per IMU sample: behind the link.
   OtsImuEkf ekf(target.FilterOptions());
-
-  MotionCompensatorOptions copt = o.compensator;
-  copt.mode = mode;
-  copt.supervisor.W_workspace_center = robot.W_T_M_start_nominal().translation();
-  MotionCompensator compensator(copt);
+  MotionCompensator compensator(CompensatorFor(o, mode, robot.W_T_M_start_nominal()));
   compensator.Reset(robot.W_T_M_start_nominal());
+  const OtsImuEkf* filter = link ? link->filter() : &ekf;
+  if (link) {
+    MOCOMP_THROW_UNLESS(sc.O_T_M_des.poses().size() == 1,
+                        "one command per IMU sample needs a constant O_T_M_des");
+    MOCOMP_THROW_UNLESS(filter || sc.faults.empty(),
+                        "faults need the filter in this process (their detection reads its "
+                        "counters)");
+    link->Start(0.0, robot.W_T_M_start_nominal());
+  }
+  CompensationReply reply;
+  double reply_t_s = 0.0;
+  ImuRateCommand imu_rate;
+  int64_t link_holds = 0;
 
   const int imu_every =
       static_cast<int>(std::lround(sc.robot.robot_rate_hz / target_sc.imu.rate_hz));
@@ -139,7 +223,7 @@ MotionCompensationRun RunMotionCompensation(const MotionCompensationOptions& o,
   Eigen::Vector3d motion_min = Eigen::Vector3d::Zero(), motion_max = Eigen::Vector3d::Zero();
   Eigen::Vector3d rot_min = Eigen::Vector3d::Zero(), rot_max = Eigen::Vector3d::Zero();
   Vector6d last_twist = Vector6d::Zero();
-  HoldReason last_reason = HoldReason::kNone;
+  std::string last_reason;
 
   for (int64_t k = 0; k <= steps; ++k) {
     const double t = k * dt;
@@ -152,7 +236,20 @@ MotionCompensationRun RunMotionCompensation(const MotionCompensationOptions& o,
 
     if (k % imu_every == 0) {
       ImuSample imu = target.Imu(t);
-      if (faults.Imu(t, &imu)) ekf.AddImu(imu);
+      if (faults.Imu(t, &imu)) {
+        if (!link) {
+          ekf.AddImu(imu);
+        } else {
+          // Whole nanoseconds, the stamps' resolution on the wire and in session files: a
+          // link in this process and one over OpenIGTLink see the same times, bit for bit.
+          imu.t_s = WholeNanoseconds(imu.t_s);
+          const bool was_holding = reply.holding;
+          reply = link->Imu(imu);
+          reply_t_s = imu.t_s;
+          if (reply.holding && !was_holding) ++link_holds;
+          if (reply.has_command) imu_rate.Take(imu.t_s, reply.W_T_M_cmd);
+        }
+      }
     }
     if (t + 1e-12 >= next_frame_s) {
       next_frame_s += 1.0 / target_sc.ots_rate_hz;
@@ -175,10 +272,18 @@ MotionCompensationRun RunMotionCompensation(const MotionCompensationOptions& o,
       }
       faults.Frame(f);
     }
-    faults.DeliverDue(t, [&ekf](const OtsFrame& f) { ekf.AddOtsFrame(f); });
+    faults.DeliverDue(t, [&](const OtsFrame& f) {
+      if (link) {
+        OtsFrame g = f;
+        g.t_rx_s = WholeNanoseconds(f.t_rx_s);
+        link->Frame(g);
+      } else {
+        ekf.AddOtsFrame(f);
+      }
+    });
     if (k % check_every == 0 && o.each_second) o.each_second(t);
-    if (k % check_every == 0 && ekf.initialised()) {
-      const auto& P = ekf.covariance();
+    if (k % check_every == 0 && filter && filter->initialised()) {
+      const auto& P = filter->covariance();
       const double scale = P.cwiseAbs().maxCoeff();
       const Eigen::SelfAdjointEigenSolver<Matrix21d> eig(P, Eigen::EigenvaluesOnly);
       // The states a model does not estimate have zero rows; the others must be positive.
@@ -188,16 +293,35 @@ MotionCompensationRun RunMotionCompensation(const MotionCompensationOptions& o,
       }
     }
 
-    TargetEstimate estimate = TargetEstimateFromEkf(ekf);
-    estimate.age_s = ekf.initialised() ? t - ekf.time_s() : 0.0;
-    // A known desired trajectory is taken as far ahead as the compensator predicts the target.
-    const Pose& cmd = compensator.Step(
-        dt, estimate, sc.O_T_M_des.At(t_motion + compensator.prediction_horizon_s()));
-    const SafetySupervisor& sup = compensator.supervisor();
+    Pose cmd;
+    bool holding = false, has_estimate = false;
+    const char* reason = "";
+    Pose W_T_O_estimate;
+    double estimate_t_s = 0.0;
+    if (!link) {
+      TargetEstimate estimate = TargetEstimateFromEkf(ekf);
+      estimate.age_s = ekf.initialised() ? t - ekf.time_s() : 0.0;
+      // A known desired trajectory is taken as far ahead as the compensator predicts the target.
+      cmd = compensator.Step(dt, estimate,
+                             sc.O_T_M_des.At(t_motion + compensator.prediction_horizon_s()));
+      const SafetySupervisor& sup = compensator.supervisor();
+      holding = sup.holding();
+      if (holding) reason = HoldReasonName(sup.reason());
+      has_estimate = estimate.initialised;
+      W_T_O_estimate = estimate.W_T_O;
+      estimate_t_s = ekf.time_s();
+    } else {
+      cmd = imu_rate.At(t, robot.W_T_M_start_nominal());
+      holding = reply.holding;
+      reason = reply.hold_reason.c_str();
+      has_estimate = reply.has_estimate;
+      W_T_O_estimate = reply.W_T_O;
+      estimate_t_s = reply_t_s;
+    }
     if (!sc.faults.empty()) {
       const SensorFault& f0 = sc.faults[0];
       const int64_t signal =
-          SensorFaultInjector::DetectionSignal(f0.kind, ekf.counters(), sup.holding());
+          SensorFaultInjector::DetectionSignal(f0.kind, filter->counters(), holding);
       // The signal as it was in the last cycle before the fault began.
       if (t_motion < f0.start_s) signal_at_start = signal;
       const bool fault_started = t_motion >= f0.start_s;
@@ -206,12 +330,11 @@ MotionCompensationRun RunMotionCompensation(const MotionCompensationOptions& o,
         s.fault_detected_after_s = t_motion - f0.start_s;
       }
     }
-    if (sup.reason() != last_reason && sup.reason() != HoldReason::kNone &&
-        t_motion >= -sc.settle_s + 1.0) {
-      s.hold_reasons.push_back(HoldReasonName(sup.reason()));
+    if (last_reason != reason && *reason != '\0' && t_motion >= -sc.settle_s + 1.0) {
+      s.hold_reasons.push_back(reason);
       s.hold_reason_times_s.push_back(t_motion);
     }
-    last_reason = sup.reason();
+    last_reason = reason;
     const TaskSpaceController::Command& joint_cmd = robot.Act(t, cmd);
 
     // Statistics from the start of the motion.
@@ -220,10 +343,10 @@ MotionCompensationRun RunMotionCompensation(const MotionCompensationOptions& o,
     if (t_motion >= 0.0) {
       tool_p.Add(e.translation_m);
       tool_r.Add(e.rotation_rad);
-      if (sup.holding()) s.hold_time_s += dt;
-      if (estimate.initialised) {
-        const Pose W_T_O_at_estimate = target.motion().W_T_O(ekf.time_s());
-        estimate_p.Add((estimate.W_T_O.translation() - W_T_O_at_estimate.translation()).norm());
+      if (holding) s.hold_time_s += dt;
+      if (has_estimate) {
+        const Pose W_T_O_at_estimate = target.motion().W_T_O(estimate_t_s);
+        estimate_p.Add((W_T_O_estimate.translation() - W_T_O_at_estimate.translation()).norm());
       }
       command_p.Add(Distance(W_T_O_true, cmd * M_T_O_des).translation_m);
       if (t_motion >= sc.duration_s - 0.5) final_p.Add(e.translation_m);
@@ -234,14 +357,19 @@ MotionCompensationRun RunMotionCompensation(const MotionCompensationOptions& o,
       motion_max = motion_max.cwiseMax(W_d);
       rot_min = rot_min.cwiseMin(r);
       rot_max = rot_max.cwiseMax(r);
-      const Vector6d& V = sup.twist();
-      s.max_command_speed_mps = std::max(s.max_command_speed_mps, V.head<3>().norm());
-      s.max_command_accel_mps2 =
-          std::max(s.max_command_accel_mps2, (V.head<3>() - last_twist.head<3>()).norm() / dt);
+      if (!link) {
+        const Vector6d& V = compensator.supervisor().twist();
+        s.max_command_speed_mps = std::max(s.max_command_speed_mps, V.head<3>().norm());
+        s.max_command_accel_mps2 =
+            std::max(s.max_command_accel_mps2, (V.head<3>() - last_twist.head<3>()).norm() / dt);
+      } else {
+        s.max_command_speed_mps = std::max(s.max_command_speed_mps, imu_rate.speed_mps);
+        s.max_command_accel_mps2 = std::max(s.max_command_accel_mps2, imu_rate.accel_mps2);
+      }
       s.max_joint_speed_radps =
           std::max(s.max_joint_speed_radps, joint_cmd.qd_d.cwiseAbs().maxCoeff());
     }
-    last_twist = sup.twist();
+    last_twist = compensator.supervisor().twist();
     if (k % log_every == 0) {
       MotionCompensationSample smp;
       smp.t_s = t;
@@ -252,7 +380,7 @@ MotionCompensationRun RunMotionCompensation(const MotionCompensationOptions& o,
       const Pose B_T_Bk = robot.controller().B_T_Bk_in_use();
       smp.B_xi_Bk.head<3>() = B_T_Bk.translation();
       smp.B_xi_Bk.tail<3>() = LogSo3(B_T_Bk.linear());
-      smp.holding = sup.holding();
+      smp.holding = holding;
       run.samples.push_back(smp);
     }
     if (!s.stable) break;
@@ -266,7 +394,7 @@ MotionCompensationRun RunMotionCompensation(const MotionCompensationOptions& o,
   s.final_error_mm = final_p.Get(1e3).max;
   s.motion_range_mm = 1e3 * (motion_max - motion_min).maxCoeff();
   s.motion_range_deg = kDeg * (rot_max - rot_min).maxCoeff();
-  s.holds = compensator.supervisor().holds();
+  s.holds = link ? link_holds : compensator.supervisor().holds();
   return run;
 }
 

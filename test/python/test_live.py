@@ -1,5 +1,6 @@
 """The live server end to end: `mocomp serve` on loopback, driven by pyigtl (a real OpenIGTLink
 client), by raw sockets with bad messages, and by `mocomp stream`."""
+import json
 import os
 import signal
 import socket
@@ -29,8 +30,9 @@ def session_dir(mocomp_bin, tmp_path_factory):
 class Server:
     """`mocomp serve --port 0` as a subprocess; stop() sends SIGINT and returns its output."""
 
-    def __init__(self, mocomp_bin, config):
-        self.p = subprocess.Popen([str(mocomp_bin), "serve", "--config", str(config), "--port", "0"],
+    def __init__(self, mocomp_bin, config, *extra):
+        self.p = subprocess.Popen([str(mocomp_bin), "serve", "--config", str(config), "--port", "0",
+                                   *extra],
                                   stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         line = self.p.stdout.readline()
         assert "listening on 127.0.0.1:" in line, line + self.p.stderr.read()
@@ -150,3 +152,60 @@ def test_live_example_streams_and_plots(server, session_dir, tmp_path):
     assert "Target poses" in r.stdout and (tmp_path / "live_tracking.png").stat().st_size > 0
     rms = float(r.stdout.split("RMS ")[1].split(" mm")[0])
     assert rms < 1.0  # the served estimate tracks the truth
+
+
+def test_simulate_live_gives_the_in_process_figures(mocomp_bin, tmp_path):
+    """The main job's robot and target against `mocomp serve --compensate` in lockstep: the same
+    figures as the same run in one process (one command per IMU sample), holds included."""
+    scenario = tmp_path / "short.yaml"
+    scenario.write_text("description: short, with a blackout\n"
+                        "scenario:\n  duration_s: 5\n  settle_s: 2\n"
+                        "  blackout: {start_s: 2.0, duration_s: 0.6}\n")
+    config = tmp_path / "server.yaml"
+    r = run([mocomp_bin, "simulate", "--scenario", scenario, "--server-config", config])
+    assert r.returncode == 0, r.stderr
+    server = Server(mocomp_bin, config, "--compensate")
+    try:
+        out = tmp_path / "out"
+        r = run([mocomp_bin, "simulate", "--scenario", scenario, "--live",
+                 f"127.0.0.1:{server.port}", "--out", out])
+        assert r.returncode == 0, r.stderr
+        assert "mocomp serve --compensate" in r.stdout and "per IMU sample" in r.stdout
+    finally:
+        served = server.stop()
+    seed = json.loads((out / "live_summary.json").read_text())["per_seed"][0]
+    live, here = seed["live"], seed["per_imu_sample"]
+    # The same filter and compensator code on the same inputs: float32 millimetres on the wire
+    # (1e-4 mm at 2 m) are all that differ.
+    for key in ("rms", "max"):
+        assert abs(live["tool_error_mm"][key] - here["tool_error_mm"][key]) < 1e-3, (live, here)
+    assert live["holds"] == here["holds"] >= 1  # the blackout held the robot, on both sides
+    assert abs(live["hold_time_s"] - here["hold_time_s"]) < 1e-3
+    # Commanding at the IMU rate costs little against commanding every robot cycle.
+    assert live["tool_error_mm"]["rms"] < 1.3 * seed["per_robot_cycle"]["tool_error_mm"]["rms"]
+    assert seed["live"]["status_messages"] >= 2  # following, holding (no frames), ...
+    imu = 500 * 7 + 1  # settle and motion at 500 Hz
+    assert f"IMU {imu}," in served and f"commands {imu}" in served and "resets 1" in served, served
+
+
+def test_serve_compensate_answers_a_pyigtl_client_with_commands(mocomp_bin, tmp_path):
+    config = tmp_path / "server.yaml"
+    r = run([mocomp_bin, "simulate", "--server-config", config])
+    assert r.returncode == 0, r.stderr
+    server = Server(mocomp_bin, config, "--compensate")
+    client = live.connect(port=server.port)
+    try:
+        client.send_message(live.imu_message(0.0, [0, 0, 0], [0, 0, 9.81]))
+        assert client.wait_for_message("NoCommand", timeout=5) is not None  # no robot pose yet
+        W_T_M = np.eye(4)
+        W_T_M[:3, 3] = [-543.4, 698.3, 1951.5]  # mm
+        client.send_message(pyigtl.TransformMessage(W_T_M, device_name="Robot", timestamp=0.001))
+        client.send_message(live.imu_message(0.002, [0, 0, 0], [0, 0, 9.81]))
+        command = client.wait_for_message("Command", timeout=5)
+        assert command is not None
+        # Not initialised (no frame yet): the supervisor holds the robot where it is.
+        assert np.allclose(command.matrix[:3, 3], W_T_M[:3, 3], atol=1e-3)
+    finally:
+        client.stop()
+    out = server.stop()
+    assert "robot poses 1, commands 1" in out, out

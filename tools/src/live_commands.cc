@@ -14,6 +14,7 @@
 
 #include "mocomp/core/check.h"
 #include "mocomp/core/tracking_session.h"
+#include "mocomp/io/compensator_config.h"
 #include "mocomp/io/session_io.h"
 #include "mocomp/net/igtl_client.h"
 #include "mocomp/net/igtl_messages.h"
@@ -56,6 +57,7 @@ void AddServeCommand(CLI::App& app) {
   struct Args {
     std::string config, host = "127.0.0.1";
     int port = 18944;
+    bool compensate = false;
   };
   auto a = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
@@ -70,15 +72,30 @@ void AddServeCommand(CLI::App& app) {
   cmd->add_option("--port", a->port, "TCP port (0: any free one, printed)")
       ->check(CLI::Range(0, 65535))
       ->capture_default_str();
+  cmd->add_flag("--compensate", a->compensate,
+                "Also run the motion compensator (the config's compensator, supervisor and "
+                "O_T_M_des): TRANSFORM Command per IMU sample once a TRANSFORM Robot came");
   cmd->callback([a]() {
     const OtsImuEkfOptions filter = io::ReadSessionConfig(a->config);
     net::TrackingServerOptions options;
     options.host = a->host;
     options.port = a->port;
+    if (a->compensate) {
+      const io::CompensatorConfig c = io::ReadCompensatorConfig(a->config);
+      options.compensation.enabled = true;
+      options.compensation.compensator = c.compensator;
+      options.compensation.O_T_M_des = c.O_T_M_des;
+      options.compensation.center_on_robot = !c.has_workspace_center;
+    }
     net::TrackingServer server(filter, options);
     std::signal(SIGINT, StopOnSignal);
     std::signal(SIGTERM, StopOnSignal);
-    std::cout << "mocomp serve: listening on " << a->host << ":" << server.port() << std::endl;
+    const std::string what =
+        a->compensate ? std::string("tracking and compensation, ") +
+                            CompensationModeName(options.compensation.compensator.mode)
+                      : "tracking";
+    std::cout << "mocomp serve (" << what << "): listening on " << a->host << ":"
+              << server.port() << std::endl;
     server.Run(g_stop);
     std::cout << "mocomp serve: stopped; " << server.Summary().ToString() << std::endl;
   });

@@ -7,6 +7,8 @@
 #include <string>
 
 #include "calibrate_command.h"
+#include "live_simulate_report.h"
+#include "mocomp/net/igtl_client.h"
 #include "mocomp/core/check.h"
 #include "mocomp/sim/config/scenario_config.h"
 #include "mocomp/sim/config/task_space_config.h"
@@ -33,6 +35,10 @@ struct SimulateArgs {
   double snap_density = 0.0;         // 0: the scenario's
   double accel_noise_density = 0.0;  // m/s^2/sqrt(Hz); 0: the scenario's
   double ots_latency_s = std::nan("");  // s; NaN: the scenario's
+  std::string live;           // HOST:PORT of a `mocomp serve --compensate`
+  std::string server_config;  // write the config.yaml of such a server, and stop
+  std::string mode = "predictive";
+  bool command_per_imu = false;
 };
 
 // --acceleration-model, --jerk-density and --snap-density over the scenario's filter settings.
@@ -117,7 +123,30 @@ void AddSimulateCommand(CLI::App& app) {
                   "motion-comp, tracking, task-space: the OTS latency, s (default 0.030, or the "
                   "config's); tracking also below 0: the tracker's clock ahead of the IMU's")
       ->check(CLI::Range(-1.0, 1.0));
-  cmd->callback([args, seed_option]() {
+  cmd->add_option("--live", args->live,
+                  "motion-comp: run the target side (EKF and compensator) in a `mocomp serve "
+                  "--compensate` at HOST:PORT, in lockstep, beside the same run in this process")
+      ->group("Live");
+  cmd->add_option("--server-config", args->server_config,
+                  "motion-comp: write the config.yaml of the server that --live expects for "
+                  "this scenario and mode, and stop")
+      ->group("Live");
+  CLI::Option* mode_option =
+      cmd->add_option("--mode", args->mode, "--live, --server-config: the compensator's mode")
+          ->check(CLI::IsMember({"paper", "predictive"}))
+          ->capture_default_str()
+          ->group("Live");
+  cmd->add_flag("--command-per-imu", args->command_per_imu,
+                "motion-comp: one command per IMU sample (the live service's rate), the robot "
+                "extrapolating between them, instead of one per robot cycle");
+  cmd->callback([args, seed_option, mode_option]() {
+    const bool live = !args->live.empty() || !args->server_config.empty();
+    MOCOMP_THROW_UNLESS(!live || args->experiment == "motion-comp",
+                        "--live and --server-config are for --experiment motion-comp");
+    MOCOMP_THROW_UNLESS(live || !mode_option->count(),
+                        "--mode is for --live and --server-config (the table runs both modes)");
+    MOCOMP_THROW_UNLESS(!args->command_per_imu || (args->experiment == "motion-comp" && !live),
+                        "--command-per-imu is for --experiment motion-comp without --live");
     MOCOMP_THROW_UNLESS(!args->smoother || args->experiment == "tracking",
                         "--smoother is for --experiment tracking");
     MOCOMP_THROW_UNLESS(
@@ -157,6 +186,21 @@ void AddSimulateCommand(CLI::App& app) {
       ApplyFilterArgs(*args, &options.scenario.target);
       ApplySensorArgs(*args, &options.scenario);
       const uint64_t seed = seed_option->count() ? args->seed : options.scenario.seed;
+      const CompensationMode mode = ParseCompensationMode(args->mode);
+      if (!args->server_config.empty()) {
+        options.scenario.seed = seed;
+        WriteLiveServerConfig(options, mode, args->server_config, std::cout);
+        return;
+      }
+      if (!args->live.empty()) {
+        std::string host;
+        int port = 0;
+        net::ParseHostPort(args->live, &host, &port);
+        RunLiveMotionCompensationCommand(options, mode, seed, args->seeds, host, port, args->out,
+                                         std::cout);
+        return;
+      }
+      options.command_per_imu_sample = args->command_per_imu;
       RunMotionCompensationCommand(options, seed, args->seeds, args->out, args->plots, std::cout);
       return;
     }

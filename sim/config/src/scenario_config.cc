@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "mocomp/core/check.h"
+#include "mocomp/io/compensator_config.h"
 #include "mocomp/io/respiratory_trace.h"
 #include "mocomp/io/yaml_reader.h"
 
@@ -155,36 +156,10 @@ MotionCompensationOptions LoadScenarioYaml(const std::string& path,
     r.Get(f, "jerk_density", &sc.target.filter_jerk_density);
     r.Get(f, "snap_density", &sc.target.filter_snap_density);
   }
-  if (const YAML::Node c = root["compensator"]) {
-    r.OnlyKeys(c, "compensator",
-               {"command_cutoff_hz", "predictive_cutoff_hz", "arm_delay_s", "adaptive_velocity",
-                "adaptive_velocity_gain", "velocity_noise_mps"});
-    r.Get(c, "command_cutoff_hz", &o.compensator.command_cutoff_hz);
-    r.Get(c, "predictive_cutoff_hz", &o.compensator.predictive_cutoff_hz);
-    r.Get(c, "arm_delay_s", &o.compensator.arm_delay_s);
-    r.Get(c, "adaptive_velocity", &o.compensator.adaptive_velocity);
-    r.Get(c, "adaptive_velocity_gain", &o.compensator.adaptive_velocity_gain);
-    r.Get(c, "velocity_noise_mps", &o.compensator.velocity_noise_mps);
+  if (const YAML::Node s = root["supervisor"]; s && s.IsMap() && s["workspace_center_m"]) {
+    r.Fail(s["workspace_center_m"], "workspace_center_m: the run centres it on the robot's start");
   }
-  if (const YAML::Node s = root["supervisor"]) {
-    SafetySupervisorOptions& so = o.compensator.supervisor;
-    r.OnlyKeys(s, "supervisor",
-               {"max_time_without_frame_s", "max_sigma_p_m", "max_jump_m",
-                "workspace_half_extent_m", "max_speed_mps", "max_accel_mps2", "max_rate_radps",
-                "max_angular_accel_radps2", "resume_after_s"});
-    r.Get(s, "max_time_without_frame_s", &so.max_time_without_frame_s);
-    r.Get(s, "max_sigma_p_m", &so.max_sigma_p_m);
-    r.Get(s, "max_jump_m", &so.max_jump_m);
-    if (s["workspace_half_extent_m"]) {
-      so.workspace_half_extent_m =
-          r.Vector3(s["workspace_half_extent_m"], "workspace_half_extent_m");
-    }
-    r.Get(s, "max_speed_mps", &so.max_speed_mps);
-    r.Get(s, "max_accel_mps2", &so.max_accel_mps2);
-    r.Get(s, "max_rate_radps", &so.max_rate_radps);
-    r.Get(s, "max_angular_accel_radps2", &so.max_angular_accel_radps2);
-    r.Get(s, "resume_after_s", &so.resume_after_s);
-  }
+  io::ReadCompensatorSections(r, root, /*with_mode=*/false, &o.compensator);
   std::string why;
   if (!o.IsValid(&why)) r.Fail(root, why);
   return o;

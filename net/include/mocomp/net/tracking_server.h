@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 
+#include "mocomp/core/motion_compensation.h"
 #include "mocomp/core/ots_imu_ekf.h"
 #include "mocomp/net/igtl_messages.h"
 #include "mocomp/net/live_tracker.h"
@@ -23,6 +24,24 @@ namespace mocomp::net {
 // that is not the type's layout is dropped and counted; a header that announces a body larger
 // than max_body_bytes closes that connection only. A client that does not read loses the
 // messages its queue has no room for (counted); it never delays the others.
+// `mocomp serve --compensate`: the motion compensator on the same filter (core's
+// ImuRateCompensator, one step per IMU sample). Besides Target, every IMU sample is answered with
+// a TRANSFORM "Command" (the commanded W_T_M after the supervisor, translation in mm, the
+// sample's time stamp) once the server knows where the robot is, a STRING "NoCommand" before; a
+// STRING "Status" "supervisor: following" or "supervisor: holding (REASON)" goes out before the
+// Command whenever that changes. Inputs besides the sensors: TRANSFORM "Robot" (the robot's
+// marker pose W_T_M, mm) starts the compensator at rest there, if it has not started; STRING
+// "Reset" (any text; also without --compensate) starts a new session: the filter and the
+// compensator from scratch, as if the server had just started.
+struct LiveCompensationOptions {
+  bool enabled = false;
+  MotionCompensatorOptions compensator;
+  Pose O_T_M_des = Pose::Identity();  // the robot marker body's desired pose on the target
+  // Centre the supervisor's workspace box on the robot's first pose (instead of the options').
+  bool center_on_robot = true;
+  bool IsValid(std::string* why) const;
+};
+
 struct TrackingServerOptions {
   std::string host = "127.0.0.1";  // loopback unless told otherwise
   int port = 18944;                // OpenIGTLink's; 0 takes a free port (port() tells which)
@@ -32,6 +51,7 @@ struct TrackingServerOptions {
   int max_clients = 32;
   double status_period_s = 1.0;
   LiveTrackerOptions tracker;
+  LiveCompensationOptions compensation;
   bool IsValid(std::string* why) const;
 };
 
@@ -46,6 +66,9 @@ struct TrackingServerCounters {
   int64_t dropped_unknown_type = 0;
   int64_t dropped_unknown_device = 0;
   int64_t dropped_malformed = 0;
+  int64_t robot_poses = 0;  // TRANSFORM Robot
+  int64_t resets = 0;       // STRING Reset
+  int64_t commands = 0;     // TRANSFORM Command sent
   int64_t messages_out = 0;              // queued to a client
   int64_t dropped_for_slow_clients = 0;  // not queued: that client's queue was full
 };

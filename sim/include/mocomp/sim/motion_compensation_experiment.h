@@ -9,7 +9,9 @@
 
 #include "mocomp/core/motion_compensation.h"
 #include "mocomp/core/pose_trajectory.h"
+#include "mocomp/core/ots_imu_ekf.h"
 #include "mocomp/core/task_space_controller.h"
+#include "mocomp/sim/compensation_link.h"
 #include "mocomp/sim/sensor_faults.h"
 #include "mocomp/sim/task_space_experiment.h"
 #include "mocomp/sim/tracking_experiment.h"
@@ -53,6 +55,11 @@ struct MotionCompensationOptions {
   TaskSpaceControllerOptions controller;
   MotionCompensatorOptions compensator;
   double log_rate_hz = 200.0;
+  // One command per IMU sample instead of one per robot cycle: the compensator steps when a
+  // sample arrives (core's ImuRateCompensator), and the robot continues the last two commands
+  // between samples (ExtrapolateCommand). The rate of the live service, `mocomp serve
+  // --compensate`; the in-process twin of `mocomp simulate --live`. Needs a constant O_T_M_des.
+  bool command_per_imu_sample = false;
   // Called once per simulated second with the simulation time (long runs: bench/soak.cc).
   std::function<void(double t_s)> each_second;
 
@@ -111,6 +118,24 @@ struct MotionCompensationRun {
 // target motion and the same sensor noise). Throws std::invalid_argument for invalid options.
 MotionCompensationRun RunMotionCompensation(const MotionCompensationOptions& options,
                                             CompensationMode mode);
+
+// A run with one command per IMU sample whose target side is `link` (the EKF and the compensator
+// there, e.g. a `mocomp serve --compensate` set up with LiveCompensationSetupFor); null runs
+// them per robot cycle in this process. Holds and hold reasons come from the link's replies.
+MotionCompensationRun RunMotionCompensation(const MotionCompensationOptions& options,
+                                            CompensationMode mode, CompensationLink* link);
+
+// What the target side of a command-per-IMU-sample run needs to give the in-process run's
+// figures: the target's filter, the compensator (workspace centred on the robot's start) and the
+// desired relative pose. Throws std::invalid_argument for invalid options or a varying O_T_M_des.
+struct LiveCompensationSetup {
+  OtsImuEkfOptions filter;
+  double ots_rate_hz = 60.0;
+  MotionCompensatorOptions compensator;
+  Pose O_T_M_des = Pose::Identity();
+};
+LiveCompensationSetup LiveCompensationSetupFor(const MotionCompensationOptions& options,
+                                               CompensationMode mode);
 
 }  // namespace mocomp::sim
 
