@@ -147,11 +147,12 @@ void BindSim(py::module_& m) {
   m.def(
       "RunMotionCompensation",
       [](const std::string& scenario_file, const std::string& mode, int64_t seed,
-         double duration_s) {
+         double duration_s, bool command_per_imu_sample) {
         sim::MotionCompensationOptions o;
         if (!scenario_file.empty()) o = sim::LoadMotionCompensationScenario(scenario_file, o);
         if (seed >= 0) o.scenario.seed = static_cast<uint64_t>(seed);
         if (duration_s > 0.0) o.scenario.duration_s = duration_s;
+        o.command_per_imu_sample = command_per_imu_sample;
         sim::MotionCompensationRun run;
         {
           py::gil_scoped_release release;
@@ -203,9 +204,11 @@ void BindSim(py::module_& m) {
         return d;
       },
       py::arg("scenario_file") = "", py::arg("mode") = "predictive", py::arg("seed") = -1,
-      py::arg("duration_s") = 0.0,
+      py::arg("duration_s") = 0.0, py::arg("command_per_imu_sample") = false,
       "One motion-compensation run (paper V.B) of a scenario file (config/scenarios/*.yaml; "
-      "empty: the default hand-held scenario) in 'paper' or 'predictive' mode. Returns the "
+      "empty: the default hand-held scenario) in 'paper' or 'predictive' mode; "
+      "command_per_imu_sample: one command per IMU sample, as from `mocomp serve --compensate`, "
+      "the robot extrapolating between them (default: one per robot cycle). Returns the "
       "summary (mm, deg; estimate_error_mm and command_error_mm: the EKF's estimate and the "
       "target the command implies, against the truth) and time series t_s, motion_m / "
       "motion_rad (target displacement and rotation), error_m / error_rad (tool error), "

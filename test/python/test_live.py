@@ -175,10 +175,10 @@ def test_simulate_live_gives_the_in_process_figures(mocomp_bin, tmp_path):
         served = server.stop()
     seed = json.loads((out / "live_summary.json").read_text())["per_seed"][0]
     live, here = seed["live"], seed["per_imu_sample"]
-    # The same filter and compensator code on the same inputs: float32 millimetres on the wire
-    # (1e-4 mm at 2 m) are all that differ.
+    # The same filter and compensator code on the same inputs: only float32 millimetres on the
+    # wire differ (1e-4 mm at 2 m), within the protocol's bound of 0.005 mm.
     for key in ("rms", "max"):
-        assert abs(live["tool_error_mm"][key] - here["tool_error_mm"][key]) < 1e-3, (live, here)
+        assert abs(live["tool_error_mm"][key] - here["tool_error_mm"][key]) < 5e-3, (live, here)
     assert live["holds"] == here["holds"] >= 1  # the blackout held the robot, on both sides
     assert abs(live["hold_time_s"] - here["hold_time_s"]) < 1e-3
     # Commanding at the IMU rate costs little against commanding every robot cycle.

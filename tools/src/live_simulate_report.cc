@@ -82,9 +82,10 @@ void RunLiveMotionCompensationCommand(const sim::MotionCompensationOptions& base
       << CompensationModeName(mode) << "): " << base.scenario.description << ", "
       << base.scenario.duration_s << " s, seeds " << seed << ".." << seed + num_seeds - 1
       << (num_seeds > 1 ? ", median (worst)" : "") << "\n\n";
-  out << std::left << std::setw(34) << "target side" << std::setw(16) << "RMS mm"
-      << std::setw(16) << "max mm" << std::setw(16) << "RMS deg" << std::setw(16) << "max deg"
-      << std::setw(16) << "holds" << "held s\n";
+  constexpr int kW = 20;
+  out << std::left << std::setw(32) << "target side" << std::setw(kW) << "RMS mm"
+      << std::setw(kW) << "max mm" << std::setw(kW) << "RMS deg" << std::setw(kW) << "max deg"
+      << std::setw(10) << "holds" << "held s\n";
   const std::pair<const char*, const char*> rows[] = {
       {"live", "mocomp serve --compensate"},
       {"per_imu_sample", "this process, per IMU sample"},
@@ -93,10 +94,10 @@ void RunLiveMotionCompensationCommand(const sim::MotionCompensationOptions& base
   for (const auto& [key, label] : rows) {
     const std::string p = std::string(key) + ".";
     const int digits = std::string(key) == "difference" ? 5 : 3;
-    out << std::setw(34) << label << std::setw(16) << stats.Cell(p + "tool_error_mm.rms", digits)
-        << std::setw(16) << stats.Cell(p + "tool_error_mm.max", digits) << std::setw(16)
-        << stats.Cell(p + "tool_error_deg.rms", digits) << std::setw(16)
-        << stats.Cell(p + "tool_error_deg.max", digits) << std::setw(16)
+    out << std::setw(32) << label << std::setw(kW) << stats.Cell(p + "tool_error_mm.rms", digits)
+        << std::setw(kW) << stats.Cell(p + "tool_error_mm.max", digits) << std::setw(kW)
+        << stats.Cell(p + "tool_error_deg.rms", digits) << std::setw(kW)
+        << stats.Cell(p + "tool_error_deg.max", digits) << std::setw(10)
         << stats.Cell(p + "holds", 0) << stats.Cell(p + "hold_time_s", 3) << "\n";
   }
   out << "\nwrote " << out_dir << "/live_summary.json\n";

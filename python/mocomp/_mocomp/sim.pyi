@@ -157,9 +157,9 @@ class TrackingScenario:
     @phases.setter
     def phases(self, arg1: list[tuple[float, float, list[int]]]) -> None:
         ...
-def RunMotionCompensation(scenario_file: str = '', mode: str = 'predictive', seed: int = -1, duration_s: float = 0.0) -> dict:
+def RunMotionCompensation(scenario_file: str = '', mode: str = 'predictive', seed: int = -1, duration_s: float = 0.0, command_per_imu_sample: bool = False) -> dict:
     """
-    One motion-compensation run (paper V.B) of a scenario file (config/scenarios/*.yaml; empty: the default hand-held scenario) in 'paper' or 'predictive' mode. Returns the summary (mm, deg; estimate_error_mm and command_error_mm: the EKF's estimate and the target the command implies, against the truth) and time series t_s, motion_m / motion_rad (target displacement and rotation), error_m / error_rad (tool error), correction (the observer's, 6), holding.
+    One motion-compensation run (paper V.B) of a scenario file (config/scenarios/*.yaml; empty: the default hand-held scenario) in 'paper' or 'predictive' mode; command_per_imu_sample: one command per IMU sample, as from `mocomp serve --compensate`, the robot extrapolating between them (default: one per robot cycle). Returns the summary (mm, deg; estimate_error_mm and command_error_mm: the EKF's estimate and the target the command implies, against the truth) and time series t_s, motion_m / motion_rad (target displacement and rotation), error_m / error_rad (tool error), correction (the observer's, 6), holding.
     """
 def RunTaskSpaceMove(speed_mps: float = 0.1, use_observer: bool = True, seed: int = 1, perfect_model: bool = False) -> dict:
     """
