@@ -10,6 +10,7 @@ mocomp_add_library(sim
     src/imu_model.cc
     src/sea_arm.cc
     src/sensor_faults.cc
+    src/simulate_overrides.cc
     src/simulated_robot.cc
     src/stereo_ots.cc
     src/target_motion.cc

@@ -5,6 +5,7 @@
 #include "mocomp/core/check.h"
 #include "mocomp/sim/calibration_experiment.h"
 #include "mocomp/sim/config/scenario_config.h"
+#include "mocomp/sim/simulate_overrides.h"
 #include "mocomp/sim/motion_compensation_experiment.h"
 #include "mocomp/sim/task_space_experiment.h"
 #include "mocomp/sim/tracking_experiment.h"
@@ -145,14 +146,32 @@ void BindSim(py::module_& m) {
       py::arg("scenario"), "The session the scenario's sensors record, with the truth (IMU rate).");
 
   m.def(
+      "CheckMotionCompensationScenario",
+      [](const std::string& path) {
+        return sim::LoadMotionCompensationScenario(path).scenario.description;
+      },
+      py::arg("path"),
+      "Reads a scenario file (config/scenarios/*.yaml) and returns its description; raises "
+      "ValueError naming the file, the line and the problem.");
+
+  m.def(
       "RunMotionCompensation",
       [](const std::string& scenario_file, const std::string& mode, int64_t seed,
-         double duration_s, bool command_per_imu_sample) {
+         double duration_s, bool command_per_imu_sample, double accel_noise_density,
+         double ots_latency_s, const std::string& acceleration_model, double jerk_density,
+         double snap_density) {
         sim::MotionCompensationOptions o;
         if (!scenario_file.empty()) o = sim::LoadMotionCompensationScenario(scenario_file, o);
         if (seed >= 0) o.scenario.seed = static_cast<uint64_t>(seed);
         if (duration_s > 0.0) o.scenario.duration_s = duration_s;
         o.command_per_imu_sample = command_per_imu_sample;
+        sim::SimulateOverrides overrides;
+        overrides.accel_noise_density = accel_noise_density;
+        overrides.ots_latency_s = ots_latency_s;
+        overrides.acceleration_model = acceleration_model;
+        overrides.jerk_density = jerk_density;
+        overrides.snap_density = snap_density;
+        overrides.ApplyTo(&o.scenario);
         sim::MotionCompensationRun run;
         {
           py::gil_scoped_release release;
@@ -180,6 +199,10 @@ void BindSim(py::module_& m) {
         d["max_command_speed_mps"] = s.max_command_speed_mps;
         d["max_command_accel_mps2"] = s.max_command_accel_mps2;
         d["stable"] = s.stable;
+        d["max_joint_speed_radps"] = s.max_joint_speed_radps;
+        d["fault_detected_after_s"] = s.fault_detected_after_s;
+        d["covariance_ok"] = s.covariance_ok;
+        d["final_error_mm"] = s.final_error_mm;
         const size_t n = run.samples.size();
         Eigen::VectorXd t(n);
         Eigen::MatrixXd p(n, 3), r(n, 3), e_p(n, 3), e_r(n, 3), xi(n, 6);
@@ -205,10 +228,16 @@ void BindSim(py::module_& m) {
       },
       py::arg("scenario_file") = "", py::arg("mode") = "predictive", py::arg("seed") = -1,
       py::arg("duration_s") = 0.0, py::arg("command_per_imu_sample") = false,
+      py::arg("accel_noise_density") = 0.0, py::arg("ots_latency_s") = std::nan(""),
+      py::arg("acceleration_model") = "", py::arg("jerk_density") = 0.0,
+      py::arg("snap_density") = 0.0,
       "One motion-compensation run (paper V.B) of a scenario file (config/scenarios/*.yaml; "
       "empty: the default hand-held scenario) in 'paper' or 'predictive' mode; "
       "command_per_imu_sample: one command per IMU sample, as from `mocomp serve --compensate`, "
-      "the robot extrapolating between them (default: one per robot cycle). Returns the "
+      "the robot extrapolating between them (default: one per robot cycle). "
+      "accel_noise_density (m/s^2/sqrt(Hz)), ots_latency_s, acceleration_model, jerk_density and "
+      "snap_density override the scenario's as `mocomp simulate`'s options of those names do "
+      "(0, NaN or '': the scenario's). Returns the "
       "summary (mm, deg; estimate_error_mm and command_error_mm: the EKF's estimate and the "
       "target the command implies, against the truth) and time series t_s, motion_m / "
       "motion_rad (target displacement and rotation), error_m / error_rad (tool error), "

@@ -12,6 +12,7 @@
 #include "mocomp/core/check.h"
 #include "mocomp/sim/config/scenario_config.h"
 #include "mocomp/sim/config/task_space_config.h"
+#include "mocomp/sim/simulate_overrides.h"
 #include "motion_compensation_report.h"
 #include "task_space_report.h"
 #include "tracking_report.h"
@@ -41,29 +42,15 @@ struct SimulateArgs {
   bool command_per_imu = false;
 };
 
-// --acceleration-model, --jerk-density and --snap-density over the scenario's filter settings.
-void ApplyFilterArgs(const SimulateArgs& args, sim::TrackingScenario* target) {
-  if (!args.acceleration_model.empty()) {
-    ParseAccelerationModel(args.acceleration_model, &target->filter_acceleration_model);
-  }
-  if (args.jerk_density > 0.0) target->filter_jerk_density = args.jerk_density;
-  if (args.snap_density > 0.0) target->filter_snap_density = args.snap_density;
-}
-
-// --accel-noise-density and --ots-latency over the target's sensors, for sensitivity studies;
-// the filter models the sensors as they are (TargetSensors::FilterOptions).
-void ApplySensorArgs(const SimulateArgs& args, sim::TrackingScenario* target) {
-  if (args.accel_noise_density > 0.0) target->imu.accel_noise_density = args.accel_noise_density;
-  if (!std::isnan(args.ots_latency_s)) target->ots_latency_s = args.ots_latency_s;
-}
-
-// The same for the main job, where one OTS sees the target and the robot's markers: the latency
-// is the robot OTS's (MotionCompensationScenario::Target).
-void ApplySensorArgs(const SimulateArgs& args, sim::MotionCompensationScenario* scenario) {
-  if (args.accel_noise_density > 0.0) {
-    scenario->target.imu.accel_noise_density = args.accel_noise_density;
-  }
-  if (!std::isnan(args.ots_latency_s)) scenario->robot.ots.latency_s = args.ots_latency_s;
+// --acceleration-model, --jerk-density, --snap-density, --accel-noise-density, --ots-latency.
+sim::SimulateOverrides Overrides(const SimulateArgs& args) {
+  sim::SimulateOverrides o;
+  o.acceleration_model = args.acceleration_model;
+  o.jerk_density = args.jerk_density;
+  o.snap_density = args.snap_density;
+  o.accel_noise_density = args.accel_noise_density;
+  o.ots_latency_s = args.ots_latency_s;
+  return o;
 }
 
 sim::TaskSpaceExperimentOptions TaskSpaceOptions(const std::string& config) {
@@ -183,8 +170,7 @@ void AddSimulateCommand(CLI::App& app) {
       if (!args->scenario.empty()) {
         options = sim::LoadMotionCompensationScenario(args->scenario, options);
       }
-      ApplyFilterArgs(*args, &options.scenario.target);
-      ApplySensorArgs(*args, &options.scenario);
+      Overrides(*args).ApplyTo(&options.scenario);
       const uint64_t seed = seed_option->count() ? args->seed : options.scenario.seed;
       const CompensationMode mode = ParseCompensationMode(args->mode);
       if (!args->server_config.empty()) {
@@ -221,8 +207,7 @@ void AddSimulateCommand(CLI::App& app) {
       MOCOMP_THROW_UNLESS(args->config.empty(),
                           "--config is not read by the tracking experiment yet");
       sim::TrackingScenario scenario = sim::TrackingScenario::Default();
-      ApplyFilterArgs(*args, &scenario);
-      ApplySensorArgs(*args, &scenario);
+      Overrides(*args).ApplyTo(&scenario);
       const uint64_t seed = seed_option->count() ? args->seed : scenario.seed;
       RunTrackingCommand(scenario, seed, args->seeds, args->out, args->plots, args->smoother,
                          std::cout);

@@ -4,7 +4,7 @@ mocomp::sim (Bullet arm, OTS, IMU, experiments)
 from __future__ import annotations
 import mocomp._mocomp.core
 import numpy
-__all__: list[str] = ['HandHeldMotionOptions', 'ImuModelOptions', 'RunMotionCompensation', 'RunTaskSpaceMove', 'SimulateCalibration', 'SimulateTrackingSession', 'TrackingScenario']
+__all__: list[str] = ['CheckMotionCompensationScenario', 'HandHeldMotionOptions', 'ImuModelOptions', 'RunMotionCompensation', 'RunTaskSpaceMove', 'SimulateCalibration', 'SimulateTrackingSession', 'TrackingScenario']
 class ImuModelOptions:
     """
     The simulated IMU (DESIGN.md section 7): white noise and bias random walks per sqrt(Hz), an initial bias drawn once. The EKF of a simulated session models it as it is.
@@ -157,9 +157,13 @@ class TrackingScenario:
     @phases.setter
     def phases(self, arg1: list[tuple[float, float, list[int]]]) -> None:
         ...
-def RunMotionCompensation(scenario_file: str = '', mode: str = 'predictive', seed: int = -1, duration_s: float = 0.0, command_per_imu_sample: bool = False) -> dict:
+def CheckMotionCompensationScenario(path: str) -> str:
     """
-    One motion-compensation run (paper V.B) of a scenario file (config/scenarios/*.yaml; empty: the default hand-held scenario) in 'paper' or 'predictive' mode; command_per_imu_sample: one command per IMU sample, as from `mocomp serve --compensate`, the robot extrapolating between them (default: one per robot cycle). Returns the summary (mm, deg; estimate_error_mm and command_error_mm: the EKF's estimate and the target the command implies, against the truth) and time series t_s, motion_m / motion_rad (target displacement and rotation), error_m / error_rad (tool error), correction (the observer's, 6), holding.
+    Reads a scenario file (config/scenarios/*.yaml) and returns its description; raises ValueError naming the file, the line and the problem.
+    """
+def RunMotionCompensation(scenario_file: str = '', mode: str = 'predictive', seed: int = -1, duration_s: float = 0.0, command_per_imu_sample: bool = False, accel_noise_density: float = 0.0, ots_latency_s: float = ..., acceleration_model: str = '', jerk_density: float = 0.0, snap_density: float = 0.0) -> dict:
+    """
+    One motion-compensation run (paper V.B) of a scenario file (config/scenarios/*.yaml; empty: the default hand-held scenario) in 'paper' or 'predictive' mode; command_per_imu_sample: one command per IMU sample, as from `mocomp serve --compensate`, the robot extrapolating between them (default: one per robot cycle). accel_noise_density (m/s^2/sqrt(Hz)), ots_latency_s, acceleration_model, jerk_density and snap_density override the scenario's as `mocomp simulate`'s options of those names do (0, NaN or '': the scenario's). Returns the summary (mm, deg; estimate_error_mm and command_error_mm: the EKF's estimate and the target the command implies, against the truth) and time series t_s, motion_m / motion_rad (target displacement and rotation), error_m / error_rad (tool error), correction (the observer's, 6), holding.
     """
 def RunTaskSpaceMove(speed_mps: float = 0.1, use_observer: bool = True, seed: int = 1, perfect_model: bool = False) -> dict:
     """

@@ -1,0 +1,35 @@
+#include "mocomp/sim/simulate_overrides.h"
+
+#include "mocomp/core/check.h"
+
+namespace mocomp::sim {
+namespace {
+
+void ApplyFilter(const SimulateOverrides& o, TrackingScenario* target) {
+  MOCOMP_THROW_UNLESS(o.jerk_density >= 0.0 && o.snap_density >= 0.0 &&
+                          o.accel_noise_density >= 0.0,
+                      "jerk_density, snap_density and accel_noise_density must be >= 0");
+  if (!o.acceleration_model.empty()) {
+    MOCOMP_THROW_UNLESS(
+        ParseAccelerationModel(o.acceleration_model, &target->filter_acceleration_model),
+        "unknown acceleration model '" << o.acceleration_model << "' ("
+                                       << AccelerationModelNames() << ")");
+  }
+  if (o.jerk_density > 0.0) target->filter_jerk_density = o.jerk_density;
+  if (o.snap_density > 0.0) target->filter_snap_density = o.snap_density;
+  if (o.accel_noise_density > 0.0) target->imu.accel_noise_density = o.accel_noise_density;
+}
+
+}  // namespace
+
+void SimulateOverrides::ApplyTo(TrackingScenario* target) const {
+  ApplyFilter(*this, target);
+  if (!std::isnan(ots_latency_s)) target->ots_latency_s = ots_latency_s;
+}
+
+void SimulateOverrides::ApplyTo(MotionCompensationScenario* scenario) const {
+  ApplyFilter(*this, &scenario->target);
+  if (!std::isnan(ots_latency_s)) scenario->robot.ots.latency_s = ots_latency_s;
+}
+
+}  // namespace mocomp::sim
