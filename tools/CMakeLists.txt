@@ -5,6 +5,7 @@ add_executable(mocomp
   src/live_simulate_report.cc
   src/main.cc
   src/motion_compensation_report.cc
+  src/predict_command.cc
   src/remote_compensation_link.cc
   src/report_util.cc
   src/simulate_command.cc

@@ -6,6 +6,7 @@
 #include "mocomp/core/differential_ik.h"
 #include "mocomp/core/displacement_observer.h"
 #include "mocomp/core/flexible_joint.h"
+#include "mocomp/core/motion_predictor.h"
 #include "mocomp/core/se3.h"
 #include "mocomp/core/serial_chain.h"
 
@@ -263,6 +264,43 @@ void BindCore(py::module_& m) {
       .def_property_readonly(
           "q", [](const DifferentialIk& ik) { return Eigen::VectorXd(ik.q()); },
           "commanded joint positions (rad)");
+
+  py::class_<MotionPredictor>(
+      m, "MotionPredictor",
+      "A moving point predicted horizon_s ahead from its samples so far (respiratory motion; "
+      "causal: each prediction from the samples up to its time). Methods: hold, "
+      "constant-velocity, nlms, rls, blend (RLS and hold weighted by their recent errors).")
+      .def(py::init([](const std::string& method, double horizon_s, int order) {
+             MotionPredictorOptions o;
+             MOCOMP_THROW_UNLESS(ParsePredictionMethod(method, &o.method),
+                                 "unknown method '" << method << "' (" << PredictionMethodNames()
+                                                    << ")");
+             o.horizon_s = horizon_s;
+             o.order = order;
+             return MotionPredictor(o);
+           }),
+           py::arg("method") = "blend", py::arg("horizon_s") = 0.1,
+           py::arg("order") = MotionPredictorOptions().order)
+      .def("Add", &MotionPredictor::Add, py::arg("t_s"), py::arg("W_p_m"),
+           "Takes a sample (s, m); False for a non-finite one or one not later than the last.")
+      .def("Predict", &MotionPredictor::Predict,
+           "The position (m) predicted for the newest sample's time + horizon_s.")
+      .def(
+          "PredictTrace",
+          [](MotionPredictor& self, const Eigen::VectorXd& t_s, const Eigen::MatrixXd& p_m) {
+            MOCOMP_THROW_UNLESS(p_m.cols() == 3 && p_m.rows() == t_s.size(),
+                                "PredictTrace: t_s (N) and p_m (N x 3) expected");
+            Eigen::MatrixXd out(p_m.rows(), 3);
+            for (Eigen::Index k = 0; k < p_m.rows(); ++k) {
+              self.Add(t_s[k], p_m.row(k).transpose());
+              out.row(k) = self.Predict().transpose();
+            }
+            return out;
+          },
+          py::arg("t_s"), py::arg("p_m"),
+          "Feeds the samples in order; row k is the prediction for t_s[k] + horizon_s from the "
+          "samples up to k (a refused sample repeats the previous prediction).")
+      .def_property_readonly("samples", &MotionPredictor::samples, "samples taken");
 }
 
 }  // namespace mocomp::bindings

@@ -8,7 +8,7 @@ target_link_libraries(mocomp_fuzz_targets PUBLIC mocomp::io mocomp::net mocomp::
 # One Fuzz_NAME in fuzz_targets.h for each.
 set(MOCOMP_FUZZ_NAMES session_config session_imu session_ots tum euroc_imu euroc_vicon
   diodem_omc diodem_imu calibration_config calibration_samples calibration_ots scenario_yaml
-  task_space_yaml arm_model_yaml respiratory_trace igtl_messages)
+  task_space_yaml arm_model_yaml respiratory_trace igtl_messages compensator_config)
 set(MOCOMP_FUZZ_NAMES ${MOCOMP_FUZZ_NAMES} PARENT_SCOPE)
 
 foreach(name ${MOCOMP_FUZZ_NAMES})

@@ -4,13 +4,16 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
 #include <unistd.h>
 
 #include "mocomp/io/arm_model_io.h"
+#include "mocomp/core/imu_rate_compensator.h"
 #include "mocomp/io/calibration_session_io.h"
+#include "mocomp/io/compensator_config.h"
 #include "mocomp/io/diodem.h"
 #include "mocomp/io/euroc.h"
 #include "mocomp/io/respiratory_trace.h"
@@ -205,7 +208,11 @@ void Fuzz_igtl_messages(const std::string& b) {
     o.target.markers = {{0.04, 0, 0}, {-0.03, 0.05, 0}, {-0.02, -0.05, 0.01}, {0, 0.01, 0.06}};
     return o;
   }();
-  net::LiveTracker tracker(filter);
+  std::optional<net::LiveTracker> tracker(std::in_place, filter);
+  // `serve --compensate`'s loop: started by TRANSFORM Robot, stepped per IMU sample, restarted
+  // with the filter by STRING Reset.
+  std::optional<ImuRateCompensator> compensator;
+  const Pose O_T_M_des(Eigen::Translation3d(0.0, 0.0, 0.15));
   const auto* p = reinterpret_cast<const uint8_t*>(b.data());
   size_t at = 0;
   while (b.size() - at >= net::kHeaderBytes) {
@@ -215,10 +222,26 @@ void Fuzz_igtl_messages(const std::string& b) {
     if (b.size() - at < whole) return;  // waits for the rest
     const net::DecodedMessage m =
         net::DecodeMessage(h, p + at + net::kHeaderBytes, static_cast<size_t>(h.body_bytes));
-    if (m.kind == net::MessageKind::kImu) tracker.AddImu(m.imu);
-    if (m.kind == net::MessageKind::kMarkers) tracker.AddOtsFrame(m.frame);
+    if (m.kind == net::MessageKind::kImu) {
+      tracker->AddImu(m.imu);
+      if (compensator) compensator->Step(m.imu.t_s, tracker->filter(), O_T_M_des);
+    }
+    if (m.kind == net::MessageKind::kMarkers) tracker->AddOtsFrame(m.frame);
+    if (m.kind == net::MessageKind::kTransform && m.header.device == "Robot" && !compensator) {
+      compensator.emplace(MotionCompensatorOptions());
+      compensator->Reset(m.header.t_s, m.pose);
+    }
+    if (m.kind == net::MessageKind::kString && m.header.device == "Reset") {
+      tracker.emplace(filter);
+      compensator.reset();
+    }
     at += whole;
   }
+}
+
+void Fuzz_compensator_config(const std::string& b) {
+  const std::string path = Write("config.yaml", b);
+  Read([&] { io::ReadCompensatorConfig(path); });
 }
 
 void Fuzz_respiratory_trace(const std::string& b) {

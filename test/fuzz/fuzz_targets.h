@@ -25,6 +25,7 @@ void Fuzz_scenario_yaml(const std::string& bytes);
 void Fuzz_task_space_yaml(const std::string& bytes);
 void Fuzz_arm_model_yaml(const std::string& bytes);
 void Fuzz_respiratory_trace(const std::string& bytes);
+void Fuzz_compensator_config(const std::string& bytes);
 void Fuzz_igtl_messages(const std::string& bytes);
 
 }  // namespace mocomp::fuzz

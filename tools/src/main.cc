@@ -6,6 +6,7 @@
 
 #include "calibrate_command.h"
 #include "live_commands.h"
+#include "predict_command.h"
 #include "simulate_command.h"
 #include "tracking_commands.h"
 
@@ -24,6 +25,7 @@ int main(int argc, char** argv) {
   mocomp::tools::AddConvertCommand(app);
   mocomp::tools::AddServeCommand(app);
   mocomp::tools::AddStreamCommand(app);
+  mocomp::tools::AddPredictCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

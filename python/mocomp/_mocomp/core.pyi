@@ -4,7 +4,7 @@ mocomp::core (Eigen only, real-time code)
 from __future__ import annotations
 import numpy
 import typing
-__all__: list[str] = ['AdaptiveVelocityFilter', 'AdaptiveVelocityFilterOptions', 'Adjoint', 'ChiSquareQuantile', 'DhJoint', 'DifferentialIk', 'DifferentialIkOptions', 'DisplacementObserver', 'DisplacementObserverOptions', 'EkfState', 'EvaluateTracking', 'ExpSe3', 'ExpSo3', 'Hat', 'Interpolate', 'Inverse', 'LinkPosition', 'LogSe3', 'LogSo3', 'MotionCompensator', 'MotionCompensatorOptions', 'OtsImuEkf', 'OtsImuEkfOptions', 'PoseTrajectory', 'ReplayTracking', 'SerialChain', 'TargetEstimate', 'TargetEstimateFromEkf', 'TrackingEstimate', 'TrackingSession']
+__all__: list[str] = ['AdaptiveVelocityFilter', 'AdaptiveVelocityFilterOptions', 'Adjoint', 'ChiSquareQuantile', 'DhJoint', 'DifferentialIk', 'DifferentialIkOptions', 'DisplacementObserver', 'DisplacementObserverOptions', 'EkfState', 'EvaluateTracking', 'ExpSe3', 'ExpSo3', 'Hat', 'Interpolate', 'Inverse', 'LinkPosition', 'LogSe3', 'LogSo3', 'MotionCompensator', 'MotionCompensatorOptions', 'MotionPredictor', 'OtsImuEkf', 'OtsImuEkfOptions', 'PoseTrajectory', 'ReplayTracking', 'SerialChain', 'TargetEstimate', 'TargetEstimateFromEkf', 'TrackingEstimate', 'TrackingSession']
 class DhJoint:
     """
     One joint: DH = Rz(q + theta_offset) Tz(d) Tx(a) Rx(alpha).
@@ -106,6 +106,29 @@ class DifferentialIk:
     def q(self) -> numpy.ndarray:
         """
         commanded joint positions (rad)
+        """
+class MotionPredictor:
+    """
+    A moving point predicted horizon_s ahead from its samples so far (respiratory motion; causal: each prediction from the samples up to its time). Methods: hold, constant-velocity, nlms, rls, blend (RLS and hold weighted by their recent errors).
+    """
+    def Add(self, t_s: float, W_p_m: numpy.ndarray) -> bool:
+        """
+        Takes a sample (s, m); False for a non-finite one or one not later than the last.
+        """
+    def Predict(self) -> numpy.ndarray:
+        """
+        The position (m) predicted for the newest sample's time + horizon_s.
+        """
+    def PredictTrace(self, t_s: numpy.ndarray, p_m: numpy.ndarray) -> numpy.ndarray:
+        """
+        Feeds the samples in order; row k is the prediction for t_s[k] + horizon_s from the samples up to k (a refused sample repeats the previous prediction).
+        """
+    def __init__(self, method: str = 'blend', horizon_s: float = 0.1, order: int = 12) -> None:
+        ...
+    @property
+    def samples(self) -> int:
+        """
+        samples taken
         """
 class OtsImuEkfOptions:
     """

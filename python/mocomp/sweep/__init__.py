@@ -204,6 +204,7 @@ def run_sweep(grid, out, workers=None, scheduler=None, retries=1, progress=True)
     """Runs every run of `grid` (a grid file, or a list of Run) not yet in `out`, on Dask, and
     returns the table of all runs (pandas.DataFrame, also in OUT/runs.parquet). Failed runs have
     their error in the column `error` and NaN figures; they are run again on the next call."""
+    import dask
     import pandas as pd
     from dask.distributed import Client, LocalCluster, as_completed
 
@@ -223,8 +224,12 @@ def run_sweep(grid, out, workers=None, scheduler=None, retries=1, progress=True)
             client = Client(scheduler)
         else:
             n = workers or os.cpu_count() or 1
-            cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
-                                   dashboard_address=None)
+            # Without the workers' statistical profiler: its thread samples every 10 ms while
+            # the run holds a core, and on a machine with as many workers as cores it competes
+            # with the runs (measured 3-8 % per run on 2 cores).
+            with dask.config.set({"distributed.worker.profile.enabled": False}):
+                cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
+                                       dashboard_address=None)
             client = Client(cluster)
         try:
             futures = {client.submit(run_one, r, str(scenarios), key=f"mocomp-run-{r.run_id}",

@@ -1,0 +1,97 @@
+#ifndef MOCOMP_CORE_MOTION_PREDICTOR_H_
+#define MOCOMP_CORE_MOTION_PREDICTOR_H_
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include <Eigen/Core>
+
+namespace mocomp {
+
+// How a MotionPredictor predicts.
+enum class PredictionMethod {
+  kHold,              // the last sample
+  kConstantVelocity,  // the last two samples, extrapolated
+  kNlms,              // normalised LMS on the last `order` steps, per axis
+  kRls,               // recursive least squares on the same, per axis, with forgetting
+  kBlend,             // RLS and hold, weighted by how well each predicted lately
+};
+// "hold", "constant-velocity", "nlms", "rls", "blend"; false for another name.
+bool ParsePredictionMethod(const std::string& name, PredictionMethod* method);
+const char* PredictionMethodName(PredictionMethod method);
+const char* PredictionMethodNames();  // for error messages
+
+struct MotionPredictorOptions {
+  PredictionMethod method = PredictionMethod::kBlend;
+  double horizon_s = 0.1;  // how far ahead of the newest sample
+  // The linear predictors regress the motion from the newest sample to horizon_s later on the
+  // last `order` steps between samples (direct prediction: one model per horizon).
+  int order = 12;
+  double rls_forgetting = 0.999;
+  // Bound of the trace of each axis's RLS covariance (1/mm^2): a trace that hardly moves (the
+  // recordings' 0.1 mm steps) leaves directions unexcited, whose covariance would grow under
+  // forgetting until one sample blows the weights up (30-120 mm errors on 6 of the 21 traces
+  // without the bound).
+  double rls_max_trace = 10.0;
+  double nlms_step = 0.1;
+  // kBlend: running means of the squared errors of RLS and of hold, over about this long (s).
+  double blend_time_constant_s = 2.0;
+
+  static constexpr int kMaxOrder = 24;
+  bool IsValid(std::string* why) const;
+};
+
+// Predicts a moving point horizon_s ahead from its samples so far (breathing: a respiratory
+// trace, or the EKF's estimate): causal by construction, every prediction is made from the
+// samples up to its time. A linear predictor learns online once the truth of a past prediction
+// is known (the samples around its time + horizon_s, interpolated). Positions in metres, modelled
+// in millimetres inside (the options' constants are in those units). Real-time: no allocation,
+// no throw after construction.
+class MotionPredictor {
+ public:
+  // Throws std::invalid_argument for invalid options.
+  explicit MotionPredictor(const MotionPredictorOptions& options = {});
+
+  // Takes a sample; false (and ignored) for a non-finite one or one not later than the last.
+  bool Add(double t_s, const Eigen::Vector3d& W_p_m);
+  // The position (m) predicted for the newest sample's time + horizon_s; before the first sample
+  // the origin, before `order` + 1 samples the last one.
+  Eigen::Vector3d Predict() const;
+  // kBlend: the weight of RLS (0: hold only).
+  double rls_weight() const { return rls_weight_; }
+  int64_t samples() const { return count_; }
+
+ private:
+  static constexpr int kCapacity = 128;  // samples kept: order + those within the horizon
+  using Weights = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, MotionPredictorOptions::kMaxOrder>;
+  using Covariance = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0,
+                                   MotionPredictorOptions::kMaxOrder,
+                                   MotionPredictorOptions::kMaxOrder>;
+  struct Sample {
+    double t_s = 0.0;
+    Eigen::Vector3d p_mm = Eigen::Vector3d::Zero();
+    Eigen::Vector3d rls_mm = Eigen::Vector3d::Zero();  // what RLS predicted from here
+  };
+
+  const Sample& At(int64_t k) const { return ring_[static_cast<size_t>(k % kCapacity)]; }
+  Sample& At(int64_t k) { return ring_[static_cast<size_t>(k % kCapacity)]; }
+  // The steps before sample k on one axis: p_k - p_{k-1}, ..., p_{k-order+1} - p_{k-order}.
+  Weights Features(int64_t k, int axis) const;
+  Eigen::Vector3d Linear(int64_t k) const;  // the linear predictor's position from sample k
+  void Learn(int64_t j, const Eigen::Vector3d& target_mm);
+
+  MotionPredictorOptions options_;
+  std::array<Sample, kCapacity> ring_;
+  int64_t count_ = 0;
+  int64_t next_to_learn_ = 0;
+  std::array<Weights, 3> w_;
+  std::array<Covariance, 3> P_;
+  double mse_rls_ = 0.0, mse_hold_ = 0.0;
+  bool scored_ = false;
+  double rls_weight_ = 0.0;
+};
+
+}  // namespace mocomp
+
+#endif  // MOCOMP_CORE_MOTION_PREDICTOR_H_

@@ -1,0 +1,166 @@
+#include "mocomp/core/motion_predictor.h"
+
+#include <cmath>
+
+#include "mocomp/core/check.h"
+
+namespace mocomp {
+namespace {
+
+constexpr double kMm = 1e3;
+constexpr struct {
+  const char* name;
+  PredictionMethod method;
+} kMethods[] = {{"hold", PredictionMethod::kHold},
+                {"constant-velocity", PredictionMethod::kConstantVelocity},
+                {"nlms", PredictionMethod::kNlms},
+                {"rls", PredictionMethod::kRls},
+                {"blend", PredictionMethod::kBlend}};
+
+}  // namespace
+
+bool ParsePredictionMethod(const std::string& name, PredictionMethod* method) {
+  for (const auto& m : kMethods) {
+    if (name == m.name) {
+      *method = m.method;
+      return true;
+    }
+  }
+  return false;
+}
+
+const char* PredictionMethodName(PredictionMethod method) {
+  for (const auto& m : kMethods) {
+    if (m.method == method) return m.name;
+  }
+  return "?";
+}
+
+const char* PredictionMethodNames() { return "hold, constant-velocity, nlms, rls or blend"; }
+
+bool MotionPredictorOptions::IsValid(std::string* why) const {
+  auto fail = [why](const char* m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (!(horizon_s >= 0.0 && horizon_s < 10.0)) return fail("horizon_s must be in [0, 10) s");
+  if (order < 1 || order > kMaxOrder) return fail("order must be in [1, 24]");
+  if (!(rls_forgetting > 0.9 && rls_forgetting <= 1.0)) {
+    return fail("rls_forgetting must be in (0.9, 1]");
+  }
+  if (!(rls_max_trace > 0.0)) return fail("rls_max_trace must be positive");
+  if (!(nlms_step > 0.0 && nlms_step < 2.0)) return fail("nlms_step must be in (0, 2)");
+  if (!(blend_time_constant_s > 0.0)) return fail("blend_time_constant_s must be positive");
+  return true;
+}
+
+MotionPredictor::MotionPredictor(const MotionPredictorOptions& options) : options_(options) {
+  ThrowUnlessValid(options_, "MotionPredictorOptions");
+  for (int a = 0; a < 3; ++a) {
+    w_[a] = Weights::Zero(options_.order);
+    P_[a] = Covariance::Identity(options_.order, options_.order) *
+            (options_.rls_max_trace / options_.order);
+  }
+}
+
+MotionPredictor::Weights MotionPredictor::Features(int64_t k, int axis) const {
+  Weights x(options_.order);
+  for (int m = 0; m < options_.order; ++m) {
+    x[m] = At(k - m).p_mm[axis] - At(k - m - 1).p_mm[axis];
+  }
+  return x;
+}
+
+Eigen::Vector3d MotionPredictor::Linear(int64_t k) const {
+  Eigen::Vector3d p = At(k).p_mm;
+  if (k < options_.order) return p;  // not enough steps yet: hold
+  for (int a = 0; a < 3; ++a) p[a] += w_[a].dot(Features(k, a));
+  return p;
+}
+
+void MotionPredictor::Learn(int64_t j, const Eigen::Vector3d& target_mm) {
+  const Sample& s = At(j);
+  if (options_.method == PredictionMethod::kBlend && j >= options_.order) {
+    // Score the two candidates on the prediction they made at j.
+    const double a = 1.0 - std::exp(-(s.t_s - At(j - 1).t_s) / options_.blend_time_constant_s);
+    const double e_rls = (s.rls_mm - target_mm).squaredNorm();
+    const double e_hold = (s.p_mm - target_mm).squaredNorm();
+    if (!scored_) {
+      mse_rls_ = e_rls;
+      mse_hold_ = e_hold;
+      scored_ = true;
+    } else {
+      mse_rls_ += a * (e_rls - mse_rls_);
+      mse_hold_ += a * (e_hold - mse_hold_);
+    }
+    rls_weight_ = mse_hold_ / (mse_rls_ + mse_hold_ + 1e-12);
+  }
+  if (j < options_.order) return;
+  const Eigen::Vector3d d = target_mm - s.p_mm;
+  for (int a = 0; a < 3; ++a) {
+    const Weights x = Features(j, a);
+    const double e = d[a] - w_[a].dot(x);
+    if (options_.method == PredictionMethod::kNlms) {
+      w_[a] += options_.nlms_step * e * x / (1e-6 + x.squaredNorm());
+      continue;
+    }
+    const Weights Px = P_[a] * x;
+    const Weights g = Px / (options_.rls_forgetting + x.dot(Px));
+    w_[a] += g * e;
+    P_[a] = (P_[a] - g * Px.transpose()) / options_.rls_forgetting;
+    const double trace = P_[a].trace();
+    if (trace > options_.rls_max_trace) P_[a] *= options_.rls_max_trace / trace;
+  }
+}
+
+bool MotionPredictor::Add(double t_s, const Eigen::Vector3d& W_p_m) {
+  if (!std::isfinite(t_s) || !W_p_m.allFinite()) return false;
+  if (count_ > 0 && !(t_s > At(count_ - 1).t_s)) return false;
+  Sample& s = At(count_);
+  s.t_s = t_s;
+  s.p_mm = kMm * W_p_m;
+  ++count_;
+  const bool linear = options_.method == PredictionMethod::kNlms ||
+                      options_.method == PredictionMethod::kRls ||
+                      options_.method == PredictionMethod::kBlend;
+  if (linear) {
+    // The past predictions whose time has come: their truth from the two samples around it.
+    while (next_to_learn_ < count_ - 1 &&
+           At(next_to_learn_).t_s + options_.horizon_s <= t_s) {
+      const int64_t j = next_to_learn_++;
+      if (count_ - 1 - j + options_.order + 1 >= kCapacity) continue;  // fell out of the ring
+      const double t = At(j).t_s + options_.horizon_s;
+      int64_t i = j + 1;
+      while (At(i).t_s < t) ++i;  // At(i - 1).t_s < t <= At(i).t_s
+      const Sample& b = At(i);
+      const Sample& a = At(i - 1);
+      const double u = (t - a.t_s) / (b.t_s - a.t_s);
+      Learn(j, a.p_mm + std::min(1.0, std::max(0.0, u)) * (b.p_mm - a.p_mm));
+    }
+    s.rls_mm = Linear(count_ - 1);
+  }
+  return true;
+}
+
+Eigen::Vector3d MotionPredictor::Predict() const {
+  if (count_ == 0) return Eigen::Vector3d::Zero();
+  const int64_t k = count_ - 1;
+  const Sample& s = At(k);
+  switch (options_.method) {
+    case PredictionMethod::kHold:
+      return s.p_mm / kMm;
+    case PredictionMethod::kConstantVelocity: {
+      if (k == 0) return s.p_mm / kMm;
+      const Sample& r = At(k - 1);
+      return (s.p_mm + (s.p_mm - r.p_mm) * (options_.horizon_s / (s.t_s - r.t_s))) / kMm;
+    }
+    case PredictionMethod::kNlms:
+    case PredictionMethod::kRls:
+      return s.rls_mm / kMm;
+    case PredictionMethod::kBlend:
+      return (rls_weight_ * s.rls_mm + (1.0 - rls_weight_) * s.p_mm) / kMm;
+  }
+  return s.p_mm / kMm;
+}
+
+}  // namespace mocomp

@@ -1,0 +1,105 @@
+#include "mocomp/core/motion_predictor.h"
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+namespace mocomp {
+namespace {
+
+// Breathing-like: a 0.25 Hz cycle with its second harmonic, 10 Hz samples, in metres.
+std::vector<Eigen::Vector3d> Breathing(int n, double dt_s) {
+  std::vector<Eigen::Vector3d> p(n);
+  for (int k = 0; k < n; ++k) {
+    const double w = 2.0 * M_PI * 0.25 * k * dt_s;
+    p[k] = 1e-3 * Eigen::Vector3d(5.0 * std::sin(w) + 1.0 * std::sin(2.0 * w + 0.3),
+                                  2.0 * std::cos(w), -1.0 * std::sin(w + 0.5));
+  }
+  return p;
+}
+
+MotionPredictorOptions With(PredictionMethod method, double horizon_s) {
+  MotionPredictorOptions o;
+  o.method = method;
+  o.horizon_s = horizon_s;
+  return o;
+}
+
+const PredictionMethod kAll[] = {PredictionMethod::kHold, PredictionMethod::kConstantVelocity,
+                                 PredictionMethod::kNlms, PredictionMethod::kRls,
+                                 PredictionMethod::kBlend};
+
+TEST(MotionPredictor, APredictionDependsOnlyOnTheSamplesUpToItsTime) {
+  const double dt = 0.1;
+  const std::vector<Eigen::Vector3d> p = Breathing(600, dt);
+  std::mt19937 rng(3);
+  std::normal_distribution<double> noise(0.0, 2e-3);
+  for (PredictionMethod method : kAll) {
+    for (int cut : {50, 300}) {
+      MotionPredictor a(With(method, 0.2)), b(With(method, 0.2));
+      for (int k = 0; k < 600; ++k) {
+        Eigen::Vector3d q = p[k];
+        if (k > cut) q += Eigen::Vector3d(noise(rng), noise(rng), noise(rng));  // the future
+        a.Add(k * dt, p[k]);
+        b.Add(k * dt, q);
+        // Bit for bit up to the cut; the perturbation shows after it.
+        if (k <= cut) ASSERT_EQ(a.Predict(), b.Predict()) << PredictionMethodName(method) << k;
+      }
+      EXPECT_NE(a.Predict(), b.Predict()) << PredictionMethodName(method);
+    }
+  }
+}
+
+TEST(MotionPredictor, RlsPredictsAPeriodicMotionFarBetterThanHolding) {
+  const double dt = 0.1, horizon = 0.2;
+  const std::vector<Eigen::Vector3d> p = Breathing(1200, dt);
+  for (PredictionMethod method : {PredictionMethod::kRls, PredictionMethod::kBlend}) {
+    MotionPredictor rls(With(method, horizon)), hold(With(PredictionMethod::kHold, horizon));
+    double e_rls = 0.0, e_hold = 0.0;
+    for (int k = 0; k + 2 < 1200; ++k) {
+      rls.Add(k * dt, p[k]);
+      hold.Add(k * dt, p[k]);
+      if (k < 600) continue;  // learning
+      e_rls += (rls.Predict() - p[k + 2]).squaredNorm();
+      e_hold += (hold.Predict() - p[k + 2]).squaredNorm();
+    }
+    // Two harmonics are an exactly predictable linear recursion: all but a small share of
+    // holding's squared error goes (measured 0.1 %, RLS and blend alike).
+    EXPECT_LT(e_rls, 0.01 * e_hold) << PredictionMethodName(method);
+  }
+}
+
+TEST(MotionPredictor, ConstantVelocityExtrapolatesARampExactly) {
+  MotionPredictor cv(With(PredictionMethod::kConstantVelocity, 0.05));
+  const Eigen::Vector3d v(0.01, -0.02, 0.005);  // m/s
+  for (int k = 0; k < 5; ++k) cv.Add(0.1 * k, v * 0.1 * k);
+  EXPECT_LT((cv.Predict() - v * 0.45).norm(), 1e-15);
+}
+
+TEST(MotionPredictor, ABadSampleIsRefusedAndChangesNothing) {
+  MotionPredictor p(With(PredictionMethod::kRls, 0.1));
+  for (int k = 0; k < 40; ++k) p.Add(0.1 * k, Breathing(40, 0.1)[k]);
+  const Eigen::Vector3d before = p.Predict();
+  EXPECT_FALSE(p.Add(std::nan(""), Eigen::Vector3d::Zero()));
+  EXPECT_FALSE(p.Add(4.0, Eigen::Vector3d(std::nan(""), 0.0, 0.0)));
+  EXPECT_FALSE(p.Add(3.9, Eigen::Vector3d::Zero()));  // the last sample was at 3.9 s
+  EXPECT_EQ(p.Predict(), before);
+  EXPECT_EQ(p.samples(), 40);
+}
+
+TEST(MotionPredictorOptions, RejectsWhatCannotWork) {
+  MotionPredictorOptions o;
+  o.order = 0;
+  EXPECT_FALSE(o.IsValid(nullptr));
+  o = MotionPredictorOptions();
+  o.horizon_s = -0.1;
+  EXPECT_FALSE(o.IsValid(nullptr));
+  o = MotionPredictorOptions();
+  o.rls_forgetting = 1.1;
+  EXPECT_THROW(MotionPredictor{o}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace mocomp
