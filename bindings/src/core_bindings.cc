@@ -272,9 +272,9 @@ void BindCore(py::module_& m) {
       "constant-velocity, nlms, rls, blend (RLS and hold weighted by their recent errors).")
       .def(py::init([](const std::string& method, double horizon_s, int order) {
              MotionPredictorOptions o;
-             MOCOMP_THROW_UNLESS(ParsePredictionMethod(method, &o.method),
-                                 "unknown method '" << method << "' (" << PredictionMethodNames()
-                                                    << ")");
+             MOCOMP_THROW_UNLESS(
+                 ParsePredictionMethod(method, &o.method),
+                 "unknown method '" << method << "' (" << PredictionMethodNames() << ")");
              o.horizon_s = horizon_s;
              o.order = order;
              return MotionPredictor(o);

@@ -5,8 +5,8 @@
 #include "mocomp/core/check.h"
 #include "mocomp/sim/calibration_experiment.h"
 #include "mocomp/sim/config/scenario_config.h"
-#include "mocomp/sim/simulate_overrides.h"
 #include "mocomp/sim/motion_compensation_experiment.h"
+#include "mocomp/sim/simulate_overrides.h"
 #include "mocomp/sim/task_space_experiment.h"
 #include "mocomp/sim/tracking_experiment.h"
 
@@ -156,10 +156,9 @@ void BindSim(py::module_& m) {
 
   m.def(
       "RunMotionCompensation",
-      [](const std::string& scenario_file, const std::string& mode, int64_t seed,
-         double duration_s, bool command_per_imu_sample, double accel_noise_density,
-         double ots_latency_s, const std::string& acceleration_model, double jerk_density,
-         double snap_density) {
+      [](const std::string& scenario_file, const std::string& mode, int64_t seed, double duration_s,
+         bool command_per_imu_sample, double accel_noise_density, double ots_latency_s,
+         const std::string& acceleration_model, double jerk_density, double snap_density) {
         sim::MotionCompensationOptions o;
         if (!scenario_file.empty()) o = sim::LoadMotionCompensationScenario(scenario_file, o);
         if (seed >= 0) o.scenario.seed = static_cast<uint64_t>(seed);

@@ -125,8 +125,7 @@ bool MotionPredictor::Add(double t_s, const Eigen::Vector3d& W_p_m) {
                       options_.method == PredictionMethod::kBlend;
   if (linear) {
     // The past predictions whose time has come: their truth from the two samples around it.
-    while (next_to_learn_ < count_ - 1 &&
-           At(next_to_learn_).t_s + options_.horizon_s <= t_s) {
+    while (next_to_learn_ < count_ - 1 && At(next_to_learn_).t_s + options_.horizon_s <= t_s) {
       const int64_t j = next_to_learn_++;
       if (count_ - 1 - j + options_.order + 1 >= kCapacity) continue;  // fell out of the ring
       const double t = At(j).t_s + options_.horizon_s;

@@ -34,10 +34,9 @@ namespace {
 OtsImuEkfOptions ReadSessionConfigYaml(const std::string& path, double* ots_rate_hz) {
   const YAML::Node root = LoadFile(path);
   const Reader r(path);
-  r.OnlyKeys(
-      root, "config.yaml",
-      {"robot", "bodies", "ots", "imu", "W_g", "O_T_U", "W_T_B", "H_T_M", "filter", "source",
-       "compensator", "supervisor", "O_T_M_des"});
+  r.OnlyKeys(root, "config.yaml",
+             {"robot", "bodies", "ots", "imu", "W_g", "O_T_U", "W_T_B", "H_T_M", "filter", "source",
+              "compensator", "supervisor", "O_T_M_des"});
   OtsImuEkfOptions o;
   const YAML::Node bodies = root["bodies"];
   if (!bodies || !bodies["target"] || !bodies["target"]["markers"]) {
@@ -205,8 +204,8 @@ void WriteYaml(const std::string& path, const YAML::Emitter& e) {
 
 }  // namespace
 
-void WriteSessionConfig(const std::string& path, const OtsImuEkfOptions& filter,
-                        double ots_rate_hz, const CompensatorConfig* compensator) {
+void WriteSessionConfig(const std::string& path, const OtsImuEkfOptions& filter, double ots_rate_hz,
+                        const CompensatorConfig* compensator) {
   YAML::Emitter e;
   EmitSessionConfig(e, filter, ots_rate_hz);
   if (compensator) {

@@ -41,8 +41,8 @@ uint64_t PackTime(double t_s) {
 // To the nearest whole nanosecond (the fraction resolves 0.23 ns), as 1e-9 * t_ns: a sample has
 // the time it has when read from a session folder's t_ns, bit for bit.
 double UnpackTime(uint64_t ts) {
-  const uint64_t ns = (ts >> 32) * 1000000000u + (((ts & 0xffffffffu) * 1000000000u +
-                                                   (uint64_t{1} << 31)) >> 32);
+  const uint64_t ns =
+      (ts >> 32) * 1000000000u + (((ts & 0xffffffffu) * 1000000000u + (uint64_t{1} << 31)) >> 32);
   return 1e-9 * static_cast<double>(ns);
 }
 

@@ -89,8 +89,8 @@ std::string TrackingServerSummary::ToString() const {
      << c.dropped_unknown_device << ", malformed " << c.dropped_malformed << ", for slow clients "
      << c.dropped_for_slow_clients << "; connections " << c.connections
      << " (closed for an oversize body " << c.connections_closed_oversize << ", refused "
-     << c.connections_refused << "); robot poses " << c.robot_poses << ", commands "
-     << c.commands << ", resets " << c.resets << "; filter: frames fused " << filter.frames_fused
+     << c.connections_refused << "); robot poses " << c.robot_poses << ", commands " << c.commands
+     << ", resets " << c.resets << "; filter: frames fused " << filter.frames_fused
      << ", markers gated " << filter.markers_gated << "; answer latency us: median "
      << latency_p50_us << ", p90 " << latency_p90_us << ", p99 " << latency_p99_us << ", max "
      << latency_max_us;
@@ -106,9 +106,9 @@ struct TrackingServer::Impl {
 
   TrackingServerOptions options;
   OtsImuEkfOptions filter;
-  std::optional<LiveTracker> tracker;  // re-made by a Reset
+  std::optional<LiveTracker> tracker;             // re-made by a Reset
   std::optional<ImuRateCompensator> compensator;  // made at the first Robot pose
-  std::optional<HoldReason> supervisor_reason;  // as last told; none: not yet
+  std::optional<HoldReason> supervisor_reason;    // as last told; none: not yet
   int listen_fd = -1;
   int port = 0;
   std::vector<Client> clients;
@@ -229,10 +229,10 @@ struct TrackingServer::Impl {
     const SafetySupervisor& sup = compensator->compensator().supervisor();
     if (!supervisor_reason || *supervisor_reason != sup.reason()) {
       supervisor_reason = sup.reason();
-      Broadcast(EncodeString("Status", t_s,
-                             sup.holding() ? std::string("supervisor: holding (") +
-                                                 HoldReasonName(sup.reason()) + ")"
-                                           : std::string("supervisor: following")));
+      Broadcast(EncodeString(
+          "Status", t_s,
+          sup.holding() ? std::string("supervisor: holding (") + HoldReasonName(sup.reason()) + ")"
+                        : std::string("supervisor: following")));
     }
     Broadcast(EncodeTransform("Command", t_s, W_T_M));
     ++counters.commands;

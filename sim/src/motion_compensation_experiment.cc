@@ -110,8 +110,8 @@ TrackingScenario PlacedTarget(const MotionCompensationScenario& sc, const Pose& 
   return t;
 }
 
-MotionCompensatorOptions CompensatorFor(const MotionCompensationOptions& o,
-                                        CompensationMode mode, const Pose& W_T_M_start) {
+MotionCompensatorOptions CompensatorFor(const MotionCompensationOptions& o, CompensationMode mode,
+                                        const Pose& W_T_M_start) {
   MotionCompensatorOptions c = o.compensator;
   c.mode = mode;
   c.supervisor.W_workspace_center = W_T_M_start.translation();

@@ -6,14 +6,14 @@ namespace mocomp::sim {
 namespace {
 
 void ApplyFilter(const SimulateOverrides& o, TrackingScenario* target) {
-  MOCOMP_THROW_UNLESS(o.jerk_density >= 0.0 && o.snap_density >= 0.0 &&
-                          o.accel_noise_density >= 0.0,
-                      "jerk_density, snap_density and accel_noise_density must be >= 0");
+  MOCOMP_THROW_UNLESS(
+      o.jerk_density >= 0.0 && o.snap_density >= 0.0 && o.accel_noise_density >= 0.0,
+      "jerk_density, snap_density and accel_noise_density must be >= 0");
   if (!o.acceleration_model.empty()) {
     MOCOMP_THROW_UNLESS(
         ParseAccelerationModel(o.acceleration_model, &target->filter_acceleration_model),
-        "unknown acceleration model '" << o.acceleration_model << "' ("
-                                       << AccelerationModelNames() << ")");
+        "unknown acceleration model '" << o.acceleration_model << "' (" << AccelerationModelNames()
+                                       << ")");
   }
   if (o.jerk_density > 0.0) target->filter_jerk_density = o.jerk_density;
   if (o.snap_density > 0.0) target->filter_snap_density = o.snap_density;

@@ -10,8 +10,8 @@
 
 #include <unistd.h>
 
-#include "mocomp/io/arm_model_io.h"
 #include "mocomp/core/imu_rate_compensator.h"
+#include "mocomp/io/arm_model_io.h"
 #include "mocomp/io/calibration_session_io.h"
 #include "mocomp/io/compensator_config.h"
 #include "mocomp/io/diodem.h"

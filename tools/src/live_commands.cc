@@ -90,12 +90,12 @@ void AddServeCommand(CLI::App& app) {
     net::TrackingServer server(filter, options);
     std::signal(SIGINT, StopOnSignal);
     std::signal(SIGTERM, StopOnSignal);
-    const std::string what =
-        a->compensate ? std::string("tracking and compensation, ") +
-                            CompensationModeName(options.compensation.compensator.mode)
-                      : "tracking";
-    std::cout << "mocomp serve (" << what << "): listening on " << a->host << ":"
-              << server.port() << std::endl;
+    const std::string what = a->compensate
+                                 ? std::string("tracking and compensation, ") +
+                                       CompensationModeName(options.compensation.compensator.mode)
+                                 : "tracking";
+    std::cout << "mocomp serve (" << what << "): listening on " << a->host << ":" << server.port()
+              << std::endl;
     server.Run(g_stop);
     std::cout << "mocomp serve: stopped; " << server.Summary().ToString() << std::endl;
   });

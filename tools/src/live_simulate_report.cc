@@ -35,15 +35,15 @@ std::vector<std::pair<const char*, double>> Figures(const sim::MotionCompensatio
 
 void RunLiveMotionCompensationCommand(const sim::MotionCompensationOptions& base,
                                       CompensationMode mode, uint64_t seed, int num_seeds,
-                                      const std::string& host, int port,
-                                      const std::string& out_dir, std::ostream& out) {
+                                      const std::string& host, int port, const std::string& out_dir,
+                                      std::ostream& out) {
   SeedStatistics stats;
   nlohmann::json per_seed = nlohmann::json::array();
   for (int k = 0; k < num_seeds; ++k) {
     sim::MotionCompensationOptions o = base;
     o.scenario.seed = seed + static_cast<uint64_t>(k);
-    std::cerr << "\rsimulate --live: seed " << o.scenario.seed << " (" << k + 1 << "/"
-              << num_seeds << ")      " << std::flush;
+    std::cerr << "\rsimulate --live: seed " << o.scenario.seed << " (" << k + 1 << "/" << num_seeds
+              << ")      " << std::flush;
     RemoteCompensationLink remote(host, port);
     const sim::MotionCompensationRun live = sim::RunMotionCompensation(o, mode, &remote);
     sim::MotionCompensationOptions twin = o;
@@ -52,8 +52,7 @@ void RunLiveMotionCompensationCommand(const sim::MotionCompensationOptions& base
     const sim::MotionCompensationRun cycle = sim::RunMotionCompensation(o, mode);
     nlohmann::json js;
     js["seed"] = o.scenario.seed;
-    const auto fl = Figures(live.summary), fh = Figures(here.summary),
-               fc = Figures(cycle.summary);
+    const auto fl = Figures(live.summary), fh = Figures(here.summary), fc = Figures(cycle.summary);
     for (size_t i = 0; i < fl.size(); ++i) {
       const std::string key = fl[i].first;
       stats.Add("live." + key, fl[i].second);
@@ -83,9 +82,10 @@ void RunLiveMotionCompensationCommand(const sim::MotionCompensationOptions& base
       << base.scenario.duration_s << " s, seeds " << seed << ".." << seed + num_seeds - 1
       << (num_seeds > 1 ? ", median (worst)" : "") << "\n\n";
   constexpr int kW = 20;
-  out << std::left << std::setw(32) << "target side" << std::setw(kW) << "RMS mm"
-      << std::setw(kW) << "max mm" << std::setw(kW) << "RMS deg" << std::setw(kW) << "max deg"
-      << std::setw(10) << "holds" << "held s\n";
+  out << std::left << std::setw(32) << "target side" << std::setw(kW) << "RMS mm" << std::setw(kW)
+      << "max mm" << std::setw(kW) << "RMS deg" << std::setw(kW) << "max deg" << std::setw(10)
+      << "holds"
+      << "held s\n";
   const std::pair<const char*, const char*> rows[] = {
       {"live", "mocomp serve --compensate"},
       {"per_imu_sample", "this process, per IMU sample"},

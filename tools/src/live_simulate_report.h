@@ -15,8 +15,8 @@ namespace mocomp::tools {
 // on seeds seed..seed+K-1 in one mode (the server's). Writes out_dir/live_summary.json.
 void RunLiveMotionCompensationCommand(const sim::MotionCompensationOptions& options,
                                       CompensationMode mode, uint64_t seed, int num_seeds,
-                                      const std::string& host, int port,
-                                      const std::string& out_dir, std::ostream& out);
+                                      const std::string& host, int port, const std::string& out_dir,
+                                      std::ostream& out);
 
 // `mocomp simulate --server-config OUT.yaml`: the config.yaml with which `mocomp serve
 // --compensate` runs the target side of this scenario as `simulate --live` expects it.

@@ -6,8 +6,7 @@
 
 namespace mocomp::tools {
 
-RemoteCompensationLink::RemoteCompensationLink(const std::string& host, int port,
-                                               double timeout_s)
+RemoteCompensationLink::RemoteCompensationLink(const std::string& host, int port, double timeout_s)
     : client_(host, port), timeout_s_(timeout_s) {}
 
 void RemoteCompensationLink::Start(double t_s, const Pose& W_T_M) {

@@ -8,8 +8,8 @@
 
 #include "calibrate_command.h"
 #include "live_simulate_report.h"
-#include "mocomp/net/igtl_client.h"
 #include "mocomp/core/check.h"
+#include "mocomp/net/igtl_client.h"
 #include "mocomp/sim/config/scenario_config.h"
 #include "mocomp/sim/config/task_space_config.h"
 #include "mocomp/sim/simulate_overrides.h"
@@ -31,27 +31,13 @@ struct SimulateArgs {
   bool smoother = false;
   bool kinematic_error = false;
   int samples = 0;
-  std::string acceleration_model;    // empty: the scenario's
-  double jerk_density = 0.0;         // 0: the scenario's
-  double snap_density = 0.0;         // 0: the scenario's
-  double accel_noise_density = 0.0;  // m/s^2/sqrt(Hz); 0: the scenario's
-  double ots_latency_s = std::nan("");  // s; NaN: the scenario's
+  // --acceleration-model, --jerk-density, --snap-density, --accel-noise-density, --ots-latency.
+  sim::SimulateOverrides overrides;
   std::string live;           // HOST:PORT of a `mocomp serve --compensate`
   std::string server_config;  // write the config.yaml of such a server, and stop
   std::string mode = "predictive";
   bool command_per_imu = false;
 };
-
-// --acceleration-model, --jerk-density, --snap-density, --accel-noise-density, --ots-latency.
-sim::SimulateOverrides Overrides(const SimulateArgs& args) {
-  sim::SimulateOverrides o;
-  o.acceleration_model = args.acceleration_model;
-  o.jerk_density = args.jerk_density;
-  o.snap_density = args.snap_density;
-  o.accel_noise_density = args.accel_noise_density;
-  o.ots_latency_s = args.ots_latency_s;
-  return o;
-}
 
 sim::TaskSpaceExperimentOptions TaskSpaceOptions(const std::string& config) {
   return config.empty() ? sim::TaskSpaceExperimentOptions() : sim::LoadTaskSpaceConfig(config);
@@ -89,24 +75,24 @@ void AddSimulateCommand(CLI::App& app) {
                   "calibration: number of samples, 80 % calibrate and 20 % are held out "
                   "(default 40, or 100 with --kinematic-error)")
       ->check(CLI::Range(5, 100000));
-  cmd->add_option("--acceleration-model", args->acceleration_model,
+  cmd->add_option("--acceleration-model", args->overrides.acceleration_model,
                   "motion-comp, tracking: the EKF's use of the accelerometer, the paper's input or "
                   "a measurement of an acceleration state, alone (white-jerk prior) or with a "
                   "jerk state (white-snap prior) (default: the scenario's)")
       ->check(CLI::IsMember({"imu-input", "acceleration-state", "jerk-state"}));
-  cmd->add_option("--jerk-density", args->jerk_density,
+  cmd->add_option("--jerk-density", args->overrides.jerk_density,
                   "motion-comp, tracking: the acceleration state's white-jerk prior, "
                   "m/s^3/sqrt(Hz) (default: the scenario's)")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--snap-density", args->snap_density,
+  cmd->add_option("--snap-density", args->overrides.snap_density,
                   "motion-comp, tracking: the jerk state's white-snap prior, m/s^4/sqrt(Hz) "
                   "(default: the scenario's)")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--accel-noise-density", args->accel_noise_density,
+  cmd->add_option("--accel-noise-density", args->overrides.accel_noise_density,
                   "motion-comp, tracking: the target IMU's accelerometer white noise, "
                   "m/s^2/sqrt(Hz) (default 0.02, DESIGN.md section 7)")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--ots-latency", args->ots_latency_s,
+  cmd->add_option("--ots-latency", args->overrides.ots_latency_s,
                   "motion-comp, tracking, task-space: the OTS latency, s (default 0.030, or the "
                   "config's); tracking also below 0: the tracker's clock ahead of the IMU's")
       ->check(CLI::Range(-1.0, 1.0));
@@ -140,22 +126,22 @@ void AddSimulateCommand(CLI::App& app) {
         (!args->kinematic_error && args->samples == 0) || args->experiment == "calibration",
         "--kinematic-error and --samples are for --experiment calibration");
     MOCOMP_THROW_UNLESS(
-        (args->acceleration_model.empty() && args->jerk_density == 0.0 &&
-         args->snap_density == 0.0) ||
+        (args->overrides.acceleration_model.empty() && args->overrides.jerk_density == 0.0 &&
+         args->overrides.snap_density == 0.0) ||
             args->experiment == "motion-comp" || args->experiment == "tracking",
         "--acceleration-model, --jerk-density and --snap-density are for --experiment "
         "motion-comp and tracking");
-    MOCOMP_THROW_UNLESS(args->accel_noise_density == 0.0 || args->experiment == "motion-comp" ||
-                            args->experiment == "tracking",
+    MOCOMP_THROW_UNLESS(args->overrides.accel_noise_density == 0.0 ||
+                            args->experiment == "motion-comp" || args->experiment == "tracking",
                         "--accel-noise-density is for --experiment motion-comp and tracking");
-    const bool latency_given = !std::isnan(args->ots_latency_s);
+    const bool latency_given = !std::isnan(args->overrides.ots_latency_s);
     MOCOMP_THROW_UNLESS(!latency_given || args->experiment != "calibration",
                         "--ots-latency is not read by --experiment calibration (static samples)");
     // The robot's OTS feeds the observer, whose robot-state history cannot look ahead.
-    MOCOMP_THROW_UNLESS(!latency_given || args->ots_latency_s >= 0.0 ||
-                            args->experiment == "tracking",
-                        "--ots-latency below 0 (a tracker clock ahead of the IMU's) is for "
-                        "--experiment tracking; the robot's OTS has a latency >= 0");
+    MOCOMP_THROW_UNLESS(
+        !latency_given || args->overrides.ots_latency_s >= 0.0 || args->experiment == "tracking",
+        "--ots-latency below 0 (a tracker clock ahead of the IMU's) is for "
+        "--experiment tracking; the robot's OTS has a latency >= 0");
     std::filesystem::create_directories(args->out);
     if (args->experiment == "motion-comp") {
       // The configuration's robot side (arm, controllers, OTS of the robot, observer, IK,
@@ -170,7 +156,7 @@ void AddSimulateCommand(CLI::App& app) {
       if (!args->scenario.empty()) {
         options = sim::LoadMotionCompensationScenario(args->scenario, options);
       }
-      Overrides(*args).ApplyTo(&options.scenario);
+      args->overrides.ApplyTo(&options.scenario);
       const uint64_t seed = seed_option->count() ? args->seed : options.scenario.seed;
       const CompensationMode mode = ParseCompensationMode(args->mode);
       if (!args->server_config.empty()) {
@@ -207,14 +193,14 @@ void AddSimulateCommand(CLI::App& app) {
       MOCOMP_THROW_UNLESS(args->config.empty(),
                           "--config is not read by the tracking experiment yet");
       sim::TrackingScenario scenario = sim::TrackingScenario::Default();
-      Overrides(*args).ApplyTo(&scenario);
+      args->overrides.ApplyTo(&scenario);
       const uint64_t seed = seed_option->count() ? args->seed : scenario.seed;
       RunTrackingCommand(scenario, seed, args->seeds, args->out, args->plots, args->smoother,
                          std::cout);
       return;
     }
     sim::TaskSpaceExperimentOptions options = TaskSpaceOptions(args->config);
-    if (latency_given) options.scenario.ots.latency_s = args->ots_latency_s;
+    if (latency_given) options.scenario.ots.latency_s = args->overrides.ots_latency_s;
     const uint64_t seed = seed_option->count() ? args->seed : options.seed;
     RunTaskSpaceCommand(options, seed, args->seeds, args->out, args->plots, std::cout);
   });

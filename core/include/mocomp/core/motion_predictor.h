@@ -65,9 +65,9 @@ class MotionPredictor {
  private:
   static constexpr int kCapacity = 128;  // samples kept: order + those within the horizon
   using Weights = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, MotionPredictorOptions::kMaxOrder>;
-  using Covariance = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0,
-                                   MotionPredictorOptions::kMaxOrder,
-                                   MotionPredictorOptions::kMaxOrder>;
+  using Covariance =
+      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, MotionPredictorOptions::kMaxOrder,
+                    MotionPredictorOptions::kMaxOrder>;
   struct Sample {
     double t_s = 0.0;
     Eigen::Vector3d p_mm = Eigen::Vector3d::Zero();

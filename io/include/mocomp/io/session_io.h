@@ -25,8 +25,8 @@ OtsImuEkfOptions ReadSessionConfig(const std::string& path, double* ots_rate_hz 
 // Writes a config.yaml that ReadSessionConfig reads back, with the compensator's sections for
 // `mocomp serve --compensate` when `compensator` is given (compensator_config.h).
 struct CompensatorConfig;
-void WriteSessionConfig(const std::string& path, const OtsImuEkfOptions& filter,
-                        double ots_rate_hz, const CompensatorConfig* compensator = nullptr);
+void WriteSessionConfig(const std::string& path, const OtsImuEkfOptions& filter, double ots_rate_hz,
+                        const CompensatorConfig* compensator = nullptr);
 
 // TUM trajectories: "t x y z qx qy qz qw" per line, seconds, '#' comments. The reader also
 // takes the same columns separated by commas (pose streams of other tools, e.g. the ETH

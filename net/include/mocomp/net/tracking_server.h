@@ -66,9 +66,9 @@ struct TrackingServerCounters {
   int64_t dropped_unknown_type = 0;
   int64_t dropped_unknown_device = 0;
   int64_t dropped_malformed = 0;
-  int64_t robot_poses = 0;  // TRANSFORM Robot
-  int64_t resets = 0;       // STRING Reset
-  int64_t commands = 0;     // TRANSFORM Command sent
+  int64_t robot_poses = 0;               // TRANSFORM Robot
+  int64_t resets = 0;                    // STRING Reset
+  int64_t commands = 0;                  // TRANSFORM Command sent
   int64_t messages_out = 0;              // queued to a client
   int64_t dropped_for_slow_clients = 0;  // not queued: that client's queue was full
 };

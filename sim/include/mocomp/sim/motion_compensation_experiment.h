@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "mocomp/core/motion_compensation.h"
-#include "mocomp/core/pose_trajectory.h"
 #include "mocomp/core/ots_imu_ekf.h"
+#include "mocomp/core/pose_trajectory.h"
 #include "mocomp/core/task_space_controller.h"
 #include "mocomp/sim/compensation_link.h"
 #include "mocomp/sim/sensor_faults.h"
@@ -93,14 +93,14 @@ struct MotionCompensationSummary {
   ErrorSummary estimate_error_mm, command_error_mm;
   double motion_range_mm = 0.0;  // largest extent of the target's motion along any axis
   double motion_range_deg = 0.0;
-  int64_t holds = 0;                      // times the supervisor started to hold
-  double hold_time_s = 0.0;               // time it held (or never started to follow), from the start
+  int64_t holds = 0;         // times the supervisor started to hold
+  double hold_time_s = 0.0;  // time it held (or never started to follow), from the start
   // With faults: from the first fault's start until the EKF's counters or the supervisor
   // showed it (SensorFaultInjector::DetectionSignal); NaN when nothing did (absorbed).
   double fault_detected_after_s = std::nan("");
   // The EKF's covariance was symmetric and positive definite at every check (once a second).
   bool covariance_ok = true;
-  std::vector<std::string> hold_reasons;  // each change of the reason, in order
+  std::vector<std::string> hold_reasons;    // each change of the reason, in order
   std::vector<double> hold_reason_times_s;  // when each came (motion time)
   double max_command_speed_mps = 0.0;
   double max_command_accel_mps2 = 0.0;

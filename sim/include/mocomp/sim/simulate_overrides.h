@@ -14,10 +14,10 @@ namespace mocomp::sim {
 // filter models the sensors as they are (TargetSensors::FilterOptions). Each unset value keeps
 // the scenario's.
 struct SimulateOverrides {
-  std::string acceleration_model;    // imu-input, acceleration-state, jerk-state; "": unset
-  double jerk_density = 0.0;         // m/s^3/sqrt(Hz); 0: unset
-  double snap_density = 0.0;         // m/s^4/sqrt(Hz); 0: unset
-  double accel_noise_density = 0.0;  // the target IMU's, m/s^2/sqrt(Hz); 0: unset
+  std::string acceleration_model;       // imu-input, acceleration-state, jerk-state; "": unset
+  double jerk_density = 0.0;            // m/s^3/sqrt(Hz); 0: unset
+  double snap_density = 0.0;            // m/s^4/sqrt(Hz); 0: unset
+  double accel_noise_density = 0.0;     // the target IMU's, m/s^2/sqrt(Hz); 0: unset
   double ots_latency_s = std::nan("");  // s; NaN: unset
 
   // Throws std::invalid_argument for an unknown acceleration model or a negative density.
