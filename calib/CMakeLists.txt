@@ -4,6 +4,7 @@ mocomp_add_library(calib
   SOURCES
     src/imu_preintegration.cc
     src/pose_pair_calibration.cc
+    src/rotation_spread.cc
     src/robot_world_hand_eye.cc
     src/smoother_factors.cc
     src/target_calibration.cc

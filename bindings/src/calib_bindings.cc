@@ -182,6 +182,7 @@ void BindCalib(py::module_& m) {
         d["rms_translation_mm"] = 1e3 * r.calibration.rms_translation_m;
         d["rms_rotation_deg"] = kDeg * r.calibration.rms_rotation_rad;
         d["without_offset_rms_translation_mm"] = 1e3 * r.without_offset.rms_translation_m;
+        d["warnings"] = r.calibration.warnings;
         return d;
       },
       py::arg("t_A"), py::arg("A"), py::arg("t_B"), py::arg("B"),
@@ -262,6 +263,7 @@ void BindCalib(py::module_& m) {
         d["rms_translation_mm"] = 1e3 * s.rms_translation_m;
         d["rms_rotation_deg"] = kDeg * s.rms_rotation_rad;
         d["outliers"] = s.outliers;
+        d["warnings"] = s.warnings;  // rotations too small or about one axis only
         return d;
       },
       py::arg("A"), py::arg("B"), py::arg("sigma_m") = 1e-3, py::arg("sigma_rad") = 1e-3,

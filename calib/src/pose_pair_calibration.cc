@@ -215,6 +215,11 @@ PosePairSummary SolveAxZb(const PosePairProblem& p, const PosePairOptions& o) {
       break;
     }
   }
+  s.a_spread = MeasureRotationSpread(p.A, "the A poses (--a-poses)");
+  s.b_spread = MeasureRotationSpread(p.B, "the B poses (--b-poses)");
+  for (const RotationSpread* r : {&s.a_spread, &s.b_spread}) {
+    s.warnings.insert(s.warnings.end(), r->warnings.begin(), r->warnings.end());
+  }
   return s;
 }
 

@@ -55,6 +55,8 @@ def test_pose_streams_with_a_time_offset_eth(mocomp_bin, shared_dir, tmp_path):
     assert -0.025 < res["time_offset_s"] < -0.010
     assert res["sigma_time_offset_s"] < 1e-3
     assert res["residual_rms_mm"] < 4.0
+    assert res["warnings"] == []  # the arm turned about every axis
+    assert res["b_rotations"]["weakest_rms_deg"] > 5.0
 
 
 def test_tabb_pose_pairs_from_the_command(mocomp_bin, shared_dir, tmp_path):
@@ -66,6 +68,10 @@ def test_tabb_pose_pairs_from_the_command(mocomp_bin, shared_dir, tmp_path):
     res = yaml.safe_load((tmp_path / "t.yaml").read_text())
     assert 76 in res["outlier_pairs"]  # the pose its authors call a genuine outlier
     assert res["residual_rms_mm"] < 18.5  # the authors' reference solution fits to 18.5 mm
+    # The camera hardly rolls about its optical axis in this data set: said, with the axis.
+    assert any("A poses (--a-poses): hardly any rotation about their own z axis" in w
+               for w in res["warnings"]), res["warnings"]
+    assert "WARNING: the A poses" in r.stdout
 
 
 def test_calibrate_needs_one_input(mocomp_bin, tmp_path):

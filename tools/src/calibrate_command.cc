@@ -192,6 +192,7 @@ void CalibratePosePairs(const std::string& tabb, const std::string& a_path,
             << (s.converged ? "converged" : "NOT converged") << "\n  noise per pair (per axis, "
             << "whitened with"
             << "): " << 1e3 * s.sigma_m << " mm, " << kDeg * s.sigma_rad << " deg\n";
+  for (const std::string& w : s.warnings) std::cout << "  WARNING: " << w << "\n";
   for (int i : s.outliers) {
     std::cout << "  outlier pair " << i << ": " << std::setprecision(1) << s.pair_normalised[i]
               << " sigma (" << std::setprecision(2) << 1e3 * s.pair_translation_m[i] << " mm, "

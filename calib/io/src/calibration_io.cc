@@ -149,6 +149,22 @@ void WritePosePairResult(const std::string& path, const PosePairSummary& r,
   e << YAML::Key << "pair_sigma_mm" << YAML::Value << 1e3 * r.sigma_m;
   e << YAML::Key << "pair_sigma_deg" << YAML::Value << kDeg * r.sigma_rad;
   e << YAML::Key << "scale_iterations" << YAML::Value << r.scale_iterations;
+  // How well the poses excite rotation: X and Z are observable only through it.
+  for (const auto& [key, spread] :
+       {std::pair<const char*, const RotationSpread*>{"a_rotations", &r.a_spread},
+        {"b_rotations", &r.b_spread}}) {
+    e << YAML::Key << key << YAML::Value << YAML::BeginMap;
+    e << YAML::Key << "max_relative_deg" << YAML::Value << kDeg * spread->max_angle_rad;
+    e << YAML::Key << "median_relative_deg" << YAML::Value << kDeg * spread->median_angle_rad;
+    e << YAML::Key << "weakest_axis" << YAML::Value;
+    EmitVector(e, spread->weakest_axis);
+    e << YAML::Key << "weakest_rms_deg" << YAML::Value
+      << kDeg * std::sqrt(std::max(0.0, spread->axis_excitation[0]));
+    e << YAML::Key << "strongest_rms_deg" << YAML::Value
+      << kDeg * std::sqrt(std::max(0.0, spread->axis_excitation[2]));
+    e << YAML::EndMap;
+  }
+  e << YAML::Key << "warnings" << YAML::Value << r.warnings;
   if (t) {
     e << YAML::Key << "time_offset_s" << YAML::Value << t->offset_s;
     e << YAML::Key << "sigma_time_offset_s" << YAML::Value << t->sigma_offset_s;

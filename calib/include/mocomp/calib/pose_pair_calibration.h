@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "mocomp/calib/rotation_spread.h"
 #include "mocomp/core/frames.h"
 
 namespace mocomp::calib {
@@ -44,6 +45,10 @@ struct PosePairSummary {
   double sigma_m = 0.0, sigma_rad = 0.0;
   int scale_iterations = 0;
   std::vector<double> pair_normalised;
+  // How well the A and the B poses excite rotation (X and Z are observable only through it),
+  // and the warnings of both, naming the missing motion.
+  RotationSpread a_spread, b_spread;
+  std::vector<std::string> warnings;
 };
 
 // Throws std::invalid_argument for fewer than 3 pairs, A and B of different sizes, or
@@ -51,11 +56,12 @@ struct PosePairSummary {
 PosePairSummary SolveAxZb(const PosePairProblem& problem, const PosePairOptions& options = {});
 
 // OpenCV's closed form (calibrateRobotWorldHandEye, method "shah" or "li") on A_i X = Z B_i.
-bool ClosedFormAxZb(const std::vector<Pose>& A, const std::vector<Pose>& B, const std::string& method,
-                    Pose* X, Pose* Z);
+bool ClosedFormAxZb(const std::vector<Pose>& A, const std::vector<Pose>& B,
+                    const std::string& method, Pose* X, Pose* Z);
 
 // RMS translation (m) and rotation (rad) of A_i X against Z B_i over the pairs.
-std::pair<double, double> AxZbResidualRms(const PosePairProblem& problem, const Pose& X, const Pose& Z);
+std::pair<double, double> AxZbResidualRms(const PosePairProblem& problem, const Pose& X,
+                                          const Pose& Z);
 
 }  // namespace mocomp::calib
 
