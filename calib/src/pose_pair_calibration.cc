@@ -10,6 +10,7 @@
 
 #include "mocomp/core/check.h"
 #include "mocomp/core/se3.h"
+#include "tangent_covariance.h"
 
 namespace mocomp::calib {
 namespace {
@@ -119,9 +120,9 @@ std::pair<double, double> AxZbResidualRms(const PosePairProblem& p, const Pose& 
 
 namespace {
 
-// One solve with the problem's sigmas, from X and Z.
+// One solve with the problem's sigmas, from X and Z; with_covariance: the sigmas of X and Z.
 PosePairSummary SolveAtScale(const PosePairProblem& p, const PosePairOptions& o, const Pose& X,
-                             const Pose& Z) {
+                             const Pose& Z, bool with_covariance = false) {
   PosePairSummary s;
   Eigen::Quaterniond qx(X.linear()), qz(Z.linear());
   double qX[4] = {qx.x(), qx.y(), qx.z(), qx.w()}, qZ[4] = {qz.x(), qz.y(), qz.z(), qz.w()};
@@ -144,6 +145,17 @@ PosePairSummary SolveAtScale(const PosePairProblem& p, const PosePairOptions& o,
   ceres::Solver::Summary cs;
   ceres::Solve(so, &problem, &cs);
   s.converged = cs.IsSolutionUsable() && cs.termination_type == ceres::CONVERGENCE;
+  Eigen::MatrixXd C;
+  if (with_covariance && o.covariance && s.converged &&
+      TangentCovariance(problem, {qX, pX, qZ, pZ}, {true, false, true, false}, &C)) {
+    // Tangent order [rX, pX, rZ, pZ]; the sigmas are [x, y, z, rx, ry, rz].
+    for (int k = 0; k < 3; ++k) {
+      s.sigma_X[k] = std::sqrt(C(3 + k, 3 + k));
+      s.sigma_X[3 + k] = std::sqrt(C(k, k));
+      s.sigma_Z[k] = std::sqrt(C(9 + k, 9 + k));
+      s.sigma_Z[3 + k] = std::sqrt(C(6 + k, 6 + k));
+    }
+  }
   s.X.linear() = Eigen::Quaterniond(qX[3], qX[0], qX[1], qX[2]).normalized().toRotationMatrix();
   s.X.translation() << pX[0], pX[1], pX[2];
   s.Z.linear() = Eigen::Quaterniond(qZ[3], qZ[0], qZ[1], qZ[2]).normalized().toRotationMatrix();
@@ -194,14 +206,19 @@ PosePairSummary SolveAxZb(const PosePairProblem& p, const PosePairOptions& o) {
   PosePairProblem scaled = p;
   const std::string start = s.start;
   for (int it = 1;; ++it) {
-    s = SolveAtScale(scaled, o, X, Z);
+    s = SolveAtScale(scaled, o, X, Z, !o.scale_from_data || it == 8);
     s.start = start;
     s.scale_iterations = it;
     if (!o.scale_from_data || it == 8) break;
     // A 3-D Gaussian residual of per-axis sigma has a norm with median 1.5382 sigma.
     const double kNormMedian = 1.5382;
-    const double sm = std::max(Median(s.pair_translation_m) / kNormMedian, 1e-9);
-    const double sr = std::max(Median(s.pair_rotation_rad) / kNormMedian, 1e-9);
+    // The fit takes 12 of the 6 N residuals' degrees of freedom: fitted residuals are smaller
+    // than the noise by sqrt(1 - 12 / 6N) (without this the sigmas of X and Z covered 65.8 %
+    // and 93.9 % of the errors at 30 pairs, not 68.3 and 95.4; 300 seeds).
+    const double n6 = 6.0 * static_cast<double>(p.A.size());
+    const double dof = std::sqrt(n6 / std::max(1.0, n6 - 12.0));
+    const double sm = std::max(dof * Median(s.pair_translation_m) / kNormMedian, 1e-9);
+    const double sr = std::max(dof * Median(s.pair_rotation_rad) / kNormMedian, 1e-9);
     const bool settled =
         std::abs(sm / scaled.sigma_m - 1.0) < 0.02 && std::abs(sr / scaled.sigma_rad - 1.0) < 0.02;
     scaled.sigma_m = sm;
@@ -209,7 +226,7 @@ PosePairSummary SolveAxZb(const PosePairProblem& p, const PosePairOptions& o) {
     X = s.X;
     Z = s.Z;
     if (settled) {
-      s = SolveAtScale(scaled, o, X, Z);  // the outliers judged at the settled scale
+      s = SolveAtScale(scaled, o, X, Z, true);  // the outliers judged at the settled scale
       s.start = start;
       s.scale_iterations = it + 1;
       break;

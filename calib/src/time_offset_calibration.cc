@@ -81,7 +81,9 @@ struct Profile {
 
   double Cost(double offset, PosePairSummary* out = nullptr) const {
     PosePairProblem p = Pairs(A_used, B, offset, o);
-    const PosePairSummary s = SolveAxZb(p, AtFixedScale(o.solver));
+    PosePairOptions search = AtFixedScale(o.solver);
+    search.covariance = out != nullptr;  // the search compares costs only
+    const PosePairSummary s = SolveAxZb(p, search);
     double c = 0.0;
     for (size_t i = 0; i < s.pair_translation_m.size(); ++i) {
       const double et = s.pair_translation_m[i] / o.sigma_m,

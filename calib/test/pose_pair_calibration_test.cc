@@ -1,7 +1,9 @@
 #include "mocomp/calib/pose_pair_calibration.h"
 
 #include <algorithm>
+#include <cmath>
 #include <random>
+#include <tuple>
 
 #include <gtest/gtest.h>
 
@@ -54,6 +56,47 @@ TEST(PosePairCalibration, TheNoiseScaleComesFromTheDataAndOnlyRealOutliersStandO
   PosePairOptions fixed;
   fixed.scale_from_data = false;
   EXPECT_GT(SolveAxZb(p, fixed).outliers.size(), 30u);
+}
+
+// The sigmas of X and Z are honest: over seeded data sets the errors fall inside 1 and 2 sigma
+// as often as a Gaussian's do (68.3 %, 95.4 %). Measured: 64.7 / 93.9 % here (60 seeds x 12
+// correlated components, a sampling error of about 3 points), 66.5 / 94.4 % at 100 seeds,
+// 67.5 / 94.8 % at 300; with the true noise instead of the fitted scale 68.1 / 94.9 % at 300.
+TEST(PosePairCalibration, TheSigmasOfXAndZCoverTheirErrors) {
+  const Pose X = MakePose({0.05, 0.0, 0.1}, {0.1, 0.2, -0.3});
+  const Pose Z = MakePose({0.3, 0.4, 1.2}, {1.0, -0.5, 0.2});
+  int inside1 = 0, inside2 = 0, total = 0;
+  for (uint64_t seed = 1; seed <= 60; ++seed) {
+    std::mt19937_64 rng(seed);
+    std::normal_distribution<double> n(0.0, 1.0);
+    PosePairProblem p;
+    for (int i = 0; i < 30; ++i) {
+      const Pose B = testing::RandomPose(&rng, 0.3);
+      Vector6d e;
+      for (int k = 0; k < 3; ++k) e[k] = 2e-3 * n(rng);
+      for (int k = 3; k < 6; ++k) e[k] = 0.02 * n(rng);
+      p.A.push_back(Z * B * ExpSe3(e) * Inverse(X));
+      p.B.push_back(B);
+    }
+    const PosePairSummary s = SolveAxZb(p);
+    ASSERT_TRUE(s.converged);
+    for (const auto& [estimate, truth, sigma] :
+         {std::tuple<Pose, Pose, Vector6d>{s.X, X, s.sigma_X}, {s.Z, Z, s.sigma_Z}}) {
+      Vector6d err;
+      err.head<3>() = estimate.translation() - truth.translation();
+      // Ceres' quaternion perturbation is on the left: R = Exp(dphi) R_true.
+      err.tail<3>() = LogSo3(estimate.linear() * truth.linear().transpose());
+      for (int k = 0; k < 6; ++k) {
+        ASSERT_TRUE(std::isfinite(sigma[k]) && sigma[k] > 0.0);
+        const double z = std::abs(err[k]) / sigma[k];
+        inside1 += z < 1.0;
+        inside2 += z < 2.0;
+        ++total;
+      }
+    }
+  }
+  EXPECT_NEAR(static_cast<double>(inside1) / total, 0.683, 0.06);
+  EXPECT_NEAR(static_cast<double>(inside2) / total, 0.954, 0.04);
 }
 
 }  // namespace

@@ -57,6 +57,7 @@ def test_pose_streams_with_a_time_offset_eth(mocomp_bin, shared_dir, tmp_path):
     assert res["residual_rms_mm"] < 4.0
     assert res["warnings"] == []  # the arm turned about every axis
     assert res["b_rotations"]["weakest_rms_deg"] > 5.0
+    assert 0.0 < max(res["sigma_X"]["translation_mm"]) < 1.0
 
 
 def test_tabb_pose_pairs_from_the_command(mocomp_bin, shared_dir, tmp_path):
@@ -72,6 +73,8 @@ def test_tabb_pose_pairs_from_the_command(mocomp_bin, shared_dir, tmp_path):
     assert any("A poses (--a-poses): hardly any rotation about their own z axis" in w
                for w in res["warnings"]), res["warnings"]
     assert "WARNING: the A poses" in r.stdout
+    # Its X to some 10 mm (the reference lies 46 mm away: another error is minimised).
+    assert 3.0 < max(res["sigma_X"]["translation_mm"]) < 20.0
 
 
 def test_calibrate_needs_one_input(mocomp_bin, tmp_path):

@@ -192,6 +192,14 @@ void CalibratePosePairs(const std::string& tabb, const std::string& a_path,
             << (s.converged ? "converged" : "NOT converged") << "\n  noise per pair (per axis, "
             << "whitened with"
             << "): " << 1e3 * s.sigma_m << " mm, " << kDeg * s.sigma_rad << " deg\n";
+  for (const auto& [name, sigma] :
+       {std::pair<const char*, const Vector6d*>{"X", &s.sigma_X}, {"Z", &s.sigma_Z}}) {
+    std::cout << "  1-sigma of " << name << ": " << std::setprecision(2) << 1e3 * (*sigma)[0]
+              << ", " << 1e3 * (*sigma)[1] << ", " << 1e3 * (*sigma)[2] << " mm; "
+              << kDeg * (*sigma)[3] << ", " << kDeg * (*sigma)[4] << ", " << kDeg * (*sigma)[5]
+              << " deg\n"
+              << std::setprecision(3);
+  }
   for (const std::string& w : s.warnings) std::cout << "  WARNING: " << w << "\n";
   for (int i : s.outliers) {
     std::cout << "  outlier pair " << i << ": " << std::setprecision(1) << s.pair_normalised[i]

@@ -28,6 +28,14 @@ void WriteYamlFile(const std::string& path, const YAML::Emitter& e) {
 
 constexpr double kDeg = 180.0 / M_PI;
 
+// KEY: {translation_mm: [x, y, z], rotation_deg: [x, y, z]} of a pose's 1-sigma.
+void EmitSigma(YAML::Emitter& e, const char* key, const Vector6d& s) {
+  e << YAML::Key << key << YAML::Value << YAML::BeginMap << YAML::Key << "translation_mm"
+    << YAML::Value << YAML::Flow << std::vector<double>{1e3 * s[0], 1e3 * s[1], 1e3 * s[2]}
+    << YAML::Key << "rotation_deg" << YAML::Value << YAML::Flow
+    << std::vector<double>{kDeg * s[3], kDeg * s[4], kDeg * s[5]} << YAML::EndMap;
+}
+
 }  // namespace
 
 void WriteCalibrationResult(const std::string& path, const RobotWorldHandEyeSummary& r) {
@@ -38,14 +46,8 @@ void WriteCalibrationResult(const std::string& path, const RobotWorldHandEyeSumm
   EmitPose(e, r.W_T_B);
   e << YAML::Key << "H_T_M" << YAML::Value;
   EmitPose(e, r.H_T_M);
-  auto sigma = [&](const char* key, const Vector6d& s) {
-    e << YAML::Key << key << YAML::Value << YAML::BeginMap << YAML::Key << "translation_mm"
-      << YAML::Value << YAML::Flow << std::vector<double>{1e3 * s[0], 1e3 * s[1], 1e3 * s[2]}
-      << YAML::Key << "rotation_deg" << YAML::Value << YAML::Flow
-      << std::vector<double>{kDeg * s[3], kDeg * s[4], kDeg * s[5]} << YAML::EndMap;
-  };
-  sigma("sigma_W_T_B", r.sigma_W_T_B);
-  sigma("sigma_H_T_M", r.sigma_H_T_M);
+  EmitSigma(e, "sigma_W_T_B", r.sigma_W_T_B);
+  EmitSigma(e, "sigma_H_T_M", r.sigma_H_T_M);
   e << YAML::Key << "correlation_order" << YAML::Value
     << "W_T_B rotation xyz, W_T_B translation xyz, H_T_M rotation xyz, H_T_M translation xyz";
   e << YAML::Key << "correlation" << YAML::Value << YAML::BeginSeq;
@@ -138,6 +140,8 @@ void WritePosePairResult(const std::string& path, const PosePairSummary& r,
   EmitPose(e, r.X);
   e << YAML::Key << "Z" << YAML::Value;
   EmitPose(e, r.Z);
+  EmitSigma(e, "sigma_X", r.sigma_X);
+  EmitSigma(e, "sigma_Z", r.sigma_Z);
   e << YAML::Key << "residual_rms_mm" << YAML::Value << 1e3 * r.rms_translation_m;
   e << YAML::Key << "residual_rms_deg" << YAML::Value << kDeg * r.rms_rotation_rad;
   e << YAML::Key << "pairs" << YAML::Value << r.pair_translation_m.size();

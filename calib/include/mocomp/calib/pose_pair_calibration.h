@@ -1,6 +1,7 @@
 #ifndef MOCOMP_CALIB_POSE_PAIR_CALIBRATION_H_
 #define MOCOMP_CALIB_POSE_PAIR_CALIBRATION_H_
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,7 @@ struct PosePairOptions {
   // sigmas are taken as known (the time-offset search compares costs at one scale).
   bool scale_from_data = true;
   bool opencv_start = true;
+  bool covariance = true;  // the sigmas of X and Z (PosePairSummary::sigma_X, sigma_Z)
   int max_iterations = 200;
   bool IsValid(std::string* why) const;
 };
@@ -48,6 +50,10 @@ struct PosePairSummary {
   // How well the A and the B poses excite rotation (X and Z are observable only through it),
   // and the warnings of both, naming the missing motion.
   RotationSpread a_spread, b_spread;
+  // 1-sigma of X and of Z: [x, y, z (m); rotation about x, y, z (rad, in the parent frame)],
+  // from the Ceres covariance at the fitted noise scale (the residuals are whitened with it);
+  // NaN when it could not be computed.
+  Vector6d sigma_X = Vector6d::Constant(std::nan("")), sigma_Z = Vector6d::Constant(std::nan(""));
   std::vector<std::string> warnings;
 };
 
