@@ -11,6 +11,7 @@
 #include "mocomp/io/diodem.h"
 #include "mocomp/io/estimate_writer.h"
 #include "mocomp/io/euroc.h"
+#include "mocomp/io/respiratory_trace.h"
 #include "mocomp/io/session_io.h"
 
 namespace py = pybind11;
@@ -38,6 +39,18 @@ void BindIo(py::module_& m) {
         return py::make_tuple(t, PosesToArray(T));
       },
       py::arg("path"), "A TUM trajectory as (t_s (N), poses (N x 4 x 4)).");
+  m.def(
+      "ReadRespiratoryTrace",
+      [](const std::string& path) {
+        const io::Trace trace = io::ReadRespiratoryTrace(path);
+        Eigen::VectorXd t = Eigen::Map<const Eigen::VectorXd>(trace.t_s.data(), trace.t_s.size());
+        Eigen::MatrixXd p(trace.p_m.size(), 3);
+        for (size_t i = 0; i < trace.p_m.size(); ++i) p.row(i) = trace.p_m[i].transpose();
+        return py::make_tuple(t, p);
+      },
+      py::arg("path"),
+      "A respiratory trace of the shared collection as (t_s (N), p_m (N x 3)): time from the "
+      "frame counter (Frame / 60 s), positions in m; the samples `mocomp predict` sees.");
   m.def(
       "WriteTum",
       [](const std::string& path, const std::vector<double>& t_s, const py::array_t<double>& T) {

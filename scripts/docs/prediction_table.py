@@ -17,24 +17,18 @@ import tempfile
 import numpy as np
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "python"))
 METHODS = ["hold", "constant-velocity", "nlms", "rls", "blend"]
 HORIZONS_MS = [50, 100, 200]
 GOALS = {50: 0.10, 100: 0.20, 200: 0.38}  # issue 19: median RMS, mm
 
 
 def read_trace(path):
-    """Frame / 60 s and x, y, z in mm, as io::ReadRespiratoryTrace reads them."""
-    t, p = [], []
-    for line in pathlib.Path(path).read_text().splitlines()[1:]:
-        f = line.strip().split(";")
-        if len(f) < 5:
-            continue
-        frame = int(f[0])
-        if t and frame / 60.0 <= t[-1]:
-            break  # the terminator (frame 0) or a corrupt tail
-        t.append(frame / 60.0)
-        p.append([float(x.replace(",", ".")) for x in f[2:5]])
-    return np.array(t), np.array(p)
+    """The samples `mocomp predict` sees (io::ReadRespiratoryTrace), in s and mm."""
+    from mocomp import io
+
+    t, p_m = io.ReadRespiratoryTrace(str(path))
+    return np.asarray(t), 1e3 * np.asarray(p_m)
 
 
 def score(t, p, pred_csv, horizon_s):

@@ -5,7 +5,7 @@ from __future__ import annotations
 import mocomp._mocomp.calib
 import mocomp._mocomp.core
 import numpy
-__all__: list[str] = ['ReadCalibrationSession', 'ReadDiodem', 'ReadEuroc', 'ReadSession', 'ReadSessionConfig', 'ReadTabb', 'ReadTum', 'ReplayTrackingToFiles', 'WriteCalibrationSession', 'WriteEstimate', 'WriteEstimateCsv', 'WriteSession', 'WriteTum']
+__all__: list[str] = ['ReadCalibrationSession', 'ReadDiodem', 'ReadEuroc', 'ReadRespiratoryTrace', 'ReadSession', 'ReadSessionConfig', 'ReadTabb', 'ReadTum', 'ReplayTrackingToFiles', 'WriteCalibrationSession', 'WriteEstimate', 'WriteEstimateCsv', 'WriteSession', 'WriteTum']
 def ReadCalibrationSession(dir: str) -> mocomp._mocomp.calib.CalibrationSession:
     """
     A calibration session folder (config.yaml, samples.csv, ots.csv).
@@ -17,6 +17,10 @@ def ReadDiodem(omc_csv: str, imu_csv: str, segment: int = 1) -> mocomp._mocomp.c
 def ReadEuroc(dir: str, marker_noise_m: float = 0.001) -> mocomp._mocomp.core.TrackingSession:
     """
     An EuRoC sequence as a session: the Vicon pose as three virtual markers, the IMU, the ground truth as truth (aligned in time and extrinsic to it; see the README).
+    """
+def ReadRespiratoryTrace(path: str) -> tuple:
+    """
+    A respiratory trace of the shared collection as (t_s (N), p_m (N x 3)): time from the frame counter (Frame / 60 s), positions in m; the samples `mocomp predict` sees.
     """
 def ReadSession(dir: str, read_truth: bool = True) -> mocomp._mocomp.core.TrackingSession:
     """
