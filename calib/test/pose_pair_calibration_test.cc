@@ -13,35 +13,37 @@
 namespace mocomp::calib {
 namespace {
 
-// 42 noisy pairs as from an AR tag seen by a camera on an arm (3.3 mm and 2.3 deg per axis and
-// pair, about 5.7 mm / 4 deg in norm), three of them gross outliers (50 mm, 20 deg off).
-PosePairProblem NoisyPairs(const Pose& X, const Pose& Z, std::vector<int>* outliers) {
-  std::mt19937_64 rng(11);
-  std::normal_distribution<double> n(0.0, 1.0);
+// n pairs whose residual (Z B_i)^-1 A_i X is Exp(e_i), e_i Gaussian with per-axis sigma_m and
+// sigma_rad; the pairs in `outliers` get a gross error (50 mm, 20 deg) instead.
+PosePairProblem NoisyPairs(const Pose& X, const Pose& Z, uint64_t seed, int n, double sigma_m,
+                           double sigma_rad, const std::vector<int>& outliers = {}) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> g(0.0, 1.0);
   PosePairProblem p;
-  *outliers = {7, 19, 33};
-  for (int i = 0; i < 42; ++i) {
+  for (int i = 0; i < n; ++i) {
     const Pose B = testing::RandomPose(&rng, 0.3);
     Vector6d e;
-    for (int k = 0; k < 3; ++k) e[k] = 3.3e-3 * n(rng);
-    for (int k = 3; k < 6; ++k) e[k] = 0.04 * n(rng);
-    if (std::count(outliers->begin(), outliers->end(), i)) {
+    for (int k = 0; k < 3; ++k) e[k] = sigma_m * g(rng);
+    for (int k = 3; k < 6; ++k) e[k] = sigma_rad * g(rng);
+    if (std::count(outliers.begin(), outliers.end(), i)) {
       e.head<3>() = Eigen::Vector3d(0.05, 0.0, 0.0);
       e.tail<3>() = Eigen::Vector3d(0.0, 0.35, 0.0);
     }
-    p.A.push_back(Z * B * ExpSe3(e) * Inverse(X));  // the residual (Z B)^-1 A X is Exp(e)
+    p.A.push_back(Z * B * ExpSe3(e) * Inverse(X));
     p.B.push_back(B);
   }
-  p.sigma_m = 5e-3;  // a scale for other data: 5 mm / 0.29 deg per pair
-  p.sigma_rad = 5e-3;
   return p;
 }
 
 TEST(PosePairCalibration, TheNoiseScaleComesFromTheDataAndOnlyRealOutliersStandOut) {
   const Pose X = MakePose({0.05, 0.0, 0.1}, {0.1, 0.2, -0.3});
   const Pose Z = MakePose({0.3, 0.4, 1.2}, {1.0, -0.5, 0.2});
-  std::vector<int> injected;
-  const PosePairProblem p = NoisyPairs(X, Z, &injected);
+  // 42 pairs as from an AR tag seen by a camera on an arm (3.3 mm and 2.3 deg per axis and
+  // pair, about 5.7 mm / 4 deg in norm), three of them gross outliers.
+  const std::vector<int> injected = {7, 19, 33};
+  PosePairProblem p = NoisyPairs(X, Z, 11, 42, 3.3e-3, 0.04, injected);
+  p.sigma_m = 5e-3;  // a scale for other data: 5 mm / 0.29 deg per pair
+  p.sigma_rad = 5e-3;
   const PosePairSummary s = SolveAxZb(p);
   ASSERT_TRUE(s.converged);
   EXPECT_EQ(s.outliers, injected);
@@ -67,17 +69,7 @@ TEST(PosePairCalibration, TheSigmasOfXAndZCoverTheirErrors) {
   const Pose Z = MakePose({0.3, 0.4, 1.2}, {1.0, -0.5, 0.2});
   int inside1 = 0, inside2 = 0, total = 0;
   for (uint64_t seed = 1; seed <= 60; ++seed) {
-    std::mt19937_64 rng(seed);
-    std::normal_distribution<double> n(0.0, 1.0);
-    PosePairProblem p;
-    for (int i = 0; i < 30; ++i) {
-      const Pose B = testing::RandomPose(&rng, 0.3);
-      Vector6d e;
-      for (int k = 0; k < 3; ++k) e[k] = 2e-3 * n(rng);
-      for (int k = 3; k < 6; ++k) e[k] = 0.02 * n(rng);
-      p.A.push_back(Z * B * ExpSe3(e) * Inverse(X));
-      p.B.push_back(B);
-    }
+    const PosePairProblem p = NoisyPairs(X, Z, seed, 30, 2e-3, 0.02);
     const PosePairSummary s = SolveAxZb(p);
     ASSERT_TRUE(s.converged);
     for (const auto& [estimate, truth, sigma] :

@@ -83,7 +83,7 @@ void MotionPredictor::Learn(int64_t j, const Eigen::Vector3d& target_mm) {
   if (options_.method == PredictionMethod::kBlend && j >= options_.order) {
     // Score the two candidates on the prediction they made at j.
     const double a = 1.0 - std::exp(-(s.t_s - At(j - 1).t_s) / options_.blend_time_constant_s);
-    const double e_rls = (s.rls_mm - target_mm).squaredNorm();
+    const double e_rls = (s.linear_mm - target_mm).squaredNorm();
     const double e_hold = (s.p_mm - target_mm).squaredNorm();
     if (!scored_) {
       mse_rls_ = e_rls;
@@ -136,7 +136,7 @@ bool MotionPredictor::Add(double t_s, const Eigen::Vector3d& W_p_m) {
       const double u = (t - a.t_s) / (b.t_s - a.t_s);
       Learn(j, a.p_mm + std::min(1.0, std::max(0.0, u)) * (b.p_mm - a.p_mm));
     }
-    s.rls_mm = Linear(count_ - 1);
+    s.linear_mm = Linear(count_ - 1);
   }
   return true;
 }
@@ -155,9 +155,9 @@ Eigen::Vector3d MotionPredictor::Predict() const {
     }
     case PredictionMethod::kNlms:
     case PredictionMethod::kRls:
-      return s.rls_mm / kMm;
+      return s.linear_mm / kMm;
     case PredictionMethod::kBlend:
-      return (rls_weight_ * s.rls_mm + (1.0 - rls_weight_) * s.p_mm) / kMm;
+      return (rls_weight_ * s.linear_mm + (1.0 - rls_weight_) * s.p_mm) / kMm;
   }
   return s.p_mm / kMm;
 }

@@ -71,7 +71,7 @@ class MotionPredictor {
   struct Sample {
     double t_s = 0.0;
     Eigen::Vector3d p_mm = Eigen::Vector3d::Zero();
-    Eigen::Vector3d rls_mm = Eigen::Vector3d::Zero();  // what RLS predicted from here
+    Eigen::Vector3d linear_mm = Eigen::Vector3d::Zero();  // what nLMS or RLS predicted from here
   };
 
   const Sample& At(int64_t k) const { return ring_[static_cast<size_t>(k % kCapacity)]; }
