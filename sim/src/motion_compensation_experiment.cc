@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "mocomp/core/check.h"
 #include "mocomp/core/imu_rate_compensator.h"
@@ -149,21 +150,28 @@ struct ImuRateCommand {
 
 double WholeNanoseconds(double t_s) { return 1e-9 * static_cast<double>(std::llround(t_s * 1e9)); }
 
+// The desired relative pose of a run with one command per IMU sample: its target side (a server)
+// holds one pose, not a trajectory.
+Pose ConstantDesiredPose(const MotionCompensationScenario& sc) {
+  MOCOMP_THROW_UNLESS(sc.O_T_M_des.poses().size() == 1,
+                      "one command per IMU sample needs a constant O_T_M_des");
+  return sc.O_T_M_des.At(0.0);
+}
+
 }  // namespace
 
 LiveCompensationSetup LiveCompensationSetupFor(const MotionCompensationOptions& o,
                                                CompensationMode mode) {
   ThrowUnlessValid(o, "MotionCompensationOptions");
   const MotionCompensationScenario& sc = o.scenario;
-  MOCOMP_THROW_UNLESS(sc.O_T_M_des.poses().size() == 1,
-                      "one command per IMU sample needs a constant O_T_M_des");
+  const Pose O_T_M_des = ConstantDesiredPose(sc);
   SimulatedRobot robot(sc.robot, o.controller, sc.seed, sc.seed * 1000003u + 7u);
   const TrackingScenario target_sc = PlacedTarget(sc, robot.Sense(0.0, false));
   LiveCompensationSetup setup;
   setup.filter = TargetSensors(target_sc).FilterOptions();
   setup.ots_rate_hz = target_sc.ots_rate_hz;
   setup.compensator = CompensatorFor(o, mode, robot.W_T_M_start_nominal());
-  setup.O_T_M_des = sc.O_T_M_des.At(0.0);
+  setup.O_T_M_des = O_T_M_des;
   return setup;
 }
 
@@ -186,13 +194,16 @@ MotionCompensationRun RunMotionCompensation(const MotionCompensationOptions& o,
   const TrackingScenario target_sc = PlacedTarget(sc, W_T_M0);
   TargetSensors target(target_sc);
   // Per robot cycle: the EKF and the compensator here. Per IMU sample: behind the link.
-  OtsImuEkf ekf(target.FilterOptions());
-  MotionCompensator compensator(CompensatorFor(o, mode, robot.W_T_M_start_nominal()));
-  compensator.Reset(robot.W_T_M_start_nominal());
-  const OtsImuEkf* filter = link ? link->filter() : &ekf;
+  std::optional<OtsImuEkf> ekf;
+  std::optional<MotionCompensator> compensator;
+  if (!link) {
+    ekf.emplace(target.FilterOptions());
+    compensator.emplace(CompensatorFor(o, mode, robot.W_T_M_start_nominal()));
+    compensator->Reset(robot.W_T_M_start_nominal());
+  }
+  const OtsImuEkf* filter = link ? link->filter() : &*ekf;
   if (link) {
-    MOCOMP_THROW_UNLESS(sc.O_T_M_des.poses().size() == 1,
-                        "one command per IMU sample needs a constant O_T_M_des");
+    ConstantDesiredPose(sc);
     MOCOMP_THROW_UNLESS(filter || sc.faults.empty(),
                         "faults need the filter in this process (their detection reads its "
                         "counters)");
@@ -238,7 +249,7 @@ MotionCompensationRun RunMotionCompensation(const MotionCompensationOptions& o,
       ImuSample imu = target.Imu(t);
       if (faults.Imu(t, &imu)) {
         if (!link) {
-          ekf.AddImu(imu);
+          ekf->AddImu(imu);
         } else {
           // Whole nanoseconds, the stamps' resolution on the wire and in session files: a
           // link in this process and one over OpenIGTLink see the same times, bit for bit.
@@ -278,7 +289,7 @@ MotionCompensationRun RunMotionCompensation(const MotionCompensationOptions& o,
         g.t_rx_s = WholeNanoseconds(f.t_rx_s);
         link->Frame(g);
       } else {
-        ekf.AddOtsFrame(f);
+        ekf->AddOtsFrame(f);
       }
     });
     if (k % check_every == 0 && o.each_second) o.each_second(t);
@@ -299,17 +310,17 @@ MotionCompensationRun RunMotionCompensation(const MotionCompensationOptions& o,
     Pose W_T_O_estimate;
     double estimate_t_s = 0.0;
     if (!link) {
-      TargetEstimate estimate = TargetEstimateFromEkf(ekf);
-      estimate.age_s = ekf.initialised() ? t - ekf.time_s() : 0.0;
+      TargetEstimate estimate = TargetEstimateFromEkf(*ekf);
+      estimate.age_s = ekf->initialised() ? t - ekf->time_s() : 0.0;
       // A known desired trajectory is taken as far ahead as the compensator predicts the target.
-      cmd = compensator.Step(dt, estimate,
-                             sc.O_T_M_des.At(t_motion + compensator.prediction_horizon_s()));
-      const SafetySupervisor& sup = compensator.supervisor();
+      cmd = compensator->Step(dt, estimate,
+                              sc.O_T_M_des.At(t_motion + compensator->prediction_horizon_s()));
+      const SafetySupervisor& sup = compensator->supervisor();
       holding = sup.holding();
       if (holding) reason = HoldReasonName(sup.reason());
       has_estimate = estimate.initialised;
       W_T_O_estimate = estimate.W_T_O;
-      estimate_t_s = ekf.time_s();
+      estimate_t_s = ekf->time_s();
     } else {
       cmd = imu_rate.At(t, robot.W_T_M_start_nominal());
       holding = reply.holding;
@@ -358,7 +369,7 @@ MotionCompensationRun RunMotionCompensation(const MotionCompensationOptions& o,
       rot_min = rot_min.cwiseMin(r);
       rot_max = rot_max.cwiseMax(r);
       if (!link) {
-        const Vector6d& V = compensator.supervisor().twist();
+        const Vector6d& V = compensator->supervisor().twist();
         s.max_command_speed_mps = std::max(s.max_command_speed_mps, V.head<3>().norm());
         s.max_command_accel_mps2 =
             std::max(s.max_command_accel_mps2, (V.head<3>() - last_twist.head<3>()).norm() / dt);
@@ -369,7 +380,7 @@ MotionCompensationRun RunMotionCompensation(const MotionCompensationOptions& o,
       s.max_joint_speed_radps =
           std::max(s.max_joint_speed_radps, joint_cmd.qd_d.cwiseAbs().maxCoeff());
     }
-    last_twist = compensator.supervisor().twist();
+    if (!link) last_twist = compensator->supervisor().twist();
     if (k % log_every == 0) {
       MotionCompensationSample smp;
       smp.t_s = t;
@@ -394,7 +405,7 @@ MotionCompensationRun RunMotionCompensation(const MotionCompensationOptions& o,
   s.final_error_mm = final_p.Get(1e3).max;
   s.motion_range_mm = 1e3 * (motion_max - motion_min).maxCoeff();
   s.motion_range_deg = kDeg * (rot_max - rot_min).maxCoeff();
-  s.holds = link ? link_holds : compensator.supervisor().holds();
+  s.holds = link ? link_holds : compensator->supervisor().holds();
   return run;
 }
 
