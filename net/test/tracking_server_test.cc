@@ -199,10 +199,11 @@ TEST(TrackingServer, CompensatesOnceTheRobotPoseCameAndAResetStartsOver) {
     if (i == robot_after) {
       const std::vector<uint8_t> robot = EncodeTransform("Robot", session.imu[i].t_s, W_T_M0);
       client.Send(robot);
+      const DecodedMessage received = AsReceived(robot);
       MotionCompensatorOptions c = o.compensation.compensator;
-      c.supervisor.W_workspace_center = AsReceived(robot).pose.translation();
+      c.supervisor.W_workspace_center = received.pose.translation();
       here.emplace(c);
-      here->Reset(AsReceived(robot).header.t_s, AsReceived(robot).pose);
+      here->Reset(received.header.t_s, received.pose);
     }
     const std::vector<uint8_t> imu = EncodeImu(session.imu[i]);
     client.Send(imu);

@@ -11,6 +11,7 @@ from conftest import ROOT, run
 pytest.importorskip("dask.distributed", reason="dask[distributed] (requirements.txt) runs sweeps")
 pytest.importorskip("pyarrow", reason="pyarrow (requirements.txt) writes the sweep's Parquet")
 from mocomp import sweep  # noqa: E402
+from mocomp.sweep import plot  # noqa: E402
 
 FIGURES = ["tool_error_mm.rms", "tool_error_mm.max", "tool_error_deg.max", "ots_error_mm.max",
            "estimate_error_mm.rms", "hold_time_s", "holds", "max_command_accel_mps2"]
@@ -55,8 +56,6 @@ def test_a_four_cell_sweep_gives_the_rows_of_mocomp_simulate(mocomp_bin, tmp_pat
     again = sweep.run_sweep(grid, out, workers=1, progress=False)
     assert {f: f.stat().st_mtime_ns for f in (out / "runs").glob("*.parquet")} == parts
     assert again.equals(table)
-    from mocomp.sweep import plot
-
     written = plot.plot_sweep(out)
     assert (out / "sweep_accel_noise_density.png").stat().st_size > 10000
     assert written[-1].name == "best_settings.md" and "| predictive | 0.01 |" in written[-1].read_text()
