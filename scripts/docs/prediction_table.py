@@ -93,6 +93,9 @@ def main():
               "directions unexcited whose covariance grows under forgetting until one sample blows",
               "the weights up (30-120 mm errors on 6 traces). `blend` weighs RLS against holding",
               "by their recent squared errors (2 s), which removes most of RLS's losses to hold.",
+              "The defaults (order 12, forgetting 0.999, the trace bound 10) were picked among a few",
+              "tried on these same 21 traces, with no held-out traces: on others of the kind the",
+              "figures may be somewhat worse.",
               "", "Not reached: the goals below. The compensator does not use a predictor yet",
               "(issue 19, items 1-2: a harmonic or adaptive model inside the main job's breathing",
               "scenario)."]
