@@ -36,21 +36,6 @@ Eigen::Matrix<double, N, N> SqrtInformation(const Eigen::Matrix<double, N, N>& c
   return llt.matrixL().solve(Eigen::Matrix<double, N, N>::Identity());
 }
 
-struct MarkerResidual {
-  Eigen::Vector3d U_p, W_z;
-  Eigen::Matrix3d W;
-
-  template <typename T>
-  bool operator()(const T* pose, T* residual) const {
-    const Eigen::Map<const Vec3<T>> p(pose);
-    const Eigen::Map<const Eigen::Quaternion<T>> q(pose + 3);
-    const Vec3<T> r = p + q * U_p.cast<T>() - W_z.cast<T>();
-    Eigen::Map<Vec3<T>> out(residual);
-    out = W.cast<T>() * r;
-    return true;
-  }
-};
-
 struct ImuResidual {
   Eigen::Quaterniond q_dR;
   Eigen::Vector3d dv, dp, b_a_lin, b_w_lin, W_g;
@@ -58,7 +43,8 @@ struct ImuResidual {
   double T_s;
   Matrix9d W;
 
-  // The residual with gravity W_g_T (the functor's own W_g, or a parameter).
+  // The residual with gravity W_g_T as a parameter (for autodiff in the target calibration;
+  // ImuFactor below is the same residual with its Jacobians by hand).
   template <typename T>
   void Residual(const T* pose_i, const T* v_i_, const T* b_i, const T* pose_j, const T* v_j_,
                 const Vec3<T>& W_g_T, T* residual) const {
@@ -77,13 +63,6 @@ struct ImuResidual {
                            (dp.cast<T>() + J_dp_dba.cast<T>() * dba + J_dp_dbw.cast<T>() * dbw);
     Eigen::Map<Eigen::Matrix<T, 9, 1>> out(residual);
     out = W.cast<T>() * r;
-  }
-
-  template <typename T>
-  bool operator()(const T* pose_i, const T* v_i, const T* b_i, const T* pose_j, const T* v_j,
-                  T* residual) const {
-    Residual<T>(pose_i, v_i, b_i, pose_j, v_j, W_g.cast<T>(), residual);
-    return true;
   }
 };
 
@@ -113,16 +92,6 @@ struct FreeMarkerResidual {
   }
 };
 
-struct BiasWalkResidual {
-  Eigen::Matrix<double, 6, 1> inv_sigma;
-
-  template <typename T>
-  bool operator()(const T* b_i, const T* b_j, T* residual) const {
-    for (int k = 0; k < 6; ++k) residual[k] = T(inv_sigma[k]) * (b_j[k] - b_i[k]);
-    return true;
-  }
-};
-
 struct StatePriorResidual {
   Eigen::Matrix<double, 15, 15> A;
   Eigen::Matrix<double, 15, 1> c;
@@ -142,6 +111,154 @@ struct StatePriorResidual {
     out = A.cast<T>() * d + c.cast<T>();
     return true;
   }
+};
+
+// Writes a Jacobian with respect to a pose's tangent [dp, dtheta] as the Jacobian with respect
+// to its ambient [p, q] that Ceres asks for: J_ambient = J_tangent * MinusJacobian, so that
+// J_ambient * PlusJacobian = J_tangent (MinusJacobian is PlusJacobian's left inverse).
+template <int R>
+void TangentToAmbient(const double* pose, const Eigen::Matrix<double, R, 6>& J_tangent,
+                      double* J_ambient) {
+  Eigen::Map<Eigen::Matrix<double, R, 7, Eigen::RowMajor>> J(J_ambient);
+  const Eigen::Vector3d v(pose[3], pose[4], pose[5]);
+  J.template leftCols<3>() = J_tangent.template leftCols<3>();
+  J.template middleCols<3>(3) =
+      J_tangent.template rightCols<3>() * (2.0 * (pose[6] * Eigen::Matrix3d::Identity() - Hat(v)));
+  J.col(6) = J_tangent.template rightCols<3>() * (-2.0 * v);
+}
+
+// The marker factor with its Jacobians by hand (it is most of the residual blocks):
+//   J_r_dp = W,  J_r_dtheta = -W R [U_p]x   (R Exp(dtheta) U_p = R U_p - R [U_p]x dtheta).
+class MarkerFactor : public ceres::SizedCostFunction<3, 7> {
+ public:
+  MarkerFactor(const Eigen::Vector3d& U_p, const Eigen::Vector3d& W_z, const Eigen::Matrix3d& W)
+      : U_p_(U_p), W_z_(W_z), W_(W) {}
+
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    const double* pose = parameters[0];
+    const Eigen::Map<const Eigen::Vector3d> p(pose);
+    const Eigen::Matrix3d R = Eigen::Map<const Eigen::Quaterniond>(pose + 3).toRotationMatrix();
+    Eigen::Map<Eigen::Vector3d> out(residuals);
+    out = W_ * (p + R * U_p_ - W_z_);
+    if (jacobians && jacobians[0]) {
+      Eigen::Matrix<double, 3, 6> J;
+      J.leftCols<3>() = W_;
+      J.rightCols<3>() = -W_ * R * Hat(U_p_);
+      TangentToAmbient<3>(pose, J, jacobians[0]);
+    }
+    return true;
+  }
+
+ private:
+  Eigen::Vector3d U_p_, W_z_;
+  Eigen::Matrix3d W_;
+};
+
+// The preintegrated IMU factor with its Jacobians by hand (Forster et al. 2017, appendix),
+// right perturbations R Exp(dtheta), with E = dR_corr^T R_i^T R_j and r_R = Log(E):
+//   J_rR_dtheta_i = -Jr^-1(r_R) R_j^T R_i,   J_rR_dtheta_j = Jr^-1(r_R),
+//   J_rR_dbw = -Jr^-1(r_R) E^T Jr(J_dR_dbw db_w) J_dR_dbw,
+//   J_rv_dtheta_i = [R_i^T (v_j - v_i - W_g T)]x,  J_rv_dv_i = -R_i^T,  J_rv_dv_j = R_i^T,
+//   J_rp_dtheta_i = [R_i^T (p_j - p_i - v_i T - W_g T^2/2)]x,  J_rp_dp_i = -R_i^T,
+//   J_rp_dp_j = R_i^T,  J_rp_dv_i = -R_i^T T,  and the bias Jacobians of dv and dp negated.
+// Autodiff through the quaternion Exp and Log cost most of a batch solve's evaluation.
+class ImuFactor : public ceres::SizedCostFunction<9, 7, 3, 6, 7, 3> {
+ public:
+  explicit ImuFactor(const ImuResidual& r) : r_(r), dR_(r.q_dR.toRotationMatrix()) {}
+
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    const double* pose_i = parameters[0];
+    const double* pose_j = parameters[3];
+    const Eigen::Map<const Eigen::Vector3d> p_i(pose_i), p_j(pose_j), v_i(parameters[1]),
+        v_j(parameters[4]), b_a(parameters[2]), b_w(parameters[2] + 3);
+    const Eigen::Matrix3d R_i = Eigen::Map<const Eigen::Quaterniond>(pose_i + 3).toRotationMatrix();
+    const Eigen::Matrix3d R_j = Eigen::Map<const Eigen::Quaterniond>(pose_j + 3).toRotationMatrix();
+    const Eigen::Vector3d dba = b_a - r_.b_a_lin, dbw = b_w - r_.b_w_lin;
+    const double T = r_.T_s;
+    const Eigen::Vector3d phi_corr = r_.J_dR_dbw * dbw;
+    const Eigen::Matrix3d dR_corr = dR_ * ExpSo3(phi_corr);
+    const Eigen::Matrix3d E = dR_corr.transpose() * R_i.transpose() * R_j;
+    const Eigen::Vector3d u = R_i.transpose() * (v_j - v_i - r_.W_g * T);
+    const Eigen::Vector3d w = R_i.transpose() * (p_j - p_i - v_i * T - 0.5 * r_.W_g * T * T);
+    Eigen::Matrix<double, 9, 1> r;
+    r.head<3>() = LogSo3(E);
+    r.segment<3>(3) = u - (r_.dv + r_.J_dv_dba * dba + r_.J_dv_dbw * dbw);
+    r.tail<3>() = w - (r_.dp + r_.J_dp_dba * dba + r_.J_dp_dbw * dbw);
+    Eigen::Map<Eigen::Matrix<double, 9, 1>> out(residuals);
+    out = r_.W * r;
+    if (!jacobians) return true;
+
+    const Eigen::Matrix3d Jr_inv = RightJacobianInverseSo3(r.head<3>());
+    const Eigen::Matrix3d R_iT = R_i.transpose();
+    if (jacobians[0]) {  // pose_i [dp, dtheta]
+      Eigen::Matrix<double, 9, 6> J = Eigen::Matrix<double, 9, 6>::Zero();
+      J.block<3, 3>(0, 3) = -Jr_inv * R_j.transpose() * R_i;
+      J.block<3, 3>(3, 3) = Hat(u);
+      J.block<3, 3>(6, 0) = -R_iT;
+      J.block<3, 3>(6, 3) = Hat(w);
+      TangentToAmbient<9>(pose_i, r_.W * J, jacobians[0]);
+    }
+    if (jacobians[1]) {  // v_i
+      Eigen::Matrix<double, 9, 3> J = Eigen::Matrix<double, 9, 3>::Zero();
+      J.block<3, 3>(3, 0) = -R_iT;
+      J.block<3, 3>(6, 0) = -R_iT * T;
+      Eigen::Map<Eigen::Matrix<double, 9, 3, Eigen::RowMajor>> J_out(jacobians[1]);
+      J_out = r_.W * J;
+    }
+    if (jacobians[2]) {  // [b_a, b_w] of i
+      Eigen::Matrix<double, 9, 6> J = Eigen::Matrix<double, 9, 6>::Zero();
+      J.block<3, 3>(0, 3) = -Jr_inv * E.transpose() * RightJacobianSo3(phi_corr) * r_.J_dR_dbw;
+      J.block<3, 3>(3, 0) = -r_.J_dv_dba;
+      J.block<3, 3>(3, 3) = -r_.J_dv_dbw;
+      J.block<3, 3>(6, 0) = -r_.J_dp_dba;
+      J.block<3, 3>(6, 3) = -r_.J_dp_dbw;
+      Eigen::Map<Eigen::Matrix<double, 9, 6, Eigen::RowMajor>> J_out(jacobians[2]);
+      J_out = r_.W * J;
+    }
+    if (jacobians[3]) {  // pose_j
+      Eigen::Matrix<double, 9, 6> J = Eigen::Matrix<double, 9, 6>::Zero();
+      J.block<3, 3>(0, 3) = Jr_inv;
+      J.block<3, 3>(6, 0) = R_iT;
+      TangentToAmbient<9>(pose_j, r_.W * J, jacobians[3]);
+    }
+    if (jacobians[4]) {  // v_j
+      Eigen::Matrix<double, 9, 3> J = Eigen::Matrix<double, 9, 3>::Zero();
+      J.block<3, 3>(3, 0) = R_iT;
+      Eigen::Map<Eigen::Matrix<double, 9, 3, Eigen::RowMajor>> J_out(jacobians[4]);
+      J_out = r_.W * J;
+    }
+    return true;
+  }
+
+ private:
+  ImuResidual r_;
+  Eigen::Matrix3d dR_;
+};
+
+// The biases' random walk: r = diag(inv_sigma) (b_j - b_i).
+class BiasWalkFactor : public ceres::SizedCostFunction<6, 6, 6> {
+ public:
+  explicit BiasWalkFactor(const Eigen::Matrix<double, 6, 1>& inv_sigma) : inv_sigma_(inv_sigma) {}
+
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    using Vector6 = Eigen::Matrix<double, 6, 1>;
+    using Matrix6 = Eigen::Matrix<double, 6, 6, Eigen::RowMajor>;
+    Eigen::Map<Vector6> out(residuals);
+    out = inv_sigma_.cwiseProduct(Eigen::Map<const Vector6>(parameters[1]) -
+                                  Eigen::Map<const Vector6>(parameters[0]));
+    for (int k = 0; jacobians && k < 2; ++k) {
+      if (!jacobians[k]) continue;
+      Eigen::Map<Matrix6> J_out(jacobians[k]);
+      J_out = (k == 0 ? -1.0 : 1.0) * Matrix6(inv_sigma_.asDiagonal());
+    }
+    return true;
+  }
+
+ private:
+  Eigen::Matrix<double, 6, 1> inv_sigma_;
 };
 
 }  // namespace
@@ -205,8 +322,7 @@ bool PoseManifold::MinusJacobian(const double* x, double* jacobian) const {
 
 ceres::CostFunction* MakeMarkerFactor(const Eigen::Vector3d& U_p, const Eigen::Vector3d& W_z,
                                       const Eigen::Matrix3d& covariance_m2) {
-  return new ceres::AutoDiffCostFunction<MarkerResidual, 3, 7>(
-      new MarkerResidual{U_p, W_z, SqrtInformation<3>(covariance_m2)});
+  return new MarkerFactor(U_p, W_z, SqrtInformation<3>(covariance_m2));
 }
 
 namespace {
@@ -230,9 +346,9 @@ void FillImuResidual(const ImuPreintegration& pre, const Eigen::Vector3d& W_g, I
 }  // namespace
 
 ceres::CostFunction* MakeImuFactor(const ImuPreintegration& pre, const Eigen::Vector3d& W_g) {
-  auto* r = new ImuResidual;
-  FillImuResidual(pre, W_g, r);
-  return new ceres::AutoDiffCostFunction<ImuResidual, 9, 7, 3, 6, 7, 3>(r);
+  ImuResidual r;
+  FillImuResidual(pre, W_g, &r);
+  return new ImuFactor(r);
 }
 
 ceres::CostFunction* MakeImuGravityFactor(const ImuPreintegration& pre) {
@@ -249,11 +365,11 @@ ceres::CostFunction* MakeFreeMarkerFactor(const Eigen::Vector3d& W_z,
 
 ceres::CostFunction* MakeBiasWalkFactor(double accel_bias_walk, double gyro_bias_walk,
                                         double dt_s) {
-  auto* r = new BiasWalkResidual;
   const double s = std::sqrt(std::max(dt_s, 1e-9));
-  r->inv_sigma.head<3>().setConstant(1.0 / (accel_bias_walk * s));
-  r->inv_sigma.tail<3>().setConstant(1.0 / (gyro_bias_walk * s));
-  return new ceres::AutoDiffCostFunction<BiasWalkResidual, 6, 6, 6>(r);
+  Eigen::Matrix<double, 6, 1> inv_sigma;
+  inv_sigma.head<3>().setConstant(1.0 / (accel_bias_walk * s));
+  inv_sigma.tail<3>().setConstant(1.0 / (gyro_bias_walk * s));
+  return new BiasWalkFactor(inv_sigma);
 }
 
 ceres::CostFunction* MakeStatePrior(const Eigen::Matrix<double, 15, 15>& A,

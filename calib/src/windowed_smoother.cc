@@ -9,6 +9,7 @@
 #include <ceres/ceres.h>
 #include <Eigen/Eigenvalues>
 
+#include "chain_covariance.h"
 #include "mocomp/calib/imu_preintegration.h"
 #include "mocomp/calib/smoother_factors.h"
 #include "mocomp/core/check.h"
@@ -169,6 +170,10 @@ struct WindowedSmoother::Impl {
     so.num_threads = options.num_threads;
     so.function_tolerance = options.function_tolerance;
     so.logging_type = ceres::SILENT;
+    // The states start from the EKF's estimate or the IMU's prediction, near the optimum: start
+    // with Gauss-Newton-sized steps (Ceres's default radius, 1e4, took 11 iterations on the
+    // 30 s batch where 4 suffice; a step that fails still shrinks the region).
+    so.initial_trust_region_radius = 1e8;
     ceres::Solver::Summary s;
     const auto t0 = std::chrono::steady_clock::now();
     ceres::Solve(so, problem.get(), &s);
@@ -213,8 +218,8 @@ struct WindowedSmoother::Impl {
 
   // Marginal covariances of the poses of the first `count` states in the window. The states
   // form a chain (each residual touches one state or two neighbours), so the information matrix
-  // is block tridiagonal: forward Schur complements D_k = H_kk - B_k-1^T D_k-1^-1 B_k-1, then
-  // backwards S_N = D_N^-1, S_k = D_k^-1 + D_k^-1 B_k S_k+1 B_k^T D_k^-1 (O(N), exact).
+  // is block tridiagonal, and its inverse's diagonal blocks are exact in O(N)
+  // (chain_covariance.h).
   std::vector<Matrix6d> PoseCovariances(size_t count) const {
     const size_t n = states.size();
     std::vector<Matrix15d> D(n, Matrix15d::Zero()), B(n, Matrix15d::Zero());
@@ -225,31 +230,18 @@ struct WindowedSmoother::Impl {
       Vector30d g = Vector30d::Zero();
       for (auto id : s.markers) AddNormalEquations(*problem, id, s, next, &H, &g);
       if (s.prior) AddNormalEquations(*problem, s.prior, s, next, &H, &g);
+      for (auto id : {s.imu_to_next, s.walk_to_next}) {
+        if (id && next) AddNormalEquations(*problem, id, s, next, &H, &g);
+      }
       D[k] += H.topLeftCorner<15, 15>();
       if (next) {
-        H.setZero();
-        for (auto id : {s.imu_to_next, s.walk_to_next}) {
-          if (id) AddNormalEquations(*problem, id, s, next, &H, &g);
-        }
-        D[k] += H.topLeftCorner<15, 15>();
         D[k + 1] += H.bottomRightCorner<15, 15>();
         B[k] = H.topRightCorner<15, 15>();
       }
     }
-    std::vector<Matrix15d> D_inv(n);
-    for (size_t k = 0; k < n; ++k) {
-      if (k > 0) D[k] -= B[k - 1].transpose() * D_inv[k - 1] * B[k - 1];
-      D_inv[k] = D[k].ldlt().solve(Matrix15d::Identity());
-    }
-    std::vector<Matrix6d> out(std::min(count, n));
-    Matrix15d S = D_inv[n - 1];
-    for (size_t k = n; k-- > 0;) {
-      if (k + 1 < n) {
-        const Matrix15d G = D_inv[k] * B[k];
-        S = D_inv[k] + G * S * G.transpose();
-      }
-      if (k < out.size())
-        out[k] = 0.5 * (S.topLeftCorner<6, 6>() + S.topLeftCorner<6, 6>().transpose());
+    std::vector<Matrix6d> out;
+    for (const Matrix15d& S : ChainMarginalCovariances(std::move(D), B, count)) {
+      out.push_back(S.topLeftCorner<6, 6>());
     }
     return out;
   }
@@ -395,9 +387,18 @@ bool WindowedSmoother::InsertFrame(const OtsFrame& frame, const EkfState* initia
   if (first_needed != m.imu.begin()) m.imu.erase(m.imu.begin(), first_needed - 1);
 
   if (!m.options.batch()) {
-    while (m.states.size() > 1 && m.states.front()->t_s < t - m.options.window_s) {
+    size_t leaving = 0;
+    while (leaving + 1 < m.states.size() && m.states[leaving]->t_s < t - m.options.window_s) {
+      ++leaving;
+    }
+    // The covariances of all states that leave now from one pass over the window (after a gap
+    // in the frames several leave at once: one pass each made that step's cost quadratic).
+    // Marginalising the first before the second's is the same Schur complement.
+    std::vector<Matrix6d> P;
+    if (m.options.compute_covariance && leaving > 0) P = m.PoseCovariances(leaving);
+    for (size_t k = 0; k < leaving; ++k) {
       SmoothedState out = m.Output(*m.states.front());
-      if (m.options.compute_covariance) out.P_pose = m.PoseCovariances(1)[0];
+      if (!P.empty()) out.P_pose = P[k];
       m.finished.push_back(out);
       m.MarginalizeOldest(&summary_);
     }
@@ -454,7 +455,8 @@ bool EkfGuessAt(const TrackingEstimate& est, const Pose& O_T_U, double t, EkfSta
 SmootherResult SmoothSession(const TrackingSession& session, const WindowedSmootherOptions& options,
                              const TrackingEstimate* start) {
   WindowedSmoother smoother(session.filter, options);
-  const TrackingEstimate own = start ? TrackingEstimate{} : ReplayTracking(session, TrackingMode::kTight);
+  const TrackingEstimate own =
+      start ? TrackingEstimate{} : ReplayTracking(session, TrackingMode::kTight);
   const TrackingEstimate& ekf = start ? *start : own;
   MOCOMP_THROW_UNLESS(!ekf.t_s.empty(),
                       "the session's filter never starts (no frame with 3 or "

@@ -165,5 +165,52 @@ TEST(SmootherFactors, ImuResidualVanishesOnThePredictedState) {
   for (double v : r) EXPECT_NEAR(v, 0.0, 1e-5);
 }
 
+// The smoother's IMU factor has its Jacobians by hand; the target calibration's (gravity as a
+// parameter) is differentiated automatically from the same residual. Both must agree.
+TEST(SmootherFactors, ImuFactorAgreesWithTheGravityParameterFactor) {
+  std::mt19937_64 rng(17);
+  PoseManifold pose;
+  for (int trial = 0; trial < 10; ++trial) {
+    SmootherStateBlocks a, b;
+    a.Set(RandomState(&rng));
+    b.Set(RandomState(&rng));
+    double W_g[3] = {0.3, 9.7, 1.2};
+    const ImuPreintegration pre =
+        SomePreintegration(a.Get().U_b_a + Eigen::Vector3d(0.02, 0, 0),
+                           a.Get().U_b_w + Eigen::Vector3d(0, 0.003, -0.001));
+    std::unique_ptr<ceres::CostFunction> imu(
+        MakeImuFactor(pre, Eigen::Vector3d(W_g[0], W_g[1], W_g[2])));
+    std::unique_ptr<ceres::CostFunction> gravity(MakeImuGravityFactor(pre));
+    const double* p5[5] = {a.pose, a.velocity, a.bias, b.pose, b.velocity};
+    const double* p6[6] = {a.pose, a.velocity, a.bias, b.pose, b.velocity, W_g};
+    std::vector<RowMatrix> J5, J6;
+    std::vector<double*> j5, j6;
+    for (int s : {7, 3, 6, 7, 3, 3}) {
+      J5.emplace_back(9, s);
+      J6.emplace_back(9, s);
+    }
+    for (int k = 0; k < 6; ++k) {
+      if (k < 5) j5.push_back(J5[k].data());
+      j6.push_back(J6[k].data());
+    }
+    Eigen::Matrix<double, 9, 1> r5, r6;
+    ASSERT_TRUE(imu->Evaluate(p5, r5.data(), j5.data()));
+    ASSERT_TRUE(gravity->Evaluate(p6, r6.data(), j6.data()));
+    EXPECT_LT((r5 - r6).cwiseAbs().maxCoeff(), 1e-9 * std::max(1.0, r6.cwiseAbs().maxCoeff()));
+    // Ambient Jacobians differ (any J + N with N PlusJacobian = 0 is as good); the tangent
+    // ones must not.
+    for (int k = 0; k < 5; ++k) {
+      RowMatrix P = RowMatrix::Identity(J5[k].cols(), J5[k].cols());
+      if (k == 0 || k == 3) {
+        P.resize(7, 6);
+        pose.PlusJacobian(k == 0 ? a.pose : b.pose, P.data());
+      }
+      const RowMatrix d = J5[k] * P - J6[k] * P;
+      EXPECT_LT(d.cwiseAbs().maxCoeff(), 1e-7 * std::max(1.0, (J6[k] * P).cwiseAbs().maxCoeff()))
+          << "block " << k;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace mocomp::calib

@@ -45,7 +45,8 @@ ceres::CostFunction* MakeMarkerFactor(const Eigen::Vector3d& U_p, const Eigen::V
 //   r_v = R_i^T (v_j - v_i - W_g T) - (dv + J_dv_dba db_a + J_dv_dbw db_w)
 //   r_p = R_i^T (p_j - p_i - v_i T - W_g T^2 / 2) - (dp + J_dp_dba db_a + J_dp_dbw db_w)
 // with db = b_i - b_lin. Parameters: pose_i, velocity_i, bias_i, pose_j, velocity_j.
-// 9 residuals. The factor keeps a copy of `pre`.
+// 9 residuals. The factor keeps a copy of `pre`. Its Jacobians (and the marker's and the bias
+// walk's) are analytic: the smoother spends most of its evaluation in these factors.
 ceres::CostFunction* MakeImuFactor(const ImuPreintegration& pre, const Eigen::Vector3d& W_g);
 
 // MakeImuFactor with gravity W_g (m/s^2, in W) as a sixth parameter block (3), for the target
