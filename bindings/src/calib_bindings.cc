@@ -175,7 +175,9 @@ void BindCalib(py::module_& m) {
         const calib::TimeOffsetSummary r = calib::SolveAxZbWithTimeOffset(sa, sb);
         py::dict d;
         d["offset_s"] = r.offset_s;
-        d["sigma_offset_s"] = r.sigma_offset_s;
+        d["sigma_offset_s"] = r.sigma_offset_s;                  // from the cost's curvature
+        d["sigma_offset_windows_s"] = r.sigma_offset_windows_s;  // over 10 time windows
+        d["window_offsets_s"] = r.window_offsets_s;
         d["correlation_offset_s"] = r.correlation_offset_s;
         d["X"] = Eigen::Matrix4d(r.calibration.X.matrix());
         d["Z"] = Eigen::Matrix4d(r.calibration.Z.matrix());
@@ -264,11 +266,22 @@ void BindCalib(py::module_& m) {
         d["rms_rotation_deg"] = kDeg * s.rms_rotation_rad;
         d["outliers"] = s.outliers;
         d["warnings"] = s.warnings;  // rotations too small or about one axis only
+        d["condition_number"] = s.condition_number;
+        for (const auto& [name, t] :
+             {std::pair<const char*, const calib::TranslationObservability*>{"X", &s.X_translation},
+              {"Z", &s.Z_translation}}) {
+          py::dict o;
+          o["weakest_direction"] = t->weakest_direction;
+          o["weakest_sigma_mm"] = 1e3 * t->weakest_sigma_m;
+          o["across_sigma_mm"] = 1e3 * t->across_sigma_m;
+          d[(std::string(name) + "_translation").c_str()] = o;
+        }
         return d;
       },
       py::arg("A"), py::arg("B"), py::arg("sigma_m") = 1e-3, py::arg("sigma_rad") = 1e-3,
-      "Pose-pair calibration A_i X = Z B_i (A, B: N x 4 x 4). Returns X, Z, residuals and the "
-      "indices of outlier pairs.");
+      "Pose-pair calibration A_i X = Z B_i (A, B: N x 4 x 4). Returns X, Z, residuals, the "
+      "indices of outlier pairs, warnings, condition_number (of the correlations of X and Z) and "
+      "X_translation / Z_translation (the least determined direction and its sigma, mm).");
 
   py::class_<calib::SmootherResult>(
       m, "SmootherResult",

@@ -2,9 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
+#include <limits>
+#include <sstream>
 
 #include <ceres/ceres.h>
 #include <ceres/rotation.h>
+#include <Eigen/Eigenvalues>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
 
@@ -61,8 +65,11 @@ cv::Mat ToCvR(const Eigen::Matrix3d& R) {
 }  // namespace
 
 bool PosePairOptions::IsValid(std::string* why) const {
-  const bool ok = huber_sigmas > 0 && outlier_sigmas > 0 && max_iterations > 0;
-  if (!ok && why) *why = "huber_sigmas, outlier_sigmas and max_iterations must be positive";
+  const bool ok =
+      huber_sigmas > 0 && outlier_sigmas > 0 && max_iterations > 0 && max_sigma_ratio > 1.0;
+  if (!ok && why) {
+    *why = "huber_sigmas, outlier_sigmas and max_iterations must be positive, max_sigma_ratio > 1";
+  }
   return ok;
 }
 
@@ -120,6 +127,35 @@ std::pair<double, double> AxZbResidualRms(const PosePairProblem& p, const Pose& 
 
 namespace {
 
+TranslationObservability Observability(const Eigen::Matrix3d& C) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(0.5 * (C + C.transpose()));
+  TranslationObservability t;
+  t.weakest_direction = eig.eigenvectors().col(2);
+  t.weakest_sigma_m = std::sqrt(std::max(eig.eigenvalues()[2], 0.0));
+  t.across_sigma_m = std::sqrt(std::max(eig.eigenvalues()[1], 0.0));
+  return t;
+}
+
+double CorrelationConditionNumber(const Eigen::MatrixXd& C) {
+  const Eigen::VectorXd d = C.diagonal().cwiseMax(0.0).cwiseSqrt();
+  if (!(d.minCoeff() > 0.0)) return std::numeric_limits<double>::infinity();
+  const Eigen::MatrixXd R = d.cwiseInverse().asDiagonal() * C * d.cwiseInverse().asDiagonal();
+  const Eigen::VectorXd lambda = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(R).eigenvalues();
+  return lambda[0] > 1e-12 * lambda[lambda.size() - 1] ? lambda[lambda.size() - 1] / lambda[0]
+                                                       : std::numeric_limits<double>::infinity();
+}
+
+std::string PoorlyDeterminedTranslation(const char* name, const char* frame,
+                                        const TranslationObservability& t) {
+  std::ostringstream w;
+  w << std::fixed << std::setprecision(2) << name << "'s translation is poorly determined along ("
+    << t.weakest_direction.x() << ", " << t.weakest_direction.y() << ", " << t.weakest_direction.z()
+    << ") of " << frame << ": " << std::setprecision(1) << 1e3 * t.weakest_sigma_m
+    << " mm 1-sigma against " << 1e3 * t.across_sigma_m
+    << " mm across it; A poses that also turn about that axis (in that frame) determine it";
+  return w.str();
+}
+
 // One solve with the problem's sigmas, from X and Z; with_covariance: the sigmas of X and Z.
 PosePairSummary SolveAtScale(const PosePairProblem& p, const PosePairOptions& o, const Pose& X,
                              const Pose& Z, bool with_covariance = false) {
@@ -155,6 +191,9 @@ PosePairSummary SolveAtScale(const PosePairProblem& p, const PosePairOptions& o,
       s.sigma_Z[k] = std::sqrt(C(9 + k, 9 + k));
       s.sigma_Z[3 + k] = std::sqrt(C(6 + k, 6 + k));
     }
+    s.X_translation = Observability(C.block<3, 3>(3, 3));
+    s.Z_translation = Observability(C.block<3, 3>(9, 9));
+    s.condition_number = CorrelationConditionNumber(C);
   }
   s.X.linear() = Eigen::Quaterniond(qX[3], qX[0], qX[1], qX[2]).normalized().toRotationMatrix();
   s.X.translation() << pX[0], pX[1], pX[2];
@@ -236,6 +275,14 @@ PosePairSummary SolveAxZb(const PosePairProblem& p, const PosePairOptions& o) {
   s.b_spread = MeasureRotationSpread(p.B, "the B poses (--b-poses)");
   for (const RotationSpread* r : {&s.a_spread, &s.b_spread}) {
     s.warnings.insert(s.warnings.end(), r->warnings.begin(), r->warnings.end());
+  }
+  if (s.X_translation.weakest_sigma_m > o.max_sigma_ratio * s.X_translation.across_sigma_m) {
+    s.warnings.push_back(PoorlyDeterminedTranslation("X", "the frame the A poses move (X's parent)",
+                                                     s.X_translation));
+  }
+  if (s.Z_translation.weakest_sigma_m > o.max_sigma_ratio * s.Z_translation.across_sigma_m) {
+    s.warnings.push_back(
+        PoorlyDeterminedTranslation("Z", "the A poses' base frame (Z's parent)", s.Z_translation));
   }
   return s;
 }

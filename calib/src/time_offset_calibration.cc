@@ -14,9 +14,10 @@ namespace mocomp::calib {
 bool TimeOffsetOptions::IsValid(std::string* why) const {
   const bool ok = search_s > 0.0 && grid_hz > 0.0 && speed_window_s > 0.0 &&
                   pair_spacing_s >= 0.0 && refine_window_s > 0.0 && tolerance_s > 0.0 &&
-                  sigma_m > 0.0 && sigma_rad > 0.0 && solver.IsValid(why);
+                  windows >= 0 && sigma_m > 0.0 && sigma_rad > 0.0 && solver.IsValid(why);
   if (!ok && why && why->empty())
-    *why = "search, grid, window, tolerance and sigmas must be positive, the spacing >= 0";
+    *why =
+        "search, grid, window, tolerance and sigmas must be positive, the spacing and windows >= 0";
   return ok;
 }
 
@@ -198,6 +199,23 @@ TimeOffsetSummary SolveAxZbWithTimeOffset(const std::vector<StampedPose>& A,
   const double s2 = dof > 0 ? 2.0 * c0 / dof : 1.0;
   r.sigma_offset_s = curvature > 0 ? std::sqrt(s2 / curvature) : std::nan("");
   r.without_offset = SolveAxZb(Pairs(A, B, 0.0, scaled), AtFixedScale(scaled.solver));
+
+  // 4. The sigma over time windows: the same refinement on each window's pairs alone.
+  const size_t k_windows = static_cast<size_t>(o.windows);
+  if (k_windows >= 2 && prof.A_used.size() >= 10 * k_windows) {
+    for (size_t w = 0; w < k_windows; ++w) {
+      const size_t a = w * prof.A_used.size() / k_windows,
+                   b = (w + 1) * prof.A_used.size() / k_windows;
+      Profile pw{B, scaled, {prof.A_used.begin() + a, prof.A_used.begin() + b}};
+      r.window_offsets_s.push_back(GoldenSectionMinimum(
+          [&pw](double x) { return pw.Cost(x); }, r.correlation_offset_s - o.refine_window_s,
+          r.correlation_offset_s + o.refine_window_s, o.tolerance_s));
+    }
+    double mean = 0.0, ss = 0.0;
+    for (double x : r.window_offsets_s) mean += x / k_windows;
+    for (double x : r.window_offsets_s) ss += (x - mean) * (x - mean);
+    r.sigma_offset_windows_s = std::sqrt(ss / (k_windows - 1) / k_windows);
+  }
   return r;
 }
 

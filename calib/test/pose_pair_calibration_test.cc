@@ -93,3 +93,48 @@ TEST(PosePairCalibration, TheSigmasOfXAndZCoverTheirErrors) {
 
 }  // namespace
 }  // namespace mocomp::calib
+
+namespace mocomp::calib {
+namespace {
+
+// Hand-eye motions that all turn about one axis of the B frame (a robot flange that only
+// spins): the translation of X along that axis (R_X e_z in X's parent frame) is not determined
+// by A_i X = Z B_i. The result says so, with the direction, and a varied set says nothing.
+TEST(PosePairCalibration, ATranslationTheMotionsDoNotDetermineIsNamedWithItsDirection) {
+  const Pose X = MakePose({0.05, 0.0, 0.1}, {0.1, 0.2, -0.3});
+  const Pose Z = MakePose({0.3, 0.4, 1.2}, {1.0, -0.5, 0.2});
+  std::mt19937_64 rng(23);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::uniform_real_distribution<double> angle(-1.5, 1.5);
+  PosePairProblem p;
+  for (int i = 0; i < 30; ++i) {
+    // About z by up to 86 deg, about x and y by 0.3 deg: a spin with a little wobble.
+    const Pose B = MakePose({0.3 * g(rng), 0.3 * g(rng), 0.3 * g(rng)},
+                            {0.005 * g(rng), 0.005 * g(rng), angle(rng)});
+    Vector6d e;
+    for (int k = 0; k < 3; ++k) e[k] = 5e-4 * g(rng);
+    for (int k = 3; k < 6; ++k) e[k] = 2e-3 * g(rng);
+    p.A.push_back(Z * B * ExpSe3(e) * Inverse(X));
+    p.B.push_back(B);
+  }
+  const PosePairSummary spin = SolveAxZb(p);
+  ASSERT_TRUE(spin.converged);
+  const Eigen::Vector3d axis = X.linear() * Eigen::Vector3d::UnitZ();
+  EXPECT_GT(std::abs(spin.X_translation.weakest_direction.dot(axis)), 0.95);
+  EXPECT_GT(spin.X_translation.weakest_sigma_m, 10.0 * spin.X_translation.across_sigma_m);
+  EXPECT_GT(spin.condition_number, 100.0);
+  EXPECT_TRUE(std::any_of(spin.warnings.begin(), spin.warnings.end(), [](const std::string& w) {
+    return w.find("X's translation is poorly determined along") != std::string::npos;
+  })) << ::testing::PrintToString(spin.warnings);
+
+  const PosePairSummary varied = SolveAxZb(NoisyPairs(X, Z, 5, 30, 5e-4, 2e-3));
+  ASSERT_TRUE(varied.converged);
+  EXPECT_LT(varied.X_translation.weakest_sigma_m, 3.0 * varied.X_translation.across_sigma_m);
+  EXPECT_LT(varied.condition_number, spin.condition_number / 10.0);
+  for (const std::string& w : varied.warnings) {
+    EXPECT_EQ(w.find("poorly determined"), std::string::npos) << w;
+  }
+}
+
+}  // namespace
+}  // namespace mocomp::calib

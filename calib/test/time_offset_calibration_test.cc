@@ -58,22 +58,29 @@ TEST(TimeOffsetCalibration, RecoversAKnownOffsetAndTheHandEyePoses) {
   EXPECT_GT(r.without_offset.rms_translation_m, 2.0 * r.calibration.rms_translation_m);
 }
 
-TEST(TimeOffsetCalibration, ReportedSigmaMatchesTheSpreadOverSeeds) {
+TEST(TimeOffsetCalibration, ReportedSigmasMatchTheSpreadOverSeeds) {
   // Seeds 1-6, 2 mrad of rotation noise: measured errors -0.01 to +0.15 ms with a reported
-  // sigma of 0.08 ms.
-  double sum_e2 = 0.0, sum_sigma = 0.0;
+  // sigma of 0.08 ms. Both sigmas, the curvature's and the one over 10 time windows, must
+  // describe the errors here (white noise: the pairs are independent, and both are valid).
+  double sum_e2 = 0.0, sum_sigma = 0.0, sum_sigma_windows = 0.0;
   const int n = 6;
   for (uint64_t seed = 1; seed <= n; ++seed) {
     const Streams s = MakeStreams(0.037, 0.5e-3, 2e-3, seed);
     const TimeOffsetSummary r = SolveAxZbWithTimeOffset(s.A, s.B);
     const double e = r.offset_s - 0.037;
     EXPECT_LT(std::abs(e), 4.0 * r.sigma_offset_s) << "seed " << seed;
+    ASSERT_EQ(r.window_offsets_s.size(), 10u);
     sum_e2 += e * e;
     sum_sigma += r.sigma_offset_s;
+    sum_sigma_windows += r.sigma_offset_windows_s;
   }
+  // sqrt(chi^2_6 / 6) lies in 0.35-1.57 with 95 % probability.
   const double ratio = std::sqrt(sum_e2 / n) / (sum_sigma / n);
   EXPECT_GT(ratio, 0.3);
   EXPECT_LT(ratio, 2.0);
+  const double ratio_windows = std::sqrt(sum_e2 / n) / (sum_sigma_windows / n);
+  EXPECT_GT(ratio_windows, 0.3);
+  EXPECT_LT(ratio_windows, 2.0);
 }
 
 TEST(TimeOffsetCalibration, BadStreamsAreAClearError) {

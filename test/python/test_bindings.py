@@ -205,6 +205,11 @@ def test_calibration_recovers_the_simulated_registration():
     pp = calib.SolveAxZb(A, B)
     np.testing.assert_allclose(pp["X"], X, atol=1e-6)
     np.testing.assert_allclose(pp["Z"], Z, atol=1e-6)
+    # The degeneracy diagnostics come with it: a unit direction, sigmas, a condition number.
+    xt = pp["X_translation"]
+    assert abs(np.linalg.norm(xt["weakest_direction"]) - 1.0) < 1e-9
+    assert xt["weakest_sigma_mm"] >= xt["across_sigma_mm"] >= 0.0
+    assert pp["condition_number"] >= 1.0
 
 
 def test_motion_compensator_holds_without_target_and_follows_it():
@@ -317,6 +322,7 @@ def test_time_offset_and_kinematics_from_python():
     A = np.stack([Z @ hand(t + 0.021) @ core.Inverse(X) for t in tA])
     r = calib.SolveAxZbWithTimeOffset(tA, A, tB, B)
     assert abs(r["offset_s"] - 0.021) < 2e-4
+    assert len(r["window_offsets_s"]) == 10 and r["sigma_offset_windows_s"] > 0.0
     np.testing.assert_allclose(r["X"], X, atol=1e-4)
     data = sim.SimulateCalibration(num_samples=40, seed=1)
     k = calib.SolveRobotWorldHandEye(data["session"], estimate_kinematics=True)

@@ -54,6 +54,11 @@ def test_pose_streams_with_a_time_offset_eth(mocomp_bin, shared_dir, tmp_path):
     # Measured -16.6 +- 0.3 ms; the arm's stream lags the camera's.
     assert -0.025 < res["time_offset_s"] < -0.010
     assert res["sigma_time_offset_s"] < 1e-3
+    # Over 10 time windows the offset scatters more than the curvature says (0.71 against
+    # 0.34 ms): consecutive pairs of the streams are not independent.
+    assert len(res["window_time_offsets_s"]) == 10
+    assert res["sigma_time_offset_s"] < res["sigma_time_offset_windows_s"] < 3e-3
+    assert "time windows" in r.stdout
     assert res["residual_rms_mm"] < 4.0
     assert res["warnings"] == []  # the arm turned about every axis
     assert res["b_rotations"]["weakest_rms_deg"] > 5.0
@@ -75,6 +80,11 @@ def test_tabb_pose_pairs_from_the_command(mocomp_bin, shared_dir, tmp_path):
     assert "WARNING: the A poses" in r.stdout
     # Its X to some 10 mm (the reference lies 46 mm away: another error is minimised).
     assert 3.0 < max(res["sigma_X"]["translation_mm"]) < 20.0
+    # The least determined direction is at least as uncertain as the worst axis, and printed.
+    xt = res["X_translation"]
+    assert xt["weakest_sigma_mm"] >= max(res["sigma_X"]["translation_mm"]) - 1e-6
+    assert abs(sum(c * c for c in xt["weakest_direction"]) - 1.0) < 1e-6
+    assert "X's translation least determined along" in r.stdout and res["condition_number"] > 1.0
 
 
 def test_calibrate_needs_one_input(mocomp_bin, tmp_path):

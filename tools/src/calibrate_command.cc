@@ -173,8 +173,12 @@ void CalibratePosePairs(const std::string& tabb, const std::string& a_path,
                 << B.size() << " poses, not synchronised): time offset " << t->offset_s << " +- "
                 << t->sigma_offset_s << " s (speed profiles: " << t->correlation_offset_s
                 << " s, correlation " << std::setprecision(3) << t->correlation_peak << ")\n"
-                << "  taken as synchronised: pair RMS " << 1e3 * t->without_offset.rms_translation_m
-                << " mm, " << kDeg * t->without_offset.rms_rotation_rad << " deg\n";
+                << "  sigma of the offset: " << std::setprecision(2) << 1e3 * t->sigma_offset_s
+                << " ms from the cost's curvature, " << 1e3 * t->sigma_offset_windows_s
+                << " ms over " << t->window_offsets_s.size() << " time windows\n"
+                << std::setprecision(3) << "  taken as synchronised: pair RMS "
+                << 1e3 * t->without_offset.rms_translation_m << " mm, "
+                << kDeg * t->without_offset.rms_rotation_rad << " deg\n";
     } else {
       for (const StampedPose& x : A) {
         Pose b;
@@ -200,6 +204,17 @@ void CalibratePosePairs(const std::string& tabb, const std::string& a_path,
               << " deg\n"
               << std::setprecision(3);
   }
+  for (const auto& [name, t] :
+       {std::pair<const char*, const calib::TranslationObservability*>{"X", &s.X_translation},
+        {"Z", &s.Z_translation}}) {
+    std::cout << "  " << name << "'s translation least determined along (" << std::setprecision(2)
+              << t->weakest_direction.x() << ", " << t->weakest_direction.y() << ", "
+              << t->weakest_direction.z() << "): " << 1e3 * t->weakest_sigma_m << " mm, across it "
+              << 1e3 * t->across_sigma_m << " mm\n"
+              << std::setprecision(3);
+  }
+  std::cout << "  condition number (correlations of X and Z): " << std::setprecision(1)
+            << s.condition_number << std::setprecision(3) << "\n";
   for (const std::string& w : s.warnings) std::cout << "  WARNING: " << w << "\n";
   for (int i : s.outliers) {
     std::cout << "  outlier pair " << i << ": " << std::setprecision(1) << s.pair_normalised[i]

@@ -142,6 +142,18 @@ void WritePosePairResult(const std::string& path, const PosePairSummary& r,
   EmitPose(e, r.Z);
   EmitSigma(e, "sigma_X", r.sigma_X);
   EmitSigma(e, "sigma_Z", r.sigma_Z);
+  // The least determined direction of each translation (a motion the poses lack).
+  for (const auto& [key, t] :
+       {std::pair<const char*, const TranslationObservability*>{"X_translation", &r.X_translation},
+        {"Z_translation", &r.Z_translation}}) {
+    e << YAML::Key << key << YAML::Value << YAML::BeginMap << YAML::Key << "weakest_direction"
+      << YAML::Value << YAML::Flow
+      << std::vector<double>{t->weakest_direction.x(), t->weakest_direction.y(),
+                             t->weakest_direction.z()}
+      << YAML::Key << "weakest_sigma_mm" << YAML::Value << 1e3 * t->weakest_sigma_m << YAML::Key
+      << "across_sigma_mm" << YAML::Value << 1e3 * t->across_sigma_m << YAML::EndMap;
+  }
+  e << YAML::Key << "condition_number" << YAML::Value << r.condition_number;
   e << YAML::Key << "residual_rms_mm" << YAML::Value << 1e3 * r.rms_translation_m;
   e << YAML::Key << "residual_rms_deg" << YAML::Value << kDeg * r.rms_rotation_rad;
   e << YAML::Key << "pairs" << YAML::Value << r.pair_translation_m.size();
@@ -172,6 +184,9 @@ void WritePosePairResult(const std::string& path, const PosePairSummary& r,
   if (t) {
     e << YAML::Key << "time_offset_s" << YAML::Value << t->offset_s;
     e << YAML::Key << "sigma_time_offset_s" << YAML::Value << t->sigma_offset_s;
+    // The same over disjoint time windows (consecutive pairs are not independent).
+    e << YAML::Key << "sigma_time_offset_windows_s" << YAML::Value << t->sigma_offset_windows_s;
+    e << YAML::Key << "window_time_offsets_s" << YAML::Value << YAML::Flow << t->window_offsets_s;
     e << YAML::Key << "time_offset_from_speeds_s" << YAML::Value << t->correlation_offset_s;
   }
   if (streams) {

@@ -55,7 +55,7 @@ def SmoothSession(session: mocomp._mocomp.core.TrackingSession, window_s: float 
     """
 def SolveAxZb(A: numpy.ndarray, B: numpy.ndarray, sigma_m: float = 0.001, sigma_rad: float = 0.001) -> dict:
     """
-    Pose-pair calibration A_i X = Z B_i (A, B: N x 4 x 4). Returns X, Z, residuals and the indices of outlier pairs.
+    Pose-pair calibration A_i X = Z B_i (A, B: N x 4 x 4). Returns X, Z, residuals, the indices of outlier pairs, warnings, condition_number (of the correlations of X and Z) and X_translation / Z_translation (the least determined direction and its sigma, mm).
     """
 def SolveAxZbWithTimeOffset(t_A: numpy.ndarray, A: numpy.ndarray, t_B: numpy.ndarray, B: numpy.ndarray) -> dict:
     """

@@ -31,8 +31,20 @@ struct PosePairOptions {
   bool scale_from_data = true;
   bool opencv_start = true;
   bool covariance = true;  // the sigmas of X and Z (PosePairSummary::sigma_X, sigma_Z)
+  // Warn when the translation of X or Z is this many times less certain along its weakest
+  // direction than across it (a direction the motions hardly determine).
+  double max_sigma_ratio = 3.0;
   int max_iterations = 200;
   bool IsValid(std::string* why) const;
+};
+
+// How well a translation is determined in each direction: the principal axes of its 3 x 3
+// covariance. NaN when the covariance could not be computed.
+struct TranslationObservability {
+  // Unit, in the parent frame of X or Z (X: the frame the A poses move; Z: their base).
+  Eigen::Vector3d weakest_direction = Eigen::Vector3d::Constant(std::nan(""));
+  double weakest_sigma_m = std::nan("");  // 1-sigma along it
+  double across_sigma_m = std::nan("");   // the larger of the two 1-sigmas across it
 };
 
 struct PosePairSummary {
@@ -54,6 +66,11 @@ struct PosePairSummary {
   // from the Ceres covariance at the fitted noise scale (the residuals are whitened with it);
   // NaN when it could not be computed.
   Vector6d sigma_X = Vector6d::Constant(std::nan("")), sigma_Z = Vector6d::Constant(std::nan(""));
+  TranslationObservability X_translation, Z_translation;
+  // The condition number of the correlation matrix of X and Z's 12 parameters (unit-free: 1 when
+  // the data determine them independently, large when some combination is hardly determined;
+  // infinite when one is not at all); NaN without the covariance.
+  double condition_number = std::nan("");
   std::vector<std::string> warnings;
 };
 

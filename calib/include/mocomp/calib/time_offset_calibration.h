@@ -1,6 +1,7 @@
 #ifndef MOCOMP_CALIB_TIME_OFFSET_CALIBRATION_H_
 #define MOCOMP_CALIB_TIME_OFFSET_CALIBRATION_H_
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,9 @@ struct TimeOffsetOptions {
   // peak (s), to this tolerance (s).
   double refine_window_s = 0.03;
   double tolerance_s = 1e-4;
+  // The offset is also refined on each of this many disjoint time windows of the pairs, and
+  // their spread gives a second sigma (TimeOffsetSummary::sigma_offset_windows_s); 0: not.
+  int windows = 10;
   PosePairOptions solver;
   // Weights of the pose-pair residuals: re-estimated from the residuals of a first solve at the
   // correlation peak, so that the outlier test and the offset's sigma use the data's own scale.
@@ -39,8 +43,14 @@ struct TimeOffsetSummary {
   double correlation_peak = 0.0;      // their correlation coefficient there (1: identical)
   double offset_s = 0.0;              // refined: the minimum of the AX = ZB cost
   double sigma_offset_s = 0.0;        // 1 sigma, from the cost's curvature at the minimum
-  PosePairSummary calibration;        // X, Z at offset_s
-  PosePairSummary without_offset;     // X, Z with the streams taken as synchronised
+  // 1 sigma over time windows (batch means): the offsets refined on `windows` disjoint windows
+  // of the pairs, their standard deviation / sqrt(windows). The curvature's sigma takes every
+  // pair as independent; consecutive pairs of a stream share their motion and the errors of the
+  // samples between them, which this one sees. NaN when not computed.
+  double sigma_offset_windows_s = std::nan("");
+  std::vector<double> window_offsets_s;
+  PosePairSummary calibration;     // X, Z at offset_s
+  PosePairSummary without_offset;  // X, Z with the streams taken as synchronised
   int num_pairs = 0;
   double sigma_m = 0.0, sigma_rad = 0.0;  // the re-estimated weights (per axis)
 };
