@@ -6,6 +6,7 @@ mocomp_add_library(calib
     src/pose_pair_calibration.cc
     src/rotation_spread.cc
     src/chain_covariance.cc
+    src/cross_validation.cc
     src/tangent_covariance.cc
     src/robot_world_hand_eye.cc
     src/smoother_factors.cc

@@ -4,6 +4,7 @@
 #include <pybind11/stl.h>
 
 #include "bindings.h"
+#include "mocomp/calib/cross_validation.h"
 #include "mocomp/calib/pose_pair_calibration.h"
 #include "mocomp/calib/robot_world_hand_eye.h"
 #include "mocomp/calib/target_calibration.h"
@@ -282,6 +283,28 @@ void BindCalib(py::module_& m) {
       "Pose-pair calibration A_i X = Z B_i (A, B: N x 4 x 4). Returns X, Z, residuals, the "
       "indices of outlier pairs, warnings, condition_number (of the correlations of X and Z) and "
       "X_translation / Z_translation (the least determined direction and its sigma, mm).");
+
+  m.def(
+      "CrossValidateAxZb",
+      [](const py::array_t<double>& A, const py::array_t<double>& B, int folds, double sigma_m,
+         double sigma_rad) {
+        calib::PosePairProblem p;
+        p.A = PosesFromArray(A);
+        p.B = PosesFromArray(B);
+        p.sigma_m = sigma_m;
+        p.sigma_rad = sigma_rad;
+        const calib::HeldOutError e = calib::CrossValidateAxZb(p, folds);
+        py::dict d;
+        d["folds"] = e.folds;
+        d["pairs"] = e.pairs;
+        d["rms_translation_mm"] = 1e3 * e.rms_translation_m;
+        d["rms_rotation_deg"] = kDeg * e.rms_rotation_rad;
+        return d;
+      },
+      py::arg("A"), py::arg("B"), py::arg("folds") = 5, py::arg("sigma_m") = 1e-3,
+      py::arg("sigma_rad") = 1e-3,
+      "k-fold cross-validation of SolveAxZb with contiguous folds: the pair RMS (mm, deg) of "
+      "pairs predicted by X and Z fitted without them.");
 
   py::class_<calib::SmootherResult>(
       m, "SmootherResult",

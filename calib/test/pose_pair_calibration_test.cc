@@ -1,5 +1,7 @@
 #include "mocomp/calib/pose_pair_calibration.h"
 
+#include "mocomp/calib/cross_validation.h"
+
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -64,6 +66,27 @@ TEST(PosePairCalibration, TheNoiseScaleComesFromTheDataAndOnlyRealOutliersStandO
 // as often as a Gaussian's do (68.3 %, 95.4 %). Measured: 64.7 / 93.9 % here (60 seeds x 12
 // correlated components, a sampling error of about 3 points), 66.5 / 94.4 % at 100 seeds,
 // 67.5 / 94.8 % at 300; with the true noise instead of the fitted scale 68.1 / 94.9 % at 300.
+// Pairs the fit has not seen are predicted worse than the fitted ones (by about
+// sqrt((1 + 12/6N) / (1 - 12/6N)), 1.1 at 40 pairs), and not by much on clean data.
+TEST(PosePairCalibration, HeldOutErrorIsAboveTheFitsResidualAndTheCurveEndsAtIt) {
+  const Pose X = MakePose({0.05, 0.0, 0.1}, {0.1, 0.2, -0.3});
+  const Pose Z = MakePose({0.3, 0.4, 1.2}, {1.0, -0.5, 0.2});
+  const PosePairProblem p = NoisyPairs(X, Z, 7, 40, 1e-3, 5e-3);
+  const PosePairSummary fit = SolveAxZb(p);
+  const HeldOutError cv = CrossValidateAxZb(p, 5);
+  EXPECT_EQ(cv.pairs, 40);
+  EXPECT_GT(cv.rms_translation_m, fit.rms_translation_m);
+  EXPECT_LT(cv.rms_translation_m, 1.5 * fit.rms_translation_m);
+  EXPECT_GT(cv.rms_rotation_rad, fit.rms_rotation_rad);
+  EXPECT_LT(cv.rms_rotation_rad, 1.5 * fit.rms_rotation_rad);
+  const std::vector<LearningCurvePoint> curve = AxZbLearningCurve(p, {10, 15, 30, 40}, 5);
+  ASSERT_EQ(curve.size(), 3u);  // 10 pairs are too few for 5 folds
+  EXPECT_EQ(curve.front().pairs, 15);
+  EXPECT_DOUBLE_EQ(curve.back().held_out.rms_translation_m, cv.rms_translation_m);
+  EXPECT_THROW(CrossValidateAxZb(p, 1), std::invalid_argument);
+  EXPECT_THROW(CrossValidateAxZb(p, 20), std::invalid_argument);
+}
+
 TEST(PosePairCalibration, TheSigmasOfXAndZCoverTheirErrors) {
   const Pose X = MakePose({0.05, 0.0, 0.1}, {0.1, 0.2, -0.3});
   const Pose Z = MakePose({0.3, 0.4, 1.2}, {1.0, -0.5, 0.2});

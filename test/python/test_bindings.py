@@ -210,6 +210,8 @@ def test_calibration_recovers_the_simulated_registration():
     assert abs(np.linalg.norm(xt["weakest_direction"]) - 1.0) < 1e-9
     assert xt["weakest_sigma_mm"] >= xt["across_sigma_mm"] >= 0.0
     assert pp["condition_number"] >= 1.0
+    cv = calib.CrossValidateAxZb(A, B, folds=3)
+    assert cv["pairs"] == len(A) and cv["rms_translation_mm"] < 1e-3  # exact pairs
 
 
 def test_motion_compensator_holds_without_target_and_follows_it():

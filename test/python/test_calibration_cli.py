@@ -85,6 +85,8 @@ def test_tabb_pose_pairs_from_the_command(mocomp_bin, shared_dir, tmp_path):
     assert xt["weakest_sigma_mm"] >= max(res["sigma_X"]["translation_mm"]) - 1e-6
     assert abs(sum(c * c for c in xt["weakest_direction"]) - 1.0) < 1e-6
     assert "X's translation least determined along" in r.stdout and res["condition_number"] > 1.0
+    # Held-out pairs (5 contiguous folds) are predicted worse than the fitted ones: 16.4 mm.
+    assert res["residual_rms_mm"] < res["held_out"]["rms_mm"] < 25.0
 
 
 def test_calibrate_needs_one_input(mocomp_bin, tmp_path):

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <memory>
 
+#include "mocomp/calib/cross_validation.h"
 #include "mocomp/calib/io/calibration_io.h"
 #include "mocomp/calib/io/tabb.h"
 #include "mocomp/calib/pose_pair_calibration.h"
@@ -121,7 +122,7 @@ CalibrationRun Calibrate(const CalibrationSession& all, double holdout, bool com
 // t,x,y,z,qx,qy,qz,qw), with an unknown time offset between the streams when asked.
 void CalibratePosePairs(const std::string& tabb, const std::string& a_path,
                         const std::string& b_path, bool invert_a, bool invert_b, bool time_offset,
-                        bool compare_opencv, const std::string& out_path) {
+                        bool compare_opencv, bool learning_curve, const std::string& out_path) {
   calib::PosePairProblem p;
   calib::PosePairSummary s;
   std::unique_ptr<calib::TimeOffsetSummary> t;
@@ -190,6 +191,8 @@ void CalibratePosePairs(const std::string& tabb, const std::string& a_path,
       std::cout << "mocomp calibrate (" << p.A.size() << " pose pairs)\n";
     }
   }
+  constexpr int kFolds = 5;
+  if (p.A.size() >= 3 * kFolds) s.held_out = calib::CrossValidateAxZb(p, kFolds);
   std::cout << std::fixed << std::setprecision(3) << "  ours (Ceres): pair RMS "
             << 1e3 * s.rms_translation_m << " mm, " << kDeg * s.rms_rotation_rad << " deg; "
             << s.outliers.size() << " outlier pairs; "
@@ -215,6 +218,22 @@ void CalibratePosePairs(const std::string& tabb, const std::string& a_path,
   }
   std::cout << "  condition number (correlations of X and Z): " << std::setprecision(1)
             << s.condition_number << std::setprecision(3) << "\n";
+  std::cout << "  held out (" << s.held_out.folds << " contiguous folds, what to expect on new "
+            << "poses): pair RMS " << 1e3 * s.held_out.rms_translation_m << " mm, "
+            << kDeg * s.held_out.rms_rotation_rad << " deg\n";
+  if (learning_curve) {
+    std::vector<int> sizes;
+    for (int n = 3 * kFolds; n < static_cast<int>(p.A.size()); n *= 2) sizes.push_back(n);
+    sizes.push_back(static_cast<int>(p.A.size()));
+    std::cout << "  learning curve (pairs taken evenly along the data, " << kFolds
+              << "-fold held-out pair RMS):\n";
+    for (const calib::LearningCurvePoint& c : calib::AxZbLearningCurve(p, sizes, kFolds)) {
+      std::cout << "    " << std::setw(6) << c.pairs << " pairs: " << std::setprecision(2)
+                << 1e3 * c.held_out.rms_translation_m << " mm, "
+                << kDeg * c.held_out.rms_rotation_rad << " deg\n"
+                << std::setprecision(3);
+    }
+  }
   for (const std::string& w : s.warnings) std::cout << "  WARNING: " << w << "\n";
   for (int i : s.outliers) {
     std::cout << "  outlier pair " << i << ": " << std::setprecision(1) << s.pair_normalised[i]
@@ -279,7 +298,7 @@ void AddCalibrateCommand(CLI::App& app) {
     bool unknown_geometry = false, no_latency = false;
     double holdout = 0.0;
     bool compare_opencv = false, kinematics = false, invert_a = false, invert_b = false,
-         time_offset = false;
+         time_offset = false, learning_curve = false;
   };
   auto a = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
@@ -321,6 +340,10 @@ void AddCalibrateCommand(CLI::App& app) {
   cmd->add_flag("--compare-opencv", a->compare_opencv,
                 "--session, pose pairs: print OpenCV's SHAH and LI beside ours")
       ->excludes(target);
+  cmd->add_flag("--learning-curve", a->learning_curve,
+                "Pose pairs: the held-out error against the number of pairs (do more help?)")
+      ->excludes(session)
+      ->excludes(target);
   cmd->add_flag("--kinematics", a->kinematics,
                 "--session: estimate DH and joint-offset corrections too (priors 0.5 mm, "
                 "0.05 deg)")
@@ -336,7 +359,7 @@ void AddCalibrateCommand(CLI::App& app) {
                           "calibrate: give --session DIR, --tabb DIR, --target-session DIR, or "
                           "--a-poses and --b-poses");
       CalibratePosePairs(a->tabb, a->a_poses, a->b_poses, a->invert_a, a->invert_b, a->time_offset,
-                         a->compare_opencv, a->out);
+                         a->compare_opencv, a->learning_curve, a->out);
       return;
     }
     const CalibrationSession p = io::ReadCalibrationSession(a->session);

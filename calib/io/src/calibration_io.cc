@@ -154,6 +154,11 @@ void WritePosePairResult(const std::string& path, const PosePairSummary& r,
       << "across_sigma_mm" << YAML::Value << 1e3 * t->across_sigma_m << YAML::EndMap;
   }
   e << YAML::Key << "condition_number" << YAML::Value << r.condition_number;
+  // Pairs predicted by a fit that did not see them (k contiguous folds).
+  e << YAML::Key << "held_out" << YAML::Value << YAML::BeginMap << YAML::Key << "folds"
+    << YAML::Value << r.held_out.folds << YAML::Key << "rms_mm" << YAML::Value
+    << 1e3 * r.held_out.rms_translation_m << YAML::Key << "rms_deg" << YAML::Value
+    << kDeg * r.held_out.rms_rotation_rad << YAML::EndMap;
   e << YAML::Key << "residual_rms_mm" << YAML::Value << 1e3 * r.rms_translation_m;
   e << YAML::Key << "residual_rms_deg" << YAML::Value << kDeg * r.rms_rotation_rad;
   e << YAML::Key << "pairs" << YAML::Value << r.pair_translation_m.size();

@@ -5,7 +5,7 @@ from __future__ import annotations
 import mocomp._mocomp.core
 import numpy
 import typing
-__all__: list[str] = ['CalibrateTarget', 'CalibrationSession', 'ClosedFormRobotWorldHandEye', 'CrossCheckEkf', 'MarkerPredictionRms', 'SmoothSession', 'SmootherResult', 'SolveAxZb', 'SolveAxZbWithTimeOffset', 'SolveRobotWorldHandEye']
+__all__: list[str] = ['CalibrateTarget', 'CalibrationSession', 'ClosedFormRobotWorldHandEye', 'CrossCheckEkf', 'CrossValidateAxZb', 'MarkerPredictionRms', 'SmoothSession', 'SmootherResult', 'SolveAxZb', 'SolveAxZbWithTimeOffset', 'SolveRobotWorldHandEye']
 class CalibrationSession:
     """
     A calibration session: the arm's DH chain, the robot body's markers in M (N x 3, m), the samples (q: S x n link-side rad; markers: rows [sample, marker, x, y, z, quality] in W) and the tracker's noise.
@@ -44,6 +44,10 @@ def ClosedFormRobotWorldHandEye(session: CalibrationSession, method: str = 'shah
 def CrossCheckEkf(ekf: mocomp._mocomp.core.TrackingEstimate, smoother: SmootherResult, O_T_U: numpy.ndarray, probability: float = 0.99, max_disagreeing_fraction: float = 0.05) -> dict:
     """
     Compares the EKF's estimate with the smoother's, normalised by the covariance of their difference (P_ekf - P_smoother); flags the EKF where it disagrees beyond it.
+    """
+def CrossValidateAxZb(A: numpy.ndarray, B: numpy.ndarray, folds: int = 5, sigma_m: float = 0.001, sigma_rad: float = 0.001) -> dict:
+    """
+    k-fold cross-validation of SolveAxZb with contiguous folds: the pair RMS (mm, deg) of pairs predicted by X and Z fitted without them.
     """
 def MarkerPredictionRms(session: CalibrationSession, W_T_B: numpy.ndarray, H_T_M: numpy.ndarray) -> float:
     """

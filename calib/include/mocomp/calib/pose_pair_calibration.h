@@ -47,6 +47,14 @@ struct TranslationObservability {
   double across_sigma_m = std::nan("");   // the larger of the two 1-sigmas across it
 };
 
+// The error of X and Z on pairs the fit did not see (CrossValidateAxZb): what to expect of new
+// poses, where the fit's own residual flatters. NaN when not computed.
+struct HeldOutError {
+  int folds = 0;
+  int pairs = 0;  // predicted
+  double rms_translation_m = std::nan(""), rms_rotation_rad = std::nan("");
+};
+
 struct PosePairSummary {
   bool converged = false;
   std::string start;
@@ -71,6 +79,8 @@ struct PosePairSummary {
   // the data determine them independently, large when some combination is hardly determined;
   // infinite when one is not at all); NaN without the covariance.
   double condition_number = std::nan("");
+  // Filled by the caller from CrossValidateAxZb (SolveAxZb does not: it is k more solves).
+  HeldOutError held_out;
   std::vector<std::string> warnings;
 };
 
