@@ -218,9 +218,13 @@ void CalibratePosePairs(const std::string& tabb, const std::string& a_path,
   }
   std::cout << "  condition number (correlations of X and Z): " << std::setprecision(1)
             << s.condition_number << std::setprecision(3) << "\n";
-  std::cout << "  held out (" << s.held_out.folds << " contiguous folds, what to expect on new "
-            << "poses): pair RMS " << 1e3 * s.held_out.rms_translation_m << " mm, "
-            << kDeg * s.held_out.rms_rotation_rad << " deg\n";
+  if (s.held_out.folds > 0) {
+    std::cout << "  held out (" << s.held_out.folds << " contiguous folds, what to expect on new "
+              << "poses): pair RMS " << 1e3 * s.held_out.rms_translation_m << " mm, "
+              << kDeg * s.held_out.rms_rotation_rad << " deg\n";
+  } else {
+    std::cout << "  held out: not computed (" << 3 * kFolds << " or more pairs are needed)\n";
+  }
   if (learning_curve) {
     std::vector<int> sizes;
     for (int n = 3 * kFolds; n < static_cast<int>(p.A.size()); n *= 2) sizes.push_back(n);
