@@ -136,13 +136,16 @@ TranslationObservability Observability(const Eigen::Matrix3d& C) {
   return t;
 }
 
+// C: the 12 x 12 covariance of [rX, pX, rZ, pZ].
 double CorrelationConditionNumber(const Eigen::MatrixXd& C) {
-  const Eigen::VectorXd d = C.diagonal().cwiseMax(0.0).cwiseSqrt();
+  using Matrix12d = Eigen::Matrix<double, 12, 12>;
+  using Vector12d = Eigen::Matrix<double, 12, 1>;
+  const Vector12d d = Matrix12d(C).diagonal().cwiseMax(0.0).cwiseSqrt();
   if (!(d.minCoeff() > 0.0)) return std::numeric_limits<double>::infinity();
-  const Eigen::MatrixXd R = d.cwiseInverse().asDiagonal() * C * d.cwiseInverse().asDiagonal();
-  const Eigen::VectorXd lambda = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(R).eigenvalues();
-  return lambda[0] > 1e-12 * lambda[lambda.size() - 1] ? lambda[lambda.size() - 1] / lambda[0]
-                                                       : std::numeric_limits<double>::infinity();
+  const Matrix12d R = d.cwiseInverse().asDiagonal() * Matrix12d(C) * d.cwiseInverse().asDiagonal();
+  const Vector12d lambda = Eigen::SelfAdjointEigenSolver<Matrix12d>(R).eigenvalues();
+  return lambda[0] > 1e-12 * lambda[11] ? lambda[11] / lambda[0]
+                                        : std::numeric_limits<double>::infinity();
 }
 
 std::string PoorlyDeterminedTranslation(const char* name, const char* frame,

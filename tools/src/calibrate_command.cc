@@ -207,13 +207,13 @@ void CalibratePosePairs(const std::string& tabb, const std::string& a_path,
               << " deg\n"
               << std::setprecision(3);
   }
-  for (const auto& [name, t] :
+  for (const auto& [name, obs] :
        {std::pair<const char*, const calib::TranslationObservability*>{"X", &s.X_translation},
         {"Z", &s.Z_translation}}) {
     std::cout << "  " << name << "'s translation least determined along (" << std::setprecision(2)
-              << t->weakest_direction.x() << ", " << t->weakest_direction.y() << ", "
-              << t->weakest_direction.z() << "): " << 1e3 * t->weakest_sigma_m << " mm, across it "
-              << 1e3 * t->across_sigma_m << " mm\n"
+              << obs->weakest_direction.x() << ", " << obs->weakest_direction.y() << ", "
+              << obs->weakest_direction.z() << "): " << 1e3 * obs->weakest_sigma_m
+              << " mm, across it " << 1e3 * obs->across_sigma_m << " mm\n"
               << std::setprecision(3);
   }
   std::cout << "  condition number (correlations of X and Z): " << std::setprecision(1)

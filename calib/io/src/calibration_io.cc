@@ -143,15 +143,15 @@ void WritePosePairResult(const std::string& path, const PosePairSummary& r,
   EmitSigma(e, "sigma_X", r.sigma_X);
   EmitSigma(e, "sigma_Z", r.sigma_Z);
   // The least determined direction of each translation (a motion the poses lack).
-  for (const auto& [key, t] :
+  for (const auto& [key, obs] :
        {std::pair<const char*, const TranslationObservability*>{"X_translation", &r.X_translation},
         {"Z_translation", &r.Z_translation}}) {
     e << YAML::Key << key << YAML::Value << YAML::BeginMap << YAML::Key << "weakest_direction"
       << YAML::Value << YAML::Flow
-      << std::vector<double>{t->weakest_direction.x(), t->weakest_direction.y(),
-                             t->weakest_direction.z()}
-      << YAML::Key << "weakest_sigma_mm" << YAML::Value << 1e3 * t->weakest_sigma_m << YAML::Key
-      << "across_sigma_mm" << YAML::Value << 1e3 * t->across_sigma_m << YAML::EndMap;
+      << std::vector<double>{obs->weakest_direction.x(), obs->weakest_direction.y(),
+                             obs->weakest_direction.z()}
+      << YAML::Key << "weakest_sigma_mm" << YAML::Value << 1e3 * obs->weakest_sigma_m << YAML::Key
+      << "across_sigma_mm" << YAML::Value << 1e3 * obs->across_sigma_m << YAML::EndMap;
   }
   e << YAML::Key << "condition_number" << YAML::Value << r.condition_number;
   // Pairs predicted by a fit that did not see them (k contiguous folds).
