@@ -27,6 +27,17 @@ Eigen::MatrixXd Rows(const std::vector<Eigen::Vector3d>& v) {
   return a;
 }
 
+calib::PosePairProblem PosePairsFromArrays(const py::array_t<double>& A,
+                                           const py::array_t<double>& B, double sigma_m,
+                                           double sigma_rad) {
+  calib::PosePairProblem p;
+  p.A = PosesFromArray(A);
+  p.B = PosesFromArray(B);
+  p.sigma_m = sigma_m;
+  p.sigma_rad = sigma_rad;
+  return p;
+}
+
 py::dict SmootherSummaryDict(const calib::WindowedSmootherSummary& s) {
   py::dict d;
   d["states"] = s.states;
@@ -252,12 +263,8 @@ void BindCalib(py::module_& m) {
       "SolveAxZb",
       [](const py::array_t<double>& A, const py::array_t<double>& B, double sigma_m,
          double sigma_rad) {
-        calib::PosePairProblem p;
-        p.A = PosesFromArray(A);
-        p.B = PosesFromArray(B);
-        p.sigma_m = sigma_m;
-        p.sigma_rad = sigma_rad;
-        const calib::PosePairSummary s = calib::SolveAxZb(p);
+        const calib::PosePairSummary s =
+            calib::SolveAxZb(PosePairsFromArrays(A, B, sigma_m, sigma_rad));
         py::dict d;
         d["converged"] = s.converged;
         d["start"] = s.start;
@@ -288,12 +295,8 @@ void BindCalib(py::module_& m) {
       "CrossValidateAxZb",
       [](const py::array_t<double>& A, const py::array_t<double>& B, int folds, double sigma_m,
          double sigma_rad) {
-        calib::PosePairProblem p;
-        p.A = PosesFromArray(A);
-        p.B = PosesFromArray(B);
-        p.sigma_m = sigma_m;
-        p.sigma_rad = sigma_rad;
-        const calib::HeldOutError e = calib::CrossValidateAxZb(p, folds);
+        const calib::HeldOutError e =
+            calib::CrossValidateAxZb(PosePairsFromArrays(A, B, sigma_m, sigma_rad), folds);
         py::dict d;
         d["folds"] = e.folds;
         d["pairs"] = e.pairs;

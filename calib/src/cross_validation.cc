@@ -3,9 +3,25 @@
 #include <cmath>
 
 #include "mocomp/core/check.h"
-#include "mocomp/core/se3.h"
 
 namespace mocomp::calib {
+namespace {
+
+// The pairs of p whose index passes keep(i), with p's noise scale.
+template <typename Keep>
+PosePairProblem SelectPairs(const PosePairProblem& p, Keep keep) {
+  PosePairProblem out;
+  out.sigma_m = p.sigma_m;
+  out.sigma_rad = p.sigma_rad;
+  for (size_t i = 0; i < p.A.size(); ++i) {
+    if (!keep(i)) continue;
+    out.A.push_back(p.A[i]);
+    out.B.push_back(p.B[i]);
+  }
+  return out;
+}
+
+}  // namespace
 
 HeldOutError CrossValidateAxZb(const PosePairProblem& p, int folds, const PosePairOptions& o) {
   MOCOMP_THROW_UNLESS(folds >= 2, "cross-validation: 2 or more folds are needed, not " << folds);
@@ -20,21 +36,14 @@ HeldOutError CrossValidateAxZb(const PosePairProblem& p, int folds, const PosePa
   double st = 0.0, sr = 0.0;
   for (int f = 0; f < folds; ++f) {
     const size_t a = f * n / folds, b = (f + 1) * n / folds;
-    PosePairProblem train;
-    train.sigma_m = p.sigma_m;
-    train.sigma_rad = p.sigma_rad;
-    for (size_t i = 0; i < n; ++i) {
-      if (i >= a && i < b) continue;
-      train.A.push_back(p.A[i]);
-      train.B.push_back(p.B[i]);
-    }
-    const PosePairSummary s = SolveAxZb(train, fit);
-    for (size_t i = a; i < b; ++i) {
-      const PoseDistance d = Distance(s.Z * p.B[i], p.A[i] * s.X);
-      st += d.translation_m * d.translation_m;
-      sr += d.rotation_rad * d.rotation_rad;
-      ++e.pairs;
-    }
+    const PosePairSummary s =
+        SolveAxZb(SelectPairs(p, [a, b](size_t i) { return i < a || i >= b; }), fit);
+    const PosePairProblem held = SelectPairs(p, [a, b](size_t i) { return i >= a && i < b; });
+    const auto [rms_t, rms_r] = AxZbResidualRms(held, s.X, s.Z);
+    const double m = static_cast<double>(held.A.size());
+    st += rms_t * rms_t * m;
+    sr += rms_r * rms_r * m;
+    e.pairs += static_cast<int>(held.A.size());
   }
   e.rms_translation_m = std::sqrt(st / e.pairs);
   e.rms_rotation_rad = std::sqrt(sr / e.pairs);

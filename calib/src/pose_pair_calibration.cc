@@ -5,6 +5,7 @@
 #include <iomanip>
 #include <limits>
 #include <sstream>
+#include <tuple>
 
 #include <ceres/ceres.h>
 #include <ceres/rotation.h>
@@ -279,13 +280,13 @@ PosePairSummary SolveAxZb(const PosePairProblem& p, const PosePairOptions& o) {
   for (const RotationSpread* r : {&s.a_spread, &s.b_spread}) {
     s.warnings.insert(s.warnings.end(), r->warnings.begin(), r->warnings.end());
   }
-  if (s.X_translation.weakest_sigma_m > o.max_sigma_ratio * s.X_translation.across_sigma_m) {
-    s.warnings.push_back(PoorlyDeterminedTranslation("X", "the frame the A poses move (X's parent)",
-                                                     s.X_translation));
-  }
-  if (s.Z_translation.weakest_sigma_m > o.max_sigma_ratio * s.Z_translation.across_sigma_m) {
-    s.warnings.push_back(
-        PoorlyDeterminedTranslation("Z", "the A poses' base frame (Z's parent)", s.Z_translation));
+  for (const auto& [name, frame, obs] :
+       {std::tuple<const char*, const char*, const TranslationObservability*>{
+            "X", "the frame the A poses move (X's parent)", &s.X_translation},
+        {"Z", "the A poses' base frame (Z's parent)", &s.Z_translation}}) {
+    if (obs->weakest_sigma_m > o.max_sigma_ratio * obs->across_sigma_m) {
+      s.warnings.push_back(PoorlyDeterminedTranslation(name, frame, *obs));
+    }
   }
   return s;
 }

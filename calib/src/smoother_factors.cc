@@ -119,12 +119,10 @@ struct StatePriorResidual {
 template <int R>
 void TangentToAmbient(const double* pose, const Eigen::Matrix<double, R, 6>& J_tangent,
                       double* J_ambient) {
+  Eigen::Matrix<double, 6, 7, Eigen::RowMajor> M;
+  PoseManifold().MinusJacobian(pose, M.data());
   Eigen::Map<Eigen::Matrix<double, R, 7, Eigen::RowMajor>> J(J_ambient);
-  const Eigen::Vector3d v(pose[3], pose[4], pose[5]);
-  J.template leftCols<3>() = J_tangent.template leftCols<3>();
-  J.template middleCols<3>(3) =
-      J_tangent.template rightCols<3>() * (2.0 * (pose[6] * Eigen::Matrix3d::Identity() - Hat(v)));
-  J.col(6) = J_tangent.template rightCols<3>() * (-2.0 * v);
+  J = J_tangent * M;
 }
 
 // The marker factor with its Jacobians by hand (it is most of the residual blocks):

@@ -185,9 +185,12 @@ TimeOffsetSummary SolveAxZbWithTimeOffset(const std::vector<StampedPose>& A,
       prof.A_used.push_back(a);
     }
   }
-  r.offset_s = GoldenSectionMinimum([&prof](double x) { return prof.Cost(x); },
-                                    r.correlation_offset_s - o.refine_window_s,
-                                    r.correlation_offset_s + o.refine_window_s, o.tolerance_s);
+  auto refine = [&](const Profile& pr) {
+    return GoldenSectionMinimum([&pr](double x) { return pr.Cost(x); },
+                                r.correlation_offset_s - o.refine_window_s,
+                                r.correlation_offset_s + o.refine_window_s, o.tolerance_s);
+  };
+  r.offset_s = refine(prof);
   const double c0 = prof.Cost(r.offset_s, &r.calibration);
   r.num_pairs = static_cast<int>(r.calibration.pair_translation_m.size());
   // sigma from the curvature, with the residuals' own scale: chi^2 = 2 C / s^2, s^2 from the
@@ -206,10 +209,8 @@ TimeOffsetSummary SolveAxZbWithTimeOffset(const std::vector<StampedPose>& A,
     for (size_t w = 0; w < k_windows; ++w) {
       const size_t a = w * prof.A_used.size() / k_windows,
                    b = (w + 1) * prof.A_used.size() / k_windows;
-      Profile pw{B, scaled, {prof.A_used.begin() + a, prof.A_used.begin() + b}};
-      r.window_offsets_s.push_back(GoldenSectionMinimum(
-          [&pw](double x) { return pw.Cost(x); }, r.correlation_offset_s - o.refine_window_s,
-          r.correlation_offset_s + o.refine_window_s, o.tolerance_s));
+      r.window_offsets_s.push_back(
+          refine(Profile{B, scaled, {prof.A_used.begin() + a, prof.A_used.begin() + b}}));
     }
     double mean = 0.0, ss = 0.0;
     for (double x : r.window_offsets_s) mean += x / k_windows;
