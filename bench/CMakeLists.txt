@@ -26,3 +26,8 @@ target_link_libraries(live_server_bench PRIVATE mocomp::net mocomp::sim mocomp::
 # Not a benchmark: the one-hour soak of issue 20 (build/bench/soak [--minutes 60]).
 add_executable(soak soak.cc)
 target_link_libraries(soak PRIVATE mocomp::sim mocomp::core mocomp_compile_options)
+
+# Not a benchmark: the learning curves of suggested against random calibration poses (issue 23).
+add_executable(pose_suggestion_study pose_suggestion_study.cc)
+target_link_libraries(pose_suggestion_study PRIVATE mocomp::calib mocomp::sim mocomp::core
+  mocomp_compile_options)

@@ -5,6 +5,10 @@ set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${MOCOMP_BUILD_DIR:-$here/build}"
 generator=()
-command -v ninja >/dev/null && [ ! -f "$build/CMakeCache.txt" ] && generator=(-G Ninja)
+if [ ! -f "$build/CMakeCache.txt" ]; then
+  command -v ninja >/dev/null && generator=(-G Ninja)
+  # ccache: the `pip install .` check of CI compiles the same sources again.
+  command -v ccache >/dev/null && generator+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+fi
 cmake -S "$here" -B "$build" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release "$@"
 cmake --build "$build" -j 2

@@ -9,8 +9,14 @@ trap 'rm -rf "$work"' EXIT
 /usr/bin/python3 -m venv "$work/venv"
 "$work/venv/bin/python" -m pip install -q --upgrade pip
 echo "check_pip_install: pip install $here (into $work/venv)"
+# The objects of scripts/build.sh's build come from ccache when it has them (same flags).
+if command -v ccache >/dev/null; then
+  export CMAKE_CXX_COMPILER_LAUNCHER=ccache CCACHE_NOHASHDIR=1
+  ccache --zero-stats >/dev/null
+fi
 CMAKE_BUILD_PARALLEL_LEVEL="${CMAKE_BUILD_PARALLEL_LEVEL:-2}" \
   "$work/venv/bin/python" -m pip install -q "$here" --config-settings=build-dir="$work/build"
+command -v ccache >/dev/null && echo "check_pip_install: $(ccache --print-stats | grep -E '^(direct_cache_hit|preprocessed_cache_hit|cache_miss)' | tr '\t\n' '= ')"
 cd "$work"  # nothing of the source tree on the path
 "$work/venv/bin/python" -c "import mocomp.core, mocomp.calib, mocomp.sim, mocomp.io, mocomp.eval, mocomp.plot, mocomp.report, mocomp.broad"
 "$work/venv/bin/python" "$here/examples/calibrate_from_python.py" >/dev/null

@@ -7,8 +7,13 @@ set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${MOCOMP_FUZZ_BUILD_DIR:-$here/build-fuzz}"
 generator=()
-command -v ninja >/dev/null && [ ! -f "$build/CMakeCache.txt" ] && generator=(-G Ninja)
+if [ ! -f "$build/CMakeCache.txt" ]; then
+  command -v ninja >/dev/null && generator=(-G Ninja)
+  command -v ccache >/dev/null && generator+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+fi
+# Line tables are all a sanitizer report needs, and much cheaper to build than full debug info.
 CC=clang CXX=clang++ cmake -S "$here" -B "$build" "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -gline-tables-only -DNDEBUG" \
   -DMOCOMP_SANITIZE=ON -DMOCOMP_FUZZ=ON -DMOCOMP_BUILD_PYTHON=OFF -DMOCOMP_BUILD_TOOLS=OFF \
   -DMOCOMP_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build "$build" -j 2

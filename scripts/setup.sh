@@ -5,7 +5,7 @@ set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
 apt_packages=(
-  build-essential cmake ninja-build pkg-config git
+  build-essential cmake ninja-build pkg-config git ccache
   libeigen3-dev libceres-dev libbullet-dev libbullet-extras-dev
   libopencv-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfast-float-dev libbenchmark-dev libgtest-dev libgmock-dev

@@ -10,6 +10,7 @@ add_executable(mocomp
   src/report_util.cc
   src/simulate_command.cc
   src/subprocess.cc
+  src/suggest_poses.cc
   src/task_space_report.cc
   src/tracking_commands.cc
   src/tracking_report.cc)

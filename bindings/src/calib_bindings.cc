@@ -6,6 +6,7 @@
 #include "bindings.h"
 #include "mocomp/calib/cross_validation.h"
 #include "mocomp/calib/pose_pair_calibration.h"
+#include "mocomp/calib/pose_suggestion.h"
 #include "mocomp/calib/robot_world_hand_eye.h"
 #include "mocomp/calib/target_calibration.h"
 #include "mocomp/calib/time_offset_calibration.h"
@@ -308,6 +309,53 @@ void BindCalib(py::module_& m) {
       py::arg("sigma_rad") = 1e-3,
       "k-fold cross-validation of SolveAxZb with contiguous folds: the pair RMS (mm, deg) of "
       "pairs predicted by X and Z fitted without them.");
+
+  m.def(
+      "SuggestPoses",
+      [](const CalibrationSession& session, const Eigen::Matrix4d& W_T_B,
+         const Eigen::Matrix4d& H_T_M, const Eigen::MatrixXd& candidates, int count) {
+        MOCOMP_THROW_UNLESS(
+            candidates.cols() <= JointVector::MaxRowsAtCompileTime,
+            "candidates: at most " << JointVector::MaxRowsAtCompileTime << " joints per row");
+        std::vector<JointVector> c;
+        for (Eigen::Index i = 0; i < candidates.rows(); ++i)
+          c.push_back(candidates.row(i).transpose());
+        calib::PoseSuggestionOptions o;
+        o.count = count;
+        calib::PoseSuggestionSummary s;
+        {
+          py::gil_scoped_release release;
+          s = calib::SuggestPoses(session, PoseFromMatrix(W_T_B), PoseFromMatrix(H_T_M), c, o);
+        }
+        const auto k = static_cast<Eigen::Index>(s.suggestions.size());
+        Eigen::MatrixXd q(k, candidates.cols()), sB(k, 6), sM(k, 6);
+        Eigen::VectorXd gain(k);
+        std::vector<int> index;
+        for (Eigen::Index i = 0; i < k; ++i) {
+          const calib::PoseSuggestion& x = s.suggestions[i];
+          index.push_back(x.candidate);
+          q.row(i) = x.q.transpose();
+          gain[i] = x.information_gain_nats;
+          sB.row(i) = x.sigma_W_T_B.transpose();
+          sM.row(i) = x.sigma_H_T_M.transpose();
+        }
+        py::dict d;
+        d["sigma_W_T_B"] = s.sigma_W_T_B;
+        d["sigma_H_T_M"] = s.sigma_H_T_M;
+        d["candidate"] = index;
+        d["q"] = q;
+        d["information_gain_nats"] = gain;
+        d["sigma_W_T_B_after"] = sB;
+        d["sigma_H_T_M_after"] = sM;
+        return d;
+      },
+      py::arg("session"), py::arg("W_T_B"), py::arg("H_T_M"), py::arg("candidates"),
+      py::arg("count") = 5,
+      "Which poses next (D-optimal): the `count` rows of `candidates` (K x n joint angles, rad) "
+      "that shrink the registration's uncertainty most, greedily, for W_T_B and H_T_M fitted to "
+      "`session`. Returns candidate (indices, in the order to take them), q, "
+      "information_gain_nats, the sigmas now (sigma_W_T_B, sigma_H_T_M: m, rad) and after each "
+      "suggestion (sigma_*_after, one row each).");
 
   py::class_<calib::SmootherResult>(
       m, "SmootherResult",

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <iomanip>
 #include <map>
+#include <set>
 
 #include <yaml-cpp/yaml.h>
 
@@ -50,24 +51,13 @@ CalibrationSession ReadCalibrationSessionFiles(const std::string& dir) {
       for (const auto& x : c) p.W_cameras.push_back(r.Vector3(x, "ots.cameras[]"));
     }
   }
-  const int n = static_cast<int>(p.chain.size());
-  std::vector<std::string> header{"sample"};
-  for (int i = 1; i <= n; ++i) header.push_back("q" + std::to_string(i));
   std::map<int, int> index;  // sample id -> position
-  const std::string samples_path = dir + "/samples.csv";
-  ReadCsv(samples_path, header, [&](const std::vector<std::string_view>& f, int line) {
-    const int id = ParseCsvIndex(f[0], samples_path, line, "sample");
-    MOCOMP_THROW_UNLESS(!index.count(id),
-                        samples_path << ":" << line << ": sample ids must be distinct integers");
-    CalibrationSample s;
-    s.q.resize(n);
-    for (int i = 0; i < n; ++i)
-      s.q[i] = ParseCsvNumber(f[1 + i], samples_path, line, header[1 + i].c_str());
-    MOCOMP_THROW_UNLESS(s.q.allFinite(),
-                        samples_path << ":" << line << ": joint values must be finite");
-    index[id] = static_cast<int>(p.samples.size());
-    p.samples.push_back(s);
-  });
+  std::vector<int> ids;
+  for (const JointVector& q :
+       ReadJointConfigurations(dir + "/samples.csv", static_cast<int>(p.chain.size()), &ids)) {
+    index[ids[p.samples.size()]] = static_cast<int>(p.samples.size());
+    p.samples.push_back({q, {}});
+  }
   const std::string ots_path = dir + "/ots.csv";
   ReadCsv(ots_path, {"sample", "body", "marker", "x", "y", "z", "quality"},
           [&](const std::vector<std::string_view>& f, int line) {
@@ -87,6 +77,43 @@ CalibrationSession ReadCalibrationSessionFiles(const std::string& dir) {
 }
 
 }  // namespace
+
+std::vector<JointVector> ReadJointConfigurations(const std::string& path, int num_joints,
+                                                 std::vector<int>* ids) {
+  MOCOMP_THROW_UNLESS(num_joints >= 1 && num_joints <= JointVector::MaxRowsAtCompileTime,
+                      path << ": " << num_joints << " joints asked for");
+  std::vector<std::string> header{"sample"};
+  for (int i = 1; i <= num_joints; ++i) header.push_back("q" + std::to_string(i));
+  std::set<int> seen;
+  std::vector<JointVector> out;
+  if (ids) ids->clear();
+  ReadCsv(path, header, [&](const std::vector<std::string_view>& f, int line) {
+    const int id = ParseCsvIndex(f[0], path, line, "sample");
+    MOCOMP_THROW_UNLESS(seen.insert(id).second,
+                        path << ":" << line << ": sample ids must be distinct integers");
+    JointVector q(num_joints);
+    for (int i = 0; i < num_joints; ++i)
+      q[i] = ParseCsvNumber(f[1 + i], path, line, header[1 + i].c_str());
+    MOCOMP_THROW_UNLESS(q.allFinite(), path << ":" << line << ": joint values must be finite");
+    out.push_back(q);
+    if (ids) ids->push_back(id);
+  });
+  return out;
+}
+
+void WriteJointConfigurations(const std::string& path, const std::vector<JointVector>& q) {
+  std::ofstream s(path);
+  s << "sample";
+  const Eigen::Index n = q.empty() ? 0 : q[0].size();
+  for (Eigen::Index i = 1; i <= n; ++i) s << ",q" << i;
+  s << "\n" << std::setprecision(15);
+  for (size_t k = 0; k < q.size(); ++k) {
+    s << k;
+    for (Eigen::Index i = 0; i < q[k].size(); ++i) s << "," << q[k][i];
+    s << "\n";
+  }
+  MOCOMP_THROW_UNLESS(s.good(), path << ": writing failed");
+}
 
 CalibrationSession ReadCalibrationSession(const std::string& dir) {
   return WithYamlErrors(dir + "/config.yaml", [&] { return ReadCalibrationSessionFiles(dir); });

@@ -214,6 +214,20 @@ def test_calibration_recovers_the_simulated_registration():
     assert cv["pairs"] == len(A) and cv["rms_translation_mm"] < 1e-3  # exact pairs
 
 
+def test_suggested_poses_come_from_the_candidates_with_falling_sigmas():
+    data = sim.SimulateCalibration(num_samples=6, seed=3, bumped_samples=0)
+    r = calib.SolveRobotWorldHandEye(data["session"])
+    candidates = sim.SimulateCalibration(num_samples=40, seed=4)["session"].q
+    s = calib.SuggestPoses(data["session"], r["W_T_B"], r["H_T_M"], candidates, count=4)
+    assert len(set(s["candidate"])) == 4
+    np.testing.assert_array_equal(s["q"], candidates[s["candidate"]])
+    worst = np.max(s["sigma_H_T_M_after"][:, :3], axis=1)
+    assert worst[0] < np.max(s["sigma_H_T_M"][:3]) and np.all(np.diff(worst) <= 1e-12)
+    assert np.all(np.diff(s["information_gain_nats"]) <= 1e-9)
+    with pytest.raises(ValueError, match="candidate 0 needs"):
+        calib.SuggestPoses(data["session"], r["W_T_B"], r["H_T_M"], candidates[:, :3])
+
+
 def test_motion_compensator_holds_without_target_and_follows_it():
     c = core.MotionCompensator(core.MotionCompensatorOptions())
     W_T_M = np.eye(4)

@@ -29,6 +29,35 @@ def test_calibrate_from_the_folder_with_holdout(mocomp_bin, tmp_path):
     assert res["residual_rms_mm"] < 0.5
 
 
+def test_suggest_lists_candidates_in_the_order_to_take_them(mocomp_bin, tmp_path):
+    assert run([mocomp_bin, "simulate", "--experiment", "calibration", "--out", tmp_path]).returncode == 0
+    other = tmp_path / "other"
+    assert run([mocomp_bin, "simulate", "--experiment", "calibration", "--seed", "2",
+                "--out", other]).returncode == 0
+    candidates = other / "session" / "samples.csv"
+    out = tmp_path / "next.csv"
+    r = run([mocomp_bin, "calibrate", "--session", tmp_path / "session", "--out", tmp_path / "c.yaml",
+             "--suggest", "3", "--candidates", candidates, "--suggest-out", out])
+    assert r.returncode == 0, r.stderr
+    assert "next poses (D-optimal" in r.stdout
+    rows = out.read_text().splitlines()
+    assert rows[0] == "sample,q1,q2,q3,q4,q5,q6,q7" and len(rows) == 4
+    given = {tuple(round(float(v), 9) for v in line.split(",")[1:])
+             for line in candidates.read_text().splitlines()[1:]}
+    for line in rows[1:]:
+        assert tuple(round(float(v), 9) for v in line.split(",")[1:]) in given
+    # Sampled candidates, and a malformed candidates file named with its line.
+    r = run([mocomp_bin, "calibrate", "--session", tmp_path / "session", "--out", tmp_path / "c.yaml",
+             "--suggest", "2", "--sample-candidates", "200"])
+    assert r.returncode == 0, r.stderr
+    assert "200 sampled in the session's joint range" in r.stdout
+    bad = tmp_path / "bad.csv"
+    bad.write_text("sample,q1,q2,q3,q4,q5,q6,q7\n0,1,2,3,4,5,6,nan\n")
+    r = run([mocomp_bin, "calibrate", "--session", tmp_path / "session", "--out", tmp_path / "c.yaml",
+             "--suggest", "2", "--candidates", bad])
+    assert r.returncode == 2 and f"{bad}:2:" in r.stderr
+
+
 def test_malformed_samples_file_names_file_and_line(mocomp_bin, tmp_path):
     assert run([mocomp_bin, "simulate", "--experiment", "calibration", "--out", tmp_path]).returncode == 0
     samples = tmp_path / "session" / "samples.csv"

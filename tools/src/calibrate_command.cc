@@ -1,4 +1,5 @@
 #include "calibrate_command.h"
+#include "suggest_poses.h"
 
 #include <cmath>
 #include <filesystem>
@@ -303,6 +304,7 @@ void AddCalibrateCommand(CLI::App& app) {
     double holdout = 0.0;
     bool compare_opencv = false, kinematics = false, invert_a = false, invert_b = false,
          time_offset = false, learning_curve = false;
+    SuggestArgs suggest;
   };
   auto a = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
@@ -352,6 +354,32 @@ void AddCalibrateCommand(CLI::App& app) {
                 "--session: estimate DH and joint-offset corrections too (priors 0.5 mm, "
                 "0.05 deg)")
       ->needs(session);
+  auto* suggest =
+      cmd->add_option("--suggest", a->suggest.count,
+                      "--session: list the N configurations that shrink the registration's "
+                      "uncertainty most (D-optimal), each with the sigma expected after it")
+          ->check(CLI::Range(1, 1000))
+          ->needs(session);
+  cmd->add_option("--candidates", a->suggest.candidates,
+                  "--suggest: candidate configurations (samples.csv format: sample,q1..qN, rad)")
+      ->needs(suggest);
+  cmd->add_option("--sample-candidates", a->suggest.sample,
+                  "--suggest without --candidates: how many to sample")
+      ->check(CLI::Range(1, 100000))
+      ->needs(suggest);
+  cmd->add_option("--candidate-range", a->suggest.range,
+                  "--suggest: sample inside the joints' range over the session (+- 0.1 rad) or "
+                  "inside the joint limits")
+      ->check(CLI::IsMember({"session", "limits"}))
+      ->needs(suggest);
+  cmd->add_option("--workspace", a->suggest.workspace,
+                  "--suggest: keep sampled candidates whose hand lies in this box of the base "
+                  "frame: x0 y0 z0 x1 y1 z1 (m)")
+      ->expected(6)
+      ->needs(suggest);
+  cmd->add_option("--suggest-out", a->suggest.out,
+                  "--suggest: write the suggestions (samples.csv format)")
+      ->needs(suggest);
   cmd->callback([a]() {
     if (!a->target_session.empty()) {
       CalibrateTargetSession(a->target_session, a->unknown_geometry, !a->no_latency, a->out,
@@ -373,6 +401,7 @@ void AddCalibrateCommand(CLI::App& app) {
     if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
     calib::WriteCalibrationResult(a->out, run.summary);
     std::cout << "wrote " << a->out << "\n";
+    if (a->suggest.count > 0) SuggestNextPoses(p, run.summary, a->suggest, std::cout);
   });
 }
 

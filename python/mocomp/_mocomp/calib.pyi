@@ -5,7 +5,7 @@ from __future__ import annotations
 import mocomp._mocomp.core
 import numpy
 import typing
-__all__: list[str] = ['CalibrateTarget', 'CalibrationSession', 'ClosedFormRobotWorldHandEye', 'CrossCheckEkf', 'CrossValidateAxZb', 'MarkerPredictionRms', 'SmoothSession', 'SmootherResult', 'SolveAxZb', 'SolveAxZbWithTimeOffset', 'SolveRobotWorldHandEye']
+__all__: list[str] = ['CalibrateTarget', 'CalibrationSession', 'ClosedFormRobotWorldHandEye', 'CrossCheckEkf', 'CrossValidateAxZb', 'MarkerPredictionRms', 'SmoothSession', 'SmootherResult', 'SolveAxZb', 'SolveAxZbWithTimeOffset', 'SolveRobotWorldHandEye', 'SuggestPoses']
 class CalibrationSession:
     """
     A calibration session: the arm's DH chain, the robot body's markers in M (N x 3, m), the samples (q: S x n link-side rad; markers: rows [sample, marker, x, y, z, quality] in W) and the tracker's noise.
@@ -68,4 +68,8 @@ def SolveAxZbWithTimeOffset(t_A: numpy.ndarray, A: numpy.ndarray, t_B: numpy.nda
 def SolveRobotWorldHandEye(session: CalibrationSession, opencv_start: bool = True, huber_sigmas: float = 3.0, outlier_sigmas: float = 5.0, estimate_kinematics: bool = False) -> dict:
     """
     W_T_B and H_T_M from the marker points (one Ceres problem, robust, weighted by the tracker's noise). Returns a dict: poses (4 x 4), sigmas [x, y, z (m), rx, ry, rz (rad)], the 12 x 12 correlation, residuals (mm), outlier samples and warnings; with estimate_kinematics the DH and joint-offset corrections [da, dalpha, dd, dtheta] per joint (m, rad), their sigmas, the names of those held fixed and the corrected chain. ValueError on bad input.
+    """
+def SuggestPoses(session: CalibrationSession, W_T_B: numpy.ndarray, H_T_M: numpy.ndarray, candidates: numpy.ndarray, count: int = 5) -> dict:
+    """
+    Which poses next (D-optimal): the `count` rows of `candidates` (K x n joint angles, rad) that shrink the registration's uncertainty most, greedily, for W_T_B and H_T_M fitted to `session`. Returns candidate (indices, in the order to take them), q, information_gain_nats, the sigmas now (sigma_W_T_B, sigma_H_T_M: m, rad) and after each suggestion (sigma_*_after, one row each).
     """
