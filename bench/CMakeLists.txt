@@ -31,3 +31,8 @@ target_link_libraries(soak PRIVATE mocomp::sim mocomp::core mocomp_compile_optio
 add_executable(pose_suggestion_study pose_suggestion_study.cc)
 target_link_libraries(pose_suggestion_study PRIVATE mocomp::calib mocomp::sim mocomp::core
   mocomp_compile_options)
+
+# Not a benchmark: the coverage of the calibrations' sigmas over seeds (issue 23).
+add_executable(calibration_coverage_study calibration_coverage_study.cc)
+target_link_libraries(calibration_coverage_study PRIVATE mocomp::calib mocomp::sim mocomp::core
+  mocomp_compile_options)

@@ -175,7 +175,7 @@ void BindCalib(py::module_& m) {
   m.def(
       "SolveAxZbWithTimeOffset",
       [](const Eigen::VectorXd& t_A, const py::array_t<double>& A, const Eigen::VectorXd& t_B,
-         const py::array_t<double>& B) {
+         const py::array_t<double>& B, int bootstrap) {
         const std::vector<Pose> PA = PosesFromArray(A), PB = PosesFromArray(B);
         MOCOMP_THROW_UNLESS(static_cast<size_t>(t_A.size()) == PA.size() &&
                                 static_cast<size_t>(t_B.size()) == PB.size(),
@@ -185,12 +185,20 @@ void BindCalib(py::module_& m) {
           sa.push_back({t_A[static_cast<Eigen::Index>(i)], PA[i]});
         for (size_t i = 0; i < PB.size(); ++i)
           sb.push_back({t_B[static_cast<Eigen::Index>(i)], PB[i]});
-        const calib::TimeOffsetSummary r = calib::SolveAxZbWithTimeOffset(sa, sb);
+        calib::TimeOffsetOptions o;
+        o.bootstrap_replicates = bootstrap;
+        calib::TimeOffsetSummary r;
+        {
+          py::gil_scoped_release release;
+          r = calib::SolveAxZbWithTimeOffset(sa, sb, o);
+        }
         py::dict d;
         d["offset_s"] = r.offset_s;
         d["sigma_offset_s"] = r.sigma_offset_s;                  // from the cost's curvature
         d["sigma_offset_windows_s"] = r.sigma_offset_windows_s;  // over 10 time windows
         d["window_offsets_s"] = r.window_offsets_s;
+        d["sigma_offset_bootstrap_s"] = r.sigma_offset_bootstrap_s;  // NaN without bootstrap
+        d["bootstrap_offsets_s"] = r.bootstrap_offsets_s;
         d["correlation_offset_s"] = r.correlation_offset_s;
         d["X"] = Eigen::Matrix4d(r.calibration.X.matrix());
         d["Z"] = Eigen::Matrix4d(r.calibration.Z.matrix());
@@ -200,9 +208,10 @@ void BindCalib(py::module_& m) {
         d["warnings"] = r.calibration.warnings;
         return d;
       },
-      py::arg("t_A"), py::arg("A"), py::arg("t_B"), py::arg("B"),
+      py::arg("t_A"), py::arg("A"), py::arg("t_B"), py::arg("B"), py::arg("bootstrap") = 0,
       "A_i X = Z B(t_i + offset) for two unsynchronised pose streams (times in s, poses N x 4 x "
-      "4): the offset (s) with its sigma, X, Z and the residuals.");
+      "4): the offset (s) with its sigmas (the cost's curvature, 10 time windows and, with "
+      "bootstrap=N replicates, a block bootstrap over those windows), X, Z and the residuals.");
 
   m.def(
       "CalibrateTarget",
@@ -309,6 +318,27 @@ void BindCalib(py::module_& m) {
       py::arg("sigma_rad") = 1e-3,
       "k-fold cross-validation of SolveAxZb with contiguous folds: the pair RMS (mm, deg) of "
       "pairs predicted by X and Z fitted without them.");
+
+  m.def(
+      "CrossValidateRobotWorldHandEye",
+      [](const CalibrationSession& session, int folds, bool estimate_kinematics) {
+        calib::RobotWorldHandEyeOptions o;
+        o.estimate_kinematics = estimate_kinematics;
+        calib::MarkerHeldOutError e;
+        {
+          py::gil_scoped_release release;
+          e = calib::CrossValidateRobotWorldHandEye(session, folds, o);
+        }
+        py::dict d;
+        d["folds"] = e.folds;
+        d["samples"] = e.samples;
+        d["markers"] = e.markers;
+        d["rms_mm"] = 1e3 * e.rms_m;
+        return d;
+      },
+      py::arg("session"), py::arg("folds") = 5, py::arg("estimate_kinematics") = false,
+      "k-fold cross-validation of SolveRobotWorldHandEye with contiguous folds of samples: the "
+      "RMS (mm) of the measured markers predicted by a fit without their samples.");
 
   m.def(
       "SuggestPoses",

@@ -21,6 +21,17 @@ PosePairProblem SelectPairs(const PosePairProblem& p, Keep keep) {
   return out;
 }
 
+// The samples of `session` whose index passes keep(i).
+template <typename Keep>
+CalibrationSession SelectSamples(const CalibrationSession& session, Keep keep) {
+  CalibrationSession out = session;
+  out.samples.clear();
+  for (size_t i = 0; i < session.samples.size(); ++i) {
+    if (keep(i)) out.samples.push_back(session.samples[i]);
+  }
+  return out;
+}
+
 }  // namespace
 
 HeldOutError CrossValidateAxZb(const PosePairProblem& p, int folds, const PosePairOptions& o) {
@@ -66,6 +77,49 @@ std::vector<LearningCurvePoint> AxZbLearningCurve(const PosePairProblem& p,
       sub.B.push_back(p.B[i]);
     }
     curve.push_back({size, CrossValidateAxZb(sub, folds, o)});
+  }
+  return curve;
+}
+
+MarkerHeldOutError CrossValidateRobotWorldHandEye(const CalibrationSession& session, int folds,
+                                                  const RobotWorldHandEyeOptions& o) {
+  MOCOMP_THROW_UNLESS(folds >= 2, "cross-validation: 2 or more folds are needed, not " << folds);
+  const size_t n = session.samples.size();
+  MOCOMP_THROW_UNLESS(
+      n >= 3 * static_cast<size_t>(folds),
+      "cross-validation: " << n << " samples for " << folds << " folds (3 per fold are needed)");
+  MarkerHeldOutError e;
+  e.folds = folds;
+  double sum = 0.0;
+  for (int f = 0; f < folds; ++f) {
+    const size_t a = f * n / folds, b = (f + 1) * n / folds;
+    const RobotWorldHandEyeSummary s = SolveRobotWorldHandEye(
+        SelectSamples(session, [a, b](size_t i) { return i < a || i >= b; }), o);
+    const CalibrationSession held =
+        SelectSamples(session, [a, b](size_t i) { return i >= a && i < b; });
+    int m = 0;
+    const double rms = MarkerPredictionRms(held, s.W_T_B, s.H_T_M, &s.chain, &m);
+    if (m > 0) sum += rms * rms * m;
+    e.markers += m;
+    e.samples += static_cast<int>(held.samples.size());
+  }
+  if (e.markers > 0) e.rms_m = std::sqrt(sum / e.markers);
+  return e;
+}
+
+std::vector<MarkerLearningCurvePoint> RobotWorldHandEyeLearningCurve(
+    const CalibrationSession& session, const std::vector<int>& sizes, int folds,
+    const RobotWorldHandEyeOptions& o) {
+  std::vector<MarkerLearningCurvePoint> curve;
+  const size_t n = session.samples.size();
+  for (int size : sizes) {
+    if (size < 3 * folds || static_cast<size_t>(size) > n) continue;
+    CalibrationSession sub = session;
+    sub.samples.clear();
+    for (int k = 0; k < size; ++k)
+      sub.samples.push_back(
+          session.samples[static_cast<size_t>(k) * n / static_cast<size_t>(size)]);
+    curve.push_back({size, CrossValidateRobotWorldHandEye(sub, folds, o)});
   }
   return curve;
 }

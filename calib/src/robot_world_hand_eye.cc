@@ -281,7 +281,7 @@ CalibrationSession SubsetOfSamples(const CalibrationSession& p, size_t begin, si
 }
 
 double MarkerPredictionRms(const CalibrationSession& p, const Pose& W_T_B, const Pose& H_T_M,
-                           const std::vector<DhJoint>* kinematics) {
+                           const std::vector<DhJoint>* kinematics, int* num_markers) {
   const SerialChain chain(kinematics ? *kinematics : p.chain);
   double sum = 0.0;
   int n = 0;
@@ -293,6 +293,7 @@ double MarkerPredictionRms(const CalibrationSession& p, const Pose& W_T_B, const
       ++n;
     }
   }
+  if (num_markers) *num_markers = n;
   return n ? std::sqrt(sum / n) : std::nan("");
 }
 

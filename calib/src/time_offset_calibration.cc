@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "mocomp/core/check.h"
 #include "mocomp/core/se3.h"
@@ -14,14 +15,25 @@ namespace mocomp::calib {
 bool TimeOffsetOptions::IsValid(std::string* why) const {
   const bool ok = search_s > 0.0 && grid_hz > 0.0 && speed_window_s > 0.0 &&
                   pair_spacing_s >= 0.0 && refine_window_s > 0.0 && tolerance_s > 0.0 &&
-                  windows >= 0 && sigma_m > 0.0 && sigma_rad > 0.0 && solver.IsValid(why);
+                  windows >= 0 && bootstrap_replicates >= 0 &&
+                  (bootstrap_replicates == 0 || windows >= 2) && sigma_m > 0.0 && sigma_rad > 0.0 &&
+                  solver.IsValid(why);
   if (!ok && why && why->empty())
     *why =
-        "search, grid, window, tolerance and sigmas must be positive, the spacing and windows >= 0";
+        "search, grid, window, tolerance and sigmas must be positive, the spacing, windows and "
+        "bootstrap replicates >= 0, and the bootstrap needs 2 or more windows";
   return ok;
 }
 
 namespace {
+
+// The sample standard deviation (n - 1).
+double StandardDeviation(const std::vector<double>& x) {
+  double mean = 0.0, ss = 0.0;
+  for (double v : x) mean += v / static_cast<double>(x.size());
+  for (double v : x) ss += (v - mean) * (v - mean);
+  return std::sqrt(ss / static_cast<double>(x.size() - 1));
+}
 
 // The offset search compares the costs of nearby problems: one scale for all of them.
 PosePairOptions AtFixedScale(PosePairOptions o) {
@@ -55,14 +67,17 @@ std::vector<double> AngularSpeed(const std::vector<StampedPose>& s, double t0, d
   return w;
 }
 
-// The pose pairs A_i, B(t_i + offset) along A, pair_spacing_s apart.
+// The pose pairs A_i, B(t_i + offset) along A, pair_spacing_s apart within each run of
+// increasing times.
 PosePairProblem Pairs(const std::vector<StampedPose>& A, const std::vector<StampedPose>& B,
                       double offset, const TimeOffsetOptions& o) {
   PosePairProblem p;
   p.sigma_m = o.sigma_m;
   p.sigma_rad = o.sigma_rad;
-  double next = -1e300;
+  double next = -1e300, previous = -1e300;
   for (const StampedPose& a : A) {
+    if (a.t_s < previous) next = -1e300;  // a new run of samples (a bootstrap's blocks)
+    previous = a.t_s;
     if (a.t_s < next) continue;
     Pose b;
     if (!TruthAt(B, a.t_s + offset, &b)) continue;
@@ -212,10 +227,23 @@ TimeOffsetSummary SolveAxZbWithTimeOffset(const std::vector<StampedPose>& A,
       r.window_offsets_s.push_back(
           refine(Profile{B, scaled, {prof.A_used.begin() + a, prof.A_used.begin() + b}}));
     }
-    double mean = 0.0, ss = 0.0;
-    for (double x : r.window_offsets_s) mean += x / k_windows;
-    for (double x : r.window_offsets_s) ss += (x - mean) * (x - mean);
-    r.sigma_offset_windows_s = std::sqrt(ss / (k_windows - 1) / k_windows);
+    r.sigma_offset_windows_s = StandardDeviation(r.window_offsets_s) / std::sqrt(k_windows);
+    // 5. The block bootstrap: the same windows, drawn with replacement.
+    std::mt19937_64 rng(o.bootstrap_seed);
+    std::uniform_int_distribution<size_t> pick(0, k_windows - 1);
+    for (int b = 0; b < o.bootstrap_replicates; ++b) {
+      Profile rep{B, scaled, {}};
+      for (size_t w = 0; w < k_windows; ++w) {
+        const size_t k = pick(rng);
+        rep.A_used.insert(rep.A_used.end(),
+                          prof.A_used.begin() + k * prof.A_used.size() / k_windows,
+                          prof.A_used.begin() + (k + 1) * prof.A_used.size() / k_windows);
+      }
+      r.bootstrap_offsets_s.push_back(refine(rep));
+    }
+    if (r.bootstrap_offsets_s.size() >= 2) {
+      r.sigma_offset_bootstrap_s = StandardDeviation(r.bootstrap_offsets_s);
+    }
   }
   return r;
 }

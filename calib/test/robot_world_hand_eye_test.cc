@@ -1,5 +1,7 @@
 #include "mocomp/calib/robot_world_hand_eye.h"
 
+#include "mocomp/calib/cross_validation.h"
+
 #include <algorithm>
 
 #include <cstdio>
@@ -195,21 +197,82 @@ TEST(RobotWorldHandEye, KinematicCorrectionsPredictHeldOutMarkersOfAnArmWithDhEr
                                       "joint 7 alpha", "joint 7 d", "joint 7 theta offset"}));
   ASSERT_EQ(kin.dh_correction.size(), 28);
   // The corrections it can see approach the true errors: within 3 of its own sigmas.
+  const Eigen::VectorXd truth_dh = sim::TrueDhCorrections(d);
   int inside = 0, free = 0;
   for (int k = 0; k < 28; ++k) {
     if (kin.sigma_dh_correction[k] == 0.0) continue;
-    const DhJoint& t = d.true_chain[k / 4];
-    const DhJoint& n = fit.chain[k / 4];
-    const double truth_k = k % 4 == 0   ? t.a_m - n.a_m
-                           : k % 4 == 1 ? t.alpha_rad - n.alpha_rad
-                           : k % 4 == 2 ? t.d_m - n.d_m
-                                        : t.theta_offset_rad - n.theta_offset_rad;
     ++free;
-    inside += std::abs(kin.dh_correction[k] - truth_k) < 3.0 * kin.sigma_dh_correction[k];
+    inside += std::abs(kin.dh_correction[k] - truth_dh[k]) < 3.0 * kin.sigma_dh_correction[k];
   }
   EXPECT_EQ(free, 22);
   printf("  %d of %d corrections within 3 sigma of the truth\n", inside, free);
   EXPECT_GE(inside, free - 1);
+}
+
+}  // namespace
+}  // namespace mocomp::calib
+
+namespace mocomp::calib {
+namespace {
+
+// The sigmas of the kinematic corrections hold over seeds: of the corrections the data determine
+// (22 per seed), 68 % and 95 % of the errors lie inside 1 and 2 sigma. 15 seeds give 330 values
+// (one binomial sigma 2.6 points; the values of one seed are correlated, hence +-8 and +-4);
+// bench/calibration_coverage_study has the 100-seed figure.
+TEST(RobotWorldHandEye, KinematicCorrectionSigmasCoverTheirErrorsOverSeeds) {
+  int n = 0, inside1 = 0, inside2 = 0;
+  for (uint64_t seed = 1; seed <= 15; ++seed) {
+    sim::CalibrationScenario sc;
+    sc.num_samples = 80;
+    sc.bumped_samples = 0;
+    sc.kinematic_error = true;
+    sc.seed = seed;
+    const sim::CalibrationData d = sim::SimulateCalibration(sc);
+    RobotWorldHandEyeOptions o;
+    o.estimate_kinematics = true;
+    const RobotWorldHandEyeSummary kin = SolveRobotWorldHandEye(d.session, o);
+    const Eigen::VectorXd truth = sim::TrueDhCorrections(d);
+    for (Eigen::Index k = 0; k < truth.size(); ++k) {
+      if (kin.sigma_dh_correction[k] == 0.0) continue;
+      const double z = std::abs(kin.dh_correction[k] - truth[k]) / kin.sigma_dh_correction[k];
+      ++n;
+      inside1 += z < 1.0;
+      inside2 += z < 2.0;
+    }
+  }
+  ASSERT_EQ(n, 15 * 22);
+  EXPECT_NEAR(static_cast<double>(inside1) / n, 0.683, 0.08);
+  EXPECT_NEAR(static_cast<double>(inside2) / n, 0.954, 0.04);
+}
+
+}  // namespace
+}  // namespace mocomp::calib
+
+namespace mocomp::calib {
+namespace {
+
+// k-fold cross-validation of the marker calibration: markers predicted by a fit that did not see
+// their samples miss by more than the fit's own residual (which has learnt part of its samples'
+// noise), by a few percent here (12 of 480 residual dimensions are fitted); the learning curve's
+// last point is the whole session's cross-validation.
+TEST(RobotWorldHandEye, HeldOutMarkerErrorIsAboveTheFitsResidualAndTheCurveEndsAtIt) {
+  sim::CalibrationScenario sc;
+  sc.bumped_samples = 0;
+  const CalibrationSession p = sim::SimulateCalibration(sc).session;
+  const RobotWorldHandEyeSummary fit = SolveRobotWorldHandEye(p);
+  const MarkerHeldOutError cv = CrossValidateRobotWorldHandEye(p, 5);
+  EXPECT_EQ(cv.folds, 5);
+  EXPECT_EQ(cv.samples, 40);
+  EXPECT_EQ(cv.markers, 160);
+  EXPECT_GT(cv.rms_m, fit.rms_residual_m);
+  EXPECT_LT(cv.rms_m, 1.2 * fit.rms_residual_m);
+  const std::vector<MarkerLearningCurvePoint> curve =
+      RobotWorldHandEyeLearningCurve(p, {10, 15, 40}, 5);
+  ASSERT_EQ(curve.size(), 2u);  // 10 is below 3 per fold
+  EXPECT_EQ(curve[0].samples, 15);
+  EXPECT_DOUBLE_EQ(curve[1].held_out.rms_m, cv.rms_m);
+  EXPECT_THROW(CrossValidateRobotWorldHandEye(SubsetOfSamples(p, 0, 14), 5),
+               std::invalid_argument);
 }
 
 }  // namespace

@@ -83,6 +83,22 @@ TEST(TimeOffsetCalibration, ReportedSigmasMatchTheSpreadOverSeeds) {
   EXPECT_LT(ratio_windows, 2.0);
 }
 
+// The block bootstrap's mechanics (its statistics cost a refinement per replicate, measured in
+// docs/calibration.md): the replicates, each an offset near the full data's, and their spread.
+TEST(TimeOffsetCalibration, TheBlockBootstrapGivesItsReplicatesAndTheirSpread) {
+  const Streams s = MakeStreams(0.037, 0.5e-3, 2e-3, 1);
+  TimeOffsetOptions o;
+  o.bootstrap_replicates = 3;
+  const TimeOffsetSummary r = SolveAxZbWithTimeOffset(s.A, s.B, o);
+  ASSERT_EQ(r.bootstrap_offsets_s.size(), 3u);
+  for (double x : r.bootstrap_offsets_s)
+    EXPECT_NEAR(x, r.offset_s, 10.0 * r.sigma_offset_windows_s);
+  EXPECT_GT(r.sigma_offset_bootstrap_s, 0.0);
+  EXPECT_LT(r.sigma_offset_bootstrap_s, 10.0 * r.sigma_offset_windows_s);
+  o.windows = 1;
+  EXPECT_THROW(SolveAxZbWithTimeOffset(s.A, s.B, o), std::invalid_argument);
+}
+
 TEST(TimeOffsetCalibration, BadStreamsAreAClearError) {
   Streams s = MakeStreams(0.0, 0.0, 0.0, 2);
   std::vector<StampedPose> few(s.B.begin(), s.B.begin() + 5);

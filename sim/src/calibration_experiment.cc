@@ -65,4 +65,17 @@ CalibrationData SimulateCalibration(const CalibrationScenario& sc) {
   return d;
 }
 
+Eigen::VectorXd TrueDhCorrections(const CalibrationData& data) {
+  const std::vector<DhJoint>& nominal = data.session.chain;
+  MOCOMP_THROW_UNLESS(data.true_chain.size() == nominal.size(),
+                      "TrueDhCorrections: the true and the nominal chain differ in length");
+  Eigen::VectorXd c(4 * nominal.size());
+  for (size_t i = 0; i < nominal.size(); ++i) {
+    const DhJoint &t = data.true_chain[i], &n = nominal[i];
+    c.segment<4>(4 * static_cast<Eigen::Index>(i)) << t.a_m - n.a_m, t.alpha_rad - n.alpha_rad,
+        t.d_m - n.d_m, t.theta_offset_rad - n.theta_offset_rad;
+  }
+  return c;
+}
+
 }  // namespace mocomp::sim

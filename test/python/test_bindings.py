@@ -224,6 +224,8 @@ def test_suggested_poses_come_from_the_candidates_with_falling_sigmas():
     worst = np.max(s["sigma_H_T_M_after"][:, :3], axis=1)
     assert worst[0] < np.max(s["sigma_H_T_M"][:3]) and np.all(np.diff(worst) <= 1e-12)
     assert np.all(np.diff(s["information_gain_nats"]) <= 1e-9)
+    cv = calib.CrossValidateRobotWorldHandEye(sim.SimulateCalibration(num_samples=20, seed=3)["session"])
+    assert cv["folds"] == 5 and cv["samples"] == 20 and 0.1 < cv["rms_mm"] < 1.0
     with pytest.raises(ValueError, match="candidate 0 needs"):
         calib.SuggestPoses(data["session"], r["W_T_B"], r["H_T_M"], candidates[:, :3])
 

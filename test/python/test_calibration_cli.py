@@ -24,9 +24,17 @@ def test_calibrate_from_the_folder_with_holdout(mocomp_bin, tmp_path):
              "--holdout", "0.25", "--compare-opencv"])
     assert r.returncode == 0, r.stderr
     assert "opencv shah" in r.stdout and "held-out samples" in r.stdout
+    assert "held out (5 contiguous folds" in r.stdout
     res = yaml.safe_load(out.read_text())
     assert res["converged"] is True
     assert res["residual_rms_mm"] < 0.5
+    # Cross-validated on the calibrating samples: above the fit's residual (bumped samples too).
+    assert res["held_out"]["folds"] == 5
+    assert res["residual_rms_mm"] < res["held_out"]["rms_mm"] < 2 * res["residual_rms_mm"]
+    r = run([mocomp_bin, "calibrate", "--session", tmp_path / "session", "--out", out,
+             "--learning-curve"])
+    assert r.returncode == 0, r.stderr
+    assert "15 samples:" in r.stdout and "40 samples:" in r.stdout
 
 
 def test_suggest_lists_candidates_in_the_order_to_take_them(mocomp_bin, tmp_path):

@@ -55,7 +55,7 @@ struct CalibrationRun {
 // Calibrates on the first (1 - holdout) of the samples and prints ours and, optionally,
 // OpenCV's closed forms with their errors on the held-out rest.
 CalibrationRun Calibrate(const CalibrationSession& all, double holdout, bool compare_opencv,
-                         bool kinematics, std::ostream& out) {
+                         bool kinematics, bool learning_curve, std::ostream& out) {
   const size_t n = all.samples.size();
   const size_t n_fit = holdout > 0.0 ? static_cast<size_t>(std::lround(n * (1.0 - holdout))) : n;
   MOCOMP_THROW_UNLESS(n_fit >= 3 && (holdout == 0.0 || n_fit < n),
@@ -91,6 +91,27 @@ CalibrationRun Calibrate(const CalibrationSession& all, double holdout, bool com
       << 1e3 * s.rms_residual_m << " mm, max " << 1e3 * s.max_residual_m << " mm; outlier samples:";
   for (int i : s.outlier_samples) out << " " << i;
   out << (s.outlier_samples.empty() ? " none" : "") << "\n";
+  constexpr int kFolds = 5;
+  if (fit.samples.size() >= 3 * kFolds) {
+    run.summary.held_out = calib::CrossValidateRobotWorldHandEye(fit, kFolds, options);
+    out << "  held out (" << kFolds << " contiguous folds, what to expect on new poses): marker "
+        << "RMS " << 1e3 * s.held_out.rms_m << " mm\n";
+  } else {
+    out << "  held out: not computed (" << 3 * kFolds << " or more samples are needed)\n";
+  }
+  if (learning_curve) {
+    std::vector<int> sizes;
+    const int n_samples = static_cast<int>(fit.samples.size());
+    for (int k = 3 * kFolds; k < n_samples; k *= 2) sizes.push_back(k);
+    sizes.push_back(n_samples);
+    out << "  learning curve (samples taken evenly along the session, " << kFolds
+        << "-fold held-out marker RMS):\n";
+    for (const calib::MarkerLearningCurvePoint& c :
+         calib::RobotWorldHandEyeLearningCurve(fit, sizes, kFolds, options)) {
+      out << "    " << std::setw(6) << c.samples << " samples: " << 1e3 * c.held_out.rms_m
+          << " mm\n";
+    }
+  }
   for (const auto& w : s.warnings) out << "  warning: " << w << "\n";
   if (kinematics) {
     out << "  kinematic corrections (da mm, dalpha deg, dd mm, dtheta deg per joint; 0 held "
@@ -123,7 +144,8 @@ CalibrationRun Calibrate(const CalibrationSession& all, double holdout, bool com
 // t,x,y,z,qx,qy,qz,qw), with an unknown time offset between the streams when asked.
 void CalibratePosePairs(const std::string& tabb, const std::string& a_path,
                         const std::string& b_path, bool invert_a, bool invert_b, bool time_offset,
-                        bool compare_opencv, bool learning_curve, const std::string& out_path) {
+                        bool compare_opencv, bool learning_curve, int bootstrap,
+                        const std::string& out_path) {
   calib::PosePairProblem p;
   calib::PosePairSummary s;
   std::unique_ptr<calib::TimeOffsetSummary> t;
@@ -161,7 +183,9 @@ void CalibratePosePairs(const std::string& tabb, const std::string& a_path,
     if (invert_b)
       for (StampedPose& x : B) x.T = Inverse(x.T);
     if (time_offset) {
-      t = std::make_unique<calib::TimeOffsetSummary>(calib::SolveAxZbWithTimeOffset(A, B));
+      calib::TimeOffsetOptions to;
+      to.bootstrap_replicates = bootstrap;
+      t = std::make_unique<calib::TimeOffsetSummary>(calib::SolveAxZbWithTimeOffset(A, B, to));
       s = t->calibration;
       p.sigma_m = t->sigma_m;
       p.sigma_rad = t->sigma_rad;
@@ -177,7 +201,12 @@ void CalibratePosePairs(const std::string& tabb, const std::string& a_path,
                 << " s, correlation " << std::setprecision(3) << t->correlation_peak << ")\n"
                 << "  sigma of the offset: " << std::setprecision(2) << 1e3 * t->sigma_offset_s
                 << " ms from the cost's curvature, " << 1e3 * t->sigma_offset_windows_s
-                << " ms over " << t->window_offsets_s.size() << " time windows\n"
+                << " ms over " << t->window_offsets_s.size() << " time windows";
+      if (!t->bootstrap_offsets_s.empty()) {
+        std::cout << ", " << 1e3 * t->sigma_offset_bootstrap_s << " ms from a block bootstrap ("
+                  << t->bootstrap_offsets_s.size() << " replicates)";
+      }
+      std::cout << "\n"
                 << std::setprecision(3) << "  taken as synchronised: pair RMS "
                 << 1e3 * t->without_offset.rms_translation_m << " mm, "
                 << kDeg * t->without_offset.rms_rotation_rad << " deg\n";
@@ -304,6 +333,7 @@ void AddCalibrateCommand(CLI::App& app) {
     double holdout = 0.0;
     bool compare_opencv = false, kinematics = false, invert_a = false, invert_b = false,
          time_offset = false, learning_curve = false;
+    int bootstrap = 0;
     SuggestArgs suggest;
   };
   auto a = std::make_shared<Args>();
@@ -323,6 +353,11 @@ void AddCalibrateCommand(CLI::App& app) {
   cmd->add_flag("--time-offset", a->time_offset,
                 "The streams are not synchronised: estimate the offset of B against A too")
       ->needs(a_poses);
+  cmd->add_option("--bootstrap", a->bootstrap,
+                  "--time-offset: also a block bootstrap of the offset over its 10 time windows "
+                  "with N replicates (each costs one refinement)")
+      ->check(CLI::Range(2, 10000))
+      ->needs("--time-offset");
   auto* target =
       cmd->add_option("--target-session", a->target_session,
                       "A tracking session with the target moved by hand: calibrate O_T_U, "
@@ -347,8 +382,8 @@ void AddCalibrateCommand(CLI::App& app) {
                 "--session, pose pairs: print OpenCV's SHAH and LI beside ours")
       ->excludes(target);
   cmd->add_flag("--learning-curve", a->learning_curve,
-                "Pose pairs: the held-out error against the number of pairs (do more help?)")
-      ->excludes(session)
+                "--session, pose pairs: the held-out error against the number of samples or "
+                "pairs (do more help?)")
       ->excludes(target);
   cmd->add_flag("--kinematics", a->kinematics,
                 "--session: estimate DH and joint-offset corrections too (priors 0.5 mm, "
@@ -391,12 +426,12 @@ void AddCalibrateCommand(CLI::App& app) {
                           "calibrate: give --session DIR, --tabb DIR, --target-session DIR, or "
                           "--a-poses and --b-poses");
       CalibratePosePairs(a->tabb, a->a_poses, a->b_poses, a->invert_a, a->invert_b, a->time_offset,
-                         a->compare_opencv, a->learning_curve, a->out);
+                         a->compare_opencv, a->learning_curve, a->bootstrap, a->out);
       return;
     }
     const CalibrationSession p = io::ReadCalibrationSession(a->session);
     const CalibrationRun run =
-        Calibrate(p, a->holdout, a->compare_opencv, a->kinematics, std::cout);
+        Calibrate(p, a->holdout, a->compare_opencv, a->kinematics, a->learning_curve, std::cout);
     const std::filesystem::path out(a->out);
     if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
     calib::WriteCalibrationResult(a->out, run.summary);
@@ -420,7 +455,7 @@ void RunCalibrationCommand(const sim::CalibrationScenario& sc, const std::string
       << ", bumped samples:";
   for (int i : d.bumped) out << " " << i;
   out << "\nwrote " << out_dir << "/session and " << out_dir << "/truth.yaml\n\n";
-  const CalibrationRun run = Calibrate(p, 0.2, true, sc.kinematic_error, out);
+  const CalibrationRun run = Calibrate(p, 0.2, true, sc.kinematic_error, false, out);
   const calib::RobotWorldHandEyeSummary& s = run.summary;
   // The held-out markers at their true positions: what a registration can predict.
   sim::CalibrationScenario exact = sc;

@@ -76,6 +76,13 @@ void WriteCalibrationResult(const std::string& path, const RobotWorldHandEyeSumm
   }
   e << YAML::Key << "residual_rms_mm" << YAML::Value << 1e3 * r.rms_residual_m;
   e << YAML::Key << "residual_max_mm" << YAML::Value << 1e3 * r.max_residual_m;
+  if (r.held_out.folds > 0) {
+    // Measured markers predicted by a fit that did not see their samples (contiguous folds).
+    e << YAML::Key << "held_out" << YAML::Value << YAML::BeginMap << YAML::Key << "folds"
+      << YAML::Value << r.held_out.folds << YAML::Key << "markers" << YAML::Value
+      << r.held_out.markers << YAML::Key << "rms_mm" << YAML::Value << 1e3 * r.held_out.rms_m
+      << YAML::EndMap;
+  }
   e << YAML::Key << "samples" << YAML::Value << YAML::BeginSeq;
   for (size_t i = 0; i < r.sample_rms_m.size(); ++i) {
     const bool outlier = std::find(r.outlier_samples.begin(), r.outlier_samples.end(),
@@ -192,6 +199,12 @@ void WritePosePairResult(const std::string& path, const PosePairSummary& r,
     // The same over disjoint time windows (consecutive pairs are not independent).
     e << YAML::Key << "sigma_time_offset_windows_s" << YAML::Value << t->sigma_offset_windows_s;
     e << YAML::Key << "window_time_offsets_s" << YAML::Value << YAML::Flow << t->window_offsets_s;
+    if (!t->bootstrap_offsets_s.empty()) {
+      e << YAML::Key << "sigma_time_offset_bootstrap_s" << YAML::Value
+        << t->sigma_offset_bootstrap_s;
+      e << YAML::Key << "bootstrap_replicates" << YAML::Value
+        << static_cast<int>(t->bootstrap_offsets_s.size());
+    }
     e << YAML::Key << "time_offset_from_speeds_s" << YAML::Value << t->correlation_offset_s;
   }
   if (streams) {

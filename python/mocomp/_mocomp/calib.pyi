@@ -5,7 +5,7 @@ from __future__ import annotations
 import mocomp._mocomp.core
 import numpy
 import typing
-__all__: list[str] = ['CalibrateTarget', 'CalibrationSession', 'ClosedFormRobotWorldHandEye', 'CrossCheckEkf', 'CrossValidateAxZb', 'MarkerPredictionRms', 'SmoothSession', 'SmootherResult', 'SolveAxZb', 'SolveAxZbWithTimeOffset', 'SolveRobotWorldHandEye', 'SuggestPoses']
+__all__: list[str] = ['CalibrateTarget', 'CalibrationSession', 'ClosedFormRobotWorldHandEye', 'CrossCheckEkf', 'CrossValidateAxZb', 'CrossValidateRobotWorldHandEye', 'MarkerPredictionRms', 'SmoothSession', 'SmootherResult', 'SolveAxZb', 'SolveAxZbWithTimeOffset', 'SolveRobotWorldHandEye', 'SuggestPoses']
 class CalibrationSession:
     """
     A calibration session: the arm's DH chain, the robot body's markers in M (N x 3, m), the samples (q: S x n link-side rad; markers: rows [sample, marker, x, y, z, quality] in W) and the tracker's noise.
@@ -49,6 +49,10 @@ def CrossValidateAxZb(A: numpy.ndarray, B: numpy.ndarray, folds: int = 5, sigma_
     """
     k-fold cross-validation of SolveAxZb with contiguous folds: the pair RMS (mm, deg) of pairs predicted by X and Z fitted without them.
     """
+def CrossValidateRobotWorldHandEye(session: CalibrationSession, folds: int = 5, estimate_kinematics: bool = False) -> dict:
+    """
+    k-fold cross-validation of SolveRobotWorldHandEye with contiguous folds of samples: the RMS (mm) of the measured markers predicted by a fit without their samples.
+    """
 def MarkerPredictionRms(session: CalibrationSession, W_T_B: numpy.ndarray, H_T_M: numpy.ndarray) -> float:
     """
     RMS marker prediction error (m) of a registration on the session's samples.
@@ -61,9 +65,9 @@ def SolveAxZb(A: numpy.ndarray, B: numpy.ndarray, sigma_m: float = 0.001, sigma_
     """
     Pose-pair calibration A_i X = Z B_i (A, B: N x 4 x 4). Returns X, Z, residuals, the indices of outlier pairs, warnings, condition_number (of the correlations of X and Z) and X_translation / Z_translation (the least determined direction and its sigma, mm).
     """
-def SolveAxZbWithTimeOffset(t_A: numpy.ndarray, A: numpy.ndarray, t_B: numpy.ndarray, B: numpy.ndarray) -> dict:
+def SolveAxZbWithTimeOffset(t_A: numpy.ndarray, A: numpy.ndarray, t_B: numpy.ndarray, B: numpy.ndarray, bootstrap: int = 0) -> dict:
     """
-    A_i X = Z B(t_i + offset) for two unsynchronised pose streams (times in s, poses N x 4 x 4): the offset (s) with its sigma, X, Z and the residuals.
+    A_i X = Z B(t_i + offset) for two unsynchronised pose streams (times in s, poses N x 4 x 4): the offset (s) with its sigmas (the cost's curvature, 10 time windows and, with bootstrap=N replicates, a block bootstrap over those windows), X, Z and the residuals.
     """
 def SolveRobotWorldHandEye(session: CalibrationSession, opencv_start: bool = True, huber_sigmas: float = 3.0, outlier_sigmas: float = 5.0, estimate_kinematics: bool = False) -> dict:
     """

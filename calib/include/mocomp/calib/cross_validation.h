@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "mocomp/calib/pose_pair_calibration.h"
+#include "mocomp/calib/robot_world_hand_eye.h"
 
 namespace mocomp::calib {
 
@@ -27,6 +28,24 @@ struct LearningCurvePoint {
 std::vector<LearningCurvePoint> AxZbLearningCurve(const PosePairProblem& problem,
                                                   const std::vector<int>& sizes, int folds = 5,
                                                   const PosePairOptions& options = {});
+
+// The same for the marker calibration: the samples in `folds` contiguous blocks, each block's
+// measured markers predicted by the W_T_B and H_T_M fitted on the others (with the kinematic
+// corrections when options.estimate_kinematics). The held-out RMS includes the markers' own
+// noise, as the fit's residual does: the gap between them is what the fit has learnt of its
+// own samples' errors.
+MarkerHeldOutError CrossValidateRobotWorldHandEye(const CalibrationSession& session, int folds = 5,
+                                                  const RobotWorldHandEyeOptions& options = {});
+
+struct MarkerLearningCurvePoint {
+  int samples = 0;
+  MarkerHeldOutError held_out;
+};
+// Held-out marker RMS against the number of samples, subsets taken evenly along the session as
+// for the pose pairs. Sizes below 3 * folds are skipped.
+std::vector<MarkerLearningCurvePoint> RobotWorldHandEyeLearningCurve(
+    const CalibrationSession& session, const std::vector<int>& sizes, int folds = 5,
+    const RobotWorldHandEyeOptions& options = {});
 
 }  // namespace mocomp::calib
 

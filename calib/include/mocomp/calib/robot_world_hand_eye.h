@@ -40,6 +40,15 @@ struct RobotWorldHandEyeOptions {
   bool IsValid(std::string* why) const;
 };
 
+// Markers predicted by a registration fitted without their samples
+// (CrossValidateRobotWorldHandEye).
+struct MarkerHeldOutError {
+  int folds = 0;  // 0: not computed
+  int samples = 0;
+  int markers = 0;
+  double rms_m = std::nan("");
+};
+
 struct RobotWorldHandEyeSummary {
   bool converged = false;
   std::string start;  // "opencv-shah" or "fallback"
@@ -65,6 +74,8 @@ struct RobotWorldHandEyeSummary {
   // 1-sigma (0 for those held fixed) and the names of those held fixed.
   Eigen::VectorXd dh_correction, sigma_dh_correction;
   std::vector<std::string> fixed_kinematic_parameters;
+  // Filled by the caller (CrossValidateRobotWorldHandEye), e.g. `mocomp calibrate`.
+  MarkerHeldOutError held_out;
 };
 
 // Solves one Ceres problem for W_T_B and H_T_M on the marker points of all samples, weighted by
@@ -83,9 +94,9 @@ CalibrationSession SubsetOfSamples(const CalibrationSession& problem, size_t beg
 
 // The marker prediction error (m, RMS over the markers) of a registration on samples, e.g.
 // held out ones; with the session's kinematics, or with `chain` (e.g. a summary's corrected
-// one) when given.
+// one) when given; `num_markers` gets how many markers it is over.
 double MarkerPredictionRms(const CalibrationSession& problem, const Pose& W_T_B, const Pose& H_T_M,
-                           const std::vector<DhJoint>* chain = nullptr);
+                           const std::vector<DhJoint>* chain = nullptr, int* num_markers = nullptr);
 
 }  // namespace mocomp::calib
 

@@ -2,6 +2,7 @@
 #define MOCOMP_CALIB_TIME_OFFSET_CALIBRATION_H_
 
 #include <cmath>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,11 @@ struct TimeOffsetOptions {
   // The offset is also refined on each of this many disjoint time windows of the pairs, and
   // their spread gives a second sigma (TimeOffsetSummary::sigma_offset_windows_s); 0: not.
   int windows = 10;
+  // A block bootstrap of the offset: this many replicates (0: none), each refined on `windows`
+  // windows of the pairs drawn with replacement (the same disjoint windows as above; seeded).
+  // Each costs one refinement (on ETH's 1687 pairs about 2 s), hence off by default.
+  int bootstrap_replicates = 0;
+  uint64_t bootstrap_seed = 1;
   PosePairOptions solver;
   // Weights of the pose-pair residuals: re-estimated from the residuals of a first solve at the
   // correlation peak, so that the outlier test and the offset's sigma use the data's own scale.
@@ -49,6 +55,10 @@ struct TimeOffsetSummary {
   // samples between them, which this one sees. NaN when not computed.
   double sigma_offset_windows_s = std::nan("");
   std::vector<double> window_offsets_s;
+  // With bootstrap_replicates: the standard deviation of the replicates' offsets (NaN when not
+  // computed) and the replicates themselves.
+  double sigma_offset_bootstrap_s = std::nan("");
+  std::vector<double> bootstrap_offsets_s;
   PosePairSummary calibration;     // X, Z at offset_s
   PosePairSummary without_offset;  // X, Z with the streams taken as synchronised
   int num_pairs = 0;

@@ -38,6 +38,10 @@ struct CalibrationData {
 
 CalibrationData SimulateCalibration(const CalibrationScenario& scenario);
 
+// The corrections that turn the session's nominal chain into the true one, in the order of
+// RobotWorldHandEyeSummary::dh_correction: [da (m), dalpha (rad), dd (m), dtheta (rad)] per joint.
+Eigen::VectorXd TrueDhCorrections(const CalibrationData& data);
+
 }  // namespace mocomp::sim
 
 #endif  // MOCOMP_SIM_CALIBRATION_EXPERIMENT_H_

@@ -1,0 +1,127 @@
+// Do the calibrations' sigmas hold? (issue 23, not a benchmark.) Over --seeds simulated
+// sessions, the share of the errors against the truth that lie inside 1 and 2 of their reported
+// sigmas, per block (every component of every seed counted): 68.3 % and 95.4 % if the sigmas are
+// right. Blocks: W_T_B and H_T_M of the marker calibration (40 samples of the default
+// calibration scenario), the kinematic corrections of the distributed error model (80 samples of
+// an arm with 0.5 mm / 0.05 deg DH errors; the corrections the data determine), and the target
+// platform's O_T_U, gravity and latency (12 s of the hand-held target from a setup off by 1.4 cm,
+// 5.5 deg, 2 deg and 15 ms, as in the TargetCalibration tests).
+//
+//   build/bench/calibration_coverage_study [--seeds 100] [--target-seeds 100]
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+
+#include "mocomp/calib/robot_world_hand_eye.h"
+#include "mocomp/calib/target_calibration.h"
+#include "mocomp/core/se3.h"
+#include "mocomp/sim/calibration_experiment.h"
+#include "mocomp/sim/tracking_experiment.h"
+
+namespace {
+
+using namespace mocomp;  // NOLINT: a study program
+
+struct Coverage {
+  int n = 0, inside1 = 0, inside2 = 0;
+  void Add(double error, double sigma) {
+    const double z = std::abs(error) / sigma;
+    ++n;
+    inside1 += z < 1.0;
+    inside2 += z < 2.0;
+  }
+  void Add(const Eigen::VectorXd& error, const Eigen::VectorXd& sigma) {
+    for (Eigen::Index k = 0; k < error.size(); ++k) Add(error[k], sigma[k]);
+  }
+  void Print(const char* block, int seeds) const {
+    std::printf("| %s | %d | %d | %.1f %% | %.1f %% |\n", block, seeds, n, 100.0 * inside1 / n,
+                100.0 * inside2 / n);
+  }
+};
+
+// Translation, then the rotation error in the parent frame (the sigmas' parameterisation).
+Vector6d PoseError(const Pose& estimate, const Pose& truth) {
+  Vector6d e;
+  e.head<3>() = estimate.translation() - truth.translation();
+  e.tail<3>() = LogSo3(estimate.linear() * truth.linear().transpose());
+  return e;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int seeds = 100, target_seeds = 100;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    if (!std::strcmp(argv[i], "--seeds")) {
+      seeds = std::atoi(argv[i + 1]);
+    } else if (!std::strcmp(argv[i], "--target-seeds")) {
+      target_seeds = std::atoi(argv[i + 1]);
+    } else {
+      std::fprintf(stderr, "usage: calibration_coverage_study [--seeds N] [--target-seeds N]\n");
+      return 2;
+    }
+  }
+  if (seeds < 1 || target_seeds < 0) {
+    std::fprintf(stderr, "calibration_coverage_study: --seeds >= 1, --target-seeds >= 0\n");
+    return 2;
+  }
+  Coverage W_T_B, H_T_M, dh, O_T_U, W_g, latency;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    sim::CalibrationScenario sc;
+    sc.bumped_samples = 0;
+    sc.seed = static_cast<uint64_t>(seed);
+    const sim::CalibrationData d = sim::SimulateCalibration(sc);
+    const calib::RobotWorldHandEyeSummary r = calib::SolveRobotWorldHandEye(d.session);
+    W_T_B.Add(PoseError(r.W_T_B, d.W_T_B), r.sigma_W_T_B);
+    H_T_M.Add(PoseError(r.H_T_M, d.H_T_M), r.sigma_H_T_M);
+
+    sc.num_samples = 80;
+    sc.kinematic_error = true;
+    const sim::CalibrationData k = sim::SimulateCalibration(sc);
+    calib::RobotWorldHandEyeOptions o;
+    o.estimate_kinematics = true;
+    const calib::RobotWorldHandEyeSummary kin = calib::SolveRobotWorldHandEye(k.session, o);
+    const Eigen::VectorXd truth = sim::TrueDhCorrections(k);
+    for (Eigen::Index i = 0; i < kin.dh_correction.size(); ++i) {
+      if (kin.sigma_dh_correction[i] == 0.0) continue;  // held fixed: not determined
+      dh.Add(kin.dh_correction[i] - truth[i], kin.sigma_dh_correction[i]);
+    }
+  }
+  for (int seed = 1; seed <= target_seeds; ++seed) {
+    sim::TrackingScenario sc = sim::TrackingScenario::Default();
+    sc.duration_s = 12.0;
+    sc.phases.clear();
+    sc.seed = static_cast<uint64_t>(seed);
+    TrackingSession s = sim::SimulateTrackingSession(sc);
+    const OtsImuEkfOptions truth = s.filter;
+    s.filter.O_T_U = s.filter.O_T_U * MakePose({0.01, -0.005, 0.008}, {0.05, -0.03, 0.08});
+    s.filter.W_g = ExpSo3({0.03, -0.02, 0.0}) * s.filter.W_g;
+    s.filter.SetOtsLatency(0.015);
+    const calib::TargetCalibrationSummary r = calib::CalibrateTarget(s);
+    // O_T_U's rotation sigma is of the perturbation on the right (in O's axes after it).
+    Vector6d e;
+    e.head<3>() = r.O_T_U.translation() - truth.O_T_U.translation();
+    e.tail<3>() = LogSo3(truth.O_T_U.linear().transpose() * r.O_T_U.linear());
+    O_T_U.Add(e, r.sigma_O_T_U);
+    W_g.Add(r.W_g - truth.W_g, r.sigma_W_g);
+    latency.Add(r.latency_s - truth.ots_latency_s, r.sigma_latency_s);
+    if (seed % 10 == 0)
+      std::fprintf(stderr, "target platform: %d of %d seeds\n", seed, target_seeds);
+  }
+  std::printf(
+      "| block | seeds | values | within 1 sigma | within 2 sigma |\n|---|---|---|---|---|\n");
+  W_T_B.Print("W_T_B (marker calibration)", seeds);
+  H_T_M.Print("H_T_M (marker calibration)", seeds);
+  dh.Print("kinematic corrections (those determined)", seeds);
+  if (target_seeds > 0) {
+    O_T_U.Print("target platform O_T_U", target_seeds);
+    W_g.Print("target platform W_g", target_seeds);
+    latency.Print("target platform latency", target_seeds);
+  }
+  std::printf(
+      "\nExpected: 68.3 %% and 95.4 %%; with n values, one binomial sigma is about "
+      "sqrt(0.68 * 0.32 / n).\n");
+  return 0;
+}
