@@ -157,6 +157,7 @@ void BindCalib(py::module_& m) {
         d["outlier_samples"] = s.outlier_samples;
         d["warnings"] = s.warnings;
         d["iterations"] = s.iterations;
+        d["noise_scale"] = s.noise_scale;
         d["chain"] = s.chain;
         d["dh_correction"] = Eigen::VectorXd(s.dh_correction);
         d["sigma_dh_correction"] = Eigen::VectorXd(s.sigma_dh_correction);

@@ -297,9 +297,11 @@ double MarkerPredictionRms(const CalibrationSession& p, const Pose& W_T_B, const
   return n ? std::sqrt(sum / n) : std::nan("");
 }
 
-RobotWorldHandEyeSummary SolveRobotWorldHandEye(const CalibrationSession& p,
-                                                const RobotWorldHandEyeOptions& o) {
-  ThrowUnlessValid(o, "RobotWorldHandEyeOptions");
+namespace {
+
+// The solve at the session's noise taken as known.
+RobotWorldHandEyeSummary SolveAtKnownNoise(const CalibrationSession& p,
+                                           const RobotWorldHandEyeOptions& o) {
   MOCOMP_THROW_UNLESS(!p.samples.empty(), "calibration: no samples");
   MOCOMP_THROW_UNLESS(p.robot_markers.markers.size() >= 3,
                       "calibration: the robot body needs 3 or more markers, it has "
@@ -444,6 +446,52 @@ RobotWorldHandEyeSummary SolveRobotWorldHandEye(const CalibrationSession& p,
   }
   ResidualStatistics(p, B_T_H, o, &sum);
   return sum;
+}
+
+// The median norm of the whitened marker residuals of a registration, and how many there are.
+std::pair<double, size_t> MedianWhitenedResidual(const CalibrationSession& p,
+                                                 const RobotWorldHandEyeSummary& s) {
+  const SerialChain chain(s.chain);
+  const MarkerNoiseModel noise = NoiseModel(p);
+  std::vector<double> norms;
+  for (const CalibrationSample& x : p.samples) {
+    const Pose W_T_M = s.W_T_B * chain.ForwardKinematics(x.q) * s.H_T_M;
+    for (const MarkerObservation& m : x.markers) {
+      if (!Usable(p, m)) continue;
+      norms.push_back(
+          (noise.Whitening(m.W_p) * (m.W_p - W_T_M * p.robot_markers.markers[m.marker])).norm());
+    }
+  }
+  if (norms.empty()) return {0.0, 0};
+  std::nth_element(norms.begin(), norms.begin() + static_cast<long>(norms.size() / 2), norms.end());
+  return {norms[norms.size() / 2], norms.size()};
+}
+
+}  // namespace
+
+RobotWorldHandEyeSummary SolveRobotWorldHandEye(const CalibrationSession& p,
+                                                const RobotWorldHandEyeOptions& o) {
+  ThrowUnlessValid(o, "RobotWorldHandEyeOptions");
+  RobotWorldHandEyeSummary s = SolveAtKnownNoise(p, o);
+  if (!o.scale_from_data) return s;
+  CalibrationSession scaled = p;
+  double k = 1.0;
+  for (int it = 2; it <= 8; ++it) {
+    // A 3-D Gaussian residual of per-axis sigma has a norm with median 1.5382 sigma; the fit
+    // takes 12 of the 3 N residuals' degrees of freedom.
+    const auto [median, n] = MedianWhitenedResidual(scaled, s);
+    if (n <= 12 || !(median > 0.0)) break;
+    const double dof = std::sqrt(3.0 * n / (3.0 * n - 12.0));
+    const double factor = dof * median / 1.5382;
+    if (std::abs(factor - 1.0) < 0.02) break;
+    k *= factor;
+    scaled.noise_lateral_m = k * p.noise_lateral_m;
+    scaled.noise_along_m = k * p.noise_along_m;
+    s = SolveAtKnownNoise(scaled, o);
+    s.noise_scale = k;
+    s.scale_iterations = it;
+  }
+  return s;
 }
 
 }  // namespace mocomp::calib

@@ -277,3 +277,33 @@ TEST(RobotWorldHandEye, HeldOutMarkerErrorIsAboveTheFitsResidualAndTheCurveEndsA
 
 }  // namespace
 }  // namespace mocomp::calib
+
+namespace mocomp::calib {
+namespace {
+
+// A tracker three times noisier than the session says: taken as known, the noise makes most
+// samples outliers; from the data, the scale comes out near 3 and only the bumped samples (one
+// marker moved by 6 mm) stand out.
+TEST(RobotWorldHandEye, TheNoiseScaleComesFromTheDataAndOnlyRealOutliersStandOut) {
+  sim::CalibrationScenario sc;
+  sc.robot.ots.noise_lateral_m = 3e-4;
+  sc.robot.ots.noise_along_m = 9e-4;
+  sc.bump_m = 6e-3;
+  sim::CalibrationData d = sim::SimulateCalibration(sc);
+  d.session.noise_lateral_m = 1e-4;  // what the session claims
+  d.session.noise_along_m = 3e-4;
+  const RobotWorldHandEyeSummary s = SolveRobotWorldHandEye(d.session);
+  EXPECT_NEAR(s.noise_scale, 3.0, 0.3);
+  EXPECT_GT(s.scale_iterations, 1);
+  EXPECT_EQ(s.outlier_samples, d.bumped);
+  RobotWorldHandEyeOptions known;
+  known.scale_from_data = false;
+  const RobotWorldHandEyeSummary k = SolveRobotWorldHandEye(d.session, known);
+  EXPECT_EQ(k.noise_scale, 1.0);
+  EXPECT_GT(k.outlier_samples.size(), 10u);
+  // The sigmas follow the scale (the same registration up to the loss's weights).
+  EXPECT_NEAR(s.sigma_H_T_M[0] / k.sigma_H_T_M[0], s.noise_scale, 0.1 * s.noise_scale);
+}
+
+}  // namespace
+}  // namespace mocomp::calib

@@ -90,7 +90,11 @@ CalibrationRun Calibrate(const CalibrationSession& all, double holdout, bool com
       << kDeg * s.sigma_H_T_M.tail<3>().transpose() << " deg\n  residual RMS "
       << 1e3 * s.rms_residual_m << " mm, max " << 1e3 * s.max_residual_m << " mm; outlier samples:";
   for (int i : s.outlier_samples) out << " " << i;
-  out << (s.outlier_samples.empty() ? " none" : "") << "\n";
+  out << (s.outlier_samples.empty() ? " none" : "")
+      << "\n  marker noise from the data: " << std::setprecision(2) << s.noise_scale
+      << " x the session's (" << 1e3 * s.noise_scale * fit.noise_lateral_m << " mm across, "
+      << 1e3 * s.noise_scale * fit.noise_along_m << " mm along the line of sight)\n"
+      << std::setprecision(4);
   constexpr int kFolds = 5;
   if (fit.samples.size() >= 3 * kFolds) {
     run.summary.held_out = calib::CrossValidateRobotWorldHandEye(fit, kFolds, options);

@@ -76,6 +76,8 @@ void WriteCalibrationResult(const std::string& path, const RobotWorldHandEyeSumm
   }
   e << YAML::Key << "residual_rms_mm" << YAML::Value << 1e3 * r.rms_residual_m;
   e << YAML::Key << "residual_max_mm" << YAML::Value << 1e3 * r.max_residual_m;
+  // The factor on the session's marker noise that the residuals gave (robust scale).
+  e << YAML::Key << "noise_scale" << YAML::Value << r.noise_scale;
   if (r.held_out.folds > 0) {
     // Measured markers predicted by a fit that did not see their samples (contiguous folds).
     e << YAML::Key << "held_out" << YAML::Value << YAML::BeginMap << YAML::Key << "folds"

@@ -22,6 +22,12 @@ struct RobotWorldHandEyeOptions {
   // A sample with a marker further than this from its prediction (Mahalanobis distance in the
   // marker's noise) is flagged as an outlier; 5 is passed by chance once in 10^5 markers.
   double outlier_sigmas = 5.0;
+  // The tracker's noise scale from the data: the solve is repeated with the session's noise
+  // (noise_lateral_m, noise_along_m, their ratio kept) times a factor from the median whitened
+  // marker residual (a 3-D Gaussian residual's norm has median 1.538 sigma), robust to the
+  // outliers, until it changes by less than 2 %; the Huber loss, the outlier test and the sigmas
+  // then use the data's scale. Off: the session's noise is taken as known.
+  bool scale_from_data = true;
   // Start from OpenCV's closed-form calibrateRobotWorldHandEye (SHAH); our own fallback
   // (H_T_M = identity, W_T_B from the first sample) when that fails or is not wanted.
   bool opencv_start = true;
@@ -66,6 +72,10 @@ struct RobotWorldHandEyeSummary {
   std::vector<double> sample_rms_m;
   std::vector<int> outlier_samples;
   std::vector<std::string> warnings;  // too few samples, unobservable or poorly determined parts
+  // The factor on the session's marker noise the data gave (1 without scale_from_data), and the
+  // solves it took.
+  double noise_scale = 1.0;
+  int scale_iterations = 1;
   int iterations = 0;
   // The kinematics that go with the registration: the session's chain plus the corrections
   // (the session's chain when estimate_kinematics is off).
