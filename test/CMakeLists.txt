@@ -40,7 +40,8 @@ if(TARGET mocomp)
   add_test(NAME install_and_consume
     COMMAND bash ${CMAKE_SOURCE_DIR}/test/install/check_install.sh ${CMAKE_BINARY_DIR}
       ${CMAKE_SOURCE_DIR})
-  set_tests_properties(install_and_consume PROPERTIES TIMEOUT 600)
+  # The two longest tests start first, so that the short ones fill the other core beside them.
+  set_tests_properties(install_and_consume PROPERTIES TIMEOUT 600 COST 500)
 endif()
 
 # The pytest suite (bindings, plots, end-to-end CLI) runs as one CTest test.
@@ -49,7 +50,7 @@ if(Python3_Interpreter_FOUND AND TARGET mocomp AND TARGET _mocomp)
     COMMAND ${Python3_EXECUTABLE} -m pytest -q -rs ${CMAKE_SOURCE_DIR}/test/python)
   set_tests_properties(pytest PROPERTIES
     ENVIRONMENT "MOCOMP_BIN=$<TARGET_FILE:mocomp>;MOCOMP_SHARED_DIR=${MOCOMP_SHARED_DIR};PYTHONPATH=${CMAKE_SOURCE_DIR}/python"
-    TIMEOUT 900)
+    TIMEOUT 900 COST 1000)
 endif()
 
 file(GLOB MOCOMP_CALIB_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/calib/test/*_test.cc)
