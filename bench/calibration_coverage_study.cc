@@ -5,9 +5,11 @@
 // calibration scenario), the kinematic corrections of the distributed error model (80 samples of
 // an arm with 0.5 mm / 0.05 deg DH errors; the corrections the data determine), and the target
 // platform's O_T_U, gravity and latency (12 s of the hand-held target from a setup off by 1.4 cm,
-// 5.5 deg, 2 deg and 15 ms, as in the TargetCalibration tests).
+// 5.5 deg, 2 deg and 15 ms, as in the TargetCalibration tests), and the time offset of two
+// unsynchronised pose streams (sim::SimulatePoseStreams, 37 ms, 0.5 mm / 2 mrad noise) with its
+// sigma from the cost's curvature and the one over 10 time windows.
 //
-//   build/bench/calibration_coverage_study [--seeds 100] [--target-seeds 100]
+//   build/bench/calibration_coverage_study [--seeds 100] [--target-seeds 100] [--offset-seeds 100]
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -16,8 +18,10 @@
 
 #include "mocomp/calib/robot_world_hand_eye.h"
 #include "mocomp/calib/target_calibration.h"
+#include "mocomp/calib/time_offset_calibration.h"
 #include "mocomp/core/se3.h"
 #include "mocomp/sim/calibration_experiment.h"
+#include "mocomp/sim/pose_streams.h"
 #include "mocomp/sim/tracking_experiment.h"
 
 namespace {
@@ -52,22 +56,26 @@ Vector6d PoseError(const Pose& estimate, const Pose& truth) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  int seeds = 100, target_seeds = 100;
+  int seeds = 100, target_seeds = 100, offset_seeds = 100;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--seeds")) {
       seeds = std::atoi(argv[i + 1]);
     } else if (!std::strcmp(argv[i], "--target-seeds")) {
       target_seeds = std::atoi(argv[i + 1]);
+    } else if (!std::strcmp(argv[i], "--offset-seeds")) {
+      offset_seeds = std::atoi(argv[i + 1]);
     } else {
-      std::fprintf(stderr, "usage: calibration_coverage_study [--seeds N] [--target-seeds N]\n");
+      std::fprintf(
+          stderr,
+          "usage: calibration_coverage_study [--seeds N] [--target-seeds N] [--offset-seeds N]\n");
       return 2;
     }
   }
-  if (seeds < 1 || target_seeds < 0) {
-    std::fprintf(stderr, "calibration_coverage_study: --seeds >= 1, --target-seeds >= 0\n");
+  if (seeds < 1 || target_seeds < 0 || offset_seeds < 0) {
+    std::fprintf(stderr, "calibration_coverage_study: --seeds >= 1, the others >= 0\n");
     return 2;
   }
-  Coverage W_T_B, H_T_M, dh, O_T_U, W_g, latency;
+  Coverage W_T_B, H_T_M, dh, O_T_U, W_g, latency, offset, offset_windows;
   for (int seed = 1; seed <= seeds; ++seed) {
     sim::CalibrationScenario sc;
     sc.bumped_samples = 0;
@@ -110,6 +118,14 @@ int main(int argc, char** argv) {
     if (seed % 10 == 0)
       std::fprintf(stderr, "target platform: %d of %d seeds\n", seed, target_seeds);
   }
+  for (int seed = 1; seed <= offset_seeds; ++seed) {
+    const sim::PoseStreams s =
+        sim::SimulatePoseStreams(0.037, 0.5e-3, 2e-3, static_cast<uint64_t>(seed));
+    const calib::TimeOffsetSummary r = calib::SolveAxZbWithTimeOffset(s.A, s.B);
+    offset.Add(r.offset_s - 0.037, r.sigma_offset_s);
+    offset_windows.Add(r.offset_s - 0.037, r.sigma_offset_windows_s);
+    if (seed % 10 == 0) std::fprintf(stderr, "time offset: %d of %d seeds\n", seed, offset_seeds);
+  }
   std::printf(
       "| block | seeds | values | within 1 sigma | within 2 sigma |\n|---|---|---|---|---|\n");
   W_T_B.Print("W_T_B (marker calibration)", seeds);
@@ -119,6 +135,10 @@ int main(int argc, char** argv) {
     O_T_U.Print("target platform O_T_U", target_seeds);
     W_g.Print("target platform W_g", target_seeds);
     latency.Print("target platform latency", target_seeds);
+  }
+  if (offset_seeds > 0) {
+    offset.Print("time offset, sigma from the curvature", offset_seeds);
+    offset_windows.Print("time offset, sigma over 10 time windows", offset_seeds);
   }
   std::printf(
       "\nExpected: 68.3 %% and 95.4 %%; with n values, one binomial sigma is about "

@@ -7,6 +7,7 @@ mocomp_add_library(sim
     src/kinematic_errors.cc
     src/motion_compensation_experiment.cc
     src/ots_model.cc
+    src/pose_streams.cc
     src/imu_model.cc
     src/sea_arm.cc
     src/sensor_faults.cc

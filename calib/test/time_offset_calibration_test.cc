@@ -1,54 +1,16 @@
 #include "mocomp/calib/time_offset_calibration.h"
 
-#include <random>
-
 #include <gtest/gtest.h>
 
 #include "mocomp/core/se3.h"
+#include "mocomp/sim/pose_streams.h"
 #include "mocomp_testing.h"
 
 namespace mocomp::calib {
 namespace {
 
-// A hand moving smoothly for 40 s, seen by two unsynchronised streams: B_i = B(t) at 50 Hz and
-// A_i = Z B(t + offset) X^-1 at 30 Hz, both with noise.
-struct Streams {
-  std::vector<StampedPose> A, B;
-  Pose X, Z;
-};
-
-Pose HandAt(double t) {
-  Vector6d xi;
-  // Slow sweeps and faster wobbles, as a hand-guided arm makes: the speed profile then has
-  // features that pin the correlation down.
-  xi << 0.1 * std::sin(0.7 * t), 0.08 * std::cos(0.5 * t), 0.05 * std::sin(1.1 * t),
-      0.6 * std::sin(0.9 * t + 0.3) + 0.15 * std::sin(4.1 * t),
-      0.5 * std::sin(0.4 * t) + 0.1 * std::sin(5.3 * t + 1.0),
-      0.7 * std::cos(0.6 * t) + 0.12 * std::cos(3.7 * t);
-  return MakePose({0.5, 0.0, 0.6}) * ExpSe3(xi);
-}
-
-Streams MakeStreams(double offset_s, double noise_m, double noise_rad, uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::normal_distribution<double> n(0.0, 1.0);
-  auto noisy = [&](const Pose& T) {
-    Vector6d e;
-    for (int k = 0; k < 3; ++k) e[k] = noise_m * n(rng);
-    for (int k = 3; k < 6; ++k) e[k] = noise_rad * n(rng);
-    return T * ExpSe3(e);
-  };
-  Streams s;
-  s.X = MakePose({0.05, -0.02, 0.1}, {0.1, 0.2, -0.3});
-  s.Z = MakePose({0.3, 0.4, 1.2}, {1.0, -0.5, 0.2});
-  for (double t = 0.0; t < 40.0; t += 1.0 / 50) s.B.push_back({t, noisy(HandAt(t))});
-  for (double t = 0.013; t < 40.0; t += 1.0 / 30) {
-    s.A.push_back({t, noisy(s.Z * HandAt(t + offset_s) * Inverse(s.X))});
-  }
-  return s;
-}
-
 TEST(TimeOffsetCalibration, RecoversAKnownOffsetAndTheHandEyePoses) {
-  const Streams s = MakeStreams(0.037, 0.5e-3, 2e-3, 1);
+  const sim::PoseStreams s = sim::SimulatePoseStreams(0.037, 0.5e-3, 2e-3, 1);
   const TimeOffsetSummary r = SolveAxZbWithTimeOffset(s.A, s.B);
   const PoseDistance dX = Distance(r.calibration.X, s.X), dZ = Distance(r.calibration.Z, s.Z);
   EXPECT_LT(dX.translation_m, 1e-3);
@@ -65,7 +27,7 @@ TEST(TimeOffsetCalibration, ReportedSigmasMatchTheSpreadOverSeeds) {
   double sum_e2 = 0.0, sum_sigma = 0.0, sum_sigma_windows = 0.0;
   const int n = 6;
   for (uint64_t seed = 1; seed <= n; ++seed) {
-    const Streams s = MakeStreams(0.037, 0.5e-3, 2e-3, seed);
+    const sim::PoseStreams s = sim::SimulatePoseStreams(0.037, 0.5e-3, 2e-3, seed);
     const TimeOffsetSummary r = SolveAxZbWithTimeOffset(s.A, s.B);
     const double e = r.offset_s - 0.037;
     EXPECT_LT(std::abs(e), 4.0 * r.sigma_offset_s) << "seed " << seed;
@@ -86,7 +48,7 @@ TEST(TimeOffsetCalibration, ReportedSigmasMatchTheSpreadOverSeeds) {
 // The block bootstrap's mechanics (its statistics cost a refinement per replicate, measured in
 // docs/calibration.md): the replicates, each an offset near the full data's, and their spread.
 TEST(TimeOffsetCalibration, TheBlockBootstrapGivesItsReplicatesAndTheirSpread) {
-  const Streams s = MakeStreams(0.037, 0.5e-3, 2e-3, 1);
+  const sim::PoseStreams s = sim::SimulatePoseStreams(0.037, 0.5e-3, 2e-3, 1);
   TimeOffsetOptions o;
   o.bootstrap_replicates = 3;
   const TimeOffsetSummary r = SolveAxZbWithTimeOffset(s.A, s.B, o);
@@ -100,7 +62,7 @@ TEST(TimeOffsetCalibration, TheBlockBootstrapGivesItsReplicatesAndTheirSpread) {
 }
 
 TEST(TimeOffsetCalibration, BadStreamsAreAClearError) {
-  Streams s = MakeStreams(0.0, 0.0, 0.0, 2);
+  sim::PoseStreams s = sim::SimulatePoseStreams(0.0, 0.0, 0.0, 2);
   std::vector<StampedPose> few(s.B.begin(), s.B.begin() + 5);
   EXPECT_THROW(SolveAxZbWithTimeOffset(s.A, few), std::invalid_argument);
   std::vector<StampedPose> unordered = s.B;
