@@ -58,6 +58,7 @@ void AddMarkerInformation(const Parameters& x, const Pose& B_T_H, const Eigen::V
 // direction so that undetermined ones count (and a sample that determines them wins).
 double LogDet(const Matrix12d& info, double ridge) {
   const Eigen::LLT<Matrix12d> llt(info + ridge * Matrix12d::Identity());
+  if (llt.info() != Eigen::Success) return -std::numeric_limits<double>::infinity();
   return 2.0 * llt.matrixL().toDenseMatrix().diagonal().array().log().sum();
 }
 
@@ -133,6 +134,7 @@ PoseSuggestionSummary SuggestPoses(const CalibrationSession& session, const Pose
         best = static_cast<int>(c);
       }
     }
+    if (best < 0) break;  // no candidate adds a finite information
     taken[best] = true;
     info += candidate_info[best];
     PoseSuggestion s;

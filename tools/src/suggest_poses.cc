@@ -43,7 +43,8 @@ void SuggestNextPoses(const CalibrationSession& p, const calib::RobotWorldHandEy
           Eigen::Vector3d(a.workspace[3], a.workspace[4], a.workspace[5]));
     }
     candidates = calib::SampleCandidateConfigurations(p.chain, lo, hi, a.sample, 1, box.get());
-    from = std::to_string(candidates.size()) + " sampled in the " + a.range + "'s joint range" +
+    from = std::to_string(candidates.size()) + " sampled in " +
+           (a.range == "session" ? "the session's joint range" : "the joint limits") +
            (box ? " and the workspace box" : "");
     MOCOMP_THROW_UNLESS(!candidates.empty(),
                         "calibrate --suggest: no configuration of the joint range has its hand "
@@ -51,7 +52,11 @@ void SuggestNextPoses(const CalibrationSession& p, const calib::RobotWorldHandEy
   }
   calib::PoseSuggestionOptions o;
   o.count = a.count;
-  const calib::PoseSuggestionSummary sug = calib::SuggestPoses(p, s.W_T_B, s.H_T_M, candidates, o);
+  CalibrationSession scaled = p;  // the sigmas in the noise the data gave
+  scaled.noise_lateral_m *= s.noise_scale;
+  scaled.noise_along_m *= s.noise_scale;
+  const calib::PoseSuggestionSummary sug =
+      calib::SuggestPoses(scaled, s.W_T_B, s.H_T_M, candidates, o);
   const auto worst = [](const Vector6d& b, const Vector6d& m, int k) {
     return std::max(b.segment<3>(k).maxCoeff(), m.segment<3>(k).maxCoeff());
   };
