@@ -20,5 +20,8 @@ cmake --build "$build" -j 2
 # A report stops the process with an error: the test fails and names it.
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:${ASAN_OPTIONS:-}"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:${UBSAN_OPTIONS:-}"
-ctest --test-dir "$build" --output-on-failure -j 2 -E 'readme_target_graph|io_links_core_only'
+# Left out: the statistical tests that repeat a solve over many seeds (the same code paths as the
+# single-seed tests beside them, and the longest tests under ASan: 7 minutes for one of them).
+repeats='ReportedSigmasMatch|SigmasCoverTheirErrors'
+ctest --test-dir "$build" --output-on-failure -j 2 -E "readme_target_graph|io_links_core_only|$repeats"
 MOCOMP_FUZZ_BUILD_DIR="$build" bash "$here/scripts/fuzz.sh" "${MOCOMP_FUZZ_SECONDS:-20}"
