@@ -11,7 +11,9 @@ trap 'rm -rf "$work"' EXIT
 echo "check_pip_install: pip install $here (into $work/venv)"
 # The objects of scripts/build.sh's build come from ccache when it has them (same flags).
 if command -v ccache >/dev/null; then
-  export CMAKE_CXX_COMPILER_LAUNCHER=ccache CCACHE_NOHASHDIR=1
+  # scikit-build-core would take Python's x86_64-linux-gnu-g++, the same compiler under another
+  # name, which ccache tells apart: the name scripts/build.sh's CMake chose.
+  export CMAKE_CXX_COMPILER_LAUNCHER=ccache CCACHE_NOHASHDIR=1 CXX="${CXX:-/usr/bin/c++}"
   ccache --zero-stats >/dev/null
 fi
 CMAKE_BUILD_PARALLEL_LEVEL="${CMAKE_BUILD_PARALLEL_LEVEL:-2}" \
