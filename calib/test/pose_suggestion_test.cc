@@ -52,8 +52,12 @@ TEST(PoseSuggestion, SuggestedPosesShrinkTheFittedSigmasMoreThanRandomOnesAsPred
                   sug.suggestions[k - 1].information_gain_nats + 1e-9);
       }
     }
-    const RobotWorldHandEyeSummary s = SolveRobotWorldHandEye(Pick(all, suggested));
-    const RobotWorldHandEyeSummary r = SolveRobotWorldHandEye(Pick(all, random));
+    // The prediction is in the session's noise: the fits take it as known too (from the data,
+    // 32 markers of 8 samples give its scale to about 15 %, which is not what this checks).
+    RobotWorldHandEyeOptions known;
+    known.scale_from_data = false;
+    const RobotWorldHandEyeSummary s = SolveRobotWorldHandEye(Pick(all, suggested), known);
+    const RobotWorldHandEyeSummary r = SolveRobotWorldHandEye(Pick(all, random), known);
     const double fitted = Largest(s.sigma_W_T_B, s.sigma_H_T_M);
     const double predicted =
         Largest(sug.suggestions.back().sigma_W_T_B, sug.suggestions.back().sigma_H_T_M);
