@@ -270,8 +270,10 @@ class CalibrationProblem {
   Eigen::MatrixXd cov_;
 };
 
-// The reported quantities from the parameters: O_T_U, then the markers in O.
-Eigen::VectorXd Outputs(const Params& p, const TrackingSession& s, bool known, Pose* O_T_U,
+// The reported quantities from the parameters: O_T_U (its rotation as Log(R_ref^T R), the
+// perturbation on the right of R_ref, as the sigmas are defined), then the markers in O.
+Eigen::VectorXd Outputs(const Params& p, const TrackingSession& s, bool known,
+                        const Eigen::Matrix3d& R_ref, Pose* O_T_U,
                         std::vector<Eigen::Vector3d>* O_markers) {
   Pose U_T_O = Pose::Identity();
   std::vector<Eigen::Vector3d> U_p;
@@ -290,7 +292,7 @@ Eigen::VectorXd Outputs(const Params& p, const TrackingSession& s, bool known, P
   for (const auto& m : U_p) O_markers->push_back(*O_T_U * m);
   Eigen::VectorXd v(6 + 3 * U_p.size());
   v.head<3>() = O_T_U->translation();
-  v.segment<3>(3) = LogSo3(O_T_U->linear());
+  v.segment<3>(3) = LogSo3(R_ref.transpose() * O_T_U->linear());
   for (size_t j = 0; j < U_p.size(); ++j) v.segment<3>(6 + 3 * j) = (*O_markers)[j];
   return v;
 }
@@ -386,21 +388,29 @@ TargetCalibrationSummary CalibrateTarget(const TrackingSession& session,
           "the latency is at the edge of its search range: widen latency_search_s");
     }
   }
-  std::vector<SmoothedState> states;
-  const double c0 = problem.Solve(latency, best, &best, &states, true, &sum);
   if (o.estimate_latency) {
+    // The cost near its minimum is a parabola in the latency: three solves h apart give its
+    // curvature (the sigma) and its vertex, which refines the search's bracket (its tolerance
+    // is of the order of the sigma itself).
     const double h = 2e-3;
     Params tmp;
+    const double c0 = problem.Solve(latency, best, &best, nullptr, false, nullptr);
     const double cp = problem.Solve(latency + h, best, &tmp, nullptr, false, nullptr);
     const double cm = problem.Solve(latency - h, best, &tmp, nullptr, false, nullptr);
     const double curvature = (cp - 2.0 * c0 + cm) / (h * h);
     sum.sigma_latency_s = curvature > 0 ? std::sqrt(1.0 / curvature) : std::nan("");
+    if (curvature > 0) latency -= std::clamp((cp - cm) / (2.0 * h * curvature), -h, h);
   }
+  std::vector<SmoothedState> states;
+  problem.Solve(latency, best, &best, &states, true, &sum);
   sum.latency_s = latency;
   sum.W_g = Eigen::Vector3d(best.W_g[0], best.W_g[1], best.W_g[2]);
   const bool known = !o.estimate_geometry;
   std::vector<Eigen::Vector3d> O_markers;
-  const Eigen::VectorXd v0 = Outputs(best, s, known, &sum.O_T_U, &O_markers);
+  Pose O_T_U_ref;
+  Outputs(best, s, known, Eigen::Matrix3d::Identity(), &O_T_U_ref, &O_markers);
+  const Eigen::Matrix3d R_ref = O_T_U_ref.linear();
+  const Eigen::VectorXd v0 = Outputs(best, s, known, R_ref, &sum.O_T_U, &O_markers);
   sum.target.markers = O_markers;
 
   // Standard deviations of the outputs: the parameters' covariance through the outputs'
@@ -426,8 +436,8 @@ TargetCalibrationSummary CalibrateTarget(const TrackingSession& session,
       }
       Pose tmp;
       std::vector<Eigen::Vector3d> tmp_m;
-      Eigen::VectorXd vp = Outputs(plus, s, known, &tmp, &tmp_m),
-                      vm = Outputs(minus, s, known, &tmp, &tmp_m);
+      Eigen::VectorXd vp = Outputs(plus, s, known, R_ref, &tmp, &tmp_m),
+                      vm = Outputs(minus, s, known, R_ref, &tmp, &tmp_m);
       J.col(k) = (vp - vm) / (2 * h);
     }
     const Eigen::MatrixXd Cv = J * C.topLeftCorner(n_calib, n_calib) * J.transpose();

@@ -37,8 +37,8 @@ struct TargetCalibrationSummary {
   Pose O_T_U = Pose::Identity();                  // the IMU on the target
   Eigen::Vector3d W_g = Eigen::Vector3d::Zero();  // gravity in the OTS world (m/s^2)
   double latency_s = 0.0;
-  // 1 sigma: O_T_U as [x, y, z (m); rotation about x, y, z (rad)], each marker in O (m), W_g
-  // (m/s^2, its norm is held at the session's), the latency (s).
+  // 1 sigma: O_T_U as [x, y, z (m); rotation (rad) about U's x, y, z, d in O_R_U Exp(d)], each
+  // marker in O (m), W_g (m/s^2, its norm is held at the session's), the latency (s).
   Vector6d sigma_O_T_U = Vector6d::Constant(std::nan(""));
   std::vector<Eigen::Vector3d> sigma_markers_m;
   Eigen::Vector3d sigma_W_g = Eigen::Vector3d::Constant(std::nan(""));
@@ -52,8 +52,9 @@ struct TargetCalibrationSummary {
 
 // One Ceres problem over the session (the smoother's states, IMU preintegration, every marker)
 // with the target's parameters as unknowns, started from the session's setup (and the rotation
-// from the rates); the latency by a search on the problem's cost. Standard deviations from the
-// problem's covariance (ceres::Covariance) and, for the latency, from the cost's curvature.
+// from the rates); the latency by a search on the problem's cost, refined by the vertex of the
+// parabola through the cost at the search's result and 2 ms either side. Standard deviations from
+// the problem's covariance (ceres::Covariance) and, for the latency, from the cost's curvature.
 // Throws std::invalid_argument for invalid options or a session without usable frames.
 TargetCalibrationSummary CalibrateTarget(const TrackingSession& session,
                                          const TargetCalibrationOptions& options = {});
