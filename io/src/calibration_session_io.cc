@@ -138,22 +138,18 @@ void WriteCalibrationSession(const std::string& dir, const CalibrationSession& p
   }
   e << YAML::EndMap << YAML::EndMap;
   std::ofstream(dir + "/config.yaml") << e.c_str() << "\n";
-  std::ofstream s(dir + "/samples.csv");
-  s << "sample";
-  for (size_t i = 1; i <= p.chain.size(); ++i) s << ",q" << i;
-  s << "\n" << std::setprecision(15);
+  std::vector<JointVector> q;
+  for (const CalibrationSample& sample : p.samples) q.push_back(sample.q);
+  WriteJointConfigurations(dir + "/samples.csv", q);
   std::ofstream o(dir + "/ots.csv");
   o << "sample,body,marker,x,y,z,quality\n" << std::setprecision(12);
   for (size_t k = 0; k < p.samples.size(); ++k) {
-    s << k;
-    for (int i = 0; i < p.samples[k].q.size(); ++i) s << "," << p.samples[k].q[i];
-    s << "\n";
     for (const MarkerObservation& m : p.samples[k].markers) {
       o << k << ",robot," << m.marker << "," << m.W_p.x() << "," << m.W_p.y() << "," << m.W_p.z()
         << "," << m.quality << "\n";
     }
   }
-  MOCOMP_THROW_UNLESS(s.good() && o.good(), dir << ": writing the calibration session failed");
+  MOCOMP_THROW_UNLESS(o.good(), dir << ": writing the calibration session failed");
 }
 
 }  // namespace mocomp::io
