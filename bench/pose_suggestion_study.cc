@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "mocomp/calib/cross_validation.h"
 #include "mocomp/calib/pose_suggestion.h"
 #include "mocomp/calib/robot_world_hand_eye.h"
 #include "mocomp/sim/calibration_experiment.h"
@@ -28,13 +29,6 @@ namespace calib = mocomp::calib;
 
 constexpr int kStart = 3, kPool = 150, kTest = 30;
 
-CalibrationSession Pick(const CalibrationSession& all, const std::vector<int>& take) {
-  CalibrationSession s = all;
-  s.samples.clear();
-  for (int i : take) s.samples.push_back(all.samples[i]);
-  return s;
-}
-
 // Held-out error (mm) after each sample count from kStart to max_samples.
 std::vector<double> Curve(const CalibrationSession& all, const CalibrationSession& truth_test,
                           int max_samples, bool suggested) {
@@ -44,7 +38,7 @@ std::vector<double> Curve(const CalibrationSession& all, const CalibrationSessio
   for (int i = kStart; i < kStart + kPool; ++i) pool.push_back(i);
   std::vector<double> out;
   while (true) {
-    const CalibrationSession fit_on = Pick(all, taken);
+    const CalibrationSession fit_on = calib::SamplesAt(all, taken);
     const calib::RobotWorldHandEyeSummary s = calib::SolveRobotWorldHandEye(fit_on);
     out.push_back(1e3 * calib::MarkerPredictionRms(truth_test, s.W_T_B, s.H_T_M));
     if (static_cast<int>(taken.size()) >= max_samples) break;

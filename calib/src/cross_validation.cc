@@ -21,18 +21,18 @@ PosePairProblem SelectPairs(const PosePairProblem& p, Keep keep) {
   return out;
 }
 
-// The samples of `session` whose index passes keep(i).
-template <typename Keep>
-CalibrationSession SelectSamples(const CalibrationSession& session, Keep keep) {
+}  // namespace
+
+CalibrationSession SamplesAt(const CalibrationSession& session, const std::vector<int>& indices) {
   CalibrationSession out = session;
   out.samples.clear();
-  for (size_t i = 0; i < session.samples.size(); ++i) {
-    if (keep(i)) out.samples.push_back(session.samples[i]);
+  for (int i : indices) {
+    MOCOMP_THROW_UNLESS(i >= 0 && static_cast<size_t>(i) < session.samples.size(),
+                        "sample " << i << " of a session of " << session.samples.size());
+    out.samples.push_back(session.samples[static_cast<size_t>(i)]);
   }
   return out;
 }
-
-}  // namespace
 
 HeldOutError CrossValidateAxZb(const PosePairProblem& p, int folds, const PosePairOptions& o) {
   MOCOMP_THROW_UNLESS(folds >= 2, "cross-validation: 2 or more folds are needed, not " << folds);
@@ -93,10 +93,10 @@ MarkerHeldOutError CrossValidateRobotWorldHandEye(const CalibrationSession& sess
   double sum = 0.0;
   for (int f = 0; f < folds; ++f) {
     const size_t a = f * n / folds, b = (f + 1) * n / folds;
-    const RobotWorldHandEyeSummary s = SolveRobotWorldHandEye(
-        SelectSamples(session, [a, b](size_t i) { return i < a || i >= b; }), o);
-    const CalibrationSession held =
-        SelectSamples(session, [a, b](size_t i) { return i >= a && i < b; });
+    std::vector<int> fit, test;
+    for (size_t i = 0; i < n; ++i) (i >= a && i < b ? test : fit).push_back(static_cast<int>(i));
+    const RobotWorldHandEyeSummary s = SolveRobotWorldHandEye(SamplesAt(session, fit), o);
+    const CalibrationSession held = SamplesAt(session, test);
     int m = 0;
     const double rms = MarkerPredictionRms(held, s.W_T_B, s.H_T_M, &s.chain, &m);
     if (m > 0) sum += rms * rms * m;
@@ -114,12 +114,10 @@ std::vector<MarkerLearningCurvePoint> RobotWorldHandEyeLearningCurve(
   const size_t n = session.samples.size();
   for (int size : sizes) {
     if (size < 3 * folds || static_cast<size_t>(size) > n) continue;
-    CalibrationSession sub = session;
-    sub.samples.clear();
+    std::vector<int> even;
     for (int k = 0; k < size; ++k)
-      sub.samples.push_back(
-          session.samples[static_cast<size_t>(k) * n / static_cast<size_t>(size)]);
-    curve.push_back({size, CrossValidateRobotWorldHandEye(sub, folds, o)});
+      even.push_back(static_cast<int>(static_cast<size_t>(k) * n / size));
+    curve.push_back({size, CrossValidateRobotWorldHandEye(SamplesAt(session, even), folds, o)});
   }
   return curve;
 }

@@ -2,19 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include "mocomp/calib/cross_validation.h"
 #include "mocomp/calib/robot_world_hand_eye.h"
 #include "mocomp/sim/calibration_experiment.h"
 
 namespace mocomp::calib {
 namespace {
-
-// Samples `take` of `all` as a session of their own.
-CalibrationSession Pick(const CalibrationSession& all, const std::vector<int>& take) {
-  CalibrationSession s = all;
-  s.samples.clear();
-  for (int i : take) s.samples.push_back(all.samples[i]);
-  return s;
-}
 
 double Largest(const Vector6d& a, const Vector6d& b) {
   return std::max(a.head<3>().maxCoeff(), b.head<3>().maxCoeff());
@@ -34,13 +27,13 @@ TEST(PoseSuggestion, SuggestedPosesShrinkTheFittedSigmasMoreThanRandomOnesAsPred
     const CalibrationSession all = sim::SimulateCalibration(sc).session;
     std::vector<int> start{0, 1, 2}, pool;
     for (int i = 3; i < 63; ++i) pool.push_back(i);
-    const RobotWorldHandEyeSummary first = SolveRobotWorldHandEye(Pick(all, start));
+    const RobotWorldHandEyeSummary first = SolveRobotWorldHandEye(SamplesAt(all, start));
     std::vector<JointVector> candidates;
     for (int i : pool) candidates.push_back(all.samples[i].q);
     PoseSuggestionOptions o;
     o.count = 5;
     const PoseSuggestionSummary sug =
-        SuggestPoses(Pick(all, start), first.W_T_B, first.H_T_M, candidates, o);
+        SuggestPoses(SamplesAt(all, start), first.W_T_B, first.H_T_M, candidates, o);
     ASSERT_EQ(sug.suggestions.size(), 5u);
     std::vector<int> suggested = start, random = start;
     for (int k = 0; k < 5; ++k) {
@@ -56,8 +49,8 @@ TEST(PoseSuggestion, SuggestedPosesShrinkTheFittedSigmasMoreThanRandomOnesAsPred
     // 32 markers of 8 samples give its scale to about 15 %, which is not what this checks).
     RobotWorldHandEyeOptions known;
     known.scale_from_data = false;
-    const RobotWorldHandEyeSummary s = SolveRobotWorldHandEye(Pick(all, suggested), known);
-    const RobotWorldHandEyeSummary r = SolveRobotWorldHandEye(Pick(all, random), known);
+    const RobotWorldHandEyeSummary s = SolveRobotWorldHandEye(SamplesAt(all, suggested), known);
+    const RobotWorldHandEyeSummary r = SolveRobotWorldHandEye(SamplesAt(all, random), known);
     const double fitted = Largest(s.sigma_W_T_B, s.sigma_H_T_M);
     const double predicted =
         Largest(sug.suggestions.back().sigma_W_T_B, sug.suggestions.back().sigma_H_T_M);

@@ -29,6 +29,10 @@ std::vector<LearningCurvePoint> AxZbLearningCurve(const PosePairProblem& problem
                                                   const std::vector<int>& sizes, int folds = 5,
                                                   const PosePairOptions& options = {});
 
+// The samples of `session` at `indices`, in that order, as a session of their own (a fold, a
+// subset for a learning curve). Throws std::invalid_argument for an index past the end.
+CalibrationSession SamplesAt(const CalibrationSession& session, const std::vector<int>& indices);
+
 // The same for the marker calibration: the samples in `folds` contiguous blocks, each block's
 // measured markers predicted by the W_T_B and H_T_M fitted on the others (with the kinematic
 // corrections when options.estimate_kinematics). The held-out RMS includes the markers' own
