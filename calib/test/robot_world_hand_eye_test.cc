@@ -281,6 +281,11 @@ TEST(RobotWorldHandEye, HeldOutMarkerErrorIsAboveTheFitsResidualAndTheCurveEndsA
   EXPECT_EQ(curve[0].samples, 15);
   EXPECT_DOUBLE_EQ(curve[1].held_out.rms_m, cv.rms_m);
   EXPECT_THROW(CrossValidateRobotWorldHandEye(SubsetOfSamples(p, 0, 14), 5), std::invalid_argument);
+  const CalibrationSession two = SamplesAt(p, {7, 3});
+  ASSERT_EQ(two.samples.size(), 2u);
+  EXPECT_EQ(two.samples[0].q, p.samples[7].q);
+  EXPECT_THROW(SamplesAt(p, {40}), std::invalid_argument);
+  EXPECT_THROW(SamplesAt(p, {-1}), std::invalid_argument);
 }
 
 }  // namespace
