@@ -25,6 +25,17 @@
 namespace mocomp::tools {
 namespace {
 
+// Cross-validation folds, contiguous: 3 samples (or pairs) per fold at least.
+constexpr int kFolds = 5;
+
+// The learning curve's sizes: 3 per fold, doubling, and all n.
+std::vector<int> LearningCurveSizes(int n) {
+  std::vector<int> sizes;
+  for (int k = 3 * kFolds; k < n; k *= 2) sizes.push_back(k);
+  sizes.push_back(n);
+  return sizes;
+}
+
 constexpr double kDeg = 180.0 / M_PI;
 
 // A registration: W_T_B and H_T_M, and the kinematics that go with it (empty: the session's).
@@ -95,7 +106,6 @@ CalibrationRun Calibrate(const CalibrationSession& all, double holdout, bool com
       << " x the session's (" << 1e3 * s.noise_scale * fit.noise_lateral_m << " mm across, "
       << 1e3 * s.noise_scale * fit.noise_along_m << " mm along the line of sight)\n"
       << std::setprecision(4);
-  constexpr int kFolds = 5;
   if (fit.samples.size() >= 3 * kFolds) {
     run.summary.held_out = calib::CrossValidateRobotWorldHandEye(fit, kFolds, options);
     out << "  held out (" << kFolds << " contiguous folds, what to expect on new poses): marker "
@@ -104,10 +114,7 @@ CalibrationRun Calibrate(const CalibrationSession& all, double holdout, bool com
     out << "  held out: not computed (" << 3 * kFolds << " or more samples are needed)\n";
   }
   if (learning_curve) {
-    std::vector<int> sizes;
-    const int n_samples = static_cast<int>(fit.samples.size());
-    for (int k = 3 * kFolds; k < n_samples; k *= 2) sizes.push_back(k);
-    sizes.push_back(n_samples);
+    const std::vector<int> sizes = LearningCurveSizes(static_cast<int>(fit.samples.size()));
     out << "  learning curve (samples taken evenly along the session, " << kFolds
         << "-fold held-out marker RMS):\n";
     for (const calib::MarkerLearningCurvePoint& c :
@@ -225,7 +232,6 @@ void CalibratePosePairs(const std::string& tabb, const std::string& a_path,
       std::cout << "mocomp calibrate (" << p.A.size() << " pose pairs)\n";
     }
   }
-  constexpr int kFolds = 5;
   if (p.A.size() >= 3 * kFolds) s.held_out = calib::CrossValidateAxZb(p, kFolds);
   std::cout << std::fixed << std::setprecision(3) << "  ours (Ceres): pair RMS "
             << 1e3 * s.rms_translation_m << " mm, " << kDeg * s.rms_rotation_rad << " deg; "
@@ -260,9 +266,7 @@ void CalibratePosePairs(const std::string& tabb, const std::string& a_path,
     std::cout << "  held out: not computed (" << 3 * kFolds << " or more pairs are needed)\n";
   }
   if (learning_curve) {
-    std::vector<int> sizes;
-    for (int n = 3 * kFolds; n < static_cast<int>(p.A.size()); n *= 2) sizes.push_back(n);
-    sizes.push_back(static_cast<int>(p.A.size()));
+    const std::vector<int> sizes = LearningCurveSizes(static_cast<int>(p.A.size()));
     std::cout << "  learning curve (pairs taken evenly along the data, " << kFolds
               << "-fold held-out pair RMS):\n";
     for (const calib::LearningCurvePoint& c : calib::AxZbLearningCurve(p, sizes, kFolds)) {
