@@ -7,18 +7,32 @@
 namespace mocomp::calib {
 namespace {
 
-// The pairs of p whose index passes keep(i), with p's noise scale.
-template <typename Keep>
-PosePairProblem SelectPairs(const PosePairProblem& p, Keep keep) {
+// The pairs of p at `indices`, with p's noise scale.
+PosePairProblem PairsAt(const PosePairProblem& p, const std::vector<int>& indices) {
   PosePairProblem out;
   out.sigma_m = p.sigma_m;
   out.sigma_rad = p.sigma_rad;
-  for (size_t i = 0; i < p.A.size(); ++i) {
-    if (!keep(i)) continue;
-    out.A.push_back(p.A[i]);
-    out.B.push_back(p.B[i]);
+  for (int i : indices) {
+    out.A.push_back(p.A[static_cast<size_t>(i)]);
+    out.B.push_back(p.B[static_cast<size_t>(i)]);
   }
   return out;
+}
+
+// Fold f of `folds` contiguous blocks of n: the indices outside it (*fit) and inside (*test).
+void FoldIndices(size_t n, int folds, int f, std::vector<int>* fit, std::vector<int>* test) {
+  const size_t a = f * n / folds, b = (f + 1) * n / folds;
+  fit->clear();
+  test->clear();
+  for (size_t i = 0; i < n; ++i) (i >= a && i < b ? test : fit)->push_back(static_cast<int>(i));
+}
+
+// `size` indices of n taken evenly along them, so that a subset spans the whole motion.
+std::vector<int> EvenIndices(size_t n, int size) {
+  std::vector<int> even;
+  for (int k = 0; k < size; ++k)
+    even.push_back(static_cast<int>(static_cast<size_t>(k) * n / size));
+  return even;
 }
 
 }  // namespace
@@ -45,11 +59,11 @@ HeldOutError CrossValidateAxZb(const PosePairProblem& p, int folds, const PosePa
   HeldOutError e;
   e.folds = folds;
   double st = 0.0, sr = 0.0;
+  std::vector<int> in_fit, in_test;
   for (int f = 0; f < folds; ++f) {
-    const size_t a = f * n / folds, b = (f + 1) * n / folds;
-    const PosePairSummary s =
-        SolveAxZb(SelectPairs(p, [a, b](size_t i) { return i < a || i >= b; }), fit);
-    const PosePairProblem held = SelectPairs(p, [a, b](size_t i) { return i >= a && i < b; });
+    FoldIndices(n, folds, f, &in_fit, &in_test);
+    const PosePairSummary s = SolveAxZb(PairsAt(p, in_fit), fit);
+    const PosePairProblem held = PairsAt(p, in_test);
     const auto [rms_t, rms_r] = AxZbResidualRms(held, s.X, s.Z);
     const double m = static_cast<double>(held.A.size());
     st += rms_t * rms_t * m;
@@ -68,15 +82,7 @@ std::vector<LearningCurvePoint> AxZbLearningCurve(const PosePairProblem& p,
   const size_t n = p.A.size();
   for (int size : sizes) {
     if (size < 3 * folds || static_cast<size_t>(size) > n) continue;
-    PosePairProblem sub;
-    sub.sigma_m = p.sigma_m;
-    sub.sigma_rad = p.sigma_rad;
-    for (int k = 0; k < size; ++k) {
-      const size_t i = static_cast<size_t>(k) * n / static_cast<size_t>(size);
-      sub.A.push_back(p.A[i]);
-      sub.B.push_back(p.B[i]);
-    }
-    curve.push_back({size, CrossValidateAxZb(sub, folds, o)});
+    curve.push_back({size, CrossValidateAxZb(PairsAt(p, EvenIndices(n, size)), folds, o)});
   }
   return curve;
 }
@@ -91,10 +97,9 @@ MarkerHeldOutError CrossValidateRobotWorldHandEye(const CalibrationSession& sess
   MarkerHeldOutError e;
   e.folds = folds;
   double sum = 0.0;
+  std::vector<int> fit, test;
   for (int f = 0; f < folds; ++f) {
-    const size_t a = f * n / folds, b = (f + 1) * n / folds;
-    std::vector<int> fit, test;
-    for (size_t i = 0; i < n; ++i) (i >= a && i < b ? test : fit).push_back(static_cast<int>(i));
+    FoldIndices(n, folds, f, &fit, &test);
     const RobotWorldHandEyeSummary s = SolveRobotWorldHandEye(SamplesAt(session, fit), o);
     const CalibrationSession held = SamplesAt(session, test);
     int m = 0;
@@ -114,10 +119,8 @@ std::vector<MarkerLearningCurvePoint> RobotWorldHandEyeLearningCurve(
   const size_t n = session.samples.size();
   for (int size : sizes) {
     if (size < 3 * folds || static_cast<size_t>(size) > n) continue;
-    std::vector<int> even;
-    for (int k = 0; k < size; ++k)
-      even.push_back(static_cast<int>(static_cast<size_t>(k) * n / size));
-    curve.push_back({size, CrossValidateRobotWorldHandEye(SamplesAt(session, even), folds, o)});
+    curve.push_back(
+        {size, CrossValidateRobotWorldHandEye(SamplesAt(session, EvenIndices(n, size)), folds, o)});
   }
   return curve;
 }
