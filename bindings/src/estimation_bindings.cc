@@ -128,6 +128,7 @@ py::dict CountersToDict(const OtsImuEkfCounters& c) {
   d["markers_dropped"] = c.markers_dropped;
   d["markers_gated"] = c.markers_gated;
   d["reacquisitions"] = c.reacquisitions;
+  d["frames_inflated"] = c.frames_inflated;
   return d;
 }
 
@@ -166,6 +167,9 @@ void BindTrackingTypes(py::module_& m) {
       .def_readwrite("reacquire_after_frames", &OtsImuEkfOptions::reacquire_after_frames,
                      "frames in a row with all of their 3+ markers gated after which the filter "
                      "starts again from the frame (0: never)")
+      .def_readwrite("max_covariance_inflation", &OtsImuEkfOptions::max_covariance_inflation,
+                     "largest factor by which the motion states' covariance is inflated so that "
+                     "a frame most of whose markers lie outside the gate can be fused (1: never)")
       .def_readwrite("W_g", &OtsImuEkfOptions::W_g, "gravity in the OTS world W (m/s^2)")
       .def_property(
           "target_markers",

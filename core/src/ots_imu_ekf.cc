@@ -51,6 +51,7 @@ bool OtsImuEkfOptions::IsValid(std::string* why) const {
   if (!(gate_chi2 > 0.0)) return fail("gate_chi2 must be positive");
   if (!(buffer_s > 0.0)) return fail("buffer_s must be positive");
   if (reacquire_after_frames < 0) return fail("reacquire_after_frames must be >= 0");
+  if (!(max_covariance_inflation >= 1.0)) return fail("max_covariance_inflation must be >= 1");
   if (target.markers.size() < 3 ||
       static_cast<int>(target.markers.size()) > OtsFrame::kMaxMarkers) {
     return fail("the target needs 3 to 16 markers");
@@ -235,7 +236,8 @@ OtsImuEkf::MarkerInnovation OtsImuEkf::Innovate(const Entry& e, const MarkerObse
   return in;
 }
 
-bool OtsImuEkf::MostMarkersOutsideTheGate(const OtsFrame& frame, const Entry& e) const {
+bool OtsImuEkf::MostMarkersOutsideTheGate(const OtsFrame& frame, const Entry& e,
+                                          int* usable_markers) const {
   int usable = 0, outside = 0;
   for (int m = 0; m < frame.num_markers; ++m) {
     const MarkerObservation& o = frame.markers[m];
@@ -243,7 +245,25 @@ bool OtsImuEkf::MostMarkersOutsideTheGate(const OtsFrame& frame, const Entry& e)
     ++usable;
     if (!(Innovate(e, o).nis <= options_.gate_chi2)) ++outside;
   }
-  return usable >= 3 && 2 * outside > usable;
+  if (usable_markers) *usable_markers = usable;
+  return 2 * outside > usable;
+}
+
+bool OtsImuEkf::InflateUntilMostMarkersPass(const OtsFrame& frame, int usable_markers,
+                                            Entry* e) const {
+  const Matrix21d P0 = e->P;
+  for (double factor = 4.0; factor <= options_.max_covariance_inflation; factor *= 4.0) {
+    // D P D with D = sqrt(factor) on the motion states and 1 on the biases stays positive
+    // definite and keeps the correlations. One or two markers do not determine the orientation:
+    // inflated, it would take up what is the position's error.
+    Vector21d d = Vector21d::Constant(std::sqrt(factor));
+    d.segment<6>(kBa).setOnes();
+    if (usable_markers < 3) d.segment<3>(kTh).setOnes();
+    e->P = d.asDiagonal() * P0 * d.asDiagonal();
+    if (!MostMarkersOutsideTheGate(frame, *e)) return true;
+  }
+  e->P = P0;
+  return false;
 }
 
 FrameResult OtsImuEkf::Fuse(const OtsFrame& frame, double t_phys) {
@@ -261,9 +281,26 @@ FrameResult OtsImuEkf::Fuse(const OtsFrame& frame, double t_phys) {
   double nis_sum = 0.0;
   int used = 0, usable = 0;
   // A reflection takes one marker's place; when most of a frame's markers disagree with the
-  // state, the frame is wrong as a whole (a clock glitch, a knock), and fusing the few that
-  // pass one after the other would pull the state and its biases towards it.
-  const bool frame_outside = MostMarkersOutsideTheGate(frame, a);
+  // state, either the state is off by more than its covariance says (an impact the IMU's rate
+  // missed: inflated, the frame then corrects it) or the frame is wrong as a whole (a clock
+  // glitch, a knock; gated: fusing the few that pass one after the other would pull the state
+  // and its biases towards it).
+  int usable_markers = 0;
+  bool frame_outside = MostMarkersOutsideTheGate(frame, a, &usable_markers);
+  outside_frames_in_a_row_ = frame_outside ? outside_frames_in_a_row_ + 1 : 0;
+  // The frame that would restart the filter does so rather than inflate (see below). One or two
+  // markers cannot outvote a reflection, which seldom lasts two frames; a state that is off
+  // stays off, so they inflate from the second frame outside the gate.
+  const bool may_inflate = usable_markers >= 3
+                               ? !(options_.reacquire_after_frames > 0 &&
+                                   gated_frames_in_a_row_ + 1 >= options_.reacquire_after_frames)
+                               : outside_frames_in_a_row_ >= 2;
+  if (frame_outside && may_inflate && InflateUntilMostMarkersPass(frame, usable_markers, &a)) {
+    frame_outside = false;
+    ++counters_.frames_inflated;
+  }
+  // Gated as a whole only with 3 or more; otherwise one by one.
+  frame_outside = frame_outside && usable_markers >= 3;
   for (int m = 0; m < frame.num_markers; ++m) {
     const MarkerObservation& o = frame.markers[m];
     if (!IsUsableMarker(o, static_cast<int>(U_markers_.size()), options_.quality_min)) {
@@ -294,6 +331,7 @@ FrameResult OtsImuEkf::Fuse(const OtsFrame& frame, double t_phys) {
       if (fit.ok) {
         StartFrom(fit.W_T_body, &a);
         gated_frames_in_a_row_ = 0;
+        outside_frames_in_a_row_ = 0;
         last_fused_t_ = t_phys;
         ++counters_.reacquisitions;
         RepropagateFrom(anchor);

@@ -300,24 +300,77 @@ TEST_P(OtsImuEkfWithModel, StartsAgainWhenEveryMarkerIsGatedForFifteenFrames) {
   const Motion m;
   Motion moved = m;  // the platform knocked 5 cm aside: the estimate is lost
   moved.origin.x() += 0.05;
-  OtsImuEkf ekf(Options(GetParam()));
+  // Without the covariance's inflation, which would take the knock up once the coasting
+  // covariance spans it (the next test).
+  OtsImuEkfOptions o = Options(GetParam());
+  o.max_covariance_inflation = 1.0;
+  OtsImuEkf ekf(o);
   Feed(&ekf, m, 0.0, 2.0, 0.030, kAll);
   ASSERT_EQ(ekf.counters().reacquisitions, 0);
   // 14 frames (0.23 s) are gated and the estimate coasts; the 15th restarts the filter.
   Feed(&ekf, moved, 2.0 + kImuDt, 2.23, 0.030, kAll);
   EXPECT_EQ(ekf.counters().reacquisitions, 0);
+  EXPECT_EQ(ekf.counters().frames_inflated, 0);
   EXPECT_GT(Distance(ekf.W_T_O(), moved.W_T_O(ekf.time_s())).translation_m, 0.04);
   Feed(&ekf, moved, 2.23 + kImuDt, 4.0, 0.030, kAll);
   EXPECT_EQ(ekf.counters().reacquisitions, 1);
   EXPECT_LT(Distance(ekf.W_T_O(), moved.W_T_O(ekf.time_s())).translation_m, 1e-4);
-  // With reacquisition off the filter stays lost.
-  OtsImuEkfOptions never = Options(GetParam());
+  // With reacquisition off too the filter stays lost.
+  OtsImuEkfOptions never = o;
   never.reacquire_after_frames = 0;
   OtsImuEkf lost(never);
   Feed(&lost, m, 0.0, 2.0, 0.030, kAll);
   Feed(&lost, moved, 2.0 + kImuDt, 4.0, 0.030, kAll);
   EXPECT_EQ(lost.counters().reacquisitions, 0);
   EXPECT_GT(Distance(lost.W_T_O(), moved.W_T_O(lost.time_s())).translation_m, 0.01);
+}
+
+// What lost DIODEM's fast segments: an impact between two IMU samples leaves the state
+// millimetres off while its covariance says tenths of one; gating the frames that would correct
+// it let the error grow into a restart. Here the markers jump 5 mm with the IMU none the wiser.
+TEST_P(OtsImuEkfWithModel, FusesTheFramesAfterAnImpactTheImuMissedByInflatingItsCovariance) {
+  const Motion m;
+  Motion moved = m;
+  moved.origin += Eigen::Vector3d(0.004, -0.003, 0.0);
+  auto run = [&](double max_inflation) {
+    OtsImuEkfOptions o = Options(GetParam());
+    o.max_covariance_inflation = max_inflation;
+    OtsImuEkf ekf(o);
+    Feed(&ekf, m, 0.0, 2.0, 0.030, kAll);
+    Feed(&ekf, moved, 2.0 + kImuDt, 2.1, 0.030, kAll);  // 4 received since the impact
+    return ekf;
+  };
+  const OtsImuEkf inflated = run(1e4);
+  EXPECT_GE(inflated.counters().frames_inflated, 1);
+  EXPECT_EQ(inflated.counters().markers_gated, 0);
+  EXPECT_LT(Distance(inflated.W_T_O(), moved.W_T_O(inflated.time_s())).translation_m, 0.5e-3);
+  // Without inflation every frame since the impact is gated and the estimate stays where it was.
+  const OtsImuEkf gated = run(1.0);
+  EXPECT_EQ(gated.counters().frames_inflated, 0);
+  EXPECT_GE(gated.counters().markers_gated, 4 * 4);
+  EXPECT_GT(Distance(gated.W_T_O(), moved.W_T_O(gated.time_s())).translation_m, 4e-3);
+}
+
+// One marker cannot outvote a reflection: a frame off once is gated, one off twice running is
+// a state that is off and inflates.
+TEST_P(OtsImuEkfWithModel, OneMarkerInflatesOnlyWhenItStaysOutsideTheGate) {
+  const Motion m;
+  const auto one = [](double) { return std::vector<int>{2}; };
+  OtsImuEkf ekf(Options(GetParam()));
+  Feed(&ekf, m, 0.0, 2.0, 0.030, kAll);
+  Feed(&ekf, m, 2.0 + kImuDt, 2.5, 0.030, one);
+  const double t_phys = ekf.time_s() - 0.01;
+  OtsFrame reflection = Frame(m, t_phys, 0.030, {});
+  reflection.Add({2, m.W_T_O(t_phys) * Target().markers[2] + Eigen::Vector3d(0.015, 0, 0), 1.0});
+  EXPECT_EQ(ekf.AddOtsFrame(reflection), FrameResult::kNoUsableMarker);
+  EXPECT_EQ(ekf.counters().frames_inflated, 0);
+  Feed(&ekf, m, 2.5 + kImuDt, 3.0, 0.030, one);
+  EXPECT_EQ(ekf.counters().markers_gated, 1);
+  Motion moved = m;
+  moved.origin.x() += 0.004;
+  Feed(&ekf, moved, 3.0 + kImuDt, 3.2, 0.030, one);
+  EXPECT_GE(ekf.counters().frames_inflated, 1);
+  EXPECT_LT(Distance(ekf.W_T_O(), moved.W_T_O(ekf.time_s())).translation_m, 1e-3);
 }
 
 TEST_P(OtsImuEkfWithModel, BadInputIsCountedAndNeverFatal) {

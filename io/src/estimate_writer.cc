@@ -74,14 +74,14 @@ void WriteCountersCsv(const std::string& path, const OtsImuEkfCounters& c) {
   CsvWriter counters(
       path, {"imu_samples", "imu_rejected", "frames_fused", "frames_too_old", "frames_out_of_order",
              "frames_pending_dropped", "frames_without_markers", "markers_used", "markers_dropped",
-             "markers_gated", "reacquisitions"});
+             "markers_gated", "reacquisitions", "frames_inflated"});
   counters.Row({static_cast<double>(c.imu_samples), static_cast<double>(c.imu_rejected),
                 static_cast<double>(c.frames_fused), static_cast<double>(c.frames_too_old),
                 static_cast<double>(c.frames_out_of_order),
                 static_cast<double>(c.frames_pending_dropped),
                 static_cast<double>(c.frames_without_markers), static_cast<double>(c.markers_used),
                 static_cast<double>(c.markers_dropped), static_cast<double>(c.markers_gated),
-                static_cast<double>(c.reacquisitions)});
+                static_cast<double>(c.reacquisitions), static_cast<double>(c.frames_inflated)});
   counters.Close();
 }
 

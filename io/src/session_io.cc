@@ -73,9 +73,9 @@ OtsImuEkfOptions ReadSessionConfigYaml(const std::string& path, double* ots_rate
   if (const YAML::Node f = root["filter"]) {
     r.OnlyKeys(f, "filter",
                {"acceleration_model", "jerk_density", "snap_density", "gate_chi2",
-                "reacquire_after_frames", "buffer_s", "init_sigma_p_m", "init_sigma_theta_rad",
-                "init_sigma_v_mps", "init_sigma_ba_mps2", "init_sigma_bw_radps",
-                "init_sigma_a_mps2", "init_sigma_j_mps3"});
+                "reacquire_after_frames", "max_covariance_inflation", "buffer_s", "init_sigma_p_m",
+                "init_sigma_theta_rad", "init_sigma_v_mps", "init_sigma_ba_mps2",
+                "init_sigma_bw_radps", "init_sigma_a_mps2", "init_sigma_j_mps3"});
     r.GetNamed(f, "acceleration_model", ParseAccelerationModel, AccelerationModelNames(),
                &o.acceleration_model);
     r.Get(f, "jerk_density", &o.jerk_density);
@@ -84,6 +84,7 @@ OtsImuEkfOptions ReadSessionConfigYaml(const std::string& path, double* ots_rate
     r.Get(f, "init_sigma_j_mps3", &o.init_sigma_j_mps3);
     r.Get(f, "gate_chi2", &o.gate_chi2);
     r.Get(f, "reacquire_after_frames", &o.reacquire_after_frames);
+    r.Get(f, "max_covariance_inflation", &o.max_covariance_inflation);
     r.Get(f, "buffer_s", &o.buffer_s);
     r.Get(f, "init_sigma_p_m", &o.init_sigma_p_m);
     r.Get(f, "init_sigma_theta_rad", &o.init_sigma_theta_rad);

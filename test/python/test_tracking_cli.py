@@ -264,3 +264,52 @@ def test_a_diodem_excerpt_shifted_ahead_of_the_imu_calibrates_to_a_negative_late
     assert lat["ahead"] == pytest.approx(lat["original"] - 40.0, abs=0.5)
     assert scores["ahead"]["hidden"]["hidden_rms_mm"] == pytest.approx(
         scores["original"]["hidden"]["hidden_rms_mm"], rel=0.15)
+
+
+def test_a_diodem_impact_between_imu_samples_is_tracked_through(mocomp_bin, shared_dir, tmp_path):
+    """DIODEM segment 5's first 10 s: at 5.1 s an impact between two 40 Hz IMU samples leaves the
+    state millimetres off with a covariance of tenths of one, then the tracker leaves a 0.4 s
+    gap. Gating the frames that would correct it lost the estimate (a restart, markers 290 mm
+    off); inflating the covariance fuses them."""
+    d = shared_dir / "data" / "real" / "diodem_ring"
+    if not d.is_dir():
+        pytest.skip(f"{d} not found: the DIODEM excerpt is not run")
+    raw, excerpt = tmp_path / "raw", tmp_path / "excerpt"
+    r = run([mocomp_bin, "convert", "diodem", "--omc", d / "trial1_omc.csv", "--imu",
+             d / "trial1_imu_rigid.csv", "--segment", "5", "--out", raw])
+    assert r.returncode == 0, r.stderr
+    excerpt.mkdir()
+    (excerpt / "config.yaml").write_text((raw / "config.yaml").read_text())
+    for name in ("imu.csv", "ots.csv"):
+        lines = (raw / name).read_text().splitlines()
+        kept = [line for line in lines[1:] if int(line.split(",")[0]) < 10_000_000_000]
+        (excerpt / name).write_text("\n".join([lines[0]] + kept) + "\n")
+    cal = tmp_path / "cal"
+    r = run([mocomp_bin, "calibrate", "--target-session", excerpt, "--unknown-geometry",
+             "--out", tmp_path / "cal.yaml", "--write-session", cal])
+    assert r.returncode == 0, r.stderr
+    scores = {}
+    for name, inflation in (("inflated", None), ("gated", 1)):
+        session = tmp_path / name
+        session.mkdir()
+        for f in ("imu.csv", "ots.csv"):
+            (session / f).write_text((cal / f).read_text())
+        config = yaml.safe_load((cal / "config.yaml").read_text())
+        if inflation is not None:
+            config["filter"]["max_covariance_inflation"] = inflation
+        (session / "config.yaml").write_text(yaml.safe_dump(config))
+        r = run([mocomp_bin, "estimate", "--session", session, "--out", session / "e.tum"])
+        assert r.returncode == 0, r.stderr
+        counters = dict(zip(*[line.split(",") for line in
+                              (session / "e_counters.csv").read_text().splitlines()]))
+        r = run([mocomp_bin, "evaluate", "--session", session, "--hidden-markers", "--out", session,
+                 "--no-plots"])
+        assert r.returncode == 0, r.stderr
+        scores[name] = json.loads((session / "evaluation.json").read_text())["hidden_markers"]
+        scores[name].update({k: float(v) for k, v in counters.items()})
+    assert scores["gated"]["reacquisitions"] >= 1 and scores["gated"]["hidden_max_mm"] > 100
+    assert scores["inflated"]["reacquisitions"] == 0 and scores["inflated"]["frames_inflated"] >= 1
+    assert scores["inflated"]["markers_gated"] == 0
+    # Measured 4.7 mm RMS (27 mm at the first frame after the 0.4 s gap) against 68 mm.
+    assert scores["inflated"]["hidden_rms_mm"] < 0.2 * scores["gated"]["hidden_rms_mm"]
+    assert scores["inflated"]["dropped_rms_mm"] < 1.0

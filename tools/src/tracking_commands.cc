@@ -77,7 +77,8 @@ void AddEstimateCommand(CLI::App& app) {
               << ", out of order " << c.frames_out_of_order << ", without markers "
               << c.frames_without_markers << "\n  markers used " << c.markers_used << ", dropped "
               << c.markers_dropped << ", gated as outliers " << c.markers_gated
-              << "; restarts after a lost estimate " << c.reacquisitions << "\nwrote " << a->out
+              << "; frames fused after inflating the covariance " << c.frames_inflated
+              << ", restarts after a lost estimate " << c.reacquisitions << "\nwrote " << a->out
               << ", " << Stem(a->out) << ".csv, " << Stem(a->out) << "_nis.csv, " << Stem(a->out)
               << "_counters.csv\n";
   });

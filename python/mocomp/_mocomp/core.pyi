@@ -235,6 +235,14 @@ class OtsImuEkfOptions:
     def jerk_density(self, arg0: float) -> None:
         ...
     @property
+    def max_covariance_inflation(self) -> float:
+        """
+        largest factor by which the motion states' covariance is inflated so that a frame most of whose markers lie outside the gate can be fused (1: never)
+        """
+    @max_covariance_inflation.setter
+    def max_covariance_inflation(self, arg0: float) -> None:
+        ...
+    @property
     def reacquire_after_frames(self) -> int:
         """
         frames in a row with all of their 3+ markers gated after which the filter starts again from the frame (0: never)

@@ -52,6 +52,17 @@ struct OtsImuEkfOptions {
   // 60 Hz, when the safety supervisor already holds for want of a fused frame: the robot is at
   // rest before the estimate jumps.
   int reacquire_after_frames = 15;
+  // When most of a frame's usable markers lie outside the gate, the state's covariance is
+  // inflated before the frame is given up: the motion states' (pose, velocity, acceleration,
+  // jerk; not the biases) by 4, 16, 64, ... times in variance, up to this factor, until most
+  // markers pass, and the frame is fused. A rate too low for the motion (an impact between two
+  // 40 Hz IMU samples) leaves the state a few millimetres off with a covariance of tenths of
+  // one, and gating the frames that would correct it lets the error grow until the estimate is
+  // lost. 1e4: sigmas up to 100 times what the filter holds; what lies beyond is gated, and the
+  // frame that would restart the filter (reacquire_after_frames) restarts it rather than
+  // inflate. A frame of one or two markers (which cannot outvote a reflection) inflates from
+  // the second frame in a row outside the gate, and not the orientation's. 1: never inflate.
+  double max_covariance_inflation = 1e4;
   // The target: its marker geometry in O, and the IMU pose on it.
   MarkerBody target;
   Pose O_T_U = Pose::Identity();
@@ -99,6 +110,7 @@ struct OtsImuEkfCounters {
   int64_t markers_dropped = 0;  // quality below the threshold, NaN, unknown index
   int64_t markers_gated = 0;    // rejected by the chi-square gate (outliers)
   int64_t reacquisitions = 0;   // restarts from a frame after the estimate was lost
+  int64_t frames_inflated = 0;  // fused after inflating the covariance (max_covariance_inflation)
 };
 
 // The tightly coupled OTS/IMU error-state Kalman filter of paper IV: IMU samples drive the
@@ -163,8 +175,13 @@ class OtsImuEkf {
     double nis = 0.0;
   };
   MarkerInnovation Innovate(const Entry& e, const MarkerObservation& o) const;
-  // More than half of the frame's usable markers (3 or more) outside the gate of the state e.
-  bool MostMarkersOutsideTheGate(const OtsFrame& frame, const Entry& e) const;
+  // More than half of the frame's usable markers outside the gate of the state e (false when
+  // none is usable); *usable_markers, when given, is their count.
+  bool MostMarkersOutsideTheGate(const OtsFrame& frame, const Entry& e,
+                                 int* usable_markers = nullptr) const;
+  // Inflates e's motion covariance until most of the frame's markers pass the gate (true), or
+  // leaves it as it was (false): see max_covariance_inflation.
+  bool InflateUntilMostMarkersPass(const OtsFrame& frame, int usable_markers, Entry* e) const;
   void RepropagateFrom(int k);
   void ProcessPending();
 
@@ -179,7 +196,8 @@ class OtsImuEkf {
   double last_nis_ = 0.0;
   int last_nis_dof_ = 0;
   int gated_frames_in_a_row_ = 0;
-  std::vector<OtsFrame> pending_;  // reserved, bounded
+  int outside_frames_in_a_row_ = 0;  // most markers outside the gate before any inflation
+  std::vector<OtsFrame> pending_;    // reserved, bounded
   OtsImuEkfCounters counters_;
 };
 
