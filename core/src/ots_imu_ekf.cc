@@ -279,35 +279,35 @@ FrameResult OtsImuEkf::Fuse(const OtsFrame& frame, double t_phys) {
   }
   Entry& a = buffer_.At(anchor);
   double nis_sum = 0.0;
-  int used = 0, usable = 0;
+  int used = 0;
   // A reflection takes one marker's place; when most of a frame's markers disagree with the
   // state, either the state is off by more than its covariance says (an impact the IMU's rate
   // missed: inflated, the frame then corrects it) or the frame is wrong as a whole (a clock
   // glitch, a knock; gated: fusing the few that pass one after the other would pull the state
   // and its biases towards it).
-  int usable_markers = 0;
-  bool frame_outside = MostMarkersOutsideTheGate(frame, a, &usable_markers);
+  int usable = 0;
+  bool frame_outside = MostMarkersOutsideTheGate(frame, a, &usable);
   outside_frames_in_a_row_ = frame_outside ? outside_frames_in_a_row_ + 1 : 0;
+  // Fewer than 3 usable markers cannot restart the filter; they neither count nor reset.
+  const bool counts_towards_restart = usable >= 3 && options_.reacquire_after_frames > 0;
+  const bool restarts_if_gated =
+      counts_towards_restart && gated_frames_in_a_row_ + 1 >= options_.reacquire_after_frames;
   // The frame that would restart the filter does so rather than inflate (see below). One or two
   // markers cannot outvote a reflection, which seldom lasts two frames; a state that is off
   // stays off, so they inflate from the second frame outside the gate.
-  const bool may_inflate = usable_markers >= 3
-                               ? !(options_.reacquire_after_frames > 0 &&
-                                   gated_frames_in_a_row_ + 1 >= options_.reacquire_after_frames)
-                               : outside_frames_in_a_row_ >= 2;
-  if (frame_outside && may_inflate && InflateUntilMostMarkersPass(frame, usable_markers, &a)) {
+  const bool may_inflate = usable >= 3 ? !restarts_if_gated : outside_frames_in_a_row_ >= 2;
+  if (frame_outside && may_inflate && InflateUntilMostMarkersPass(frame, usable, &a)) {
     frame_outside = false;
     ++counters_.frames_inflated;
   }
   // Gated as a whole only with 3 or more; otherwise one by one.
-  frame_outside = frame_outside && usable_markers >= 3;
+  frame_outside = frame_outside && usable >= 3;
   for (int m = 0; m < frame.num_markers; ++m) {
     const MarkerObservation& o = frame.markers[m];
     if (!IsUsableMarker(o, static_cast<int>(U_markers_.size()), options_.quality_min)) {
       ++counters_.markers_dropped;
       continue;
     }
-    ++usable;
     const MarkerInnovation in = frame_outside ? MarkerInnovation() : Innovate(a, o);
     if (frame_outside || !(in.nis <= options_.gate_chi2)) {
       ++counters_.markers_gated;
@@ -323,9 +323,8 @@ FrameResult OtsImuEkf::Fuse(const OtsFrame& frame, double t_phys) {
     ++counters_.markers_used;
   }
   if (used == 0) {
-    // Fewer than 3 usable markers cannot restart the filter; they neither count nor reset.
-    if (usable >= 3 && options_.reacquire_after_frames > 0 &&
-        ++gated_frames_in_a_row_ >= options_.reacquire_after_frames) {
+    if (counts_towards_restart) ++gated_frames_in_a_row_;
+    if (restarts_if_gated) {
       const PointSetFitResult fit = FitPointSet(options_.target, frame.markers.data(),
                                                 frame.num_markers, options_.quality_min);
       if (fit.ok) {
