@@ -270,11 +270,9 @@ class CalibrationProblem {
   Eigen::MatrixXd cov_;
 };
 
-// The reported quantities from the parameters: O_T_U (its rotation as Log(R_ref^T R), the
-// perturbation on the right of R_ref, as the sigmas are defined), then the markers in O.
-Eigen::VectorXd Outputs(const Params& p, const TrackingSession& s, bool known,
-                        const Eigen::Matrix3d& R_ref, Pose* O_T_U,
-                        std::vector<Eigen::Vector3d>* O_markers) {
+// O_T_U and the markers in O from the parameters.
+void TargetFromParams(const Params& p, const TrackingSession& s, bool known, Pose* O_T_U,
+                      std::vector<Eigen::Vector3d>* O_markers) {
   Pose U_T_O = Pose::Identity();
   std::vector<Eigen::Vector3d> U_p;
   if (known) {
@@ -290,10 +288,19 @@ Eigen::VectorXd Outputs(const Params& p, const TrackingSession& s, bool known,
   *O_T_U = Inverse(U_T_O);
   O_markers->clear();
   for (const auto& m : U_p) O_markers->push_back(*O_T_U * m);
-  Eigen::VectorXd v(6 + 3 * U_p.size());
-  v.head<3>() = O_T_U->translation();
-  v.segment<3>(3) = LogSo3(R_ref.transpose() * O_T_U->linear());
-  for (size_t j = 0; j < U_p.size(); ++j) v.segment<3>(6 + 3 * j) = (*O_markers)[j];
+}
+
+// The reported quantities from the parameters: O_T_U (its rotation as Log(R_ref^T R), the
+// perturbation on the right of R_ref, as the sigmas are defined), then the markers in O.
+Eigen::VectorXd Outputs(const Params& p, const TrackingSession& s, bool known,
+                        const Eigen::Matrix3d& R_ref) {
+  Pose O_T_U;
+  std::vector<Eigen::Vector3d> O_markers;
+  TargetFromParams(p, s, known, &O_T_U, &O_markers);
+  Eigen::VectorXd v(6 + 3 * O_markers.size());
+  v.head<3>() = O_T_U.translation();
+  v.segment<3>(3) = LogSo3(R_ref.transpose() * O_T_U.linear());
+  for (size_t j = 0; j < O_markers.size(); ++j) v.segment<3>(6 + 3 * j) = O_markers[j];
   return v;
 }
 
@@ -406,12 +413,8 @@ TargetCalibrationSummary CalibrateTarget(const TrackingSession& session,
   sum.latency_s = latency;
   sum.W_g = Eigen::Vector3d(best.W_g[0], best.W_g[1], best.W_g[2]);
   const bool known = !o.estimate_geometry;
-  std::vector<Eigen::Vector3d> O_markers;
-  Pose O_T_U_ref;
-  Outputs(best, s, known, Eigen::Matrix3d::Identity(), &O_T_U_ref, &O_markers);
-  const Eigen::Matrix3d R_ref = O_T_U_ref.linear();
-  const Eigen::VectorXd v0 = Outputs(best, s, known, R_ref, &sum.O_T_U, &O_markers);
-  sum.target.markers = O_markers;
+  TargetFromParams(best, s, known, &sum.O_T_U, &sum.target.markers);
+  const Eigen::Matrix3d R_ref = sum.O_T_U.linear();
 
   // Standard deviations of the outputs: the parameters' covariance through the outputs'
   // Jacobian (central differences in the parameters' tangent spaces).
@@ -419,7 +422,7 @@ TargetCalibrationSummary CalibrateTarget(const TrackingSession& session,
   const int n_calib = known ? 6 : 3 * M;
   sum.sigma_markers_m.assign(static_cast<size_t>(M), Eigen::Vector3d::Constant(std::nan("")));
   if (C.rows() >= n_calib) {
-    Eigen::MatrixXd J(v0.size(), n_calib);
+    Eigen::MatrixXd J(6 + 3 * M, n_calib);
     PoseManifold pm;
     for (int k = 0; k < n_calib; ++k) {
       const double h = 1e-6;
@@ -434,11 +437,7 @@ TargetCalibrationSummary CalibrateTarget(const TrackingSession& session,
         plus.U_p[k / 3][k % 3] += h;
         minus.U_p[k / 3][k % 3] -= h;
       }
-      Pose tmp;
-      std::vector<Eigen::Vector3d> tmp_m;
-      Eigen::VectorXd vp = Outputs(plus, s, known, R_ref, &tmp, &tmp_m),
-                      vm = Outputs(minus, s, known, R_ref, &tmp, &tmp_m);
-      J.col(k) = (vp - vm) / (2 * h);
+      J.col(k) = (Outputs(plus, s, known, R_ref) - Outputs(minus, s, known, R_ref)) / (2 * h);
     }
     const Eigen::MatrixXd Cv = J * C.topLeftCorner(n_calib, n_calib) * J.transpose();
     auto sd = [&Cv](Eigen::Index i) { return std::sqrt(std::max(Cv(i, i), 0.0)); };
@@ -459,7 +458,7 @@ TargetCalibrationSummary CalibrateTarget(const TrackingSession& session,
         ++gated;
         continue;
       }
-      sq += (W_T_O * O_markers[f.markers[mi].marker] - f.markers[mi].W_p).squaredNorm();
+      sq += (W_T_O * sum.target.markers[f.markers[mi].marker] - f.markers[mi].W_p).squaredNorm();
       ++nm;
     }
   }
