@@ -15,6 +15,30 @@ def tracking_run(mocomp_bin, tmp_path_factory):
     return out, r.stdout
 
 
+def convert_diodem(mocomp_bin, shared_dir, segment, out):
+    """Converts segment K of DIODEM trial 1 into the session folder out (skips, and says so,
+    without the shared recordings)."""
+    d = shared_dir / "data" / "real" / "diodem_ring"
+    if not d.is_dir():
+        pytest.skip(f"{d} not found: the DIODEM recording is not run")
+    r = run([mocomp_bin, "convert", "diodem", "--omc", d / "trial1_omc.csv", "--imu",
+             d / "trial1_imu_rigid.csv", "--segment", str(segment), "--out", out])
+    assert r.returncode == 0, r.stderr
+    return r
+
+
+def copy_session(src, dst, rows=lambda name, fields: fields, config=None):
+    """Copies the session folder src to dst, each CSV row through rows(file name, fields) (None:
+    left out), with config (a dict) as config.yaml when given."""
+    dst.mkdir()
+    (dst / "config.yaml").write_text(
+        yaml.safe_dump(config) if config is not None else (src / "config.yaml").read_text())
+    for name in ("imu.csv", "ots.csv"):
+        lines = (src / name).read_text().splitlines()
+        kept = [rows(name, line.split(",")) for line in lines[1:]]
+        (dst / name).write_text("\n".join([lines[0]] + [",".join(f) for f in kept if f]) + "\n")
+
+
 def test_experiment_prints_the_three_estimators(tracking_run):
     out, stdout = tracking_run
     for mode in ("tight", "loose", "ots-only"):
@@ -130,13 +154,8 @@ def test_smooth_rejects_window_and_batch_together(tracking_run, mocomp_bin, tmp_
 
 
 def test_diodem_convert_calibrate_estimate_and_score_without_truth(mocomp_bin, shared_dir, tmp_path):
-    d = shared_dir / "data" / "real" / "diodem_ring"
-    if not d.is_dir():
-        pytest.skip(f"{d} not found: the DIODEM run is not done")
     raw, cal = tmp_path / "raw", tmp_path / "calibrated"
-    r = run([mocomp_bin, "convert", "diodem", "--omc", d / "trial1_omc.csv", "--imu",
-             d / "trial1_imu_rigid.csv", "--segment", "1", "--out", raw])
-    assert r.returncode == 0, r.stderr
+    r = convert_diodem(mocomp_bin, shared_dir, 1, raw)
     assert "filled by the tracker (left out) 880" in r.stdout
     r = run([mocomp_bin, "calibrate", "--target-session", raw, "--unknown-geometry", "--out",
              tmp_path / "target.yaml", "--write-session", cal])
@@ -233,20 +252,10 @@ def test_a_diodem_excerpt_shifted_ahead_of_the_imu_calibrates_to_a_negative_late
     """The tracker's stamps of DIODEM segment 1 moved 40 ms earlier: its clock is then ahead of
     the IMU's. The calibration finds the latency with its sign (16 ms - 40 ms), writes a session
     that every command runs, and the filter scores as on the original."""
-    d = shared_dir / "data" / "real" / "diodem_ring"
-    if not d.is_dir():
-        pytest.skip(f"{d} not found: the DIODEM excerpt is not run")
     raw, ahead = tmp_path / "raw", tmp_path / "ahead"
-    r = run([mocomp_bin, "convert", "diodem", "--omc", d / "trial1_omc.csv", "--imu",
-             d / "trial1_imu_rigid.csv", "--segment", "1", "--out", raw])
-    assert r.returncode == 0, r.stderr
-    ahead.mkdir()
-    for name in ("config.yaml", "imu.csv"):
-        (ahead / name).write_text((raw / name).read_text())
-    lines = (raw / "ots.csv").read_text().splitlines()
-    shifted = [lines[0]] + [",".join([str(int(f[0]) - 40_000_000)] + f[1:])
-                            for f in (line.split(",") for line in lines[1:])]
-    (ahead / "ots.csv").write_text("\n".join(shifted) + "\n")
+    convert_diodem(mocomp_bin, shared_dir, 1, raw)
+    copy_session(raw, ahead, lambda name, f: [str(int(f[0]) - 40_000_000)] + f[1:]
+                 if name == "ots.csv" else f)
     scores = {}
     for name, session in (("original", raw), ("ahead", ahead)):
         cal = tmp_path / f"cal_{name}"
@@ -271,19 +280,9 @@ def test_a_diodem_impact_between_imu_samples_is_tracked_through(mocomp_bin, shar
     state millimetres off with a covariance of tenths of one, then the tracker leaves a 0.4 s
     gap. Gating the frames that would correct it lost the estimate (a restart, markers 290 mm
     off); inflating the covariance fuses them."""
-    d = shared_dir / "data" / "real" / "diodem_ring"
-    if not d.is_dir():
-        pytest.skip(f"{d} not found: the DIODEM excerpt is not run")
     raw, excerpt = tmp_path / "raw", tmp_path / "excerpt"
-    r = run([mocomp_bin, "convert", "diodem", "--omc", d / "trial1_omc.csv", "--imu",
-             d / "trial1_imu_rigid.csv", "--segment", "5", "--out", raw])
-    assert r.returncode == 0, r.stderr
-    excerpt.mkdir()
-    (excerpt / "config.yaml").write_text((raw / "config.yaml").read_text())
-    for name in ("imu.csv", "ots.csv"):
-        lines = (raw / name).read_text().splitlines()
-        kept = [line for line in lines[1:] if int(line.split(",")[0]) < 10_000_000_000]
-        (excerpt / name).write_text("\n".join([lines[0]] + kept) + "\n")
+    convert_diodem(mocomp_bin, shared_dir, 5, raw)
+    copy_session(raw, excerpt, lambda name, f: f if int(f[0]) < 10_000_000_000 else None)
     cal = tmp_path / "cal"
     r = run([mocomp_bin, "calibrate", "--target-session", excerpt, "--unknown-geometry",
              "--out", tmp_path / "cal.yaml", "--write-session", cal])
@@ -291,13 +290,10 @@ def test_a_diodem_impact_between_imu_samples_is_tracked_through(mocomp_bin, shar
     scores = {}
     for name, inflation in (("inflated", None), ("gated", 1)):
         session = tmp_path / name
-        session.mkdir()
-        for f in ("imu.csv", "ots.csv"):
-            (session / f).write_text((cal / f).read_text())
         config = yaml.safe_load((cal / "config.yaml").read_text())
         if inflation is not None:
             config["filter"]["max_covariance_inflation"] = inflation
-        (session / "config.yaml").write_text(yaml.safe_dump(config))
+        copy_session(cal, session, config=config)
         r = run([mocomp_bin, "estimate", "--session", session, "--out", session / "e.tum"])
         assert r.returncode == 0, r.stderr
         counters = dict(zip(*[line.split(",") for line in
