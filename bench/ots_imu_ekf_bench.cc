@@ -36,11 +36,12 @@ struct Warm {
   std::unique_ptr<OtsImuEkf> ekf;
   size_t next_imu = 0, next_ots = 0;
 
-  explicit Warm(AccelerationModel model) {
+  explicit Warm(AccelerationModel model, const std::vector<MotionPrior>& bank = {}) {
     sim::TrackingScenario sc = sim::TrackingScenario::Default();
     sc.duration_s = 20.0;
     sc.phases.clear();
     sc.filter_acceleration_model = model;
+    sc.filter_motion_bank = bank;
     session = sim::SimulateTrackingSession(sc);
     // The benchmarks feed frames that do not fit the state; the gate must not skip the work.
     session.filter.gate_chi2 = 1e12;
@@ -65,6 +66,25 @@ void BM_EkfImuPrediction(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_EkfImuPrediction)->DenseRange(0, 2);
+
+// A motion bank of the first N of the paper's model, the acceleration state (jerk 30) and the
+// jerk state (snap 3): every member predicts, and the output is their mixture.
+std::vector<MotionPrior> Bank(const benchmark::State& state) {
+  const std::vector<MotionPrior> all = {{AccelerationModel::kImuInput, 0.0},
+                                        {AccelerationModel::kStateWithJerkPrior, 30.0},
+                                        {AccelerationModel::kStateWithSnapPrior, 3.0}};
+  return {all.begin(), all.begin() + state.range(0)};
+}
+
+void BM_EkfImuPredictionWithBank(benchmark::State& state) {
+  Warm w(AccelerationModel::kImuInput, Bank(state));
+  ImuSample s = w.session.imu[w.next_imu];
+  for (auto _ : state) {
+    s.t_s += 0.002;
+    benchmark::DoNotOptimize(w.ekf->AddImu(s));
+  }
+}
+BENCHMARK(BM_EkfImuPredictionWithBank)->DenseRange(2, 3);
 
 // A frame at the newest IMU time (no latency): the update of 4 markers alone.
 void BM_EkfFourMarkerUpdate(benchmark::State& state) {

@@ -10,6 +10,7 @@ mocomp_add_library(core
     src/marker_noise_model.cc
     src/imu_rate_compensator.cc
     src/motion_compensation.cc
+    src/motion_bank.cc
     src/motion_predictor.cc
     src/ots_imu_ekf.cc
     src/occlusion_test.cc

@@ -158,6 +158,29 @@ void BindTrackingTypes(py::module_& m) {
                      "the acceleration state's white-jerk prior (m/s^3/sqrt(Hz))")
       .def_readwrite("snap_density", &OtsImuEkfOptions::snap_density,
                      "the jerk state's white-snap prior (m/s^4/sqrt(Hz))")
+      .def_property(
+          "motion_bank",
+          [](const OtsImuEkfOptions& o) {
+            std::vector<std::string> names;
+            for (const MotionPrior& prior : o.motion_bank) names.push_back(MotionPriorName(prior));
+            return names;
+          },
+          [](OtsImuEkfOptions& o, const std::vector<std::string>& names) {
+            std::vector<MotionPrior> bank;
+            for (const std::string& name : names) {
+              MotionPrior prior;
+              if (!ParseMotionPrior(name, &prior)) {
+                throw std::invalid_argument("motion_bank: " + std::string(kMotionPriorNames) +
+                                            " expected, not '" + name + "'");
+              }
+              bank.push_back(prior);
+            }
+            o.motion_bank = bank;
+          },
+          "a bank of motion priors run side by side and weighed online instead of the one "
+          "model ([] : the one model), e.g. ['imu-input', 'acceleration-state:30']")
+      .def_readwrite("bank_switch_probability", &OtsImuEkfOptions::bank_switch_probability,
+                     "the probability per frame that the motion changes to another prior")
       .def_readwrite("ots_latency_s", &OtsImuEkfOptions::ots_latency_s)
       .def_readwrite("noise_lateral_m", &OtsImuEkfOptions::noise_lateral_m)
       .def_readwrite("noise_along_m", &OtsImuEkfOptions::noise_along_m)
@@ -361,6 +384,9 @@ void BindEstimation(py::module_& m) {
           "latency-compensated target pose at time_s (4 x 4)")
       .def_property_readonly("last_nis", &OtsImuEkf::last_nis)
       .def_property_readonly("last_nis_dof", &OtsImuEkf::last_nis_dof)
+      .def_property_readonly("bank_weights", &OtsImuEkf::bank_weights,
+                             "the weight of each prior of motion_bank after the last frame "
+                             "([] without a bank)")
       .def_property_readonly("counters",
                              [](const OtsImuEkf& f) { return CountersToDict(f.counters()); });
 

@@ -52,6 +52,17 @@ bool OtsImuEkfOptions::IsValid(std::string* why) const {
   if (!(buffer_s > 0.0)) return fail("buffer_s must be positive");
   if (reacquire_after_frames < 0) return fail("reacquire_after_frames must be >= 0");
   if (!(max_covariance_inflation >= 1.0)) return fail("max_covariance_inflation must be >= 1");
+  if (motion_bank.size() > static_cast<size_t>(kMaxMotionBank)) {
+    return fail("a motion bank has at most 8 priors");
+  }
+  for (const MotionPrior& prior : motion_bank) {
+    if (ChainOrder(prior.model) > 0 && !(prior.density > 0.0)) {
+      return fail("a motion bank's densities must be positive");
+    }
+  }
+  if (!(bank_switch_probability > 0.0 && bank_switch_probability < 1.0)) {
+    return fail("bank_switch_probability must be in (0, 1)");
+  }
   if (target.markers.size() < 3 ||
       static_cast<int>(target.markers.size()) > OtsFrame::kMaxMarkers) {
     return fail("the target needs 3 to 16 markers");
@@ -86,21 +97,30 @@ OtsImuEkf::OtsImuEkf(const OtsImuEkfOptions& options)
   noise_q_ = {options_.gyro_noise_density, options_.accel_noise_density, options_.gyro_bias_walk,
               options_.accel_bias_walk,    options_.jerk_density,        options_.snap_density};
   pending_.reserve(8);
+  bank_.reserve(options_.motion_bank.size());
+  for (const MotionPrior& prior : options_.motion_bank) bank_.push_back(OtsImuEkf(options_, prior));
+  bank_weights_.assign(bank_.size(), 1.0 / std::max<size_t>(1, bank_.size()));
+}
+
+const OtsImuEkf::Entry& OtsImuEkf::Newest() const {
+  return bank_.empty() ? buffer_.At(std::max(0, buffer_.size() - 1)) : mixed_;
 }
 
 double OtsImuEkf::time_s() const {
+  if (!bank_.empty()) return bank_.front().time_s();
   return buffer_.size() ? buffer_.At(buffer_.size() - 1).t_s : std::nan("");
 }
-const EkfState& OtsImuEkf::state() const { return buffer_.At(std::max(0, buffer_.size() - 1)).x; }
+const EkfState& OtsImuEkf::state() const { return Newest().x; }
 const Matrix21d& OtsImuEkf::covariance() const {
-  return buffer_.At(std::max(0, buffer_.size() - 1)).P;
+  if (mixed_covariance_stale_) MixCovariance();
+  return Newest().P;
 }
 
 Pose OtsImuEkf::W_T_O() const { return ImuPose(state()) * U_T_O_; }
 
 Eigen::Vector3d OtsImuEkf::AngularRate() const {
-  return buffer_.size() ? Eigen::Vector3d(buffer_.At(buffer_.size() - 1).U_w - state().U_b_w)
-                        : Eigen::Vector3d::Zero();
+  return std::isfinite(time_s()) ? Eigen::Vector3d(Newest().U_w - state().U_b_w)
+                                 : Eigen::Vector3d::Zero();
 }
 
 Eigen::Vector3d OtsImuEkf::PredictMarker(int j) const {
@@ -138,6 +158,7 @@ void OtsImuEkf::FuseAccelerometer(Entry* e) const {
 }
 
 bool OtsImuEkf::AddImu(const ImuSample& s) {
+  if (!bank_.empty()) return BankAddImu(s);
   if (!std::isfinite(s.t_s) || !s.U_w.allFinite() || !s.U_a.allFinite() ||
       (buffer_.size() > 0 && !(s.t_s > buffer_.At(buffer_.size() - 1).t_s))) {
     ++counters_.imu_rejected;
@@ -160,8 +181,7 @@ void OtsImuEkf::RepropagateFrom(int k) {
 }
 
 void OtsImuEkf::ProcessPending() {
-  while (!pending_.empty() && buffer_.size() > 0 &&
-         pending_.front().t_rx_s - options_.ots_latency_s <= buffer_.At(buffer_.size() - 1).t_s) {
+  while (!pending_.empty() && pending_.front().t_rx_s - options_.ots_latency_s <= time_s()) {
     const OtsFrame f = pending_.front();
     pending_.erase(pending_.begin());
     AddOtsFrame(f);
@@ -278,6 +298,7 @@ FrameResult OtsImuEkf::Fuse(const OtsFrame& frame, double t_phys) {
     anchor = buffer_.FindIndex(t_phys);
   }
   Entry& a = buffer_.At(anchor);
+  if (in_bank_) last_log_likelihood_ = FrameLogLikelihood(frame, a);
   double nis_sum = 0.0;
   int used = 0;
   // A reflection takes one marker's place; when most of a frame's markers disagree with the
@@ -350,6 +371,7 @@ FrameResult OtsImuEkf::Fuse(const OtsFrame& frame, double t_phys) {
 }
 
 FrameResult OtsImuEkf::AddOtsFrame(const OtsFrame& frame) {
+  last_log_likelihood_ = std::nan("");
   if (!std::isfinite(frame.t_rx_s) || frame.num_markers < 0 ||
       frame.num_markers > OtsFrame::kMaxMarkers) {
     return FrameResult::kNotFinite;
@@ -363,7 +385,7 @@ FrameResult OtsImuEkf::AddOtsFrame(const OtsFrame& frame) {
   } else if (k >= 0 && t_phys - buffer_.At(k).t_s < 1e-9) {
     t_phys = buffer_.At(k).t_s;
   }
-  if (buffer_.size() == 0 || t_phys > buffer_.At(buffer_.size() - 1).t_s) {
+  if (!(t_phys <= time_s())) {  // also before the first IMU sample
     if (pending_.size() == pending_.capacity()) {
       pending_.erase(pending_.begin());
       ++counters_.frames_pending_dropped;
@@ -371,6 +393,7 @@ FrameResult OtsImuEkf::AddOtsFrame(const OtsFrame& frame) {
     pending_.push_back(frame);
     return FrameResult::kPending;
   }
+  if (!bank_.empty()) return BankAddOtsFrame(frame);
   if (t_phys < buffer_.At(0).t_s) {
     ++counters_.frames_too_old;
     return FrameResult::kTooOld;

@@ -72,14 +72,17 @@ OtsImuEkfOptions ReadSessionConfigYaml(const std::string& path, double* ots_rate
   if (root["O_T_U"]) o.O_T_U = r.ReadPose(root["O_T_U"], "O_T_U");
   if (const YAML::Node f = root["filter"]) {
     r.OnlyKeys(f, "filter",
-               {"acceleration_model", "jerk_density", "snap_density", "gate_chi2",
-                "reacquire_after_frames", "max_covariance_inflation", "buffer_s", "init_sigma_p_m",
-                "init_sigma_theta_rad", "init_sigma_v_mps", "init_sigma_ba_mps2",
-                "init_sigma_bw_radps", "init_sigma_a_mps2", "init_sigma_j_mps3"});
+               {"acceleration_model", "jerk_density", "snap_density", "motion_bank",
+                "bank_switch_probability", "gate_chi2", "reacquire_after_frames",
+                "max_covariance_inflation", "buffer_s", "init_sigma_p_m", "init_sigma_theta_rad",
+                "init_sigma_v_mps", "init_sigma_ba_mps2", "init_sigma_bw_radps",
+                "init_sigma_a_mps2", "init_sigma_j_mps3"});
     r.GetNamed(f, "acceleration_model", ParseAccelerationModel, AccelerationModelNames(),
                &o.acceleration_model);
     r.Get(f, "jerk_density", &o.jerk_density);
     r.Get(f, "snap_density", &o.snap_density);
+    r.GetNamedList(f, "motion_bank", ParseMotionPrior, kMotionPriorNames, &o.motion_bank);
+    r.Get(f, "bank_switch_probability", &o.bank_switch_probability);
     r.Get(f, "init_sigma_a_mps2", &o.init_sigma_a_mps2);
     r.Get(f, "init_sigma_j_mps3", &o.init_sigma_j_mps3);
     r.Get(f, "gate_chi2", &o.gate_chi2);
@@ -189,8 +192,15 @@ void EmitSessionConfig(YAML::Emitter& e, const OtsImuEkfOptions& o, double ots_r
     << YAML::Value << o.accel_bias_walk << YAML::EndMap;
   e << YAML::Key << "filter" << YAML::Value << YAML::BeginMap << YAML::Key << "acceleration_model"
     << YAML::Value << AccelerationModelName(o.acceleration_model) << YAML::Key << "jerk_density"
-    << YAML::Value << o.jerk_density << YAML::Key << "snap_density" << YAML::Value << o.snap_density
-    << YAML::EndMap;
+    << YAML::Value << o.jerk_density << YAML::Key << "snap_density" << YAML::Value
+    << o.snap_density;
+  if (!o.motion_bank.empty()) {
+    e << YAML::Key << "motion_bank" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (const MotionPrior& prior : o.motion_bank) e << MotionPriorName(prior);
+    e << YAML::EndSeq << YAML::Key << "bank_switch_probability" << YAML::Value
+      << o.bank_switch_probability;
+  }
+  e << YAML::EndMap;
   e << YAML::Key << "W_g" << YAML::Value;
   EmitVector(e, o.W_g);
   e << YAML::Key << "O_T_U" << YAML::Value;

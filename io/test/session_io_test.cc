@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include <gtest/gtest.h>
 
@@ -60,6 +61,35 @@ TEST(SessionIo, WriteThenReadGivesTheSameSession) {
   EXPECT_EQ(b.filter.acceleration_model, AccelerationModel::kStateWithSnapPrior);
   EXPECT_NEAR(a.filter.jerk_density, b.filter.jerk_density, 1e-12);
   EXPECT_NEAR(a.filter.snap_density, b.filter.snap_density, 1e-12);
+}
+
+TEST(SessionIo, AMotionBankIsWrittenAndReadBack) {
+  const std::string dir = TempDir("bank");
+  TrackingSession a = SmallSession();
+  a.filter.motion_bank = {{AccelerationModel::kImuInput, 0.0},
+                          {AccelerationModel::kStateWithJerkPrior, 30.0}};
+  a.filter.bank_switch_probability = 0.1;
+  WriteSession(dir, a);
+  const TrackingSession b = ReadSession(dir);
+  ASSERT_EQ(b.filter.motion_bank.size(), 2u);
+  EXPECT_EQ(b.filter.motion_bank[0].model, AccelerationModel::kImuInput);
+  EXPECT_EQ(b.filter.motion_bank[1].model, AccelerationModel::kStateWithJerkPrior);
+  EXPECT_DOUBLE_EQ(b.filter.motion_bank[1].density, 30.0);
+  EXPECT_DOUBLE_EQ(b.filter.bank_switch_probability, 0.1);
+  // A name that is not a prior is refused with its line.
+  std::string config;
+  {
+    std::ifstream in(dir + "/config.yaml");
+    config.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const size_t at = config.find("acceleration-state:30");
+  ASSERT_NE(at, std::string::npos) << config;
+  WriteFile(dir + "/config.yaml", config.replace(at, 21, "acceleration-state:-3"));
+  const std::string why = ErrorOf(dir);
+  EXPECT_NE(why.find("motion_bank: imu-input, acceleration-state:J or jerk-state:S"),
+            std::string::npos)
+      << why;
+  EXPECT_NE(why.find("not 'acceleration-state:-3'"), std::string::npos) << why;
 }
 
 TEST(SessionIo, MalformedFilesNameFileLineAndProblem) {

@@ -17,6 +17,15 @@ void ApplyFilter(const SimulateOverrides& o, TrackingScenario* target) {
   }
   if (o.jerk_density > 0.0) target->filter_jerk_density = o.jerk_density;
   if (o.snap_density > 0.0) target->filter_snap_density = o.snap_density;
+  if (!o.motion_bank.empty()) {
+    target->filter_motion_bank.clear();
+    for (const std::string& name : o.motion_bank) {
+      MotionPrior prior;
+      MOCOMP_THROW_UNLESS(ParseMotionPrior(name, &prior),
+                          "unknown motion prior '" << name << "' (" << kMotionPriorNames << ")");
+      target->filter_motion_bank.push_back(prior);
+    }
+  }
   if (o.accel_noise_density > 0.0) target->imu.accel_noise_density = o.accel_noise_density;
 }
 

@@ -13,7 +13,8 @@ namespace mocomp::sim {
 
 TrackingScenario TrackingScenario::Default() {
   TrackingScenario s;
-  s.target.markers = {{0.05, 0.0, 0.0}, {-0.03, 0.06, 0.0}, {-0.04, -0.05, 0.01}, {0.0, 0.01, 0.07}};
+  s.target.markers = {
+      {0.05, 0.0, 0.0}, {-0.03, 0.06, 0.0}, {-0.04, -0.05, 0.01}, {0.0, 0.01, 0.07}};
   s.O_T_U = MakePose({0.01, -0.02, -0.015}, {0.0, 0.0, M_PI / 2});
   // The OTS world is not level: gravity is tilted by 20 deg and points mostly along +y (down
   // in the camera image).
@@ -98,6 +99,7 @@ OtsImuEkfOptions TargetSensors::FilterOptions() const {
   f.acceleration_model = sc_.filter_acceleration_model;
   f.jerk_density = sc_.filter_jerk_density;
   f.snap_density = sc_.filter_snap_density;
+  f.motion_bank = sc_.filter_motion_bank;
   return f;
 }
 
@@ -110,7 +112,8 @@ OtsFrame TargetSensors::Frame(double t, const std::vector<Occluder>& extra) {
       if (std::find(p.visible.begin(), p.visible.end(), j) != p.visible.end()) continue;
       const Eigen::Vector3d W_p = W_T_O * sc_.target.markers[j];
       for (const Eigen::Vector3d& c : ots_.CameraCentres()) {
-        occluders.push_back({W_p + 0.03 * (c - W_p).normalized(), Eigen::Vector3d::Constant(0.005)});
+        occluders.push_back(
+            {W_p + 0.03 * (c - W_p).normalized(), Eigen::Vector3d::Constant(0.005)});
       }
     }
   }

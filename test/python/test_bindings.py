@@ -143,6 +143,22 @@ def test_ekf_covariance_has_the_rows_of_its_model(short_session):
         assert not P[n:].any() and not P[:, n:].any(), model
 
 
+def test_a_motion_bank_weighs_its_priors_and_its_covariance_is_the_mixtures(short_session):
+    options = copy.copy(short_session.filter)
+    options.motion_bank = ["imu-input", "jerk-state:3"]
+    assert options.motion_bank == ["imu-input", "jerk-state:3"]
+    ekf = core.OtsImuEkf(options)
+    feed(ekf, short_session, until_s=1.0)
+    w = ekf.bank_weights
+    assert len(w) == 2 and abs(sum(w) - 1.0) < 1e-12 and min(w) > 0.0
+    P = ekf.covariance
+    np.testing.assert_allclose(P, P.T, rtol=0, atol=1e-12 * np.abs(P).max())
+    assert np.all(np.linalg.eigvalsh(P) > 0)  # the jerk-state member estimates all 21
+    assert core.OtsImuEkf(short_session.filter).bank_weights == []
+    with pytest.raises(ValueError, match="not 'jerk-state'"):
+        options.motion_bank = ["jerk-state"]
+
+
 def test_bad_input_raises_value_error_with_the_reason(short_session, tmp_path):
     with pytest.raises(ValueError, match="3 to 16 markers"):
         core.OtsImuEkf(core.OtsImuEkfOptions())

@@ -27,6 +27,12 @@ std::string Format(double x, int precision) {
 nlohmann::json FilterModelJson(const sim::TrackingScenario& target) {
   const AccelerationModel model = target.filter_acceleration_model;
   nlohmann::json j = {{"acceleration_model", AccelerationModelName(model)}};
+  if (!target.filter_motion_bank.empty()) {
+    std::vector<std::string> bank;
+    for (const MotionPrior& prior : target.filter_motion_bank)
+      bank.push_back(MotionPriorName(prior));
+    return {{"motion_bank", bank}};
+  }
   if (model == AccelerationModel::kStateWithJerkPrior) {
     j["jerk_density"] = target.filter_jerk_density;
   } else if (model == AccelerationModel::kStateWithSnapPrior) {
@@ -38,6 +44,11 @@ nlohmann::json FilterModelJson(const sim::TrackingScenario& target) {
 std::string FilterModelText(const sim::TrackingScenario& target) {
   const AccelerationModel model = target.filter_acceleration_model;
   std::ostringstream os;
+  if (!target.filter_motion_bank.empty()) {
+    os << "motion bank";
+    for (const MotionPrior& prior : target.filter_motion_bank) os << " " << MotionPriorName(prior);
+    return os.str();
+  }
   os << AccelerationModelName(model);
   if (model == AccelerationModel::kStateWithJerkPrior) {
     os << " (jerk " << target.filter_jerk_density << " m/s^3/sqrt(Hz))";

@@ -88,6 +88,9 @@ void AddSimulateCommand(CLI::App& app) {
                   "motion-comp, tracking: the jerk state's white-snap prior, m/s^4/sqrt(Hz) "
                   "(default: the scenario's)")
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--motion-bank", args->overrides.motion_bank,
+                  "motion-comp, tracking: a bank of motion priors weighed online instead of one "
+                  "model (imu-input, acceleration-state:J, jerk-state:S; default: the scenario's)");
   cmd->add_option("--accel-noise-density", args->overrides.accel_noise_density,
                   "motion-comp, tracking: the target IMU's accelerometer white noise, "
                   "m/s^2/sqrt(Hz) (default 0.02, DESIGN.md section 7)")
@@ -127,9 +130,10 @@ void AddSimulateCommand(CLI::App& app) {
         "--kinematic-error and --samples are for --experiment calibration");
     MOCOMP_THROW_UNLESS(
         (args->overrides.acceleration_model.empty() && args->overrides.jerk_density == 0.0 &&
-         args->overrides.snap_density == 0.0) ||
+         args->overrides.snap_density == 0.0 && args->overrides.motion_bank.empty()) ||
             args->experiment == "motion-comp" || args->experiment == "tracking",
-        "--acceleration-model, --jerk-density and --snap-density are for --experiment "
+        "--acceleration-model, --jerk-density, --snap-density and --motion-bank are for "
+        "--experiment "
         "motion-comp and tracking");
     MOCOMP_THROW_UNLESS(args->overrides.accel_noise_density == 0.0 ||
                             args->experiment == "motion-comp" || args->experiment == "tracking",

@@ -211,6 +211,14 @@ class OtsImuEkfOptions:
     def acceleration_model(self, arg1: str) -> None:
         ...
     @property
+    def bank_switch_probability(self) -> float:
+        """
+        the probability per frame that the motion changes to another prior
+        """
+    @bank_switch_probability.setter
+    def bank_switch_probability(self, arg0: float) -> None:
+        ...
+    @property
     def gyro_bias_walk(self) -> float:
         """
         rad/s^2/sqrt(Hz)
@@ -241,6 +249,14 @@ class OtsImuEkfOptions:
         """
     @max_covariance_inflation.setter
     def max_covariance_inflation(self, arg0: float) -> None:
+        ...
+    @property
+    def motion_bank(self) -> list[str]:
+        """
+        a bank of motion priors run side by side and weighed online instead of the one model ([] : the one model), e.g. ['imu-input', 'acceleration-state:30']
+        """
+    @motion_bank.setter
+    def motion_bank(self, arg1: list[str]) -> None:
         ...
     @property
     def reacquire_after_frames(self) -> int:
@@ -416,6 +432,11 @@ class OtsImuEkf:
     def W_T_O(self) -> numpy.ndarray:
         """
         latency-compensated target pose at time_s (4 x 4)
+        """
+    @property
+    def bank_weights(self) -> list[float]:
+        """
+        the weight of each prior of motion_bank after the last frame ([] without a bank)
         """
     @property
     def counters(self) -> dict:

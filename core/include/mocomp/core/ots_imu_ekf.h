@@ -1,6 +1,7 @@
 #ifndef MOCOMP_CORE_OTS_IMU_EKF_H_
 #define MOCOMP_CORE_OTS_IMU_EKF_H_
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -17,6 +18,23 @@
 
 namespace mocomp {
 
+// One motion prior of a bank (OtsImuEkfOptions::motion_bank): the model and the density of its
+// prior, jerk (m/s^3/sqrt(Hz)) with kStateWithJerkPrior, snap (m/s^4/sqrt(Hz)) with
+// kStateWithSnapPrior; unused with kImuInput.
+struct MotionPrior {
+  AccelerationModel model = AccelerationModel::kStateWithSnapPrior;
+  double density = 3.0;
+};
+
+// The names of config files: "imu-input", "acceleration-state:J", "jerk-state:S" (J, S the
+// densities). Parse returns false for anything else.
+inline constexpr const char* kMotionPriorNames =
+    "imu-input, acceleration-state:J or jerk-state:S (J, S > 0)";
+std::string MotionPriorName(const MotionPrior& prior);
+bool ParseMotionPrior(const std::string& name, MotionPrior* prior);
+
+inline constexpr int kMaxMotionBank = 8;
+
 struct OtsImuEkfOptions {
   // IMU noise: white noise densities and bias random walks (DESIGN.md section 7).
   double gyro_noise_density = 8.7e-4;   // rad/s/sqrt(Hz)
@@ -32,6 +50,17 @@ struct OtsImuEkfOptions {
   AccelerationModel acceleration_model = AccelerationModel::kImuInput;
   double jerk_density = 0.5;  // m/s^3/sqrt(Hz)
   double snap_density = 3.0;  // m/s^4/sqrt(Hz)
+  // A bank of priors from stiff to loose instead of the one above (empty: the one above). Each
+  // prior runs as a filter of its own on the same samples (multiple-model adaptive estimation);
+  // every frame weighs them by how well each predicted its markers (the likelihood of the
+  // markers under each filter's prior, a marker outside the gate counted as at the gate), and
+  // the output is the mixture of their estimates. No prior has to suit the motion: the weights
+  // move to a loose one when the motion is fast and back to a stiff one when it is smooth.
+  std::vector<MotionPrior> motion_bank;
+  // The probability per frame that the motion changes to another prior of the bank (spread
+  // evenly): the weights' memory, about 1 / (rate * p) frames; it keeps each weight above
+  // p / size, so that no prior is locked out.
+  double bank_switch_probability = 0.05;
   // The OTS: latency (of either sign: negative when the tracker's clock is ahead of the IMU's),
   // per-marker noise (larger along the line of sight from the cameras) and the quality below
   // which a marker counts as not seen.
@@ -118,6 +147,8 @@ struct OtsImuEkfCounters {
 // acceleration state, see AccelerationModel), every visible marker is a 3-D measurement
 // W_p_j = W_p_U + W_R_U U_p_j, delayed frames are fused at their physical time and the filter
 // re-propagates to the newest IMU sample, so the output is latency compensated at the IMU rate.
+// With options.motion_bank the filter is a bank of such filters, one per prior, and its output
+// (state, covariance, pose) is their mixture (motion_bank.cc).
 //
 // AddImu and AddOtsFrame do not allocate and do not throw; bad input is counted.
 class OtsImuEkf {
@@ -152,8 +183,27 @@ class OtsImuEkf {
   // Marker position predicted for marker j at the newest state (m, in W).
   Eigen::Vector3d PredictMarker(int j) const;
 
+  // With a motion bank: the weight of each prior (in the order of options().motion_bank) after
+  // the last frame; empty without one.
+  const std::vector<double>& bank_weights() const { return bank_weights_; }
+
  private:
   using Entry = EkfBufferEntry;
+
+  // A bank's member: the options of one prior of the bank (motion_bank empty).
+  OtsImuEkf(const OtsImuEkfOptions& options, const MotionPrior& prior);
+  const Entry& Newest() const;
+  // The bank's AddImu and AddOtsFrame: each member takes the sample or frame, the weights follow
+  // the members' likelihoods of the frame and Mix() sets the output.
+  bool BankAddImu(const ImuSample& sample);
+  FrameResult BankAddOtsFrame(const OtsFrame& frame);
+  void Mix();
+  // The mixture's covariance, formed when asked for (most steps only need the pose).
+  void MixCovariance() const;
+  // The log-likelihood of the frame's usable markers under the prior e, fused one after the
+  // other (the joint likelihood), each NIS capped at the gate (an outlier costs as much as a
+  // marker at the gate, the same for every member).
+  double FrameLogLikelihood(const OtsFrame& frame, const Entry& e) const;
 
   // Predicts from `from` to `to` (whose time, inputs and imu_sample are set), then fuses the
   // accelerometer of `to` when it is a sample and the acceleration is a state.
@@ -199,6 +249,15 @@ class OtsImuEkf {
   int outside_frames_in_a_row_ = 0;  // most markers outside the gate before any inflation
   std::vector<OtsFrame> pending_;    // reserved, bounded
   OtsImuEkfCounters counters_;
+  // A bank's members, their weights and the mixture of their newest states; a member keeps the
+  // likelihood of its last frame (NaN when the frame did not reach Fuse: pending, too old, ...).
+  std::vector<OtsImuEkf> bank_;
+  std::vector<double> bank_weights_;
+  mutable Entry mixed_;
+  mutable bool mixed_covariance_stale_ = false;
+  std::array<Vector21d, kMaxMotionBank> mixed_dx_;  // each member's state minus the mixture's
+  bool in_bank_ = false;
+  double last_log_likelihood_ = 0.0;
 };
 
 }  // namespace mocomp

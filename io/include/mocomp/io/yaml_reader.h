@@ -134,6 +134,23 @@ class Reader {
     }
   }
 
+  // A list of names read with parse, as GetNamed reads one; a name that parse refuses fails.
+  template <class T, class Parse>
+  void GetNamedList(const YAML::Node& map, const char* key, Parse parse, const char* expected,
+                    std::vector<T>* out) const {
+    const YAML::Node n = map[key];
+    if (!n) return;
+    if (!n.IsSequence()) Fail(n, std::string(key) + ": a list of " + expected + " expected");
+    out->clear();
+    for (const auto& e : n) {
+      T value;
+      const std::string name = e.as<std::string>();
+      if (!parse(name, &value))
+        Fail(e, std::string(key) + ": " + expected + " expected, not '" + name + "'");
+      out->push_back(value);
+    }
+  }
+
   const std::string& name() const { return name_; }
 
  private:

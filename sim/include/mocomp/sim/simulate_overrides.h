@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "mocomp/sim/motion_compensation_experiment.h"
 #include "mocomp/sim/tracking_experiment.h"
@@ -14,11 +15,12 @@ namespace mocomp::sim {
 // filter models the sensors as they are (TargetSensors::FilterOptions). Each unset value keeps
 // the scenario's.
 struct SimulateOverrides {
-  std::string acceleration_model;       // imu-input, acceleration-state, jerk-state; "": unset
-  double jerk_density = 0.0;            // m/s^3/sqrt(Hz); 0: unset
-  double snap_density = 0.0;            // m/s^4/sqrt(Hz); 0: unset
-  double accel_noise_density = 0.0;     // the target IMU's, m/s^2/sqrt(Hz); 0: unset
-  double ots_latency_s = std::nan("");  // s; NaN: unset
+  std::string acceleration_model;        // imu-input, acceleration-state, jerk-state; "": unset
+  double jerk_density = 0.0;             // m/s^3/sqrt(Hz); 0: unset
+  double snap_density = 0.0;             // m/s^4/sqrt(Hz); 0: unset
+  std::vector<std::string> motion_bank;  // names (ParseMotionPrior); empty: unset
+  double accel_noise_density = 0.0;      // the target IMU's, m/s^2/sqrt(Hz); 0: unset
+  double ots_latency_s = std::nan("");   // s; NaN: unset
 
   // Throws std::invalid_argument for an unknown acceleration model or a negative density.
   void ApplyTo(TrackingScenario* target) const;
