@@ -259,6 +259,20 @@ def test_motion_compensator_holds_without_target_and_follows_it():
     assert run["tool_error_mm"]["max"] < 5.0  # the paper's order of magnitude
 
 
+def test_a_motion_bank_of_the_scenarios_own_prior_runs_as_the_scenario():
+    # The default scenario's filter is the jerk state with a snap prior of 3; a bank of that one
+    # prior is that filter (MotionBank.OfOnePriorIsThatPriorsFilter), so the run is the same.
+    a = sim.RunMotionCompensation(mode="predictive", seed=1, duration_s=2.0)
+    b = sim.RunMotionCompensation(mode="predictive", seed=1, duration_s=2.0,
+                                  motion_bank="jerk-state:3")
+    assert abs(a["tool_error_mm"]["rms"] - b["tool_error_mm"]["rms"]) < 1e-6
+    c = sim.RunMotionCompensation(mode="predictive", seed=1, duration_s=2.0,
+                                  motion_bank="imu-input, acceleration-state:30")
+    assert c["tool_error_mm"]["rms"] != a["tool_error_mm"]["rms"]
+    with pytest.raises(ValueError, match="unknown motion prior 'snap'"):
+        sim.RunMotionCompensation(duration_s=1.0, motion_bank="snap")
+
+
 def test_adaptive_velocity_filter_prefers_a_slow_observer_on_slow_noisy_motion():
     rng = np.random.default_rng(1)
     f = core.AdaptiveVelocityFilter()
