@@ -45,11 +45,11 @@ struct Coverage {
   }
 };
 
-// Translation, then the rotation error in the parent frame (the sigmas' parameterisation).
+// Translation, then the rotation error of the frame itself (the sigmas' right perturbation).
 Vector6d PoseError(const Pose& estimate, const Pose& truth) {
   Vector6d e;
   e.head<3>() = estimate.translation() - truth.translation();
-  e.tail<3>() = LogSo3(estimate.linear() * truth.linear().transpose());
+  e.tail<3>() = LogSo3(truth.linear().transpose() * estimate.linear());
   return e;
 }
 

@@ -5,6 +5,7 @@ mocomp_add_library(calib
     src/imu_preintegration.cc
     src/pose_pair_calibration.cc
     src/pose_suggestion.cc
+    src/quaternion_manifold.cc
     src/rotation_spread.cc
     src/chain_covariance.cc
     src/cross_validation.cc

@@ -13,6 +13,7 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
 
+#include "mocomp/calib/quaternion_manifold.h"
 #include "mocomp/core/check.h"
 #include "mocomp/core/se3.h"
 #include "tangent_covariance.h"
@@ -174,8 +175,8 @@ PosePairSummary SolveAtScale(const PosePairProblem& p, const PosePairOptions& o,
                                  new PairResidual(p.A[i], p.B[i], p.sigma_m, p.sigma_rad)),
                              new ceres::HuberLoss(o.huber_sigmas), qX, pX, qZ, pZ);
   }
-  problem.SetManifold(qX, new ceres::EigenQuaternionManifold);
-  problem.SetManifold(qZ, new ceres::EigenQuaternionManifold);
+  problem.SetManifold(qX, new QuaternionManifold);
+  problem.SetManifold(qZ, new QuaternionManifold);
   ceres::Solver::Options so;
   so.linear_solver_type = ceres::DENSE_QR;
   so.max_num_iterations = o.max_iterations;
@@ -187,7 +188,7 @@ PosePairSummary SolveAtScale(const PosePairProblem& p, const PosePairOptions& o,
   s.converged = cs.IsSolutionUsable() && cs.termination_type == ceres::CONVERGENCE;
   Eigen::MatrixXd C;
   if (with_covariance && o.covariance && s.converged &&
-      TangentCovariance(problem, {qX, pX, qZ, pZ}, {true, false, true, false}, &C)) {
+      TangentCovariance(problem, {qX, pX, qZ, pZ}, &C)) {
     // Tangent order [rX, pX, rZ, pZ]; the sigmas are [x, y, z, rx, ry, rz].
     for (int k = 0; k < 3; ++k) {
       s.sigma_X[k] = std::sqrt(C(3 + k, 3 + k));

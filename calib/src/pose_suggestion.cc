@@ -10,6 +10,7 @@
 #include <Eigen/Cholesky>
 
 #include "mocomp/calib/marker_residual.h"
+#include "mocomp/calib/quaternion_manifold.h"
 #include "mocomp/core/check.h"
 #include "mocomp/core/marker_noise_model.h"
 
@@ -34,8 +35,8 @@ struct Parameters {
   Eigen::Vector3d W_p_B, H_p_M;
 };
 
-// J^T J of one marker's whitened residual in the 12 tangent parameters, rotations in radians:
-// Ceres's EigenQuaternionManifold tangent is the half angle, hence the factor 1/2.
+// J^T J of one marker's whitened residual in the 12 tangent parameters of the solve (rotations
+// by QuaternionManifold, in radians).
 void AddMarkerInformation(const Parameters& x, const Pose& B_T_H, const Eigen::Vector3d& M_p,
                           const Eigen::Vector3d& W_p, const Eigen::Matrix3d& S, Matrix12d* info) {
   const std::unique_ptr<ceres::CostFunction> cost(MarkerResidual::Create(B_T_H, M_p, W_p, S));
@@ -45,12 +46,12 @@ void AddMarkerInformation(const Parameters& x, const Pose& B_T_H, const Eigen::V
   double* jacobians[4] = {J_r_WqB.data(), J_r_WpB.data(), J_r_HqM.data(), J_r_HpM.data()};
   Eigen::Vector3d r;
   cost->Evaluate(blocks, r.data(), jacobians);
-  const ceres::EigenQuaternionManifold manifold;
+  const QuaternionManifold manifold;
   RowMajor43 J_WqB_theta, J_HqM_theta;
   manifold.PlusJacobian(x.W_q_B.data(), J_WqB_theta.data());
   manifold.PlusJacobian(x.H_q_M.data(), J_HqM_theta.data());
   Eigen::Matrix<double, 3, 12> J;
-  J << 0.5 * J_r_WqB * J_WqB_theta, J_r_WpB, 0.5 * J_r_HqM * J_HqM_theta, J_r_HpM;
+  J << J_r_WqB * J_WqB_theta, J_r_WpB, J_r_HqM * J_HqM_theta, J_r_HpM;
   *info += J.transpose() * J;
 }
 

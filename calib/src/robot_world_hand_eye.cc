@@ -12,6 +12,7 @@
 #include <Eigen/QR>
 #include <Eigen/SVD>
 
+#include "mocomp/calib/quaternion_manifold.h"
 #include "mocomp/core/check.h"
 #include "mocomp/core/marker_noise_model.h"
 #include "mocomp/core/se3.h"
@@ -136,16 +137,10 @@ void EstimateKinematics(const CalibrationSession& p, const RobotWorldHandEyeOpti
           std::vector<double*>{W_q_B, W_p_B, H_q_M, H_p_M, dh.data()});
     }
   }
-  problem.SetManifold(W_q_B, new ceres::EigenQuaternionManifold);
-  problem.SetManifold(H_q_M, new ceres::EigenQuaternionManifold);
+  problem.SetManifold(W_q_B, new QuaternionManifold);
+  problem.SetManifold(H_q_M, new QuaternionManifold);
   const std::vector<double*> params = {W_q_B, W_p_B, H_q_M, H_p_M, dh.data()};
-  auto jacobian = [&]() {
-    Eigen::MatrixXd J = DenseJacobian(problem, params);
-    // Quaternion tangents are half angles: columns per radian of rotation.
-    J.middleCols<3>(0) *= 0.5;
-    J.middleCols<3>(6) *= 0.5;
-    return J;
-  };
+  auto jacobian = [&]() { return DenseJacobian(problem, params); };
 
   // Which corrections the data see, with the registration free.
   // The eigen-decomposition of J^T J (its eigenvalues are the squared singular values of J):
@@ -218,13 +213,9 @@ void EstimateKinematics(const CalibrationSession& p, const RobotWorldHandEyeOpti
   // the registration-only one (it is larger: the corrections take some of the information).
   // The free corrections only (the subset manifold; a constant block has no covariance).
   std::vector<const double*> blocks = {W_q_B, W_p_B, H_q_M, H_p_M};
-  std::vector<bool> quaternion = {true, false, true, false};
-  if (static_cast<int>(fixed.size()) < m) {
-    blocks.push_back(dh.data());
-    quaternion.push_back(false);
-  }
+  if (static_cast<int>(fixed.size()) < m) blocks.push_back(dh.data());
   Eigen::MatrixXd C;
-  if (!TangentCovariance(problem, blocks, quaternion, &C)) {
+  if (!TangentCovariance(problem, blocks, &C)) {
     sum->warnings.push_back("the covariance with the kinematic corrections could not be computed");
     C = Eigen::MatrixXd::Constant(12 + m - static_cast<int>(fixed.size()),
                                   12 + m - static_cast<int>(fixed.size()), std::nan(""));
@@ -363,8 +354,8 @@ RobotWorldHandEyeSummary SolveAtKnownNoise(const CalibrationSession& p,
                new ceres::HuberLoss(o.huber_sigmas), W_q_B, W_p_B, H_q_M, H_p_M)});
     }
   }
-  problem.SetManifold(W_q_B, new ceres::EigenQuaternionManifold);
-  problem.SetManifold(H_q_M, new ceres::EigenQuaternionManifold);
+  problem.SetManifold(W_q_B, new QuaternionManifold);
+  problem.SetManifold(H_q_M, new QuaternionManifold);
   ceres::Solver::Options so;
   so.linear_solver_type = ceres::DENSE_QR;
   so.max_num_iterations = o.max_iterations;
@@ -390,13 +381,9 @@ RobotWorldHandEyeSummary SolveAtKnownNoise(const CalibrationSession& p,
                            "W_T_B translation x", "W_T_B translation y", "W_T_B translation z",
                            "H_T_M rotation x",    "H_T_M rotation y",    "H_T_M rotation z",
                            "H_T_M translation x", "H_T_M translation y", "H_T_M translation z"};
+  // In radians and metres: one radian at 1 m is one metre.
   const Eigen::MatrixXd J = DenseJacobian(problem, {W_q_B, W_p_B, H_q_M, H_p_M});
-  // Column scaling: the quaternion tangents are half angles; one radian at 1 m is one metre.
-  Eigen::Matrix<double, 12, 1> scale = Eigen::Matrix<double, 12, 1>::Ones();
-  scale.segment<3>(0).setConstant(2.0);
-  scale.segment<3>(6).setConstant(2.0);
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J * scale.cwiseInverse().asDiagonal(),
-                                              Eigen::ComputeThinV);
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeThinV);
   const Eigen::VectorXd sv = svd.singularValues();
   int rank = 0;
   for (int k = 0; k < sv.size(); ++k) rank += sv[k] > 1e-6 * sv[0];
@@ -410,7 +397,7 @@ RobotWorldHandEyeSummary SolveAtKnownNoise(const CalibrationSession& p,
   }
   // Covariance from ceres::Covariance, on the determined directions, in radians and metres.
   Eigen::MatrixXd Cs;
-  if (!TangentCovariance(problem, {W_q_B, W_p_B, H_q_M, H_p_M}, {true, false, true, false}, &Cs)) {
+  if (!TangentCovariance(problem, {W_q_B, W_p_B, H_q_M, H_p_M}, &Cs)) {
     sum.warnings.push_back("the covariance could not be computed");
     Cs = Eigen::MatrixXd::Constant(12, 12, std::nan(""));
   }
@@ -469,6 +456,8 @@ std::pair<double, size_t> MedianWhitenedResidual(const CalibrationSession& p,
 
 }  // namespace
 
+constexpr double kMinNoiseScale = 1e-6;
+
 RobotWorldHandEyeSummary SolveRobotWorldHandEye(const CalibrationSession& p,
                                                 const RobotWorldHandEyeOptions& o) {
   ThrowUnlessValid(o, "RobotWorldHandEyeOptions");
@@ -482,7 +471,9 @@ RobotWorldHandEyeSummary SolveRobotWorldHandEye(const CalibrationSession& p,
     const auto [median, n] = MedianWhitenedResidual(scaled, s);
     if (n <= 12 || !(median > 0.0)) break;
     const double dof = std::sqrt(3.0 * n / (3.0 * n - 12.0));
-    const double factor = dof * median / 1.5382;
+    // Exact data (a simulation without noise) leave rounding errors of 1e-16 m: a scale fitted
+    // to them would make outliers of them. None is below a millionth of the session's noise.
+    const double factor = std::max(dof * median / 1.5382, kMinNoiseScale / k);
     if (std::abs(factor - 1.0) < 0.02) break;
     k *= factor;
     scaled.noise_lateral_m = k * p.noise_lateral_m;

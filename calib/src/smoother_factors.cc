@@ -1,9 +1,10 @@
 #include "mocomp/calib/smoother_factors.h"
 
-#include <ceres/rotation.h>
 #include <Eigen/Cholesky>
 #include <Eigen/Geometry>
 
+#include "mocomp/calib/quaternion_manifold.h"
+#include "mocomp/core/quaternion_exp.h"
 #include "mocomp/core/se3.h"
 
 namespace mocomp::calib {
@@ -11,23 +12,6 @@ namespace {
 
 template <typename T>
 using Vec3 = Eigen::Matrix<T, 3, 1>;
-
-// Exp(phi) as a quaternion, for Jets too.
-template <typename T>
-Eigen::Quaternion<T> QuatExp(const Vec3<T>& phi) {
-  T wxyz[4];
-  ceres::AngleAxisToQuaternion(phi.data(), wxyz);
-  return Eigen::Quaternion<T>(wxyz[0], wxyz[1], wxyz[2], wxyz[3]);
-}
-
-// Log(q) (the rotation vector), for Jets too.
-template <typename T>
-Vec3<T> QuatLog(const Eigen::Quaternion<T>& q) {
-  const T wxyz[4] = {q.w(), q.x(), q.y(), q.z()};
-  Vec3<T> phi;
-  ceres::QuaternionToAngleAxis(wxyz, phi.data());
-  return phi;
-}
 
 // W with W^T W = covariance^-1 (the whitening of a residual).
 template <int N>
@@ -281,40 +265,31 @@ EkfState SmootherStateBlocks::Get() const {
 
 bool PoseManifold::Plus(const double* x, const double* delta, double* x_plus_delta) const {
   for (int k = 0; k < 3; ++k) x_plus_delta[k] = x[k] + delta[k];
-  const Eigen::Map<const Eigen::Quaterniond> q(x + 3);
-  Eigen::Map<Eigen::Quaterniond>(x_plus_delta + 3) =
-      (q * QuatExp<double>(Eigen::Vector3d(delta[3], delta[4], delta[5]))).normalized();
-  return true;
+  return QuaternionManifold().Plus(x + 3, delta + 3, x_plus_delta + 3);
 }
 
 bool PoseManifold::PlusJacobian(const double* x, double* jacobian) const {
-  // d(q Exp(dtheta))/d dtheta at 0 = 1/2 [w I + [v]x; -v^T] in Eigen's (x, y, z, w) order.
   Eigen::Map<Eigen::Matrix<double, 7, 6, Eigen::RowMajor>> J(jacobian);
+  Eigen::Matrix<double, 4, 3, Eigen::RowMajor> J_q_dtheta;
+  QuaternionManifold().PlusJacobian(x + 3, J_q_dtheta.data());
   J.setZero();
   J.topLeftCorner<3, 3>().setIdentity();
-  const Eigen::Vector3d v(x[3], x[4], x[5]);
-  const double w = x[6];
-  J.block<3, 3>(3, 3) = 0.5 * (w * Eigen::Matrix3d::Identity() + Hat(v));
-  J.block<1, 3>(6, 3) = -0.5 * v.transpose();
+  J.bottomRightCorner<4, 3>() = J_q_dtheta;
   return true;
 }
 
 bool PoseManifold::Minus(const double* y, const double* x, double* y_minus_x) const {
   for (int k = 0; k < 3; ++k) y_minus_x[k] = y[k] - x[k];
-  const Eigen::Map<const Eigen::Quaterniond> qx(x + 3), qy(y + 3);
-  Eigen::Map<Eigen::Vector3d>(y_minus_x + 3) = QuatLog<double>(qx.conjugate() * qy);
-  return true;
+  return QuaternionManifold().Minus(y + 3, x + 3, y_minus_x + 3);
 }
 
 bool PoseManifold::MinusJacobian(const double* x, double* jacobian) const {
-  // The left inverse of PlusJacobian: 2 [w I - [v]x, -v] (its rows are orthogonal, norm 1/2).
   Eigen::Map<Eigen::Matrix<double, 6, 7, Eigen::RowMajor>> J(jacobian);
+  Eigen::Matrix<double, 3, 4, Eigen::RowMajor> J_dtheta_q;
+  QuaternionManifold().MinusJacobian(x + 3, J_dtheta_q.data());
   J.setZero();
   J.topLeftCorner<3, 3>().setIdentity();
-  const Eigen::Vector3d v(x[3], x[4], x[5]);
-  const double w = x[6];
-  J.block<3, 3>(3, 3) = 2.0 * (w * Eigen::Matrix3d::Identity() - Hat(v));
-  J.block<3, 1>(3, 6) = -2.0 * v;
+  J.bottomRightCorner<3, 4>() = J_dtheta_q;
   return true;
 }
 

@@ -3,7 +3,7 @@
 namespace mocomp::calib {
 
 bool TangentCovariance(ceres::Problem& problem, const std::vector<const double*>& blocks,
-                       const std::vector<bool>& is_quaternion, Eigen::MatrixXd* C) {
+                       Eigen::MatrixXd* C) {
   ceres::Covariance::Options co;
   co.algorithm_type = ceres::DENSE_SVD;
   co.null_space_rank = -1;
@@ -27,9 +27,8 @@ bool TangentCovariance(ceres::Problem& problem, const std::vector<const double*>
     for (size_t j = i; j < blocks.size(); ++j) {
       Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> B(size[i], size[j]);
       if (!cov.GetCovarianceBlockInTangentSpace(blocks[i], blocks[j], B.data())) return false;
-      const double si = is_quaternion[i] ? 2.0 : 1.0, sj = is_quaternion[j] ? 2.0 : 1.0;
-      C->block(offset[i], offset[j], size[i], size[j]) = si * sj * B;
-      C->block(offset[j], offset[i], size[j], size[i]) = si * sj * B.transpose();
+      C->block(offset[i], offset[j], size[i], size[j]) = B;
+      C->block(offset[j], offset[i], size[j], size[i]) = B.transpose();
     }
   }
   return true;

@@ -11,10 +11,10 @@
 namespace mocomp::calib {
 
 // The covariance of the blocks' tangent parameters from ceres::Covariance (dense SVD: directions
-// the data do not determine are dropped, not inverted), in radians for the quaternion blocks
-// (whose tangents are half angles) and metres; false when Ceres cannot compute it.
+// the data do not determine are dropped, not inverted), in the units of the tangents (radians
+// for a QuaternionManifold, metres); false when Ceres cannot compute it.
 bool TangentCovariance(ceres::Problem& problem, const std::vector<const double*>& blocks,
-                       const std::vector<bool>& is_quaternion, Eigen::MatrixXd* C);
+                       Eigen::MatrixXd* C);
 
 }  // namespace mocomp::calib
 

@@ -99,8 +99,8 @@ TEST(PosePairCalibration, TheSigmasOfXAndZCoverTheirErrors) {
          {std::tuple<Pose, Pose, Vector6d>{s.X, X, s.sigma_X}, {s.Z, Z, s.sigma_Z}}) {
       Vector6d err;
       err.head<3>() = estimate.translation() - truth.translation();
-      // Ceres' quaternion perturbation is on the left: R = Exp(dphi) R_true.
-      err.tail<3>() = LogSo3(estimate.linear() * truth.linear().transpose());
+      // The sigmas are of the right perturbation: R_estimate = R_true Exp(dtheta).
+      err.tail<3>() = LogSo3(truth.linear().transpose() * estimate.linear());
       for (int k = 0; k < 6; ++k) {
         ASSERT_TRUE(std::isfinite(sigma[k]) && sigma[k] > 0.0);
         const double z = std::abs(err[k]) / sigma[k];

@@ -125,11 +125,11 @@ TEST(RobotWorldHandEye, ReportedSigmasMatchTheMonteCarloSpread) {
     }
     const RobotWorldHandEyeSummary r = SolveRobotWorldHandEye(s);
     ASSERT_TRUE(r.converged);
-    // Errors in the parameterisation of the sigmas: translation, then rotation in the parent.
+    // Errors in the parameterisation of the sigmas: translation, then the right perturbation.
     auto error = [](const Pose& est, const Pose& tru) {
       Vector6d e;
       e.head<3>() = est.translation() - tru.translation();
-      e.tail<3>() = LogSo3(est.linear() * tru.linear().transpose());
+      e.tail<3>() = LogSo3(tru.linear().transpose() * est.linear());
       return e;
     };
     err_B.push_back(error(r.W_T_B, truth.W_T_B));

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "mocomp/calib/quaternion_manifold.h"
 #include "mocomp/core/se3.h"
 
 namespace mocomp::calib {
@@ -108,6 +109,37 @@ TEST(PoseManifold, PlusMinusAndTheirJacobiansAgree) {
       d[k] = -1e-7;
       M.Plus(x.pose, d, ym);
       for (int i = 0; i < 7; ++i) P_num(i, k) = (yp[i] - ym[i]) / 2e-7;
+    }
+    EXPECT_LT((P - P_num).cwiseAbs().maxCoeff(), 1e-8);
+  }
+}
+
+TEST(QuaternionManifold, IsTheRightPerturbationByTheFullAngleWithConsistentJacobians) {
+  std::mt19937_64 rng(5);
+  QuaternionManifold M;
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::Quaterniond q(RandomState(&rng).W_q_U);
+    const Eigen::Vector3d dtheta(0.2, -0.1, 0.05);
+    Eigen::Quaterniond y;
+    M.Plus(q.coeffs().data(), dtheta.data(), y.coeffs().data());
+    // q [+] dtheta rotates by |dtheta| about dtheta in q's own frame.
+    EXPECT_LT((y.toRotationMatrix() - q.toRotationMatrix() * ExpSo3(dtheta)).norm(), 1e-13);
+    Eigen::Vector3d back;
+    M.Minus(y.coeffs().data(), q.coeffs().data(), back.data());
+    EXPECT_LT((back - dtheta).norm(), 1e-12);
+    Eigen::Matrix<double, 4, 3, Eigen::RowMajor> P, P_num;
+    Eigen::Matrix<double, 3, 4, Eigen::RowMajor> Q;
+    M.PlusJacobian(q.coeffs().data(), P.data());
+    M.MinusJacobian(q.coeffs().data(), Q.data());
+    EXPECT_LT((Q * P - Eigen::Matrix3d::Identity()).norm(), 1e-12);
+    for (int k = 0; k < 3; ++k) {
+      Eigen::Vector3d d = Eigen::Vector3d::Zero();
+      Eigen::Vector4d yp, ym;
+      d[k] = 1e-7;
+      M.Plus(q.coeffs().data(), d.data(), yp.data());
+      d[k] = -1e-7;
+      M.Plus(q.coeffs().data(), d.data(), ym.data());
+      P_num.col(k) = (yp - ym) / 2e-7;
     }
     EXPECT_LT((P - P_num).cwiseAbs().maxCoeff(), 1e-8);
   }

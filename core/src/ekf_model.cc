@@ -1,5 +1,6 @@
 #include "mocomp/core/ekf_model.h"
 
+#include "mocomp/core/quaternion_exp.h"
 #include "mocomp/core/se3.h"
 
 namespace mocomp {
@@ -52,14 +53,6 @@ void RightMultiplyByTransposed(const Transition& f, const Matrix21d& X, Matrix21
   Y->middleCols<3>(kV) = col(kV) + col(kTh) * f.F_v_th.transpose() +
                          col(kBa) * f.F_v_ba.transpose() + col(kBw) * f.F_v_bw.transpose();
   Y->middleCols<6>(kA).setZero();  // outputs, not estimated states
-}
-
-Eigen::Quaterniond QuatExp(const Eigen::Vector3d& phi) {
-  const double a = phi.norm();
-  if (a < 1e-12)
-    return Eigen::Quaterniond(1.0, 0.5 * phi.x(), 0.5 * phi.y(), 0.5 * phi.z()).normalized();
-  const Eigen::Vector3d axis = phi / a;
-  return Eigen::Quaterniond(Eigen::AngleAxisd(a, axis));
 }
 
 void PropagateWithTransition(const EkfState& x0, const Eigen::Vector3d& U_w_mean,
@@ -196,7 +189,7 @@ Eigen::Vector3d PredictMarkerPosition(const EkfState& x, const Eigen::Vector3d& 
 EkfState BoxPlus(const EkfState& x, const Vector21d& dx) {
   EkfState y = x;
   y.W_p_U += dx.segment<3>(kP);
-  y.W_q_U = (x.W_q_U * QuatExp(dx.segment<3>(kTh))).normalized();
+  y.W_q_U = (x.W_q_U * QuatExp<double>(dx.segment<3>(kTh))).normalized();
   y.W_v_U += dx.segment<3>(kV);
   y.U_b_a += dx.segment<3>(kBa);
   y.U_b_w += dx.segment<3>(kBw);

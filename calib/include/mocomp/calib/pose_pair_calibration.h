@@ -70,7 +70,8 @@ struct PosePairSummary {
   // How well the A and the B poses excite rotation (X and Z are observable only through it),
   // and the warnings of both, naming the missing motion.
   RotationSpread a_spread, b_spread;
-  // 1-sigma of X and of Z: [x, y, z (m); rotation about x, y, z (rad, in the parent frame)],
+  // 1-sigma of X and of Z: [x, y, z (m); rotation about x, y, z (rad, of the frame itself:
+  // R = R_estimate Exp(dtheta), see QuaternionManifold)],
   // from the Ceres covariance at the fitted noise scale (the residuals are whitened with it);
   // NaN when it could not be computed.
   Vector6d sigma_X = Vector6d::Constant(std::nan("")), sigma_Z = Vector6d::Constant(std::nan(""));

@@ -37,7 +37,7 @@ struct PoseSuggestion {
   // volume of the uncertainty ellipsoid.
   double information_gain_nats = 0.0;
   // The expected 1-sigma after this suggestion and those before it, [x, y, z (m); rotation
-  // about x, y, z (rad, in the parent frame)] as in RobotWorldHandEyeSummary.
+  // about x, y, z (rad, of the frame itself)] as in RobotWorldHandEyeSummary.
   Vector6d sigma_W_T_B = Vector6d::Zero();
   Vector6d sigma_H_T_M = Vector6d::Zero();
 };

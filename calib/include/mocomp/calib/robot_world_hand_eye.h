@@ -61,7 +61,8 @@ struct RobotWorldHandEyeSummary {
   std::string message;
   Pose W_T_B = Pose::Identity();
   Pose H_T_M = Pose::Identity();
-  // 1-sigma of [x, y, z (m); rotation about x, y, z (rad, in the parent frame)]: the
+  // 1-sigma of [x, y, z (m); rotation about x, y, z (rad, of the frame itself:
+  // R = R_estimate Exp(dtheta), see QuaternionManifold)]: the
   // inverse of the whitened Gauss-Newton information J^T J at the solution, on the directions
   // the data determine (the others are named in `warnings` and left out).
   Vector6d sigma_W_T_B = Vector6d::Constant(std::nan(""));

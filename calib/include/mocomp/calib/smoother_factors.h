@@ -23,7 +23,7 @@ struct SmootherStateBlocks {
   EkfState Get() const;
 };
 
-// The pose manifold: x [+] d = (p + dp, q Exp(dtheta)).
+// The pose manifold: x [+] d = (p + dp, q Exp(dtheta)), the rotation a QuaternionManifold.
 class PoseManifold : public ceres::Manifold {
  public:
   int AmbientSize() const override { return 7; }
