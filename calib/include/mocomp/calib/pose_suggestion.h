@@ -52,8 +52,9 @@ struct PoseSuggestionSummary {
 
 // Ranks `candidates` (joint vectors of the session's chain) for the registration W_T_B, H_T_M
 // fitted to `session` (e.g. SolveRobotWorldHandEye's), in the session's marker noise: scale
-// noise_lateral_m and noise_along_m by the fit's noise_scale first for sigmas in the data's. Throws std::invalid_argument for invalid
-// options, no candidates or a candidate of the wrong size or with non-finite joints.
+// noise_lateral_m and noise_along_m by the fit's noise_scale first for sigmas in the data's. Throws
+// std::invalid_argument for invalid options, no candidates or a candidate of the wrong size or with
+// non-finite joints.
 PoseSuggestionSummary SuggestPoses(const CalibrationSession& session, const Pose& W_T_B,
                                    const Pose& H_T_M, const std::vector<JointVector>& candidates,
                                    const PoseSuggestionOptions& options = {});

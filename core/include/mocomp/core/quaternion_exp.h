@@ -37,8 +37,8 @@ Eigen::Matrix<T, 3, 1> QuatLog(const Eigen::Quaternion<T>& q) {
   if (sin_sq > T(0.0)) {
     const T sin_half = sqrt(sin_sq);
     const T cos_half = q.w();
-    const T angle = T(2.0) * (cos_half < T(0.0) ? atan2(-sin_half, -cos_half)
-                                                : atan2(sin_half, cos_half));
+    const T angle =
+        T(2.0) * (cos_half < T(0.0) ? atan2(-sin_half, -cos_half) : atan2(sin_half, cos_half));
     return (angle / sin_half) * v;
   }
   return T(2.0) * v;
