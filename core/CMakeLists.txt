@@ -15,6 +15,7 @@ mocomp_add_library(core
     src/ots_imu_ekf.cc
     src/occlusion_test.cc
     src/point_set_fit.cc
+    src/process_noise_scale.cc
     src/pose_trajectory.cc
     src/repeated_stamps.cc
     src/robot_state_history.cc

@@ -166,21 +166,31 @@ void BindTrackingTypes(py::module_& m) {
             return names;
           },
           [](OtsImuEkfOptions& o, const std::vector<std::string>& names) {
-            std::vector<MotionPrior> bank;
-            for (const std::string& name : names) {
-              MotionPrior prior;
-              if (!ParseMotionPrior(name, &prior)) {
-                throw std::invalid_argument("motion_bank: " + std::string(kMotionPriorNames) +
-                                            " expected, not '" + name + "'");
-              }
-              bank.push_back(prior);
+            std::string bad;
+            if (!ParseMotionBank(names, &o.motion_bank, &bad)) {
+              throw std::invalid_argument("motion_bank: " + std::string(kMotionPriorNames) +
+                                          " expected, not '" + bad + "'");
             }
-            o.motion_bank = bank;
           },
           "a bank of motion priors run side by side and weighed online instead of the one "
           "model ([] : the one model), e.g. ['imu-input', 'acceleration-state:30']")
       .def_readwrite("bank_switch_probability", &OtsImuEkfOptions::bank_switch_probability,
                      "the probability per frame that the motion changes to another prior")
+      .def_property(
+          "process_noise_time_constant_s",
+          [](const OtsImuEkfOptions& o) { return o.process_noise.time_constant_s; },
+          [](OtsImuEkfOptions& o, double v) { o.process_noise.time_constant_s = v; },
+          "how fast the process noise's scale follows the frames' NIS (s; 0: no adaptation)")
+      .def_property(
+          "process_noise_max_scale",
+          [](const OtsImuEkfOptions& o) { return o.process_noise.max_scale; },
+          [](OtsImuEkfOptions& o, double v) { o.process_noise.max_scale = v; },
+          "the largest factor on the process noise's covariance")
+      .def_property(
+          "process_noise_nis_deadband",
+          [](const OtsImuEkfOptions& o) { return o.process_noise.nis_deadband; },
+          [](OtsImuEkfOptions& o, double v) { o.process_noise.nis_deadband = v; },
+          "the NIS per degree of freedom above 1 that leaves the process noise's scale as it is")
       .def_readwrite("ots_latency_s", &OtsImuEkfOptions::ots_latency_s)
       .def_readwrite("noise_lateral_m", &OtsImuEkfOptions::noise_lateral_m)
       .def_readwrite("noise_along_m", &OtsImuEkfOptions::noise_along_m)
@@ -387,6 +397,9 @@ void BindEstimation(py::module_& m) {
       .def_property_readonly("bank_weights", &OtsImuEkf::bank_weights,
                              "the weight of each prior of motion_bank after the last frame "
                              "([] without a bank)")
+      .def_property_readonly("process_noise_scale", &OtsImuEkf::process_noise_scale,
+                             "the factor on the process noise's covariance (1 with "
+                             "process_noise_time_constant_s 0)")
       .def_property_readonly("counters",
                              [](const OtsImuEkf& f) { return CountersToDict(f.counters()); });
 

@@ -162,7 +162,7 @@ void BindSim(py::module_& m) {
       [](const std::string& scenario_file, const std::string& mode, int64_t seed, double duration_s,
          bool command_per_imu_sample, double accel_noise_density, double ots_latency_s,
          const std::string& acceleration_model, double jerk_density, double snap_density,
-         const std::string& motion_bank) {
+         const std::string& motion_bank, double process_noise_time_constant_s) {
         sim::MotionCompensationOptions o;
         if (!scenario_file.empty()) o = sim::LoadMotionCompensationScenario(scenario_file, o);
         if (seed >= 0) o.scenario.seed = static_cast<uint64_t>(seed);
@@ -174,6 +174,7 @@ void BindSim(py::module_& m) {
         overrides.acceleration_model = acceleration_model;
         overrides.jerk_density = jerk_density;
         overrides.snap_density = snap_density;
+        overrides.process_noise_time_constant_s = process_noise_time_constant_s;
         // One string, as a sweep's parameter value is: the names apart by spaces or commas.
         std::string names = motion_bank;
         std::replace(names.begin(), names.end(), ',', ' ');
@@ -239,14 +240,16 @@ void BindSim(py::module_& m) {
       py::arg("accel_noise_density") = 0.0, py::arg("ots_latency_s") = std::nan(""),
       py::arg("acceleration_model") = "", py::arg("jerk_density") = 0.0,
       py::arg("snap_density") = 0.0, py::arg("motion_bank") = "",
+      py::arg("process_noise_time_constant_s") = std::nan(""),
       "One motion-compensation run (paper V.B) of a scenario file (config/scenarios/*.yaml; "
       "empty: the default hand-held scenario) in 'paper' or 'predictive' mode; "
       "command_per_imu_sample: one command per IMU sample, as from `mocomp serve --compensate`, "
       "the robot extrapolating between them (default: one per robot cycle). "
       "accel_noise_density (m/s^2/sqrt(Hz)), ots_latency_s, acceleration_model, jerk_density and "
       "snap_density override the scenario's as `mocomp simulate`'s options of those names do, "
-      "and motion_bank as --motion-bank does (the priors' names apart by spaces) "
-      "(0, NaN or '': the scenario's). Returns the "
+      "motion_bank as --motion-bank does (the priors' names apart by spaces) and "
+      "process_noise_time_constant_s as --process-noise-time-constant does (0: no adaptation) "
+      "(0, NaN or '': the scenario's; NaN only for process_noise_time_constant_s). Returns the "
       "summary (mm, deg; estimate_error_mm and command_error_mm: the EKF's estimate and the "
       "target the command implies, against the truth) and time series t_s, motion_m / "
       "motion_rad (target displacement and rotation), error_m / error_rad (tool error), "

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <utility>
 
 #include "mocomp/core/ots_imu_ekf.h"
 #include "mocomp/core/se3.h"
@@ -89,9 +90,27 @@ bool ParseMotionPrior(const std::string& name, MotionPrior* prior) {
   return true;
 }
 
+bool ParseMotionBank(const std::vector<std::string>& names, std::vector<MotionPrior>* bank,
+                     std::string* bad_name) {
+  std::vector<MotionPrior> parsed(names.size());
+  for (size_t i = 0; i < names.size(); ++i) {
+    if (!ParseMotionPrior(names[i], &parsed[i])) {
+      *bad_name = names[i];
+      return false;
+    }
+  }
+  *bank = std::move(parsed);
+  return true;
+}
+
 OtsImuEkf::OtsImuEkf(const OtsImuEkfOptions& options, const MotionPrior& prior)
     : OtsImuEkf(WithPrior(options, prior)) {
   in_bank_ = true;
+}
+
+double OtsImuEkf::MarkerLogLikelihood(const MarkerInnovation& in, double gate_chi2) {
+  // log det S = -log det S^-1.
+  return -0.5 * (std::min(in.nis, gate_chi2) - std::log(in.S_inv.determinant()));
 }
 
 double OtsImuEkf::FrameLogLikelihood(const OtsFrame& frame, const Entry& prior) const {
@@ -101,9 +120,7 @@ double OtsImuEkf::FrameLogLikelihood(const OtsFrame& frame, const Entry& prior) 
     const MarkerObservation& o = frame.markers[m];
     if (!IsUsableMarker(o, static_cast<int>(U_markers_.size()), options_.quality_min)) continue;
     const MarkerInnovation in = Innovate(e, o);
-    // log det S = -log det S^-1; the constant 3 log(2 pi) is the same for every member.
-    log_likelihood -=
-        0.5 * (std::min(in.nis, options_.gate_chi2) - std::log(in.S_inv.determinant()));
+    log_likelihood += MarkerLogLikelihood(in, options_.gate_chi2);
     if (!(in.nis <= options_.gate_chi2)) continue;
     const Eigen::Matrix<double, 21, 3> K = in.PHt * in.S_inv;
     e.x = BoxPlus(e.x, K * in.r);

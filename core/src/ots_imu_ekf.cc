@@ -60,6 +60,11 @@ bool OtsImuEkfOptions::IsValid(std::string* why) const {
       return fail("a motion bank's densities must be positive");
     }
   }
+  std::string process_noise_why;
+  if (!process_noise.IsValid(&process_noise_why)) {
+    if (why) *why = "process_noise: " + process_noise_why;
+    return false;
+  }
   if (!(bank_switch_probability > 0.0 && bank_switch_probability < 1.0)) {
     return fail("bank_switch_probability must be in (0, 1)");
   }
@@ -81,9 +86,11 @@ bool OtsImuEkfOptions::IsValid(std::string* why) const {
 
 namespace {
 
-// IMU samples plus one inserted entry per OTS frame (up to 120 Hz) over the buffer's span.
+// IMU samples plus one inserted entry per OTS frame (up to 120 Hz) over the buffer's span. With
+// a bank the members buffer; the bank's own filter keeps only the mixture.
 int BufferCapacity(const OtsImuEkfOptions& o) {
   ThrowUnlessValid(o, "OtsImuEkfOptions");
+  if (!o.motion_bank.empty()) return 1;
   return static_cast<int>(std::ceil(o.BufferSpan() * (o.imu_rate_hz + 120.0))) + 16;
 }
 
@@ -94,8 +101,8 @@ OtsImuEkf::OtsImuEkf(const OtsImuEkfOptions& options)
   U_T_O_ = Inverse(options_.O_T_U);
   for (const auto& m : options_.target.markers) U_markers_.push_back(U_T_O_ * m);
   noise_ = MarkerNoiseModel(options_.noise_lateral_m, options_.noise_along_m, options_.W_cameras);
-  noise_q_ = {options_.gyro_noise_density, options_.accel_noise_density, options_.gyro_bias_walk,
-              options_.accel_bias_walk,    options_.jerk_density,        options_.snap_density};
+  noise_scale_ = ProcessNoiseScale(options_.process_noise);
+  ScaleProcessNoise();
   pending_.reserve(8);
   bank_.reserve(options_.motion_bank.size());
   for (const MotionPrior& prior : options_.motion_bank) bank_.push_back(OtsImuEkf(options_, prior));
@@ -257,16 +264,30 @@ OtsImuEkf::MarkerInnovation OtsImuEkf::Innovate(const Entry& e, const MarkerObse
 }
 
 bool OtsImuEkf::MostMarkersOutsideTheGate(const OtsFrame& frame, const Entry& e,
-                                          int* usable_markers) const {
+                                          int* usable_markers, double* capped_nis_sum) const {
   int usable = 0, outside = 0;
+  double nis_sum = 0.0;
   for (int m = 0; m < frame.num_markers; ++m) {
     const MarkerObservation& o = frame.markers[m];
     if (!IsUsableMarker(o, static_cast<int>(U_markers_.size()), options_.quality_min)) continue;
     ++usable;
-    if (!(Innovate(e, o).nis <= options_.gate_chi2)) ++outside;
+    const double nis = Innovate(e, o).nis;
+    if (!(nis <= options_.gate_chi2)) ++outside;
+    nis_sum += std::min(nis, options_.gate_chi2);
   }
   if (usable_markers) *usable_markers = usable;
+  if (capped_nis_sum) *capped_nis_sum = nis_sum;
   return 2 * outside > usable;
+}
+
+void OtsImuEkf::ScaleProcessNoise() {
+  const double k = std::sqrt(noise_scale_.scale());
+  noise_q_ = {k * options_.gyro_noise_density, options_.accel_noise_density,
+              options_.gyro_bias_walk,         options_.accel_bias_walk,
+              k * options_.jerk_density,       k * options_.snap_density};
+  // With the acceleration as a state the accelerometer is a measurement, not process noise.
+  if (options_.acceleration_model == AccelerationModel::kImuInput)
+    noise_q_.accel_noise_density *= k;
 }
 
 bool OtsImuEkf::InflateUntilMostMarkersPass(const OtsFrame& frame, int usable_markers,
@@ -298,7 +319,6 @@ FrameResult OtsImuEkf::Fuse(const OtsFrame& frame, double t_phys) {
     anchor = buffer_.FindIndex(t_phys);
   }
   Entry& a = buffer_.At(anchor);
-  if (in_bank_) last_log_likelihood_ = FrameLogLikelihood(frame, a);
   double nis_sum = 0.0;
   int used = 0;
   // A reflection takes one marker's place; when most of a frame's markers disagree with the
@@ -307,7 +327,16 @@ FrameResult OtsImuEkf::Fuse(const OtsFrame& frame, double t_phys) {
   // glitch, a knock; gated: fusing the few that pass one after the other would pull the state
   // and its biases towards it).
   int usable = 0;
-  bool frame_outside = MostMarkersOutsideTheGate(frame, a, &usable);
+  double capped_nis_sum = 0.0;
+  bool frame_outside = MostMarkersOutsideTheGate(frame, a, &usable, &capped_nis_sum);
+  // The new scale drives the re-propagation from here on.
+  noise_scale_.AddFrame(t_phys, capped_nis_sum, 3 * usable);
+  ScaleProcessNoise();
+  // A bank member's weight comes from the frame's likelihood under its prediction: the update
+  // below computes it on the way unless the frame is outside (inflated, or not fused at all).
+  const bool likelihood_in_update = !frame_outside;
+  if (in_bank_ && !likelihood_in_update) last_log_likelihood_ = FrameLogLikelihood(frame, a);
+  double log_likelihood = 0.0;
   outside_frames_in_a_row_ = frame_outside ? outside_frames_in_a_row_ + 1 : 0;
   // Fewer than 3 usable markers cannot restart the filter; they neither count nor reset.
   const bool counts_towards_restart = usable >= 3 && options_.reacquire_after_frames > 0;
@@ -330,6 +359,7 @@ FrameResult OtsImuEkf::Fuse(const OtsFrame& frame, double t_phys) {
       continue;
     }
     const MarkerInnovation in = frame_outside ? MarkerInnovation() : Innovate(a, o);
+    if (!frame_outside) log_likelihood += MarkerLogLikelihood(in, options_.gate_chi2);
     if (frame_outside || !(in.nis <= options_.gate_chi2)) {
       ++counters_.markers_gated;
       continue;
@@ -343,6 +373,7 @@ FrameResult OtsImuEkf::Fuse(const OtsFrame& frame, double t_phys) {
     ++used;
     ++counters_.markers_used;
   }
+  if (in_bank_ && likelihood_in_update) last_log_likelihood_ = log_likelihood;
   if (used == 0) {
     if (counts_towards_restart) ++gated_frames_in_a_row_;
     if (restarts_if_gated) {

@@ -73,16 +73,20 @@ OtsImuEkfOptions ReadSessionConfigYaml(const std::string& path, double* ots_rate
   if (const YAML::Node f = root["filter"]) {
     r.OnlyKeys(f, "filter",
                {"acceleration_model", "jerk_density", "snap_density", "motion_bank",
-                "bank_switch_probability", "gate_chi2", "reacquire_after_frames",
-                "max_covariance_inflation", "buffer_s", "init_sigma_p_m", "init_sigma_theta_rad",
-                "init_sigma_v_mps", "init_sigma_ba_mps2", "init_sigma_bw_radps",
-                "init_sigma_a_mps2", "init_sigma_j_mps3"});
+                "bank_switch_probability", "process_noise_time_constant_s",
+                "process_noise_max_scale", "process_noise_nis_deadband", "gate_chi2",
+                "reacquire_after_frames", "max_covariance_inflation", "buffer_s", "init_sigma_p_m",
+                "init_sigma_theta_rad", "init_sigma_v_mps", "init_sigma_ba_mps2",
+                "init_sigma_bw_radps", "init_sigma_a_mps2", "init_sigma_j_mps3"});
     r.GetNamed(f, "acceleration_model", ParseAccelerationModel, AccelerationModelNames(),
                &o.acceleration_model);
     r.Get(f, "jerk_density", &o.jerk_density);
     r.Get(f, "snap_density", &o.snap_density);
     r.GetNamedList(f, "motion_bank", ParseMotionPrior, kMotionPriorNames, &o.motion_bank);
     r.Get(f, "bank_switch_probability", &o.bank_switch_probability);
+    r.Get(f, "process_noise_time_constant_s", &o.process_noise.time_constant_s);
+    r.Get(f, "process_noise_max_scale", &o.process_noise.max_scale);
+    r.Get(f, "process_noise_nis_deadband", &o.process_noise.nis_deadband);
     r.Get(f, "init_sigma_a_mps2", &o.init_sigma_a_mps2);
     r.Get(f, "init_sigma_j_mps3", &o.init_sigma_j_mps3);
     r.Get(f, "gate_chi2", &o.gate_chi2);
@@ -199,6 +203,12 @@ void EmitSessionConfig(YAML::Emitter& e, const OtsImuEkfOptions& o, double ots_r
     for (const MotionPrior& prior : o.motion_bank) e << MotionPriorName(prior);
     e << YAML::EndSeq << YAML::Key << "bank_switch_probability" << YAML::Value
       << o.bank_switch_probability;
+  }
+  if (o.process_noise.time_constant_s > 0.0) {
+    e << YAML::Key << "process_noise_time_constant_s" << YAML::Value
+      << o.process_noise.time_constant_s << YAML::Key << "process_noise_max_scale" << YAML::Value
+      << o.process_noise.max_scale << YAML::Key << "process_noise_nis_deadband" << YAML::Value
+      << o.process_noise.nis_deadband;
   }
   e << YAML::EndMap;
   e << YAML::Key << "W_g" << YAML::Value;

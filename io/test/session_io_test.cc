@@ -69,6 +69,7 @@ TEST(SessionIo, AMotionBankIsWrittenAndReadBack) {
   a.filter.motion_bank = {{AccelerationModel::kImuInput, 0.0},
                           {AccelerationModel::kStateWithJerkPrior, 30.0}};
   a.filter.bank_switch_probability = 0.1;
+  a.filter.process_noise = {/*time_constant_s=*/0.3, /*max_scale=*/50.0, /*nis_deadband=*/2.0};
   WriteSession(dir, a);
   const TrackingSession b = ReadSession(dir);
   ASSERT_EQ(b.filter.motion_bank.size(), 2u);
@@ -76,6 +77,9 @@ TEST(SessionIo, AMotionBankIsWrittenAndReadBack) {
   EXPECT_EQ(b.filter.motion_bank[1].model, AccelerationModel::kStateWithJerkPrior);
   EXPECT_DOUBLE_EQ(b.filter.motion_bank[1].density, 30.0);
   EXPECT_DOUBLE_EQ(b.filter.bank_switch_probability, 0.1);
+  EXPECT_DOUBLE_EQ(b.filter.process_noise.time_constant_s, 0.3);
+  EXPECT_DOUBLE_EQ(b.filter.process_noise.max_scale, 50.0);
+  EXPECT_DOUBLE_EQ(b.filter.process_noise.nis_deadband, 2.0);
   // A name that is not a prior is refused with its line.
   std::string config;
   {

@@ -7,8 +7,10 @@ namespace {
 
 void ApplyFilter(const SimulateOverrides& o, TrackingScenario* target) {
   MOCOMP_THROW_UNLESS(
-      o.jerk_density >= 0.0 && o.snap_density >= 0.0 && o.accel_noise_density >= 0.0,
-      "jerk_density, snap_density and accel_noise_density must be >= 0");
+      o.jerk_density >= 0.0 && o.snap_density >= 0.0 && o.accel_noise_density >= 0.0 &&
+          !(o.process_noise_time_constant_s < 0.0),
+      "jerk_density, snap_density, accel_noise_density and process_noise_time_constant_s must "
+      "be >= 0");
   if (!o.acceleration_model.empty()) {
     MOCOMP_THROW_UNLESS(
         ParseAccelerationModel(o.acceleration_model, &target->filter_acceleration_model),
@@ -18,15 +20,14 @@ void ApplyFilter(const SimulateOverrides& o, TrackingScenario* target) {
   if (o.jerk_density > 0.0) target->filter_jerk_density = o.jerk_density;
   if (o.snap_density > 0.0) target->filter_snap_density = o.snap_density;
   if (!o.motion_bank.empty()) {
-    target->filter_motion_bank.clear();
-    for (const std::string& name : o.motion_bank) {
-      MotionPrior prior;
-      MOCOMP_THROW_UNLESS(ParseMotionPrior(name, &prior),
-                          "unknown motion prior '" << name << "' (" << kMotionPriorNames << ")");
-      target->filter_motion_bank.push_back(prior);
-    }
+    std::string bad;
+    MOCOMP_THROW_UNLESS(ParseMotionBank(o.motion_bank, &target->filter_motion_bank, &bad),
+                        "unknown motion prior '" << bad << "' (" << kMotionPriorNames << ")");
   }
   if (o.accel_noise_density > 0.0) target->imu.accel_noise_density = o.accel_noise_density;
+  if (!std::isnan(o.process_noise_time_constant_s)) {
+    target->filter_process_noise.time_constant_s = o.process_noise_time_constant_s;
+  }
 }
 
 }  // namespace

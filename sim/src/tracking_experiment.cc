@@ -46,6 +46,7 @@ bool TrackingScenario::IsValid(std::string* why) const {
   }
   if (!(filter_jerk_density > 0.0)) return fail("filter_jerk_density must be positive");
   if (!(filter_snap_density > 0.0)) return fail("filter_snap_density must be positive");
+  if (!filter_process_noise.IsValid(&inner)) return fail("filter_process_noise: " + inner);
   if (!(std::abs(W_g.norm() - 9.81) < 0.1)) return fail("|W_g| must be about 9.81 m/s^2");
   for (const OcclusionPhase& p : phases) {
     if (!(p.end_s > p.start_s)) return fail("an occlusion phase must end after it starts");
@@ -100,6 +101,7 @@ OtsImuEkfOptions TargetSensors::FilterOptions() const {
   f.jerk_density = sc_.filter_jerk_density;
   f.snap_density = sc_.filter_snap_density;
   f.motion_bank = sc_.filter_motion_bank;
+  f.process_noise = sc_.filter_process_noise;
   return f;
 }
 

@@ -159,6 +159,25 @@ def test_a_motion_bank_weighs_its_priors_and_its_covariance_is_the_mixtures(shor
         options.motion_bank = ["jerk-state"]
 
 
+def test_the_process_noise_scale_is_an_option_that_stays_at_one_when_off(short_session):
+    options = copy.copy(short_session.filter)
+    assert options.process_noise_time_constant_s == 0.0
+    ekf = core.OtsImuEkf(options)
+    feed(ekf, short_session, until_s=1.0)
+    assert ekf.process_noise_scale == 1.0
+    # A jerk prior 1000 times too stiff for hand-held motion: its innovations exceed their
+    # covariance, so the scale rises above 1 within the second.
+    options.acceleration_model = "acceleration-state"
+    options.jerk_density = 1e-3
+    options.process_noise_time_constant_s = 0.2
+    ekf = core.OtsImuEkf(options)
+    feed(ekf, short_session, until_s=1.0)
+    assert 1.0 < ekf.process_noise_scale <= options.process_noise_max_scale
+    options.process_noise_max_scale = 0.5
+    with pytest.raises(ValueError, match="max_scale must be >= 1"):
+        core.OtsImuEkf(options)
+
+
 def test_bad_input_raises_value_error_with_the_reason(short_session, tmp_path):
     with pytest.raises(ValueError, match="3 to 16 markers"):
         core.OtsImuEkf(core.OtsImuEkfOptions())

@@ -74,8 +74,10 @@ def test_unknown_experiment_is_refused(mocomp_bin, tmp_path):
 @pytest.mark.parametrize("experiment,option,says", [
     ("calibration", ["--seeds", "3"], "--seeds is not read by --experiment calibration"),
     ("tracking", ["--scenario", ROOT / "config" / "scenarios" / "fast.yaml"], "--scenario is for"),
-    ("task-space", ["--snap-density", "2"], "--snap-density and --motion-bank are for --experiment"),
-    ("task-space", ["--motion-bank", "jerk-state:3"], "--motion-bank are for --experiment motion-comp"),
+    ("task-space", ["--snap-density", "2"], "--snap-density, --motion-bank and"),
+    ("task-space", ["--motion-bank", "jerk-state:3"], "--motion-bank and --process-noise"),
+    ("calibration", ["--process-noise-time-constant", "0.05"],
+     "--process-noise-time-constant are for --experiment motion-comp and tracking"),
     ("calibration", ["--ots-latency", "0.01"], "--ots-latency is not read by --experiment calib"),
     ("task-space", ["--accel-noise-density", "0.002"], "--accel-noise-density is for"),
 ])

@@ -188,6 +188,24 @@ def test_diodem_convert_calibrate_estimate_and_score_without_truth(mocomp_bin, s
     assert jerk["dropped_rms_mm"] < scores["tight"]["dropped_rms_mm"]
 
 
+def test_the_process_noise_matched_to_the_nis_is_an_option_that_keeps_the_tuned_figure(
+        mocomp_bin, tmp_path):
+    """--process-noise-time-constant is recorded in the summary; on the simulated session, whose
+    prior is tuned, it stays within 3 % of the fixed densities (measured 0.2852 against
+    0.2852 mm on seed 1) and consistent."""
+    rms = {}
+    for tau in ("0", "0.05"):
+        out = tmp_path / tau
+        r = run([mocomp_bin, "simulate", "--experiment", "tracking", "--seed", "1", "--no-plots",
+                 "--process-noise-time-constant", tau, "--out", out])
+        assert r.returncode == 0, r.stderr
+        s = json.loads((out / "summary.json").read_text())
+        assert s["filter"].get("process_noise_time_constant_s", 0.0) == float(tau)
+        assert s["tight"]["nees_in_bounds"] >= 0.9
+        rms[tau] = s["tight"]["rms_mm"]
+    assert rms["0.05"] < 1.03 * rms["0"], rms
+
+
 def test_a_tracker_clock_ahead_of_the_imu_is_estimated_and_evaluated(mocomp_bin, tmp_path):
     """A negative latency (the OTS stamps its frames before they are taken, on the IMU's clock)
     is a valid setup: simulated, estimated, smoothed and evaluated, without lag."""

@@ -31,12 +31,16 @@ nlohmann::json FilterModelJson(const sim::TrackingScenario& target) {
     std::vector<std::string> bank;
     for (const MotionPrior& prior : target.filter_motion_bank)
       bank.push_back(MotionPriorName(prior));
-    return {{"motion_bank", bank}};
-  }
-  if (model == AccelerationModel::kStateWithJerkPrior) {
+    j = {{"motion_bank", bank}};
+  } else if (model == AccelerationModel::kStateWithJerkPrior) {
     j["jerk_density"] = target.filter_jerk_density;
   } else if (model == AccelerationModel::kStateWithSnapPrior) {
     j["snap_density"] = target.filter_snap_density;
+  }
+  if (target.filter_process_noise.time_constant_s > 0.0) {
+    j["process_noise_time_constant_s"] = target.filter_process_noise.time_constant_s;
+    j["process_noise_max_scale"] = target.filter_process_noise.max_scale;
+    j["process_noise_nis_deadband"] = target.filter_process_noise.nis_deadband;
   }
   return j;
 }
@@ -47,13 +51,17 @@ std::string FilterModelText(const sim::TrackingScenario& target) {
   if (!target.filter_motion_bank.empty()) {
     os << "motion bank";
     for (const MotionPrior& prior : target.filter_motion_bank) os << " " << MotionPriorName(prior);
-    return os.str();
+  } else {
+    os << AccelerationModelName(model);
+    if (model == AccelerationModel::kStateWithJerkPrior) {
+      os << " (jerk " << target.filter_jerk_density << " m/s^3/sqrt(Hz))";
+    } else if (model == AccelerationModel::kStateWithSnapPrior) {
+      os << " (snap " << target.filter_snap_density << " m/s^4/sqrt(Hz))";
+    }
   }
-  os << AccelerationModelName(model);
-  if (model == AccelerationModel::kStateWithJerkPrior) {
-    os << " (jerk " << target.filter_jerk_density << " m/s^3/sqrt(Hz))";
-  } else if (model == AccelerationModel::kStateWithSnapPrior) {
-    os << " (snap " << target.filter_snap_density << " m/s^4/sqrt(Hz))";
+  if (target.filter_process_noise.time_constant_s > 0.0) {
+    os << ", process noise matched to the NIS (" << target.filter_process_noise.time_constant_s
+       << " s)";
   }
   return os.str();
 }

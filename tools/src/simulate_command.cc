@@ -91,6 +91,11 @@ void AddSimulateCommand(CLI::App& app) {
   cmd->add_option("--motion-bank", args->overrides.motion_bank,
                   "motion-comp, tracking: a bank of motion priors weighed online instead of one "
                   "model (imu-input, acceleration-state:J, jerk-state:S; default: the scenario's)");
+  cmd->add_option("--process-noise-time-constant", args->overrides.process_noise_time_constant_s,
+                  "motion-comp, tracking: the time constant with which the filter's process "
+                  "noise follows the frames' NIS, s (covariance matching; 0: off; default: the "
+                  "scenario's, off)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--accel-noise-density", args->overrides.accel_noise_density,
                   "motion-comp, tracking: the target IMU's accelerometer white noise, "
                   "m/s^2/sqrt(Hz) (default 0.02, DESIGN.md section 7)")
@@ -130,11 +135,11 @@ void AddSimulateCommand(CLI::App& app) {
         "--kinematic-error and --samples are for --experiment calibration");
     MOCOMP_THROW_UNLESS(
         (args->overrides.acceleration_model.empty() && args->overrides.jerk_density == 0.0 &&
-         args->overrides.snap_density == 0.0 && args->overrides.motion_bank.empty()) ||
+         args->overrides.snap_density == 0.0 && args->overrides.motion_bank.empty() &&
+         std::isnan(args->overrides.process_noise_time_constant_s)) ||
             args->experiment == "motion-comp" || args->experiment == "tracking",
-        "--acceleration-model, --jerk-density, --snap-density and --motion-bank are for "
-        "--experiment "
-        "motion-comp and tracking");
+        "--acceleration-model, --jerk-density, --snap-density, --motion-bank and "
+        "--process-noise-time-constant are for --experiment motion-comp and tracking");
     MOCOMP_THROW_UNLESS(args->overrides.accel_noise_density == 0.0 ||
                             args->experiment == "motion-comp" || args->experiment == "tracking",
                         "--accel-noise-density is for --experiment motion-comp and tracking");

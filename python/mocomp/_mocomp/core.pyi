@@ -259,6 +259,30 @@ class OtsImuEkfOptions:
     def motion_bank(self, arg1: list[str]) -> None:
         ...
     @property
+    def process_noise_max_scale(self) -> float:
+        """
+        the largest factor on the process noise's covariance
+        """
+    @process_noise_max_scale.setter
+    def process_noise_max_scale(self, arg1: float) -> None:
+        ...
+    @property
+    def process_noise_nis_deadband(self) -> float:
+        """
+        the NIS per degree of freedom above 1 that leaves the process noise's scale as it is
+        """
+    @process_noise_nis_deadband.setter
+    def process_noise_nis_deadband(self, arg1: float) -> None:
+        ...
+    @property
+    def process_noise_time_constant_s(self) -> float:
+        """
+        how fast the process noise's scale follows the frames' NIS (s; 0: no adaptation)
+        """
+    @process_noise_time_constant_s.setter
+    def process_noise_time_constant_s(self, arg1: float) -> None:
+        ...
+    @property
     def reacquire_after_frames(self) -> int:
         """
         frames in a row with all of their 3+ markers gated after which the filter starts again from the frame (0: never)
@@ -455,6 +479,11 @@ class OtsImuEkf:
     @property
     def last_nis_dof(self) -> int:
         ...
+    @property
+    def process_noise_scale(self) -> float:
+        """
+        the factor on the process noise's covariance (1 with process_noise_time_constant_s 0)
+        """
     @property
     def state(self) -> EkfState:
         ...

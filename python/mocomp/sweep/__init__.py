@@ -37,7 +37,8 @@ import yaml
 
 # The options of `mocomp simulate` a grid may sweep, as the bindings name them.
 OPTIONS = ("accel_noise_density", "ots_latency_s", "acceleration_model", "jerk_density",
-           "snap_density", "motion_bank", "command_per_imu_sample")
+           "snap_density", "motion_bank", "process_noise_time_constant_s",
+           "command_per_imu_sample")
 _GRID_KEYS = {"scenarios", "parameters", "modes", "seeds", "duration_s"}
 
 

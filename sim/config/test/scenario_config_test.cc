@@ -110,6 +110,9 @@ TEST(ScenarioConfig, BadScenarioNamesFileLineAndProblem) {
   std::ofstream(path) << "filter:\n  snap_density: 0\n";
   const std::string snap = LoadErrorOf(path);
   EXPECT_NE(snap.find("snap_density must be positive"), std::string::npos) << snap;
+  std::ofstream(path) << "filter:\n  process_noise_max_scale: 0.5\n";
+  const std::string scale = LoadErrorOf(path);
+  EXPECT_NE(scale.find("filter_process_noise: max_scale must be >= 1"), std::string::npos) << scale;
   std::ofstream(path) << "filter: {acceleration_model: kalman}\n";
   const std::string model = LoadErrorOf(path);
   EXPECT_NE(model.find(path + ":1: acceleration_model: imu-input, acceleration-state or "

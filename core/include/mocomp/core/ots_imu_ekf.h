@@ -14,6 +14,7 @@
 #include "mocomp/core/frames.h"
 #include "mocomp/core/marker_noise_model.h"
 #include "mocomp/core/point_set_fit.h"
+#include "mocomp/core/process_noise_scale.h"
 #include "mocomp/core/sensor_samples.h"
 
 namespace mocomp {
@@ -32,6 +33,10 @@ inline constexpr const char* kMotionPriorNames =
     "imu-input, acceleration-state:J or jerk-state:S (J, S > 0)";
 std::string MotionPriorName(const MotionPrior& prior);
 bool ParseMotionPrior(const std::string& name, MotionPrior* prior);
+// A bank from its priors' names; on a bad name returns false and names it in *bad_name (*bank is
+// then unchanged).
+bool ParseMotionBank(const std::vector<std::string>& names, std::vector<MotionPrior>* bank,
+                     std::string* bad_name);
 
 inline constexpr int kMaxMotionBank = 8;
 
@@ -61,6 +66,12 @@ struct OtsImuEkfOptions {
   // evenly): the weights' memory, about 1 / (rate * p) frames; it keeps each weight above
   // p / size, so that no prior is locked out.
   double bank_switch_probability = 0.05;
+  // Covariance matching of the motion's process noise (ProcessNoiseScale): the gyro's and the
+  // accelerometer's noise densities (with kImuInput) or the gyro's and the prior's (jerk,
+  // snap) are scaled by the square root of a factor that follows the frames' NIS, so that the
+  // gains open when the motion is faster than the densities allow. Off by default
+  // (time_constant_s = 0).
+  ProcessNoiseScaleOptions process_noise;
   // The OTS: latency (of either sign: negative when the tracker's clock is ahead of the IMU's),
   // per-marker noise (larger along the line of sight from the cameras) and the quality below
   // which a marker counts as not seen.
@@ -150,7 +161,9 @@ struct OtsImuEkfCounters {
 // With options.motion_bank the filter is a bank of such filters, one per prior, and its output
 // (state, covariance, pose) is their mixture (motion_bank.cc).
 //
-// AddImu and AddOtsFrame do not allocate and do not throw; bad input is counted.
+// AddImu and AddOtsFrame do not allocate and do not throw; bad input is counted. Like Eigen's
+// objects, one filter is not to be used from two threads at once, not even its const methods:
+// with a bank, covariance() forms the mixture's covariance when first asked for after a step.
 class OtsImuEkf {
  public:
   // Throws std::invalid_argument for invalid options.
@@ -174,6 +187,8 @@ class OtsImuEkf {
   double last_nis() const { return last_nis_; }
   int last_nis_dof() const { return last_nis_dof_; }
   double last_fused_time_s() const { return last_fused_t_; }
+  // The factor on the motion's process-noise covariance (1 with process_noise off).
+  double process_noise_scale() const { return noise_scale_.scale(); }
   const OtsImuEkfCounters& counters() const { return counters_; }
   const OtsImuEkfOptions& options() const { return options_; }
 
@@ -202,13 +217,16 @@ class OtsImuEkf {
   void MixCovariance() const;
   // The log-likelihood of the frame's usable markers under the prior e, fused one after the
   // other (the joint likelihood), each NIS capped at the gate (an outlier costs as much as a
-  // marker at the gate, the same for every member).
+  // marker at the gate, the same for every member). Fuse accumulates the same on its way when
+  // it updates with the frame as it came; this is for the frames it inflates or gates.
   double FrameLogLikelihood(const OtsFrame& frame, const Entry& e) const;
 
   // Predicts from `from` to `to` (whose time, inputs and imu_sample are set), then fuses the
   // accelerometer of `to` when it is a sample and the acceleration is a state.
   void Propagate(const Entry& from, Entry* to) const;
   void FuseAccelerometer(Entry* e) const;
+  // noise_q_ from the options and noise_scale_.
+  void ScaleProcessNoise();
   bool Initialise(const OtsFrame& frame, double t_phys);
   // An entry at t_s in [before.t_s, after->t_s] (after null: at before) with the IMU inputs
   // interpolated there: where a frame splits an IMU interval. Not an IMU sample.
@@ -225,10 +243,14 @@ class OtsImuEkf {
     double nis = 0.0;
   };
   MarkerInnovation Innovate(const Entry& e, const MarkerObservation& o) const;
+  // One marker's term of FrameLogLikelihood, without the constant 3 log(2 pi).
+  static double MarkerLogLikelihood(const MarkerInnovation& in, double gate_chi2);
   // More than half of the frame's usable markers outside the gate of the state e (false when
   // none is usable); *usable_markers, when given, is their count.
+  // *capped_nis_sum, when given, is the sum of their NIS against e, each capped at the gate.
   bool MostMarkersOutsideTheGate(const OtsFrame& frame, const Entry& e,
-                                 int* usable_markers = nullptr) const;
+                                 int* usable_markers = nullptr,
+                                 double* capped_nis_sum = nullptr) const;
   // Inflates e's motion covariance until most of the frame's markers pass the gate (true), or
   // leaves it as it was (false): see max_covariance_inflation.
   bool InflateUntilMostMarkersPass(const OtsFrame& frame, int usable_markers, Entry* e) const;
@@ -239,7 +261,8 @@ class OtsImuEkf {
   std::vector<Eigen::Vector3d> U_markers_;  // marker j in U
   Pose U_T_O_;
   MarkerNoiseModel noise_;
-  EkfProcessNoise noise_q_;
+  EkfProcessNoise noise_q_;  // the options' densities scaled by noise_scale_
+  ProcessNoiseScale noise_scale_;
   DelayedStateBuffer buffer_;
   bool initialised_ = false;
   double last_fused_t_ = -1e300;

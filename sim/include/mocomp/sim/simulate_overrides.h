@@ -20,7 +20,9 @@ struct SimulateOverrides {
   double snap_density = 0.0;             // m/s^4/sqrt(Hz); 0: unset
   std::vector<std::string> motion_bank;  // names (ParseMotionPrior); empty: unset
   double accel_noise_density = 0.0;      // the target IMU's, m/s^2/sqrt(Hz); 0: unset
-  double ots_latency_s = std::nan("");   // s; NaN: unset
+  // ProcessNoiseScaleOptions::time_constant_s, s (0: no adaptation); NaN: unset
+  double process_noise_time_constant_s = std::nan("");
+  double ots_latency_s = std::nan("");  // s; NaN: unset
 
   // Throws std::invalid_argument for an unknown acceleration model or a negative density.
   void ApplyTo(TrackingScenario* target) const;

@@ -1,0 +1,128 @@
+// Covariance matching of the EKF's process noise (ProcessNoiseScale, OtsImuEkfOptions::
+// process_noise).
+
+#include "mocomp/core/process_noise_scale.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "mocomp/core/ots_imu_ekf.h"
+#include "swing_motion.h"
+
+namespace mocomp {
+namespace {
+
+using testing::BankOptions;
+using testing::Feed;
+using testing::SwingMotion;
+
+constexpr double k30HzDt = 1.0 / 30.0;
+
+TEST(ProcessNoiseScale, RisesWhileTheNisExceedsItsDegreesOfFreedomAndFallsBackToOne) {
+  ProcessNoiseScale scale({/*time_constant_s=*/0.5, /*max_scale=*/100.0, /*nis_deadband=*/0.0});
+  double t = 0.0;
+  // 4 markers whose NIS is 3 times what the covariance says, for 1 s: the log of the scale
+  // integrates (3 - 1) per time constant, so it would reach e^4 = 55.
+  for (int k = 0; k <= 30; ++k, t += k30HzDt) scale.AddFrame(t, 3.0 * 12.0, 12);
+  EXPECT_NEAR(scale.scale(), std::exp(4.0), 1e-9);
+  for (int k = 0; k < 60; ++k, t += k30HzDt) scale.AddFrame(t, 3.0 * 12.0, 12);
+  EXPECT_DOUBLE_EQ(scale.scale(), 100.0);  // at most max_scale
+  // Innovations inside their covariance bring it back to the configured noise, not below.
+  for (int k = 0; k < 300; ++k, t += k30HzDt) scale.AddFrame(t, 0.3 * 12.0, 12);
+  EXPECT_DOUBLE_EQ(scale.scale(), 1.0);
+}
+
+TEST(ProcessNoiseScale, ANisWithinTheDeadbandMovesNothingAndBeyondItOnlyTheExcess) {
+  ProcessNoiseScale scale({/*time_constant_s=*/0.5, /*max_scale=*/100.0, /*nis_deadband=*/1.0});
+  double t = 0.0;
+  for (int k = 0; k <= 30; ++k, t += k30HzDt) scale.AddFrame(t, 1.9 * 12.0, 12);
+  EXPECT_DOUBLE_EQ(scale.scale(), 1.0);
+  // 3 per degree of freedom for 1 s: (3 - 1 - 1) per time constant, e^2.
+  for (int k = 0; k < 30; ++k, t += k30HzDt) scale.AddFrame(t, 3.0 * 12.0, 12);
+  EXPECT_NEAR(scale.scale(), std::exp(2.0), 1e-9);
+  // Within the band it holds; below 1 it comes down.
+  for (int k = 0; k < 30; ++k, t += k30HzDt) scale.AddFrame(t, 1.5 * 12.0, 12);
+  EXPECT_NEAR(scale.scale(), std::exp(2.0), 1e-9);
+  for (int k = 0; k < 30; ++k, t += k30HzDt) scale.AddFrame(t, 0.5 * 12.0, 12);
+  EXPECT_NEAR(scale.scale(), std::exp(1.0), 1e-9);
+}
+
+TEST(ProcessNoiseScale, IgnoresFramesWithoutMarkersOrTimeAndStaysAtOneWhenOff) {
+  ProcessNoiseScale off({/*time_constant_s=*/0.0, 100.0, 0.0});
+  for (int k = 0; k < 100; ++k) off.AddFrame(k * k30HzDt, 1e3, 12);
+  EXPECT_DOUBLE_EQ(off.scale(), 1.0);
+  ProcessNoiseScale scale({0.5, 100.0, 0.0});
+  scale.AddFrame(0.0, 36.0, 12);
+  scale.AddFrame(1.0, 36.0, 12);  // one frame after a long gap: one time constant's worth
+  EXPECT_NEAR(scale.scale(), std::exp(2.0), 1e-9);
+  const double before = scale.scale();
+  scale.AddFrame(1.0, 36.0, 12);  // not after the one before
+  scale.AddFrame(0.5, 36.0, 12);  // older
+  scale.AddFrame(2.0, std::nan(""), 12);
+  scale.AddFrame(std::nan(""), 36.0, 12);
+  scale.AddFrame(3.0, 0.0, 0);  // no usable marker
+  EXPECT_DOUBLE_EQ(scale.scale(), before);
+  std::string why;
+  EXPECT_FALSE(ProcessNoiseScaleOptions({-1.0, 100.0, 0.0}).IsValid(&why));
+  EXPECT_FALSE(ProcessNoiseScaleOptions({0.5, 0.5, 0.0}).IsValid(&why));
+  EXPECT_NE(why.find("max_scale"), std::string::npos) << why;
+  EXPECT_FALSE(ProcessNoiseScaleOptions({0.5, 100.0, -1.0}).IsValid(&why));
+  EXPECT_NE(why.find("nis_deadband"), std::string::npos) << why;
+}
+
+// A jerk prior 100 times too stiff for a 2 Hz swing: with the scale the filter's gains open
+// within the swing and its lag shrinks; at rest the scale comes back to 1. The first 0.25 s of
+// the swing are left out of the comparison: the scale needs a few frames to rise, and
+// there both filters lag alike.
+TEST(ProcessNoiseScale, OpensAStiffPriorsGainsDuringASwingAndClosesThemAtRest) {
+  const SwingMotion m;
+  const double t_stop = m.t_start + m.periods * 2.0 * M_PI / m.omega;  // 4 s
+  OtsImuEkfOptions stiff = BankOptions({});
+  stiff.process_noise.time_constant_s = 0.0;
+  stiff.acceleration_model = AccelerationModel::kStateWithJerkPrior;
+  stiff.jerk_density = 0.5;
+  OtsImuEkfOptions adaptive = stiff;
+  adaptive.process_noise = {/*time_constant_s=*/0.05, /*max_scale=*/100.0, /*nis_deadband=*/0.5};
+  struct Run {
+    double rms_error_m = 0.0, scale_in_swing = 0.0, scale_at_rest = 0.0;
+  };
+  auto run = [&](const OtsImuEkfOptions& o) {
+    OtsImuEkf ekf(o);
+    Run r;
+    double sum_sq = 0.0;
+    int n = 0;
+    Feed(m, t_stop + 4.0, &ekf, [&](double t) {
+      if (t >= m.t_start + 0.25 && t < t_stop) {
+        sum_sq += (ekf.W_T_O().translation() - m.W_T_O(t).translation()).squaredNorm();
+        ++n;
+      }
+      if (std::abs(t - (m.t_start + 1.0)) < 1e-9) r.scale_in_swing = ekf.process_noise_scale();
+      if (std::abs(t - (t_stop + 4.0)) < 1e-9) r.scale_at_rest = ekf.process_noise_scale();
+    });
+    r.rms_error_m = std::sqrt(sum_sq / n);
+    return r;
+  };
+  const Run s = run(stiff), a = run(adaptive);
+  EXPECT_DOUBLE_EQ(s.scale_in_swing, 1.0);
+  EXPECT_GT(a.scale_in_swing, 3.0);
+  EXPECT_LT(a.scale_at_rest, 1.5);
+  // Measured: 1.10 against 1.45 mm RMS, the scale 7.0 one second into the swing, 1 at rest.
+  EXPECT_LT(a.rms_error_m, 0.85 * s.rms_error_m)
+      << "stiff " << s.rms_error_m << " m, adaptive " << a.rms_error_m << " m";
+}
+
+// With the IMU as the input and a motion the IMU measures exactly, the innovations match their
+// covariance and the scale stays near 1: the adaptation does not open gains without a cause.
+TEST(ProcessNoiseScale, StaysNearOneWhenTheModelFitsTheMotion) {
+  const SwingMotion m;
+  OtsImuEkfOptions o = BankOptions({});
+  o.process_noise = {0.05, 100.0, 0.5};
+  OtsImuEkf ekf(o);
+  double largest = 0.0;
+  Feed(m, 7.0, &ekf, [&](double) { largest = std::max(largest, ekf.process_noise_scale()); });
+  EXPECT_LT(largest, 1.5);  // measured 1: the NIS never leaves the deadband
+}
+
+}  // namespace
+}  // namespace mocomp
