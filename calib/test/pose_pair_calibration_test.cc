@@ -63,9 +63,10 @@ TEST(PosePairCalibration, TheNoiseScaleComesFromTheDataAndOnlyRealOutliersStandO
 }
 
 // The sigmas of X and Z are honest: over seeded data sets the errors fall inside 1 and 2 sigma
-// as often as a Gaussian's do (68.3 %, 95.4 %). Measured: 64.7 / 93.9 % here (60 seeds x 12
-// correlated components, a sampling error of about 3 points), 66.5 / 94.4 % at 100 seeds,
-// 67.5 / 94.8 % at 300; with the true noise instead of the fitted scale 68.1 / 94.9 % at 300.
+// as often as a Gaussian's do (68.3 %, 95.4 %). Measured: 64.0 / 94.3 % here (60 seeds x 12
+// correlated components, a sampling error of about 3 points), 65.8 / 94.9 % at 100 seeds;
+// before the rotations' sigmas were about the frame's own axes 67.5 / 94.8 % at 300, with the
+// true noise instead of the fitted scale 68.1 / 94.9 %.
 // Pairs the fit has not seen are predicted worse than the fitted ones (by about
 // sqrt((1 + 12/6N) / (1 - 12/6N)), 1.1 at 40 pairs), and not by much on clean data.
 TEST(PosePairCalibration, HeldOutErrorIsAboveTheFitsResidualAndTheCurveEndsAtIt) {
