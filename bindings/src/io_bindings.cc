@@ -23,6 +23,10 @@ void BindIo(py::module_& m) {
         "A session folder (config.yaml, imu.csv, ots.csv, truth/target.tum) as a TrackingSession.");
   m.def("WriteSession", &io::WriteSession, py::arg("dir"), py::arg("session"),
         "Writes a session folder (DESIGN.md section 5).");
+  m.def("RecordingFilterOptions", &io::RecordingFilterOptions,
+        "The filter of a recording whose config does not choose one: the EKF's defaults with the "
+        "process and marker noise matched to the innovations (process_noise_time_constant_s "
+        "0.05).");
   m.def(
       "ReadSessionConfig", [](const std::string& path) { return io::ReadSessionConfig(path); },
       py::arg("path"), "The filter setup (OtsImuEkfOptions) of a session's config.yaml.");

@@ -1,6 +1,7 @@
 #include "mocomp/core/ots_imu_ekf.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "mocomp/core/check.h"
@@ -257,10 +258,41 @@ OtsImuEkf::MarkerInnovation OtsImuEkf::Innovate(const Entry& e, const MarkerObse
   const Eigen::Matrix3d H_th = H.block<3, 3>(0, kTh);
   in.PHt = e.P.middleCols<3>(kP) + e.P.middleCols<3>(kTh) * H_th.transpose();
   const Eigen::Matrix3d S =
-      in.PHt.middleRows<3>(kP) + H_th * in.PHt.middleRows<3>(kTh) + noise_.Covariance(o.W_p);
+      in.PHt.middleRows<3>(kP) + H_th * in.PHt.middleRows<3>(kTh) + MarkerNoiseCovariance(o.W_p);
   in.S_inv = S.inverse();
   in.nis = in.r.dot(in.S_inv * in.r);
   return in;
+}
+
+Eigen::Matrix3d OtsImuEkf::MarkerNoiseCovariance(const Eigen::Vector3d& W_p) const {
+  return noise_scale_.marker_noise_scale() * noise_.Covariance(W_p);
+}
+
+int OtsImuEkf::RigidFitChi2(const OtsFrame& frame, const int* markers, int n, double* chi2) const {
+  if (n < 3) return 0;
+  std::array<MarkerObservation, OtsFrame::kMaxMarkers> fused;
+  for (int i = 0; i < n; ++i) fused[i] = frame.markers[markers[i]];
+  const PointSetFitResult fit = FitPointSet(options_.target, fused.data(), n, options_.quality_min);
+  if (!fit.ok) return 0;
+  // The unweighted fit, then one Gauss-Newton step in the markers' weights: chi2 at the
+  // weighted optimum is e^T W e - b^T A^-1 b, with J_e_xi = [-I, [p]x] for W_T_O perturbed on
+  // the left by xi = [dt; dtheta].
+  Eigen::Matrix<double, 6, 6> A = Eigen::Matrix<double, 6, 6>::Zero();
+  Eigen::Matrix<double, 6, 1> b = Eigen::Matrix<double, 6, 1>::Zero();
+  double eWe = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector3d W_p_rot =
+        fit.W_T_body.rotation() * options_.target.markers[fused[i].marker];
+    const Eigen::Vector3d e = fused[i].W_p - (W_p_rot + fit.W_T_body.translation());
+    const Eigen::Matrix3d W = MarkerNoiseCovariance(fused[i].W_p).inverse();
+    Eigen::Matrix<double, 3, 6> J_e_xi;
+    J_e_xi << -Eigen::Matrix3d::Identity(), Hat(W_p_rot);
+    A.noalias() += J_e_xi.transpose() * W * J_e_xi;
+    b.noalias() += J_e_xi.transpose() * (W * e);
+    eWe += e.dot(W * e);
+  }
+  *chi2 = std::max(0.0, eWe - b.dot(A.ldlt().solve(b)));
+  return 3 * n - 6;
 }
 
 bool OtsImuEkf::MostMarkersOutsideTheGate(const OtsFrame& frame, const Entry& e,
@@ -329,9 +361,6 @@ FrameResult OtsImuEkf::Fuse(const OtsFrame& frame, double t_phys) {
   int usable = 0;
   double capped_nis_sum = 0.0;
   bool frame_outside = MostMarkersOutsideTheGate(frame, a, &usable, &capped_nis_sum);
-  // The new scale drives the re-propagation from here on.
-  noise_scale_.AddFrame(t_phys, capped_nis_sum, 3 * usable);
-  ScaleProcessNoise();
   // A bank member's weight comes from the frame's likelihood under its prediction: the update
   // below computes it on the way unless the frame is outside (inflated, or not fused at all).
   const bool likelihood_in_update = !frame_outside;
@@ -352,6 +381,7 @@ FrameResult OtsImuEkf::Fuse(const OtsFrame& frame, double t_phys) {
   }
   // Gated as a whole only with 3 or more; otherwise one by one.
   frame_outside = frame_outside && usable >= 3;
+  std::array<int, OtsFrame::kMaxMarkers> fused;
   for (int m = 0; m < frame.num_markers; ++m) {
     const MarkerObservation& o = frame.markers[m];
     if (!IsUsableMarker(o, static_cast<int>(U_markers_.size()), options_.quality_min)) {
@@ -370,10 +400,19 @@ FrameResult OtsImuEkf::Fuse(const OtsFrame& frame, double t_phys) {
     MirrorLowerTriangle(&a.P);
     a.x = BoxPlus(a.x, dx);
     nis_sum += in.nis;
+    fused[used] = m;
     ++used;
     ++counters_.markers_used;
   }
   if (in_bank_ && likelihood_in_update) last_log_likelihood_ = log_likelihood;
+  // A frame gated as a whole says the frame is wrong, not the motion model: it moves the noise
+  // scales no more than it moves the state. The new scales drive the re-propagation from here.
+  if (!frame_outside && options_.process_noise.enabled()) {
+    double fit_chi2 = 0.0;
+    const int fit_dof = RigidFitChi2(frame, fused.data(), used, &fit_chi2);
+    noise_scale_.AddFrame(t_phys, capped_nis_sum, 3 * usable, fit_chi2, fit_dof);
+    ScaleProcessNoise();
+  }
   if (used == 0) {
     if (counts_towards_restart) ++gated_frames_in_a_row_;
     if (restarts_if_gated) {

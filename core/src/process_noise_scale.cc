@@ -23,7 +23,20 @@ bool ProcessNoiseScaleOptions::IsValid(std::string* why) const {
 
 ProcessNoiseScale::ProcessNoiseScale(const ProcessNoiseScaleOptions& options) : options_(options) {}
 
-void ProcessNoiseScale::AddFrame(double t_s, double capped_nis_sum, int dof) {
+namespace {
+
+// The drive of an integrator on the log of a scale: the excess of a ratio over 1 + deadband, or
+// its shortfall under 1.
+double Drive(double ratio, double deadband) {
+  if (ratio > 1.0 + deadband) return ratio - 1.0 - deadband;
+  if (ratio < 1.0) return ratio - 1.0;
+  return 0.0;
+}
+
+}  // namespace
+
+void ProcessNoiseScale::AddFrame(double t_s, double capped_nis_sum, int dof, double fit_chi2,
+                                 int fit_dof) {
   if (!(options_.time_constant_s > 0.0) || dof <= 0 || !std::isfinite(capped_nis_sum) ||
       !std::isfinite(t_s)) {
     return;
@@ -40,14 +53,21 @@ void ProcessNoiseScale::AddFrame(double t_s, double capped_nis_sum, int dof) {
   // constant's worth.
   const double gain = std::min(1.0, dt_s / options_.time_constant_s);
   const double nis_per_dof = capped_nis_sum / dof;
-  double drive = 0.0;
-  if (nis_per_dof > 1.0 + options_.nis_deadband) {
-    drive = nis_per_dof - 1.0 - options_.nis_deadband;
-  } else if (nis_per_dof < 1.0) {
-    drive = nis_per_dof - 1.0;
+  // The NIS per degree of freedom scatters by sqrt(2 / dof) about 1: a frame of one marker
+  // (3 dof) twice as much as one of four, so its deadband is twice as wide.
+  const double deadband = options_.nis_deadband * std::sqrt(12.0 / dof);
+  scale_ = std::clamp(std::exp(std::log(scale_) + gain * Drive(nis_per_dof, deadband)), 1.0,
+                      options_.max_scale);
+  if (fit_dof > 0 && std::isfinite(fit_chi2)) {
+    const double marker_gain =
+        std::min(1.0, dt_s / (kMarkerNoiseSlowdown * options_.time_constant_s));
+    // No deadband: averaged over ten time constants the scatter is small, and a band would
+    // leave the markers' noise short of its level by as much.
+    marker_noise_scale_ =
+        std::clamp(std::exp(std::log(marker_noise_scale_) +
+                            marker_gain * Drive(fit_chi2 / fit_dof, /*deadband=*/0.0)),
+                   1.0, options_.max_scale);
   }
-  const double log_scale = std::log(scale_) + gain * drive;
-  scale_ = std::clamp(std::exp(log_scale), 1.0, options_.max_scale);
 }
 
 }  // namespace mocomp

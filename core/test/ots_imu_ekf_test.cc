@@ -55,6 +55,13 @@ OtsImuEkfOptions Options(AccelerationModel model = AccelerationModel::kImuInput)
   return o;
 }
 
+// With the process and marker noise matched to the innovations, as recordings are filtered.
+OtsImuEkfOptions AdaptiveOptions(AccelerationModel model) {
+  OtsImuEkfOptions o = Options(model);
+  o.process_noise.time_constant_s = 0.05;
+  return o;
+}
+
 OtsFrame Frame(const Motion& m, double t_phys, double latency, const std::vector<int>& visible,
                std::mt19937_64* rng = nullptr, double sigma = 0.0) {
   OtsFrame f;
@@ -190,11 +197,12 @@ TEST(OtsImuEkfModel, MarkerJacobianMatchesFiniteDifferences) {
   EXPECT_LT((PredictMarkerPosition(x, u) - (x.W_p_U + x.W_q_U * u)).norm(), 1e-15);
 }
 
-TEST_P(OtsImuEkfWithModel, DelayedUpdateMatchesInOrderFilter) {
+// Frames delivered 30 ms late and replayed through the buffer give the filter that received
+// each one at its physical time, to `covariance_rel_tol` relative to the covariance.
+void ExpectDelayedUpdateMatchesInOrder(const OtsImuEkfOptions& options, double covariance_rel_tol) {
   const Motion m;
-  OtsImuEkfOptions delayed_opt = Options(GetParam());
-  OtsImuEkf delayed(delayed_opt);
-  OtsImuEkfOptions in_order_opt = Options(GetParam());
+  OtsImuEkf delayed(options);
+  OtsImuEkfOptions in_order_opt = options;
   in_order_opt.ots_latency_s = 0.0;
   OtsImuEkf in_order(in_order_opt);
   std::mt19937_64 rng1(5), rng2(5);
@@ -206,10 +214,24 @@ TEST_P(OtsImuEkfWithModel, DelayedUpdateMatchesInOrderFilter) {
   ASSERT_TRUE(delayed.initialised() && in_order.initialised());
   EXPECT_EQ(delayed.counters().frames_fused, in_order.counters().frames_fused);
   EXPECT_LT(BoxMinus(delayed.state(), in_order.state()).norm(), 1e-12);
-  // Rounding only: relative to the covariance, whose jerk block is large (m^2/s^6).
+  EXPECT_NEAR(delayed.process_noise_scale(), in_order.process_noise_scale(),
+              1e-12 * in_order.process_noise_scale());
   EXPECT_LT((delayed.covariance() - in_order.covariance()).norm(),
-            1e-15 * in_order.covariance().norm())
+            covariance_rel_tol * in_order.covariance().norm())
       << "|P| " << in_order.covariance().norm();
+}
+
+TEST_P(OtsImuEkfWithModel, DelayedUpdateMatchesInOrderFilter) {
+  // Rounding only: relative to the covariance, whose jerk block is large (m^2/s^6).
+  ExpectDelayedUpdateMatchesInOrder(Options(GetParam()), 1e-15);
+}
+
+TEST_P(OtsImuEkfWithModel, DelayedUpdateMatchesInOrderFilterWithAdaptiveProcessNoise) {
+  const OtsImuEkfOptions o = AdaptiveOptions(GetParam());
+  // The frames' 0.2 mm isotropic noise is twice the model's lateral 0.1 mm, so the markers'
+  // factor climbs to 2.4 and every frame's factor feeds the next one's gains: the rounding of
+  // the two orders of evaluation grows to 2e-14 of |P| with the paper's model, still rounding.
+  ExpectDelayedUpdateMatchesInOrder(o, 1e-13);
 }
 
 TEST_P(OtsImuEkfWithModel, TracksExactDataWithLatencyCompensated) {
@@ -257,11 +279,11 @@ TEST(OtsImuEkfOptions, TheBufferFollowsTheLatency) {
   EXPECT_FALSE(o.IsValid(&why));
 }
 
-TEST_P(OtsImuEkfWithModel, OneOrTwoMarkersStillConstrainTheState) {
+void ExpectOneOrTwoMarkersConstrainTheState(const OtsImuEkfOptions& options) {
   const Motion m;
   std::mt19937_64 rng(9);
   auto run = [&](const std::vector<int>& later) {
-    OtsImuEkf ekf(Options(GetParam()));
+    OtsImuEkf ekf(options);
     Feed(&ekf, m, 0.0, 3.0, 0.030, kAll, &rng, 2e-4);
     Feed(
         &ekf, m, 3.0 + kImuDt, 6.0, 0.030, [&](double) { return later; }, &rng, 2e-4);
@@ -275,7 +297,35 @@ TEST_P(OtsImuEkfWithModel, OneOrTwoMarkersStillConstrainTheState) {
   EXPECT_LT(err2, 0.5e-3);
   EXPECT_LT(var1, var0 / 10.0) << "one marker must constrain the position";
   EXPECT_LT(var2, var1);
-  (void)err0;
+}
+
+TEST_P(OtsImuEkfWithModel, OneOrTwoMarkersStillConstrainTheState) {
+  ExpectOneOrTwoMarkersConstrainTheState(Options(GetParam()));
+}
+
+TEST_P(OtsImuEkfWithModel, OneOrTwoMarkersStillConstrainTheStateWithAdaptiveNoise) {
+  // The frames' noise (0.2 mm in every direction) is twice the model's lateral 0.1 mm: the
+  // markers' factor takes it up, not the process noise's.
+  ExpectOneOrTwoMarkersConstrainTheState(AdaptiveOptions(GetParam()));
+}
+
+TEST_P(OtsImuEkfWithModel, MarkersNoisierThanConfiguredRaiseTheMarkersFactorNotTheMotions) {
+  // 0.2 mm in every direction against the model's 0.1 mm across the line of sight and 0.3 mm
+  // along it: 4 times the variance in two directions, 0.44 in the third. With the NIS alone
+  // the process noise took this up, 10 to 90 times.
+  const Motion m;
+  std::mt19937_64 rng(9);
+  const OtsImuEkfOptions o = AdaptiveOptions(GetParam());
+  OtsImuEkf ekf(o);
+  Feed(&ekf, m, 0.0, 3.0, 0.030, kAll, &rng, 2e-4);
+  EXPECT_GT(ekf.marker_noise_scale(), 1.8);
+  EXPECT_LT(ekf.marker_noise_scale(), 4.0);
+  EXPECT_LT(ekf.process_noise_scale(), 2.0);
+  // With exact markers neither moves.
+  OtsImuEkf exact(o);
+  Feed(&exact, m, 0.0, 3.0, 0.030, kAll);
+  EXPECT_DOUBLE_EQ(exact.marker_noise_scale(), 1.0);
+  EXPECT_DOUBLE_EQ(exact.process_noise_scale(), 1.0);
 }
 
 TEST_P(OtsImuEkfWithModel, GatesAReflectionThatLooksLikeAMarker) {
@@ -296,33 +346,47 @@ TEST_P(OtsImuEkfWithModel, GatesAReflectionThatLooksLikeAMarker) {
   EXPECT_LT(BoxMinus(with_outlier.state(), without.state()).norm(), 1e-15);
 }
 
-TEST_P(OtsImuEkfWithModel, StartsAgainWhenEveryMarkerIsGatedForFifteenFrames) {
+// The platform knocked 5 cm aside: the estimate is lost. Without the covariance's inflation,
+// which would take the knock up once the coasting covariance spans it (the next test), 14 frames
+// (0.23 s) are gated and the estimate coasts; the 15th restarts the filter.
+void ExpectRestartAfterFifteenGatedFrames(OtsImuEkfOptions o) {
   const Motion m;
-  Motion moved = m;  // the platform knocked 5 cm aside: the estimate is lost
+  Motion moved = m;
   moved.origin.x() += 0.05;
-  // Without the covariance's inflation, which would take the knock up once the coasting
-  // covariance spans it (the next test).
-  OtsImuEkfOptions o = Options(GetParam());
   o.max_covariance_inflation = 1.0;
   OtsImuEkf ekf(o);
   Feed(&ekf, m, 0.0, 2.0, 0.030, kAll);
   ASSERT_EQ(ekf.counters().reacquisitions, 0);
-  // 14 frames (0.23 s) are gated and the estimate coasts; the 15th restarts the filter.
+  const double scale_before = ekf.process_noise_scale();
   Feed(&ekf, moved, 2.0 + kImuDt, 2.23, 0.030, kAll);
   EXPECT_EQ(ekf.counters().reacquisitions, 0);
   EXPECT_EQ(ekf.counters().frames_inflated, 0);
+  // A frame gated as a whole is not evidence of a wrong motion model.
+  EXPECT_EQ(ekf.process_noise_scale(), scale_before);
   EXPECT_GT(Distance(ekf.W_T_O(), moved.W_T_O(ekf.time_s())).translation_m, 0.04);
   Feed(&ekf, moved, 2.23 + kImuDt, 4.0, 0.030, kAll);
   EXPECT_EQ(ekf.counters().reacquisitions, 1);
   EXPECT_LT(Distance(ekf.W_T_O(), moved.W_T_O(ekf.time_s())).translation_m, 1e-4);
+}
+
+TEST_P(OtsImuEkfWithModel, StartsAgainWhenEveryMarkerIsGatedForFifteenFrames) {
+  ExpectRestartAfterFifteenGatedFrames(Options(GetParam()));
   // With reacquisition off too the filter stays lost.
-  OtsImuEkfOptions never = o;
+  const Motion m;
+  Motion moved = m;
+  moved.origin.x() += 0.05;
+  OtsImuEkfOptions never = Options(GetParam());
+  never.max_covariance_inflation = 1.0;
   never.reacquire_after_frames = 0;
   OtsImuEkf lost(never);
   Feed(&lost, m, 0.0, 2.0, 0.030, kAll);
   Feed(&lost, moved, 2.0 + kImuDt, 4.0, 0.030, kAll);
   EXPECT_EQ(lost.counters().reacquisitions, 0);
   EXPECT_GT(Distance(lost.W_T_O(), moved.W_T_O(lost.time_s())).translation_m, 0.01);
+}
+
+TEST_P(OtsImuEkfWithModel, AdaptiveProcessNoiseGatesAWholeFrameJumpInsteadOfFollowingIt) {
+  ExpectRestartAfterFifteenGatedFrames(AdaptiveOptions(GetParam()));
 }
 
 // What lost DIODEM's fast segments: an impact between two IMU samples leaves the state

@@ -48,6 +48,39 @@ TEST(ProcessNoiseScale, ANisWithinTheDeadbandMovesNothingAndBeyondItOnlyTheExces
   EXPECT_NEAR(scale.scale(), std::exp(1.0), 1e-9);
 }
 
+TEST(ProcessNoiseScale, AFrameOfFewerMarkersGetsADeadbandAsWideAsItsScatter) {
+  // The NIS per degree of freedom of one marker (3 dof) scatters twice as much as that of four
+  // (12 dof): the deadband 1 of four markers is 2 for one.
+  ProcessNoiseScale one({/*time_constant_s=*/0.5, /*max_scale=*/100.0, /*nis_deadband=*/1.0});
+  ProcessNoiseScale four({0.5, 100.0, 1.0});
+  double t = 0.0;
+  for (int k = 0; k <= 30; ++k, t += k30HzDt) {
+    one.AddFrame(t, 2.9 * 3.0, 3);
+    four.AddFrame(t, 2.9 * 12.0, 12);
+  }
+  EXPECT_DOUBLE_EQ(one.scale(), 1.0);
+  EXPECT_NEAR(four.scale(), std::exp(2.0 * 0.9), 1e-9);
+  // Beyond it only the excess: (4 - 1 - 2) per time constant for 1 s.
+  for (int k = 0; k < 30; ++k, t += k30HzDt) one.AddFrame(t, 4.0 * 3.0, 3);
+  EXPECT_NEAR(one.scale(), std::exp(2.0), 1e-9);
+}
+
+TEST(ProcessNoiseScale, TheRigidFitsResidualMovesTheMarkersFactorTenTimesSlower) {
+  ProcessNoiseScale scale({/*time_constant_s=*/0.1, /*max_scale=*/100.0, /*nis_deadband=*/0.5});
+  double t = 0.0;
+  // Innovations that match (NIS 1 per dof) with fits twice as far off as the markers' noise
+  // says: only the markers' factor rises, by (2 - 1) per ten time constants, for 1 s: e^1.
+  for (int k = 0; k <= 30; ++k, t += k30HzDt) scale.AddFrame(t, 12.0, 12, 2.0 * 6.0, 6);
+  EXPECT_DOUBLE_EQ(scale.scale(), 1.0);
+  EXPECT_NEAR(scale.marker_noise_scale(), std::exp(1.0), 1e-9);
+  // Fits that match bring it back down, not below 1; frames without a fit move nothing.
+  const double before = scale.marker_noise_scale();
+  for (int k = 0; k < 30; ++k, t += k30HzDt) scale.AddFrame(t, 12.0, 12);
+  EXPECT_DOUBLE_EQ(scale.marker_noise_scale(), before);
+  for (int k = 0; k < 300; ++k, t += k30HzDt) scale.AddFrame(t, 12.0, 12, 0.5 * 6.0, 6);
+  EXPECT_DOUBLE_EQ(scale.marker_noise_scale(), 1.0);
+}
+
 TEST(ProcessNoiseScale, IgnoresFramesWithoutMarkersOrTimeAndStaysAtOneWhenOff) {
   ProcessNoiseScale off({/*time_constant_s=*/0.0, 100.0, 0.0});
   for (int k = 0; k < 100; ++k) off.AddFrame(k * k30HzDt, 1e3, 12);

@@ -8,6 +8,7 @@
 #include "mocomp/core/check.h"
 #include "mocomp/core/se3.h"
 #include "mocomp/io/csv_reader.h"
+#include "mocomp/io/session_io.h"
 
 namespace mocomp::io {
 namespace {
@@ -76,6 +77,7 @@ TrackingSession ReadDiodem(const std::string& omc_csv, const std::string& imu_cs
   DiodemInfo in;
 
   TrackingSession s;
+  s.filter = RecordingFilterOptions();
   for (size_t n = 0; n < imu.size(); ++n) {
     ImuSample x;
     x.t_s = static_cast<double>(n) / imu_rate;

@@ -8,6 +8,7 @@
 #include "mocomp/core/se3.h"
 #include "mocomp/core/tracking_evaluation.h"
 #include "mocomp/io/csv_reader.h"
+#include "mocomp/io/session_io.h"
 #include "mocomp/io/yaml_reader.h"
 
 namespace mocomp::io {
@@ -136,6 +137,7 @@ TrackingSession ReadEuroc(const std::string& dir, const EurocConversionOptions& 
   MOCOMP_THROW_UNLESS(IsFolder(dir + "/imu0") && IsFolder(dir + "/vicon0"),
                       dir << ": not an EuRoC sequence folder (imu0/ and vicon0/ expected)");
   TrackingSession s;
+  s.filter = RecordingFilterOptions();
   // vicon0 T_BS: the Vicon body in the body frame B = S (the IMU): U_T_O.
   const Pose U_T_O = ReadSensorExtrinsic(dir + "/vicon0/sensor.yaml");
   OtsImuEkfOptions& f = s.filter;

@@ -37,7 +37,7 @@ OtsImuEkfOptions ReadSessionConfigYaml(const std::string& path, double* ots_rate
   r.OnlyKeys(root, "config.yaml",
              {"robot", "bodies", "ots", "imu", "W_g", "O_T_U", "W_T_B", "H_T_M", "filter", "source",
               "compensator", "supervisor", "O_T_M_des"});
-  OtsImuEkfOptions o;
+  OtsImuEkfOptions o = RecordingFilterOptions();
   const YAML::Node bodies = root["bodies"];
   if (!bodies || !bodies["target"] || !bodies["target"]["markers"]) {
     r.Fail(root, "bodies.target.markers is needed: the target's marker geometry in O");
@@ -105,6 +105,12 @@ OtsImuEkfOptions ReadSessionConfigYaml(const std::string& path, double* ots_rate
 }
 
 }  // namespace
+
+OtsImuEkfOptions RecordingFilterOptions() {
+  OtsImuEkfOptions o;
+  o.process_noise.time_constant_s = 0.05;
+  return o;
+}
 
 OtsImuEkfOptions ReadSessionConfig(const std::string& path, double* ots_rate_hz) {
   return WithYamlErrors(path, [&] { return ReadSessionConfigYaml(path, ots_rate_hz); });
@@ -204,11 +210,12 @@ void EmitSessionConfig(YAML::Emitter& e, const OtsImuEkfOptions& o, double ots_r
     e << YAML::EndSeq << YAML::Key << "bank_switch_probability" << YAML::Value
       << o.bank_switch_probability;
   }
-  if (o.process_noise.time_constant_s > 0.0) {
-    e << YAML::Key << "process_noise_time_constant_s" << YAML::Value
-      << o.process_noise.time_constant_s << YAML::Key << "process_noise_max_scale" << YAML::Value
-      << o.process_noise.max_scale << YAML::Key << "process_noise_nis_deadband" << YAML::Value
-      << o.process_noise.nis_deadband;
+  // Always written: a config without it reads as RecordingFilterOptions()'s.
+  e << YAML::Key << "process_noise_time_constant_s" << YAML::Value
+    << o.process_noise.time_constant_s;
+  if (o.process_noise.enabled()) {
+    e << YAML::Key << "process_noise_max_scale" << YAML::Value << o.process_noise.max_scale
+      << YAML::Key << "process_noise_nis_deadband" << YAML::Value << o.process_noise.nis_deadband;
   }
   e << YAML::EndMap;
   e << YAML::Key << "W_g" << YAML::Value;

@@ -96,6 +96,23 @@ TEST(SessionIo, AMotionBankIsWrittenAndReadBack) {
   EXPECT_NE(why.find("not 'acceleration-state:-3'"), std::string::npos) << why;
 }
 
+TEST(SessionIo, AConfigThatChoosesNoFilterGetsTheAdaptiveNoiseAndAFixedOneStaysFixed) {
+  const std::string dir = TempDir("recording_default");
+  // A recording's config written by hand, without a filter section.
+  WriteSession(dir, SmallSession());
+  WriteFile(dir + "/config.yaml",
+            "bodies: {target: {markers: [[0, 0, 0], [1, 0, 0], [0, 1, 0]]}}\n");
+  const TrackingSession recording = ReadSession(dir);
+  EXPECT_TRUE(recording.filter.process_noise.enabled());
+  EXPECT_DOUBLE_EQ(recording.filter.process_noise.time_constant_s,
+                   RecordingFilterOptions().process_noise.time_constant_s);
+  // A session whose filter does not adapt (the simulator's) says so, and reads back the same.
+  TrackingSession fixed = SmallSession();
+  fixed.filter.process_noise.time_constant_s = 0.0;
+  WriteSession(dir, fixed);
+  EXPECT_FALSE(ReadSession(dir).filter.process_noise.enabled());
+}
+
 TEST(SessionIo, MalformedFilesNameFileLineAndProblem) {
   const std::string dir = TempDir("malformed");
   WriteSession(dir, SmallSession());

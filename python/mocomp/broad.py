@@ -71,6 +71,7 @@ def read_broad(path, ots_rate_hz=60.0, latency_s=0.03, marker_noise_m=5e-4,
     W_T_O[seen, :3, 3] = pos[seen]
 
     s = core.TrackingSession()
+    s.filter = io.RecordingFilterOptions()
     s.imu = np.column_stack([t, gyr, acc])[imu_ok]
     markers = virtual_marker_offset_m * np.eye(3)
     frames = np.unique(np.round(np.arange(0.0, t[-1] * ots_rate_hz) * fs / ots_rate_hz).astype(int))

@@ -480,6 +480,11 @@ class OtsImuEkf:
     def last_nis_dof(self) -> int:
         ...
     @property
+    def marker_noise_scale(self) -> float:
+        """
+        the factor on the markers' noise covariance, from the residuals of each frame's own rigid fit (1 with process_noise_time_constant_s 0)
+        """
+    @property
     def process_noise_scale(self) -> float:
         """
         the factor on the process noise's covariance (1 with process_noise_time_constant_s 0)

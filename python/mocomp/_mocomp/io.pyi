@@ -5,7 +5,7 @@ from __future__ import annotations
 import mocomp._mocomp.calib
 import mocomp._mocomp.core
 import numpy
-__all__: list[str] = ['ReadCalibrationSession', 'ReadDiodem', 'ReadEuroc', 'ReadRespiratoryTrace', 'ReadSession', 'ReadSessionConfig', 'ReadTabb', 'ReadTum', 'ReplayTrackingToFiles', 'WriteCalibrationSession', 'WriteEstimate', 'WriteEstimateCsv', 'WriteSession', 'WriteTum']
+__all__: list[str] = ['ReadCalibrationSession', 'ReadDiodem', 'ReadEuroc', 'ReadRespiratoryTrace', 'ReadSession', 'ReadSessionConfig', 'ReadTabb', 'ReadTum', 'RecordingFilterOptions', 'ReplayTrackingToFiles', 'WriteCalibrationSession', 'WriteEstimate', 'WriteEstimateCsv', 'WriteSession', 'WriteTum']
 def ReadCalibrationSession(dir: str) -> mocomp._mocomp.calib.CalibrationSession:
     """
     A calibration session folder (config.yaml, samples.csv, ots.csv).
@@ -37,6 +37,10 @@ def ReadTabb(dir: str) -> dict:
 def ReadTum(path: str) -> tuple:
     """
     A TUM trajectory as (t_s (N), poses (N x 4 x 4)).
+    """
+def RecordingFilterOptions() -> mocomp._mocomp.core.OtsImuEkfOptions:
+    """
+    The filter of a recording whose config does not choose one: the EKF's defaults with the process and marker noise matched to the innovations (process_noise_time_constant_s 0.05).
     """
 def ReplayTrackingToFiles(session: mocomp._mocomp.core.TrackingSession, mode: str, tum_path: str, csv_path: str) -> dict:
     """

@@ -11,20 +11,26 @@ namespace mocomp {
 // freedom above 1) is driven by more motion than its noise densities allow, so they are scaled
 // up until the innovations match their covariance again, and back down to the configured
 // densities when they do. With the IMU as the prediction's input the scale moves the gains
-// only, never the prediction through a gap, which the IMU alone makes.
+// only, never the prediction through a gap, which the IMU alone makes. A second factor, on the
+// markers' noise, comes from each frame's own rigid fit, so that markers noisier than
+// configured are not taken for a motion model too stiff.
 struct ProcessNoiseScaleOptions {
-  // How fast the scale follows the innovations (s); 0 (the default) turns the adaptation off.
-  // 0.05 with the deadband below is the best setting measured on DIODEM segments 1-5 and the
-  // simulated tracking, breathing and fast scenarios (docs/tracking.md: why it is not the
-  // default).
+  // How fast the scale follows the innovations (s); 0 (the default here, and the simulator's)
+  // turns the adaptation off. Recordings get 0.05 (io::RecordingFilterOptions), the setting
+  // measured best on DIODEM segments 1-5 and the simulated tracking, breathing and fast
+  // scenarios, then checked on EuRoC and BROAD (docs/tracking.md).
   double time_constant_s = 0.0;
-  // The largest factor on the process-noise covariance (the densities take its square root).
+  // The largest factor on the process-noise covariance (the densities take its square root),
+  // and on the markers' noise covariance.
   double max_scale = 100.0;
   // A NIS per degree of freedom between 1 and 1 + nis_deadband moves nothing: the scale rises
   // only on innovations clearly beyond their covariance (one frame of 4 markers scatters by
-  // 0.4 about 1), so that a filter whose model fits is left as it is.
+  // 0.4 about 1), so that a filter whose model fits is left as it is. The band is that of a
+  // frame of 4 markers (12 dof); a frame of d dof gets sqrt(12 / d) times it, as it scatters
+  // by sqrt(2 / d).
   double nis_deadband = 0.5;
   bool IsValid(std::string* why) const;
+  bool enabled() const { return time_constant_s > 0.0; }
 };
 
 class ProcessNoiseScale {
@@ -33,15 +39,28 @@ class ProcessNoiseScale {
 
   // One frame at t_s (its physical time, s): the sum over its usable markers of their NIS, each
   // capped at the gate (a reflection weighs no more than a marker at the gate), and their
-  // degrees of freedom (3 per marker). The first frame, frames without markers and frames not
-  // after the one before change nothing.
-  void AddFrame(double t_s, double capped_nis_sum, int dof);
+  // degrees of freedom (3 per marker). The filter leaves out frames it gates as a whole: a
+  // frame that is wrong says nothing about the motion model. The first frame, frames without
+  // markers and frames not after the one before change nothing.
+  //
+  // fit_chi2 and fit_dof: the weighted squared residual of the frame's own rigid fit to the
+  // markers fused (R^-1 norms, R the marker noise as scaled now) and its degrees of freedom,
+  // 3 n - 6 for n >= 3 markers (0: none). Its expectation is fit_dof when R is right, whatever
+  // the motion model: the NIS alone cannot tell markers noisier than configured from a motion
+  // model too stiff, and would take the first for the second.
+  void AddFrame(double t_s, double capped_nis_sum, int dof, double fit_chi2 = 0.0, int fit_dof = 0);
   // The factor on the process noise's covariance, in [1, max_scale].
   double scale() const { return scale_; }
+  // The factor on the markers' noise covariance, in [1, max_scale]. It follows
+  // kMarkerNoiseSlowdown times slower than scale(): the markers' noise is the tracker's and
+  // changes slowly, the motion's can change within a frame.
+  double marker_noise_scale() const { return marker_noise_scale_; }
+  static constexpr double kMarkerNoiseSlowdown = 10.0;
 
  private:
   ProcessNoiseScaleOptions options_;
   double scale_ = 1.0;
+  double marker_noise_scale_ = 1.0;
   double last_t_s_ = std::nan("");
 };
 

@@ -20,7 +20,15 @@ namespace mocomp::io {
 TrackingSession ReadSession(const std::string& dir, bool read_truth = true);
 void WriteSession(const std::string& dir, const TrackingSession& session);
 
-// The filter setup of a session from its config.yaml (also used on its own by converters).
+// The filter of a recording, and of a session whose config.yaml does not choose one: the EKF's
+// defaults with its process and marker noise matched to the innovations (process_noise with a
+// 0.05 s time constant), since neither how a recording moves nor how noisy its tracker is is
+// known in advance (docs/tracking.md: the measurements behind it). The converters start from
+// it; the simulator's sessions say what they use.
+OtsImuEkfOptions RecordingFilterOptions();
+
+// The filter setup of a session from its config.yaml (also used on its own by converters);
+// what the file leaves out is RecordingFilterOptions()'s.
 OtsImuEkfOptions ReadSessionConfig(const std::string& path, double* ots_rate_hz = nullptr);
 // Writes a config.yaml that ReadSessionConfig reads back, with the compensator's sections for
 // `mocomp serve --compensate` when `compensator` is given (compensator_config.h).
