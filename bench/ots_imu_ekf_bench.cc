@@ -18,7 +18,9 @@ namespace {
 
 // Every benchmark runs with the paper's model (argument 0: the IMU as input), with the
 // acceleration as a state (1), where each IMU sample is also a 3-D accelerometer update, and
-// with the jerk as a state too (2: 21 error states, the simulated default).
+// with the jerk as a state too (2: 21 error states, the simulated default). A second argument,
+// where there is one, turns on the process and marker noise matched to the innovations as
+// recordings have it (1: io::RecordingFilterOptions's time constant).
 AccelerationModel ModelOf(const benchmark::State& state) {
   switch (state.range(0)) {
     case 1:
@@ -36,12 +38,14 @@ struct Warm {
   std::unique_ptr<OtsImuEkf> ekf;
   size_t next_imu = 0, next_ots = 0;
 
-  explicit Warm(AccelerationModel model, const std::vector<MotionPrior>& bank = {}) {
+  explicit Warm(AccelerationModel model, const std::vector<MotionPrior>& bank = {},
+                bool adaptive = false) {
     sim::TrackingScenario sc = sim::TrackingScenario::Default();
     sc.duration_s = 20.0;
     sc.phases.clear();
     sc.filter_acceleration_model = model;
     sc.filter_motion_bank = bank;
+    if (adaptive) sc.filter_process_noise = io::RecordingFilterOptions().process_noise;
     session = sim::SimulateTrackingSession(sc);
     // The benchmarks feed frames that do not fit the state; the gate must not skip the work.
     session.filter.gate_chi2 = 1e12;
@@ -58,14 +62,14 @@ struct Warm {
 };
 
 void BM_EkfImuPrediction(benchmark::State& state) {
-  Warm w(ModelOf(state));
+  Warm w(ModelOf(state), {}, state.range(1) != 0);
   ImuSample s = w.session.imu[w.next_imu];
   for (auto _ : state) {
     s.t_s += 0.002;
     benchmark::DoNotOptimize(w.ekf->AddImu(s));
   }
 }
-BENCHMARK(BM_EkfImuPrediction)->DenseRange(0, 2);
+BENCHMARK(BM_EkfImuPrediction)->ArgsProduct({{0, 1, 2}, {0, 1}});
 
 // A motion bank of the first N of the paper's model, the acceleration state (jerk 30) and the
 // jerk state (snap 3): every member predicts, and the output is their mixture.
@@ -88,7 +92,7 @@ BENCHMARK(BM_EkfImuPredictionWithBank)->DenseRange(2, 3);
 
 // A frame at the newest IMU time (no latency): the update of 4 markers alone.
 void BM_EkfFourMarkerUpdate(benchmark::State& state) {
-  Warm w(ModelOf(state));
+  Warm w(ModelOf(state), {}, state.range(1) != 0);
   OtsImuEkfOptions o = w.session.filter;
   o.ots_latency_s = 0.0;
   OtsImuEkf ekf(o);
@@ -106,7 +110,7 @@ void BM_EkfFourMarkerUpdate(benchmark::State& state) {
     if (ekf.AddOtsFrame(f) != FrameResult::kFused) state.SkipWithError("frame not fused");
   }
 }
-BENCHMARK(BM_EkfFourMarkerUpdate)->DenseRange(0, 2);
+BENCHMARK(BM_EkfFourMarkerUpdate)->ArgsProduct({{0, 1, 2}, {0, 1}});
 
 // A frame 30 ms old: split the IMU interval, update, re-propagate 15 IMU steps.
 void BM_EkfDelayedUpdate30ms(benchmark::State& state) {
