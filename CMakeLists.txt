@@ -24,6 +24,7 @@ include(MocompCompilerOptions)
 include(MocompDependencies)
 
 add_subdirectory(core)
+add_subdirectory(offline)
 add_subdirectory(io)
 add_subdirectory(calib)
 add_subdirectory(sim)

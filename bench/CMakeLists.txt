@@ -4,7 +4,7 @@ target_link_libraries(closed_loop_bench PRIVATE mocomp::sim mocomp::core benchma
   mocomp_compile_options)
 
 add_executable(ots_imu_ekf_bench ots_imu_ekf_bench.cc)
-target_link_libraries(ots_imu_ekf_bench PRIVATE mocomp::io mocomp::sim mocomp::core
+target_link_libraries(ots_imu_ekf_bench PRIVATE mocomp::io mocomp::offline mocomp::sim mocomp::core
   benchmark::benchmark mocomp_compile_options)
 
 add_executable(motion_compensation_bench motion_compensation_bench.cc)

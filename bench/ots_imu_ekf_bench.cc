@@ -8,9 +8,9 @@
 #include <benchmark/benchmark.h>
 
 #include "mocomp/core/ots_imu_ekf.h"
-#include "mocomp/core/tracking_replay.h"
 #include "mocomp/io/estimate_writer.h"
 #include "mocomp/io/session_io.h"
+#include "mocomp/offline/tracking_replay.h"
 #include "mocomp/sim/tracking_experiment.h"
 
 namespace mocomp {
@@ -168,8 +168,10 @@ void BM_EstimateCommandOneHour(benchmark::State& state) {
       (std::filesystem::temp_directory_path() / "mocomp_bench_estimate").string();
   for (auto _ : state) {
     const TrackingSession s = io::ReadSession(dir, /*read_truth=*/false);
-    benchmark::DoNotOptimize(
-        io::ReplayTrackingToFiles(s, TrackingMode::kTight, out + ".tum", out + ".csv").rows);
+    benchmark::DoNotOptimize(io::WriteEstimateFiles(TrackingMode::kTight, out + ".tum",
+                                                    out + ".csv",
+                                                    ReplayInPieces(s, TrackingMode::kTight))
+                                 .rows);
   }
   for (const char* suffix : {".tum", ".csv", "_nis.csv", "_counters.csv"})
     std::filesystem::remove(out + suffix);

@@ -16,6 +16,6 @@ mocomp_add_library(calib
     src/time_offset_calibration.cc
     src/tracking_cross_check.cc
     src/windowed_smoother.cc
-  PUBLIC_DEPS mocomp::core Ceres::ceres  # the residuals' public headers are Ceres cost functions
+  PUBLIC_DEPS mocomp::core mocomp::offline Ceres::ceres  # the residuals' public headers are Ceres cost functions
   PRIVATE_DEPS ${OpenCV_LIBS})
 add_subdirectory(io)

@@ -13,7 +13,6 @@ mocomp_add_library(core
     src/motion_bank.cc
     src/motion_predictor.cc
     src/ots_imu_ekf.cc
-    src/occlusion_test.cc
     src/point_set_fit.cc
     src/process_noise_scale.cc
     src/pose_trajectory.cc
@@ -24,6 +23,6 @@ mocomp_add_library(core
     src/se3_lowpass.cc
     src/serial_chain.cc
     src/task_space_controller.cc
-    src/tracking_evaluation.cc
-    src/tracking_replay.cc
+    src/tracking_estimate.cc
+    src/tracking_session.cc
   PUBLIC_DEPS Eigen3::Eigen)

@@ -6,11 +6,14 @@ target_link_libraries(mocomp_testing PUBLIC mocomp::core GTest::gtest PRIVATE mo
 file(GLOB MOCOMP_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/core/test/*_test.cc)
 mocomp_add_test(core_test SOURCES ${MOCOMP_CORE_TESTS} DEPS mocomp::core)
 
+file(GLOB MOCOMP_OFFLINE_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/offline/test/*_test.cc)
+mocomp_add_test(offline_test SOURCES ${MOCOMP_OFFLINE_TESTS} DEPS mocomp::offline)
+
 file(GLOB MOCOMP_SIM_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/sim/test/*_test.cc)
-mocomp_add_test(sim_test SOURCES ${MOCOMP_SIM_TESTS} DEPS mocomp::sim)
+mocomp_add_test(sim_test SOURCES ${MOCOMP_SIM_TESTS} DEPS mocomp::sim mocomp::offline)
 
 file(GLOB MOCOMP_IO_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/io/test/*_test.cc)
-mocomp_add_test(io_test SOURCES ${MOCOMP_IO_TESTS} DEPS mocomp::io)
+mocomp_add_test(io_test SOURCES ${MOCOMP_IO_TESTS} DEPS mocomp::io mocomp::offline)
 target_compile_definitions(io_test PRIVATE MOCOMP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # Reading a session needs neither the simulator nor the solvers: io_test, which reads and writes
 # session folders, must not load Bullet, Ceres or OpenCV.
@@ -25,7 +28,7 @@ if(Python3_Interpreter_FOUND)
 endif()
 
 file(GLOB MOCOMP_NET_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/net/test/*_test.cc)
-mocomp_add_test(net_test SOURCES ${MOCOMP_NET_TESTS} DEPS mocomp::net)
+mocomp_add_test(net_test SOURCES ${MOCOMP_NET_TESTS} DEPS mocomp::net mocomp::offline)
 
 file(GLOB MOCOMP_SIM_CONFIG_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/sim/config/test/*_test.cc)
 mocomp_add_test(sim_config_test SOURCES ${MOCOMP_SIM_CONFIG_TESTS} DEPS mocomp::sim_config)

@@ -15,7 +15,7 @@ add_executable(mocomp
   src/tracking_commands.cc
   src/tracking_report.cc)
 target_include_directories(mocomp PRIVATE src)
-target_link_libraries(mocomp PRIVATE mocomp::sim_config mocomp::calib_io mocomp::io mocomp::calib
+target_link_libraries(mocomp PRIVATE mocomp::sim_config mocomp::calib_io mocomp::io mocomp::offline mocomp::calib
   mocomp::sim mocomp::net mocomp::core CLI11::CLI11
   nlohmann_json::nlohmann_json mocomp_compile_options)
 target_compile_definitions(mocomp PRIVATE

@@ -10,8 +10,8 @@
 
 #include "mocomp/core/frames.h"
 #include "mocomp/core/ots_imu_ekf.h"
-#include "mocomp/core/tracking_replay.h"
 #include "mocomp/core/tracking_session.h"
+#include "mocomp/offline/tracking_replay.h"
 
 namespace mocomp::bindings {
 

@@ -6,9 +6,9 @@
 #include "bindings.h"
 #include "mocomp/core/check.h"
 #include "mocomp/core/ots_imu_ekf.h"
-#include "mocomp/core/tracking_evaluation.h"
-#include "mocomp/core/tracking_replay.h"
 #include "mocomp/core/tracking_session.h"
+#include "mocomp/offline/tracking_evaluation.h"
+#include "mocomp/offline/tracking_replay.h"
 
 namespace py = pybind11;
 

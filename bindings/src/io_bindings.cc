@@ -13,6 +13,7 @@
 #include "mocomp/io/euroc.h"
 #include "mocomp/io/respiratory_trace.h"
 #include "mocomp/io/session_io.h"
+#include "mocomp/offline/tracking_replay.h"
 
 namespace py = pybind11;
 
@@ -84,7 +85,8 @@ void BindIo(py::module_& m) {
         io::EstimateFilesSummary s;
         {
           py::gil_scoped_release release;
-          s = io::ReplayTrackingToFiles(session, ParseTrackingMode(mode), tum_path, csv_path);
+          const TrackingMode m = ParseTrackingMode(mode);
+          s = io::WriteEstimateFiles(m, tum_path, csv_path, ReplayInPieces(session, m));
         }
         py::dict d;
         d["rows"] = s.rows;

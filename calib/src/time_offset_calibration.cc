@@ -8,7 +8,7 @@
 
 #include "mocomp/core/check.h"
 #include "mocomp/core/se3.h"
-#include "mocomp/core/tracking_evaluation.h"
+#include "mocomp/core/tracking_session.h"
 
 namespace mocomp::calib {
 

@@ -16,7 +16,7 @@
 #include "mocomp/core/marker_noise_model.h"
 #include "mocomp/core/point_set_fit.h"
 #include "mocomp/core/se3.h"
-#include "mocomp/core/tracking_replay.h"
+#include "mocomp/offline/tracking_replay.h"
 
 namespace mocomp::calib {
 

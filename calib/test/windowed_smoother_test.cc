@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "mocomp/core/se3.h"
-#include "mocomp/core/tracking_evaluation.h"
+#include "mocomp/offline/tracking_evaluation.h"
 #include "mocomp/sim/tracking_experiment.h"
 
 namespace mocomp::calib {

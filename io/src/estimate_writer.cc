@@ -157,14 +157,14 @@ void EstimateWriter::Close(const OtsImuEkfCounters& counters) {
   WriteCountersCsv(FilterFileStem(csv_path_) + "_counters.csv", counters);
 }
 
-EstimateFilesSummary ReplayTrackingToFiles(const TrackingSession& session, TrackingMode mode,
-                                           const std::string& tum_path,
-                                           const std::string& csv_path) {
+EstimateFilesSummary WriteEstimateFiles(TrackingMode mode, const std::string& tum_path,
+                                        const std::string& csv_path,
+                                        const EstimatePieceSource& replay) {
   // A piece of 16384 rows (33 s at 500 Hz, 8 MB with the covariances) keeps both threads busy.
   constexpr size_t kPieceRows = 1 << 14;
   EstimateFilesSummary summary;
   std::optional<EstimateWriter> writer;  // opened at the first row: no files when nothing starts
-  summary.counters = ReplayTracking(session, mode, kPieceRows, [&](TrackingEstimate& piece) {
+  summary.counters = replay(kPieceRows, [&](TrackingEstimate& piece) {
     if (!writer) {
       writer.emplace(tum_path, csv_path, mode);
       summary.t_first_s = piece.t_s.front();

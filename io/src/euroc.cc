@@ -6,7 +6,6 @@
 
 #include "mocomp/core/check.h"
 #include "mocomp/core/se3.h"
-#include "mocomp/core/tracking_evaluation.h"
 #include "mocomp/io/csv_reader.h"
 #include "mocomp/io/session_io.h"
 #include "mocomp/io/yaml_reader.h"

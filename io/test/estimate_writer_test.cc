@@ -1,4 +1,5 @@
 #include "mocomp/io/estimate_writer.h"
+#include "mocomp/offline/tracking_replay.h"
 
 #include <filesystem>
 #include <fstream>
@@ -77,9 +78,11 @@ INSTANTIATE_TEST_SUITE_P(AllModes, EstimateWriterInMode,
 
 TEST(EstimateWriter, ReplayToFilesWritesWhatTheCommandPrints) {
   const std::string dir = TempDir("to_files");
-  const TrackingEstimate whole = ReplayTracking(ShortSession(), TrackingMode::kTight);
+  const TrackingSession session = ShortSession();
+  const TrackingEstimate whole = ReplayTracking(session, TrackingMode::kTight);
   const EstimateFilesSummary s =
-      ReplayTrackingToFiles(ShortSession(), TrackingMode::kTight, dir + "/e.tum", dir + "/e.csv");
+      WriteEstimateFiles(TrackingMode::kTight, dir + "/e.tum", dir + "/e.csv",
+                         ReplayInPieces(session, TrackingMode::kTight));
   EXPECT_EQ(s.rows, whole.t_s.size());
   EXPECT_EQ(s.t_first_s, whole.t_s.front());
   EXPECT_EQ(s.t_last_s, whole.t_s.back());
@@ -95,7 +98,8 @@ TEST(EstimateWriter, WritesNothingWhenTheFilterNeverStarts) {
   TrackingSession blind = ShortSession();
   for (OtsFrame& f : blind.ots) f.num_markers = 0;
   const EstimateFilesSummary s =
-      ReplayTrackingToFiles(blind, TrackingMode::kTight, dir + "/e.tum", dir + "/e.csv");
+      WriteEstimateFiles(TrackingMode::kTight, dir + "/e.tum", dir + "/e.csv",
+                         ReplayInPieces(blind, TrackingMode::kTight));
   EXPECT_EQ(s.rows, 0u);
   EXPECT_EQ(s.counters.frames_fused, 0);
   EXPECT_TRUE(std::filesystem::is_empty(dir));

@@ -10,8 +10,8 @@
 
 #include "mocomp/core/imu_rate_compensator.h"
 #include "mocomp/core/se3.h"
-#include "mocomp/core/tracking_replay.h"
 #include "mocomp/net/igtl_client.h"
+#include "mocomp/offline/tracking_replay.h"
 #include "mocomp_testing.h"
 
 namespace mocomp::net {

@@ -17,7 +17,7 @@ import tempfile
 
 # The programs and libraries shown, in the order of the layers (top depends on lower).
 SHOWN = ["mocomp", "_mocomp", "mocomp_sim_config", "mocomp_calib_io", "mocomp_calib",
-         "mocomp_sim", "mocomp_net", "mocomp_io", "mocomp_core"]
+         "mocomp_sim", "mocomp_net", "mocomp_io", "mocomp_offline", "mocomp_core"]
 # Third-party names as a user knows them.
 EXTERNAL = [("Ceres", "Ceres"), ("opencv", "OpenCV"), ("Bullet", "Bullet"),
             ("mocomp_bullet", "Bullet"), ("yaml-cpp", "yaml-cpp"), ("Eigen", "Eigen"),

@@ -2,7 +2,7 @@
 // should be.
 #include <gtest/gtest.h>
 
-#include "mocomp/core/tracking_evaluation.h"
+#include "mocomp/offline/tracking_evaluation.h"
 #include "mocomp/sim/tracking_experiment.h"
 
 namespace mocomp {

@@ -6,8 +6,8 @@
 
 #include <gtest/gtest.h>
 
-#include "mocomp/core/tracking_evaluation.h"
-#include "mocomp/core/tracking_replay.h"
+#include "mocomp/offline/tracking_evaluation.h"
+#include "mocomp/offline/tracking_replay.h"
 
 namespace mocomp::sim {
 namespace {

@@ -18,9 +18,9 @@
 #include "mocomp/core/check.h"
 #include "mocomp/core/repeated_stamps.h"
 #include "mocomp/core/se3.h"
-#include "mocomp/core/tracking_evaluation.h"
 #include "mocomp/io/calibration_session_io.h"
 #include "mocomp/io/session_io.h"
+#include "mocomp/offline/tracking_evaluation.h"
 
 namespace mocomp::tools {
 namespace {

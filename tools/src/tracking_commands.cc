@@ -11,15 +11,15 @@
 #include "mocomp/calib/tracking_cross_check.h"
 #include "mocomp/calib/windowed_smoother.h"
 #include "mocomp/core/check.h"
-#include "mocomp/core/occlusion_test.h"
 #include "mocomp/core/se3.h"
-#include "mocomp/core/tracking_evaluation.h"
-#include "mocomp/core/tracking_replay.h"
 #include "mocomp/io/csv_writer.h"
 #include "mocomp/io/diodem.h"
 #include "mocomp/io/estimate_writer.h"
 #include "mocomp/io/euroc.h"
 #include "mocomp/io/session_io.h"
+#include "mocomp/offline/occlusion_test.h"
+#include "mocomp/offline/tracking_evaluation.h"
+#include "mocomp/offline/tracking_replay.h"
 #include "report_util.h"
 
 namespace mocomp::tools {
@@ -65,8 +65,9 @@ void AddEstimateCommand(CLI::App& app) {
     const TrackingSession session = io::ReadSession(a->session, /*read_truth=*/false);
     const std::filesystem::path out(a->out);
     if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
-    const io::EstimateFilesSummary est = io::ReplayTrackingToFiles(
-        session, ParseTrackingMode(a->mode), a->out, Stem(a->out) + ".csv");
+    const TrackingMode mode = ParseTrackingMode(a->mode);
+    const io::EstimateFilesSummary est =
+        io::WriteEstimateFiles(mode, a->out, Stem(a->out) + ".csv", ReplayInPieces(session, mode));
     MOCOMP_THROW_UNLESS(est.rows > 0, a->session << ": the filter never started (no frame "
                                                     "with 3 or more usable target markers)");
     const OtsImuEkfCounters& c = est.counters;

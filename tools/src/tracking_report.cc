@@ -14,10 +14,10 @@
 
 #include "mocomp/calib/tracking_cross_check.h"
 #include "mocomp/calib/windowed_smoother.h"
-#include "mocomp/core/tracking_evaluation.h"
-#include "mocomp/core/tracking_replay.h"
 #include "mocomp/io/estimate_writer.h"
 #include "mocomp/io/session_io.h"
+#include "mocomp/offline/tracking_evaluation.h"
+#include "mocomp/offline/tracking_replay.h"
 #include "report_util.h"
 
 namespace mocomp::tools {

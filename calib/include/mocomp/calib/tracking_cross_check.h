@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "mocomp/calib/windowed_smoother.h"
-#include "mocomp/core/tracking_evaluation.h"
-#include "mocomp/core/tracking_replay.h"
+#include "mocomp/offline/tracking_evaluation.h"
+#include "mocomp/offline/tracking_replay.h"
 
 namespace mocomp::calib {
 

@@ -12,7 +12,7 @@
 #include "mocomp/core/frames.h"
 #include "mocomp/core/ots_imu_ekf.h"
 #include "mocomp/core/sensor_samples.h"
-#include "mocomp/core/tracking_replay.h"
+#include "mocomp/core/tracking_estimate.h"
 #include "mocomp/core/tracking_session.h"
 
 namespace mocomp::calib {

@@ -1,6 +1,7 @@
 #ifndef MOCOMP_CORE_TRACKING_SESSION_H_
 #define MOCOMP_CORE_TRACKING_SESSION_H_
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,11 @@ struct TrackingSession {
   std::vector<OtsFrame> ots;
   std::vector<StampedPose> truth_W_T_O;  // simulator only, empty for real data
 };
+
+// The pose of a stamped trajectory (a truth, a pose stream) at time t, interpolated on SE(3);
+// false outside its time range and between two samples more than max_gap_s apart.
+bool TruthAt(const std::vector<StampedPose>& truth, double t_s, Pose* W_T_O,
+             double max_gap_s = std::numeric_limits<double>::infinity());
 
 }  // namespace mocomp
 

@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-#include "mocomp/core/tracking_replay.h"
+#include "mocomp/core/tracking_estimate.h"
 #include "mocomp/core/tracking_session.h"
 #include "mocomp/io/csv_writer.h"
 #include "mocomp/io/text_writer.h"
@@ -64,12 +64,12 @@ struct EstimateFilesSummary {
   OtsImuEkfCounters counters;
 };
 
-// `mocomp estimate`: replays the session (ReplayTracking) and writes the estimate as it goes with
-// an EstimateWriter, holding a few thousand rows instead of the whole trajectory. When the filter
-// never starts, nothing is written and `rows` is 0.
-EstimateFilesSummary ReplayTrackingToFiles(const TrackingSession& session, TrackingMode mode,
-                                           const std::string& tum_path,
-                                           const std::string& csv_path);
+// `mocomp estimate`: runs a replay in `mode` (ReplayInPieces(session, mode)) and writes its
+// estimate as it comes with an EstimateWriter, holding a few thousand rows instead of the whole
+// trajectory. When the filter never starts, nothing is written and `rows` is 0.
+EstimateFilesSummary WriteEstimateFiles(TrackingMode mode, const std::string& tum_path,
+                                        const std::string& csv_path,
+                                        const EstimatePieceSource& replay);
 
 }  // namespace mocomp::io
 

@@ -1,13 +1,13 @@
-#ifndef MOCOMP_CORE_TRACKING_EVALUATION_H_
-#define MOCOMP_CORE_TRACKING_EVALUATION_H_
+#ifndef MOCOMP_OFFLINE_TRACKING_EVALUATION_H_
+#define MOCOMP_OFFLINE_TRACKING_EVALUATION_H_
 
 #include <cstdint>
 #include <limits>
 #include <string>
 #include <vector>
 
-#include "mocomp/core/tracking_replay.h"
 #include "mocomp/core/tracking_session.h"
+#include "mocomp/offline/tracking_replay.h"
 
 namespace mocomp {
 
@@ -92,11 +92,6 @@ struct HiddenMarkerScore {
 HiddenMarkerScore ScoreByHiddenMarkers(const TrackingSession& session, TrackingMode mode,
                                        const HiddenMarkerOptions& options = {});
 
-// The truth at time t (interpolated on SE(3)); false outside the truth's time range and between
-// two samples more than max_gap_s apart.
-bool TruthAt(const std::vector<StampedPose>& truth, double t_s, Pose* W_T_O,
-             double max_gap_s = std::numeric_limits<double>::infinity());
-
 }  // namespace mocomp
 
-#endif  // MOCOMP_CORE_TRACKING_EVALUATION_H_
+#endif  // MOCOMP_OFFLINE_TRACKING_EVALUATION_H_

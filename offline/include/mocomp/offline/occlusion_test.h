@@ -1,12 +1,12 @@
-#ifndef MOCOMP_CORE_OCCLUSION_TEST_H_
-#define MOCOMP_CORE_OCCLUSION_TEST_H_
+#ifndef MOCOMP_OFFLINE_OCCLUSION_TEST_H_
+#define MOCOMP_OFFLINE_OCCLUSION_TEST_H_
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
-#include "mocomp/core/tracking_replay.h"
 #include "mocomp/core/tracking_session.h"
+#include "mocomp/offline/tracking_replay.h"
 
 namespace mocomp {
 
@@ -48,4 +48,4 @@ OcclusionTestScore ScoreByOcclusionWindows(const TrackingSession& session, Track
 
 }  // namespace mocomp
 
-#endif  // MOCOMP_CORE_OCCLUSION_TEST_H_
+#endif  // MOCOMP_OFFLINE_OCCLUSION_TEST_H_

@@ -1,4 +1,4 @@
-#include "mocomp/core/tracking_evaluation.h"
+#include "mocomp/offline/tracking_evaluation.h"
 
 #include <algorithm>
 #include <cmath>

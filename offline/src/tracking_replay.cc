@@ -1,4 +1,4 @@
-#include "mocomp/core/tracking_replay.h"
+#include "mocomp/offline/tracking_replay.h"
 
 #include <algorithm>
 #include <utility>
@@ -7,22 +7,6 @@
 #include "mocomp/core/point_set_fit.h"
 
 namespace mocomp {
-
-TrackingMode ParseTrackingMode(const std::string& name) {
-  if (name == "tight") return TrackingMode::kTight;
-  if (name == "loose") return TrackingMode::kLoose;
-  if (name == "ots-only") return TrackingMode::kOtsOnly;
-  throw std::invalid_argument("unknown tracking mode '" + name + "' (tight, loose, ots-only)");
-}
-
-const char* TrackingModeName(TrackingMode mode) {
-  switch (mode) {
-    case TrackingMode::kTight: return "tight";
-    case TrackingMode::kLoose: return "loose";
-    case TrackingMode::kOtsOnly: return "ots-only";
-  }
-  return "?";
-}
 
 namespace {
 
@@ -128,6 +112,13 @@ OtsImuEkfCounters ReplayTracking(const TrackingSession& session, TrackingMode mo
   }
   hand_over();
   return ekf.counters();
+}
+
+EstimatePieceSource ReplayInPieces(const TrackingSession& session, TrackingMode mode) {
+  return [&session, mode](size_t piece_rows,
+                          const std::function<void(TrackingEstimate & piece)>& take) {
+    return ReplayTracking(session, mode, piece_rows, take);
+  };
 }
 
 }  // namespace mocomp

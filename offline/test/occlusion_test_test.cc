@@ -1,4 +1,4 @@
-#include "mocomp/core/occlusion_test.h"
+#include "mocomp/offline/occlusion_test.h"
 
 #include <gtest/gtest.h>
 

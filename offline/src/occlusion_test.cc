@@ -1,4 +1,4 @@
-#include "mocomp/core/occlusion_test.h"
+#include "mocomp/offline/occlusion_test.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include "mocomp/core/check.h"
 #include "mocomp/core/marker_noise_model.h"
 #include "mocomp/core/point_set_fit.h"
-#include "mocomp/core/tracking_evaluation.h"
+#include "mocomp/offline/tracking_evaluation.h"
 
 namespace mocomp {
 
