@@ -43,9 +43,9 @@ struct Warm {
     sim::TrackingScenario sc = sim::TrackingScenario::Default();
     sc.duration_s = 20.0;
     sc.phases.clear();
-    sc.filter_acceleration_model = model;
-    sc.filter_motion_bank = bank;
-    if (adaptive) sc.filter_process_noise = io::RecordingFilterOptions().process_noise;
+    sc.filter_motion.acceleration_model = model;
+    sc.filter_motion.motion_bank = bank;
+    if (adaptive) sc.filter_motion.process_noise = io::RecordingFilterOptions().process_noise;
     session = sim::SimulateTrackingSession(sc);
     // The benchmarks feed frames that do not fit the state; the gate must not skip the work.
     session.filter.gate_chi2 = 1e12;
@@ -147,7 +147,7 @@ void BM_EstimateOneHourFromFiles(benchmark::State& state) {
   if (!std::filesystem::exists(dir + "/imu.csv")) {
     sim::TrackingScenario sc = sim::TrackingScenario::Default();
     sc.duration_s = 3600.0;
-    sc.filter_acceleration_model = ModelOf(state);
+    sc.filter_motion.acceleration_model = ModelOf(state);
     io::WriteSession(dir, sim::SimulateTrackingSession(sc));
   }
   for (auto _ : state) {

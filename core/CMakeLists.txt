@@ -11,6 +11,7 @@ mocomp_add_library(core
     src/imu_rate_compensator.cc
     src/motion_compensation.cc
     src/motion_bank.cc
+    src/motion_model_options.cc
     src/motion_predictor.cc
     src/ots_imu_ekf.cc
     src/point_set_fit.cc

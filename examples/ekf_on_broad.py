@@ -52,7 +52,7 @@ def main():
         ev = core.EvaluateTracking(s, est, startup_s=0.0)
         e = ev["outside_blackout"]
         print(f"{name:<22}{e['rms_mm']:>9.2f}{e['max_mm']:>9.2f}{e['rms_deg']:>9.3f}"
-              f"{1e3 * ev['lag_s']:>8.1f}{est.counters['reacquisitions']:>10}")
+              f"{ev['lag_ms']:>8.1f}{est.counters['reacquisitions']:>10}")
     return 0
 
 

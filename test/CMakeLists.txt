@@ -47,13 +47,14 @@ if(TARGET mocomp)
   set_tests_properties(install_and_consume PROPERTIES TIMEOUT 600 COST 500)
 endif()
 
-# The pytest suite (bindings, plots, end-to-end CLI) runs as one CTest test.
+# The pytest suite (bindings, plots, end-to-end CLI) runs as one CTest test: 4-5 min on the
+# development machine, 13.5 min on a day its host ran 3.7 times slower; the timeout is for hangs.
 if(Python3_Interpreter_FOUND AND TARGET mocomp AND TARGET _mocomp)
   add_test(NAME pytest
     COMMAND ${Python3_EXECUTABLE} -m pytest -q -rs ${CMAKE_SOURCE_DIR}/test/python)
   set_tests_properties(pytest PROPERTIES
     ENVIRONMENT "MOCOMP_BIN=$<TARGET_FILE:mocomp>;MOCOMP_SHARED_DIR=${MOCOMP_SHARED_DIR};PYTHONPATH=${CMAKE_SOURCE_DIR}/python"
-    TIMEOUT 900 COST 1000)
+    TIMEOUT 1800 COST 1000)
 endif()
 
 file(GLOB MOCOMP_CALIB_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/calib/test/*_test.cc)

@@ -31,8 +31,6 @@ inline Eigen::VectorXd ToVector(const std::vector<double>& v) {
 }
 // N x 3 rows of vectors.
 pybind11::array_t<double> VectorsToArray(const std::vector<Eigen::Vector3d>& v);
-// The filter's counters by name.
-pybind11::dict CountersToDict(const OtsImuEkfCounters& c);
 // "imu-input", "acceleration-state" or "jerk-state"; ValueError for another name.
 AccelerationModel AccelerationModelFromName(const std::string& name);
 

@@ -4,9 +4,11 @@
 #include <pybind11/stl.h>
 
 #include "bindings.h"
+#include "dict_fields.h"
 #include "mocomp/core/check.h"
 #include "mocomp/core/ots_imu_ekf.h"
 #include "mocomp/core/tracking_session.h"
+#include "mocomp/offline/occlusion_test.h"
 #include "mocomp/offline/tracking_evaluation.h"
 #include "mocomp/offline/tracking_replay.h"
 
@@ -50,18 +52,6 @@ const char* FrameResultName(FrameResult r) {
       return "not_finite";
   }
   return "unknown";
-}
-
-py::dict Stats(const PoseErrorStats& s) {
-  py::dict d;
-  d["rms_mm"] = 1e3 * s.rms_m;
-  d["rms_along_mm"] = 1e3 * s.rms_along_m;  // NaN without camera centres
-  d["rms_across_mm"] = 1e3 * s.rms_across_m;
-  d["max_mm"] = 1e3 * s.max_m;
-  d["rms_deg"] = s.rms_rad * 180.0 / M_PI;
-  d["max_deg"] = s.max_rad * 180.0 / M_PI;
-  d["samples"] = s.n;
-  return d;
 }
 
 // One OTS frame from arrays: marker positions (K x 3, m, in W), their indices and qualities.
@@ -114,23 +104,6 @@ std::vector<OtsFrame> RowsToFrames(const Eigen::MatrixXd& a) {
 }
 
 }  // namespace
-
-py::dict CountersToDict(const OtsImuEkfCounters& c) {
-  py::dict d;
-  d["imu_samples"] = c.imu_samples;
-  d["imu_rejected"] = c.imu_rejected;
-  d["frames_fused"] = c.frames_fused;
-  d["frames_too_old"] = c.frames_too_old;
-  d["frames_out_of_order"] = c.frames_out_of_order;
-  d["frames_pending_dropped"] = c.frames_pending_dropped;
-  d["frames_without_markers"] = c.frames_without_markers;
-  d["markers_used"] = c.markers_used;
-  d["markers_dropped"] = c.markers_dropped;
-  d["markers_gated"] = c.markers_gated;
-  d["reacquisitions"] = c.reacquisitions;
-  d["frames_inflated"] = c.frames_inflated;
-  return d;
-}
 
 void BindTrackingTypes(py::module_& m) {
   py::class_<OtsImuEkfOptions>(
@@ -350,7 +323,7 @@ void BindTrackingTypes(py::module_& m) {
                                return a;
                              })
       .def_property_readonly("counters",
-                             [](const TrackingEstimate& e) { return CountersToDict(e.counters); })
+                             [](const TrackingEstimate& e) { return ToDict(e.counters); })
       .def("__len__", [](const TrackingEstimate& e) { return e.t_s.size(); });
 }
 
@@ -404,8 +377,7 @@ void BindEstimation(py::module_& m) {
                              "the factor on the markers' noise covariance, from the residuals "
                              "of each frame's own rigid fit (1 with "
                              "process_noise_time_constant_s 0)")
-      .def_property_readonly("counters",
-                             [](const OtsImuEkf& f) { return CountersToDict(f.counters()); });
+      .def_property_readonly("counters", [](const OtsImuEkf& f) { return ToDict(f.counters()); });
 
   m.def(
       "ReplayTracking",
@@ -422,29 +394,61 @@ void BindEstimation(py::module_& m) {
       [](const TrackingSession& s, const TrackingEstimate& e, double startup_s) {
         TrackingEvaluationOptions o;
         o.startup_s = startup_s;
-        const TrackingEvaluation ev = EvaluateTracking(s, e, o);
-        py::dict d;
-        d["outside_blackout"] = Stats(ev.outside_blackout);
-        d["three_plus"] = Stats(ev.three_plus);
-        d["one_two"] = Stats(ev.one_two);
-        d["one"] = Stats(ev.one);
-        d["two"] = Stats(ev.two);
-        d["blackout"] = Stats(ev.blackout);
-        d["after_blackout"] = Stats(ev.after_blackout);
-        d["blackout_sigma_ratio"] = ev.blackout_sigma_ratio;
-        d["recovery_s"] = ev.recovery_s;
-        d["lag_s"] = ev.lag_s;
-        d["nees_in_bounds"] = ev.nees_in_bounds;
-        d["nis_in_bounds"] = ev.nis_in_bounds;
-        d["nees_mean"] = ev.nees_mean;
-        d["nis_mean_per_dof"] = ev.nis_mean_per_dof;
-        return d;
+        return ToDict(EvaluateTracking(s, e, o));
       },
       py::arg("session"), py::arg("estimate"), py::arg("startup_s") = 2.0,
-      "Errors of an estimate against the session's truth (mm, deg) by phase, lag (s), NEES/NIS "
+      "Errors of an estimate against the session's truth (mm, deg) by phase, lag_ms, NEES/NIS "
       "consistency; rms_along_mm / rms_across_mm: the position error along the line of sight "
       "from the cameras' centre and across it (per axis), NaN without camera centres. "
       "ValueError without truth.");
+
+  m.def(
+      "ScoreByHiddenMarkers",
+      [](const TrackingSession& s, const std::string& mode, int hide_every, int drop_every) {
+        HiddenMarkerOptions o;
+        o.hide_every = hide_every;
+        o.drop_every = drop_every;
+        HiddenMarkerScore score;
+        {
+          py::gil_scoped_release release;
+          score = ScoreByHiddenMarkers(s, ParseTrackingMode(mode), o);
+        }
+        return ToDict(score);
+      },
+      py::arg("session"), py::arg("mode") = "tight", py::arg("hide_every") = 5,
+      py::arg("drop_every") = 20,
+      "Scores an estimator without truth (real recordings; `mocomp evaluate --hidden-markers`): "
+      "one marker of every hide_every-th frame and every drop_every-th frame whole (0: none) "
+      "are hidden from it and predicted from its estimate (the defaults are the command's). "
+      "Returns {hidden_rms_mm, "
+      "hidden_max_mm, hidden_n, dropped_rms_mm, dropped_max_mm, dropped_n}; ValueError when "
+      "nothing could be scored.");
+
+  m.def(
+      "ScoreByOcclusionWindows",
+      [](const TrackingSession& s, const std::string& mode, const std::string& kind,
+         double window_s, double period_s) {
+        OcclusionTestOptions o;
+        MOCOMP_THROW_UNLESS(kind == "blackout" || kind == "single-marker",
+                            "kind: blackout or single-marker expected, not '" << kind << "'");
+        o.kind = kind == "blackout" ? OcclusionTestOptions::Kind::kBlackout
+                                    : OcclusionTestOptions::Kind::kSingleMarker;
+        o.window_s = window_s;
+        o.period_s = period_s;
+        OcclusionTestScore score;
+        {
+          py::gil_scoped_release release;
+          score = ScoreByOcclusionWindows(s, ParseTrackingMode(mode), o);
+        }
+        return ToDict(score);
+      },
+      py::arg("session"), py::arg("mode") = "tight", py::arg("kind") = "blackout",
+      py::arg("window_s") = 0.2, py::arg("period_s") = 5.0,
+      "The occlusion test of a recording (`mocomp evaluate --blackout S / --single-marker S`): "
+      "every marker ('blackout') or all but one ('single-marker') hidden for window_s, a window "
+      "every period_s at every phase. Returns {n, rms_mm, max_mm, hold_rms_mm, hold_max_mm, "
+      "windows: [{start_s, end_s, n, rms_mm, max_mm, hold_rms_mm, hold_max_mm}]}, hold_*: holding "
+      "the last pose the OTS saw.");
 
   m.def("ChiSquareQuantile", &ChiSquareQuantile, py::arg("p"), py::arg("dof"),
         "p-quantile of the chi-square distribution (Wilson-Hilferty).");

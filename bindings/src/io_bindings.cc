@@ -4,6 +4,7 @@
 #include <pybind11/stl.h>
 
 #include "bindings.h"
+#include "dict_fields.h"
 #include "mocomp/calib/io/calibration_io.h"
 #include "mocomp/calib/io/tabb.h"
 #include "mocomp/core/check.h"
@@ -92,7 +93,7 @@ void BindIo(py::module_& m) {
         d["rows"] = s.rows;
         d["t_first_s"] = s.t_first_s;
         d["t_last_s"] = s.t_last_s;
-        d["counters"] = CountersToDict(s.counters);
+        d["counters"] = ToDict(s.counters);
         return d;
       },
       py::arg("session"), py::arg("mode"), py::arg("tum_path"), py::arg("csv_path"),

@@ -5,6 +5,7 @@
 #include <pybind11/stl.h>
 
 #include "bindings.h"
+#include "dict_fields.h"
 #include "mocomp/core/check.h"
 #include "mocomp/sim/calibration_experiment.h"
 #include "mocomp/sim/config/scenario_config.h"
@@ -117,16 +118,22 @@ void BindSim(py::module_& m) {
       .def_property(
           "filter_acceleration_model",
           [](const sim::TrackingScenario& s) {
-            return AccelerationModelName(s.filter_acceleration_model);
+            return AccelerationModelName(s.filter_motion.acceleration_model);
           },
           [](sim::TrackingScenario& s, const std::string& name) {
-            s.filter_acceleration_model = AccelerationModelFromName(name);
+            s.filter_motion.acceleration_model = AccelerationModelFromName(name);
           },
           "the EKF's use of the accelerometer (see OtsImuEkfOptions.acceleration_model)")
-      .def_readwrite("filter_jerk_density", &sim::TrackingScenario::filter_jerk_density,
-                     "the EKF's white-jerk prior (m/s^3/sqrt(Hz))")
-      .def_readwrite("filter_snap_density", &sim::TrackingScenario::filter_snap_density,
-                     "the EKF's white-snap prior with the jerk as a state (m/s^4/sqrt(Hz))")
+      .def_property(
+          "filter_jerk_density",
+          [](const sim::TrackingScenario& s) { return s.filter_motion.jerk_density; },
+          [](sim::TrackingScenario& s, double v) { s.filter_motion.jerk_density = v; },
+          "the EKF's white-jerk prior (m/s^3/sqrt(Hz))")
+      .def_property(
+          "filter_snap_density",
+          [](const sim::TrackingScenario& s) { return s.filter_motion.snap_density; },
+          [](sim::TrackingScenario& s, double v) { s.filter_motion.snap_density = v; },
+          "the EKF's white-snap prior with the jerk as a state (m/s^4/sqrt(Hz))")
       .def_property(
           "phases",
           [](const sim::TrackingScenario& s) {
@@ -187,31 +194,7 @@ void BindSim(py::module_& m) {
           run = sim::RunMotionCompensation(o, ParseCompensationMode(mode));
         }
         const sim::MotionCompensationSummary& s = run.summary;
-        py::dict d;
-        d["tool_error_mm"] =
-            py::dict(py::arg("rms") = s.tool_error_mm.rms, py::arg("max") = s.tool_error_mm.max);
-        d["tool_error_deg"] =
-            py::dict(py::arg("rms") = s.tool_error_deg.rms, py::arg("max") = s.tool_error_deg.max);
-        d["ots_error_mm"] =
-            py::dict(py::arg("rms") = s.ots_error_mm.rms, py::arg("max") = s.ots_error_mm.max);
-        d["ots_error_deg"] =
-            py::dict(py::arg("rms") = s.ots_error_deg.rms, py::arg("max") = s.ots_error_deg.max);
-        d["estimate_error_mm"] = py::dict(py::arg("rms") = s.estimate_error_mm.rms,
-                                          py::arg("max") = s.estimate_error_mm.max);
-        d["command_error_mm"] = py::dict(py::arg("rms") = s.command_error_mm.rms,
-                                         py::arg("max") = s.command_error_mm.max);
-        d["motion_range_mm"] = s.motion_range_mm;
-        d["motion_range_deg"] = s.motion_range_deg;
-        d["holds"] = s.holds;
-        d["hold_time_s"] = s.hold_time_s;
-        d["hold_reasons"] = s.hold_reasons;
-        d["max_command_speed_mps"] = s.max_command_speed_mps;
-        d["max_command_accel_mps2"] = s.max_command_accel_mps2;
-        d["stable"] = s.stable;
-        d["max_joint_speed_radps"] = s.max_joint_speed_radps;
-        d["fault_detected_after_s"] = s.fault_detected_after_s;
-        d["covariance_ok"] = s.covariance_ok;
-        d["final_error_mm"] = s.final_error_mm;
+        py::dict d = ToDict(s);
         const size_t n = run.samples.size();
         Eigen::VectorXd t(n);
         Eigen::MatrixXd p(n, 3), r(n, 3), e_p(n, 3), e_r(n, 3), xi(n, 6);

@@ -62,47 +62,6 @@ void Weigh(const double* log_likelihood, double switch_probability, std::vector<
 
 }  // namespace
 
-std::string MotionPriorName(const MotionPrior& prior) {
-  std::string name = AccelerationModelName(prior.model);
-  if (ChainOrder(prior.model) == 0) return name;
-  char density[32];
-  std::snprintf(density, sizeof(density), ":%g", prior.density);
-  return name + density;
-}
-
-bool ParseMotionPrior(const std::string& name, MotionPrior* prior) {
-  const size_t colon = name.find(':');
-  MotionPrior p;
-  if (!ParseAccelerationModel(name.substr(0, colon), &p.model)) return false;
-  if (ChainOrder(p.model) == 0) {
-    if (colon != std::string::npos) return false;
-    *prior = p;
-    return true;
-  }
-  if (colon == std::string::npos) return false;
-  const std::string number = name.substr(colon + 1);
-  char* end = nullptr;
-  p.density = std::strtod(number.c_str(), &end);
-  if (number.empty() || *end != '\0' || !(p.density > 0.0) || !std::isfinite(p.density)) {
-    return false;
-  }
-  *prior = p;
-  return true;
-}
-
-bool ParseMotionBank(const std::vector<std::string>& names, std::vector<MotionPrior>* bank,
-                     std::string* bad_name) {
-  std::vector<MotionPrior> parsed(names.size());
-  for (size_t i = 0; i < names.size(); ++i) {
-    if (!ParseMotionPrior(names[i], &parsed[i])) {
-      *bad_name = names[i];
-      return false;
-    }
-  }
-  *bank = std::move(parsed);
-  return true;
-}
-
 OtsImuEkf::OtsImuEkf(const OtsImuEkfOptions& options, const MotionPrior& prior)
     : OtsImuEkf(WithPrior(options, prior)) {
   in_bank_ = true;

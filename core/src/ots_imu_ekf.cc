@@ -37,15 +37,11 @@ bool OtsImuEkfOptions::IsValid(std::string* why) const {
     return fail("IMU noise densities must be positive and bias walks >= 0");
   }
   if (!(imu_rate_hz > 0.0)) return fail("imu_rate_hz must be positive");
-  if (acceleration_model != AccelerationModel::kImuInput &&
-      acceleration_model != AccelerationModel::kStateWithJerkPrior &&
-      acceleration_model != AccelerationModel::kStateWithSnapPrior) {
-    return fail("unknown acceleration_model");
+  std::string motion_why;
+  if (!MotionModelOptions::IsValid(&motion_why)) {
+    if (why) *why = motion_why;
+    return false;
   }
-  if (!(jerk_density > 0.0)) return fail("jerk_density must be positive");
-  if (!(snap_density > 0.0)) return fail("snap_density must be positive");
-  // Either sign: a tracker whose clock is ahead of the IMU's looks like a negative latency, and
-  // its frames wait (pending) until the IMU reaches their physical time.
   if (!(std::abs(ots_latency_s) <= 10.0)) return fail("ots_latency_s must be finite (|.| <= 10 s)");
   if (!(noise_lateral_m > 0.0 && noise_along_m > 0.0)) return fail("OTS noise must be positive");
   if (!(quality_min >= 0.0 && quality_min <= 1.0)) return fail("quality_min must be in [0, 1]");
@@ -53,22 +49,6 @@ bool OtsImuEkfOptions::IsValid(std::string* why) const {
   if (!(buffer_s > 0.0)) return fail("buffer_s must be positive");
   if (reacquire_after_frames < 0) return fail("reacquire_after_frames must be >= 0");
   if (!(max_covariance_inflation >= 1.0)) return fail("max_covariance_inflation must be >= 1");
-  if (motion_bank.size() > static_cast<size_t>(kMaxMotionBank)) {
-    return fail("a motion bank has at most 8 priors");
-  }
-  for (const MotionPrior& prior : motion_bank) {
-    if (ChainOrder(prior.model) > 0 && !(prior.density > 0.0)) {
-      return fail("a motion bank's densities must be positive");
-    }
-  }
-  std::string process_noise_why;
-  if (!process_noise.IsValid(&process_noise_why)) {
-    if (why) *why = "process_noise: " + process_noise_why;
-    return false;
-  }
-  if (!(bank_switch_probability > 0.0 && bank_switch_probability < 1.0)) {
-    return fail("bank_switch_probability must be in (0, 1)");
-  }
   if (target.markers.size() < 3 ||
       static_cast<int>(target.markers.size()) > OtsFrame::kMaxMarkers) {
     return fail("the target needs 3 to 16 markers");

@@ -19,6 +19,7 @@
 #include "mocomp/io/csv_reader.h"
 #include "mocomp/io/csv_writer.h"
 #include "mocomp/io/text_writer.h"
+#include "mocomp/io/yaml_fields.h"
 #include "mocomp/io/yaml_reader.h"
 #include "tum_rows.h"
 
@@ -45,59 +46,18 @@ OtsImuEkfOptions ReadSessionConfigYaml(const std::string& path, double* ots_rate
   for (const auto& m : bodies["target"]["markers"])
     o.target.markers.push_back(r.Vector3(m, "markers[]"));
   if (const YAML::Node ots = root["ots"]) {
-    r.OnlyKeys(ots, "ots",
-               {"rate_hz", "latency_s", "quality_min", "noise_lateral", "noise_along", "cameras"});
+    YamlFieldReader::Read(r, ots, "ots", [&o](auto* a) { o.SerializeOts(a); }, {"rate_hz"});
     double rate = 60.0;
     r.Get(ots, "rate_hz", &rate);
     if (ots_rate_hz) *ots_rate_hz = rate;
-    r.Get(ots, "latency_s", &o.ots_latency_s);
-    r.Get(ots, "quality_min", &o.quality_min);
-    r.Get(ots, "noise_lateral", &o.noise_lateral_m);
-    r.Get(ots, "noise_along", &o.noise_along_m);
-    if (const YAML::Node c = ots["cameras"]) {
-      for (const auto& p : c) o.W_cameras.push_back(r.Vector3(p, "ots.cameras[]"));
-    }
   }
   if (const YAML::Node imu = root["imu"]) {
-    r.OnlyKeys(imu, "imu",
-               {"rate_hz", "gyro_noise_density", "accel_noise_density", "gyro_bias_walk",
-                "accel_bias_walk"});
-    r.Get(imu, "rate_hz", &o.imu_rate_hz);
-    r.Get(imu, "gyro_noise_density", &o.gyro_noise_density);
-    r.Get(imu, "accel_noise_density", &o.accel_noise_density);
-    r.Get(imu, "gyro_bias_walk", &o.gyro_bias_walk);
-    r.Get(imu, "accel_bias_walk", &o.accel_bias_walk);
+    YamlFieldReader::Read(r, imu, "imu", [&o](auto* a) { o.SerializeImu(a); });
   }
   if (root["W_g"]) o.W_g = r.Vector3(root["W_g"], "W_g");
   if (root["O_T_U"]) o.O_T_U = r.ReadPose(root["O_T_U"], "O_T_U");
   if (const YAML::Node f = root["filter"]) {
-    r.OnlyKeys(f, "filter",
-               {"acceleration_model", "jerk_density", "snap_density", "motion_bank",
-                "bank_switch_probability", "process_noise_time_constant_s",
-                "process_noise_max_scale", "process_noise_nis_deadband", "gate_chi2",
-                "reacquire_after_frames", "max_covariance_inflation", "buffer_s", "init_sigma_p_m",
-                "init_sigma_theta_rad", "init_sigma_v_mps", "init_sigma_ba_mps2",
-                "init_sigma_bw_radps", "init_sigma_a_mps2", "init_sigma_j_mps3"});
-    r.GetNamed(f, "acceleration_model", ParseAccelerationModel, AccelerationModelNames(),
-               &o.acceleration_model);
-    r.Get(f, "jerk_density", &o.jerk_density);
-    r.Get(f, "snap_density", &o.snap_density);
-    r.GetNamedList(f, "motion_bank", ParseMotionPrior, kMotionPriorNames, &o.motion_bank);
-    r.Get(f, "bank_switch_probability", &o.bank_switch_probability);
-    r.Get(f, "process_noise_time_constant_s", &o.process_noise.time_constant_s);
-    r.Get(f, "process_noise_max_scale", &o.process_noise.max_scale);
-    r.Get(f, "process_noise_nis_deadband", &o.process_noise.nis_deadband);
-    r.Get(f, "init_sigma_a_mps2", &o.init_sigma_a_mps2);
-    r.Get(f, "init_sigma_j_mps3", &o.init_sigma_j_mps3);
-    r.Get(f, "gate_chi2", &o.gate_chi2);
-    r.Get(f, "reacquire_after_frames", &o.reacquire_after_frames);
-    r.Get(f, "max_covariance_inflation", &o.max_covariance_inflation);
-    r.Get(f, "buffer_s", &o.buffer_s);
-    r.Get(f, "init_sigma_p_m", &o.init_sigma_p_m);
-    r.Get(f, "init_sigma_theta_rad", &o.init_sigma_theta_rad);
-    r.Get(f, "init_sigma_v_mps", &o.init_sigma_v_mps);
-    r.Get(f, "init_sigma_ba_mps2", &o.init_sigma_ba_mps2);
-    r.Get(f, "init_sigma_bw_radps", &o.init_sigma_bw_radps);
+    YamlFieldReader::Read(r, f, "filter", [&o](auto* a) { o.SerializeFilter(a); });
   }
   std::string why;
   if (!o.IsValid(&why)) r.Fail(root, why);
@@ -185,39 +145,15 @@ void EmitSessionConfig(YAML::Emitter& e, const OtsImuEkfOptions& o, double ots_r
     << YAML::Value << YAML::BeginMap << YAML::Key << "markers" << YAML::Value << YAML::BeginSeq;
   for (const auto& m : o.target.markers) EmitVector(e, m);
   e << YAML::EndSeq << YAML::EndMap << YAML::EndMap;
-  e << YAML::Key << "ots" << YAML::Value << YAML::BeginMap << YAML::Key << "rate_hz" << YAML::Value
-    << ots_rate_hz << YAML::Key << "latency_s" << YAML::Value << o.ots_latency_s << YAML::Key
-    << "quality_min" << YAML::Value << o.quality_min << YAML::Key << "noise_lateral" << YAML::Value
-    << o.noise_lateral_m << YAML::Key << "noise_along" << YAML::Value << o.noise_along_m;
-  if (!o.W_cameras.empty()) {
-    e << YAML::Key << "cameras" << YAML::Value << YAML::BeginSeq;
-    for (const auto& c : o.W_cameras) EmitVector(e, c);
-    e << YAML::EndSeq;
-  }
-  e << YAML::EndMap;
-  e << YAML::Key << "imu" << YAML::Value << YAML::BeginMap << YAML::Key << "rate_hz" << YAML::Value
-    << o.imu_rate_hz << YAML::Key << "gyro_noise_density" << YAML::Value << o.gyro_noise_density
-    << YAML::Key << "accel_noise_density" << YAML::Value << o.accel_noise_density << YAML::Key
-    << "gyro_bias_walk" << YAML::Value << o.gyro_bias_walk << YAML::Key << "accel_bias_walk"
-    << YAML::Value << o.accel_bias_walk << YAML::EndMap;
-  e << YAML::Key << "filter" << YAML::Value << YAML::BeginMap << YAML::Key << "acceleration_model"
-    << YAML::Value << AccelerationModelName(o.acceleration_model) << YAML::Key << "jerk_density"
-    << YAML::Value << o.jerk_density << YAML::Key << "snap_density" << YAML::Value
-    << o.snap_density;
-  if (!o.motion_bank.empty()) {
-    e << YAML::Key << "motion_bank" << YAML::Value << YAML::Flow << YAML::BeginSeq;
-    for (const MotionPrior& prior : o.motion_bank) e << MotionPriorName(prior);
-    e << YAML::EndSeq << YAML::Key << "bank_switch_probability" << YAML::Value
-      << o.bank_switch_probability;
-  }
-  // Always written: a config without it reads as RecordingFilterOptions()'s.
-  e << YAML::Key << "process_noise_time_constant_s" << YAML::Value
-    << o.process_noise.time_constant_s;
-  if (o.process_noise.enabled()) {
-    e << YAML::Key << "process_noise_max_scale" << YAML::Value << o.process_noise.max_scale
-      << YAML::Key << "process_noise_nis_deadband" << YAML::Value << o.process_noise.nis_deadband;
-  }
-  e << YAML::EndMap;
+  // A copy: Serialize is not const. Every key is written, so that a config without
+  // process_noise_time_constant_s (read as RecordingFilterOptions()'s) is never one of ours.
+  OtsImuEkfOptions c = o;
+  YamlFieldWriter::Write(&e, "ots", [&](YamlFieldWriter* w) {
+    e << YAML::Key << "rate_hz" << YAML::Value << ots_rate_hz;
+    c.SerializeOts(w);
+  });
+  YamlFieldWriter::Write(&e, "imu", [&c](YamlFieldWriter* w) { c.SerializeImu(w); });
+  YamlFieldWriter::Write(&e, "filter", [&c](YamlFieldWriter* w) { c.SerializeFilter(w); });
   e << YAML::Key << "W_g" << YAML::Value;
   EmitVector(e, o.W_g);
   e << YAML::Key << "O_T_U" << YAML::Value;

@@ -13,20 +13,20 @@ void ApplyFilter(const SimulateOverrides& o, TrackingScenario* target) {
       "be >= 0");
   if (!o.acceleration_model.empty()) {
     MOCOMP_THROW_UNLESS(
-        ParseAccelerationModel(o.acceleration_model, &target->filter_acceleration_model),
+        ParseAccelerationModel(o.acceleration_model, &target->filter_motion.acceleration_model),
         "unknown acceleration model '" << o.acceleration_model << "' (" << AccelerationModelNames()
                                        << ")");
   }
-  if (o.jerk_density > 0.0) target->filter_jerk_density = o.jerk_density;
-  if (o.snap_density > 0.0) target->filter_snap_density = o.snap_density;
+  if (o.jerk_density > 0.0) target->filter_motion.jerk_density = o.jerk_density;
+  if (o.snap_density > 0.0) target->filter_motion.snap_density = o.snap_density;
   if (!o.motion_bank.empty()) {
     std::string bad;
-    MOCOMP_THROW_UNLESS(ParseMotionBank(o.motion_bank, &target->filter_motion_bank, &bad),
+    MOCOMP_THROW_UNLESS(ParseMotionBank(o.motion_bank, &target->filter_motion.motion_bank, &bad),
                         "unknown motion prior '" << bad << "' (" << kMotionPriorNames << ")");
   }
   if (o.accel_noise_density > 0.0) target->imu.accel_noise_density = o.accel_noise_density;
   if (!std::isnan(o.process_noise_time_constant_s)) {
-    target->filter_process_noise.time_constant_s = o.process_noise_time_constant_s;
+    target->filter_motion.process_noise.time_constant_s = o.process_noise_time_constant_s;
   }
 }
 

@@ -44,9 +44,7 @@ bool TrackingScenario::IsValid(std::string* why) const {
   if (!(ots_rate_hz > 0.0 && std::abs(ots_latency_s) <= 1.0)) {
     return fail("ots_rate_hz must be positive and |ots_latency_s| <= 1 s");
   }
-  if (!(filter_jerk_density > 0.0)) return fail("filter_jerk_density must be positive");
-  if (!(filter_snap_density > 0.0)) return fail("filter_snap_density must be positive");
-  if (!filter_process_noise.IsValid(&inner)) return fail("filter_process_noise: " + inner);
+  if (!filter_motion.IsValid(&inner)) return fail("filter: " + inner);
   if (!(std::abs(W_g.norm() - 9.81) < 0.1)) return fail("|W_g| must be about 9.81 m/s^2");
   for (const OcclusionPhase& p : phases) {
     if (!(p.end_s > p.start_s)) return fail("an occlusion phase must end after it starts");
@@ -97,11 +95,7 @@ OtsImuEkfOptions TargetSensors::FilterOptions() const {
   f.target = sc_.target;
   f.O_T_U = sc_.O_T_U;
   f.W_g = sc_.W_g;
-  f.acceleration_model = sc_.filter_acceleration_model;
-  f.jerk_density = sc_.filter_jerk_density;
-  f.snap_density = sc_.filter_snap_density;
-  f.motion_bank = sc_.filter_motion_bank;
-  f.process_noise = sc_.filter_process_noise;
+  static_cast<MotionModelOptions&>(f) = sc_.filter_motion;
   return f;
 }
 

@@ -44,7 +44,7 @@ def test_calibrated_filter_compensates_the_latency_of_fast_motion(trial):
                                 ("received", cal, "ots-only")):
         est = core.ReplayTracking(session, mode)
         ev = core.EvaluateTracking(session, est, startup_s=0.0)
-        figures[name] = {**ev["outside_blackout"], "lag_ms": 1e3 * ev["lag_s"],
+        figures[name] = {**ev["outside_blackout"], "lag_ms": ev["lag_ms"],
                          "restarts": est.counters["reacquisitions"]}
     tight, received = figures["tight"], figures["received"]
     # Measured 0.48 mm RMS, 2.5 mm max, 0.23 deg, no lag, over 106 s at up to 3.8 m/s; the

@@ -327,3 +327,28 @@ def test_a_diodem_impact_between_imu_samples_is_tracked_through(mocomp_bin, shar
     # Measured 4.7 mm RMS (27 mm at the first frame after the 0.4 s gap) against 68 mm.
     assert scores["inflated"]["hidden_rms_mm"] < 0.2 * scores["gated"]["hidden_rms_mm"]
     assert scores["inflated"]["dropped_rms_mm"] < 1.0
+
+
+def test_python_scores_equal_evaluation_json_key_for_key(tracking_run, mocomp_bin, tmp_path):
+    """The dicts of core.ScoreByHiddenMarkers / ScoreByOcclusionWindows and evaluation.json come
+    from one description of each score: the same keys, units and figures."""
+    from mocomp import core, io
+
+    out, _ = tracking_run
+    r = run([mocomp_bin, "evaluate", "--session", out / "session", "--hidden-markers",
+             "--blackout", "0.2", "--out", tmp_path, "--no-plots"])
+    assert r.returncode == 0, r.stderr
+    j = json.loads((tmp_path / "evaluation.json").read_text())
+    session = io.ReadSession(str(out / "session"))
+    hidden = core.ScoreByHiddenMarkers(session)
+    occlusion = core.ScoreByOcclusionWindows(session, kind="blackout", window_s=0.2)
+    assert set(hidden) == set(j["hidden_markers"]) - {"mode"}
+    assert set(occlusion) == set(j["occlusion_test"]) - {"kind", "window_s", "period_s"}
+    assert set(occlusion["windows"][0]) == set(j["occlusion_test"]["windows"][0])
+    for key, value in hidden.items():
+        expected = j["hidden_markers"][key]  # NaN would be null in JSON
+        assert (value != value) if expected is None else value == pytest.approx(expected, rel=1e-9)
+    assert occlusion["rms_mm"] == pytest.approx(j["occlusion_test"]["rms_mm"], rel=1e-9)
+    assert len(occlusion["windows"]) == len(j["occlusion_test"]["windows"])
+    with pytest.raises(ValueError, match="blackout or single-marker"):
+        core.ScoreByOcclusionWindows(session, kind="dark")

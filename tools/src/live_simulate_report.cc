@@ -10,28 +10,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "json_fields.h"
 #include "mocomp/io/compensator_config.h"
 #include "mocomp/io/session_io.h"
 #include "remote_compensation_link.h"
 #include "report_util.h"
 
 namespace mocomp::tools {
-namespace {
-
-std::vector<std::pair<const char*, double>> Figures(const sim::MotionCompensationSummary& s) {
-  return {{"tool_error_mm.rms", s.tool_error_mm.rms},
-          {"tool_error_mm.max", s.tool_error_mm.max},
-          {"tool_error_deg.rms", s.tool_error_deg.rms},
-          {"tool_error_deg.max", s.tool_error_deg.max},
-          {"ots_error_mm.max", s.ots_error_mm.max},
-          {"estimate_error_mm.rms", s.estimate_error_mm.rms},
-          {"holds", static_cast<double>(s.holds)},
-          {"hold_time_s", s.hold_time_s},
-          {"max_command_speed_mps", s.max_command_speed_mps},
-          {"max_command_accel_mps2", s.max_command_accel_mps2}};
-}
-
-}  // namespace
 
 void RunLiveMotionCompensationCommand(const sim::MotionCompensationOptions& base,
                                       CompensationMode mode, uint64_t seed, int num_seeds,
@@ -52,7 +37,8 @@ void RunLiveMotionCompensationCommand(const sim::MotionCompensationOptions& base
     const sim::MotionCompensationRun cycle = sim::RunMotionCompensation(o, mode);
     nlohmann::json js;
     js["seed"] = o.scenario.seed;
-    const auto fl = Figures(live.summary), fh = Figures(here.summary), fc = Figures(cycle.summary);
+    const auto fl = FlatFigures(live.summary), fh = FlatFigures(here.summary),
+               fc = FlatFigures(cycle.summary);
     for (size_t i = 0; i < fl.size(); ++i) {
       const std::string key = fl[i].first;
       stats.Add("live." + key, fl[i].second);

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "json_fields.h"
 #include "mocomp/io/csv_writer.h"
 #include "report_util.h"
 
@@ -15,16 +16,31 @@ namespace {
 constexpr double kDeg = 180.0 / M_PI;
 
 void WriteRunCsv(const std::string& path, const sim::MotionCompensationRun& run) {
-  io::CsvWriter csv(path, {"t_s", "motion_x_mm", "motion_y_mm", "motion_z_mm", "motion_rx_deg",
-                           "motion_ry_deg", "motion_rz_deg", "err_x_mm", "err_y_mm", "err_z_mm",
-                           "err_rx_deg", "err_ry_deg", "err_rz_deg", "corr_x_mm", "corr_y_mm",
-                           "corr_z_mm", "corr_rx_deg", "corr_ry_deg", "corr_rz_deg", "holding"});
+  io::CsvWriter csv(
+      path, {"t_s",           "motion_x_mm",   "motion_y_mm", "motion_z_mm", "motion_rx_deg",
+             "motion_ry_deg", "motion_rz_deg", "err_x_mm",    "err_y_mm",    "err_z_mm",
+             "err_rx_deg",    "err_ry_deg",    "err_rz_deg",  "corr_x_mm",   "corr_y_mm",
+             "corr_z_mm",     "corr_rx_deg",   "corr_ry_deg", "corr_rz_deg", "holding"});
   for (const sim::MotionCompensationSample& s : run.samples) {
-    csv.Row({s.t_s, 1e3 * s.W_p_motion.x(), 1e3 * s.W_p_motion.y(), 1e3 * s.W_p_motion.z(),
-             kDeg * s.W_r_motion.x(), kDeg * s.W_r_motion.y(), kDeg * s.W_r_motion.z(),
-             1e3 * s.W_e_p.x(), 1e3 * s.W_e_p.y(), 1e3 * s.W_e_p.z(), kDeg * s.W_e_r.x(),
-             kDeg * s.W_e_r.y(), kDeg * s.W_e_r.z(), 1e3 * s.B_xi_Bk[0], 1e3 * s.B_xi_Bk[1],
-             1e3 * s.B_xi_Bk[2], kDeg * s.B_xi_Bk[3], kDeg * s.B_xi_Bk[4], kDeg * s.B_xi_Bk[5],
+    csv.Row({s.t_s,
+             1e3 * s.W_p_motion.x(),
+             1e3 * s.W_p_motion.y(),
+             1e3 * s.W_p_motion.z(),
+             kDeg * s.W_r_motion.x(),
+             kDeg * s.W_r_motion.y(),
+             kDeg * s.W_r_motion.z(),
+             1e3 * s.W_e_p.x(),
+             1e3 * s.W_e_p.y(),
+             1e3 * s.W_e_p.z(),
+             kDeg * s.W_e_r.x(),
+             kDeg * s.W_e_r.y(),
+             kDeg * s.W_e_r.z(),
+             1e3 * s.B_xi_Bk[0],
+             1e3 * s.B_xi_Bk[1],
+             1e3 * s.B_xi_Bk[2],
+             kDeg * s.B_xi_Bk[3],
+             kDeg * s.B_xi_Bk[4],
+             kDeg * s.B_xi_Bk[5],
              s.holding ? 1.0 : 0.0});
   }
   csv.Close();
@@ -49,31 +65,7 @@ void RunMotionCompensationCommand(const sim::MotionCompensationOptions& base, ui
       const sim::MotionCompensationRun run = sim::RunMotionCompensation(o, mode);
       const sim::MotionCompensationSummary& s = run.summary;
       const std::string m = CompensationModeName(mode);
-      const std::pair<const char*, double> figures[] = {
-          {"tool_error_mm.rms", s.tool_error_mm.rms},
-          {"tool_error_mm.max", s.tool_error_mm.max},
-          {"tool_error_deg.rms", s.tool_error_deg.rms},
-          {"tool_error_deg.max", s.tool_error_deg.max},
-          {"ots_error_mm.rms", s.ots_error_mm.rms},
-          {"ots_error_mm.max", s.ots_error_mm.max},
-          {"ots_error_deg.rms", s.ots_error_deg.rms},
-          {"ots_error_deg.max", s.ots_error_deg.max},
-          {"estimate_error_mm.rms", s.estimate_error_mm.rms},
-          {"estimate_error_mm.max", s.estimate_error_mm.max},
-          {"command_error_mm.rms", s.command_error_mm.rms},
-          {"command_error_mm.max", s.command_error_mm.max},
-          {"motion_range_mm", s.motion_range_mm},
-          {"motion_range_deg", s.motion_range_deg},
-          {"max_command_speed_mps", s.max_command_speed_mps},
-          {"max_command_accel_mps2", s.max_command_accel_mps2},
-          {"max_joint_speed_radps", s.max_joint_speed_radps},
-          {"holds", static_cast<double>(s.holds)},
-          {"hold_time_s", s.hold_time_s},
-          {"fault_detected_after_s", s.fault_detected_after_s},
-          {"covariance_ok", s.covariance_ok ? 1.0 : 0.0},
-          {"final_error_mm", s.final_error_mm},
-          {"stable", s.stable ? 1.0 : 0.0}};
-      for (const auto& [key, value] : figures) {
+      for (const auto& [key, value] : FlatFigures(s)) {
         stats.Add(m + "." + key, value);
         js[DottedPointer(m + "." + key)] = JsonNumber(value);
       }
@@ -121,15 +113,16 @@ void RunMotionCompensationCommand(const sim::MotionCompensationOptions& base, ui
 
   const sim::MotionCompensationScenario& sc = base.scenario;
   out << "mocomp motion compensation (paper V.B, Fig. 6): " << sc.description << ", "
-      << sc.duration_s << " s, motion range " << stats.Cell("paper.motion_range_mm", 0) << " mm and "
-      << stats.Cell("paper.motion_range_deg", 1) << " deg, seeds " << seed << ".."
+      << sc.duration_s << " s, motion range " << stats.Cell("paper.motion_range_mm", 0)
+      << " mm and " << stats.Cell("paper.motion_range_deg", 1) << " deg, seeds " << seed << ".."
       << seed + num_seeds - 1 << (num_seeds > 1 ? ", median (worst)" : "") << "\n";
   out << "EKF motion model: " << FilterModelText(sc.target) << "\n";
   out << "target sensors: " << TargetSensorsText(sc.Target()) << "\n";
   out << "virtual-tool error against the true target (and against the OTS, as in the paper)\n\n";
   out << std::left << std::setw(12) << "mode" << std::setw(18) << "RMS mm" << std::setw(18)
       << "max mm" << std::setw(18) << "RMS deg" << std::setw(18) << "max deg" << std::setw(18)
-      << "max mm vs OTS" << "paper\n";
+      << "max mm vs OTS"
+      << "paper\n";
   for (const char* m : {"paper", "predictive"}) {
     const std::string p = std::string(m) + ".";
     out << std::setw(12) << m << std::setw(18) << stats.Cell(p + "tool_error_mm.rms", 3)
@@ -149,10 +142,12 @@ void RunMotionCompensationCommand(const sim::MotionCompensationOptions& base, ui
         << stats.Cell("predictive.fault_detected_after_s", 3) << " s (n/a: absorbed), final error "
         << stats.Cell("predictive.final_error_mm", 3) << " mm\n";
   }
-  out << "predictive RMS mm by stage: EKF estimate " << stats.Cell("predictive.estimate_error_mm.rms", 3)
-      << ", command " << stats.Cell("predictive.command_error_mm.rms", 3) << ", tool "
+  out << "predictive RMS mm by stage: EKF estimate "
+      << stats.Cell("predictive.estimate_error_mm.rms", 3) << ", command "
+      << stats.Cell("predictive.command_error_mm.rms", 3) << ", tool "
       << stats.Cell("predictive.tool_error_mm.rms", 3) << "\n";
-  out << "\nwrote " << out_dir << "/summary.json, paper.csv, predictive.csv (seed " << seed << ")\n";
+  out << "\nwrote " << out_dir << "/summary.json, paper.csv, predictive.csv (seed " << seed
+      << ")\n";
   if (plots && RunPlotScript("motion-comp", out_dir)) {
     out << "wrote " << out_dir << "/fig6_paper.png, fig6_predictive.png\n";
   }

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "json_fields.h"
 #include "subprocess.h"
 
 namespace mocomp::tools {
@@ -25,43 +26,27 @@ std::string Format(double x, int precision) {
 }  // namespace
 
 nlohmann::json FilterModelJson(const sim::TrackingScenario& target) {
-  const AccelerationModel model = target.filter_acceleration_model;
-  nlohmann::json j = {{"acceleration_model", AccelerationModelName(model)}};
-  if (!target.filter_motion_bank.empty()) {
-    std::vector<std::string> bank;
-    for (const MotionPrior& prior : target.filter_motion_bank)
-      bank.push_back(MotionPriorName(prior));
-    j = {{"motion_bank", bank}};
-  } else if (model == AccelerationModel::kStateWithJerkPrior) {
-    j["jerk_density"] = target.filter_jerk_density;
-  } else if (model == AccelerationModel::kStateWithSnapPrior) {
-    j["snap_density"] = target.filter_snap_density;
-  }
-  if (target.filter_process_noise.time_constant_s > 0.0) {
-    j["process_noise_time_constant_s"] = target.filter_process_noise.time_constant_s;
-    j["process_noise_max_scale"] = target.filter_process_noise.max_scale;
-    j["process_noise_nis_deadband"] = target.filter_process_noise.nis_deadband;
-  }
-  return j;
+  return ToJson(target.filter_motion);
 }
 
 std::string FilterModelText(const sim::TrackingScenario& target) {
-  const AccelerationModel model = target.filter_acceleration_model;
+  const AccelerationModel model = target.filter_motion.acceleration_model;
   std::ostringstream os;
-  if (!target.filter_motion_bank.empty()) {
+  if (!target.filter_motion.motion_bank.empty()) {
     os << "motion bank";
-    for (const MotionPrior& prior : target.filter_motion_bank) os << " " << MotionPriorName(prior);
+    for (const MotionPrior& prior : target.filter_motion.motion_bank)
+      os << " " << MotionPriorName(prior);
   } else {
     os << AccelerationModelName(model);
     if (model == AccelerationModel::kStateWithJerkPrior) {
-      os << " (jerk " << target.filter_jerk_density << " m/s^3/sqrt(Hz))";
+      os << " (jerk " << target.filter_motion.jerk_density << " m/s^3/sqrt(Hz))";
     } else if (model == AccelerationModel::kStateWithSnapPrior) {
-      os << " (snap " << target.filter_snap_density << " m/s^4/sqrt(Hz))";
+      os << " (snap " << target.filter_motion.snap_density << " m/s^4/sqrt(Hz))";
     }
   }
-  if (target.filter_process_noise.time_constant_s > 0.0) {
-    os << ", process noise matched to the NIS (" << target.filter_process_noise.time_constant_s
-       << " s)";
+  if (target.filter_motion.process_noise.time_constant_s > 0.0) {
+    os << ", process noise matched to the NIS ("
+       << target.filter_motion.process_noise.time_constant_s << " s)";
   }
   return os.str();
 }

@@ -22,8 +22,8 @@ nlohmann::json::json_pointer DottedPointer(const std::string& dotted,
 // says why on stderr, when it fails; the data files are written before.
 bool RunPlotScript(const std::string& kind, const std::string& dir);
 
-// The EKF's model of the target's motion, for a summary: {acceleration_model, jerk_density} or
-// {acceleration_model, snap_density} (a density only with the acceleration as a state).
+// The EKF's model of the target's motion, for a summary: the keys of a scenario's `filter:`
+// section (MotionModelOptions::Serialize), so that it can be pasted into one.
 nlohmann::json FilterModelJson(const sim::TrackingScenario& target);
 // The same as text: "imu-input", "acceleration-state (jerk 0.5 m/s^3/sqrt(Hz))" or
 // "jerk-state (snap 3 m/s^4/sqrt(Hz))".

@@ -8,6 +8,7 @@
 #include <memory>
 #include <sstream>
 
+#include "json_fields.h"
 #include "mocomp/calib/tracking_cross_check.h"
 #include "mocomp/calib/windowed_smoother.h"
 #include "mocomp/core/check.h"
@@ -259,15 +260,6 @@ void AddEvaluateCommand(CLI::App& app) {
     std::filesystem::create_directories(dir);
     bool have_series = false;
     nlohmann::json j;
-    auto stats = [](const PoseErrorStats& s) {
-      return nlohmann::json{{"rms_mm", 1e3 * s.rms_m},
-                            {"rms_along_mm", JsonNumber(1e3 * s.rms_along_m)},
-                            {"rms_across_mm", JsonNumber(1e3 * s.rms_across_m)},
-                            {"max_mm", 1e3 * s.max_m},
-                            {"rms_deg", s.rms_rad * 180 / M_PI},
-                            {"max_deg", s.max_rad * 180 / M_PI},
-                            {"samples", s.n}};
-    };
     if (!a->estimate.empty()) {
       MOCOMP_THROW_UNLESS(!session.truth_W_T_O.empty(),
                           a->session << "/truth/target.tum: missing; without truth use "
@@ -299,14 +291,7 @@ void AddEvaluateCommand(CLI::App& app) {
       PrintStats(std::cout, "total blackout", ev.blackout);
       PrintStats(std::cout, "0.2 s after blackout", ev.after_blackout);
       std::cout << "  lag " << std::setprecision(1) << 1e3 * ev.lag_s << " ms\n";
-      j["outside_blackout"] = stats(ev.outside_blackout);
-      j["three_plus"] = stats(ev.three_plus);
-      j["one_two"] = stats(ev.one_two);
-      j["two"] = stats(ev.two);
-      j["one"] = stats(ev.one);
-      j["blackout"] = stats(ev.blackout);
-      j["after_blackout"] = stats(ev.after_blackout);
-      j["lag_ms"] = 1e3 * ev.lag_s;
+      j.update(ToJson(ev));
     }
     if (a->cross_check) {
       TrackingSession ekf_session = session;
@@ -331,7 +316,7 @@ void AddEvaluateCommand(CLI::App& app) {
       for (size_t k = 0; k < cc.t_s.size(); ++k) nd.Row({cc.t_s[k], cc.nd2[k], cc.threshold});
       nd.Close();
       have_series = true;
-      j["cross_check"] = {{"difference", stats(cc.difference)},
+      j["cross_check"] = {{"difference", ToJson(cc.difference)},
                           {"nd2_mean", cc.nd2_mean},
                           {"threshold", cc.threshold},
                           {"disagreeing_fraction", cc.disagreeing_fraction},
@@ -352,13 +337,8 @@ void AddEvaluateCommand(CLI::App& app) {
                 << 1e3 * hs.dropped_max_m << " mm (" << hs.dropped_n << " markers)\n"
                 << "  (the OTS's own noise is in these: " << 1e3 * session.filter.noise_along_m
                 << " mm per axis along the line of sight)\n";
-      j["hidden_markers"] = {{"mode", a->mode},
-                             {"hidden_rms_mm", JsonNumber(1e3 * hs.hidden_rms_m)},
-                             {"hidden_max_mm", JsonNumber(1e3 * hs.hidden_max_m)},
-                             {"hidden_n", hs.hidden_n},
-                             {"dropped_rms_mm", JsonNumber(1e3 * hs.dropped_rms_m)},
-                             {"dropped_max_mm", JsonNumber(1e3 * hs.dropped_max_m)},
-                             {"dropped_n", hs.dropped_n}};
+      j["hidden_markers"] = ToJson(hs);
+      j["hidden_markers"]["mode"] = a->mode;
       if (a->blackout_s > 0.0 || a->single_marker_s > 0.0) {
         OcclusionTestOptions oo;
         oo.kind = a->blackout_s > 0.0 ? OcclusionTestOptions::Kind::kBlackout
@@ -371,25 +351,10 @@ void AddEvaluateCommand(CLI::App& app) {
                   << os.windows.size() << " windows): RMS " << 1e3 * os.rms_m << " mm, max "
                   << 1e3 * os.max_m << " mm; holding the last pose: RMS " << 1e3 * os.hold_rms_m
                   << " mm, max " << 1e3 * os.hold_max_m << " mm (" << os.n << " markers)\n";
-        nlohmann::json windows = nlohmann::json::array();
-        for (const OcclusionWindowScore& w : os.windows) {
-          windows.push_back({{"start_s", w.start_s},
-                             {"end_s", w.end_s},
-                             {"n", w.n},
-                             {"rms_mm", 1e3 * w.rms_m},
-                             {"max_mm", 1e3 * w.max_m},
-                             {"hold_rms_mm", 1e3 * w.hold_rms_m},
-                             {"hold_max_mm", 1e3 * w.hold_max_m}});
-        }
-        j["occlusion_test"] = {{"kind", kind},
-                               {"window_s", oo.window_s},
-                               {"period_s", oo.period_s},
-                               {"n", os.n},
-                               {"rms_mm", 1e3 * os.rms_m},
-                               {"max_mm", 1e3 * os.max_m},
-                               {"hold_rms_mm", 1e3 * os.hold_rms_m},
-                               {"hold_max_mm", 1e3 * os.hold_max_m},
-                               {"windows", windows}};
+        nlohmann::json& test = j["occlusion_test"] = ToJson(os);
+        test["kind"] = kind;
+        test["window_s"] = oo.window_s;
+        test["period_s"] = oo.period_s;
       }
     }
     const std::string json_path = dir + "/evaluation.json";

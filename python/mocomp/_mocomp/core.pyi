@@ -4,7 +4,7 @@ mocomp::core (Eigen only, real-time code)
 from __future__ import annotations
 import numpy
 import typing
-__all__: list[str] = ['AdaptiveVelocityFilter', 'AdaptiveVelocityFilterOptions', 'Adjoint', 'ChiSquareQuantile', 'DhJoint', 'DifferentialIk', 'DifferentialIkOptions', 'DisplacementObserver', 'DisplacementObserverOptions', 'EkfState', 'EvaluateTracking', 'ExpSe3', 'ExpSo3', 'Hat', 'Interpolate', 'Inverse', 'LinkPosition', 'LogSe3', 'LogSo3', 'MotionCompensator', 'MotionCompensatorOptions', 'MotionPredictor', 'OtsImuEkf', 'OtsImuEkfOptions', 'PoseTrajectory', 'ReplayTracking', 'SerialChain', 'TargetEstimate', 'TargetEstimateFromEkf', 'TrackingEstimate', 'TrackingSession']
+__all__: list[str] = ['AdaptiveVelocityFilter', 'AdaptiveVelocityFilterOptions', 'Adjoint', 'ChiSquareQuantile', 'DhJoint', 'DifferentialIk', 'DifferentialIkOptions', 'DisplacementObserver', 'DisplacementObserverOptions', 'EkfState', 'EvaluateTracking', 'ExpSe3', 'ExpSo3', 'Hat', 'Interpolate', 'Inverse', 'LinkPosition', 'LogSe3', 'LogSo3', 'MotionCompensator', 'MotionCompensatorOptions', 'MotionPredictor', 'OtsImuEkf', 'OtsImuEkfOptions', 'PoseTrajectory', 'ReplayTracking', 'ScoreByHiddenMarkers', 'ScoreByOcclusionWindows', 'SerialChain', 'TargetEstimate', 'TargetEstimateFromEkf', 'TrackingEstimate', 'TrackingSession']
 class DhJoint:
     """
     One joint: DH = Rz(q + theta_offset) Tz(d) Tx(a) Rx(alpha).
@@ -633,7 +633,7 @@ def ChiSquareQuantile(p: float, dof: int) -> float:
     """
 def EvaluateTracking(session: TrackingSession, estimate: TrackingEstimate, startup_s: float = 2.0) -> dict:
     """
-    Errors of an estimate against the session's truth (mm, deg) by phase, lag (s), NEES/NIS consistency; rms_along_mm / rms_across_mm: the position error along the line of sight from the cameras' centre and across it (per axis), NaN without camera centres. ValueError without truth.
+    Errors of an estimate against the session's truth (mm, deg) by phase, lag_ms, NEES/NIS consistency; rms_along_mm / rms_across_mm: the position error along the line of sight from the cameras' centre and across it (per axis), NaN without camera centres. ValueError without truth.
     """
 def ExpSe3(xi: numpy.ndarray) -> numpy.ndarray:
     """
@@ -670,6 +670,14 @@ def LogSo3(R: numpy.ndarray) -> numpy.ndarray:
 def ReplayTracking(session: TrackingSession, mode: str = 'tight') -> TrackingEstimate:
     """
     Runs a whole session through 'tight' (the paper's EKF), 'loose' or 'ots-only' in one call; returns a TrackingEstimate.
+    """
+def ScoreByHiddenMarkers(session: TrackingSession, mode: str = 'tight', hide_every: int = 5, drop_every: int = 20) -> dict:
+    """
+    Scores an estimator without truth (real recordings; `mocomp evaluate --hidden-markers`): one marker of every hide_every-th frame and every drop_every-th frame whole (0: none) are hidden from it and predicted from its estimate (the defaults are the command's). Returns {hidden_rms_mm, hidden_max_mm, hidden_n, dropped_rms_mm, dropped_max_mm, dropped_n}; ValueError when nothing could be scored.
+    """
+def ScoreByOcclusionWindows(session: TrackingSession, mode: str = 'tight', kind: str = 'blackout', window_s: float = 0.2, period_s: float = 5.0) -> dict:
+    """
+    The occlusion test of a recording (`mocomp evaluate --blackout S / --single-marker S`): every marker ('blackout') or all but one ('single-marker') hidden for window_s, a window every period_s at every phase. Returns {n, rms_mm, max_mm, hold_rms_mm, hold_max_mm, windows: [{start_s, end_s, n, rms_mm, max_mm, hold_rms_mm, hold_max_mm}]}, hold_*: holding the last pose the OTS saw.
     """
 def TargetEstimateFromEkf(ekf: OtsImuEkf) -> TargetEstimate:
     """

@@ -125,7 +125,7 @@ class TrackingScenario:
         the EKF's white-jerk prior (m/s^3/sqrt(Hz))
         """
     @filter_jerk_density.setter
-    def filter_jerk_density(self, arg0: float) -> None:
+    def filter_jerk_density(self, arg1: float) -> None:
         ...
     @property
     def filter_snap_density(self) -> float:
@@ -133,7 +133,7 @@ class TrackingScenario:
         the EKF's white-snap prior with the jerk as a state (m/s^4/sqrt(Hz))
         """
     @filter_snap_density.setter
-    def filter_snap_density(self, arg0: float) -> None:
+    def filter_snap_density(self, arg1: float) -> None:
         ...
     @property
     def hand_held(self) -> HandHeldMotionOptions:

@@ -8,6 +8,7 @@
 #include "mocomp/core/check.h"
 #include "mocomp/io/compensator_config.h"
 #include "mocomp/io/respiratory_trace.h"
+#include "mocomp/io/yaml_fields.h"
 #include "mocomp/io/yaml_reader.h"
 
 namespace mocomp::sim {
@@ -150,19 +151,7 @@ MotionCompensationOptions LoadScenarioYaml(const std::string& path,
     if (const YAML::Node d = n["O_T_M_des"]) sc.O_T_M_des = ReadDesiredRelativePose(r, d);
   }
   if (const YAML::Node f = root["filter"]) {
-    r.OnlyKeys(
-        f, "filter",
-        {"acceleration_model", "jerk_density", "snap_density", "motion_bank",
-         "process_noise_time_constant_s", "process_noise_max_scale", "process_noise_nis_deadband"});
-    r.GetNamed(f, "acceleration_model", ParseAccelerationModel, AccelerationModelNames(),
-               &sc.target.filter_acceleration_model);
-    r.Get(f, "jerk_density", &sc.target.filter_jerk_density);
-    r.Get(f, "snap_density", &sc.target.filter_snap_density);
-    r.GetNamedList(f, "motion_bank", ParseMotionPrior, kMotionPriorNames,
-                   &sc.target.filter_motion_bank);
-    r.Get(f, "process_noise_time_constant_s", &sc.target.filter_process_noise.time_constant_s);
-    r.Get(f, "process_noise_max_scale", &sc.target.filter_process_noise.max_scale);
-    r.Get(f, "process_noise_nis_deadband", &sc.target.filter_process_noise.nis_deadband);
+    io::YamlFieldReader::ReadFields(r, f, "filter", &sc.target.filter_motion);
   }
   if (const YAML::Node s = root["supervisor"]; s && s.IsMap() && s["workspace_center_m"]) {
     r.Fail(s["workspace_center_m"], "workspace_center_m: the run centres it on the robot's start");

@@ -70,9 +70,10 @@ TEST(ScenarioConfig, HandHeldFileStatesTheBuiltInDefault) {
     EXPECT_EQ(f.scenario.target.phases[i].start_s, d.scenario.target.phases[i].start_s);
   }
   EXPECT_EQ(f.scenario.duration_s, d.scenario.duration_s);
-  EXPECT_EQ(f.scenario.target.filter_acceleration_model,
-            d.scenario.target.filter_acceleration_model);
-  EXPECT_EQ(f.scenario.target.filter_snap_density, d.scenario.target.filter_snap_density);
+  EXPECT_EQ(f.scenario.target.filter_motion.acceleration_model,
+            d.scenario.target.filter_motion.acceleration_model);
+  EXPECT_EQ(f.scenario.target.filter_motion.snap_density,
+            d.scenario.target.filter_motion.snap_density);
 }
 
 TEST(ScenarioConfig, BreathingScenarioReadsTheRealTrace) {
@@ -89,8 +90,8 @@ TEST(ScenarioConfig, BreathingScenarioReadsTheRealTrace) {
   }
   EXPECT_NEAR(hi - lo, 0.023, 0.006);
   // A chest moves smoothly: the scenario sets the EKF's smaller jerk prior.
-  EXPECT_EQ(t.filter_acceleration_model, AccelerationModel::kStateWithJerkPrior);
-  EXPECT_NEAR(t.filter_jerk_density, 0.1, 1e-12);
+  EXPECT_EQ(t.filter_motion.acceleration_model, AccelerationModel::kStateWithJerkPrior);
+  EXPECT_NEAR(t.filter_motion.jerk_density, 0.1, 1e-12);
   EXPECT_NEAR(o.compensator.predictive_cutoff_hz, 5.0, 1e-12);
 }
 
@@ -112,7 +113,8 @@ TEST(ScenarioConfig, BadScenarioNamesFileLineAndProblem) {
   EXPECT_NE(snap.find("snap_density must be positive"), std::string::npos) << snap;
   std::ofstream(path) << "filter:\n  process_noise_max_scale: 0.5\n";
   const std::string scale = LoadErrorOf(path);
-  EXPECT_NE(scale.find("filter_process_noise: max_scale must be >= 1"), std::string::npos) << scale;
+  EXPECT_NE(scale.find("filter: process_noise: max_scale must be >= 1"), std::string::npos)
+      << scale;
   std::ofstream(path) << "filter: {acceleration_model: kalman}\n";
   const std::string model = LoadErrorOf(path);
   EXPECT_NE(model.find(path + ":1: acceleration_model: imu-input, acceleration-state or "

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 
 #include "mocomp/core/adaptive_velocity_filter.h"
+#include "mocomp/core/fields.h"
 #include "mocomp/core/frames.h"
 #include "mocomp/core/ots_imu_ekf.h"
 #include "mocomp/core/safety_supervisor.h"
@@ -55,6 +56,29 @@ struct MotionCompensatorOptions {
   SafetySupervisorOptions supervisor;
 
   bool IsValid(std::string* why) const;
+
+  // The keys of a `compensator:` section (the supervisor has a section of its own).
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("mode", &mode);
+    a->Visit("command_cutoff_hz", &command_cutoff_hz);
+    a->Visit("predictive_cutoff_hz", &predictive_cutoff_hz);
+    a->Visit("arm_delay_s", &arm_delay_s);
+    a->Visit("adaptive_velocity", &adaptive_velocity);
+    a->Visit("adaptive_velocity_gain", &adaptive_velocity_gain);
+    a->Visit("velocity_noise_mps", &velocity_noise_mps);
+  }
+};
+
+template <>
+struct FieldNames<CompensationMode> {
+  static bool Parse(const std::string& name, CompensationMode* m) {
+    if (name != "paper" && name != "predictive") return false;
+    *m = ParseCompensationMode(name);
+    return true;
+  }
+  static std::string Name(const CompensationMode& m) { return CompensationModeName(m); }
+  static const char* Expected() { return "paper or predictive"; }
 };
 
 // The latency-compensated target estimate the compensator follows (from the EKF).

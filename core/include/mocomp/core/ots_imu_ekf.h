@@ -13,65 +13,22 @@
 #include "mocomp/core/ekf_model.h"
 #include "mocomp/core/frames.h"
 #include "mocomp/core/marker_noise_model.h"
+#include "mocomp/core/motion_model_options.h"
 #include "mocomp/core/point_set_fit.h"
 #include "mocomp/core/process_noise_scale.h"
 #include "mocomp/core/sensor_samples.h"
 
 namespace mocomp {
 
-// One motion prior of a bank (OtsImuEkfOptions::motion_bank): the model and the density of its
-// prior, jerk (m/s^3/sqrt(Hz)) with kStateWithJerkPrior, snap (m/s^4/sqrt(Hz)) with
-// kStateWithSnapPrior; unused with kImuInput.
-struct MotionPrior {
-  AccelerationModel model = AccelerationModel::kStateWithSnapPrior;
-  double density = 3.0;
-};
-
-// The names of config files: "imu-input", "acceleration-state:J", "jerk-state:S" (J, S the
-// densities). Parse returns false for anything else.
-inline constexpr const char* kMotionPriorNames =
-    "imu-input, acceleration-state:J or jerk-state:S (J, S > 0)";
-std::string MotionPriorName(const MotionPrior& prior);
-bool ParseMotionPrior(const std::string& name, MotionPrior* prior);
-// A bank from its priors' names; on a bad name returns false and names it in *bad_name (*bank is
-// then unchanged).
-bool ParseMotionBank(const std::vector<std::string>& names, std::vector<MotionPrior>* bank,
-                     std::string* bad_name);
-
-inline constexpr int kMaxMotionBank = 8;
-
-struct OtsImuEkfOptions {
+// The motion model (its acceleration model, prior densities, bank and process-noise matching) is
+// the MotionModelOptions base, which a simulated scenario's filter section sets alone.
+struct OtsImuEkfOptions : MotionModelOptions {
   // IMU noise: white noise densities and bias random walks (DESIGN.md section 7).
   double gyro_noise_density = 8.7e-4;   // rad/s/sqrt(Hz)
   double accel_noise_density = 2.0e-2;  // m/s^2/sqrt(Hz)
   double gyro_bias_walk = 3.5e-5;       // rad/s^2/sqrt(Hz)
   double accel_bias_walk = 2.0e-4;      // m/s^3/sqrt(Hz)
   double imu_rate_hz = 500.0;           // sizes the buffer; the accelerometer's bandwidth
-  // The accelerometer as the prediction's input (the paper) or as a measurement of an
-  // acceleration state whose prior is white jerk of jerk_density (kStateWithJerkPrior) or, with
-  // the jerk a state too, white snap of snap_density (kStateWithSnapPrior): the smaller, the
-  // smoother the motion is assumed to be (jerk about 0.5 for hand-held motion, 0.05-0.1 for
-  // breathing; snap about 3 for hand-held motion, 5 for fast, 300-3000 for DIODEM's).
-  AccelerationModel acceleration_model = AccelerationModel::kImuInput;
-  double jerk_density = 0.5;  // m/s^3/sqrt(Hz)
-  double snap_density = 3.0;  // m/s^4/sqrt(Hz)
-  // A bank of priors from stiff to loose instead of the one above (empty: the one above). Each
-  // prior runs as a filter of its own on the same samples (multiple-model adaptive estimation);
-  // every frame weighs them by how well each predicted its markers (the likelihood of the
-  // markers under each filter's prior, a marker outside the gate counted as at the gate), and
-  // the output is the mixture of their estimates. No prior has to suit the motion: the weights
-  // move to a loose one when the motion is fast and back to a stiff one when it is smooth.
-  std::vector<MotionPrior> motion_bank;
-  // The probability per frame that the motion changes to another prior of the bank (spread
-  // evenly): the weights' memory, about 1 / (rate * p) frames; it keeps each weight above
-  // p / size, so that no prior is locked out.
-  double bank_switch_probability = 0.05;
-  // Covariance matching of the motion's process noise (ProcessNoiseScale): the gyro's and the
-  // accelerometer's noise densities (with kImuInput) or the gyro's and the prior's (jerk,
-  // snap) are scaled by the square root of a factor that follows the frames' NIS, so that the
-  // gains open when the motion is faster than the densities allow. Off by default
-  // (time_constant_s = 0).
-  ProcessNoiseScaleOptions process_noise;
   // The OTS: latency (of either sign: negative when the tracker's clock is ahead of the IMU's),
   // per-marker noise (larger along the line of sight from the cameras) and the quality below
   // which a marker counts as not seen.
@@ -123,6 +80,40 @@ struct OtsImuEkfOptions {
   // The span (s) of the delayed-state buffer: LatencySpan(ots_latency_s, buffer_s).
   double BufferSpan() const;
   bool IsValid(std::string* why) const;
+
+  // The keys of a session's config.yaml, by section (io/session_io.cc): `ots:` (its rate_hz is
+  // the session's, not the filter's), `imu:` and `filter:`.
+  template <class Archive>
+  void SerializeOts(Archive* a) {
+    a->Visit("latency_s", &ots_latency_s);
+    a->Visit("quality_min", &quality_min);
+    a->Visit("noise_lateral", &noise_lateral_m);
+    a->Visit("noise_along", &noise_along_m);
+    a->Visit("cameras", &W_cameras);
+  }
+  template <class Archive>
+  void SerializeImu(Archive* a) {
+    a->Visit("rate_hz", &imu_rate_hz);
+    a->Visit("gyro_noise_density", &gyro_noise_density);
+    a->Visit("accel_noise_density", &accel_noise_density);
+    a->Visit("gyro_bias_walk", &gyro_bias_walk);
+    a->Visit("accel_bias_walk", &accel_bias_walk);
+  }
+  template <class Archive>
+  void SerializeFilter(Archive* a) {
+    MotionModelOptions::Serialize(a);
+    a->Visit("gate_chi2", &gate_chi2);
+    a->Visit("reacquire_after_frames", &reacquire_after_frames);
+    a->Visit("max_covariance_inflation", &max_covariance_inflation);
+    a->Visit("buffer_s", &buffer_s);
+    a->Visit("init_sigma_p_m", &init_sigma_p_m);
+    a->Visit("init_sigma_theta_rad", &init_sigma_theta_rad);
+    a->Visit("init_sigma_v_mps", &init_sigma_v_mps);
+    a->Visit("init_sigma_ba_mps2", &init_sigma_ba_mps2);
+    a->Visit("init_sigma_bw_radps", &init_sigma_bw_radps);
+    a->Visit("init_sigma_a_mps2", &init_sigma_a_mps2);
+    a->Visit("init_sigma_j_mps3", &init_sigma_j_mps3);
+  }
 };
 
 // What became of an OTS frame.
@@ -151,6 +142,22 @@ struct OtsImuEkfCounters {
   int64_t markers_gated = 0;    // rejected by the chi-square gate (outliers)
   int64_t reacquisitions = 0;   // restarts from a frame after the estimate was lost
   int64_t frames_inflated = 0;  // fused after inflating the covariance (max_covariance_inflation)
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("imu_samples", &imu_samples);
+    a->Visit("imu_rejected", &imu_rejected);
+    a->Visit("frames_fused", &frames_fused);
+    a->Visit("frames_too_old", &frames_too_old);
+    a->Visit("frames_out_of_order", &frames_out_of_order);
+    a->Visit("frames_pending_dropped", &frames_pending_dropped);
+    a->Visit("frames_without_markers", &frames_without_markers);
+    a->Visit("markers_used", &markers_used);
+    a->Visit("markers_dropped", &markers_dropped);
+    a->Visit("markers_gated", &markers_gated);
+    a->Visit("reacquisitions", &reacquisitions);
+    a->Visit("frames_inflated", &frames_inflated);
+  }
 };
 
 // The tightly coupled OTS/IMU error-state Kalman filter of paper IV: IMU samples drive the

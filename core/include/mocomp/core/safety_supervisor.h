@@ -47,6 +47,22 @@ struct SafetySupervisorOptions {
   double resume_after_s = 0.2;
 
   bool IsValid(std::string* why) const;
+
+  // The keys of a `supervisor:` section: the limits a user sets; the estimate's age and lead
+  // and the follow time constant are the design's.
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("max_time_without_frame_s", &max_time_without_frame_s);
+    a->Visit("max_sigma_p_m", &max_sigma_p_m);
+    a->Visit("max_jump_m", &max_jump_m);
+    a->Visit("workspace_center_m", &W_workspace_center);
+    a->Visit("workspace_half_extent_m", &workspace_half_extent_m);
+    a->Visit("max_speed_mps", &max_speed_mps);
+    a->Visit("max_accel_mps2", &max_accel_mps2);
+    a->Visit("max_rate_radps", &max_rate_radps);
+    a->Visit("max_angular_accel_radps2", &max_angular_accel_radps2);
+    a->Visit("resume_after_s", &resume_after_s);
+  }
 };
 
 // The last stage before the robot: it passes the desired pose on while the target estimate is
@@ -79,8 +95,7 @@ class SafetySupervisor {
   const Vector6d& twist() const { return V_; }  // [v (m/s) in W; w (rad/s) in W]
 
  private:
-  HoldReason Check(const Pose& W_T_M_goal, const Pose& W_T_M_raw,
-                   const TargetStatus& target);
+  HoldReason Check(const Pose& W_T_M_goal, const Pose& W_T_M_raw, const TargetStatus& target);
   void Follow(double dt_s, const Pose& goal, const Vector6d& goal_twist);
 
   SafetySupervisorOptions options_;

@@ -37,6 +37,10 @@ class Reader {
   // Fails on a key of `map` not in `allowed`.
   void OnlyKeys(const YAML::Node& map, const std::string& section,
                 std::initializer_list<const char*> allowed) const {
+    OnlyKeys(map, section, std::vector<std::string>(allowed.begin(), allowed.end()));
+  }
+  void OnlyKeys(const YAML::Node& map, const std::string& section,
+                const std::vector<std::string>& allowed) const {
     if (!map.IsMap()) Fail(map, section + " must be a map");
     std::set<std::string> ok(allowed.begin(), allowed.end());
     for (const auto& kv : map) {

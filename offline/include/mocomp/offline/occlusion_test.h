@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "mocomp/core/fields.h"
 #include "mocomp/core/tracking_session.h"
 #include "mocomp/offline/tracking_replay.h"
 
@@ -33,12 +34,33 @@ struct OcclusionWindowScore {
   int64_t n = 0;                      // hidden markers scored
   double rms_m = 0.0, max_m = 0.0;
   double hold_rms_m = 0.0, hold_max_m = 0.0;  // holding the last pose
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("start_s", &start_s);
+    a->Visit("end_s", &end_s);
+    a->Visit("n", &n);
+    a->Visit("rms_mm", &rms_m, kMmPerM);
+    a->Visit("max_mm", &max_m, kMmPerM);
+    a->Visit("hold_rms_mm", &hold_rms_m, kMmPerM);
+    a->Visit("hold_max_mm", &hold_max_m, kMmPerM);
+  }
 };
 
 struct OcclusionTestScore {
   std::vector<OcclusionWindowScore> windows;  // with at least one scored marker, by start
   int64_t n = 0;
   double rms_m = 0.0, max_m = 0.0, hold_rms_m = 0.0, hold_max_m = 0.0;  // over all windows
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("n", &n);
+    a->Visit("rms_mm", &rms_m, kMmPerM);
+    a->Visit("max_mm", &max_m, kMmPerM);
+    a->Visit("hold_rms_mm", &hold_rms_m, kMmPerM);
+    a->Visit("hold_max_mm", &hold_max_m, kMmPerM);
+    a->Visit("windows", &windows);
+  }
 };
 
 // Throws std::invalid_argument for invalid options, when the estimator never starts, or when

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "mocomp/core/fields.h"
 #include "mocomp/core/tracking_session.h"
 #include "mocomp/offline/tracking_replay.h"
 
@@ -25,6 +26,18 @@ struct PoseErrorStats {
   // says how much of the error is its. NaN without camera centres.
   double rms_along_m = std::numeric_limits<double>::quiet_NaN();
   double rms_across_m = std::numeric_limits<double>::quiet_NaN();
+
+  // As evaluation.json and Python show it: mm and degrees.
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("rms_mm", &rms_m, kMmPerM);
+    a->Visit("rms_along_mm", &rms_along_m, kMmPerM);
+    a->Visit("rms_across_mm", &rms_across_m, kMmPerM);
+    a->Visit("max_mm", &max_m, kMmPerM);
+    a->Visit("rms_deg", &rms_rad, kDegPerRad);
+    a->Visit("max_deg", &max_rad, kDegPerRad);
+    a->Visit("samples", &n);
+  }
 };
 
 struct TrackingEvaluationOptions {
@@ -62,6 +75,24 @@ struct TrackingEvaluation {
   double nis_in_bounds = 0.0;
   double nees_mean = 0.0;         // expected 6
   double nis_mean_per_dof = 0.0;  // expected 1
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("outside_blackout", &outside_blackout);
+    a->Visit("three_plus", &three_plus);
+    a->Visit("one_two", &one_two);
+    a->Visit("two", &two);
+    a->Visit("one", &one);
+    a->Visit("blackout", &blackout);
+    a->Visit("after_blackout", &after_blackout);
+    a->Visit("blackout_sigma_ratio", &blackout_sigma_ratio);
+    a->Visit("recovery_s", &recovery_s);
+    a->Visit("lag_ms", &lag_s, kMsPerS);
+    a->Visit("nees_in_bounds", &nees_in_bounds);
+    a->Visit("nis_in_bounds", &nis_in_bounds);
+    a->Visit("nees_mean", &nees_mean);
+    a->Visit("nis_mean_per_dof", &nis_mean_per_dof);
+  }
 };
 
 // Throws std::invalid_argument when the session has no truth or the estimate is empty.
@@ -84,6 +115,16 @@ struct HiddenMarkerScore {
   int64_t hidden_n = 0, dropped_n = 0;
   double hidden_rms_m = 0.0, hidden_max_m = 0.0;
   double dropped_rms_m = 0.0, dropped_max_m = 0.0;
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("hidden_rms_mm", &hidden_rms_m, kMmPerM);
+    a->Visit("hidden_max_mm", &hidden_max_m, kMmPerM);
+    a->Visit("hidden_n", &hidden_n);
+    a->Visit("dropped_rms_mm", &dropped_rms_m, kMmPerM);
+    a->Visit("dropped_max_mm", &dropped_max_m, kMmPerM);
+    a->Visit("dropped_n", &dropped_n);
+  }
 };
 
 // Runs the estimator (kTight or kLoose; kOtsOnly predicts with the last pose) on the session

@@ -78,6 +78,12 @@ struct MotionCompensationSample {
 
 struct ErrorSummary {
   double rms = 0.0, max = 0.0;
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("rms", &rms);
+    a->Visit("max", &max);
+  }
 };
 
 struct MotionCompensationSummary {
@@ -107,6 +113,30 @@ struct MotionCompensationSummary {
   double max_joint_speed_radps = 0.0;  // of the joint command (the IK's output)
   bool stable = true;
   double final_error_mm = 0.0;  // tool error in the last 0.5 s (max)
+
+  // The keys of summary.json's per-mode figures and of the Python dict.
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("tool_error_mm", &tool_error_mm);
+    a->Visit("tool_error_deg", &tool_error_deg);
+    a->Visit("ots_error_mm", &ots_error_mm);
+    a->Visit("ots_error_deg", &ots_error_deg);
+    a->Visit("estimate_error_mm", &estimate_error_mm);
+    a->Visit("command_error_mm", &command_error_mm);
+    a->Visit("motion_range_mm", &motion_range_mm);
+    a->Visit("motion_range_deg", &motion_range_deg);
+    a->Visit("max_command_speed_mps", &max_command_speed_mps);
+    a->Visit("max_command_accel_mps2", &max_command_accel_mps2);
+    a->Visit("max_joint_speed_radps", &max_joint_speed_radps);
+    a->Visit("holds", &holds);
+    a->Visit("hold_time_s", &hold_time_s);
+    a->Visit("hold_reasons", &hold_reasons);
+    a->Visit("hold_reason_times_s", &hold_reason_times_s);
+    a->Visit("fault_detected_after_s", &fault_detected_after_s);
+    a->Visit("covariance_ok", &covariance_ok);
+    a->Visit("final_error_mm", &final_error_mm);
+    a->Visit("stable", &stable);
+  }
 };
 
 struct MotionCompensationRun {

@@ -48,11 +48,13 @@ struct TrackingScenario {
   // states with a white-snap prior of 3 m/s^4/sqrt(Hz) suit hand-held motion: 0.297 mm RMS on
   // the default tracking session against 0.322 mm with a white-jerk prior of 0.5 and 0.37 mm
   // with the paper's IMU input (README); other motion takes other densities (scenario files).
-  AccelerationModel filter_acceleration_model = AccelerationModel::kStateWithSnapPrior;
-  double filter_jerk_density = 0.5;               // m/s^3/sqrt(Hz), kStateWithJerkPrior
-  double filter_snap_density = 3.0;               // m/s^4/sqrt(Hz), kStateWithSnapPrior
-  std::vector<MotionPrior> filter_motion_bank;    // not empty: a bank instead of the model above
-  ProcessNoiseScaleOptions filter_process_noise;  // covariance matching of the process noise
+  MotionModelOptions filter_motion = HandHeldMotionModel();
+  static MotionModelOptions HandHeldMotionModel() {
+    MotionModelOptions m;
+    m.acceleration_model = AccelerationModel::kStateWithSnapPrior;
+    m.snap_density = 3.0;
+    return m;
+  }
 
   // 30 s of hand-held motion 1.9 m in front of the OTS in a tilted world, with phases of two
   // markers (8-12 s), one marker (15-18 s), a total blackout (21.0-21.4 s) and two markers
