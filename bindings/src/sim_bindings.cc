@@ -17,20 +17,6 @@
 namespace py = pybind11;
 
 namespace mocomp::bindings {
-namespace {
-
-py::dict Summary(const sim::TaskSpaceRunSummary& s) {
-  py::dict d;
-  d["steady_error_mm"] = 1e3 * s.steady_error_m;
-  d["steady_error_deg"] = s.steady_error_rad * 180.0 / M_PI;
-  d["settle_time_s"] = s.settle_time_s;
-  d["max_error_mm"] = 1e3 * s.max_error_m;
-  d["motion_end_s"] = s.motion_end_s;
-  d["stable"] = s.stable;
-  return d;
-}
-
-}  // namespace
 
 void BindSim(py::module_& m) {
   m.def(
@@ -48,7 +34,7 @@ void BindSim(py::module_& m) {
           e_p.row(i) = run.samples[i].W_e_p.transpose();
           e_r.row(i) = run.samples[i].W_e_r.transpose();
         }
-        py::dict d = Summary(run.summary);
+        py::dict d = ToDict(run.summary);
         d["t_s"] = t;
         d["error_m"] = e_p;
         d["error_rad"] = e_r;

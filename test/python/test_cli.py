@@ -22,6 +22,14 @@ def test_task_space_experiment_writes_the_contract_files(mocomp_bin, shared_dir,
     for name in ("slow_observer.csv", "fast_no_observer.csv", "fig4_task_space.png",
                  "fig5_fast_errors.png", "fig5_slow_errors.png"):
         assert (out / name).stat().st_size > 0, name
+    # Python's run and summary.json come from one description of a run's figures.
+    from mocomp import sim
+    py_run = sim.RunTaskSpaceMove(speed_mps=0.1, use_observer=True, seed=3)
+    figures = {k: v for k, v in py_run.items() if k not in ("t_s", "error_m", "error_rad")}
+    cli = s["per_seed"][0]["fast"]["observer"]
+    assert set(figures) == set(cli)
+    for key, value in figures.items():
+        assert value == pytest.approx(cli[key], rel=1e-9), key
 
 
 def test_main_job_runs_both_modes_and_writes_the_contract_files(mocomp_bin, shared_dir, tmp_path):

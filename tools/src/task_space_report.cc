@@ -11,14 +11,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "json_fields.h"
 #include "mocomp/io/csv_writer.h"
 #include "mocomp/sim/config/task_space_run_csv.h"
 #include "report_util.h"
 
 namespace mocomp::tools {
 namespace {
-
-constexpr double kRadToDeg = 180.0 / M_PI;
 
 struct RunRef {
   const char* speed;     // "slow" / "fast"
@@ -33,24 +32,10 @@ std::vector<RunRef> Runs(const sim::TaskSpaceExperimentResult& r) {
           {"fast", "observer", r.fast_observer}};
 }
 
-// The figures of one run, in the units of summary.json.
-std::map<std::string, double> Figures(const sim::TaskSpaceRunSummary& s) {
-  return {{"steady_error_mm", 1e3 * s.steady_error_m},
-          {"steady_error_deg", kRadToDeg * s.steady_error_rad},
-          {"settle_time_s", s.settle_time_s},
-          {"max_error_mm", 1e3 * s.max_error_m},
-          {"max_error_deg", kRadToDeg * s.max_error_rad},
-          {"final_correction_mm", 1e3 * s.final_correction_m},
-          {"ots_frames_accepted", static_cast<double>(s.ots_frames_accepted)},
-          {"ots_frames_lost", static_cast<double>(s.ots_frames_lost)},
-          {"stable", s.stable ? 1.0 : 0.0}};
-}
-
 }  // namespace
 
-void RunTaskSpaceCommand(const sim::TaskSpaceExperimentOptions& base, uint64_t seed,
-                         int num_seeds, const std::string& out_dir, bool plots,
-                         std::ostream& out) {
+void RunTaskSpaceCommand(const sim::TaskSpaceExperimentOptions& base, uint64_t seed, int num_seeds,
+                         const std::string& out_dir, bool plots, std::ostream& out) {
   SeedStatistics stats;
   nlohmann::json per_seed = nlohmann::json::array();
   for (int k = 0; k < num_seeds; ++k) {
@@ -62,7 +47,7 @@ void RunTaskSpaceCommand(const sim::TaskSpaceExperimentOptions& base, uint64_t s
     nlohmann::json js;
     js["seed"] = o.seed;
     for (const RunRef& r : Runs(result)) {
-      for (const auto& [key, value] : Figures(r.run.summary)) {
+      for (const auto& [key, value] : FlatFigures(r.run.summary)) {
         stats.Add(std::string(r.speed) + "." + r.observer + "." + key, value);
         js[r.speed][r.observer][key] = JsonNumber(value);
       }
@@ -92,8 +77,8 @@ void RunTaskSpaceCommand(const sim::TaskSpaceExperimentOptions& base, uint64_t s
   out << "mocomp task-space experiment (paper V.A, Fig. 4 and 5): " << 1e3 * base.distance_m
       << " mm along W [" << base.W_direction.transpose() << "], seeds " << seed << ".."
       << seed + num_seeds - 1 << (num_seeds > 1 ? ", median (worst)" : "") << "\n\n";
-  out << std::left << std::setw(20) << "run" << std::setw(22) << "steady error mm"
-      << std::setw(22) << "steady error deg" << std::setw(20) << "settle s (<0.1 mm)"
+  out << std::left << std::setw(20) << "run" << std::setw(22) << "steady error mm" << std::setw(22)
+      << "steady error deg" << std::setw(20) << "settle s (<0.1 mm)"
       << "paper\n";
   const char* paper[4] = {"~1 mm", "< 0.1 mm", "~1 mm", "< 0.1 mm, settles in 0.6 s"};
   int i = 0;

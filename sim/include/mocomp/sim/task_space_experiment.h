@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "mocomp/core/arm_model.h"
+#include "mocomp/core/fields.h"
 #include "mocomp/core/frames.h"
 #include "mocomp/core/point_set_fit.h"
 #include "mocomp/core/task_space_controller.h"
@@ -28,7 +29,7 @@ struct TaskSpaceScenario {
   double joint_integral_hz = 0.5;
   double torque_sensor_noise_nm = 0.02;  // 1 sigma per sample
   OtsOptions ots;
-  MarkerBody robot_markers;  // geometry of body M, in M
+  MarkerBody robot_markers;       // geometry of body M, in M
   Pose W_T_B = Pose::Identity();  // true registration of the base in W
   Pose H_T_M = Pose::Identity();  // true pose of the marker body on the hand
   JointVector q_start;            // link side (rad)
@@ -50,9 +51,9 @@ struct TaskSpaceExperimentOptions {
   double slow_speed_mps = 0.01;
   double fast_speed_mps = 0.1;
   double accel_mps2 = 1.0;
-  double settle_before_s = 2.0;   // at rest before the move: the observer converges
-  double hold_after_s = 3.0;      // at rest after the move
-  double steady_window_s = 1.0;   // the steady error is the mean error over the last window
+  double settle_before_s = 2.0;  // at rest before the move: the observer converges
+  double hold_after_s = 3.0;     // at rest after the move
+  double steady_window_s = 1.0;  // the steady error is the mean error over the last window
   double settle_threshold_m = 1e-4;
   // OTS frames captured in [dropout_start_s, dropout_start_s + dropout_duration_s) are lost.
   double dropout_start_s = -1.0;
@@ -86,8 +87,25 @@ struct TaskSpaceRunSummary {
   double max_error_rad = 0.0;
   double final_correction_m = 0.0;  // |translation| of the correction at the end
   int64_t ots_frames_accepted = 0;
-  int64_t ots_frames_lost = 0;     // dropped by the dropout window or too few markers
-  bool stable = true;              // no NaN, error bounded (< 50 mm)
+  int64_t ots_frames_lost = 0;  // dropped by the dropout window or too few markers
+  bool stable = true;           // no NaN, error bounded (< 50 mm)
+
+  // The keys of summary.json's runs and of Python's RunTaskSpaceMove (mm, deg, s); speed and
+  // observer are the keys the runs are filed under.
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("steady_error_mm", &steady_error_m, kMmPerM);
+    a->Visit("steady_error_deg", &steady_error_rad, kDegPerRad);
+    a->Visit("settle_time_s", &settle_time_s);
+    a->Visit("max_error_mm", &max_error_m, kMmPerM);
+    a->Visit("max_error_deg", &max_error_rad, kDegPerRad);
+    a->Visit("final_correction_mm", &final_correction_m, kMmPerM);
+    a->Visit("motion_start_s", &motion_start_s);
+    a->Visit("motion_end_s", &motion_end_s);
+    a->Visit("ots_frames_accepted", &ots_frames_accepted);
+    a->Visit("ots_frames_lost", &ots_frames_lost);
+    a->Visit("stable", &stable);
+  }
 };
 
 struct TaskSpaceRun {
