@@ -106,7 +106,7 @@ int main(int argc, char** argv) {
     const OtsImuEkfOptions truth = s.filter;
     s.filter.O_T_U = s.filter.O_T_U * MakePose({0.01, -0.005, 0.008}, {0.05, -0.03, 0.08});
     s.filter.W_g = ExpSo3({0.03, -0.02, 0.0}) * s.filter.W_g;
-    s.filter.SetOtsLatency(0.015);
+    s.filter.ots.latency_s = 0.015;
     const calib::TargetCalibrationSummary r = calib::CalibrateTarget(s);
     // O_T_U's rotation sigma is of the perturbation on the right (about U's axes).
     Vector6d e;
@@ -114,7 +114,7 @@ int main(int argc, char** argv) {
     e.tail<3>() = LogSo3(truth.O_T_U.linear().transpose() * r.O_T_U.linear());
     O_T_U.Add(e, r.sigma_O_T_U);
     W_g.Add(r.W_g - truth.W_g, r.sigma_W_g);
-    latency.Add(r.latency_s - truth.ots_latency_s, r.sigma_latency_s);
+    latency.Add(r.latency_s - truth.ots.latency_s, r.sigma_latency_s);
     if (seed % 10 == 0)
       std::fprintf(stderr, "target platform: %d of %d seeds\n", seed, target_seeds);
   }

@@ -94,7 +94,7 @@ BENCHMARK(BM_EkfImuPredictionWithBank)->DenseRange(2, 3);
 void BM_EkfFourMarkerUpdate(benchmark::State& state) {
   Warm w(ModelOf(state), {}, state.range(1) != 0);
   OtsImuEkfOptions o = w.session.filter;
-  o.ots_latency_s = 0.0;
+  o.ots.latency_s = 0.0;
   OtsImuEkf ekf(o);
   ImuSample s = w.session.imu[0];
   OtsFrame f = w.session.ots[0];

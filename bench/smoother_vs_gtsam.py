@@ -46,8 +46,8 @@ STARTUP_S = 2.0    # EvaluateTracking's default
 
 def marker_covariance(f, W_p):
     """MarkerNoiseModel::Covariance."""
-    sl2, sa2 = f.noise_lateral_m ** 2, f.noise_along_m ** 2
-    cams = np.asarray(f.W_cameras)
+    sl2, sa2 = f.ots.noise_lateral_m ** 2, f.ots.noise_along_m ** 2
+    cams = np.asarray(f.ots.W_cameras)
     if cams.size == 0:
         return sa2 * np.eye(3)
     u = W_p - cams.mean(axis=0)
@@ -81,7 +81,7 @@ def gtsam_problem(session, state_t, guesses):
     f = session.filter
     U_T_O = np.linalg.inv(f.O_T_U)
     U_markers = [(U_T_O @ np.append(p, 1.0))[:3] for p in np.asarray(f.target_markers)]
-    latency = f.ots_latency_s
+    latency = f.ots.latency_s
     frames = frames_by_time(session)
     frame_at = {round(t_rx - latency, 9): obs for t_rx, obs in frames.items()}
 
@@ -101,7 +101,7 @@ def gtsam_problem(session, state_t, guesses):
         values.insert(V(k), v)
         values.insert(B(k), gtsam.imuBias.ConstantBias(ba, bw))
         for m, W_p, q in frame_at[round(t, 9)]:
-            if not (0 <= m < len(U_markers) and np.all(np.isfinite(W_p)) and q >= f.quality_min):
+            if not (0 <= m < len(U_markers) and np.all(np.isfinite(W_p)) and q >= f.ots.quality_min):
                 continue
             noise = gtsam.noiseModel.Robust.Create(
                 huber, gtsam.noiseModel.Gaussian.Covariance(marker_covariance(f, W_p)))

@@ -29,8 +29,7 @@ def main():
     fit, held_out = calib.CalibrationSession(), calib.CalibrationSession()
     for s, rows in ((fit, slice(0, a.samples)), (held_out, slice(a.samples, None))):
         s.chain, s.robot_markers = everything.chain, everything.robot_markers
-        s.noise_lateral_m, s.noise_along_m = everything.noise_lateral_m, everything.noise_along_m
-        s.W_cameras = everything.W_cameras
+        s.ots = everything.ots
         s.q = everything.q[rows]
         m = everything.markers
         first = 0 if rows.start == 0 else a.samples

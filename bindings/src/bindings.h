@@ -31,6 +31,9 @@ inline Eigen::VectorXd ToVector(const std::vector<double>& v) {
 }
 // N x 3 rows of vectors.
 pybind11::array_t<double> VectorsToArray(const std::vector<Eigen::Vector3d>& v);
+// N x 3 rows <-> vectors (ValueError naming `what` for another shape).
+Eigen::MatrixXd VectorsToRows(const std::vector<Eigen::Vector3d>& v);
+std::vector<Eigen::Vector3d> RowsToVectors(const Eigen::MatrixXd& a, const char* what);
 // "imu-input", "acceleration-state" or "jerk-state"; ValueError for another name.
 AccelerationModel AccelerationModelFromName(const std::string& name);
 

@@ -22,12 +22,6 @@ namespace {
 
 constexpr double kDeg = 180.0 / M_PI;
 
-Eigen::MatrixXd Rows(const std::vector<Eigen::Vector3d>& v) {
-  Eigen::MatrixXd a(v.size(), 3);
-  for (size_t i = 0; i < v.size(); ++i) a.row(i) = v[i].transpose();
-  return a;
-}
-
 calib::PosePairProblem PosePairsFromArrays(const py::array_t<double>& A,
                                            const py::array_t<double>& B, double sigma_m,
                                            double sigma_rad) {
@@ -69,7 +63,7 @@ void BindCalib(py::module_& m) {
       .def_readwrite("chain", &CalibrationSession::chain)
       .def_property(
           "robot_markers",
-          [](const CalibrationSession& s) { return Rows(s.robot_markers.markers); },
+          [](const CalibrationSession& s) { return VectorsToRows(s.robot_markers.markers); },
           [](CalibrationSession& s, const Eigen::MatrixXd& a) {
             MOCOMP_THROW_UNLESS(a.cols() == 3, "robot_markers: an N x 3 array expected");
             s.robot_markers.markers.clear();
@@ -116,15 +110,8 @@ void BindCalib(py::module_& m) {
                   {static_cast<int>(a(r, 1)), a.row(r).segment<3>(2).transpose(), a(r, 5)});
             }
           })
-      .def_readwrite("noise_lateral_m", &CalibrationSession::noise_lateral_m)
-      .def_readwrite("noise_along_m", &CalibrationSession::noise_along_m)
-      .def_property(
-          "W_cameras", [](const CalibrationSession& s) { return Rows(s.W_cameras); },
-          [](CalibrationSession& s, const Eigen::MatrixXd& a) {
-            s.W_cameras.clear();
-            for (Eigen::Index i = 0; i < a.rows(); ++i) s.W_cameras.push_back(a.row(i).transpose());
-          })
-      .def_readwrite("quality_min", &CalibrationSession::quality_min)
+      .def_readwrite("ots", &CalibrationSession::ots,
+                     "the tracker: per-marker noise and the quality threshold (core.OtsSetup)")
       .def_property_readonly("num_samples",
                              [](const CalibrationSession& s) { return s.samples.size(); });
 

@@ -7,6 +7,7 @@
 #include "mocomp/core/displacement_observer.h"
 #include "mocomp/core/flexible_joint.h"
 #include "mocomp/core/motion_predictor.h"
+#include "mocomp/core/ots_setup.h"
 #include "mocomp/core/se3.h"
 #include "mocomp/core/serial_chain.h"
 
@@ -167,17 +168,53 @@ void BindCore(py::module_& m) {
           },
           py::arg("q"), "6 x n Jacobian [v; w] at the origin of H, in Bk.");
 
+  py::class_<OtsSetup>(m, "OtsSetup",
+                       "The optical tracking system as the estimators see it (a session's "
+                       "`ots:` section), held whole by OtsImuEkfOptions.ots, "
+                       "DisplacementObserverOptions.ots and calib.CalibrationSession.ots.")
+      .def(py::init<>())
+      .def_readwrite("rate_hz", &OtsSetup::rate_hz, "nominal frame rate (Hz)")
+      .def_readwrite("latency_s", &OtsSetup::latency_s,
+                     "a frame received at t_rx was taken at t_rx - latency_s (either sign)")
+      .def_readwrite("quality_min", &OtsSetup::quality_min,
+                     "markers below this quality are not used")
+      .def_readwrite("noise_lateral_m", &OtsSetup::noise_lateral_m,
+                     "1 sigma per marker across the line of sight (m)")
+      .def_readwrite("noise_along_m", &OtsSetup::noise_along_m,
+                     "1 sigma per marker along the line of sight (m)")
+      .def_property(
+          "W_cameras", [](const OtsSetup& o) { return VectorsToRows(o.W_cameras); },
+          [](OtsSetup& o, const Eigen::MatrixXd& a) {
+            o.W_cameras = RowsToVectors(a, "W_cameras");
+          },
+          "camera centres in W (K x 3, m); empty: noise_along_m in every direction")
+      .def("CaptureTime", &OtsSetup::CaptureTime, py::arg("t_rx_s"),
+           "the physical time (s) of a frame received at t_rx_s")
+      .def(
+          "IsValid",
+          [](const OtsSetup& o) {
+            std::string why;
+            const bool ok = o.IsValid(&why);
+            return py::make_tuple(ok, why);
+          },
+          "(ok, why)")
+      .def(
+          "__copy__", [](const OtsSetup& o) { return o; }, "A copy.")
+      .def(
+          "__deepcopy__", [](const OtsSetup& o, py::dict) { return o; }, "A copy.");
+
   py::class_<DisplacementObserverOptions>(
       m, "DisplacementObserverOptions",
       "The displacement observer (paper eq. 10-12): its low-pass cutoff at rest (Hz), the rise "
       "with the hand's speed (Hz per m/s) and its bound, the low-pass's poles (1: the paper's, "
-      "2: no velocity step at a frame), the OTS latency it matches (s).")
+      "2: no velocity step at a frame), the OTS it matches (ots: core.OtsSetup).")
       .def(py::init<>())
       .def_readwrite("cutoff_hz", &DisplacementObserverOptions::cutoff_hz)
       .def_readwrite("speed_gain_hz_per_mps", &DisplacementObserverOptions::speed_gain_hz_per_mps)
       .def_readwrite("max_cutoff_hz", &DisplacementObserverOptions::max_cutoff_hz)
       .def_readwrite("lowpass_poles", &DisplacementObserverOptions::lowpass_poles)
-      .def_readwrite("ots_latency_s", &DisplacementObserverOptions::ots_latency_s)
+      .def_readwrite("ots", &DisplacementObserverOptions::ots,
+                     "the OTS that sees the robot (its latency_s, >= 0, is matched)")
       .def_readwrite("history_s", &DisplacementObserverOptions::history_s)
       .def_readwrite("robot_rate_hz", &DisplacementObserverOptions::robot_rate_hz);
 

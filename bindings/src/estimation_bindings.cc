@@ -15,7 +15,6 @@
 namespace py = pybind11;
 
 namespace mocomp::bindings {
-namespace {
 
 std::vector<Eigen::Vector3d> RowsToVectors(const Eigen::MatrixXd& a, const char* what) {
   MOCOMP_THROW_UNLESS(a.cols() == 3 || a.size() == 0, what << ": an N x 3 array expected");
@@ -29,6 +28,8 @@ Eigen::MatrixXd VectorsToRows(const std::vector<Eigen::Vector3d>& v) {
   for (size_t i = 0; i < v.size(); ++i) a.row(i) = v[i].transpose();
   return a;
 }
+
+namespace {
 
 const char* FrameResultName(FrameResult r) {
   switch (r) {
@@ -164,10 +165,8 @@ void BindTrackingTypes(py::module_& m) {
           [](const OtsImuEkfOptions& o) { return o.process_noise.nis_deadband; },
           [](OtsImuEkfOptions& o, double v) { o.process_noise.nis_deadband = v; },
           "the NIS per degree of freedom above 1 that leaves the process noise's scale as it is")
-      .def_readwrite("ots_latency_s", &OtsImuEkfOptions::ots_latency_s)
-      .def_readwrite("noise_lateral_m", &OtsImuEkfOptions::noise_lateral_m)
-      .def_readwrite("noise_along_m", &OtsImuEkfOptions::noise_along_m)
-      .def_readwrite("quality_min", &OtsImuEkfOptions::quality_min)
+      .def_readwrite("ots", &OtsImuEkfOptions::ots,
+                     "the OTS: rate, latency, noise, quality threshold, cameras (core.OtsSetup)")
       .def_readwrite("gate_chi2", &OtsImuEkfOptions::gate_chi2)
       .def_readwrite("buffer_s", &OtsImuEkfOptions::buffer_s)
       .def_readwrite("reacquire_after_frames", &OtsImuEkfOptions::reacquire_after_frames,
@@ -184,12 +183,6 @@ void BindTrackingTypes(py::module_& m) {
             o.target.markers = RowsToVectors(a, "target_markers");
           },
           "marker geometry of the target in O (N x 3, m)")
-      .def_property(
-          "W_cameras", [](const OtsImuEkfOptions& o) { return VectorsToRows(o.W_cameras); },
-          [](OtsImuEkfOptions& o, const Eigen::MatrixXd& a) {
-            o.W_cameras = RowsToVectors(a, "W_cameras");
-          },
-          "camera centres in W (K x 3, m); empty: noise_along in every direction")
       .def_property(
           "O_T_U", [](const OtsImuEkfOptions& o) { return Eigen::Matrix4d(o.O_T_U.matrix()); },
           [](OtsImuEkfOptions& o, const Eigen::Matrix4d& M) { o.O_T_U = PoseFromMatrix(M); },
@@ -247,7 +240,6 @@ void BindTrackingTypes(py::module_& m) {
           "__deepcopy__", [](const TrackingSession& s, py::dict) { return s; }, "A copy.")
       .def_readwrite("filter", &TrackingSession::filter,
                      "the filter setup; a reference into the session (copy.copy it to vary it)")
-      .def_readwrite("ots_rate_hz", &TrackingSession::ots_rate_hz)
       .def_property(
           "imu",
           [](const TrackingSession& s) {

@@ -85,7 +85,8 @@ PoseSuggestionSummary SuggestPoses(const CalibrationSession& session, const Pose
   ThrowUnlessValid(options, "PoseSuggestionOptions");
   MOCOMP_THROW_UNLESS(!candidates.empty(), "pose suggestion: no candidate configurations");
   const SerialChain chain(session.chain);
-  const MarkerNoiseModel noise(session.noise_lateral_m, session.noise_along_m, session.W_cameras);
+  const MarkerNoiseModel noise(session.ots.noise_lateral_m, session.ots.noise_along_m,
+                               session.ots.W_cameras);
   const Parameters x(W_T_B, H_T_M);
   const std::vector<Eigen::Vector3d>& M_p = session.robot_markers.markers;
 
@@ -96,7 +97,7 @@ PoseSuggestionSummary SuggestPoses(const CalibrationSession& session, const Pose
     const Pose B_T_H = chain.ForwardKinematics(s.q);
     for (const MarkerObservation& m : s.markers) {
       if (m.marker < 0 || m.marker >= static_cast<int>(M_p.size()) || !m.W_p.allFinite() ||
-          m.quality < session.quality_min) {
+          m.quality < session.ots.quality_min) {
         continue;
       }
       AddMarkerInformation(x, B_T_H, M_p[m.marker], m.W_p, noise.Whitening(m.W_p), &info);

@@ -22,7 +22,7 @@ namespace mocomp::calib {
 namespace {
 
 MarkerNoiseModel NoiseModel(const CalibrationSession& p) {
-  return MarkerNoiseModel(p.noise_lateral_m, p.noise_along_m, p.W_cameras);
+  return MarkerNoiseModel(p.ots.noise_lateral_m, p.ots.noise_along_m, p.ots.W_cameras);
 }
 
 // The Jacobian of the problem's residuals (no loss) in the tangent spaces of `params`, dense.
@@ -41,7 +41,7 @@ Eigen::MatrixXd DenseJacobian(ceres::Problem& problem, const std::vector<double*
 
 bool Usable(const CalibrationSession& p, const MarkerObservation& m) {
   return m.marker >= 0 && m.marker < static_cast<int>(p.robot_markers.markers.size()) &&
-         m.W_p.allFinite() && m.quality >= p.quality_min;
+         m.W_p.allFinite() && m.quality >= p.ots.quality_min;
 }
 
 // OpenCV's closed form in pose-pair form, A_i X = Z B_i, with A_i = M_T_W (the tracker's view
@@ -252,8 +252,8 @@ bool ClosedFormRobotWorldHandEye(const CalibrationSession& p, const std::string&
   const SerialChain chain(p.chain);
   std::vector<Pose> W_T_M, B_T_H;
   for (const CalibrationSample& s : p.samples) {
-    const PointSetFitResult fit = FitPointSet(p.robot_markers, s.markers.data(),
-                                              static_cast<int>(s.markers.size()), p.quality_min);
+    const PointSetFitResult fit = FitPointSet(
+        p.robot_markers, s.markers.data(), static_cast<int>(s.markers.size()), p.ots.quality_min);
     if (!fit.ok) continue;
     W_T_M.push_back(fit.W_T_body);
     B_T_H.push_back(chain.ForwardKinematics(s.q));
@@ -310,8 +310,8 @@ RobotWorldHandEyeSummary SolveAtKnownNoise(const CalibrationSession& p,
                                                << chain.num_joints() << " expected");
     MOCOMP_THROW_UNLESS(s.q.allFinite(), "calibration: sample " << i << " has non-finite joints");
     B_T_H.push_back(chain.ForwardKinematics(s.q));
-    const PointSetFitResult fit = FitPointSet(p.robot_markers, s.markers.data(),
-                                              static_cast<int>(s.markers.size()), p.quality_min);
+    const PointSetFitResult fit = FitPointSet(
+        p.robot_markers, s.markers.data(), static_cast<int>(s.markers.size()), p.ots.quality_min);
     if (fit.ok) {
       fitted.push_back(static_cast<int>(i));
       W_T_M.push_back(fit.W_T_body);
@@ -476,8 +476,8 @@ RobotWorldHandEyeSummary SolveRobotWorldHandEye(const CalibrationSession& p,
     const double factor = std::max(dof * median / 1.5382, kMinNoiseScale / k);
     if (std::abs(factor - 1.0) < 0.02) break;
     k *= factor;
-    scaled.noise_lateral_m = k * p.noise_lateral_m;
-    scaled.noise_along_m = k * p.noise_along_m;
+    scaled.ots.noise_lateral_m = k * p.ots.noise_lateral_m;
+    scaled.ots.noise_along_m = k * p.ots.noise_along_m;
     s = SolveAtKnownNoise(scaled, o);
     s.noise_scale = k;
     s.scale_iterations = it;

@@ -62,7 +62,7 @@ bool RotationFromRates(const TrackingSession& s, double latency_s, Eigen::Matrix
   std::vector<std::pair<double, Pose>> poses;
   for (const OtsFrame& f : s.ots) {
     const PointSetFitResult fit =
-        FitPointSet(s.filter.target, f.markers.data(), f.num_markers, s.filter.quality_min);
+        FitPointSet(s.filter.target, f.markers.data(), f.num_markers, s.filter.ots.quality_min);
     if (fit.ok && fit.num_used >= 3) poses.emplace_back(f.t_rx_s - latency_s, fit.W_T_body);
   }
   Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
@@ -116,7 +116,7 @@ class CalibrationProblem {
         frames_(std::move(frames)),
         init_(std::move(init)),
         init_latency_(init_latency),
-        noise_(s.filter.noise_lateral_m, s.filter.noise_along_m, s.filter.W_cameras) {}
+        noise_(s.filter.ots.noise_lateral_m, s.filter.ots.noise_along_m, s.filter.ots.W_cameras) {}
 
   // Solves at a latency, from `start`; returns the final cost and the solution in *out.
   double Solve(double latency, const Params& start, Params* out, std::vector<SmoothedState>* states,
@@ -317,7 +317,7 @@ TargetCalibrationSummary CalibrateTarget(const TrackingSession& session,
   // The start: the rotation of O_T_U from the rates (the session's translation kept).
   if (o.rotation_from_rates) {
     Eigen::Matrix3d U_R_O;
-    if (RotationFromRates(s, s.filter.ots_latency_s, &U_R_O)) {
+    if (RotationFromRates(s, s.filter.ots.latency_s, &U_R_O)) {
       s.filter.O_T_U.linear() = U_R_O.transpose();
     } else {
       sum.warnings.push_back(
@@ -328,7 +328,7 @@ TargetCalibrationSummary CalibrateTarget(const TrackingSession& session,
   // which a wrong setup can make diverge), velocities from their differences, biases zero.
   std::vector<Frame> frames;
   std::vector<SmoothedState> init;
-  const double lat0 = s.filter.ots_latency_s;
+  const double lat0 = s.filter.ots.latency_s;
   for (const OtsFrame& f : s.ots) {
     const double t = f.t_rx_s - lat0;
     if (t - o.latency_search_s - 0.01 < s.imu.front().t_s ||
@@ -337,11 +337,12 @@ TargetCalibrationSummary CalibrateTarget(const TrackingSession& session,
     }
     if (!init.empty() && !(t > init.back().t_s + 1e-6)) continue;
     const PointSetFitResult fit =
-        FitPointSet(s.filter.target, f.markers.data(), f.num_markers, s.filter.quality_min);
+        FitPointSet(s.filter.target, f.markers.data(), f.num_markers, s.filter.ots.quality_min);
     if (!fit.ok || fit.num_used < 3) continue;
     Frame fr{f.t_rx_s, {}, {}};
     for (int k = 0; k < f.num_markers; ++k) {
-      if (IsUsableMarker(f.markers[k], M, s.filter.quality_min)) fr.markers.push_back(f.markers[k]);
+      if (IsUsableMarker(f.markers[k], M, s.filter.ots.quality_min))
+        fr.markers.push_back(f.markers[k]);
     }
     fr.gated.assign(fr.markers.size(), false);
     frames.push_back(fr);

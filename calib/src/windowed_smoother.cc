@@ -98,7 +98,7 @@ void AddNormalEquations(const ceres::Problem& problem, ceres::ResidualBlockId id
 
 struct WindowedSmoother::Impl {
   Impl(const OtsImuEkfOptions& f, const WindowedSmootherOptions& o)
-      : filter(f), options(o), noise(f.noise_lateral_m, f.noise_along_m, f.W_cameras) {
+      : filter(f), options(o), noise(f.ots.noise_lateral_m, f.ots.noise_along_m, f.ots.W_cameras) {
     ceres::Problem::Options po;
     po.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
     po.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
@@ -293,7 +293,7 @@ bool WindowedSmoother::AddImu(const ImuSample& sample) {
   m.imu.push_back(sample);
   // Frames that waited for the IMU to reach their physical time.
   while (!m.pending.empty() &&
-         m.pending.front().frame.t_rx_s - m.filter.ots_latency_s <= sample.t_s) {
+         m.filter.ots.CaptureTime(m.pending.front().frame.t_rx_s) <= sample.t_s) {
     const Impl::Pending p = m.pending.front();
     m.pending.pop_front();
     InsertFrame(p.frame, p.has_guess ? &p.guess : nullptr);
@@ -303,7 +303,7 @@ bool WindowedSmoother::AddImu(const ImuSample& sample) {
 
 bool WindowedSmoother::AddFrame(const OtsFrame& frame, const EkfState* initial_guess) {
   Impl& m = *impl_;
-  const double t = frame.t_rx_s - m.filter.ots_latency_s;
+  const double t = m.filter.ots.CaptureTime(frame.t_rx_s);
   if (std::isfinite(t) && !m.imu.empty() && m.imu.back().t_s < t) {
     // The IMU has not reached the frame's physical time yet (a latency shorter than the IMU
     // period): wait for it, a bounded number of frames.
@@ -320,13 +320,13 @@ bool WindowedSmoother::AddFrame(const OtsFrame& frame, const EkfState* initial_g
 
 bool WindowedSmoother::InsertFrame(const OtsFrame& frame, const EkfState* initial_guess) {
   Impl& m = *impl_;
-  const double t = frame.t_rx_s - m.filter.ots_latency_s;
+  const double t = m.filter.ots.CaptureTime(frame.t_rx_s);
   const bool have_prev = !m.states.empty();
   const double t_prev = have_prev ? m.states.back()->t_s : -std::numeric_limits<double>::infinity();
   int usable = 0;
   for (int k = 0; k < frame.num_markers; ++k) {
     usable += IsUsableMarker(frame.markers[k], static_cast<int>(m.U_markers.size()),
-                             m.filter.quality_min);
+                             m.filter.ots.quality_min);
   }
   if (!std::isfinite(t) || usable == 0 || !(t > t_prev + 1e-6) || m.imu.empty() ||
       m.imu.back().t_s < t || m.imu.front().t_s > t) {
@@ -347,8 +347,8 @@ bool WindowedSmoother::InsertFrame(const OtsFrame& frame, const EkfState* initia
   } else if (have_prev) {
     s->blocks.Set(pre.Predict(prev, m.filter.W_g));
   } else {
-    const PointSetFitResult fit =
-        FitPointSet(m.filter.target, frame.markers.data(), frame.num_markers, m.filter.quality_min);
+    const PointSetFitResult fit = FitPointSet(m.filter.target, frame.markers.data(),
+                                              frame.num_markers, m.filter.ots.quality_min);
     if (!fit.ok) {
       ++summary_.frames_skipped;
       return false;
@@ -360,7 +360,8 @@ bool WindowedSmoother::InsertFrame(const OtsFrame& frame, const EkfState* initia
   m.AddBlocks(s.get());
   for (int k = 0; k < frame.num_markers; ++k) {
     const MarkerObservation& o = frame.markers[k];
-    if (!IsUsableMarker(o, static_cast<int>(m.U_markers.size()), m.filter.quality_min)) continue;
+    if (!IsUsableMarker(o, static_cast<int>(m.U_markers.size()), m.filter.ots.quality_min))
+      continue;
     s->markers.push_back(m.problem->AddResidualBlock(
         MakeMarkerFactor(m.U_markers[o.marker], o.W_p, m.noise.Covariance(o.W_p)), m.huber.get(),
         s->blocks.pose));
@@ -472,7 +473,7 @@ SmootherResult SmoothSession(const TrackingSession& session, const WindowedSmoot
     const OtsFrame& f = session.ots[j++];
     EkfState guess;
     const bool have_guess =
-        EkfGuessAt(ekf, session.filter.O_T_U, f.t_rx_s - session.filter.ots_latency_s, &guess);
+        EkfGuessAt(ekf, session.filter.O_T_U, session.filter.ots.CaptureTime(f.t_rx_s), &guess);
     smoother.AddFrame(f, have_guess ? &guess : nullptr);
   }
   SmootherResult r;

@@ -23,8 +23,8 @@ TEST(RobotWorldHandEye, RecoversKnownParametersWithoutNoise) {
   sc.bumped_samples = 0;
   const sim::CalibrationData d = sim::SimulateCalibration(sc);
   CalibrationSession p = d.session;
-  p.noise_lateral_m = 1e-4;  // the weights; the data are exact
-  p.noise_along_m = 3e-4;
+  p.ots.noise_lateral_m = 1e-4;  // the weights; the data are exact
+  p.ots.noise_along_m = 3e-4;
   const RobotWorldHandEyeSummary s = SolveRobotWorldHandEye(p);
   ASSERT_TRUE(s.converged) << s.message;
   const PoseDistance dB = Distance(s.W_T_B, d.W_T_B), dM = Distance(s.H_T_M, d.H_T_M);
@@ -303,8 +303,8 @@ TEST(RobotWorldHandEye, TheNoiseScaleComesFromTheDataAndOnlyRealOutliersStandOut
   sc.robot.ots.noise_along_m = 9e-4;
   sc.bump_m = 6e-3;
   sim::CalibrationData d = sim::SimulateCalibration(sc);
-  d.session.noise_lateral_m = 1e-4;  // what the session claims
-  d.session.noise_along_m = 3e-4;
+  d.session.ots.noise_lateral_m = 1e-4;  // what the session claims
+  d.session.ots.noise_along_m = 3e-4;
   const RobotWorldHandEyeSummary s = SolveRobotWorldHandEye(d.session);
   EXPECT_NEAR(s.noise_scale, 3.0, 0.3);
   EXPECT_GT(s.scale_iterations, 1);

@@ -29,7 +29,7 @@ Case MakeCase(uint64_t seed) {
   OtsImuEkfOptions& f = c.session.filter;
   f.O_T_U = f.O_T_U * MakePose({0.01, -0.005, 0.008}, {0.05, -0.03, 0.08});  // 1.4 cm, 5.5 deg
   f.W_g = ExpSo3({0.03, -0.02, 0.0}) * f.W_g;                                // 2 deg
-  f.ots_latency_s = 0.015;                                                   // true 0.030
+  f.ots.latency_s = 0.015;                                                   // true 0.030
   return c;
 }
 
@@ -62,7 +62,7 @@ TEST(TargetCalibration, RecoversImuPoseGravityAndLatencyFromAWrongSetup) {
   ExpectWithinSigmas(e, s.sigma_O_T_U, "O_T_U");
   EXPECT_LT(d.rotation_rad, 0.5 * M_PI / 180);
   ExpectWithinSigmas(s.W_g - c.truth.W_g, s.sigma_W_g, "W_g");
-  EXPECT_NEAR(s.latency_s, c.truth.ots_latency_s, 3.0 * s.sigma_latency_s);
+  EXPECT_NEAR(s.latency_s, c.truth.ots.latency_s, 3.0 * s.sigma_latency_s);
   EXPECT_LT(s.sigma_latency_s, 1e-3);
   // The residuals are the tracker's noise (0.10 / 0.10 / 0.29 mm per axis) once the
   // reflections (0.2 % of the markers) are gated out.
@@ -72,7 +72,7 @@ TEST(TargetCalibration, RecoversImuPoseGravityAndLatencyFromAWrongSetup) {
 
 TEST(TargetCalibration, EstimatesAnUnknownMarkerGeometry) {
   Case c = MakeCase(2);
-  c.session.filter.ots_latency_s = c.truth.ots_latency_s;
+  c.session.filter.ots.latency_s = c.truth.ots.latency_s;
   // A start geometry 2 mm off per marker.
   for (Eigen::Vector3d& m : c.session.filter.target.markers)
     m += Eigen::Vector3d(2e-3, -1e-3, 1.5e-3);

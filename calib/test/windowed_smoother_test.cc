@@ -141,8 +141,8 @@ TEST(WindowedSmoother, FramesWaitForTheImuWhenTheLatencyIsShort) {
   const SmootherResult late = SmoothSession(session);
   // The same frames stamped at their physical time, with no latency: each arrives before the
   // IMU sample after it.
-  for (OtsFrame& f : session.ots) f.t_rx_s -= session.filter.ots_latency_s;
-  session.filter.ots_latency_s = 0.0;
+  for (OtsFrame& f : session.ots) f.t_rx_s -= session.filter.ots.latency_s;
+  session.filter.ots.latency_s = 0.0;
   const SmootherResult now = SmoothSession(session);
   ASSERT_EQ(now.states.size(), late.states.size());
   EXPECT_LT(LargestDifference_m(now.states, late.states, 0.0), 1e-7);

@@ -10,7 +10,7 @@
 namespace mocomp {
 
 double DisplacementObserverOptions::HistorySpan() const {
-  return LatencySpan(ots_latency_s, history_s);
+  return LatencySpan(ots.latency_s, history_s);
 }
 
 bool DisplacementObserverOptions::IsValid(std::string* why) const {
@@ -23,7 +23,12 @@ bool DisplacementObserverOptions::IsValid(std::string* why) const {
   if (!(max_cutoff_hz >= cutoff_hz)) return fail("max_cutoff_hz must be >= cutoff_hz");
   if (lowpass_poles != 1 && lowpass_poles != 2) return fail("lowpass_poles must be 1 or 2");
   if (!(characteristic_length_m >= 0.0)) return fail("characteristic_length_m must be >= 0");
-  if (!(ots_latency_s >= 0.0)) return fail("ots_latency_s must be >= 0");
+  std::string ots_why;
+  if (!ots.IsValid(&ots_why)) {
+    if (why) *why = "ots: " + ots_why;
+    return false;
+  }
+  if (!(ots.latency_s >= 0.0)) return fail("ots.latency_s must be >= 0");
   if (!(robot_rate_hz > 0.0)) return fail("robot_rate_hz must be positive");
   if (!(history_s > 0.0)) return fail("history_s must be positive");
   if (!(max_jump_m > 0.0 && max_jump_rad > 0.0)) return fail("max_jump_m/rad must be positive");
@@ -63,7 +68,7 @@ ObservationResult DisplacementObserver::AddMarkerFrame(double t_rx_s, const Pose
     return ObservationResult::kNotFinite;
   }
   // eq. (7): the frame's physical time.
-  double t_phys = t_rx_s - options_.ots_latency_s;
+  double t_phys = options_.ots.CaptureTime(t_rx_s);
   // A frame up to one robot cycle newer than the newest state (clock jitter) uses that state.
   if (!history_.empty() && t_phys > history_.newest_time() &&
       t_phys <= history_.newest_time() + 1.0 / options_.robot_rate_hz) {
@@ -110,7 +115,7 @@ Pose DisplacementObserver::HandTarget(const Pose& W_T_M_des) const {
 }
 
 bool DisplacementObserver::Holding(double t_s) const {
-  return t_s - options_.ots_latency_s - last_accept_t_ > options_.hold_after_s;
+  return options_.ots.CaptureTime(t_s) - last_accept_t_ > options_.hold_after_s;
 }
 
 Pose HandTargetFromMarkerTarget(const Pose& W_T_B, const Pose& B_T_Bk, const Pose& W_T_M_des,

@@ -77,7 +77,7 @@ double OtsImuEkf::FrameLogLikelihood(const OtsFrame& frame, const Entry& prior) 
   double log_likelihood = 0.0;
   for (int m = 0; m < frame.num_markers; ++m) {
     const MarkerObservation& o = frame.markers[m];
-    if (!IsUsableMarker(o, static_cast<int>(U_markers_.size()), options_.quality_min)) continue;
+    if (!IsUsableMarker(o, static_cast<int>(U_markers_.size()), options_.ots.quality_min)) continue;
     const MarkerInnovation in = Innovate(e, o);
     log_likelihood += MarkerLogLikelihood(in, options_.gate_chi2);
     if (!(in.nis <= options_.gate_chi2)) continue;

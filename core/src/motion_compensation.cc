@@ -118,7 +118,7 @@ TargetEstimate TargetEstimateFromEkf(const OtsImuEkf& ekf) {
   const Eigen::Vector3d W_w = x.W_q_U * ekf.AngularRate();
   e.W_w_O = W_w;
   e.W_v_O = x.W_v_U + W_w.cross(e.W_T_O.translation() - x.W_p_U);
-  e.time_since_frame_s = ekf.time_s() - (ekf.last_fused_time_s() + ekf.options().ots_latency_s);
+  e.time_since_frame_s = ekf.options().ots.CaptureTime(ekf.time_s()) - ekf.last_fused_time_s();
   e.sigma_p_m = std::sqrt(ekf.covariance().topLeftCorner<3, 3>().diagonal().maxCoeff());
   return e;
 }

@@ -23,9 +23,7 @@ Vector15d OtsImuEkfOptions::InitialSigmas() const {
   return sigma;
 }
 
-void OtsImuEkfOptions::SetOtsLatency(double latency_s) { ots_latency_s = latency_s; }
-
-double OtsImuEkfOptions::BufferSpan() const { return LatencySpan(ots_latency_s, buffer_s); }
+double OtsImuEkfOptions::BufferSpan() const { return LatencySpan(ots.latency_s, buffer_s); }
 
 bool OtsImuEkfOptions::IsValid(std::string* why) const {
   auto fail = [why](const char* m) {
@@ -42,9 +40,14 @@ bool OtsImuEkfOptions::IsValid(std::string* why) const {
     if (why) *why = motion_why;
     return false;
   }
-  if (!(std::abs(ots_latency_s) <= 10.0)) return fail("ots_latency_s must be finite (|.| <= 10 s)");
-  if (!(noise_lateral_m > 0.0 && noise_along_m > 0.0)) return fail("OTS noise must be positive");
-  if (!(quality_min >= 0.0 && quality_min <= 1.0)) return fail("quality_min must be in [0, 1]");
+  std::string ots_why;
+  if (!ots.IsValid(&ots_why)) {
+    if (why) *why = "ots: " + ots_why;
+    return false;
+  }
+  if (!(ots.noise_lateral_m > 0.0 && ots.noise_along_m > 0.0)) {
+    return fail("OTS noise must be positive");
+  }
   if (!(gate_chi2 > 0.0)) return fail("gate_chi2 must be positive");
   if (!(buffer_s > 0.0)) return fail("buffer_s must be positive");
   if (reacquire_after_frames < 0) return fail("reacquire_after_frames must be >= 0");
@@ -81,7 +84,8 @@ OtsImuEkf::OtsImuEkf(const OtsImuEkfOptions& options)
     : options_(options), buffer_(BufferCapacity(options)) {
   U_T_O_ = Inverse(options_.O_T_U);
   for (const auto& m : options_.target.markers) U_markers_.push_back(U_T_O_ * m);
-  noise_ = MarkerNoiseModel(options_.noise_lateral_m, options_.noise_along_m, options_.W_cameras);
+  noise_ = MarkerNoiseModel(options_.ots.noise_lateral_m, options_.ots.noise_along_m,
+                            options_.ots.W_cameras);
   noise_scale_ = ProcessNoiseScale(options_.process_noise);
   ScaleProcessNoise();
   pending_.reserve(8);
@@ -169,7 +173,7 @@ void OtsImuEkf::RepropagateFrom(int k) {
 }
 
 void OtsImuEkf::ProcessPending() {
-  while (!pending_.empty() && pending_.front().t_rx_s - options_.ots_latency_s <= time_s()) {
+  while (!pending_.empty() && options_.ots.CaptureTime(pending_.front().t_rx_s) <= time_s()) {
     const OtsFrame f = pending_.front();
     pending_.erase(pending_.begin());
     AddOtsFrame(f);
@@ -177,8 +181,8 @@ void OtsImuEkf::ProcessPending() {
 }
 
 bool OtsImuEkf::Initialise(const OtsFrame& frame, double t_phys) {
-  const PointSetFitResult fit =
-      FitPointSet(options_.target, frame.markers.data(), frame.num_markers, options_.quality_min);
+  const PointSetFitResult fit = FitPointSet(options_.target, frame.markers.data(),
+                                            frame.num_markers, options_.ots.quality_min);
   if (!fit.ok) return false;
   const int k = buffer_.FindIndex(t_phys);
   const Entry& before = buffer_.At(k);
@@ -252,7 +256,8 @@ int OtsImuEkf::RigidFitChi2(const OtsFrame& frame, const int* markers, int n, do
   if (n < 3) return 0;
   std::array<MarkerObservation, OtsFrame::kMaxMarkers> fused;
   for (int i = 0; i < n; ++i) fused[i] = frame.markers[markers[i]];
-  const PointSetFitResult fit = FitPointSet(options_.target, fused.data(), n, options_.quality_min);
+  const PointSetFitResult fit =
+      FitPointSet(options_.target, fused.data(), n, options_.ots.quality_min);
   if (!fit.ok) return 0;
   // The unweighted fit, then one Gauss-Newton step in the markers' weights: chi2 at the
   // weighted optimum is e^T W e - b^T A^-1 b, with J_e_xi = [-I, [p]x] for W_T_O perturbed on
@@ -281,7 +286,7 @@ bool OtsImuEkf::MostMarkersOutsideTheGate(const OtsFrame& frame, const Entry& e,
   double nis_sum = 0.0;
   for (int m = 0; m < frame.num_markers; ++m) {
     const MarkerObservation& o = frame.markers[m];
-    if (!IsUsableMarker(o, static_cast<int>(U_markers_.size()), options_.quality_min)) continue;
+    if (!IsUsableMarker(o, static_cast<int>(U_markers_.size()), options_.ots.quality_min)) continue;
     ++usable;
     const double nis = Innovate(e, o).nis;
     if (!(nis <= options_.gate_chi2)) ++outside;
@@ -364,7 +369,7 @@ FrameResult OtsImuEkf::Fuse(const OtsFrame& frame, double t_phys) {
   std::array<int, OtsFrame::kMaxMarkers> fused;
   for (int m = 0; m < frame.num_markers; ++m) {
     const MarkerObservation& o = frame.markers[m];
-    if (!IsUsableMarker(o, static_cast<int>(U_markers_.size()), options_.quality_min)) {
+    if (!IsUsableMarker(o, static_cast<int>(U_markers_.size()), options_.ots.quality_min)) {
       ++counters_.markers_dropped;
       continue;
     }
@@ -397,7 +402,7 @@ FrameResult OtsImuEkf::Fuse(const OtsFrame& frame, double t_phys) {
     if (counts_towards_restart) ++gated_frames_in_a_row_;
     if (restarts_if_gated) {
       const PointSetFitResult fit = FitPointSet(options_.target, frame.markers.data(),
-                                                frame.num_markers, options_.quality_min);
+                                                frame.num_markers, options_.ots.quality_min);
       if (fit.ok) {
         StartFrom(fit.W_T_body, &a);
         gated_frames_in_a_row_ = 0;
@@ -426,7 +431,7 @@ FrameResult OtsImuEkf::AddOtsFrame(const OtsFrame& frame) {
       frame.num_markers > OtsFrame::kMaxMarkers) {
     return FrameResult::kNotFinite;
   }
-  double t_phys = frame.t_rx_s - options_.ots_latency_s;
+  double t_phys = options_.ots.CaptureTime(frame.t_rx_s);
   // A frame within a nanosecond of a buffered entry is fused at that entry: no near-empty
   // interval, and the same result whichever side of it rounding puts the frame.
   const int k = buffer_.FindIndex(t_phys);

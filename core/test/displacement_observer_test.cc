@@ -61,7 +61,7 @@ TEST(DisplacementObserver, ConvergesUnderConstantKinematicError) {
   DisplacementObserverOptions o;
   DisplacementObserver obs(s.chain, s.W_T_B, s.H_T_M, o);
   const JointVector q = testing::MidPosture();
-  RunObserver(s, &obs, E, 0.0, 5 * 3000, o.ots_latency_s, [&](double) { return q; });
+  RunObserver(s, &obs, E, 0.0, 5 * 3000, o.ots.latency_s, [&](double) { return q; });
   // After 5 s = 15.7 time constants of the 0.5 Hz low-pass the error is below 1e-6 of it.
   EXPECT_TRUE(testing::IsNearPose(obs.B_T_Bk(), E, 1e-9, 1e-8));
   // The corrected target puts the true marker where it is wanted.
@@ -83,7 +83,7 @@ TEST(DisplacementObserver, LatencyMatchingRemovesTheFakeErrorWhileTheRobotMoves)
   DisplacementObserver good(s.chain, s.W_T_B, s.H_T_M, matched);
   RunObserver(s, &good, Pose::Identity(), 0.0, 3000, 0.030, moving);
   DisplacementObserverOptions unmatched = matched;
-  unmatched.ots_latency_s = 0.0;  // compares each frame with the latest robot state
+  unmatched.ots.latency_s = 0.0;  // compares each frame with the latest robot state
   unmatched.max_jump_m = unmatched.max_jump_rad = 1.0;
   DisplacementObserver bad(s.chain, s.W_T_B, s.H_T_M, unmatched);
   RunObserver(s, &bad, Pose::Identity(), 0.0, 3000, 0.030, moving);
@@ -99,13 +99,13 @@ TEST(DisplacementObserver, HistoryFollowsALatencyLongerThanItsDefaultLength) {
   const ObserverRig s;
   const Pose E = MakePose({0.8e-3, -0.5e-3, 0.3e-3}, {0.001, -0.002, 0.0015});
   DisplacementObserverOptions o;
-  o.ots_latency_s = 1.0;
+  o.ots.latency_s = 1.0;
   std::string why;
   ASSERT_TRUE(o.IsValid(&why)) << why;
   EXPECT_GE(o.HistorySpan(), 1.0 + kLatencyMarginS);
   DisplacementObserver obs(s.chain, s.W_T_B, s.H_T_M, o);
   const JointVector q = testing::MidPosture();
-  RunObserver(s, &obs, E, 0.0, 6 * 3000, o.ots_latency_s, [&](double) { return q; });
+  RunObserver(s, &obs, E, 0.0, 6 * 3000, o.ots.latency_s, [&](double) { return q; });
   // Every frame received after the first second found its robot state.
   EXPECT_EQ(obs.counters().outside_history, 0);
   EXPECT_GT(obs.counters().accepted, 250);
@@ -118,11 +118,11 @@ TEST(DisplacementObserver, HoldsTheLastCorrectionDuringABlackout) {
   DisplacementObserverOptions o;
   DisplacementObserver obs(s.chain, s.W_T_B, s.H_T_M, o);
   const JointVector q = testing::MidPosture();
-  RunObserver(s, &obs, E, 0.0, 5 * 3000, o.ots_latency_s, [&](double) { return q; });
+  RunObserver(s, &obs, E, 0.0, 5 * 3000, o.ots.latency_s, [&](double) { return q; });
   ASSERT_FALSE(obs.Holding(5.0 - kDt));
   const Pose before = obs.B_T_Bk();
   RunObserver(
-      s, &obs, E, 5.0, 2 * 3000, o.ots_latency_s, [&](double) { return q; }, false);
+      s, &obs, E, 5.0, 2 * 3000, o.ots.latency_s, [&](double) { return q; }, false);
   EXPECT_TRUE(obs.Holding(7.0));
   // It converged before the blackout, so holding what it had keeps the true correction.
   EXPECT_TRUE(testing::IsNearPose(obs.B_T_Bk(), before, 1e-9, 1e-9));
@@ -158,9 +158,9 @@ TEST(DisplacementObserver, SpeedSchedulingRaisesTheCutoffOnlyWhileMoving) {
   DisplacementObserverOptions o;
   DisplacementObserver obs(s.chain, s.W_T_B, s.H_T_M, o);
   const JointVector q0 = testing::MidPosture();
-  RunObserver(s, &obs, Pose::Identity(), 0.0, 3000, o.ots_latency_s, [&](double) { return q0; });
+  RunObserver(s, &obs, Pose::Identity(), 0.0, 3000, o.ots.latency_s, [&](double) { return q0; });
   EXPECT_NEAR(obs.current_cutoff_hz(), o.cutoff_hz, 1e-9);
-  RunObserver(s, &obs, Pose::Identity(), 1.0, 3000, o.ots_latency_s, [&](double t) {
+  RunObserver(s, &obs, Pose::Identity(), 1.0, 3000, o.ots.latency_s, [&](double t) {
     JointVector q = q0;
     q[0] += 0.1 * (t - 1.0);
     return q;
@@ -193,7 +193,7 @@ TEST(DisplacementObserver, TwoPolesMoveTheCorrectionWithoutVelocityStepsAtFrames
     double largest = 0.0;
     int cycles = 0;
     RunObserverWith(
-        s, &obs, E_of_t, 0.0, 3 * 3000, o.ots_latency_s, [&](double) { return q; }, true,
+        s, &obs, E_of_t, 0.0, 3 * 3000, o.ots.latency_s, [&](double) { return q; }, true,
         [&](double t) {
           const Eigen::Vector3d p = obs.B_T_Bk().translation();
           const Eigen::Vector3d v = (p - last_p) / kDt;

@@ -51,7 +51,7 @@ OtsImuEkfOptions Options(AccelerationModel model = AccelerationModel::kImuInput)
   o.snap_density = 70.0;  // and its snap 70 m/s^4
   o.target = Target();
   o.W_g = kG;
-  o.W_cameras = {{-0.25, 0, 0}, {0.25, 0, 0}};
+  o.ots.W_cameras = {{-0.25, 0, 0}, {0.25, 0, 0}};
   return o;
 }
 
@@ -203,7 +203,7 @@ void ExpectDelayedUpdateMatchesInOrder(const OtsImuEkfOptions& options, double c
   const Motion m;
   OtsImuEkf delayed(options);
   OtsImuEkfOptions in_order_opt = options;
-  in_order_opt.ots_latency_s = 0.0;
+  in_order_opt.ots.latency_s = 0.0;
   OtsImuEkf in_order(in_order_opt);
   std::mt19937_64 rng1(5), rng2(5);
   // Frames stop 0.1 s before the end, so that both filters have received all of them.
@@ -254,11 +254,11 @@ TEST_P(OtsImuEkfWithModel, ATrackerClockAheadOfTheImuIsANegativeLatency) {
   // the IMU reaches its physical time, then it is fused there.
   const Motion m;
   OtsImuEkfOptions o = Options(GetParam());
-  o.ots_latency_s = -0.012;
+  o.ots.latency_s = -0.012;
   std::string why;
   ASSERT_TRUE(o.IsValid(&why)) << why;
   OtsImuEkf ekf(o);
-  Feed(&ekf, m, 0.0, 5.0, o.ots_latency_s, kAll);
+  Feed(&ekf, m, 0.0, 5.0, o.ots.latency_s, kAll);
   ASSERT_TRUE(ekf.initialised());
   const PoseDistance d = Distance(ekf.W_T_O(), m.W_T_O(ekf.time_s()));
   EXPECT_LT(d.translation_m, 2e-5);
@@ -269,7 +269,7 @@ TEST_P(OtsImuEkfWithModel, ATrackerClockAheadOfTheImuIsANegativeLatency) {
 
 TEST(OtsImuEkfOptions, TheBufferFollowsTheLatency) {
   OtsImuEkfOptions o = Options();
-  o.ots_latency_s = 1.0;  // four times the default buffer_s
+  o.ots.latency_s = 1.0;  // four times the default buffer_s
   std::string why;
   ASSERT_TRUE(o.IsValid(&why)) << why;
   EXPECT_DOUBLE_EQ(o.BufferSpan(), 1.0 + kLatencyMarginS);
@@ -507,8 +507,8 @@ double SmoothMotionRmsError(AccelerationModel model) {
   OtsImuEkfOptions o = Options(model);
   o.jerk_density = 0.1;  // the motion's jerk is 0.1 m/s^3 at most
   o.snap_density = 0.1;  // and its snap 0.06 m/s^4
-  o.noise_lateral_m = o.noise_along_m = 2e-4;
-  o.W_cameras.clear();
+  o.ots.noise_lateral_m = o.ots.noise_along_m = 2e-4;
+  o.ots.W_cameras.clear();
   OtsImuEkf ekf(o);
   Motion m;
   m.w_body.setZero();

@@ -44,7 +44,7 @@ inline OtsImuEkfOptions BankOptions(const std::vector<MotionPrior>& bank) {
   o.motion_bank = bank;
   o.target = AnalyticTarget();
   o.W_g = kG;
-  o.ots_latency_s = kLatency;
+  o.ots.latency_s = kLatency;
   return o;
 }
 

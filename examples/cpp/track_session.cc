@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
   for (int k = 0; k < 3000; ++k) {
     const double t = k * dt;
     observer.AddRobotState(t, q);
-    if (k % 50 == 0 && t > options.ots_latency_s) observer.AddMarkerFrame(t, W_T_M);
+    if (k % 50 == 0 && t > options.ots.latency_s) observer.AddMarkerFrame(t, W_T_M);
     observer.Step(t, dt);
   }
   std::printf(

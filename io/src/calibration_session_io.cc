@@ -12,6 +12,7 @@
 #include "mocomp/core/check.h"
 #include "mocomp/io/arm_model_io.h"
 #include "mocomp/io/csv_reader.h"
+#include "mocomp/io/yaml_fields.h"
 #include "mocomp/io/yaml_reader.h"
 
 namespace mocomp::io {
@@ -44,12 +45,9 @@ CalibrationSession ReadCalibrationSessionFiles(const std::string& dir) {
   if (p.robot_markers.markers.size() < 3)
     r.Fail(bodies["robot"], "the robot body needs 3 or more markers");
   if (const YAML::Node ots = root["ots"]) {
-    r.Get(ots, "noise_lateral", &p.noise_lateral_m);
-    r.Get(ots, "noise_along", &p.noise_along_m);
-    r.Get(ots, "quality_min", &p.quality_min);
-    if (const YAML::Node c = ots["cameras"]) {
-      for (const auto& x : c) p.W_cameras.push_back(r.Vector3(x, "ots.cameras[]"));
-    }
+    YamlFieldReader::ReadFields(r, ots, "ots", &p.ots);
+    std::string why;
+    if (!p.ots.IsValid(&why)) r.Fail(ots, "ots: " + why);
   }
   std::map<int, int> index;  // sample id -> position
   std::vector<int> ids;
@@ -128,15 +126,8 @@ void WriteCalibrationSession(const std::string& dir, const CalibrationSession& p
     << YAML::BeginMap << YAML::Key << "markers" << YAML::Value << YAML::BeginSeq;
   for (const auto& m : p.robot_markers.markers) EmitVector(e, m);
   e << YAML::EndSeq << YAML::EndMap << YAML::EndMap;
-  e << YAML::Key << "ots" << YAML::Value << YAML::BeginMap << YAML::Key << "noise_lateral"
-    << YAML::Value << p.noise_lateral_m << YAML::Key << "noise_along" << YAML::Value
-    << p.noise_along_m << YAML::Key << "quality_min" << YAML::Value << p.quality_min;
-  if (!p.W_cameras.empty()) {
-    e << YAML::Key << "cameras" << YAML::Value << YAML::BeginSeq;
-    for (const auto& c : p.W_cameras) EmitVector(e, c);
-    e << YAML::EndSeq;
-  }
-  e << YAML::EndMap << YAML::EndMap;
+  YamlFieldWriter::WriteFields(&e, "ots", p.ots);
+  e << YAML::EndMap;
   std::ofstream(dir + "/config.yaml") << e.c_str() << "\n";
   std::vector<JointVector> q;
   for (const CalibrationSample& sample : p.samples) q.push_back(sample.q);

@@ -149,11 +149,11 @@ TrackingSession ReadDiodem(const std::string& omc_csv, const std::string& imu_cs
   fo.accel_noise_density = o.accel_noise_density;
   fo.gyro_bias_walk = o.gyro_bias_walk;
   fo.accel_bias_walk = o.accel_bias_walk;
-  fo.SetOtsLatency(o.latency_s);
-  fo.noise_lateral_m = fo.noise_along_m = o.marker_noise_m;
+  fo.ots.latency_s = o.latency_s;
+  fo.ots.noise_lateral_m = fo.ots.noise_along_m = o.marker_noise_m;
   fo.W_g = Eigen::Vector3d(0.0, 0.0, -9.81);
   fo.O_T_U = Pose::Identity();
-  s.ots_rate_hz = omc_rate;
+  s.filter.ots.rate_hz = omc_rate;
   if (info) *info = in;
   return s;
 }

@@ -157,9 +157,9 @@ TrackingSession ReadEuroc(const std::string& dir, const EurocConversionOptions& 
   f.accel_bias_walk *= o.imu_noise_scale;
   f.O_T_U = Inverse(U_T_O);
   f.W_g = Eigen::Vector3d(0.0, 0.0, -9.81);
-  f.ots_latency_s = o.latency_s;
-  f.noise_lateral_m = f.noise_along_m = o.marker_noise_m;
-  f.quality_min = 0.5;
+  f.ots.latency_s = o.latency_s;
+  f.ots.noise_lateral_m = f.ots.noise_along_m = o.marker_noise_m;
+  f.ots.quality_min = 0.5;
   const double d = o.virtual_marker_offset_m;
   f.target.markers = {{d, 0.0, 0.0}, {0.0, d, 0.0}, {0.0, 0.0, d}};
   // A pose-driven filter starts with a wide bias prior: EuRoC's accelerometer bias is ~0.1 m/s^2.
@@ -197,7 +197,8 @@ TrackingSession ReadEuroc(const std::string& dir, const EurocConversionOptions& 
     for (int j = 0; j < 3; ++j) frame.Add({j, v.T * f.target.markers[j], 1.0});
     s.ots.push_back(frame);
   }
-  if (vicon.size() > 1) s.ots_rate_hz = (vicon.size() - 1) / (vicon.back().t_s - vicon.front().t_s);
+  if (vicon.size() > 1)
+    s.filter.ots.rate_hz = (vicon.size() - 1) / (vicon.back().t_s - vicon.front().t_s);
   for (const StampedPose& x : W_T_U) s.truth_W_T_O.push_back({x.t_s, x.T * U_T_V});
   // The sequence's clock starts at its first IMU sample (double seconds keep ns precision then).
   const double t0 = s.imu.empty() ? 0.0 : s.imu.front().t_s;

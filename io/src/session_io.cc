@@ -32,7 +32,7 @@ int64_t ToNs(double t_s) { return static_cast<int64_t>(std::llround(t_s * 1e9));
 
 namespace {
 
-OtsImuEkfOptions ReadSessionConfigYaml(const std::string& path, double* ots_rate_hz) {
+OtsImuEkfOptions ReadSessionConfigYaml(const std::string& path) {
   const YAML::Node root = LoadFile(path);
   const Reader r(path);
   r.OnlyKeys(root, "config.yaml",
@@ -46,10 +46,7 @@ OtsImuEkfOptions ReadSessionConfigYaml(const std::string& path, double* ots_rate
   for (const auto& m : bodies["target"]["markers"])
     o.target.markers.push_back(r.Vector3(m, "markers[]"));
   if (const YAML::Node ots = root["ots"]) {
-    YamlFieldReader::Read(r, ots, "ots", [&o](auto* a) { o.SerializeOts(a); }, {"rate_hz"});
-    double rate = 60.0;
-    r.Get(ots, "rate_hz", &rate);
-    if (ots_rate_hz) *ots_rate_hz = rate;
+    YamlFieldReader::ReadFields(r, ots, "ots", &o.ots);
   }
   if (const YAML::Node imu = root["imu"]) {
     YamlFieldReader::Read(r, imu, "imu", [&o](auto* a) { o.SerializeImu(a); });
@@ -72,8 +69,8 @@ OtsImuEkfOptions RecordingFilterOptions() {
   return o;
 }
 
-OtsImuEkfOptions ReadSessionConfig(const std::string& path, double* ots_rate_hz) {
-  return WithYamlErrors(path, [&] { return ReadSessionConfigYaml(path, ots_rate_hz); });
+OtsImuEkfOptions ReadSessionConfig(const std::string& path) {
+  return WithYamlErrors(path, [&] { return ReadSessionConfigYaml(path); });
 }
 
 namespace {
@@ -124,7 +121,7 @@ std::vector<OtsFrame> ReadOtsCsv(const std::string& path) {
 TrackingSession ReadSession(const std::string& dir, bool read_truth) {
   MOCOMP_THROW_UNLESS(IsFolder(dir), dir << ": not a session folder");
   TrackingSession s;
-  s.filter = ReadSessionConfig(dir + "/config.yaml", &s.ots_rate_hz);
+  s.filter = ReadSessionConfig(dir + "/config.yaml");
   // The two files on two threads (an hour is 1.8 M IMU rows and 0.9 M marker rows); a fault in
   // imu.csv is reported first, as when they were read one after the other.
   std::future<std::vector<OtsFrame>> ots =
@@ -138,7 +135,7 @@ TrackingSession ReadSession(const std::string& dir, bool read_truth) {
 
 namespace {
 
-void EmitSessionConfig(YAML::Emitter& e, const OtsImuEkfOptions& o, double ots_rate_hz) {
+void EmitSessionConfig(YAML::Emitter& e, const OtsImuEkfOptions& o) {
   e.SetDoublePrecision(12);
   e << YAML::BeginMap;
   e << YAML::Key << "bodies" << YAML::Value << YAML::BeginMap << YAML::Key << "target"
@@ -148,10 +145,7 @@ void EmitSessionConfig(YAML::Emitter& e, const OtsImuEkfOptions& o, double ots_r
   // A copy: Serialize is not const. Every key is written, so that a config without
   // process_noise_time_constant_s (read as RecordingFilterOptions()'s) is never one of ours.
   OtsImuEkfOptions c = o;
-  YamlFieldWriter::Write(&e, "ots", [&](YamlFieldWriter* w) {
-    e << YAML::Key << "rate_hz" << YAML::Value << ots_rate_hz;
-    c.SerializeOts(w);
-  });
+  YamlFieldWriter::WriteFields(&e, "ots", c.ots);
   YamlFieldWriter::Write(&e, "imu", [&c](YamlFieldWriter* w) { c.SerializeImu(w); });
   YamlFieldWriter::Write(&e, "filter", [&c](YamlFieldWriter* w) { c.SerializeFilter(w); });
   e << YAML::Key << "W_g" << YAML::Value;
@@ -168,10 +162,10 @@ void WriteYaml(const std::string& path, const YAML::Emitter& e) {
 
 }  // namespace
 
-void WriteSessionConfig(const std::string& path, const OtsImuEkfOptions& filter, double ots_rate_hz,
+void WriteSessionConfig(const std::string& path, const OtsImuEkfOptions& filter,
                         const CompensatorConfig* compensator) {
   YAML::Emitter e;
-  EmitSessionConfig(e, filter, ots_rate_hz);
+  EmitSessionConfig(e, filter);
   if (compensator) {
     EmitCompensatorSections(e, compensator->compensator);
     e << YAML::Key << "O_T_M_des" << YAML::Value;
@@ -183,7 +177,7 @@ void WriteSessionConfig(const std::string& path, const OtsImuEkfOptions& filter,
 
 void WriteSession(const std::string& dir, const TrackingSession& s) {
   std::filesystem::create_directories(dir + "/truth");
-  WriteSessionConfig(dir + "/config.yaml", s.filter, s.ots_rate_hz);
+  WriteSessionConfig(dir + "/config.yaml", s.filter);
   {
     TextWriter f(dir + "/imu.csv");
     f.Text("t_ns,wx,wy,wz,ax,ay,az\n");

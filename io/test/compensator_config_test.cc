@@ -28,7 +28,7 @@ TEST(CompensatorConfig, ASessionConfigWithTheCompensatorReadsBackBothParts) {
   c.compensator.supervisor.W_workspace_center = Eigen::Vector3d(0.1, -0.2, 1.5);
   c.O_T_M_des = MakePose(Eigen::Vector3d(0.0, 0.01, 0.15), Eigen::Vector3d(0.0, 0.0, 0.5));
   const std::string path = TempFile("both.yaml");
-  WriteSessionConfig(path, s.filter, 60.0, &c);
+  WriteSessionConfig(path, s.filter, &c);
 
   const OtsImuEkfOptions filter = ReadSessionConfig(path);  // the sections do not disturb it
   EXPECT_EQ(filter.target.markers.size(), s.filter.target.markers.size());

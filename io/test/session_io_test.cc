@@ -20,7 +20,7 @@ std::string TempDir(const std::string& name) {
 
 TrackingSession SmallSession() {
   TrackingSession s = testing::AnalyticSession(1.0);
-  s.filter.W_cameras = {{-0.25, 0, 0}, {0.25, 0, 0}};
+  s.filter.ots.W_cameras = {{-0.25, 0, 0}, {0.25, 0, 0}};
   s.filter.acceleration_model = AccelerationModel::kStateWithSnapPrior;
   return s;
 }
@@ -53,10 +53,10 @@ TEST(SessionIo, WriteThenReadGivesTheSameSession) {
       EXPECT_LT((a.ots[i].markers[k].W_p - b.ots[i].markers[k].W_p).norm(), 1e-11);
     }
   }
-  EXPECT_NEAR(a.filter.noise_along_m, b.filter.noise_along_m, 1e-15);
+  EXPECT_NEAR(a.filter.ots.noise_along_m, b.filter.ots.noise_along_m, 1e-15);
   EXPECT_LT((a.filter.W_g - b.filter.W_g).norm(), 1e-9);
   EXPECT_TRUE(a.filter.O_T_U.isApprox(b.filter.O_T_U, 1e-11));
-  EXPECT_EQ(a.filter.W_cameras.size(), b.filter.W_cameras.size());
+  EXPECT_EQ(a.filter.ots.W_cameras.size(), b.filter.ots.W_cameras.size());
   EXPECT_EQ(a.filter.acceleration_model, b.filter.acceleration_model);
   EXPECT_EQ(b.filter.acceleration_model, AccelerationModel::kStateWithSnapPrior);
   EXPECT_NEAR(a.filter.jerk_density, b.filter.jerk_density, 1e-12);

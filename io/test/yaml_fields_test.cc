@@ -63,7 +63,7 @@ struct Flatten {
 
 std::vector<std::string> FilterValues(OtsImuEkfOptions o) {
   Flatten f;
-  o.SerializeOts(&f);
+  o.ots.Serialize(&f);
   o.SerializeImu(&f);
   o.SerializeFilter(&f);
   return f.items;
@@ -72,7 +72,7 @@ std::vector<std::string> FilterValues(OtsImuEkfOptions o) {
 TEST(YamlFields, EveryKeyOfASessionConfigIsWrittenAndReadBack) {
   OtsImuEkfOptions o = testing::AnalyticSession(0.2).filter;
   Perturb p;
-  o.SerializeOts(&p);
+  o.ots.Serialize(&p);
   o.SerializeImu(&p);
   o.SerializeFilter(&p);
   o.acceleration_model = AccelerationModel::kStateWithJerkPrior;
@@ -83,7 +83,7 @@ TEST(YamlFields, EveryKeyOfASessionConfigIsWrittenAndReadBack) {
   c.compensator.supervisor.Serialize(&p);
   c.compensator.mode = CompensationMode::kPaper;
   const std::string path = TempFile("every_key.yaml");
-  WriteSessionConfig(path, o, 60.0, &c);
+  WriteSessionConfig(path, o, &c);
 
   const OtsImuEkfOptions back = ReadSessionConfig(path);
   EXPECT_EQ(FilterValues(back), FilterValues(o));
@@ -100,7 +100,7 @@ TEST(YamlFields, EveryKeyOfASessionConfigIsWrittenAndReadBack) {
 
 TEST(YamlFields, AnUnknownKeyListsEveryKeyOfTheDescription) {
   const std::string path = TempFile("unknown.yaml");
-  WriteSessionConfig(path, testing::AnalyticSession(0.2).filter, 60.0);
+  WriteSessionConfig(path, testing::AnalyticSession(0.2).filter);
   {
     std::ifstream in(path);
     std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

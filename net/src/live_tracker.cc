@@ -53,8 +53,7 @@ void LiveTracker::Update() {
   LiveState next = LiveState::kNoEstimate;
   if (ekf_.initialised()) {
     // Since the newest fused frame arrived, as the motion compensator's supervisor counts it.
-    const double since_s =
-        ekf_.time_s() - (ekf_.last_fused_time_s() + ekf_.options().ots_latency_s);
+    const double since_s = ekf_.options().ots.CaptureTime(ekf_.time_s()) - ekf_.last_fused_time_s();
     next = since_s > options_.lost_after_s       ? LiveState::kLost
            : since_s > options_.bridging_after_s ? LiveState::kBridging
                                                  : LiveState::kTracking;

@@ -69,11 +69,11 @@ OcclusionTestScore ScoreByOcclusionWindows(const TrackingSession& session, Track
     bool have_fit = false;
     size_t w = 0;
     for (OtsFrame& f : s.ots) {
-      const double t = f.t_rx_s - filter.ots_latency_s;
+      const double t = filter.ots.CaptureTime(f.t_rx_s);
       while (w < these.size() && t >= these[w].second) ++w;
       if (!(w < these.size() && t >= these[w].first)) {
         const PointSetFitResult fit =
-            FitPointSet(filter.target, f.markers.data(), f.num_markers, filter.quality_min);
+            FitPointSet(filter.target, f.markers.data(), f.num_markers, filter.ots.quality_min);
         if (fit.ok) {
           last_fit = fit.W_T_body;
           have_fit = true;
@@ -84,7 +84,7 @@ OcclusionTestScore ScoreByOcclusionWindows(const TrackingSession& session, Track
       bool keep_one = o.kind == OcclusionTestOptions::Kind::kSingleMarker;
       for (int k = 0; k < f.num_markers; ++k) {
         const MarkerObservation& m = f.markers[k];
-        const bool usable = IsUsableMarker(m, M, filter.quality_min);
+        const bool usable = IsUsableMarker(m, M, filter.ots.quality_min);
         if (usable && keep_one) {
           f.markers[kept++] = m;
           keep_one = false;

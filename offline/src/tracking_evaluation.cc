@@ -68,7 +68,7 @@ int UsableMarkers(const OtsFrame& f, const OtsImuEkfOptions& o) {
   int n = 0;
   for (int k = 0; k < f.num_markers; ++k) {
     const MarkerObservation& m = f.markers[k];
-    if (m.W_p.allFinite() && m.quality >= o.quality_min && m.marker >= 0 &&
+    if (m.W_p.allFinite() && m.quality >= o.ots.quality_min && m.marker >= 0 &&
         m.marker < static_cast<int>(o.target.markers.size())) {
       ++n;
     }
@@ -102,7 +102,7 @@ TrackingEvaluation EvaluateTracking(const TrackingSession& session, const Tracki
   // Strictly before t: a frame received at t is fused after the IMU sample of that time. A
   // session file has no rows for a frame without markers, so a gap of more than 1.5 frame
   // periods counts as a blackout too.
-  const double gap_s = 1.5 / session.ots_rate_hz;
+  const double gap_s = 1.5 / session.filter.ots.rate_hz;
   auto visible_at = [&](double t) {
     auto it = std::lower_bound(seen.begin(), seen.end(), std::make_pair(t, -1));
     if (it == seen.begin() || t - (it - 1)->first > gap_s) return 0;
@@ -112,11 +112,11 @@ TrackingEvaluation EvaluateTracking(const TrackingSession& session, const Tracki
   // The error's component along the line of sight from the cameras' centre to the truth.
   const double nan = std::numeric_limits<double>::quiet_NaN();
   Eigen::Vector3d W_camera_center = Eigen::Vector3d::Zero();
-  for (const Eigen::Vector3d& c : fo.W_cameras)
-    W_camera_center += c / static_cast<double>(fo.W_cameras.size());
+  for (const Eigen::Vector3d& c : fo.ots.W_cameras)
+    W_camera_center += c / static_cast<double>(fo.ots.W_cameras.size());
   auto along = [&](const Eigen::Vector3d& W_p_true, const Eigen::Vector3d& W_p_est) {
     const Eigen::Vector3d u = W_p_true - W_camera_center;
-    if (fo.W_cameras.empty() || !(u.norm() > 1e-9)) return nan;
+    if (fo.ots.W_cameras.empty() || !(u.norm() > 1e-9)) return nan;
     return u.normalized().dot(W_p_est - W_p_true);
   };
 
@@ -247,11 +247,11 @@ HiddenMarkerScore ScoreByHiddenMarkers(const TrackingSession& session, TrackingM
   int turn = 0;
   for (size_t i = 0; i < s.ots.size(); ++i) {
     OtsFrame& f = s.ots[i];
-    const double t = f.t_rx_s - s.filter.ots_latency_s;
+    const double t = s.filter.ots.CaptureTime(f.t_rx_s);
     const int M = static_cast<int>(s.filter.target.markers.size());
     if (o.drop_every > 0 && i % static_cast<size_t>(o.drop_every) == 2) {
       for (int k = 0; k < f.num_markers; ++k) {
-        if (IsUsableMarker(f.markers[k], M, s.filter.quality_min)) {
+        if (IsUsableMarker(f.markers[k], M, s.filter.ots.quality_min)) {
           hidden.push_back({t, f.markers[k].marker, f.markers[k].W_p, true});
         }
       }
@@ -260,7 +260,7 @@ HiddenMarkerScore ScoreByHiddenMarkers(const TrackingSession& session, TrackingM
     }
     if (i % static_cast<size_t>(o.hide_every) != 0 || f.num_markers < 2) continue;
     const int k = turn++ % f.num_markers;
-    if (IsUsableMarker(f.markers[k], M, s.filter.quality_min)) {
+    if (IsUsableMarker(f.markers[k], M, s.filter.ots.quality_min)) {
       hidden.push_back({t, f.markers[k].marker, f.markers[k].W_p, false});
     }
     for (int j = k; j + 1 < f.num_markers; ++j) f.markers[j] = f.markers[j + 1];

@@ -14,7 +14,7 @@ namespace {
 // at that pose. Frames with fewer than 3 markers give nothing.
 bool LooseFrame(const OtsFrame& in, const OtsImuEkfOptions& o, OtsFrame* out) {
   const PointSetFitResult fit =
-      FitPointSet(o.target, in.markers.data(), in.num_markers, o.quality_min);
+      FitPointSet(o.target, in.markers.data(), in.num_markers, o.ots.quality_min);
   *out = OtsFrame();
   out->t_rx_s = in.t_rx_s;
   if (!fit.ok) return false;
@@ -74,7 +74,7 @@ OtsImuEkfCounters ReplayTracking(const TrackingSession& session, TrackingMode mo
       const OtsFrame& f = session.ots[j++];
       if (mode == TrackingMode::kOtsOnly) {
         const PointSetFitResult fit =
-            FitPointSet(options.target, f.markers.data(), f.num_markers, options.quality_min);
+            FitPointSet(options.target, f.markers.data(), f.num_markers, options.ots.quality_min);
         if (fit.ok) {
           ots_pose = fit.W_T_body;
           have_ots_pose = true;

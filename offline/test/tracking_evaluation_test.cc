@@ -19,7 +19,7 @@ struct RestingTarget {
   explicit RestingTarget(const Eigen::Vector3d& W_error_m) {
     const Pose W_T_O = MakePose({0.1, 0.0, 2.0}, {0.0, 0.0, 0.0});
     session.filter.target.markers = {{0.05, 0, 0}, {0, 0.05, 0}, {0, 0, 0.05}, {-0.05, 0, 0}};
-    session.filter.W_cameras = {{-0.7, 0.0, 0.0}, {0.7, 0.0, 0.0}};
+    session.filter.ots.W_cameras = {{-0.7, 0.0, 0.0}, {0.7, 0.0, 0.0}};
     for (int k = 0; k <= 240; ++k) {
       OtsFrame f;
       f.t_rx_s = k / 60.0;
@@ -52,7 +52,7 @@ TEST(TrackingEvaluation, SplitsThePositionErrorAlongAndAcrossTheLineOfSight) {
 
 TEST(TrackingEvaluation, HasNoLineOfSightSplitWithoutCameraCentres) {
   RestingTarget r(Eigen::Vector3d(1e-3, 0.0, 0.0));
-  r.session.filter.W_cameras.clear();
+  r.session.filter.ots.W_cameras.clear();
   const PoseErrorStats s = EvaluateTracking(r.session, r.estimate).outside_blackout;
   EXPECT_NEAR(s.rms_m, 1e-3, 1e-12);
   EXPECT_TRUE(std::isnan(s.rms_along_m));

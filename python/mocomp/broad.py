@@ -82,7 +82,7 @@ def read_broad(path, ots_rate_hz=60.0, latency_s=0.03, marker_noise_m=5e-4,
     if not rows:
         raise ValueError(f"{path}: the OptiTrack never saw the body")
     s.ots = np.array(rows)
-    s.ots_rate_hz = ots_rate_hz
+    s.filter.ots.rate_hz = ots_rate_hz
     truth = seen & moving
     s.truth_t_s = t[truth]
     s.truth_W_T_O = W_T_O[truth]
@@ -91,8 +91,8 @@ def read_broad(path, ots_rate_hz=60.0, latency_s=0.03, marker_noise_m=5e-4,
     o.target_markers = markers
     o.O_T_U = np.eye(4)
     o.W_g = np.array([0.0, 0.0, -9.81])
-    o.ots_latency_s = latency_s
-    o.noise_lateral_m = o.noise_along_m = marker_noise_m
+    o.ots.latency_s = latency_s
+    o.ots.noise_lateral_m = o.ots.noise_along_m = marker_noise_m
     o.imu_rate_hz = fs
     o.gyro_noise_density = gyro_noise_density
     o.accel_noise_density = accel_noise_density
@@ -121,8 +121,8 @@ def calibrate(session, duration_s=30.0):
     result = calib.CalibrateTarget(excerpt(session, start, start + duration_s))
     c = copy.copy(session)
     o = copy.copy(session.filter)
-    clock_offset_s = o.ots_latency_s - result["latency_s"]
-    o.O_T_U, o.W_g, o.ots_latency_s = result["O_T_U"], result["W_g"], result["latency_s"]
+    clock_offset_s = o.ots.latency_s - result["latency_s"]
+    o.O_T_U, o.W_g, o.ots.latency_s = result["O_T_U"], result["W_g"], result["latency_s"]
     c.filter = o
     c.truth_t_s = np.asarray(session.truth_t_s) + clock_offset_s
     return c, result, clock_offset_s

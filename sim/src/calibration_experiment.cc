@@ -34,10 +34,7 @@ CalibrationData SimulateCalibration(const CalibrationScenario& sc) {
   OtsModel ots(sc.robot.ots, rng());
   d.session.chain = sc.robot.nominal_arm.dh;
   d.session.robot_markers = sc.robot.robot_markers;
-  d.session.noise_lateral_m = sc.robot.ots.noise_lateral_m;
-  d.session.noise_along_m = sc.robot.ots.noise_along_m;
-  d.session.W_cameras = sc.robot.ots.W_cameras;
-  d.session.quality_min = sc.robot.ots.quality_min;
+  d.session.ots = sc.robot.ots;
   d.W_T_B = sc.robot.W_T_B;
   d.H_T_M = sc.robot.H_T_M;
   const JointVector lo = chain.q_min(), hi = chain.q_max();

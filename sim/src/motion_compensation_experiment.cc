@@ -169,7 +169,6 @@ LiveCompensationSetup LiveCompensationSetupFor(const MotionCompensationOptions& 
   const TrackingScenario target_sc = PlacedTarget(sc, robot.Sense(0.0, false));
   LiveCompensationSetup setup;
   setup.filter = TargetSensors(target_sc).FilterOptions();
-  setup.ots_rate_hz = target_sc.ots_rate_hz;
   setup.compensator = CompensatorFor(o, mode, robot.W_T_M_start_nominal());
   setup.O_T_M_des = O_T_M_des;
   return setup;

@@ -9,10 +9,8 @@ bool OtsOptions::IsValid(std::string* why) const {
     if (why) *why = m;
     return false;
   };
-  if (!(rate_hz > 0.0)) return fail("rate_hz must be positive");
+  if (!OtsSetup::IsValid(why)) return false;
   if (!(latency_s >= 0.0)) return fail("latency_s must be >= 0");
-  if (!(noise_lateral_m >= 0.0 && noise_along_m >= 0.0)) return fail("noise must be >= 0");
-  if (!(quality_min >= 0.0 && quality_min <= 1.0)) return fail("quality_min must be in [0, 1]");
   if (!(quality_low >= 0.0 && quality_low <= 1.0)) return fail("quality_low must be in [0, 1]");
   if (W_cameras.empty()) return fail("at least one camera centre is needed");
   return true;

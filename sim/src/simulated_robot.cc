@@ -8,7 +8,10 @@ namespace mocomp::sim {
 
 SimulatedRobot::SimulatedRobot(const TaskSpaceScenario& sc, TaskSpaceControllerOptions copt,
                                uint64_t world_seed, uint64_t noise_seed)
-    : sc_(sc), dt_s_(1.0 / sc.robot_rate_hz), chain_true_(sc.nominal_arm.dh), noise_rng_(noise_seed) {
+    : sc_(sc),
+      dt_s_(1.0 / sc.robot_rate_hz),
+      chain_true_(sc.nominal_arm.dh),
+      noise_rng_(noise_seed) {
   ThrowUnlessValid(sc, "TaskSpaceScenario");
   std::mt19937_64 world_rng(world_seed);
   const ArmModel& nominal = sc.nominal_arm;
@@ -39,7 +42,7 @@ SimulatedRobot::SimulatedRobot(const TaskSpaceScenario& sc, TaskSpaceControllerO
       JointControllerGains::Tuned(nominal, sc.joint_bandwidth_hz, sc.joint_damping_ratio,
                                   sc.joint_torque_gain, sc.joint_integral_hz),
       dt_s_);
-  copt.observer.ots_latency_s = sc.ots.latency_s;
+  copt.observer.ots = sc.ots;  // the setup, not the simulator's quality model
   copt.observer.robot_rate_hz = sc.robot_rate_hz;
   controller_ =
       std::make_unique<TaskSpaceController>(chain_nominal, W_T_B_nom, H_T_M_nom, sc.q_start, copt);
@@ -87,8 +90,8 @@ const Pose& SimulatedRobot::Sense(double t, bool ots_lost) {
 
 const TaskSpaceController::Command& SimulatedRobot::Act(double t, const Pose& W_T_M_des) {
   const TaskSpaceController::Command& cmd = controller_->Step(t, dt_s_, q_hat_, W_T_M_des);
-  arm_->Step(joint_controller_->Update(cmd.q_d, cmd.qd_d, arm_->theta(), arm_->theta_dot(),
-                                       tau_meas_));
+  arm_->Step(
+      joint_controller_->Update(cmd.q_d, cmd.qd_d, arm_->theta(), arm_->theta_dot(), tau_meas_));
   return cmd;
 }
 

@@ -86,12 +86,13 @@ OtsImuEkfOptions TargetSensors::FilterOptions() const {
   f.gyro_bias_walk = sc_.imu.gyro_bias_walk;
   f.accel_bias_walk = sc_.imu.accel_bias_walk;
   f.imu_rate_hz = sc_.imu.rate_hz;
-  f.SetOtsLatency(sc_.ots_latency_s);
-  f.quality_min = sc_.quality_min;
+  f.ots.rate_hz = sc_.ots_rate_hz;
+  f.ots.latency_s = sc_.ots_latency_s;
+  f.ots.quality_min = sc_.quality_min;
   const Eigen::Vector2d noise = ots_.NoiseAt(motion_->W_T_O(0.0).translation());
-  f.noise_lateral_m = noise.x();
-  f.noise_along_m = noise.y();
-  f.W_cameras = ots_.CameraCentres();
+  f.ots.noise_lateral_m = noise.x();
+  f.ots.noise_along_m = noise.y();
+  f.ots.W_cameras = ots_.CameraCentres();
   f.target = sc_.target;
   f.O_T_U = sc_.O_T_U;
   f.W_g = sc_.W_g;
@@ -125,7 +126,6 @@ TrackingSession SimulateTrackingSession(const TrackingScenario& sc) {
   TargetSensors sensors(sc);
   TrackingSession session;
   session.filter = sensors.FilterOptions();
-  session.ots_rate_hz = sc.ots_rate_hz;
   const double imu_dt = 1.0 / sc.imu.rate_hz;
   const int64_t n_imu = static_cast<int64_t>(std::floor(sc.duration_s / imu_dt));
   session.imu.reserve(n_imu + 1);

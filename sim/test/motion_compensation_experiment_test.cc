@@ -35,7 +35,9 @@ TEST(MotionCompensationScenario, TargetIsSeenByTheRobotsOts) {
   EXPECT_EQ(target.ots_latency_s, 0.012);
   EXPECT_EQ(target.seed, 9u);
   // The filter models the frames' latency as the OTS has it.
-  EXPECT_EQ(TargetSensors(target).FilterOptions().ots_latency_s, 0.012);
+  const OtsImuEkfOptions filter = TargetSensors(target).FilterOptions();
+  EXPECT_EQ(filter.ots.latency_s, 0.012);
+  EXPECT_EQ(filter.ots.rate_hz, 120.0);
 }
 
 TEST(MotionCompensation, PredictiveModeBeatsThePapersStructure) {

@@ -118,7 +118,7 @@ TEST_F(TrackingOnAShortSession, ErrorGrowsAsMarkersAreHiddenAndIsWorstInDepth) {
 TEST_F(TrackingOnAShortSession, SessionHasTheScheduledOcclusions) {
   int few = 0, none = 0, all = 0;
   for (const OtsFrame& f : session_->ots) {
-    const double t = f.t_rx_s - session_->filter.ots_latency_s;
+    const double t = session_->filter.ots.CaptureTime(f.t_rx_s);
     if (t >= 7.0 && t < 9.0) few += f.num_markers <= 1;
     if (t >= 10.0 && t < 10.4) none += f.num_markers == 0;
     if (t < 3.0) all += f.num_markers == 4;

@@ -54,8 +54,8 @@ TrackingSession AnalyticSession(double duration_s, double hide_from_s, double hi
   TrackingSession s;
   s.filter.target = body;
   s.filter.W_g = m.W_g;
-  s.filter.SetOtsLatency(kLatencyS);
-  s.ots_rate_hz = kOtsRateHz;
+  s.filter.ots.latency_s = kLatencyS;
+  s.filter.ots.rate_hz = kOtsRateHz;
   const int n_imu = static_cast<int>(std::lround(duration_s * kImuRateHz));
   for (int k = 0; k <= n_imu; ++k) {
     const double t = k / kImuRateHz;

@@ -103,8 +103,8 @@ CalibrationRun Calibrate(const CalibrationSession& all, double holdout, bool com
   for (int i : s.outlier_samples) out << " " << i;
   out << (s.outlier_samples.empty() ? " none" : "")
       << "\n  marker noise from the data: " << std::setprecision(2) << s.noise_scale
-      << " x the session's (" << 1e3 * s.noise_scale * fit.noise_lateral_m << " mm across, "
-      << 1e3 * s.noise_scale * fit.noise_along_m << " mm along the line of sight)\n"
+      << " x the session's (" << 1e3 * s.noise_scale * fit.ots.noise_lateral_m << " mm across, "
+      << 1e3 * s.noise_scale * fit.ots.noise_along_m << " mm along the line of sight)\n"
       << std::setprecision(4);
   if (fit.samples.size() >= 3 * kFolds) {
     run.summary.held_out = calib::CrossValidateRobotWorldHandEye(fit, kFolds, options);
@@ -327,7 +327,7 @@ void CalibrateTargetSession(const std::string& dir, bool unknown_geometry, bool 
   if (!write_session.empty()) {
     s.filter.O_T_U = r.O_T_U;
     s.filter.W_g = r.W_g;
-    s.filter.SetOtsLatency(r.latency_s);
+    s.filter.ots.latency_s = r.latency_s;
     s.filter.target = r.target;
     io::WriteSession(write_session, s);
     std::cout << "wrote " << write_session << " (the session with the calibrated setup)\n";

@@ -98,7 +98,7 @@ void WriteLiveServerConfig(const sim::MotionCompensationOptions& options, Compen
   c.has_workspace_center = true;
   const std::filesystem::path p(path);
   if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
-  io::WriteSessionConfig(path, setup.filter, setup.ots_rate_hz, &c);
+  io::WriteSessionConfig(path, setup.filter, &c);
   out << "wrote " << path << " (mocomp serve --config " << path << " --compensate)\n";
 }
 

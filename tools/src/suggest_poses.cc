@@ -53,8 +53,8 @@ void SuggestNextPoses(const CalibrationSession& p, const calib::RobotWorldHandEy
   calib::PoseSuggestionOptions o;
   o.count = a.count;
   CalibrationSession scaled = p;  // the sigmas in the noise the data gave
-  scaled.noise_lateral_m *= s.noise_scale;
-  scaled.noise_along_m *= s.noise_scale;
+  scaled.ots.noise_lateral_m *= s.noise_scale;
+  scaled.ots.noise_along_m *= s.noise_scale;
   const calib::PoseSuggestionSummary sug =
       calib::SuggestPoses(scaled, s.W_T_B, s.H_T_M, candidates, o);
   const auto worst = [](const Vector6d& b, const Vector6d& m, int k) {

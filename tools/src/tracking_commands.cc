@@ -295,7 +295,10 @@ void AddEvaluateCommand(CLI::App& app) {
     }
     if (a->cross_check) {
       TrackingSession ekf_session = session;
-      if (!a->ekf_config.empty()) ekf_session.filter = io::ReadSessionConfig(a->ekf_config);
+      if (!a->ekf_config.empty()) {
+        ekf_session.filter = io::ReadSessionConfig(a->ekf_config);
+        ekf_session.filter.ots.rate_hz = session.filter.ots.rate_hz;  // the recording's
+      }
       const TrackingEstimate ekf = ReplayTracking(ekf_session, TrackingMode::kTight);
       MOCOMP_THROW_UNLESS(!ekf.t_s.empty(), a->session << ": the EKF never started");
       calib::WindowedSmootherOptions so;
@@ -335,7 +338,7 @@ void AddEvaluateCommand(CLI::App& app) {
                 << 1e3 * hs.hidden_max_m << " mm (" << hs.hidden_n << ")\n  dropped frames (every "
                 << a->drop_every << "): RMS " << 1e3 * hs.dropped_rms_m << " mm, max "
                 << 1e3 * hs.dropped_max_m << " mm (" << hs.dropped_n << " markers)\n"
-                << "  (the OTS's own noise is in these: " << 1e3 * session.filter.noise_along_m
+                << "  (the OTS's own noise is in these: " << 1e3 * session.filter.ots.noise_along_m
                 << " mm per axis along the line of sight)\n";
       j["hidden_markers"] = ToJson(hs);
       j["hidden_markers"]["mode"] = a->mode;

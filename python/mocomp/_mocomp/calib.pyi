@@ -10,18 +10,22 @@ class CalibrationSession:
     """
     A calibration session: the arm's DH chain, the robot body's markers in M (N x 3, m), the samples (q: S x n link-side rad; markers: rows [sample, marker, x, y, z, quality] in W) and the tracker's noise.
     """
-    W_cameras: numpy.ndarray
     chain: list[mocomp._mocomp.core.DhJoint]
     markers: numpy.ndarray
-    noise_along_m: float
-    noise_lateral_m: float
     q: numpy.ndarray
-    quality_min: float
     robot_markers: numpy.ndarray
     def __init__(self) -> None:
         ...
     @property
     def num_samples(self) -> int:
+        ...
+    @property
+    def ots(self) -> mocomp._mocomp.core.OtsSetup:
+        """
+        the tracker: per-marker noise and the quality threshold (core.OtsSetup)
+        """
+    @ots.setter
+    def ots(self, arg0: mocomp._mocomp.core.OtsSetup) -> None:
         ...
 class SmootherResult:
     """

@@ -4,7 +4,7 @@ mocomp::core (Eigen only, real-time code)
 from __future__ import annotations
 import numpy
 import typing
-__all__: list[str] = ['AdaptiveVelocityFilter', 'AdaptiveVelocityFilterOptions', 'Adjoint', 'ChiSquareQuantile', 'DhJoint', 'DifferentialIk', 'DifferentialIkOptions', 'DisplacementObserver', 'DisplacementObserverOptions', 'EkfState', 'EvaluateTracking', 'ExpSe3', 'ExpSo3', 'Hat', 'Interpolate', 'Inverse', 'LinkPosition', 'LogSe3', 'LogSo3', 'MotionCompensator', 'MotionCompensatorOptions', 'MotionPredictor', 'OtsImuEkf', 'OtsImuEkfOptions', 'PoseTrajectory', 'ReplayTracking', 'ScoreByHiddenMarkers', 'ScoreByOcclusionWindows', 'SerialChain', 'TargetEstimate', 'TargetEstimateFromEkf', 'TrackingEstimate', 'TrackingSession']
+__all__: list[str] = ['AdaptiveVelocityFilter', 'AdaptiveVelocityFilterOptions', 'Adjoint', 'ChiSquareQuantile', 'DhJoint', 'DifferentialIk', 'DifferentialIkOptions', 'DisplacementObserver', 'DisplacementObserverOptions', 'EkfState', 'EvaluateTracking', 'ExpSe3', 'ExpSo3', 'Hat', 'Interpolate', 'Inverse', 'LinkPosition', 'LogSe3', 'LogSo3', 'MotionCompensator', 'MotionCompensatorOptions', 'MotionPredictor', 'OtsImuEkf', 'OtsImuEkfOptions', 'OtsSetup', 'PoseTrajectory', 'ReplayTracking', 'ScoreByHiddenMarkers', 'ScoreByOcclusionWindows', 'SerialChain', 'TargetEstimate', 'TargetEstimateFromEkf', 'TrackingEstimate', 'TrackingSession']
 class DhJoint:
     """
     One joint: DH = Rz(q + theta_offset) Tz(d) Tx(a) Rx(alpha).
@@ -39,18 +39,95 @@ class SerialChain:
         """
         Number of joints n.
         """
+class OtsSetup:
+    """
+    The optical tracking system as the estimators see it (a session's `ots:` section), held whole by OtsImuEkfOptions.ots, DisplacementObserverOptions.ots and calib.CalibrationSession.ots.
+    """
+    def CaptureTime(self, t_rx_s: float) -> float:
+        """
+        the physical time (s) of a frame received at t_rx_s
+        """
+    def IsValid(self) -> tuple:
+        """
+        (ok, why)
+        """
+    def __copy__(self) -> OtsSetup:
+        """
+        A copy.
+        """
+    def __deepcopy__(self, arg0: dict) -> OtsSetup:
+        """
+        A copy.
+        """
+    def __init__(self) -> None:
+        ...
+    @property
+    def W_cameras(self) -> numpy.ndarray:
+        """
+        camera centres in W (K x 3, m); empty: noise_along_m in every direction
+        """
+    @W_cameras.setter
+    def W_cameras(self, arg1: numpy.ndarray) -> None:
+        ...
+    @property
+    def latency_s(self) -> float:
+        """
+        a frame received at t_rx was taken at t_rx - latency_s (either sign)
+        """
+    @latency_s.setter
+    def latency_s(self, arg0: float) -> None:
+        ...
+    @property
+    def noise_along_m(self) -> float:
+        """
+        1 sigma per marker along the line of sight (m)
+        """
+    @noise_along_m.setter
+    def noise_along_m(self, arg0: float) -> None:
+        ...
+    @property
+    def noise_lateral_m(self) -> float:
+        """
+        1 sigma per marker across the line of sight (m)
+        """
+    @noise_lateral_m.setter
+    def noise_lateral_m(self, arg0: float) -> None:
+        ...
+    @property
+    def quality_min(self) -> float:
+        """
+        markers below this quality are not used
+        """
+    @quality_min.setter
+    def quality_min(self, arg0: float) -> None:
+        ...
+    @property
+    def rate_hz(self) -> float:
+        """
+        nominal frame rate (Hz)
+        """
+    @rate_hz.setter
+    def rate_hz(self, arg0: float) -> None:
+        ...
 class DisplacementObserverOptions:
     """
-    The displacement observer (paper eq. 10-12): its low-pass cutoff at rest (Hz), the rise with the hand's speed (Hz per m/s) and its bound, the low-pass's poles (1: the paper's, 2: no velocity step at a frame), the OTS latency it matches (s).
+    The displacement observer (paper eq. 10-12): its low-pass cutoff at rest (Hz), the rise with the hand's speed (Hz per m/s) and its bound, the low-pass's poles (1: the paper's, 2: no velocity step at a frame), the OTS it matches (ots: core.OtsSetup).
     """
     cutoff_hz: float
     history_s: float
     lowpass_poles: int
     max_cutoff_hz: float
-    ots_latency_s: float
     robot_rate_hz: float
     speed_gain_hz_per_mps: float
     def __init__(self) -> None:
+        ...
+    @property
+    def ots(self) -> OtsSetup:
+        """
+        the OTS that sees the robot (its latency_s, >= 0, is matched)
+        """
+    @ots.setter
+    def ots(self, arg0: OtsSetup) -> None:
         ...
 class DisplacementObserver:
     """
@@ -144,10 +221,6 @@ class OtsImuEkfOptions:
     init_sigma_p_m: float
     init_sigma_theta_rad: float
     init_sigma_v_mps: float
-    noise_along_m: float
-    noise_lateral_m: float
-    ots_latency_s: float
-    quality_min: float
     def IsValid(self) -> tuple:
         """
         (ok, why)
@@ -169,14 +242,6 @@ class OtsImuEkfOptions:
         """
     @O_T_U.setter
     def O_T_U(self, arg1: numpy.ndarray) -> None:
-        ...
-    @property
-    def W_cameras(self) -> numpy.ndarray:
-        """
-        camera centres in W (K x 3, m); empty: noise_along in every direction
-        """
-    @W_cameras.setter
-    def W_cameras(self, arg1: numpy.ndarray) -> None:
         ...
     @property
     def W_g(self) -> numpy.ndarray:
@@ -257,6 +322,14 @@ class OtsImuEkfOptions:
         """
     @motion_bank.setter
     def motion_bank(self, arg1: list[str]) -> None:
+        ...
+    @property
+    def ots(self) -> OtsSetup:
+        """
+        the OTS: rate, latency, noise, quality threshold, cameras (core.OtsSetup)
+        """
+    @ots.setter
+    def ots(self, arg0: OtsSetup) -> None:
         ...
     @property
     def process_noise_max_scale(self) -> float:
@@ -379,7 +452,6 @@ class TrackingSession:
     """
     imu: numpy.ndarray
     ots: numpy.ndarray
-    ots_rate_hz: float
     truth_W_T_O: numpy.ndarray
     truth_t_s: numpy.ndarray
     def __copy__(self) -> TrackingSession:

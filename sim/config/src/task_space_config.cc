@@ -11,6 +11,7 @@
 
 #include "mocomp/core/check.h"
 #include "mocomp/io/arm_model_io.h"
+#include "mocomp/io/yaml_fields.h"
 #include "mocomp/io/yaml_reader.h"
 
 namespace mocomp::sim {
@@ -23,20 +24,7 @@ using io::Reader;
 constexpr double kDeg = M_PI / 180.0;
 
 void ReadOts(const Reader& r, const YAML::Node& n, OtsOptions* o) {
-  r.OnlyKeys(n, "ots",
-             {"rate_hz", "latency_s", "quality_min", "noise_lateral", "noise_along", "cameras",
-              "quality_low"});
-  r.Get(n, "rate_hz", &o->rate_hz);
-  r.Get(n, "latency_s", &o->latency_s);
-  r.Get(n, "quality_min", &o->quality_min);
-  r.Get(n, "noise_lateral", &o->noise_lateral_m);
-  r.Get(n, "noise_along", &o->noise_along_m);
-  r.Get(n, "quality_low", &o->quality_low);
-  if (const YAML::Node c = n["cameras"]) {
-    if (!c.IsSequence() || c.size() == 0) r.Fail(c, "ots.cameras: a list of [x, y, z] expected");
-    o->W_cameras.clear();
-    for (const auto& p : c) o->W_cameras.push_back(r.Vector3(p, "ots.cameras[]"));
-  }
+  io::YamlFieldReader::ReadFields(r, n, "ots", o);
   std::string why;
   if (!o->IsValid(&why)) r.Fail(n, "ots: " + why);
 }
@@ -207,15 +195,7 @@ std::string DumpTaskSpaceConfig(const TaskSpaceExperimentOptions& o) {
     << YAML::Value << sc.joint_integral_hz << YAML::Key << "torque_sensor_noise_nm" << YAML::Value
     << sc.torque_sensor_noise_nm << YAML::EndMap;
 
-  const OtsOptions& ots = sc.ots;
-  e << YAML::Key << "ots" << YAML::Value << YAML::BeginMap << YAML::Key << "rate_hz" << YAML::Value
-    << ots.rate_hz << YAML::Key << "latency_s" << YAML::Value << ots.latency_s << YAML::Key
-    << "quality_min" << YAML::Value << ots.quality_min << YAML::Key << "quality_low" << YAML::Value
-    << ots.quality_low << YAML::Key << "noise_lateral" << YAML::Value << ots.noise_lateral_m
-    << YAML::Key << "noise_along" << YAML::Value << ots.noise_along_m << YAML::Key << "cameras"
-    << YAML::Value << YAML::BeginSeq;
-  for (const auto& c : ots.W_cameras) e << YAML::Flow << Vec(c);
-  e << YAML::EndSeq << YAML::EndMap;
+  io::YamlFieldWriter::WriteFields(&e, "ots", sc.ots);
 
   e << YAML::Key << "bodies" << YAML::Value << YAML::BeginMap << YAML::Key << "robot" << YAML::Value
     << YAML::BeginMap << YAML::Key << "markers" << YAML::Value << YAML::BeginSeq;

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "mocomp/core/frames.h"
+#include "mocomp/core/ots_setup.h"
 #include "mocomp/core/point_set_fit.h"
 #include "mocomp/core/serial_chain.h"
 
@@ -17,17 +18,14 @@ struct CalibrationSample {
 };
 
 // A calibration session in memory (what a calibration session folder holds): the arm's
-// kinematics (Bk = B), the robot body's marker geometry in M, the samples, and the tracker's
-// per-marker noise (1 sigma, m), larger along the line of sight from the mean of the camera
-// centres when they are known, else noise_along in every direction.
+// kinematics (Bk = B), the robot body's marker geometry in M, the samples, and the tracker
+// (its per-marker noise and quality threshold weigh and select the markers; the robot is at
+// rest at each sample, so its latency plays no part).
 struct CalibrationSession {
   std::vector<DhJoint> chain;
   MarkerBody robot_markers;
   std::vector<CalibrationSample> samples;
-  double noise_lateral_m = 1e-4;
-  double noise_along_m = 3e-4;
-  std::vector<Eigen::Vector3d> W_cameras;
-  double quality_min = 0.5;
+  OtsSetup ots;
 };
 
 }  // namespace mocomp

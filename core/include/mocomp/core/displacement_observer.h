@@ -5,6 +5,7 @@
 #include <string>
 
 #include "mocomp/core/frames.h"
+#include "mocomp/core/ots_setup.h"
 #include "mocomp/core/robot_state_history.h"
 #include "mocomp/core/se3_lowpass.h"
 #include "mocomp/core/serial_chain.h"
@@ -30,8 +31,9 @@ struct DisplacementObserverOptions {
   int lowpass_poles = 2;
   // Converts the hand's angular speed into a speed (m/s) for the scheduling.
   double characteristic_length_m = 0.1;
-  // OTS latency: a frame received at t_rx was taken at t_rx - ots_latency_s (eq. 7).
-  double ots_latency_s = 0.030;
+  // The OTS that sees the robot's marker body: its latency (>= 0 here) sets the physical time
+  // of a frame (eq. 7, OtsSetup::CaptureTime) and the span of the history.
+  OtsSetup ots;
   // Length of the robot-state history (s), at least: it always spans the latency and 0.1 s more
   // (HistorySpan(), latency_span.h), as the EKF's buffer does. The robot rate fills it.
   double history_s = 0.25;
@@ -43,7 +45,7 @@ struct DisplacementObserverOptions {
   // Without an accepted frame for this long the observer reports that it holds its correction.
   double hold_after_s = 0.1;
 
-  // The span (s) of the robot-state history: LatencySpan(ots_latency_s, history_s).
+  // The span (s) of the robot-state history: LatencySpan(ots.latency_s, history_s).
   double HistorySpan() const;
   bool IsValid(std::string* why) const;
 };

@@ -14,6 +14,7 @@
 #include "mocomp/core/frames.h"
 #include "mocomp/core/marker_noise_model.h"
 #include "mocomp/core/motion_model_options.h"
+#include "mocomp/core/ots_setup.h"
 #include "mocomp/core/point_set_fit.h"
 #include "mocomp/core/process_noise_scale.h"
 #include "mocomp/core/sensor_samples.h"
@@ -29,14 +30,9 @@ struct OtsImuEkfOptions : MotionModelOptions {
   double gyro_bias_walk = 3.5e-5;       // rad/s^2/sqrt(Hz)
   double accel_bias_walk = 2.0e-4;      // m/s^3/sqrt(Hz)
   double imu_rate_hz = 500.0;           // sizes the buffer; the accelerometer's bandwidth
-  // The OTS: latency (of either sign: negative when the tracker's clock is ahead of the IMU's),
-  // per-marker noise (larger along the line of sight from the cameras) and the quality below
-  // which a marker counts as not seen.
-  double ots_latency_s = 0.030;
-  double noise_lateral_m = 1.0e-4;
-  double noise_along_m = 3.0e-4;
-  double quality_min = 0.5;
-  std::vector<Eigen::Vector3d> W_cameras;  // camera centres; empty: noise_along in every direction
+  // The OTS: its latency (either sign), per-marker noise (noise must be positive here) and the
+  // quality below which a marker counts as not seen.
+  OtsSetup ots;
   // Chi-square gate per marker (3 dof); 16.27 keeps 99.9 % of good markers.
   double gate_chi2 = 16.27;
   // How far back (s) delayed frames can be fused, at least: the buffer always spans the latency
@@ -75,22 +71,12 @@ struct OtsImuEkfOptions : MotionModelOptions {
 
   // The initial standard deviations of the paper's error states [dp, dtheta, dv, db_a, db_w].
   Vector15d InitialSigmas() const;
-  // Sets ots_latency_s; the buffer follows it (BufferSpan()).
-  void SetOtsLatency(double latency_s);
-  // The span (s) of the delayed-state buffer: LatencySpan(ots_latency_s, buffer_s).
+  // The span (s) of the delayed-state buffer: LatencySpan(ots.latency_s, buffer_s).
   double BufferSpan() const;
   bool IsValid(std::string* why) const;
 
-  // The keys of a session's config.yaml, by section (io/session_io.cc): `ots:` (its rate_hz is
-  // the session's, not the filter's), `imu:` and `filter:`.
-  template <class Archive>
-  void SerializeOts(Archive* a) {
-    a->Visit("latency_s", &ots_latency_s);
-    a->Visit("quality_min", &quality_min);
-    a->Visit("noise_lateral", &noise_lateral_m);
-    a->Visit("noise_along", &noise_along_m);
-    a->Visit("cameras", &W_cameras);
-  }
+  // The keys of a session's config.yaml, by section (io/session_io.cc): `ots:` (ots.Serialize),
+  // `imu:` and `filter:`.
   template <class Archive>
   void SerializeImu(Archive* a) {
     a->Visit("rate_hz", &imu_rate_hz);

@@ -19,10 +19,10 @@ struct StampedPose {
 
 // A recorded (or simulated) target-tracking session in memory: what a session folder holds
 // (DESIGN.md section 5). `filter` carries the setup from config.yaml (marker geometry, O_T_U,
-// W_g, OTS latency and noise, IMU noise); `ots` holds the target's frames in receive order.
+// W_g, the OTS's rate, latency and noise in filter.ots, IMU noise); `ots` holds the target's
+// frames in receive order.
 struct TrackingSession {
   OtsImuEkfOptions filter;
-  double ots_rate_hz = 60.0;
   std::vector<ImuSample> imu;
   std::vector<OtsFrame> ots;
   std::vector<StampedPose> truth_W_T_O;  // simulator only, empty for real data

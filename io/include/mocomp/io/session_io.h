@@ -29,11 +29,11 @@ OtsImuEkfOptions RecordingFilterOptions();
 
 // The filter setup of a session from its config.yaml (also used on its own by converters);
 // what the file leaves out is RecordingFilterOptions()'s.
-OtsImuEkfOptions ReadSessionConfig(const std::string& path, double* ots_rate_hz = nullptr);
+OtsImuEkfOptions ReadSessionConfig(const std::string& path);
 // Writes a config.yaml that ReadSessionConfig reads back, with the compensator's sections for
 // `mocomp serve --compensate` when `compensator` is given (compensator_config.h).
 struct CompensatorConfig;
-void WriteSessionConfig(const std::string& path, const OtsImuEkfOptions& filter, double ots_rate_hz,
+void WriteSessionConfig(const std::string& path, const OtsImuEkfOptions& filter,
                         const CompensatorConfig* compensator = nullptr);
 
 // TUM trajectories: "t x y z qx qy qz qw" per line, seconds, '#' comments. The reader also

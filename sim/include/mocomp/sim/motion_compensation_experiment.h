@@ -160,7 +160,6 @@ MotionCompensationRun RunMotionCompensation(const MotionCompensationOptions& opt
 // desired relative pose. Throws std::invalid_argument for invalid options or a varying O_T_M_des.
 struct LiveCompensationSetup {
   OtsImuEkfOptions filter;
-  double ots_rate_hz = 60.0;
   MotionCompensatorOptions compensator;
   Pose O_T_M_des = Pose::Identity();
 };

@@ -8,24 +8,27 @@
 #include <Eigen/Core>
 
 #include "mocomp/core/frames.h"
+#include "mocomp/core/ots_setup.h"
 #include "mocomp/core/point_set_fit.h"
 
 namespace mocomp::sim {
 
-// The optical tracking system as config.yaml describes it (DESIGN.md section 5, key `ots`).
-struct OtsOptions {
-  double rate_hz = 60.0;
-  double latency_s = 0.030;
-  double quality_min = 0.5;
-  double noise_lateral_m = 1.0e-4;  // 1 sigma per marker across the line of sight
-  double noise_along_m = 3.0e-4;    // 1 sigma per marker along the line of sight
-  // Camera centres in W. The line of sight runs from their mean to the marker.
-  std::vector<Eigen::Vector3d> W_cameras{{-0.25, 0.0, 0.0}, {0.25, 0.0, 0.0}};
+// The simulated optical tracking system: the setup the estimators are given (OtsSetup, with
+// two camera centres 0.5 m apart by default; latency >= 0 and at least one camera here) and
+// how the simulator draws the markers' quality.
+struct OtsOptions : OtsSetup {
+  OtsOptions() { W_cameras = {{-0.25, 0.0, 0.0}, {0.25, 0.0, 0.0}}; }
   // Each marker's quality is drawn uniformly from [quality_low, 1]; below quality_min it is
   // reported but not used.
   double quality_low = 0.8;
 
   bool IsValid(std::string* why) const;
+  // A task-space config's `ots:` section: the setup's keys and quality_low.
+  template <class Archive>
+  void Serialize(Archive* a) {
+    OtsSetup::Serialize(a);
+    a->Visit("quality_low", &quality_low);
+  }
 };
 
 // Marker measurements of the OTS: per-marker Gaussian noise, larger along the line of sight
