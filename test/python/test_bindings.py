@@ -216,6 +216,26 @@ def test_session_folder_and_tum_round_trip(short_session, tmp_path):
     np.testing.assert_allclose(T2, est.W_T_O, atol=1e-8)
 
 
+def test_one_ots_setup_is_edited_in_place_and_survives_a_session_folder(short_session, tmp_path):
+    s = copy.copy(short_session)
+    s.filter.ots.latency_s = -0.012  # a tracker whose clock runs ahead
+    s.filter.ots.rate_hz = 120.0
+    assert s.filter.ots.CaptureTime(1.0) == pytest.approx(1.012, abs=1e-15)
+    assert s.filter.ots.W_cameras.shape == (2, 3)  # the simulator's stereo pair
+    io.WriteSession(str(tmp_path / "s"), s)
+    back = io.ReadSession(str(tmp_path / "s")).filter.ots
+    assert (back.latency_s, back.rate_hz) == (-0.012, 120.0)
+    np.testing.assert_allclose(back.W_cameras, s.filter.ots.W_cameras, atol=1e-12)
+    assert short_session.filter.ots.latency_s == 0.030  # the copy was edited, not the fixture
+    bad = core.OtsSetup()
+    bad.rate_hz = 0.0
+    assert bad.IsValid() == (False, "rate_hz must be positive")
+    f = core.OtsImuEkfOptions()
+    f.ots = bad
+    ok, why = f.IsValid()
+    assert not ok and why == "ots: rate_hz must be positive"
+
+
 def test_replay_to_files_writes_what_the_whole_estimate_writes(short_session, tmp_path):
     est = core.ReplayTracking(short_session, "tight")
     io.WriteEstimate(str(tmp_path / "whole.tum"), str(tmp_path / "whole.csv"), est)
