@@ -86,8 +86,8 @@ def gtsam_problem(session, state_t, guesses):
     frame_at = {round(t_rx - latency, 9): obs for t_rx, obs in frames.items()}
 
     params = gtsam.PreintegrationParams(np.asarray(f.W_g, dtype=float))
-    params.setGyroscopeCovariance(f.gyro_noise_density ** 2 * np.eye(3))
-    params.setAccelerometerCovariance(f.accel_noise_density ** 2 * np.eye(3))
+    params.setGyroscopeCovariance(f.imu.gyro_noise_density ** 2 * np.eye(3))
+    params.setAccelerometerCovariance(f.imu.accel_noise_density ** 2 * np.eye(3))
     params.setIntegrationCovariance(1e-12 * np.eye(3))
     huber = gtsam.noiseModel.mEstimator.Huber.Create(HUBER_SIGMA)
 
@@ -123,8 +123,8 @@ def gtsam_problem(session, state_t, guesses):
             pim.integrateMeasurement(a, w, dt)
         graph.add(gtsam.ImuFactor(X(k - 1), V(k - 1), X(k), V(k), B(k - 1), pim))
         sw = np.sqrt(max(t - t0, 1e-9))
-        sb = np.array([max(f.accel_bias_walk, 1e-9) * sw] * 3 +
-                      [max(f.gyro_bias_walk, 1e-9) * sw] * 3)
+        sb = np.array([max(f.imu.accel_bias_walk, 1e-9) * sw] * 3 +
+                      [max(f.imu.gyro_bias_walk, 1e-9) * sw] * 3)
         graph.add(gtsam.BetweenFactorConstantBias(B(k - 1), B(k), gtsam.imuBias.ConstantBias(),
                                                   gtsam.noiseModel.Diagonal.Sigmas(sb)))
     return graph, values, markers

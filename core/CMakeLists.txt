@@ -9,6 +9,7 @@ mocomp_add_library(core
     src/ekf_model.cc
     src/marker_noise_model.cc
     src/imu_rate_compensator.cc
+    src/imu_setup.cc
     src/motion_compensation.cc
     src/motion_bank.cc
     src/motion_model_options.cc

@@ -6,6 +6,7 @@
 #include "mocomp/core/differential_ik.h"
 #include "mocomp/core/displacement_observer.h"
 #include "mocomp/core/flexible_joint.h"
+#include "mocomp/core/imu_setup.h"
 #include "mocomp/core/motion_predictor.h"
 #include "mocomp/core/ots_setup.h"
 #include "mocomp/core/se3.h"
@@ -202,6 +203,28 @@ void BindCore(py::module_& m) {
           "__copy__", [](const OtsSetup& o) { return o; }, "A copy.")
       .def(
           "__deepcopy__", [](const OtsSetup& o, py::dict) { return o; }, "A copy.");
+
+  py::class_<ImuSetup>(m, "ImuSetup",
+                       "The IMU as the estimators see it (a session's `imu:` section), held "
+                       "whole by OtsImuEkfOptions.imu; sim.ImuModelOptions derives from it.")
+      .def(py::init<>())
+      .def_readwrite("rate_hz", &ImuSetup::rate_hz, "Hz")
+      .def_readwrite("gyro_noise_density", &ImuSetup::gyro_noise_density, "rad/s/sqrt(Hz)")
+      .def_readwrite("accel_noise_density", &ImuSetup::accel_noise_density, "m/s^2/sqrt(Hz)")
+      .def_readwrite("gyro_bias_walk", &ImuSetup::gyro_bias_walk, "rad/s^2/sqrt(Hz)")
+      .def_readwrite("accel_bias_walk", &ImuSetup::accel_bias_walk, "m/s^3/sqrt(Hz)")
+      .def(
+          "IsValid",
+          [](const ImuSetup& o) {
+            std::string why;
+            const bool ok = o.IsValid(&why);
+            return py::make_tuple(ok, why);
+          },
+          "(ok, why)")
+      .def(
+          "__copy__", [](const ImuSetup& o) { return o; }, "A copy.")
+      .def(
+          "__deepcopy__", [](const ImuSetup& o, py::dict) { return o; }, "A copy.");
 
   py::class_<DisplacementObserverOptions>(
       m, "DisplacementObserverOptions",

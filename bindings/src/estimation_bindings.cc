@@ -112,12 +112,8 @@ void BindTrackingTypes(py::module_& m) {
       "Setup of the OTS/IMU EKF (config.yaml of a session): IMU noise, OTS "
       "latency and noise, gate, marker geometry in O, O_T_U, W_g.")
       .def(py::init<>())
-      .def_readwrite("gyro_noise_density", &OtsImuEkfOptions::gyro_noise_density, "rad/s/sqrt(Hz)")
-      .def_readwrite("accel_noise_density", &OtsImuEkfOptions::accel_noise_density,
-                     "m/s^2/sqrt(Hz)")
-      .def_readwrite("gyro_bias_walk", &OtsImuEkfOptions::gyro_bias_walk, "rad/s^2/sqrt(Hz)")
-      .def_readwrite("accel_bias_walk", &OtsImuEkfOptions::accel_bias_walk, "m/s^3/sqrt(Hz)")
-      .def_readwrite("imu_rate_hz", &OtsImuEkfOptions::imu_rate_hz)
+      .def_readwrite("imu", &OtsImuEkfOptions::imu,
+                     "the IMU: rate, noise densities, bias walks (core.ImuSetup)")
       .def_property(
           "acceleration_model",
           [](const OtsImuEkfOptions& o) { return AccelerationModelName(o.acceleration_model); },

@@ -46,18 +46,12 @@ void BindSim(py::module_& m) {
       "Returns a dict with the summary (mm, deg, s) and the time series t_s (N), error_m (N x 3,\n"
       "true minus desired marker position in W) and error_rad (N x 3, rotation vector).");
 
-  py::class_<sim::ImuModelOptions>(
+  py::class_<sim::ImuModelOptions, ImuSetup>(
       m, "ImuModelOptions",
-      "The simulated IMU (DESIGN.md section 7): white noise and bias random walks per sqrt(Hz), "
-      "an initial bias drawn once. The EKF of a simulated session models it as it is.")
+      "The simulated IMU (DESIGN.md section 7): a core.ImuSetup (rate, white noise and bias "
+      "random walks per sqrt(Hz)) and an initial bias drawn once. The EKF of a simulated "
+      "session models the setup as it is.")
       .def(py::init<>())
-      .def_readwrite("rate_hz", &sim::ImuModelOptions::rate_hz)
-      .def_readwrite("gyro_noise_density", &sim::ImuModelOptions::gyro_noise_density,
-                     "rad/s/sqrt(Hz)")
-      .def_readwrite("accel_noise_density", &sim::ImuModelOptions::accel_noise_density,
-                     "m/s^2/sqrt(Hz)")
-      .def_readwrite("gyro_bias_walk", &sim::ImuModelOptions::gyro_bias_walk, "rad/s^2/sqrt(Hz)")
-      .def_readwrite("accel_bias_walk", &sim::ImuModelOptions::accel_bias_walk, "m/s^3/sqrt(Hz)")
       .def_readwrite("initial_gyro_bias_sigma", &sim::ImuModelOptions::initial_gyro_bias_sigma,
                      "rad/s")
       .def_readwrite("initial_accel_bias_sigma", &sim::ImuModelOptions::initial_accel_bias_sigma,

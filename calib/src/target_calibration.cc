@@ -167,14 +167,14 @@ class CalibrationProblem {
     if (!huber_owned) delete huber;
     for (size_t k = 0; k + 1 < n; ++k) {
       const EkfState xk = b[k].Get();
-      ImuPreintegration pre(s_.filter.gyro_noise_density, s_.filter.accel_noise_density, xk.U_b_a,
-                            xk.U_b_w);
+      ImuPreintegration pre(s_.filter.imu.gyro_noise_density, s_.filter.imu.accel_noise_density,
+                            xk.U_b_a, xk.U_b_w);
       if (!PreintegrateBetween(s_.imu, t[k], t[k + 1], &pre)) continue;
       problem.AddResidualBlock(MakeImuGravityFactor(pre), nullptr, b[k].pose, b[k].velocity,
                                b[k].bias, b[k + 1].pose, b[k + 1].velocity, p.W_g);
       problem.AddResidualBlock(
-          MakeBiasWalkFactor(std::max(s_.filter.accel_bias_walk, 1e-9),
-                             std::max(s_.filter.gyro_bias_walk, 1e-9), t[k + 1] - t[k]),
+          MakeBiasWalkFactor(std::max(s_.filter.imu.accel_bias_walk, 1e-9),
+                             std::max(s_.filter.imu.gyro_bias_walk, 1e-9), t[k + 1] - t[k]),
           nullptr, b[k].bias, b[k + 1].bias);
     }
     ceres::Solver::Options so;

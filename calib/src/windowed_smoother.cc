@@ -336,8 +336,8 @@ bool WindowedSmoother::InsertFrame(const OtsFrame& frame, const EkfState* initia
   auto s = std::make_unique<State>();
   s->t_s = t;
   const EkfState prev = have_prev ? m.states.back()->blocks.Get() : EkfState();
-  ImuPreintegration pre(m.filter.gyro_noise_density, m.filter.accel_noise_density, prev.U_b_a,
-                        prev.U_b_w);
+  ImuPreintegration pre(m.filter.imu.gyro_noise_density, m.filter.imu.accel_noise_density,
+                        prev.U_b_a, prev.U_b_w);
   if (have_prev && !PreintegrateBetween(m.imu, t_prev, t, &pre)) {
     ++summary_.frames_skipped;
     return false;
@@ -374,8 +374,8 @@ bool WindowedSmoother::InsertFrame(const OtsFrame& frame, const EkfState* initia
                                                 p.blocks.pose, p.blocks.velocity, p.blocks.bias,
                                                 s->blocks.pose, s->blocks.velocity);
     p.walk_to_next = m.problem->AddResidualBlock(
-        MakeBiasWalkFactor(std::max(m.filter.accel_bias_walk, 1e-9),
-                           std::max(m.filter.gyro_bias_walk, 1e-9), t - t_prev),
+        MakeBiasWalkFactor(std::max(m.filter.imu.accel_bias_walk, 1e-9),
+                           std::max(m.filter.imu.gyro_bias_walk, 1e-9), t - t_prev),
         nullptr, p.blocks.bias, s->blocks.bias);
   } else {
     m.AddInitialPrior(s.get());

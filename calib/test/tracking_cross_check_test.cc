@@ -35,7 +35,7 @@ class CrossCheck : public ::testing::Test {
   static CrossCheckResult Run(const Case& c) {
     TrackingSession s = *session_;
     if (c.marker >= 0) s.filter.target.markers[c.marker][c.axis] += 3e-3;
-    s.filter.gyro_noise_density *= c.gyro_noise_scale;
+    s.filter.imu.gyro_noise_density *= c.gyro_noise_scale;
     const CrossCheckResult r =
         CrossCheckEkf(ReplayTracking(s, TrackingMode::kTight), *smoother_, session_->filter.O_T_U);
     printf("%s: %s\n", c.name, r.message.c_str());

@@ -30,11 +30,14 @@ bool OtsImuEkfOptions::IsValid(std::string* why) const {
     if (why) *why = m;
     return false;
   };
-  if (!(gyro_noise_density > 0.0 && accel_noise_density > 0.0 && gyro_bias_walk >= 0.0 &&
-        accel_bias_walk >= 0.0)) {
-    return fail("IMU noise densities must be positive and bias walks >= 0");
+  std::string imu_why;
+  if (!imu.IsValid(&imu_why)) {
+    if (why) *why = "imu: " + imu_why;
+    return false;
   }
-  if (!(imu_rate_hz > 0.0)) return fail("imu_rate_hz must be positive");
+  if (!(imu.gyro_noise_density > 0.0 && imu.accel_noise_density > 0.0)) {
+    return fail("IMU noise densities must be positive");
+  }
   std::string motion_why;
   if (!MotionModelOptions::IsValid(&motion_why)) {
     if (why) *why = motion_why;
@@ -75,7 +78,7 @@ namespace {
 int BufferCapacity(const OtsImuEkfOptions& o) {
   ThrowUnlessValid(o, "OtsImuEkfOptions");
   if (!o.motion_bank.empty()) return 1;
-  return static_cast<int>(std::ceil(o.BufferSpan() * (o.imu_rate_hz + 120.0))) + 16;
+  return static_cast<int>(std::ceil(o.BufferSpan() * (o.imu.rate_hz + 120.0))) + 16;
 }
 
 }  // namespace
@@ -139,7 +142,7 @@ void OtsImuEkf::FuseAccelerometer(Entry* e) const {
                                            e->P.middleCols<3>(kA) * H_a.transpose();
   // The white noise of one sample: the density over the accelerometer's bandwidth.
   const double r_var =
-      options_.accel_noise_density * options_.accel_noise_density * options_.imu_rate_hz;
+      options_.imu.accel_noise_density * options_.imu.accel_noise_density * options_.imu.rate_hz;
   Eigen::Matrix3d S =
       H_th * PHt.middleRows<3>(kTh) + PHt.middleRows<3>(kBa) + H_a * PHt.middleRows<3>(kA);
   S.diagonal().array() += r_var;
@@ -299,9 +302,9 @@ bool OtsImuEkf::MostMarkersOutsideTheGate(const OtsFrame& frame, const Entry& e,
 
 void OtsImuEkf::ScaleProcessNoise() {
   const double k = std::sqrt(noise_scale_.scale());
-  noise_q_ = {k * options_.gyro_noise_density, options_.accel_noise_density,
-              options_.gyro_bias_walk,         options_.accel_bias_walk,
-              k * options_.jerk_density,       k * options_.snap_density};
+  noise_q_ = {k * options_.imu.gyro_noise_density, options_.imu.accel_noise_density,
+              options_.imu.gyro_bias_walk,         options_.imu.accel_bias_walk,
+              k * options_.jerk_density,           k * options_.snap_density};
   // With the acceleration as a state the accelerometer is a measurement, not process noise.
   if (options_.acceleration_model == AccelerationModel::kImuInput)
     noise_q_.accel_noise_density *= k;

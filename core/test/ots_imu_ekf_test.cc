@@ -517,7 +517,7 @@ double SmoothMotionRmsError(AccelerationModel model) {
   std::mt19937_64 rng(17);
   double sum_sq = 0.0;
   int count = 0;
-  Feed(&ekf, m, 0.0, 12.0, 0.030, kAll, &rng, 2e-4, o.accel_noise_density / std::sqrt(kImuDt),
+  Feed(&ekf, m, 0.0, 12.0, 0.030, kAll, &rng, 2e-4, o.imu.accel_noise_density / std::sqrt(kImuDt),
        [&](double t) {
          if (t < 4.0) return;
          sum_sq += (ekf.W_T_O().translation() - m.W_T_O(t).translation()).squaredNorm();

@@ -49,7 +49,7 @@ OtsImuEkfOptions ReadSessionConfigYaml(const std::string& path) {
     YamlFieldReader::ReadFields(r, ots, "ots", &o.ots);
   }
   if (const YAML::Node imu = root["imu"]) {
-    YamlFieldReader::Read(r, imu, "imu", [&o](auto* a) { o.SerializeImu(a); });
+    YamlFieldReader::ReadFields(r, imu, "imu", &o.imu);
   }
   if (root["W_g"]) o.W_g = r.Vector3(root["W_g"], "W_g");
   if (root["O_T_U"]) o.O_T_U = r.ReadPose(root["O_T_U"], "O_T_U");
@@ -146,7 +146,7 @@ void EmitSessionConfig(YAML::Emitter& e, const OtsImuEkfOptions& o) {
   // process_noise_time_constant_s (read as RecordingFilterOptions()'s) is never one of ours.
   OtsImuEkfOptions c = o;
   YamlFieldWriter::WriteFields(&e, "ots", c.ots);
-  YamlFieldWriter::Write(&e, "imu", [&c](YamlFieldWriter* w) { c.SerializeImu(w); });
+  YamlFieldWriter::WriteFields(&e, "imu", c.imu);
   YamlFieldWriter::Write(&e, "filter", [&c](YamlFieldWriter* w) { c.SerializeFilter(w); });
   e << YAML::Key << "W_g" << YAML::Value;
   EmitVector(e, o.W_g);

@@ -64,7 +64,7 @@ struct Flatten {
 std::vector<std::string> FilterValues(OtsImuEkfOptions o) {
   Flatten f;
   o.ots.Serialize(&f);
-  o.SerializeImu(&f);
+  o.imu.Serialize(&f);
   o.SerializeFilter(&f);
   return f.items;
 }
@@ -73,7 +73,7 @@ TEST(YamlFields, EveryKeyOfASessionConfigIsWrittenAndReadBack) {
   OtsImuEkfOptions o = testing::AnalyticSession(0.2).filter;
   Perturb p;
   o.ots.Serialize(&p);
-  o.SerializeImu(&p);
+  o.imu.Serialize(&p);
   o.SerializeFilter(&p);
   o.acceleration_model = AccelerationModel::kStateWithJerkPrior;
   o.motion_bank = {{AccelerationModel::kImuInput, 0.0},

@@ -93,11 +93,11 @@ def read_broad(path, ots_rate_hz=60.0, latency_s=0.03, marker_noise_m=5e-4,
     o.W_g = np.array([0.0, 0.0, -9.81])
     o.ots.latency_s = latency_s
     o.ots.noise_lateral_m = o.ots.noise_along_m = marker_noise_m
-    o.imu_rate_hz = fs
-    o.gyro_noise_density = gyro_noise_density
-    o.accel_noise_density = accel_noise_density
-    o.gyro_bias_walk = 1e-4
-    o.accel_bias_walk = 1e-3
+    o.imu.rate_hz = fs
+    o.imu.gyro_noise_density = gyro_noise_density
+    o.imu.accel_noise_density = accel_noise_density
+    o.imu.gyro_bias_walk = 1e-4
+    o.imu.accel_bias_walk = 1e-3
     s.filter = o
     return s
 

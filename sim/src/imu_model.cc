@@ -7,11 +7,12 @@
 namespace mocomp::sim {
 
 bool ImuModelOptions::IsValid(std::string* why) const {
-  const bool ok = rate_hz > 0.0 && gyro_noise_density >= 0.0 && accel_noise_density >= 0.0 &&
-                  gyro_bias_walk >= 0.0 && accel_bias_walk >= 0.0 &&
-                  initial_gyro_bias_sigma >= 0.0 && initial_accel_bias_sigma >= 0.0;
-  if (!ok && why) *why = "rate_hz must be positive and the noise values >= 0";
-  return ok;
+  if (!ImuSetup::IsValid(why)) return false;
+  if (!(initial_gyro_bias_sigma >= 0.0 && initial_accel_bias_sigma >= 0.0)) {
+    if (why) *why = "the initial bias sigmas must be >= 0";
+    return false;
+  }
+  return true;
 }
 
 ImuModel::ImuModel(const ImuModelOptions& options, const Pose& O_T_U, const Eigen::Vector3d& W_g,
@@ -34,7 +35,8 @@ ImuSample ImuModel::Sample(const TargetMotion& motion, double t_s) {
   const Pose W_T_U = motion.W_T_O(t_s) * O_T_U_;
   ImuSample s;
   s.t_s = t_s;
-  s.U_w = motion.AngularRate(t_s, O_T_U_) + b_w_ + options_.gyro_noise_density * sqrt_rate * noise();
+  s.U_w =
+      motion.AngularRate(t_s, O_T_U_) + b_w_ + options_.gyro_noise_density * sqrt_rate * noise();
   // eq. (14): the specific force in U.
   s.U_a = W_T_U.linear().transpose() * (motion.Acceleration(t_s, O_T_U_) - W_g_) + b_a_ +
           options_.accel_noise_density * sqrt_rate * noise();

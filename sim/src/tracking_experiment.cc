@@ -81,11 +81,7 @@ TargetSensors::~TargetSensors() = default;
 
 OtsImuEkfOptions TargetSensors::FilterOptions() const {
   OtsImuEkfOptions f;
-  f.gyro_noise_density = sc_.imu.gyro_noise_density;
-  f.accel_noise_density = sc_.imu.accel_noise_density;
-  f.gyro_bias_walk = sc_.imu.gyro_bias_walk;
-  f.accel_bias_walk = sc_.imu.accel_bias_walk;
-  f.imu_rate_hz = sc_.imu.rate_hz;
+  f.imu = sc_.imu;  // the setup; the initial biases stay the simulator's
   f.ots.rate_hz = sc_.ots_rate_hz;
   f.ots.latency_s = sc_.ots_latency_s;
   f.ots.quality_min = sc_.quality_min;

@@ -75,8 +75,8 @@ def test_evaluation_and_smoother_and_cross_check(short_session):
     assert not cc["flagged"], cc["message"]
     assert cc["nd2"].shape == cc["t_s"].shape
     wrong = copy.copy(s)
-    wrong.filter.gyro_noise_density /= 10
-    assert s.filter.gyro_noise_density == pytest.approx(10 * wrong.filter.gyro_noise_density)
+    wrong.filter.imu.gyro_noise_density /= 10
+    assert s.filter.imu.gyro_noise_density == pytest.approx(10 * wrong.filter.imu.gyro_noise_density)
     assert calib.CrossCheckEkf(core.ReplayTracking(wrong), smoothed, s.filter.O_T_U)["flagged"]
 
 
@@ -88,7 +88,7 @@ def test_a_scenario_with_a_better_accelerometer_simulates_and_models_it():
     for density in (0.02, 0.002):
         sc.imu.accel_noise_density = density
         s = sim.SimulateTrackingSession(sc)
-        assert s.filter.accel_noise_density == pytest.approx(density)
+        assert s.filter.imu.accel_noise_density == pytest.approx(density)
         rms[density] = core.EvaluateTracking(s, core.ReplayTracking(s))["outside_blackout"][
             "rms_mm"]
     # The output is a 30-46 ms prediction that integrates the accelerometer's noise: with a ten
@@ -234,6 +234,19 @@ def test_one_ots_setup_is_edited_in_place_and_survives_a_session_folder(short_se
     f.ots = bad
     ok, why = f.IsValid()
     assert not ok and why == "ots: rate_hz must be positive"
+
+
+def test_the_imu_setup_a_scenario_simulates_is_the_one_its_filter_holds(tmp_path):
+    sc = sim.TrackingScenario()
+    sc.duration_s = 1.0
+    sc.imu.rate_hz, sc.imu.gyro_bias_walk = 400.0, 1e-5  # sim.ImuModelOptions is a core.ImuSetup
+    s = sim.SimulateTrackingSession(sc)
+    assert (s.filter.imu.rate_hz, s.filter.imu.gyro_bias_walk) == (400.0, 1e-5)
+    io.WriteSession(str(tmp_path / "s"), s)
+    assert io.ReadSession(str(tmp_path / "s")).filter.imu.gyro_bias_walk == 1e-5
+    s.filter.imu.accel_noise_density = -1.0
+    ok, why = s.filter.IsValid()
+    assert not ok and why == "imu: rate_hz must be positive and the noise values >= 0"
 
 
 def test_replay_to_files_writes_what_the_whole_estimate_writes(short_session, tmp_path):

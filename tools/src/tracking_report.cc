@@ -89,7 +89,7 @@ void RunSmoothers(const TrackingSession& session, const TrackingEstimate& tight,
        {Check{"correct", -1, 1.0}, Check{"marker_off", 0, 1.0}, Check{"gyro_small", -1, 0.1}}) {
     TrackingSession s = session;
     if (c.marker >= 0) s.filter.target.markers[c.marker].x() += 3e-3;
-    s.filter.gyro_noise_density *= c.gyro_scale;
+    s.filter.imu.gyro_noise_density *= c.gyro_scale;
     const TrackingEstimate ekf =
         c.marker < 0 && c.gyro_scale == 1.0 ? tight : ReplayTracking(s, TrackingMode::kTight);
     const calib::CrossCheckResult cc = calib::CrossCheckEkf(ekf, batch, session.filter.O_T_U);

@@ -4,7 +4,7 @@ mocomp::core (Eigen only, real-time code)
 from __future__ import annotations
 import numpy
 import typing
-__all__: list[str] = ['AdaptiveVelocityFilter', 'AdaptiveVelocityFilterOptions', 'Adjoint', 'ChiSquareQuantile', 'DhJoint', 'DifferentialIk', 'DifferentialIkOptions', 'DisplacementObserver', 'DisplacementObserverOptions', 'EkfState', 'EvaluateTracking', 'ExpSe3', 'ExpSo3', 'Hat', 'Interpolate', 'Inverse', 'LinkPosition', 'LogSe3', 'LogSo3', 'MotionCompensator', 'MotionCompensatorOptions', 'MotionPredictor', 'OtsImuEkf', 'OtsImuEkfOptions', 'OtsSetup', 'PoseTrajectory', 'ReplayTracking', 'ScoreByHiddenMarkers', 'ScoreByOcclusionWindows', 'SerialChain', 'TargetEstimate', 'TargetEstimateFromEkf', 'TrackingEstimate', 'TrackingSession']
+__all__: list[str] = ['AdaptiveVelocityFilter', 'AdaptiveVelocityFilterOptions', 'Adjoint', 'ChiSquareQuantile', 'DhJoint', 'DifferentialIk', 'DifferentialIkOptions', 'DisplacementObserver', 'DisplacementObserverOptions', 'EkfState', 'EvaluateTracking', 'ExpSe3', 'ExpSo3', 'Hat', 'ImuSetup', 'Interpolate', 'Inverse', 'LinkPosition', 'LogSe3', 'LogSo3', 'MotionCompensator', 'MotionCompensatorOptions', 'MotionPredictor', 'OtsImuEkf', 'OtsImuEkfOptions', 'OtsSetup', 'PoseTrajectory', 'ReplayTracking', 'ScoreByHiddenMarkers', 'ScoreByOcclusionWindows', 'SerialChain', 'TargetEstimate', 'TargetEstimateFromEkf', 'TrackingEstimate', 'TrackingSession']
 class DhJoint:
     """
     One joint: DH = Rz(q + theta_offset) Tz(d) Tx(a) Rx(alpha).
@@ -105,6 +105,64 @@ class OtsSetup:
     def rate_hz(self) -> float:
         """
         nominal frame rate (Hz)
+        """
+    @rate_hz.setter
+    def rate_hz(self, arg0: float) -> None:
+        ...
+class ImuSetup:
+    """
+    The IMU as the estimators see it (a session's `imu:` section), held whole by OtsImuEkfOptions.imu; sim.ImuModelOptions derives from it.
+    """
+    def IsValid(self) -> tuple:
+        """
+        (ok, why)
+        """
+    def __copy__(self) -> ImuSetup:
+        """
+        A copy.
+        """
+    def __deepcopy__(self, arg0: dict) -> ImuSetup:
+        """
+        A copy.
+        """
+    def __init__(self) -> None:
+        ...
+    @property
+    def accel_bias_walk(self) -> float:
+        """
+        m/s^3/sqrt(Hz)
+        """
+    @accel_bias_walk.setter
+    def accel_bias_walk(self, arg0: float) -> None:
+        ...
+    @property
+    def accel_noise_density(self) -> float:
+        """
+        m/s^2/sqrt(Hz)
+        """
+    @accel_noise_density.setter
+    def accel_noise_density(self, arg0: float) -> None:
+        ...
+    @property
+    def gyro_bias_walk(self) -> float:
+        """
+        rad/s^2/sqrt(Hz)
+        """
+    @gyro_bias_walk.setter
+    def gyro_bias_walk(self, arg0: float) -> None:
+        ...
+    @property
+    def gyro_noise_density(self) -> float:
+        """
+        rad/s/sqrt(Hz)
+        """
+    @gyro_noise_density.setter
+    def gyro_noise_density(self, arg0: float) -> None:
+        ...
+    @property
+    def rate_hz(self) -> float:
+        """
+        Hz
         """
     @rate_hz.setter
     def rate_hz(self, arg0: float) -> None:
@@ -213,7 +271,6 @@ class OtsImuEkfOptions:
     """
     buffer_s: float
     gate_chi2: float
-    imu_rate_hz: float
     init_sigma_a_mps2: float
     init_sigma_ba_mps2: float
     init_sigma_bw_radps: float
@@ -252,22 +309,6 @@ class OtsImuEkfOptions:
     def W_g(self, arg0: numpy.ndarray) -> None:
         ...
     @property
-    def accel_bias_walk(self) -> float:
-        """
-        m/s^3/sqrt(Hz)
-        """
-    @accel_bias_walk.setter
-    def accel_bias_walk(self, arg0: float) -> None:
-        ...
-    @property
-    def accel_noise_density(self) -> float:
-        """
-        m/s^2/sqrt(Hz)
-        """
-    @accel_noise_density.setter
-    def accel_noise_density(self, arg0: float) -> None:
-        ...
-    @property
     def acceleration_model(self) -> str:
         """
         'imu-input' (the paper: the accelerometer drives the prediction), 'acceleration-state' (the accelerometer measures an acceleration state with a white-jerk prior) or 'jerk-state' (the same with a jerk state and a white-snap prior)
@@ -284,20 +325,12 @@ class OtsImuEkfOptions:
     def bank_switch_probability(self, arg0: float) -> None:
         ...
     @property
-    def gyro_bias_walk(self) -> float:
+    def imu(self) -> ImuSetup:
         """
-        rad/s^2/sqrt(Hz)
+        the IMU: rate, noise densities, bias walks (core.ImuSetup)
         """
-    @gyro_bias_walk.setter
-    def gyro_bias_walk(self, arg0: float) -> None:
-        ...
-    @property
-    def gyro_noise_density(self) -> float:
-        """
-        rad/s/sqrt(Hz)
-        """
-    @gyro_noise_density.setter
-    def gyro_noise_density(self, arg0: float) -> None:
+    @imu.setter
+    def imu(self, arg0: ImuSetup) -> None:
         ...
     @property
     def jerk_density(self) -> float:

@@ -5,44 +5,11 @@ from __future__ import annotations
 import mocomp._mocomp.core
 import numpy
 __all__: list[str] = ['CheckMotionCompensationScenario', 'HandHeldMotionOptions', 'ImuModelOptions', 'RunMotionCompensation', 'RunTaskSpaceMove', 'SimulateCalibration', 'SimulateTrackingSession', 'TrackingScenario']
-class ImuModelOptions:
+class ImuModelOptions(mocomp._mocomp.core.ImuSetup):
     """
-    The simulated IMU (DESIGN.md section 7): white noise and bias random walks per sqrt(Hz), an initial bias drawn once. The EKF of a simulated session models it as it is.
+    The simulated IMU (DESIGN.md section 7): a core.ImuSetup (rate, white noise and bias random walks per sqrt(Hz)) and an initial bias drawn once. The EKF of a simulated session models the setup as it is.
     """
-    rate_hz: float
     def __init__(self) -> None:
-        ...
-    @property
-    def accel_bias_walk(self) -> float:
-        """
-        m/s^3/sqrt(Hz)
-        """
-    @accel_bias_walk.setter
-    def accel_bias_walk(self, arg0: float) -> None:
-        ...
-    @property
-    def accel_noise_density(self) -> float:
-        """
-        m/s^2/sqrt(Hz)
-        """
-    @accel_noise_density.setter
-    def accel_noise_density(self, arg0: float) -> None:
-        ...
-    @property
-    def gyro_bias_walk(self) -> float:
-        """
-        rad/s^2/sqrt(Hz)
-        """
-    @gyro_bias_walk.setter
-    def gyro_bias_walk(self, arg0: float) -> None:
-        ...
-    @property
-    def gyro_noise_density(self) -> float:
-        """
-        rad/s/sqrt(Hz)
-        """
-    @gyro_noise_density.setter
-    def gyro_noise_density(self, arg0: float) -> None:
         ...
     @property
     def initial_accel_bias_sigma(self) -> float:

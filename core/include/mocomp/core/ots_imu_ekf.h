@@ -12,6 +12,7 @@
 #include "mocomp/core/delayed_state_buffer.h"
 #include "mocomp/core/ekf_model.h"
 #include "mocomp/core/frames.h"
+#include "mocomp/core/imu_setup.h"
 #include "mocomp/core/marker_noise_model.h"
 #include "mocomp/core/motion_model_options.h"
 #include "mocomp/core/ots_setup.h"
@@ -24,12 +25,8 @@ namespace mocomp {
 // The motion model (its acceleration model, prior densities, bank and process-noise matching) is
 // the MotionModelOptions base, which a simulated scenario's filter section sets alone.
 struct OtsImuEkfOptions : MotionModelOptions {
-  // IMU noise: white noise densities and bias random walks (DESIGN.md section 7).
-  double gyro_noise_density = 8.7e-4;   // rad/s/sqrt(Hz)
-  double accel_noise_density = 2.0e-2;  // m/s^2/sqrt(Hz)
-  double gyro_bias_walk = 3.5e-5;       // rad/s^2/sqrt(Hz)
-  double accel_bias_walk = 2.0e-4;      // m/s^3/sqrt(Hz)
-  double imu_rate_hz = 500.0;           // sizes the buffer; the accelerometer's bandwidth
+  // The IMU: its rate (which sizes the buffer), noise densities (positive here) and bias walks.
+  ImuSetup imu;
   // The OTS: its latency (either sign), per-marker noise (noise must be positive here) and the
   // quality below which a marker counts as not seen.
   OtsSetup ots;
@@ -76,15 +73,7 @@ struct OtsImuEkfOptions : MotionModelOptions {
   bool IsValid(std::string* why) const;
 
   // The keys of a session's config.yaml, by section (io/session_io.cc): `ots:` (ots.Serialize),
-  // `imu:` and `filter:`.
-  template <class Archive>
-  void SerializeImu(Archive* a) {
-    a->Visit("rate_hz", &imu_rate_hz);
-    a->Visit("gyro_noise_density", &gyro_noise_density);
-    a->Visit("accel_noise_density", &accel_noise_density);
-    a->Visit("gyro_bias_walk", &gyro_bias_walk);
-    a->Visit("accel_bias_walk", &accel_bias_walk);
-  }
+  // `imu:` (imu.Serialize) and `filter:`.
   template <class Archive>
   void SerializeFilter(Archive* a) {
     MotionModelOptions::Serialize(a);

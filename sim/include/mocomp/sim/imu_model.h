@@ -5,6 +5,7 @@
 #include <random>
 #include <string>
 
+#include "mocomp/core/imu_setup.h"
 #include "mocomp/core/sensor_samples.h"
 #include "mocomp/sim/target_motion.h"
 
@@ -12,14 +13,10 @@ namespace mocomp::sim {
 
 // An IMU of datasheet class (DESIGN.md section 7; config.yaml key `imu`): white noise and bias
 // random walks per sqrt(Hz), an initial bias drawn once.
-struct ImuModelOptions {
-  double rate_hz = 500.0;
-  double gyro_noise_density = 8.7e-4;   // rad/s/sqrt(Hz) (0.05 deg/s/sqrt(Hz))
-  double accel_noise_density = 2.0e-2;  // m/s^2/sqrt(Hz) (2 mg/sqrt(Hz))
-  double gyro_bias_walk = 3.5e-5;       // rad/s^2/sqrt(Hz)
-  double accel_bias_walk = 2.0e-4;      // m/s^3/sqrt(Hz)
-  double initial_gyro_bias_sigma = 0.002;   // rad/s
-  double initial_accel_bias_sigma = 0.02;   // m/s^2
+struct ImuModelOptions : ImuSetup {
+  // The biases at the start, drawn once per seed (the filter's ImuSetup does not know them).
+  double initial_gyro_bias_sigma = 0.002;  // rad/s
+  double initial_accel_bias_sigma = 0.02;  // m/s^2
 
   bool IsValid(std::string* why) const;
 };
