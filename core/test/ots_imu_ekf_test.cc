@@ -70,7 +70,12 @@ OtsFrame Frame(const Motion& m, double t_phys, double latency, const std::vector
   const MarkerBody body = Target();
   for (int j : visible) {
     Eigen::Vector3d p = m.W_T_O(t_phys) * body.markers[j];
-    if (rng) p += sigma * Eigen::Vector3d(n(*rng), n(*rng), n(*rng));
+    if (rng) {
+      // In sequence: the order of a call's arguments is unspecified (GCC took z first, clang x),
+      // and the noise must not depend on the compiler.
+      const double z = n(*rng), y = n(*rng), x = n(*rng);
+      p += sigma * Eigen::Vector3d(x, y, z);
+    }
     f.Add({j, p, 1.0});
   }
   return f;
