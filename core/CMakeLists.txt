@@ -15,6 +15,7 @@ mocomp_add_library(core
     src/motion_model_options.cc
     src/motion_predictor.cc
     src/ots_setup.cc
+    src/ots_stream.cc
     src/ots_imu_ekf.cc
     src/point_set_fit.cc
     src/process_noise_scale.cc

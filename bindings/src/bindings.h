@@ -29,13 +29,39 @@ pybind11::array_t<double> Matrices6ToArray(const std::vector<Matrix6d>& m);
 inline Eigen::VectorXd ToVector(const std::vector<double>& v) {
   return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
 }
-// N x 3 rows of vectors.
-pybind11::array_t<double> VectorsToArray(const std::vector<Eigen::Vector3d>& v);
 // N x 3 rows <-> vectors (ValueError naming `what` for another shape).
-Eigen::MatrixXd VectorsToRows(const std::vector<Eigen::Vector3d>& v);
+pybind11::array_t<double> VectorsToArray(const std::vector<Eigen::Vector3d>& v);
 std::vector<Eigen::Vector3d> RowsToVectors(const Eigen::MatrixXd& a, const char* what);
 // "imu-input", "acceleration-state" or "jerk-state"; ValueError for another name.
 AccelerationModel AccelerationModelFromName(const std::string& name);
+
+// copy.copy and copy.deepcopy of a value type (an options struct, a session): the copy a
+// script varies while the original stays as it was. This and DefOptions take and return the
+// class_ (a handle), so that its .def chain goes on.
+template <class Class>
+Class DefCopy(Class c) {
+  using T = typename Class::type;
+  c.def(
+      "__copy__", [](const T& o) { return o; }, "A copy.");
+  c.def(
+      "__deepcopy__", [](const T& o, pybind11::dict) { return o; }, "A copy.");
+  return c;
+}
+
+// An options struct's IsValid(std::string* why) as IsValid() -> (ok, why), and its copies.
+template <class Class>
+Class DefOptions(Class c) {
+  using T = typename Class::type;
+  c.def(
+      "IsValid",
+      [](const T& o) {
+        std::string why;
+        const bool ok = o.IsValid(&why);
+        return pybind11::make_tuple(ok, why);
+      },
+      "(ok, why)");
+  return DefCopy(c);
+}
 
 // The compensator, its supervisor, trajectories and the adaptive velocity filter.
 void BindCompensation(pybind11::module_& core);

@@ -63,7 +63,7 @@ void BindCalib(py::module_& m) {
       .def_readwrite("chain", &CalibrationSession::chain)
       .def_property(
           "robot_markers",
-          [](const CalibrationSession& s) { return VectorsToRows(s.robot_markers.markers); },
+          [](const CalibrationSession& s) { return VectorsToArray(s.robot_markers.markers); },
           [](CalibrationSession& s, const Eigen::MatrixXd& a) {
             MOCOMP_THROW_UNLESS(a.cols() == 3, "robot_markers: an N x 3 array expected");
             s.robot_markers.markers.clear();

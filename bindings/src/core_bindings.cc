@@ -90,6 +90,13 @@ py::array_t<double> VectorsToArray(const std::vector<Eigen::Vector3d>& v) {
   return a;
 }
 
+std::vector<Eigen::Vector3d> RowsToVectors(const Eigen::MatrixXd& a, const char* what) {
+  MOCOMP_THROW_UNLESS(a.cols() == 3 || a.size() == 0, what << ": an N x 3 array expected");
+  std::vector<Eigen::Vector3d> v;
+  for (Eigen::Index i = 0; i < a.rows(); ++i) v.push_back(a.row(i).transpose());
+  return v;
+}
+
 namespace {
 
 Eigen::Matrix4d ToMatrix(const Pose& T) { return T.matrix(); }
@@ -169,62 +176,50 @@ void BindCore(py::module_& m) {
           },
           py::arg("q"), "6 x n Jacobian [v; w] at the origin of H, in Bk.");
 
-  py::class_<OtsSetup>(m, "OtsSetup",
-                       "The optical tracking system as the estimators see it (a session's "
-                       "`ots:` section), held whole by OtsImuEkfOptions.ots, "
-                       "DisplacementObserverOptions.ots and calib.CalibrationSession.ots.")
+  DefOptions(py::class_<OtsStream>(
+                 m, "OtsStream",
+                 "The tracker's frames as they arrive: rate, latency and the quality below "
+                 "which a marker is not used; the part of core.OtsSetup that the simulator's "
+                 "stereo rig (sim.StereoOtsOptions) shares."))
       .def(py::init<>())
-      .def_readwrite("rate_hz", &OtsSetup::rate_hz, "nominal frame rate (Hz)")
-      .def_readwrite("latency_s", &OtsSetup::latency_s,
+      .def_readwrite("rate_hz", &OtsStream::rate_hz, "nominal frame rate (Hz)")
+      .def_readwrite("latency_s", &OtsStream::latency_s,
                      "a frame received at t_rx was taken at t_rx - latency_s (either sign)")
-      .def_readwrite("quality_min", &OtsSetup::quality_min,
+      .def_readwrite("quality_min", &OtsStream::quality_min,
                      "markers below this quality are not used")
+      .def("CaptureTime", &OtsStream::CaptureTime, py::arg("t_rx_s"),
+           "the physical time (s) of a frame received at t_rx_s")
+      .def("ReceiveTime", &OtsStream::ReceiveTime, py::arg("t_capture_s"),
+           "the receive time (s) of a frame taken at t_capture_s");
+
+  DefOptions(py::class_<OtsSetup, OtsStream>(
+                 m, "OtsSetup",
+                 "The optical tracking system as the estimators see it (a session's `ots:` "
+                 "section): its stream (core.OtsStream) and marker noise, held whole by "
+                 "OtsImuEkfOptions.ots, DisplacementObserverOptions.ots and "
+                 "calib.CalibrationSession.ots."))
+      .def(py::init<>())
       .def_readwrite("noise_lateral_m", &OtsSetup::noise_lateral_m,
                      "1 sigma per marker across the line of sight (m)")
       .def_readwrite("noise_along_m", &OtsSetup::noise_along_m,
                      "1 sigma per marker along the line of sight (m)")
       .def_property(
-          "W_cameras", [](const OtsSetup& o) { return VectorsToRows(o.W_cameras); },
+          "W_cameras", [](const OtsSetup& o) { return VectorsToArray(o.W_cameras); },
           [](OtsSetup& o, const Eigen::MatrixXd& a) {
             o.W_cameras = RowsToVectors(a, "W_cameras");
           },
-          "camera centres in W (K x 3, m); empty: noise_along_m in every direction")
-      .def("CaptureTime", &OtsSetup::CaptureTime, py::arg("t_rx_s"),
-           "the physical time (s) of a frame received at t_rx_s")
-      .def(
-          "IsValid",
-          [](const OtsSetup& o) {
-            std::string why;
-            const bool ok = o.IsValid(&why);
-            return py::make_tuple(ok, why);
-          },
-          "(ok, why)")
-      .def(
-          "__copy__", [](const OtsSetup& o) { return o; }, "A copy.")
-      .def(
-          "__deepcopy__", [](const OtsSetup& o, py::dict) { return o; }, "A copy.");
+          "camera centres in W (K x 3, m); empty: noise_along_m in every direction");
 
-  py::class_<ImuSetup>(m, "ImuSetup",
-                       "The IMU as the estimators see it (a session's `imu:` section), held "
-                       "whole by OtsImuEkfOptions.imu; sim.ImuModelOptions derives from it.")
+  DefOptions(py::class_<ImuSetup>(
+                 m, "ImuSetup",
+                 "The IMU as the estimators see it (a session's `imu:` section), held whole by "
+                 "OtsImuEkfOptions.imu; sim.ImuModelOptions derives from it."))
       .def(py::init<>())
       .def_readwrite("rate_hz", &ImuSetup::rate_hz, "Hz")
       .def_readwrite("gyro_noise_density", &ImuSetup::gyro_noise_density, "rad/s/sqrt(Hz)")
       .def_readwrite("accel_noise_density", &ImuSetup::accel_noise_density, "m/s^2/sqrt(Hz)")
       .def_readwrite("gyro_bias_walk", &ImuSetup::gyro_bias_walk, "rad/s^2/sqrt(Hz)")
-      .def_readwrite("accel_bias_walk", &ImuSetup::accel_bias_walk, "m/s^3/sqrt(Hz)")
-      .def(
-          "IsValid",
-          [](const ImuSetup& o) {
-            std::string why;
-            const bool ok = o.IsValid(&why);
-            return py::make_tuple(ok, why);
-          },
-          "(ok, why)")
-      .def(
-          "__copy__", [](const ImuSetup& o) { return o; }, "A copy.")
-      .def(
-          "__deepcopy__", [](const ImuSetup& o, py::dict) { return o; }, "A copy.");
+      .def_readwrite("accel_bias_walk", &ImuSetup::accel_bias_walk, "m/s^3/sqrt(Hz)");
 
   py::class_<DisplacementObserverOptions>(
       m, "DisplacementObserverOptions",

@@ -16,19 +16,6 @@ namespace py = pybind11;
 
 namespace mocomp::bindings {
 
-std::vector<Eigen::Vector3d> RowsToVectors(const Eigen::MatrixXd& a, const char* what) {
-  MOCOMP_THROW_UNLESS(a.cols() == 3 || a.size() == 0, what << ": an N x 3 array expected");
-  std::vector<Eigen::Vector3d> v;
-  for (Eigen::Index i = 0; i < a.rows(); ++i) v.push_back(a.row(i).transpose());
-  return v;
-}
-
-Eigen::MatrixXd VectorsToRows(const std::vector<Eigen::Vector3d>& v) {
-  Eigen::MatrixXd a(v.size(), 3);
-  for (size_t i = 0; i < v.size(); ++i) a.row(i) = v[i].transpose();
-  return a;
-}
-
 namespace {
 
 const char* FrameResultName(FrameResult r) {
@@ -107,10 +94,10 @@ std::vector<OtsFrame> RowsToFrames(const Eigen::MatrixXd& a) {
 }  // namespace
 
 void BindTrackingTypes(py::module_& m) {
-  py::class_<OtsImuEkfOptions>(
-      m, "OtsImuEkfOptions",
-      "Setup of the OTS/IMU EKF (config.yaml of a session): IMU noise, OTS "
-      "latency and noise, gate, marker geometry in O, O_T_U, W_g.")
+  DefOptions(py::class_<OtsImuEkfOptions>(
+                 m, "OtsImuEkfOptions",
+                 "Setup of the OTS/IMU EKF (config.yaml of a session): IMU noise, OTS "
+                 "latency and noise, gate, marker geometry in O, O_T_U, W_g."))
       .def(py::init<>())
       .def_readwrite("imu", &OtsImuEkfOptions::imu,
                      "the IMU: rate, noise densities, bias walks (core.ImuSetup)")
@@ -174,7 +161,7 @@ void BindTrackingTypes(py::module_& m) {
       .def_readwrite("W_g", &OtsImuEkfOptions::W_g, "gravity in the OTS world W (m/s^2)")
       .def_property(
           "target_markers",
-          [](const OtsImuEkfOptions& o) { return VectorsToRows(o.target.markers); },
+          [](const OtsImuEkfOptions& o) { return VectorsToArray(o.target.markers); },
           [](OtsImuEkfOptions& o, const Eigen::MatrixXd& a) {
             o.target.markers = RowsToVectors(a, "target_markers");
           },
@@ -189,19 +176,7 @@ void BindTrackingTypes(py::module_& m) {
       .def_readwrite("init_sigma_ba_mps2", &OtsImuEkfOptions::init_sigma_ba_mps2)
       .def_readwrite("init_sigma_bw_radps", &OtsImuEkfOptions::init_sigma_bw_radps)
       .def_readwrite("init_sigma_a_mps2", &OtsImuEkfOptions::init_sigma_a_mps2)
-      .def_readwrite("init_sigma_j_mps3", &OtsImuEkfOptions::init_sigma_j_mps3)
-      .def(
-          "__copy__", [](const OtsImuEkfOptions& o) { return o; }, "A copy.")
-      .def(
-          "__deepcopy__", [](const OtsImuEkfOptions& o, py::dict) { return o; }, "A copy.")
-      .def(
-          "IsValid",
-          [](const OtsImuEkfOptions& o) {
-            std::string why;
-            const bool ok = o.IsValid(&why);
-            return py::make_tuple(ok, why);
-          },
-          "(ok, why)");
+      .def_readwrite("init_sigma_j_mps3", &OtsImuEkfOptions::init_sigma_j_mps3);
 
   py::class_<EkfState>(m, "EkfState",
                        "State of paper eq. (13): pose and velocity of U in W, IMU biases in U, "
@@ -223,17 +198,14 @@ void BindTrackingTypes(py::module_& m) {
           "W_T_U", [](const EkfState& x) { return Eigen::Matrix4d(ImuPose(x).matrix()); },
           "4 x 4 pose of U in W");
 
-  py::class_<TrackingSession>(
-      m, "TrackingSession",
-      "A target-tracking session in memory (what a session folder holds). imu: N x 7 "
-      "[t_s, wx, wy, wz (rad/s), ax, ay, az (m/s^2)] in U; ots: M x 6 rows [t_rx_s, marker, x, "
-      "y, z (m, in W), quality], consecutive rows with the same receive time form a frame; "
-      "truth_t_s (K) and truth_W_T_O (K x 4 x 4) from a simulator, empty for real data.")
+  DefCopy(
+      py::class_<TrackingSession>(
+          m, "TrackingSession",
+          "A target-tracking session in memory (what a session folder holds). imu: N x 7 "
+          "[t_s, wx, wy, wz (rad/s), ax, ay, az (m/s^2)] in U; ots: M x 6 rows [t_rx_s, marker, x, "
+          "y, z (m, in W), quality], consecutive rows with the same receive time form a frame; "
+          "truth_t_s (K) and truth_W_T_O (K x 4 x 4) from a simulator, empty for real data."))
       .def(py::init<>())
-      .def(
-          "__copy__", [](const TrackingSession& s) { return s; }, "A copy.")
-      .def(
-          "__deepcopy__", [](const TrackingSession& s, py::dict) { return s; }, "A copy.")
       .def_readwrite("filter", &TrackingSession::filter,
                      "the filter setup; a reference into the session (copy.copy it to vary it)")
       .def_property(

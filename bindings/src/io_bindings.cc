@@ -86,8 +86,9 @@ void BindIo(py::module_& m) {
         io::EstimateFilesSummary s;
         {
           py::gil_scoped_release release;
-          const TrackingMode m = ParseTrackingMode(mode);
-          s = io::WriteEstimateFiles(m, tum_path, csv_path, ReplayInPieces(session, m));
+          const TrackingMode tracking_mode = ParseTrackingMode(mode);
+          s = io::WriteEstimateFiles(tracking_mode, tum_path, csv_path,
+                                     ReplayInPieces(session, tracking_mode));
         }
         py::dict d;
         d["rows"] = s.rows;

@@ -57,6 +57,29 @@ void BindSim(py::module_& m) {
       .def_readwrite("initial_accel_bias_sigma", &sim::ImuModelOptions::initial_accel_bias_sigma,
                      "m/s^2");
 
+  DefOptions(py::class_<sim::StereoOtsOptions, OtsStream>(
+                 m, "StereoOtsOptions",
+                 "The simulated stereo tracker: its frames' stream (core.OtsStream: rate, "
+                 "latency, quality threshold), two pinhole cameras W_T_C (2 x 4 x 4), their "
+                 "centroid noise (px, 1 sigma) and the markers' quality and reflections. The "
+                 "estimators' noise figures follow from this geometry."))
+      .def(py::init(&sim::StereoOtsOptions::Default), "The default rig: 1.4 m baseline.")
+      .def_property(
+          "W_T_C", [](const sim::StereoOtsOptions& o) { return PosesToArray(o.W_T_C); },
+          [](sim::StereoOtsOptions& o, const py::array_t<double>& a) {
+            o.W_T_C = PosesFromArray(a);
+          },
+          "camera poses in W (z forward, x right), N x 4 x 4")
+      .def_readwrite("focal_px", &sim::StereoOtsOptions::focal_px)
+      .def_readwrite("centroid_noise_px", &sim::StereoOtsOptions::centroid_noise_px)
+      .def_readwrite("quality_low", &sim::StereoOtsOptions::quality_low,
+                     "marker quality uniform in [quality_low, 1] ...")
+      .def_readwrite("low_quality_probability", &sim::StereoOtsOptions::low_quality_probability,
+                     "... except for these, at 0.3")
+      .def_readwrite("reflection_probability", &sim::StereoOtsOptions::reflection_probability,
+                     "per marker and frame")
+      .def_readwrite("reflection_offset_m", &sim::StereoOtsOptions::reflection_offset_m);
+
   py::class_<sim::HandHeldMotionOptions>(
       m, "HandHeldMotionOptions",
       "A target moved by hand: on every translation and rotation axis a sum of sines_per_axis "
@@ -87,9 +110,8 @@ void BindSim(py::module_& m) {
       .def_static("Default", &sim::TrackingScenario::Default)
       .def_readwrite("duration_s", &sim::TrackingScenario::duration_s)
       .def_readwrite("breathing", &sim::TrackingScenario::breathing)
-      .def_readwrite("ots_rate_hz", &sim::TrackingScenario::ots_rate_hz)
-      .def_readwrite("ots_latency_s", &sim::TrackingScenario::ots_latency_s)
-      .def_readwrite("quality_min", &sim::TrackingScenario::quality_min)
+      .def_readwrite("ots", &sim::TrackingScenario::ots,
+                     "the stereo OTS and its frames' rate and latency (StereoOtsOptions)")
       .def_readwrite("seed", &sim::TrackingScenario::seed)
       .def_readwrite("W_g", &sim::TrackingScenario::W_g)
       .def_readwrite("imu", &sim::TrackingScenario::imu, "the target's IMU (ImuModelOptions)")

@@ -23,11 +23,7 @@ bool DisplacementObserverOptions::IsValid(std::string* why) const {
   if (!(max_cutoff_hz >= cutoff_hz)) return fail("max_cutoff_hz must be >= cutoff_hz");
   if (lowpass_poles != 1 && lowpass_poles != 2) return fail("lowpass_poles must be 1 or 2");
   if (!(characteristic_length_m >= 0.0)) return fail("characteristic_length_m must be >= 0");
-  std::string ots_why;
-  if (!ots.IsValid(&ots_why)) {
-    if (why) *why = "ots: " + ots_why;
-    return false;
-  }
+  if (!NestedIsValid(ots, "ots", why)) return false;
   if (!(ots.latency_s >= 0.0)) return fail("ots.latency_s must be >= 0");
   if (!(robot_rate_hz > 0.0)) return fail("robot_rate_hz must be positive");
   if (!(history_s > 0.0)) return fail("history_s must be positive");

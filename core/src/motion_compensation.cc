@@ -30,16 +30,8 @@ bool MotionCompensatorOptions::IsValid(std::string* why) const {
     if (why) *why = "adaptive_velocity_gain must be in (0, 2]";
     return false;
   }
-  std::string inner;
-  if (!supervisor.IsValid(&inner)) {
-    if (why) *why = "supervisor: " + inner;
-    return false;
-  }
-  if (!velocity_filter.IsValid(&inner)) {
-    if (why) *why = "velocity_filter: " + inner;
-    return false;
-  }
-  return true;
+  return NestedIsValid(supervisor, "supervisor", why) &&
+         NestedIsValid(velocity_filter, "velocity_filter", why);
 }
 
 MotionCompensator::MotionCompensator(const MotionCompensatorOptions& options)

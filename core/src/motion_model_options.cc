@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <utility>
 
+#include "mocomp/core/check.h"
+
 namespace mocomp {
 
 bool MotionModelOptions::IsValid(std::string* why) const {
@@ -27,10 +29,7 @@ bool MotionModelOptions::IsValid(std::string* why) const {
       return fail("a motion bank's densities must be positive");
     }
   }
-  std::string process_noise_why;
-  if (!process_noise.IsValid(&process_noise_why)) {
-    return fail("process_noise: " + process_noise_why);
-  }
+  if (!NestedIsValid(process_noise, "process_noise", why)) return false;
   if (!(bank_switch_probability > 0.0 && bank_switch_probability < 1.0)) {
     return fail("bank_switch_probability must be in (0, 1)");
   }

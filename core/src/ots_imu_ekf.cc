@@ -30,24 +30,12 @@ bool OtsImuEkfOptions::IsValid(std::string* why) const {
     if (why) *why = m;
     return false;
   };
-  std::string imu_why;
-  if (!imu.IsValid(&imu_why)) {
-    if (why) *why = "imu: " + imu_why;
-    return false;
-  }
+  if (!NestedIsValid(imu, "imu", why)) return false;
   if (!(imu.gyro_noise_density > 0.0 && imu.accel_noise_density > 0.0)) {
     return fail("IMU noise densities must be positive");
   }
-  std::string motion_why;
-  if (!MotionModelOptions::IsValid(&motion_why)) {
-    if (why) *why = motion_why;
-    return false;
-  }
-  std::string ots_why;
-  if (!ots.IsValid(&ots_why)) {
-    if (why) *why = "ots: " + ots_why;
-    return false;
-  }
+  if (!MotionModelOptions::IsValid(why)) return false;
+  if (!NestedIsValid(ots, "ots", why)) return false;
   if (!(ots.noise_lateral_m > 0.0 && ots.noise_along_m > 0.0)) {
     return fail("OTS noise must be positive");
   }

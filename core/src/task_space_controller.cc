@@ -5,20 +5,11 @@
 namespace mocomp {
 
 bool TaskSpaceControllerOptions::IsValid(std::string* why) const {
-  std::string inner;
-  if (!observer.IsValid(&inner)) {
-    if (why) *why = "observer: " + inner;
-    return false;
-  }
-  if (!ik.IsValid(&inner)) {
-    if (why) *why = "ik: " + inner;
-    return false;
-  }
-  return true;
+  return NestedIsValid(observer, "observer", why) && NestedIsValid(ik, "ik", why);
 }
 
-TaskSpaceController::TaskSpaceController(SerialChain nominal, const Pose& W_T_B,
-                                         const Pose& H_T_M, const JointVector& q_posture,
+TaskSpaceController::TaskSpaceController(SerialChain nominal, const Pose& W_T_B, const Pose& H_T_M,
+                                         const JointVector& q_posture,
                                          const TaskSpaceControllerOptions& options)
     : options_(options),
       W_T_B_(W_T_B),

@@ -45,9 +45,7 @@ CalibrationSession ReadCalibrationSessionFiles(const std::string& dir) {
   if (p.robot_markers.markers.size() < 3)
     r.Fail(bodies["robot"], "the robot body needs 3 or more markers");
   if (const YAML::Node ots = root["ots"]) {
-    YamlFieldReader::ReadFields(r, ots, "ots", &p.ots);
-    std::string why;
-    if (!p.ots.IsValid(&why)) r.Fail(ots, "ots: " + why);
+    YamlFieldReader::ReadValidFields(r, ots, "ots", &p.ots);
   }
   std::map<int, int> index;  // sample id -> position
   std::vector<int> ids;

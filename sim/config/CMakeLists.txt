@@ -4,5 +4,5 @@ mocomp_add_library(sim_config
   SOURCES
     src/scenario_config.cc
     src/task_space_config.cc
-    src/task_space_run_csv.cc
+    src/run_csv.cc
   PUBLIC_DEPS mocomp::sim mocomp::io)

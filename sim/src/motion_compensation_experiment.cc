@@ -50,15 +50,13 @@ bool MotionCompensationScenario::IsValid(std::string* why) const {
     if (why) *why = m;
     return false;
   };
-  std::string inner;
-  if (!robot.IsValid(&inner)) return fail("robot: " + inner);
-  if (!target.IsValid(&inner)) return fail("target: " + inner);
+  if (!NestedIsValid(robot, "robot", why) || !NestedIsValid(target, "target", why)) return false;
   if (!(settle_s >= 0.5 && ramp_in_s >= 0.0 && duration_s > 0.0)) {
     return fail("settle_s >= 0.5, ramp_in_s >= 0 and duration_s > 0 required");
   }
   if (!jump_m.allFinite()) return fail("jump_m must be finite");
   for (const SensorFault& f : faults) {
-    if (!f.IsValid(&inner)) return fail(std::string("faults: ") + inner);
+    if (!NestedIsValid(f, "faults", why)) return false;
   }
   const double ratio = robot.robot_rate_hz / target.imu.rate_hz;
   if (std::abs(ratio - std::round(ratio)) > 1e-9) {
@@ -68,13 +66,9 @@ bool MotionCompensationScenario::IsValid(std::string* why) const {
 }
 
 bool MotionCompensationOptions::IsValid(std::string* why) const {
-  std::string inner;
-  if (!scenario.IsValid(&inner)) {
-    if (why) *why = "scenario: " + inner;
-    return false;
-  }
-  if (!controller.IsValid(&inner) || !compensator.IsValid(&inner)) {
-    if (why) *why = inner;
+  if (!NestedIsValid(scenario, "scenario", why)) return false;
+  if (!NestedIsValid(controller, "controller", why) ||
+      !NestedIsValid(compensator, "compensator", why)) {
     return false;
   }
   if (!(log_rate_hz > 0.0)) {
@@ -87,8 +81,7 @@ bool MotionCompensationOptions::IsValid(std::string* why) const {
 TrackingScenario MotionCompensationScenario::Target() const {
   TrackingScenario t = target;
   t.seed = seed;
-  t.ots_rate_hz = robot.ots.rate_hz;
-  t.ots_latency_s = robot.ots.latency_s;
+  static_cast<OtsStream&>(t.ots) = robot.ots;  // one OTS sees both bodies
   return t;
 }
 
@@ -224,8 +217,7 @@ MotionCompensationRun RunMotionCompensation(const MotionCompensationOptions& o,
   MotionCompensationRun run;
   MotionCompensationSummary& s = run.summary;
   run.samples.reserve(static_cast<size_t>(steps / log_every + 1));
-  SensorFaultInjector faults(sc.faults, sc.settle_s, target_sc.ots_latency_s,
-                             target_sc.ots_rate_hz);
+  SensorFaultInjector faults(sc.faults, sc.settle_s, target_sc.ots);
   double next_frame_s = 0.0;
   int64_t signal_at_start = 0;
   const int64_t check_every = static_cast<int64_t>(std::lround(1.0 / dt));
@@ -262,7 +254,7 @@ MotionCompensationRun RunMotionCompensation(const MotionCompensationOptions& o,
       }
     }
     if (t + 1e-12 >= next_frame_s) {
-      next_frame_s += 1.0 / target_sc.ots_rate_hz;
+      next_frame_s += 1.0 / target_sc.ots.rate_hz;
       OtsFrame f = target.Frame(t);
       if (t_motion >= sc.blackout_start_s &&
           t_motion < sc.blackout_start_s + sc.blackout_duration_s) {
@@ -273,7 +265,7 @@ MotionCompensationRun RunMotionCompensation(const MotionCompensationOptions& o,
       }
       // The paper's measure: the tool against the target as the OTS sees it, same instant.
       const PointSetFitResult fit =
-          FitPointSet(target_sc.target, f.markers.data(), f.num_markers, target_sc.quality_min);
+          FitPointSet(target_sc.target, f.markers.data(), f.num_markers, target_sc.ots.quality_min);
       // Frames with a reflection among their markers (fit residual above 1 mm) are left out.
       if (fit.ok && fit.rms_residual_m < 1e-3 && t_motion >= 0.0) {
         const PoseDistance d = Distance(fit.W_T_body, tool);

@@ -48,11 +48,8 @@ bool SensorFault::IsValid(std::string* why) const {
 }
 
 SensorFaultInjector::SensorFaultInjector(std::vector<SensorFault> faults, double settle_s,
-                                         double ots_latency_s, double ots_rate_hz)
-    : faults_(std::move(faults)),
-      settle_s_(settle_s),
-      ots_latency_s_(ots_latency_s),
-      ots_period_s_(1.0 / ots_rate_hz) {}
+                                         const OtsStream& ots)
+    : faults_(std::move(faults)), settle_s_(settle_s), ots_(ots) {}
 
 bool SensorFaultInjector::Active(SensorFaultKind kind, double t_s,
                                  const SensorFault** fault) const {
@@ -86,7 +83,7 @@ void SensorFaultInjector::Push(double deliver_s, const OtsFrame& frame) {
 
 void SensorFaultInjector::Frame(const OtsFrame& taken) {
   // The frame's physical time decides whether a fault is on.
-  const double t = taken.t_rx_s - ots_latency_s_;
+  const double t = ots_.CaptureTime(taken.t_rx_s);
   OtsFrame f = taken;
   const SensorFault* fault = nullptr;
   if (Active(SensorFaultKind::kOtsNaN, t, nullptr)) {
@@ -107,11 +104,11 @@ void SensorFaultInjector::Frame(const OtsFrame& taken) {
   }
   double deliver = f.t_rx_s;
   if (Active(SensorFaultKind::kOtsLate, t, &fault)) {
-    deliver += fault->magnitude != 0.0 ? fault->magnitude : 2.0 * ots_latency_s_;
+    deliver += fault->magnitude != 0.0 ? fault->magnitude : 2.0 * ots_.latency_s;
   }
   const bool reorder = Active(SensorFaultKind::kOtsOutOfOrder, t, nullptr);
   frames_in_window_ = reorder ? frames_in_window_ + 1 : 0;
-  if (reorder && frames_in_window_ % 2 == 1) deliver += 1.5 * ots_period_s_;  // after the next
+  if (reorder && frames_in_window_ % 2 == 1) deliver += 1.5 / ots_.rate_hz;  // after the next
   Push(deliver, f);
   if (Active(SensorFaultKind::kOtsDuplicate, t, nullptr)) Push(deliver, f);
 }

@@ -34,7 +34,7 @@ void ApplyFilter(const SimulateOverrides& o, TrackingScenario* target) {
 
 void SimulateOverrides::ApplyTo(TrackingScenario* target) const {
   ApplyFilter(*this, target);
-  if (!std::isnan(ots_latency_s)) target->ots_latency_s = ots_latency_s;
+  if (!std::isnan(ots_latency_s)) target->ots.latency_s = ots_latency_s;
 }
 
 void SimulateOverrides::ApplyTo(MotionCompensationScenario* scenario) const {

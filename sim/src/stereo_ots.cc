@@ -15,7 +15,8 @@ StereoOtsOptions StereoOtsOptions::Default() {
   // Cameras 1.4 m apart converging on a point 1.9 m away: with 0.07 px of centroid noise a
   // marker there is triangulated to 0.1 mm across and 0.3 mm along the line of sight.
   const double toe = std::atan2(0.7, 1.9);
-  o.W_T_C = {MakePose({-0.7, 0.0, 0.0}, {0.0, toe, 0.0}), MakePose({0.7, 0.0, 0.0}, {0.0, -toe, 0.0})};
+  o.W_T_C = {MakePose({-0.7, 0.0, 0.0}, {0.0, toe, 0.0}),
+             MakePose({0.7, 0.0, 0.0}, {0.0, -toe, 0.0})};
   return o;
 }
 
@@ -24,6 +25,7 @@ bool StereoOtsOptions::IsValid(std::string* why) const {
     if (why) *why = m;
     return false;
   };
+  if (!OtsStream::IsValid(why)) return false;
   if (W_T_C.size() != 2) return fail("two cameras are needed");
   if (!(focal_px > 0.0 && centroid_noise_px >= 0.0)) return fail("focal_px > 0, noise >= 0");
   if (!(quality_low >= 0.0 && quality_low <= 1.0)) return fail("quality_low must be in [0, 1]");
@@ -94,7 +96,8 @@ bool StereoOts::Visible(const Eigen::Vector3d& W_p) const {
   return true;
 }
 
-Eigen::Vector3d StereoOts::Triangulate(const Eigen::Vector3d& W_p, const Eigen::Vector4d& pixel_noise) const {
+Eigen::Vector3d StereoOts::Triangulate(const Eigen::Vector3d& W_p,
+                                       const Eigen::Vector4d& pixel_noise) const {
   cv::Mat P[2], x[2];
   for (int i = 0; i < 2; ++i) {
     const Pose C_T_W = Inverse(options_.W_T_C[i]);
@@ -128,7 +131,8 @@ Eigen::Matrix3d StereoOts::MarkerCovariance(const Eigen::Vector3d& W_p) const {
 
 Eigen::Vector2d StereoOts::NoiseAt(const Eigen::Vector3d& W_p) const {
   const Eigen::Matrix3d S = MarkerCovariance(W_p);
-  const Eigen::Vector3d c = 0.5 * (options_.W_T_C[0].translation() + options_.W_T_C[1].translation());
+  const Eigen::Vector3d c =
+      0.5 * (options_.W_T_C[0].translation() + options_.W_T_C[1].translation());
   const Eigen::Vector3d u = (W_p - c).normalized();
   const double along2 = u.dot(S * u);
   return {std::sqrt(std::max(0.0, 0.5 * (S.trace() - along2))), std::sqrt(along2)};
@@ -143,7 +147,8 @@ void StereoOts::Observe(const MarkerBody& body, const Pose& W_T_body,
     if (!Visible(W_p)) continue;
     if (u(rng_) < options_.reflection_probability) {
       // A reflection near the marker is labelled as the marker.
-      const Eigen::Vector3d dir = Eigen::Vector3d(u(rng_) - 0.5, u(rng_) - 0.5, u(rng_) - 0.5).normalized();
+      const Eigen::Vector3d dir =
+          Eigen::Vector3d(u(rng_) - 0.5, u(rng_) - 0.5, u(rng_) - 0.5).normalized();
       W_p += options_.reflection_offset_m * dir;
     }
     MarkerObservation o;

@@ -41,14 +41,13 @@ struct TrapezoidProfile {
   }
 };
 
-
 }  // namespace
 
 TaskSpaceScenario TaskSpaceScenario::Default() {
   TaskSpaceScenario s;
   // Four markers on a plate 0.1 m beyond the flange, not coplanar with its centre.
-  s.robot_markers.markers = {{0.0, 0.0, 0.0}, {0.06, 0.0, 0.0}, {0.0, 0.08, 0.0},
-                             {-0.05, -0.04, 0.02}};
+  s.robot_markers.markers = {
+      {0.0, 0.0, 0.0}, {0.06, 0.0, 0.0}, {0.0, 0.08, 0.0}, {-0.05, -0.04, 0.02}};
   s.H_T_M = MakePose({0.0, 0.0, 0.10});
   // The OTS looks along +z of W; the base stands 1.6 m away, rotated 17 deg about z and
   // tilted so that W is not aligned with gravity.
@@ -74,9 +73,7 @@ bool TaskSpaceScenario::IsValid(std::string* why) const {
   } catch (const std::invalid_argument& e) {
     return fail(e.what());
   }
-  std::string inner;
-  if (!errors.IsValid(&inner)) return fail("errors: " + inner);
-  if (!ots.IsValid(&inner)) return fail("ots: " + inner);
+  if (!NestedIsValid(errors, "errors", why) || !NestedIsValid(ots, "ots", why)) return false;
   if (robot_markers.markers.size() < 3) return fail("the robot body needs 3 or more markers");
   if (q_start.size() != nominal_arm.num_joints()) return fail("q_start has the wrong size");
   if (!nominal_arm.Chain().WithinLimits(q_start)) return fail("q_start is outside the limits");
@@ -95,9 +92,8 @@ bool TaskSpaceExperimentOptions::IsValid(std::string* why) const {
     if (why) *why = m;
     return false;
   };
-  std::string inner;
-  if (!scenario.IsValid(&inner)) return fail("scenario: " + inner);
-  if (!controller.IsValid(&inner)) return fail("controller: " + inner);
+  if (!NestedIsValid(scenario, "scenario", why)) return false;
+  if (!NestedIsValid(controller, "controller", why)) return false;
   if (!(distance_m > 0.0 && slow_speed_mps > 0.0 && fast_speed_mps > 0.0 && accel_mps2 > 0.0)) {
     return fail("distance, speeds and acceleration must be positive");
   }
@@ -138,7 +134,8 @@ TaskSpaceRun RunTaskSpaceMove(const TaskSpaceExperimentOptions& o, double speed_
   s.motion_end_s = o.settle_before_s + profile.t_total;
   const double t_stop = s.motion_end_s + o.hold_after_s;
   const int64_t steps = static_cast<int64_t>(std::ceil(t_stop / dt));
-  const int log_every = std::max(1, static_cast<int>(std::lround(sc.robot_rate_hz / o.log_rate_hz)));
+  const int log_every =
+      std::max(1, static_cast<int>(std::lround(sc.robot_rate_hz / o.log_rate_hz)));
   run.samples.reserve(static_cast<size_t>(steps / log_every + 2));
 
   double steady_sum_m = 0.0, steady_sum_rad = 0.0;

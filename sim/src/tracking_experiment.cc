@@ -36,15 +36,10 @@ bool TrackingScenario::IsValid(std::string* why) const {
   if (target.markers.size() < 3 || target.markers.size() > 16) {
     return fail("the target needs 3 to 16 markers");
   }
-  std::string inner;
-  if (!imu.IsValid(&inner)) return fail("imu: " + inner);
-  if (!ots.IsValid(&inner)) return fail("ots: " + inner);
-  if (!hand_held.IsValid(&inner)) return fail("hand_held: " + inner);
-  // A negative latency: the OTS's clock is ahead of the IMU's (its stamps come before the frame).
-  if (!(ots_rate_hz > 0.0 && std::abs(ots_latency_s) <= 1.0)) {
-    return fail("ots_rate_hz must be positive and |ots_latency_s| <= 1 s");
+  if (!NestedIsValid(imu, "imu", why) || !NestedIsValid(ots, "ots", why) ||
+      !NestedIsValid(hand_held, "hand_held", why) || !NestedIsValid(filter_motion, "filter", why)) {
+    return false;
   }
-  if (!filter_motion.IsValid(&inner)) return fail("filter: " + inner);
   if (!(std::abs(W_g.norm() - 9.81) < 0.1)) return fail("|W_g| must be about 9.81 m/s^2");
   for (const OcclusionPhase& p : phases) {
     if (!(p.end_s > p.start_s)) return fail("an occlusion phase must end after it starts");
@@ -82,9 +77,7 @@ TargetSensors::~TargetSensors() = default;
 OtsImuEkfOptions TargetSensors::FilterOptions() const {
   OtsImuEkfOptions f;
   f.imu = sc_.imu;  // the setup; the initial biases stay the simulator's
-  f.ots.rate_hz = sc_.ots_rate_hz;
-  f.ots.latency_s = sc_.ots_latency_s;
-  f.ots.quality_min = sc_.quality_min;
+  static_cast<OtsStream&>(f.ots) = sc_.ots;
   const Eigen::Vector2d noise = ots_.NoiseAt(motion_->W_T_O(0.0).translation());
   f.ots.noise_lateral_m = noise.x();
   f.ots.noise_along_m = noise.y();
@@ -113,7 +106,7 @@ OtsFrame TargetSensors::Frame(double t, const std::vector<Occluder>& extra) {
   ots_.SetOccluders(occluders);
   ots_.Observe(sc_.target, W_T_O, &seen_);
   OtsFrame frame;
-  frame.t_rx_s = t + sc_.ots_latency_s;
+  frame.t_rx_s = sc_.ots.ReceiveTime(t);
   for (const MarkerObservation& o : seen_) frame.Add(o);
   return frame;
 }
@@ -131,11 +124,11 @@ TrackingSession SimulateTrackingSession(const TrackingScenario& sc) {
     session.imu.push_back(sensors.Imu(t));
     session.truth_W_T_O.push_back({t, sensors.motion().W_T_O(t)});
   }
-  const double ots_dt = 1.0 / sc.ots_rate_hz;
+  const double ots_dt = 1.0 / sc.ots.rate_hz;
   for (int64_t i = 0;; ++i) {
     const double t = i * ots_dt;  // capture time
-    if (t + sc.ots_latency_s > sc.duration_s) break;
-    if (t + sc.ots_latency_s < 0.0) continue;  // stamped before the session's clock starts
+    if (sc.ots.ReceiveTime(t) > sc.duration_s) break;
+    if (sc.ots.ReceiveTime(t) < 0.0) continue;  // stamped before the session's clock starts
     session.ots.push_back(sensors.Frame(t));
   }
   return session;

@@ -28,11 +28,13 @@ TEST(MotionCompensationScenario, TargetIsSeenByTheRobotsOts) {
   MotionCompensationScenario sc = MotionCompensationScenario::Default();
   sc.robot.ots.rate_hz = 120.0;
   sc.robot.ots.latency_s = 0.012;
-  sc.target.ots_latency_s = 0.5;  // not read: one OTS sees both bodies
+  sc.robot.ots.quality_min = 0.7;
+  sc.target.ots.latency_s = 0.5;  // not read: one OTS sees both bodies
   sc.seed = 9;
   const TrackingScenario target = sc.Target();
-  EXPECT_EQ(target.ots_rate_hz, 120.0);
-  EXPECT_EQ(target.ots_latency_s, 0.012);
+  EXPECT_EQ(target.ots.rate_hz, 120.0);
+  EXPECT_EQ(target.ots.latency_s, 0.012);
+  EXPECT_EQ(target.ots.quality_min, 0.7);
   EXPECT_EQ(target.seed, 9u);
   // The filter models the frames' latency as the OTS has it.
   const OtsImuEkfOptions filter = TargetSensors(target).FilterOptions();

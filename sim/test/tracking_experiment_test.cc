@@ -62,9 +62,9 @@ TEST(TrackingLatency, ALatencyLongerThanTheDefaultBufferIsCompensatedToo) {
   sc.duration_s = 8.0;
   sc.phases.clear();
   sc.seed = 3;
-  sc.ots_latency_s = 0.3;  // the EKF's default buffer is 0.25 s
+  sc.ots.latency_s = 0.3;  // the EKF's default buffer is 0.25 s
   const TrackingSession session = SimulateTrackingSession(sc);
-  EXPECT_GT(session.filter.BufferSpan(), sc.ots_latency_s);
+  EXPECT_GT(session.filter.BufferSpan(), sc.ots.latency_s);
   const TrackingEvaluation e =
       EvaluateTracking(session, ReplayTracking(session, TrackingMode::kTight));
   // The 0.3 s prediction costs accuracy (3 mm RMS, seeds 1-5) but neither lag nor consistency

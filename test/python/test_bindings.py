@@ -442,3 +442,21 @@ def test_the_version_is_cmakes_project_version():
 
     cmake = (ROOT / "CMakeLists.txt").read_text()
     assert mocomp.__version__ == re.search(r"project\(mocomp VERSION ([0-9.]+)", cmake).group(1)
+
+
+def test_the_ots_stream_a_scenario_simulates_is_the_one_its_filter_holds():
+    sc = sim.TrackingScenario()
+    sc.duration_s, sc.phases = 1.0, []
+    assert isinstance(sc.ots, core.OtsStream)  # sim.StereoOtsOptions: the rig and its stream
+    sc.ots.rate_hz, sc.ots.latency_s, sc.ots.quality_min = 50.0, 0.02, 0.6
+    s = sim.SimulateTrackingSession(sc)
+    f = s.filter.ots
+    assert (f.rate_hz, f.latency_s, f.quality_min) == (50.0, 0.02, 0.6)
+    # Frames come at that rate, each stamped its latency after the capture on the 20 ms grid.
+    t_rx = np.unique(s.ots[:, 0])
+    np.testing.assert_allclose(np.diff(t_rx), 0.02, atol=1e-9)
+    np.testing.assert_allclose(f.CaptureTime(t_rx[0]), 0.0, atol=1e-12)
+    assert f.ReceiveTime(f.CaptureTime(0.5)) == pytest.approx(0.5, abs=1e-15)
+    sc.ots.rate_hz = 0.0
+    with pytest.raises(ValueError, match="ots: rate_hz must be positive"):
+        sim.SimulateTrackingSession(sc)

@@ -7,46 +7,10 @@
 #include <nlohmann/json.hpp>
 
 #include "json_fields.h"
-#include "mocomp/io/csv_writer.h"
+#include "mocomp/sim/config/run_csv.h"
 #include "report_util.h"
 
 namespace mocomp::tools {
-namespace {
-
-constexpr double kDeg = 180.0 / M_PI;
-
-void WriteRunCsv(const std::string& path, const sim::MotionCompensationRun& run) {
-  io::CsvWriter csv(
-      path, {"t_s",           "motion_x_mm",   "motion_y_mm", "motion_z_mm", "motion_rx_deg",
-             "motion_ry_deg", "motion_rz_deg", "err_x_mm",    "err_y_mm",    "err_z_mm",
-             "err_rx_deg",    "err_ry_deg",    "err_rz_deg",  "corr_x_mm",   "corr_y_mm",
-             "corr_z_mm",     "corr_rx_deg",   "corr_ry_deg", "corr_rz_deg", "holding"});
-  for (const sim::MotionCompensationSample& s : run.samples) {
-    csv.Row({s.t_s,
-             1e3 * s.W_p_motion.x(),
-             1e3 * s.W_p_motion.y(),
-             1e3 * s.W_p_motion.z(),
-             kDeg * s.W_r_motion.x(),
-             kDeg * s.W_r_motion.y(),
-             kDeg * s.W_r_motion.z(),
-             1e3 * s.W_e_p.x(),
-             1e3 * s.W_e_p.y(),
-             1e3 * s.W_e_p.z(),
-             kDeg * s.W_e_r.x(),
-             kDeg * s.W_e_r.y(),
-             kDeg * s.W_e_r.z(),
-             1e3 * s.B_xi_Bk[0],
-             1e3 * s.B_xi_Bk[1],
-             1e3 * s.B_xi_Bk[2],
-             kDeg * s.B_xi_Bk[3],
-             kDeg * s.B_xi_Bk[4],
-             kDeg * s.B_xi_Bk[5],
-             s.holding ? 1.0 : 0.0});
-  }
-  csv.Close();
-}
-
-}  // namespace
 
 void RunMotionCompensationCommand(const sim::MotionCompensationOptions& base, uint64_t seed,
                                   int num_seeds, const std::string& out_dir, bool plots,
@@ -71,7 +35,7 @@ void RunMotionCompensationCommand(const sim::MotionCompensationOptions& base, ui
       }
       js[m]["hold_reasons"] = s.hold_reasons;
       holds += s.holds;
-      if (k == 0) WriteRunCsv(out_dir + "/" + m + ".csv", run);
+      if (k == 0) sim::WriteMotionCompensationRunCsv(out_dir + "/" + m + ".csv", run);
     }
     stats.Add("supervisor.holds", static_cast<double>(holds));
     per_seed.push_back(js);

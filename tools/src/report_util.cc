@@ -55,8 +55,8 @@ nlohmann::json TargetSensorsJson(const sim::TrackingScenario& target) {
   return {{"imu_rate_hz", target.imu.rate_hz},
           {"accel_noise_density", target.imu.accel_noise_density},
           {"gyro_noise_density", target.imu.gyro_noise_density},
-          {"ots_rate_hz", target.ots_rate_hz},
-          {"ots_latency_s", target.ots_latency_s}};
+          {"ots_rate_hz", target.ots.rate_hz},
+          {"ots_latency_s", target.ots.latency_s}};
 }
 
 std::string TargetSensorsText(const sim::TrackingScenario& target) {
@@ -65,7 +65,7 @@ std::string TargetSensorsText(const sim::TrackingScenario& target) {
   os << std::setprecision(3) << "IMU " << target.imu.rate_hz << " Hz, accelerometer "
      << 1e3 * target.imu.accel_noise_density / kStandardGravity << " mg/sqrt(Hz), gyro "
      << target.imu.gyro_noise_density * 180.0 / M_PI << " deg/s/sqrt(Hz); OTS "
-     << target.ots_rate_hz << " Hz, " << 1e3 * target.ots_latency_s << " ms late";
+     << target.ots.rate_hz << " Hz, " << 1e3 * target.ots.latency_s << " ms late";
   return os.str();
 }
 

@@ -13,7 +13,7 @@
 
 #include "json_fields.h"
 #include "mocomp/io/csv_writer.h"
-#include "mocomp/sim/config/task_space_run_csv.h"
+#include "mocomp/sim/config/run_csv.h"
 #include "report_util.h"
 
 namespace mocomp::tools {

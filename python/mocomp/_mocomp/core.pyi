@@ -4,7 +4,7 @@ mocomp::core (Eigen only, real-time code)
 from __future__ import annotations
 import numpy
 import typing
-__all__: list[str] = ['AdaptiveVelocityFilter', 'AdaptiveVelocityFilterOptions', 'Adjoint', 'ChiSquareQuantile', 'DhJoint', 'DifferentialIk', 'DifferentialIkOptions', 'DisplacementObserver', 'DisplacementObserverOptions', 'EkfState', 'EvaluateTracking', 'ExpSe3', 'ExpSo3', 'Hat', 'ImuSetup', 'Interpolate', 'Inverse', 'LinkPosition', 'LogSe3', 'LogSo3', 'MotionCompensator', 'MotionCompensatorOptions', 'MotionPredictor', 'OtsImuEkf', 'OtsImuEkfOptions', 'OtsSetup', 'PoseTrajectory', 'ReplayTracking', 'ScoreByHiddenMarkers', 'ScoreByOcclusionWindows', 'SerialChain', 'TargetEstimate', 'TargetEstimateFromEkf', 'TrackingEstimate', 'TrackingSession']
+__all__: list[str] = ['AdaptiveVelocityFilter', 'AdaptiveVelocityFilterOptions', 'Adjoint', 'ChiSquareQuantile', 'DhJoint', 'DifferentialIk', 'DifferentialIkOptions', 'DisplacementObserver', 'DisplacementObserverOptions', 'EkfState', 'EvaluateTracking', 'ExpSe3', 'ExpSo3', 'Hat', 'ImuSetup', 'Interpolate', 'Inverse', 'LinkPosition', 'LogSe3', 'LogSo3', 'MotionCompensator', 'MotionCompensatorOptions', 'MotionPredictor', 'OtsImuEkf', 'OtsImuEkfOptions', 'OtsSetup', 'OtsStream', 'PoseTrajectory', 'ReplayTracking', 'ScoreByHiddenMarkers', 'ScoreByOcclusionWindows', 'SerialChain', 'TargetEstimate', 'TargetEstimateFromEkf', 'TrackingEstimate', 'TrackingSession']
 class DhJoint:
     """
     One joint: DH = Rz(q + theta_offset) Tz(d) Tx(a) Rx(alpha).
@@ -39,14 +39,60 @@ class SerialChain:
         """
         Number of joints n.
         """
-class OtsSetup:
+class OtsStream:
     """
-    The optical tracking system as the estimators see it (a session's `ots:` section), held whole by OtsImuEkfOptions.ots, DisplacementObserverOptions.ots and calib.CalibrationSession.ots.
+    The tracker's frames as they arrive: rate, latency and the quality below which a marker is not used; the part of core.OtsSetup that the simulator's stereo rig (sim.StereoOtsOptions) shares.
     """
     def CaptureTime(self, t_rx_s: float) -> float:
         """
         the physical time (s) of a frame received at t_rx_s
         """
+    def IsValid(self) -> tuple:
+        """
+        (ok, why)
+        """
+    def ReceiveTime(self, t_capture_s: float) -> float:
+        """
+        the receive time (s) of a frame taken at t_capture_s
+        """
+    def __copy__(self) -> OtsStream:
+        """
+        A copy.
+        """
+    def __deepcopy__(self, arg0: dict) -> OtsStream:
+        """
+        A copy.
+        """
+    def __init__(self) -> None:
+        ...
+    @property
+    def latency_s(self) -> float:
+        """
+        a frame received at t_rx was taken at t_rx - latency_s (either sign)
+        """
+    @latency_s.setter
+    def latency_s(self, arg0: float) -> None:
+        ...
+    @property
+    def quality_min(self) -> float:
+        """
+        markers below this quality are not used
+        """
+    @quality_min.setter
+    def quality_min(self, arg0: float) -> None:
+        ...
+    @property
+    def rate_hz(self) -> float:
+        """
+        nominal frame rate (Hz)
+        """
+    @rate_hz.setter
+    def rate_hz(self, arg0: float) -> None:
+        ...
+class OtsSetup(OtsStream):
+    """
+    The optical tracking system as the estimators see it (a session's `ots:` section): its stream (core.OtsStream) and marker noise, held whole by OtsImuEkfOptions.ots, DisplacementObserverOptions.ots and calib.CalibrationSession.ots.
+    """
     def IsValid(self) -> tuple:
         """
         (ok, why)
@@ -70,14 +116,6 @@ class OtsSetup:
     def W_cameras(self, arg1: numpy.ndarray) -> None:
         ...
     @property
-    def latency_s(self) -> float:
-        """
-        a frame received at t_rx was taken at t_rx - latency_s (either sign)
-        """
-    @latency_s.setter
-    def latency_s(self, arg0: float) -> None:
-        ...
-    @property
     def noise_along_m(self) -> float:
         """
         1 sigma per marker along the line of sight (m)
@@ -92,22 +130,6 @@ class OtsSetup:
         """
     @noise_lateral_m.setter
     def noise_lateral_m(self, arg0: float) -> None:
-        ...
-    @property
-    def quality_min(self) -> float:
-        """
-        markers below this quality are not used
-        """
-    @quality_min.setter
-    def quality_min(self, arg0: float) -> None:
-        ...
-    @property
-    def rate_hz(self) -> float:
-        """
-        nominal frame rate (Hz)
-        """
-    @rate_hz.setter
-    def rate_hz(self, arg0: float) -> None:
         ...
 class ImuSetup:
     """

@@ -4,7 +4,7 @@ mocomp::sim (Bullet arm, OTS, IMU, experiments)
 from __future__ import annotations
 import mocomp._mocomp.core
 import numpy
-__all__: list[str] = ['CheckMotionCompensationScenario', 'HandHeldMotionOptions', 'ImuModelOptions', 'RunMotionCompensation', 'RunTaskSpaceMove', 'SimulateCalibration', 'SimulateTrackingSession', 'TrackingScenario']
+__all__: list[str] = ['CheckMotionCompensationScenario', 'HandHeldMotionOptions', 'ImuModelOptions', 'RunMotionCompensation', 'RunTaskSpaceMove', 'SimulateCalibration', 'SimulateTrackingSession', 'StereoOtsOptions', 'TrackingScenario']
 class ImuModelOptions(mocomp._mocomp.core.ImuSetup):
     """
     The simulated IMU (DESIGN.md section 7): a core.ImuSetup (rate, white noise and bias random walks per sqrt(Hz)) and an initial bias drawn once. The EKF of a simulated session models the setup as it is.
@@ -26,6 +26,61 @@ class ImuModelOptions(mocomp._mocomp.core.ImuSetup):
         """
     @initial_gyro_bias_sigma.setter
     def initial_gyro_bias_sigma(self, arg0: float) -> None:
+        ...
+class StereoOtsOptions(mocomp._mocomp.core.OtsStream):
+    """
+    The simulated stereo tracker: its frames' stream (core.OtsStream: rate, latency, quality threshold), two pinhole cameras W_T_C (2 x 4 x 4), their centroid noise (px, 1 sigma) and the markers' quality and reflections. The estimators' noise figures follow from this geometry.
+    """
+    centroid_noise_px: float
+    focal_px: float
+    reflection_offset_m: float
+    def IsValid(self) -> tuple:
+        """
+        (ok, why)
+        """
+    def __copy__(self) -> StereoOtsOptions:
+        """
+        A copy.
+        """
+    def __deepcopy__(self, arg0: dict) -> StereoOtsOptions:
+        """
+        A copy.
+        """
+    def __init__(self) -> None:
+        """
+        The default rig: 1.4 m baseline.
+        """
+    @property
+    def W_T_C(self) -> numpy.ndarray:
+        """
+        camera poses in W (z forward, x right), N x 4 x 4
+        """
+    @W_T_C.setter
+    def W_T_C(self, arg1: numpy.ndarray) -> None:
+        ...
+    @property
+    def low_quality_probability(self) -> float:
+        """
+        ... except for these, at 0.3
+        """
+    @low_quality_probability.setter
+    def low_quality_probability(self, arg0: float) -> None:
+        ...
+    @property
+    def quality_low(self) -> float:
+        """
+        marker quality uniform in [quality_low, 1] ...
+        """
+    @quality_low.setter
+    def quality_low(self, arg0: float) -> None:
+        ...
+    @property
+    def reflection_probability(self) -> float:
+        """
+        per marker and frame
+        """
+    @reflection_probability.setter
+    def reflection_probability(self, arg0: float) -> None:
         ...
 class HandHeldMotionOptions:
     """
@@ -67,9 +122,6 @@ class TrackingScenario:
     W_g: numpy.ndarray
     breathing: bool
     duration_s: float
-    ots_latency_s: float
-    ots_rate_hz: float
-    quality_min: float
     seed: int
     @staticmethod
     def Default() -> TrackingScenario:
@@ -117,6 +169,14 @@ class TrackingScenario:
         """
     @imu.setter
     def imu(self, arg0: ImuModelOptions) -> None:
+        ...
+    @property
+    def ots(self) -> StereoOtsOptions:
+        """
+        the stereo OTS and its frames' rate and latency (StereoOtsOptions)
+        """
+    @ots.setter
+    def ots(self, arg0: StereoOtsOptions) -> None:
         ...
     @property
     def phases(self) -> list:

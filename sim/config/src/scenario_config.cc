@@ -17,8 +17,6 @@ namespace {
 using io::LoadFile;
 using io::Reader;
 
-constexpr double kDeg = M_PI / 180.0;
-
 // O_T_M_des: a pose, or waypoints [{t_s: T, pose: POSE}, ...] in motion time.
 PoseTrajectory ReadDesiredRelativePose(const Reader& r, const YAML::Node& n) {
   if (!n.IsSequence()) return PoseTrajectory(r.ReadPose(n, "O_T_M_des"));
@@ -65,21 +63,7 @@ MotionCompensationOptions LoadScenarioYaml(const std::string& path,
       r.Fail(n["motion"], "motion: hand-held or breathing-trace expected, not '" + motion + "'");
     }
     if (const YAML::Node h = n["hand_held"]) {
-      r.OnlyKeys(h, "hand_held",
-                 {"translation_amplitude_m", "rotation_amplitude_deg", "min_frequency_hz",
-                  "max_frequency_hz", "sines_per_axis"});
-      HandHeldMotionOptions& hh = sc.target.hand_held;
-      if (h["translation_amplitude_m"]) {
-        hh.translation_amplitude_m =
-            r.Vector3(h["translation_amplitude_m"], "translation_amplitude_m");
-      }
-      if (h["rotation_amplitude_deg"]) {
-        hh.rotation_amplitude_rad =
-            kDeg * r.Vector3(h["rotation_amplitude_deg"], "rotation_amplitude_deg");
-      }
-      r.Get(h, "min_frequency_hz", &hh.min_frequency_hz);
-      r.Get(h, "max_frequency_hz", &hh.max_frequency_hz);
-      r.Get(h, "sines_per_axis", &hh.sines_per_axis);
+      io::YamlFieldReader::ReadFields(r, h, "hand_held", &sc.target.hand_held);
     }
     if (motion == "breathing-trace") {
       const YAML::Node t = n["trace"];
@@ -120,31 +104,24 @@ MotionCompensationOptions LoadScenarioYaml(const std::string& path,
       }
     }
     if (const YAML::Node b = n["blackout"]) {
-      r.OnlyKeys(b, "blackout", {"start_s", "duration_s"});
-      r.Get(b, "start_s", &sc.blackout_start_s);
-      r.Get(b, "duration_s", &sc.blackout_duration_s);
+      io::YamlFieldReader::Read(r, b, "blackout", [&sc](auto* a) {
+        a->Visit("start_s", &sc.blackout_start_s);
+        a->Visit("duration_s", &sc.blackout_duration_s);
+      });
     }
     if (const YAML::Node j = n["jump"]) {
-      r.OnlyKeys(j, "jump", {"start_s", "duration_s", "offset_m"});
-      r.Get(j, "start_s", &sc.jump_start_s);
-      r.Get(j, "duration_s", &sc.jump_duration_s);
-      if (j["offset_m"]) sc.jump_m = r.Vector3(j["offset_m"], "offset_m");
+      io::YamlFieldReader::Read(r, j, "jump", [&sc](auto* a) {
+        a->Visit("start_s", &sc.jump_start_s);
+        a->Visit("duration_s", &sc.jump_duration_s);
+        a->Visit("offset_m", &sc.jump_m);
+      });
     }
     if (const YAML::Node faults = n["faults"]) {
       if (!faults.IsSequence()) r.Fail(faults, "faults: a list expected");
       for (const YAML::Node& f : faults) {
-        r.OnlyKeys(f, "faults[]", {"kind", "start_s", "duration_s", "magnitude"});
         SensorFault fault;
-        if (!f["kind"]) r.Fail(f, "faults[]: a kind is needed");
-        r.GetNamed(f, "kind", ParseSensorFaultKind,
-                   "imu-dropout, imu-clock-jump, imu-nan, ots-duplicate, ots-out-of-order, "
-                   "ots-late, ots-nan, marker-swap or reflection",
-                   &fault.kind);
-        r.Get(f, "start_s", &fault.start_s);
-        r.Get(f, "duration_s", &fault.duration_s);
-        r.Get(f, "magnitude", &fault.magnitude);
-        std::string why;
-        if (!fault.IsValid(&why)) r.Fail(f, why);
+        if (f.IsMap() && !f["kind"]) r.Fail(f, "faults[]: a kind is needed");
+        io::YamlFieldReader::ReadValidFields(r, f, "faults[]", &fault);
         sc.faults.push_back(fault);
       }
     }

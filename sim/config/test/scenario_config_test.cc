@@ -1,5 +1,6 @@
 #include "mocomp/sim/config/scenario_config.h"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -121,6 +122,39 @@ TEST(ScenarioConfig, BadScenarioNamesFileLineAndProblem) {
                               "jerk-state expected, not 'kalman'"),
             std::string::npos)
       << model;
+}
+
+TEST(ScenarioConfig, HandHeldJumpAndFaultsReadWithUnitsAndFileLineErrors) {
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "mocomp_fault_scenario.yaml").string();
+  std::ofstream(path) << "scenario:\n"
+                         "  hand_held: {rotation_amplitude_deg: [1, 2, 3], sines_per_axis: 2}\n"
+                         "  jump: {start_s: 2, duration_s: 0.5, offset_m: [0.01, 0, 0]}\n"
+                         "  faults:\n"
+                         "    - {kind: ots-late, start_s: 1, duration_s: 2, magnitude: 0.05}\n";
+  const MotionCompensationScenario sc = LoadMotionCompensationScenario(path).scenario;
+  EXPECT_NEAR(sc.target.hand_held.rotation_amplitude_rad.y(), 2.0 * M_PI / 180.0, 1e-15);
+  EXPECT_EQ(sc.target.hand_held.sines_per_axis, 2);
+  EXPECT_EQ(sc.jump_start_s, 2.0);
+  EXPECT_EQ(sc.jump_m, Eigen::Vector3d(0.01, 0.0, 0.0));
+  ASSERT_EQ(sc.faults.size(), 1u);
+  EXPECT_EQ(sc.faults[0].kind, SensorFaultKind::kOtsLate);
+  EXPECT_EQ(sc.faults[0].magnitude, 0.05);
+
+  std::ofstream(path) << "scenario:\n  hand_held: {sines: 2}\n";
+  const std::string key = LoadErrorOf(path);
+  EXPECT_NE(key.find(path + ":2: unknown key 'sines' in hand_held"), std::string::npos) << key;
+  std::ofstream(path) << "scenario:\n  faults:\n    - {kind: cosmic-ray, duration_s: 1}\n";
+  const std::string kind = LoadErrorOf(path);
+  EXPECT_NE(kind.find(path + ":3: kind: imu-dropout,"), std::string::npos) << kind;
+  EXPECT_NE(kind.find("not 'cosmic-ray'"), std::string::npos) << kind;
+  std::ofstream(path) << "scenario:\n  faults:\n    - {start_s: 1}\n";
+  EXPECT_NE(LoadErrorOf(path).find("faults[]: a kind is needed"), std::string::npos);
+  std::ofstream(path) << "scenario:\n  faults:\n    - {kind: imu-nan, duration_s: -1}\n";
+  const std::string bad = LoadErrorOf(path);
+  EXPECT_NE(bad.find(path + ":3: faults[]: a fault needs a finite start_s, duration_s > 0"),
+            std::string::npos)
+      << bad;
 }
 
 TEST(RespiratoryTrace, TakesTimeFromTheFrameCounterAndStopsAtTheTerminator) {

@@ -25,8 +25,23 @@ TEST(YamlConfig, DumpThenParseRoundTrips) {
   o.scenario.ots.latency_s = 0.025;
   o.scenario.nominal_arm.dh[2].d_m = 0.41;
   o.distance_m = 0.05;
+  o.W_direction = Eigen::Vector3d(0.0, 1.0, 0.0);
+  o.controller.ik.limit_margin_rad = 0.2;
+  o.scenario.errors.joint_offset_sigma_rad = 0.004;
+  o.scenario.joint_torque_gain = 0.3;
+  o.scenario.perfect_model = true;
   const std::string text = DumpTaskSpaceConfig(o);
-  EXPECT_EQ(DumpTaskSpaceConfig(ParseTaskSpaceConfig(text, "dump")), text);
+  const TaskSpaceExperimentOptions back = ParseTaskSpaceConfig(text, "dump");
+  EXPECT_EQ(DumpTaskSpaceConfig(back), text);
+  // Every section of the file comes back in its struct's units (deg in the file, rad here), to
+  // the 10 significant digits the dump writes.
+  EXPECT_DOUBLE_EQ(back.controller.observer.cutoff_hz, 0.7);
+  EXPECT_NEAR(back.controller.ik.limit_margin_rad, 0.2, 1e-9 * 0.2);
+  EXPECT_NEAR(back.scenario.errors.joint_offset_sigma_rad, 0.004, 1e-9 * 0.004);
+  EXPECT_DOUBLE_EQ(back.scenario.joint_torque_gain, 0.3);
+  EXPECT_TRUE(back.scenario.perfect_model);
+  EXPECT_EQ(back.W_direction, o.W_direction);
+  EXPECT_DOUBLE_EQ(back.distance_m, 0.05);
 }
 
 TEST(YamlConfig, PartialFileKeepsTheOtherDefaults) {

@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "mocomp/core/fields.h"
 #include "mocomp/core/frames.h"
 #include "mocomp/core/serial_chain.h"
 
@@ -26,11 +27,23 @@ struct DifferentialIkOptions {
   double max_joint_speed_rad_s = 2.0;
 
   bool IsValid(std::string* why) const;
+
+  // A task-space config's `ik:` section (angles in deg).
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("task_gain", &task_gain);
+    a->Visit("damping_min", &damping_min);
+    a->Visit("damping_max", &damping_max);
+    a->Visit("singular_threshold", &singular_threshold);
+    a->Visit("posture_gain_per_s", &posture_gain_per_s);
+    a->Visit("limit_margin_deg", &limit_margin_rad, kDegPerRad);
+    a->Visit("max_joint_speed_deg_s", &max_joint_speed_rad_s, kDegPerRad);
+  }
 };
 
 // What one IK step did.
 struct DifferentialIkStatus {
-  double position_error_m = 0.0;   // task error before the step
+  double position_error_m = 0.0;  // task error before the step
   double rotation_error_rad = 0.0;
   double min_singular_value = 0.0;  // of the Jacobian (position rows in m)
   bool speed_limited = false;

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <string>
 
+#include "mocomp/core/fields.h"
 #include "mocomp/core/frames.h"
 #include "mocomp/core/ots_setup.h"
 #include "mocomp/core/robot_state_history.h"
@@ -48,6 +49,21 @@ struct DisplacementObserverOptions {
   // The span (s) of the robot-state history: LatencySpan(ots.latency_s, history_s).
   double HistorySpan() const;
   bool IsValid(std::string* why) const;
+
+  // A task-space config's `observer:` section: the observer's own tuning (max_jump in deg). The
+  // OTS and the robot rate are the setup's and come from their own sections.
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("cutoff_hz", &cutoff_hz);
+    a->Visit("speed_gain_hz_per_mps", &speed_gain_hz_per_mps);
+    a->Visit("max_cutoff_hz", &max_cutoff_hz);
+    a->Visit("lowpass_poles", &lowpass_poles);
+    a->Visit("characteristic_length_m", &characteristic_length_m);
+    a->Visit("history_s", &history_s);
+    a->Visit("max_jump_m", &max_jump_m);
+    a->Visit("max_jump_deg", &max_jump_rad, kDegPerRad);
+    a->Visit("hold_after_s", &hold_after_s);
+  }
 };
 
 enum class ObservationResult {

@@ -26,8 +26,8 @@ class YamlFieldReader {
   }
   void Visit(const char* name, int* v) const { r_.Get(map_, name, v); }
   void Visit(const char* name, bool* v) const { r_.Get(map_, name, v); }
-  void Visit(const char* name, Eigen::Vector3d* v) const {
-    if (const YAML::Node n = map_[name]) *v = r_.Vector3(n, name);
+  void Visit(const char* name, Eigen::Vector3d* v, double factor = 1.0) const {
+    if (const YAML::Node n = map_[name]) *v = r_.Vector3(n, name) / factor;
   }
   void Visit(const char* name, std::vector<Eigen::Vector3d>* v) const {
     const YAML::Node n = map_[name];
@@ -71,6 +71,16 @@ class YamlFieldReader {
     Read(r, map, section, [object](auto* a) { object->Serialize(a); });
   }
 
+  // The same, then the struct's IsValid: an invalid section fails at its line with
+  // "section: why", not later at the file's.
+  template <class T>
+  static void ReadValidFields(const Reader& r, const YAML::Node& map, const std::string& section,
+                              T* object) {
+    ReadFields(r, map, section, object);
+    std::string why;
+    if (!object->IsValid(&why)) r.Fail(map, section + ": " + why);
+  }
+
  private:
   const Reader& r_;
   YAML::Node map_;
@@ -86,9 +96,9 @@ class YamlFieldWriter {
   }
   void Visit(const char* name, int* v) { e_ << YAML::Key << name << YAML::Value << *v; }
   void Visit(const char* name, bool* v) { e_ << YAML::Key << name << YAML::Value << *v; }
-  void Visit(const char* name, Eigen::Vector3d* v) {
+  void Visit(const char* name, Eigen::Vector3d* v, double factor = 1.0) {
     e_ << YAML::Key << name << YAML::Value;
-    EmitVector(e_, *v);
+    EmitVector(e_, factor * *v);
   }
   void Visit(const char* name, std::vector<Eigen::Vector3d>* v) {
     e_ << YAML::Key << name << YAML::Value << YAML::BeginSeq;

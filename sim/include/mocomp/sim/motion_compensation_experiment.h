@@ -21,7 +21,8 @@ namespace mocomp::sim {
 // Paper V.B: the robot holds a virtual tool O_T_M_des on a freely moving target. The robot side
 // is the task-space experiment's (true arm with kinematic errors, observer), the target side the
 // tracking experiment's (IMU, stereo OTS with occlusions, EKF). One OTS sees both: the target's
-// frames come at robot.ots's rate and latency (target.ots_rate_hz and ots_latency_s are not read).
+// frames come at robot.ots's rate and latency and use its quality threshold (the stream of
+// target.ots is not read).
 struct MotionCompensationScenario {
   std::string description = "hand-held platform, paper V.B";
   TaskSpaceScenario robot = TaskSpaceScenario::Default();

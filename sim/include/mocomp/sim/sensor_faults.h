@@ -6,7 +6,9 @@
 #include <utility>
 #include <vector>
 
+#include "mocomp/core/fields.h"
 #include "mocomp/core/ots_imu_ekf.h"
+#include "mocomp/core/ots_stream.h"
 #include "mocomp/core/sensor_samples.h"
 
 namespace mocomp::sim {
@@ -30,20 +32,47 @@ enum class SensorFaultKind {
 bool ParseSensorFaultKind(const std::string& name, SensorFaultKind* kind);
 const char* SensorFaultKindName(SensorFaultKind kind);
 
+}  // namespace mocomp::sim
+
+// A scenario file names a fault's kind.
+namespace mocomp {
+template <>
+struct FieldNames<sim::SensorFaultKind> {
+  static bool Parse(const std::string& name, sim::SensorFaultKind* k) {
+    return sim::ParseSensorFaultKind(name, k);
+  }
+  static std::string Name(const sim::SensorFaultKind& k) { return sim::SensorFaultKindName(k); }
+  static const char* Expected() {
+    return "imu-dropout, imu-clock-jump, imu-nan, ots-duplicate, ots-out-of-order, ots-late, "
+           "ots-nan, marker-swap or reflection";
+  }
+};
+}  // namespace mocomp
+
+namespace mocomp::sim {
+
 struct SensorFault {
   SensorFaultKind kind = SensorFaultKind::kImuDropout;
   double start_s = 0.0;  // motion time
   double duration_s = 0.0;
   double magnitude = 0.0;  // s or m, by kind (see above)
   bool IsValid(std::string* why) const;
+
+  // An entry of a scenario's `faults:` list.
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("kind", &kind);
+    a->Visit("start_s", &start_s);
+    a->Visit("duration_s", &duration_s);
+    a->Visit("magnitude", &magnitude);
+  }
 };
 
 // Applies the faults, in simulation time (motion time + settle_s). Frames go out as
 // deliveries (the time they reach the EKF, the frame) in the order of delivery.
 class SensorFaultInjector {
  public:
-  SensorFaultInjector(std::vector<SensorFault> faults, double settle_s, double ots_latency_s,
-                      double ots_rate_hz);
+  SensorFaultInjector(std::vector<SensorFault> faults, double settle_s, const OtsStream& ots);
 
   // The sample the EKF receives for the one taken at t_s; false when none (a dropout).
   bool Imu(double t_s, ImuSample* sample) const;
@@ -68,7 +97,8 @@ class SensorFaultInjector {
   void Push(double deliver_s, const OtsFrame& frame);
 
   std::vector<SensorFault> faults_;
-  double settle_s_, ots_latency_s_, ots_period_s_;
+  double settle_s_;
+  OtsStream ots_;
   std::deque<std::pair<double, OtsFrame>> queue_;
   int frames_in_window_ = 0;
 };

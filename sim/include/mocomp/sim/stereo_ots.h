@@ -9,18 +9,21 @@
 #include <Eigen/Core>
 
 #include "mocomp/core/frames.h"
+#include "mocomp/core/ots_stream.h"
 #include "mocomp/core/point_set_fit.h"
 
 namespace mocomp::sim {
 
 // A stereo optical tracker: two pinhole cameras, 2-D centroid noise, triangulation with OpenCV
 // (cv::triangulatePoints), occlusion by ray tests against boxes in a Bullet collision world, a
-// quality value per marker and, rarely, a reflection that takes a marker's place.
-struct StereoOtsOptions {
+// quality value per marker and, rarely, a reflection that takes a marker's place. Its stream
+// (rate, latency, quality threshold) is the one the estimators are given; their noise figures
+// and camera centres follow from the geometry (StereoOts::NoiseAt, CameraCentres).
+struct StereoOtsOptions : OtsStream {
   std::vector<Pose> W_T_C{};  // camera poses (z forward, x right); empty: Default() rig
   double focal_px = 1000.0;
-  double centroid_noise_px = 0.07;  // 1 sigma per image coordinate
-  double quality_low = 0.8;          // quality uniform in [quality_low, 1] ...
+  double centroid_noise_px = 0.07;        // 1 sigma per image coordinate
+  double quality_low = 0.8;               // quality uniform in [quality_low, 1] ...
   double low_quality_probability = 0.01;  // ... except for these, at 0.3
   double reflection_probability = 0.002;  // per marker and frame
   double reflection_offset_m = 0.015;

@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include "mocomp/core/fields.h"
 #include "mocomp/core/frames.h"
 
 namespace mocomp::sim {
@@ -43,6 +44,17 @@ struct HandHeldMotionOptions {
   uint64_t seed = 1;
 
   bool IsValid(std::string* why) const;
+
+  // A scenario's `hand_held:` section: the motion's shape (rotations in deg); where and when it
+  // starts and its seed are the run's.
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("translation_amplitude_m", &translation_amplitude_m);
+    a->Visit("rotation_amplitude_deg", &rotation_amplitude_rad, kDegPerRad);
+    a->Visit("min_frequency_hz", &min_frequency_hz);
+    a->Visit("max_frequency_hz", &max_frequency_hz);
+    a->Visit("sines_per_axis", &sines_per_axis);
+  }
 };
 
 class HandHeldMotion : public TargetMotion {

@@ -38,10 +38,7 @@ struct TrackingScenario {
   Pose O_T_U = Pose::Identity();  // the IMU on the platform
   Eigen::Vector3d W_g{0.0, 0.0, -9.81};
   ImuModelOptions imu;
-  StereoOtsOptions ots = StereoOtsOptions::Default();
-  double ots_rate_hz = 60.0;
-  double ots_latency_s = 0.030;
-  double quality_min = 0.5;
+  StereoOtsOptions ots = StereoOtsOptions::Default();  // with the frames' rate and latency
   std::vector<OcclusionPhase> phases;
   uint64_t seed = 1;
   // The filter's model of the motion (OtsImuEkfOptions). The acceleration and the jerk as
