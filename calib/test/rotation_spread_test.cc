@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "mocomp/core/random_vector.h"
 #include "mocomp/core/se3.h"
 
 namespace mocomp::calib {
@@ -61,7 +62,7 @@ TEST(RotationSpread, RotationsAboutEveryAxisGiveNoWarning) {
   std::uniform_real_distribution<double> u(-45.0 * kDeg, 45.0 * kDeg);
   std::vector<Pose> poses;
   for (int k = 0; k < 20; ++k) {
-    poses.push_back(MakePose(Eigen::Vector3d::Zero(), Eigen::Vector3d(u(rng), u(rng), u(rng))));
+    poses.push_back(MakePose(Eigen::Vector3d::Zero(), DrawVector<3>(u, rng)));
   }
   const RotationSpread s = MeasureRotationSpread(poses, "the B poses");
   EXPECT_TRUE(s.warnings.empty()) << s.warnings[0];

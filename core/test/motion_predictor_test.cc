@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "mocomp/core/random_vector.h"
+
 namespace mocomp {
 namespace {
 
@@ -41,7 +43,7 @@ TEST(MotionPredictor, APredictionDependsOnlyOnTheSamplesUpToItsTime) {
       MotionPredictor a(With(method, 0.2)), b(With(method, 0.2));
       for (int k = 0; k < 600; ++k) {
         Eigen::Vector3d q = p[k];
-        if (k > cut) q += Eigen::Vector3d(noise(rng), noise(rng), noise(rng));  // the future
+        if (k > cut) q += DrawVector<3>(noise, rng);  // the future
         a.Add(k * dt, p[k]);
         b.Add(k * dt, q);
         // Bit for bit up to the cut; the perturbation shows after it.

@@ -8,6 +8,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "mocomp/core/latency_span.h"
+#include "mocomp/core/random_vector.h"
 #include "mocomp/core/se3.h"
 #include "mocomp_testing.h"
 
@@ -70,12 +71,7 @@ OtsFrame Frame(const Motion& m, double t_phys, double latency, const std::vector
   const MarkerBody body = Target();
   for (int j : visible) {
     Eigen::Vector3d p = m.W_T_O(t_phys) * body.markers[j];
-    if (rng) {
-      // In sequence: the order of a call's arguments is unspecified (GCC took z first, clang x),
-      // and the noise must not depend on the compiler.
-      const double z = n(*rng), y = n(*rng), x = n(*rng);
-      p += sigma * Eigen::Vector3d(x, y, z);
-    }
+    if (rng) p += sigma * DrawVector<3>(n, *rng);
     f.Add({j, p, 1.0});
   }
   return f;
@@ -100,7 +96,7 @@ void Feed(OtsImuEkf* ekf, const Motion& m, double t0, double t1, double latency,
       next_frame += 1.0 / 60.0;
     }
     ImuSample s = m.Imu(t);
-    if (accel_sigma > 0.0) s.U_a += accel_sigma * Eigen::Vector3d(n(*rng), n(*rng), n(*rng));
+    if (accel_sigma > 0.0) s.U_a += accel_sigma * DrawVector<3>(n, *rng);
     ekf->AddImu(s);
     while (!queue.empty() && queue.front().t_rx_s <= t + 1e-12) {
       ekf->AddOtsFrame(queue.front());

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "mocomp/core/random_vector.h"
 #include "mocomp_testing.h"
 
 namespace mocomp {
@@ -17,7 +18,7 @@ TEST(So3, ExpLogRoundTripFromZeroToPi) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (double angle : {0.0, 1e-9, 1e-6, 1e-3, 0.5, 2.0, M_PI - 1e-6, M_PI}) {
     for (int k = 0; k < 20; ++k) {
-      const Eigen::Vector3d axis = Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
+      const Eigen::Vector3d axis = DrawVector<3>(u, rng).normalized();
       const Eigen::Vector3d phi = angle * axis;
       const Eigen::Matrix3d R = ExpSo3(phi);
       EXPECT_NEAR((R * R.transpose() - Eigen::Matrix3d::Identity()).norm(), 0.0, 1e-14);
@@ -56,8 +57,7 @@ TEST(So3, RightJacobianMatchesFiniteDifferences) {
     const Eigen::Vector3d col = LogSo3(ExpSo3(phi).transpose() * ExpSo3(phi + d)) / h;
     EXPECT_NEAR((col - Jr.col(i)).norm(), 0.0, 1e-6);
   }
-  EXPECT_NEAR((RightJacobianInverseSo3(phi) * Jr - Eigen::Matrix3d::Identity()).norm(), 0.0,
-              1e-12);
+  EXPECT_NEAR((RightJacobianInverseSo3(phi) * Jr - Eigen::Matrix3d::Identity()).norm(), 0.0, 1e-12);
 }
 
 TEST(Se3, AdjointMovesTangentVectorsAcrossThePose) {

@@ -4,6 +4,7 @@
 #include <random>
 
 #include "mocomp/core/check.h"
+#include "mocomp/core/random_vector.h"
 #include "mocomp/sim/ots_model.h"
 
 namespace mocomp::sim {
@@ -53,7 +54,7 @@ CalibrationData SimulateCalibration(const CalibrationScenario& sc) {
     const bool bumped = sc.bumped_samples > 0 && i % (sc.num_samples / sc.bumped_samples) == 3 &&
                         static_cast<int>(d.bumped.size()) < sc.bumped_samples;
     if (bumped && !seen.empty()) {
-      seen[0].W_p += sc.bump_m * Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
+      seen[0].W_p += sc.bump_m * DrawVector<3>(u, rng).normalized();
       d.bumped.push_back(i);
     }
     s.markers = seen;

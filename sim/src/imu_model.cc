@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "mocomp/core/check.h"
+#include "mocomp/core/random_vector.h"
 
 namespace mocomp::sim {
 
@@ -20,13 +21,13 @@ ImuModel::ImuModel(const ImuModelOptions& options, const Pose& O_T_U, const Eige
     : options_(options), O_T_U_(O_T_U), W_g_(W_g), rng_(seed) {
   ThrowUnlessValid(options_, "ImuModelOptions");
   std::normal_distribution<double> n(0.0, 1.0);
-  b_w_ = options_.initial_gyro_bias_sigma * Eigen::Vector3d(n(rng_), n(rng_), n(rng_));
-  b_a_ = options_.initial_accel_bias_sigma * Eigen::Vector3d(n(rng_), n(rng_), n(rng_));
+  b_w_ = options_.initial_gyro_bias_sigma * DrawVector<3>(n, rng_);
+  b_a_ = options_.initial_accel_bias_sigma * DrawVector<3>(n, rng_);
 }
 
 ImuSample ImuModel::Sample(const TargetMotion& motion, double t_s) {
   std::normal_distribution<double> n(0.0, 1.0);
-  auto noise = [&]() { return Eigen::Vector3d(n(rng_), n(rng_), n(rng_)); };
+  auto noise = [&]() { return DrawVector<3>(n, rng_); };
   const double dt = 1.0 / options_.rate_hz;
   // Discrete white noise of a density sigma at rate f: sigma * sqrt(f); walks: sigma sqrt(dt).
   const double sqrt_rate = std::sqrt(options_.rate_hz);

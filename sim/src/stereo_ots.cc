@@ -6,6 +6,7 @@
 #include <opencv2/core.hpp>
 
 #include "mocomp/core/check.h"
+#include "mocomp/core/random_vector.h"
 #include "mocomp/core/se3.h"
 
 namespace mocomp::sim {
@@ -147,14 +148,13 @@ void StereoOts::Observe(const MarkerBody& body, const Pose& W_T_body,
     if (!Visible(W_p)) continue;
     if (u(rng_) < options_.reflection_probability) {
       // A reflection near the marker is labelled as the marker.
-      const Eigen::Vector3d dir =
-          Eigen::Vector3d(u(rng_) - 0.5, u(rng_) - 0.5, u(rng_) - 0.5).normalized();
+      const Eigen::Vector3d dir = (DrawVector<3>(u, rng_).array() - 0.5).matrix().normalized();
       W_p += options_.reflection_offset_m * dir;
     }
     MarkerObservation o;
     o.marker = static_cast<int>(j);
     std::normal_distribution<double> n(0.0, options_.centroid_noise_px);
-    o.W_p = Triangulate(W_p, Eigen::Vector4d(n(rng_), n(rng_), n(rng_), n(rng_)));
+    o.W_p = Triangulate(W_p, DrawVector<4>(n, rng_));
     o.quality = u(rng_) < options_.low_quality_probability
                     ? 0.3
                     : options_.quality_low + (1.0 - options_.quality_low) * u(rng_);
