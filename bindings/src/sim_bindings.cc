@@ -46,11 +46,12 @@ void BindSim(py::module_& m) {
       "Returns a dict with the summary (mm, deg, s) and the time series t_s (N), error_m (N x 3,\n"
       "true minus desired marker position in W) and error_rad (N x 3, rotation vector).");
 
-  py::class_<sim::ImuModelOptions, ImuSetup>(
-      m, "ImuModelOptions",
-      "The simulated IMU (DESIGN.md section 7): a core.ImuSetup (rate, white noise and bias "
-      "random walks per sqrt(Hz)) and an initial bias drawn once. The EKF of a simulated "
-      "session models the setup as it is.")
+  // Its own IsValid and copies: the base's would check only the setup and copy only the setup.
+  DefOptions(py::class_<sim::ImuModelOptions, ImuSetup>(
+                 m, "ImuModelOptions",
+                 "The simulated IMU (DESIGN.md section 7): a core.ImuSetup (rate, white noise "
+                 "and bias random walks per sqrt(Hz)) and an initial bias drawn once. The EKF of "
+                 "a simulated session models the setup as it is."))
       .def(py::init<>())
       .def_readwrite("initial_gyro_bias_sigma", &sim::ImuModelOptions::initial_gyro_bias_sigma,
                      "rad/s")

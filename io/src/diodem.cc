@@ -144,11 +144,8 @@ TrackingSession ReadDiodem(const std::string& omc_csv, const std::string& imu_cs
     }
   }
   OtsImuEkfOptions& fo = s.filter;
+  fo.imu = o.imu;
   fo.imu.rate_hz = imu_rate;
-  fo.imu.gyro_noise_density = o.gyro_noise_density;
-  fo.imu.accel_noise_density = o.accel_noise_density;
-  fo.imu.gyro_bias_walk = o.gyro_bias_walk;
-  fo.imu.accel_bias_walk = o.accel_bias_walk;
   fo.ots.latency_s = o.latency_s;
   fo.ots.noise_lateral_m = fo.ots.noise_along_m = o.marker_noise_m;
   fo.W_g = Eigen::Vector3d(0.0, 0.0, -9.81);

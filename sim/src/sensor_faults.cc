@@ -31,6 +31,12 @@ bool ParseSensorFaultKind(const std::string& name, SensorFaultKind* kind) {
   return false;
 }
 
+// The names of kNames, in its order.
+const char* SensorFaultKindNames() {
+  return "imu-dropout, imu-clock-jump, imu-nan, ots-duplicate, ots-out-of-order, ots-late, "
+         "ots-nan, marker-swap or reflection";
+}
+
 const char* SensorFaultKindName(SensorFaultKind kind) {
   for (const auto& [k, n] : kNames) {
     if (k == kind) return n;

@@ -127,8 +127,9 @@ TrackingSession SimulateTrackingSession(const TrackingScenario& sc) {
   const double ots_dt = 1.0 / sc.ots.rate_hz;
   for (int64_t i = 0;; ++i) {
     const double t = i * ots_dt;  // capture time
-    if (sc.ots.ReceiveTime(t) > sc.duration_s) break;
-    if (sc.ots.ReceiveTime(t) < 0.0) continue;  // stamped before the session's clock starts
+    const double t_rx = sc.ots.ReceiveTime(t);
+    if (t_rx > sc.duration_s) break;
+    if (t_rx < 0.0) continue;  // stamped before the session's clock starts
     session.ots.push_back(sensors.Frame(t));
   }
   return session;

@@ -460,3 +460,13 @@ def test_the_ots_stream_a_scenario_simulates_is_the_one_its_filter_holds():
     sc.ots.rate_hz = 0.0
     with pytest.raises(ValueError, match="ots: rate_hz must be positive"):
         sim.SimulateTrackingSession(sc)
+
+
+def test_a_derived_setup_copies_and_checks_as_itself():
+    sc = sim.TrackingScenario()
+    sc.imu.initial_gyro_bias_sigma = -1.0  # the simulator's own field, not the core.ImuSetup's
+    assert sc.imu.IsValid() == (False, "the initial bias sigmas must be >= 0")
+    imu = copy.copy(sc.imu)
+    assert isinstance(imu, sim.ImuModelOptions) and imu.initial_gyro_bias_sigma == -1.0
+    rig = copy.deepcopy(sc.ots)
+    assert isinstance(rig, sim.StereoOtsOptions) and rig.W_T_C.shape == (2, 4, 4)

@@ -9,6 +9,18 @@ class ImuModelOptions(mocomp._mocomp.core.ImuSetup):
     """
     The simulated IMU (DESIGN.md section 7): a core.ImuSetup (rate, white noise and bias random walks per sqrt(Hz)) and an initial bias drawn once. The EKF of a simulated session models the setup as it is.
     """
+    def IsValid(self) -> tuple:
+        """
+        (ok, why)
+        """
+    def __copy__(self) -> ImuModelOptions:
+        """
+        A copy.
+        """
+    def __deepcopy__(self, arg0: dict) -> ImuModelOptions:
+        """
+        A copy.
+        """
     def __init__(self) -> None:
         ...
     @property

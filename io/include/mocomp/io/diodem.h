@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "mocomp/core/imu_setup.h"
 #include "mocomp/core/tracking_session.h"
 
 namespace mocomp::io {
@@ -11,14 +12,21 @@ struct DiodemConversionOptions {
   int segment = 1;  // the cluster seg1..seg5 (4 markers and the IMU fixed to it)
   // The OMC's per-marker noise (1 sigma, m, isotropic: the camera positions are not known).
   double marker_noise_m = 0.5e-3;
-  // The IMU's (a MEMS unit at 40 Hz): noise densities and bias walks, SI per sqrt(Hz).
-  double gyro_noise_density = 2e-3;
-  double accel_noise_density = 3e-2;
-  double gyro_bias_walk = 1e-4;
-  double accel_bias_walk = 1e-3;
+  // The IMU (a MEMS unit): noise densities and bias walks, SI per sqrt(Hz), given to the session's
+  // filter whole; its rate is the recording's (40 Hz), which the reader sets.
+  ImuSetup imu = MemsImu();
   // The markers' time offset against the IMU (s): the streams share a start but differ by some
   // milliseconds per recording; `mocomp calibrate --target-session` estimates it.
   double latency_s = 0.0;
+
+  static ImuSetup MemsImu() {
+    ImuSetup s;
+    s.gyro_noise_density = 2e-3;
+    s.accel_noise_density = 3e-2;
+    s.gyro_bias_walk = 1e-4;
+    s.accel_bias_walk = 1e-3;
+    return s;
+  }
 };
 
 struct DiodemInfo {

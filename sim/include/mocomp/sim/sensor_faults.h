@@ -31,6 +31,8 @@ enum class SensorFaultKind {
 // "ots-late", "ots-nan", "marker-swap", "reflection"; false for anything else.
 bool ParseSensorFaultKind(const std::string& name, SensorFaultKind* kind);
 const char* SensorFaultKindName(SensorFaultKind kind);
+// The names as a list for an error message ("imu-dropout, ... or reflection").
+const char* SensorFaultKindNames();
 
 }  // namespace mocomp::sim
 
@@ -42,10 +44,7 @@ struct FieldNames<sim::SensorFaultKind> {
     return sim::ParseSensorFaultKind(name, k);
   }
   static std::string Name(const sim::SensorFaultKind& k) { return sim::SensorFaultKindName(k); }
-  static const char* Expected() {
-    return "imu-dropout, imu-clock-jump, imu-nan, ots-duplicate, ots-out-of-order, ots-late, "
-           "ots-nan, marker-swap or reflection";
-  }
+  static const char* Expected() { return sim::SensorFaultKindNames(); }
 };
 }  // namespace mocomp
 
