@@ -9,7 +9,6 @@
 #include <vector>
 
 #include "mocomp/core/ots_imu_ekf.h"
-#include "mocomp/core/random_vector.h"
 #include "mocomp_testing.h"
 
 namespace mocomp::testing {
@@ -64,14 +63,14 @@ void Feed(const SwingMotion& m, double t1, OtsImuEkf* ekf, Step step) {
       OtsFrame f;
       f.t_rx_s = next_frame + kLatency;
       for (int j = 0; j < 4; ++j) {
-        const Eigen::Vector3d noise = DrawVector<3>(n, rng);
+        const Eigen::Vector3d noise(n(rng), n(rng), n(rng));
         f.Add({j, m.W_T_O(next_frame) * body.markers[j] + 1e-4 * noise, 1.0});
       }
       queue.push_back(f);
       next_frame += kFrameDt;
     }
     ImuSample s = m.Imu(t);
-    s.U_a += 0.02 * DrawVector<3>(n, rng);
+    s.U_a += 0.02 * Eigen::Vector3d(n(rng), n(rng), n(rng));
     ekf->AddImu(s);
     while (!queue.empty() && queue.front().t_rx_s <= t + 1e-12) {
       ekf->AddOtsFrame(queue.front());
