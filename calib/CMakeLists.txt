@@ -11,6 +11,7 @@ mocomp_add_library(calib
     src/cross_validation.cc
     src/tangent_covariance.cc
     src/robot_world_hand_eye.cc
+    src/robot_world_hand_eye_summary.cc
     src/smoother_factors.cc
     src/target_calibration.cc
     src/time_offset_calibration.cc

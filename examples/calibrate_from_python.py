@@ -40,7 +40,7 @@ def main():
 
     result = calib.SolveRobotWorldHandEye(fit)
     print(f"Ceres on {fit.num_samples} samples: converged {result['converged']} "
-          f"(start {result['start']}), residual RMS {result['rms_residual_mm']:.3f} mm")
+          f"(start {result['start']}), residual RMS {result['residual_rms_mm']:.3f} mm")
     print(f"  flagged samples {result['outlier_samples']} (bumped: {[b for b in data['bumped'] if b < a.samples]})")
     for w in result["warnings"]:
         print(f"  warning: {w}")
@@ -56,7 +56,7 @@ def main():
         held = 1e3 * calib.MarkerPredictionRms(held_out, W_T_B, H_T_M)
         print(f"{name:<14}{eb:>10.3f}{rb:>8.3f}{eh:>10.3f}{rh:>8.3f}{held:>13.3f}")
     sigma = result["sigma_W_T_B"]
-    print(f"reported 1-sigma of W_T_B: {1e3 * sigma[:3]} mm, {np.degrees(sigma[3:])} deg")
+    print(f"reported 1-sigma of W_T_B: {sigma['translation_mm']} mm, {sigma['rotation_deg']} deg")
     return 0
 
 

@@ -35,6 +35,13 @@ std::vector<Eigen::Vector3d> RowsToVectors(const Eigen::MatrixXd& a, const char*
 // "imu-input", "acceleration-state" or "jerk-state"; ValueError for another name.
 AccelerationModel AccelerationModelFromName(const std::string& name);
 
+// f() with the GIL released, for a long computation that touches no Python object.
+template <class F>
+auto WithoutGil(F f) {
+  pybind11::gil_scoped_release release;
+  return f();
+}
+
 // copy.copy and copy.deepcopy of a value type (an options struct, a session): the copy a
 // script varies while the original stays as it was. This and DefOptions take and return the
 // class_ (a handle), so that its .def chain goes on.

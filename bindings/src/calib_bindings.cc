@@ -4,6 +4,7 @@
 #include <pybind11/stl.h>
 
 #include "bindings.h"
+#include "dict_fields.h"
 #include "mocomp/calib/cross_validation.h"
 #include "mocomp/calib/pose_pair_calibration.h"
 #include "mocomp/calib/pose_suggestion.h"
@@ -124,41 +125,20 @@ void BindCalib(py::module_& m) {
         o.huber_sigmas = huber_sigmas;
         o.outlier_sigmas = outlier_sigmas;
         o.estimate_kinematics = estimate_kinematics;
-        calib::RobotWorldHandEyeSummary s;
-        {
-          py::gil_scoped_release release;
-          s = calib::SolveRobotWorldHandEye(session, o);
-        }
-        py::dict d;
-        d["converged"] = s.converged;
-        d["start"] = s.start;
-        d["message"] = s.message;
-        d["W_T_B"] = Eigen::Matrix4d(s.W_T_B.matrix());
-        d["H_T_M"] = Eigen::Matrix4d(s.H_T_M.matrix());
-        d["sigma_W_T_B"] = s.sigma_W_T_B;
-        d["sigma_H_T_M"] = s.sigma_H_T_M;
-        d["correlation"] = Eigen::MatrixXd(s.correlation);
-        d["rms_residual_mm"] = 1e3 * s.rms_residual_m;
-        d["max_residual_mm"] = 1e3 * s.max_residual_m;
-        d["sample_rms_mm"] = Eigen::VectorXd(1e3 * ToVector(s.sample_rms_m));
-        d["outlier_samples"] = s.outlier_samples;
-        d["warnings"] = s.warnings;
-        d["iterations"] = s.iterations;
-        d["noise_scale"] = s.noise_scale;
+        const calib::RobotWorldHandEyeSummary s =
+            WithoutGil([&] { return calib::SolveRobotWorldHandEye(session, o); });
+        py::dict d = ToDict(s);
         d["chain"] = s.chain;
-        d["dh_correction"] = Eigen::VectorXd(s.dh_correction);
-        d["sigma_dh_correction"] = Eigen::VectorXd(s.sigma_dh_correction);
-        d["fixed_kinematic_parameters"] = s.fixed_kinematic_parameters;
         return d;
       },
       py::arg("session"), py::arg("opencv_start") = true, py::arg("huber_sigmas") = 3.0,
       py::arg("outlier_sigmas") = 5.0, py::arg("estimate_kinematics") = false,
       "W_T_B and H_T_M from the marker points (one Ceres problem, robust, weighted by the "
-      "tracker's noise). Returns a dict: poses (4 x 4), sigmas [x, y, z (m), rx, ry, rz (rad)], "
-      "the 12 x 12 correlation, residuals (mm), outlier samples and warnings; with "
-      "estimate_kinematics the DH and joint-offset corrections [da, dalpha, dd, dtheta] per joint "
-      "(m, rad), their sigmas, the names of those held fixed and the corrected chain. ValueError "
-      "on bad input.");
+      "tracker's noise). Returns the keys of calibration.yaml as a dict: poses (4 x 4), sigmas "
+      "{translation_mm, rotation_deg}, the 12 x 12 correlation, residuals (mm), samples and "
+      "outlier_samples, warnings; with estimate_kinematics the corrections per joint "
+      "(kinematic_corrections: da_mm, dalpha_deg, dd_mm, dtheta_deg and their sigma) and those "
+      "held fixed; and the corrected chain. ValueError on bad input.");
 
   m.def(
       "SolveAxZbWithTimeOffset",
@@ -175,31 +155,16 @@ void BindCalib(py::module_& m) {
           sb.push_back({t_B[static_cast<Eigen::Index>(i)], PB[i]});
         calib::TimeOffsetOptions o;
         o.bootstrap_replicates = bootstrap;
-        calib::TimeOffsetSummary r;
-        {
-          py::gil_scoped_release release;
-          r = calib::SolveAxZbWithTimeOffset(sa, sb, o);
-        }
-        py::dict d;
-        d["offset_s"] = r.offset_s;
-        d["sigma_offset_s"] = r.sigma_offset_s;                  // from the cost's curvature
-        d["sigma_offset_windows_s"] = r.sigma_offset_windows_s;  // over 10 time windows
-        d["window_offsets_s"] = r.window_offsets_s;
-        d["sigma_offset_bootstrap_s"] = r.sigma_offset_bootstrap_s;  // NaN without bootstrap
-        d["bootstrap_offsets_s"] = r.bootstrap_offsets_s;
-        d["correlation_offset_s"] = r.correlation_offset_s;
-        d["X"] = Eigen::Matrix4d(r.calibration.X.matrix());
-        d["Z"] = Eigen::Matrix4d(r.calibration.Z.matrix());
-        d["rms_translation_mm"] = 1e3 * r.calibration.rms_translation_m;
-        d["rms_rotation_deg"] = kDeg * r.calibration.rms_rotation_rad;
-        d["without_offset_rms_translation_mm"] = 1e3 * r.without_offset.rms_translation_m;
-        d["warnings"] = r.calibration.warnings;
-        return d;
+        const calib::TimeOffsetSummary r =
+            WithoutGil([&] { return calib::SolveAxZbWithTimeOffset(sa, sb, o); });
+        return ToDict(r);
       },
       py::arg("t_A"), py::arg("A"), py::arg("t_B"), py::arg("B"), py::arg("bootstrap") = 0,
       "A_i X = Z B(t_i + offset) for two unsynchronised pose streams (times in s, poses N x 4 x "
-      "4): the offset (s) with its sigmas (the cost's curvature, 10 time windows and, with "
-      "bootstrap=N replicates, a block bootstrap over those windows), X, Z and the residuals.");
+      "4): SolveAxZb's keys and the offset's, as the YAML of `mocomp calibrate`: time_offset_s "
+      "with "
+      "its sigmas (the cost's curvature, 10 time windows and, with bootstrap=N replicates, a block "
+      "bootstrap over those windows).");
 
   m.def(
       "CalibrateTarget",
@@ -207,35 +172,14 @@ void BindCalib(py::module_& m) {
         calib::TargetCalibrationOptions o;
         o.estimate_geometry = estimate_geometry;
         o.estimate_latency = estimate_latency;
-        calib::TargetCalibrationSummary r;
-        {
-          py::gil_scoped_release release;
-          r = calib::CalibrateTarget(session, o);
-        }
-        py::dict d;
-        d["converged"] = r.converged;
-        Eigen::MatrixXd markers(r.target.markers.size(), 3),
-            sigma_markers(r.sigma_markers_m.size(), 3);
-        for (size_t k = 0; k < r.target.markers.size(); ++k)
-          markers.row(k) = r.target.markers[k].transpose();
-        for (size_t k = 0; k < r.sigma_markers_m.size(); ++k)
-          sigma_markers.row(k) = r.sigma_markers_m[k].transpose();
-        d["target_markers"] = markers;
-        d["sigma_markers_m"] = sigma_markers;
-        d["O_T_U"] = Eigen::Matrix4d(r.O_T_U.matrix());
-        d["sigma_O_T_U"] = r.sigma_O_T_U;
-        d["W_g"] = r.W_g;
-        d["sigma_W_g"] = r.sigma_W_g;
-        d["latency_s"] = r.latency_s;
-        d["sigma_latency_s"] = r.sigma_latency_s;
-        d["marker_rms_m"] = r.marker_rms_m;
-        d["markers_gated"] = r.markers_gated;
-        d["warnings"] = r.warnings;
-        return d;
+        const calib::TargetCalibrationSummary r =
+            WithoutGil([&] { return calib::CalibrateTarget(session, o); });
+        return ToDict(r);
       },
       py::arg("session"), py::arg("estimate_geometry") = false, py::arg("estimate_latency") = true,
       "The target platform from a hand-moved session: O_T_U (or the marker geometry, O from "
-      "markers 0, 1, 2), gravity W_g and the OTS latency, each with its 1-sigma.");
+      "markers 0, 1, 2; bodies.target.markers), gravity W_g and the OTS latency, each with its "
+      "1-sigma, as the YAML of `mocomp calibrate --target-session`.");
 
   m.def(
       "ClosedFormRobotWorldHandEye",
@@ -263,31 +207,13 @@ void BindCalib(py::module_& m) {
          double sigma_rad) {
         const calib::PosePairSummary s =
             calib::SolveAxZb(PosePairsFromArrays(A, B, sigma_m, sigma_rad));
-        py::dict d;
-        d["converged"] = s.converged;
-        d["start"] = s.start;
-        d["X"] = Eigen::Matrix4d(s.X.matrix());
-        d["Z"] = Eigen::Matrix4d(s.Z.matrix());
-        d["rms_translation_mm"] = 1e3 * s.rms_translation_m;
-        d["rms_rotation_deg"] = kDeg * s.rms_rotation_rad;
-        d["outliers"] = s.outliers;
-        d["warnings"] = s.warnings;  // rotations too small or about one axis only
-        d["condition_number"] = s.condition_number;
-        for (const auto& [name, t] :
-             {std::pair<const char*, const calib::TranslationObservability*>{"X", &s.X_translation},
-              {"Z", &s.Z_translation}}) {
-          py::dict o;
-          o["weakest_direction"] = t->weakest_direction;
-          o["weakest_sigma_mm"] = 1e3 * t->weakest_sigma_m;
-          o["across_sigma_mm"] = 1e3 * t->across_sigma_m;
-          d[(std::string(name) + "_translation").c_str()] = o;
-        }
-        return d;
+        return ToDict(s);
       },
       py::arg("A"), py::arg("B"), py::arg("sigma_m") = 1e-3, py::arg("sigma_rad") = 1e-3,
-      "Pose-pair calibration A_i X = Z B_i (A, B: N x 4 x 4). Returns X, Z, residuals, the "
-      "indices of outlier pairs, warnings, condition_number (of the correlations of X and Z) and "
-      "X_translation / Z_translation (the least determined direction and its sigma, mm).");
+      "Pose-pair calibration A_i X = Z B_i (A, B: N x 4 x 4). Returns the keys of the YAML of "
+      "`mocomp calibrate --a-poses` as a dict: X, Z, their sigmas, residuals (mm, deg), "
+      "outlier_pairs, warnings, condition_number (of the correlations of X and Z), X_translation "
+      "/ Z_translation (the least determined direction and its sigma, mm), the rotation spreads.");
 
   m.def(
       "CrossValidateAxZb",
@@ -295,16 +221,12 @@ void BindCalib(py::module_& m) {
          double sigma_rad) {
         const calib::HeldOutError e =
             calib::CrossValidateAxZb(PosePairsFromArrays(A, B, sigma_m, sigma_rad), folds);
-        py::dict d;
-        d["folds"] = e.folds;
-        d["pairs"] = e.pairs;
-        d["rms_translation_mm"] = 1e3 * e.rms_translation_m;
-        d["rms_rotation_deg"] = kDeg * e.rms_rotation_rad;
-        return d;
+        return ToDict(e);
       },
       py::arg("A"), py::arg("B"), py::arg("folds") = 5, py::arg("sigma_m") = 1e-3,
       py::arg("sigma_rad") = 1e-3,
-      "k-fold cross-validation of SolveAxZb with contiguous folds: the pair RMS (mm, deg) of "
+      "k-fold cross-validation of SolveAxZb with contiguous folds: the pair RMS (rms_mm, rms_deg) "
+      "of "
       "pairs predicted by X and Z fitted without them.");
 
   m.def(
@@ -312,17 +234,9 @@ void BindCalib(py::module_& m) {
       [](const CalibrationSession& session, int folds, bool estimate_kinematics) {
         calib::RobotWorldHandEyeOptions o;
         o.estimate_kinematics = estimate_kinematics;
-        calib::MarkerHeldOutError e;
-        {
-          py::gil_scoped_release release;
-          e = calib::CrossValidateRobotWorldHandEye(session, folds, o);
-        }
-        py::dict d;
-        d["folds"] = e.folds;
-        d["samples"] = e.samples;
-        d["markers"] = e.markers;
-        d["rms_mm"] = 1e3 * e.rms_m;
-        return d;
+        const calib::MarkerHeldOutError e =
+            WithoutGil([&] { return calib::CrossValidateRobotWorldHandEye(session, folds, o); });
+        return ToDict(e);
       },
       py::arg("session"), py::arg("folds") = 5, py::arg("estimate_kinematics") = false,
       "k-fold cross-validation of SolveRobotWorldHandEye with contiguous folds of samples: the "
@@ -340,11 +254,9 @@ void BindCalib(py::module_& m) {
           c.push_back(candidates.row(i).transpose());
         calib::PoseSuggestionOptions o;
         o.count = count;
-        calib::PoseSuggestionSummary s;
-        {
-          py::gil_scoped_release release;
-          s = calib::SuggestPoses(session, PoseFromMatrix(W_T_B), PoseFromMatrix(H_T_M), c, o);
-        }
+        const calib::PoseSuggestionSummary s = WithoutGil([&] {
+          return calib::SuggestPoses(session, PoseFromMatrix(W_T_B), PoseFromMatrix(H_T_M), c, o);
+        });
         const auto k = static_cast<Eigen::Index>(s.suggestions.size());
         Eigen::MatrixXd q(k, candidates.cols()), sB(k, 6), sM(k, 6);
         Eigen::VectorXd gain(k);

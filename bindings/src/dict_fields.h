@@ -9,9 +9,13 @@
 #include <type_traits>
 #include <vector>
 
+#include <pybind11/eigen.h>
 #include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+#include <Eigen/Core>
 
 #include "mocomp/core/fields.h"
+#include "mocomp/core/frames.h"
 
 namespace mocomp::bindings {
 
@@ -24,6 +28,21 @@ class DictFieldWriter {
   explicit DictFieldWriter(pybind11::dict* d) : d_(*d) {}
 
   void Visit(const char* name, double* v, double factor = 1.0) { d_[name] = factor * *v; }
+  void Visit(const char* name, Eigen::Vector3d* v, double factor = 1.0) {
+    d_[name] = Eigen::Vector3d(factor * *v);
+  }
+  // Numbers and points as numpy arrays (N, N x 3), a pose as its 4 x 4 matrix.
+  void Visit(const char* name, std::vector<double>* v, double factor = 1.0) {
+    d_[name] = Eigen::VectorXd(factor * Eigen::Map<const Eigen::VectorXd>(
+                                            v->data(), static_cast<Eigen::Index>(v->size())));
+  }
+  void Visit(const char* name, std::vector<Eigen::Vector3d>* v, double factor = 1.0) {
+    Eigen::MatrixX3d rows(static_cast<Eigen::Index>(v->size()), 3);
+    for (size_t i = 0; i < v->size(); ++i)
+      rows.row(static_cast<Eigen::Index>(i)) = factor * (*v)[i].transpose();
+    d_[name] = rows;
+  }
+  void Visit(const char* name, Pose* v) { d_[name] = Eigen::Matrix4d(v->matrix()); }
   template <class T>
   void Visit(const char* name, T* v) {
     d_[name] = Value(*v);
@@ -38,7 +57,8 @@ class DictFieldWriter {
  private:
   template <class T>
   static pybind11::object Value(const T& v) {
-    if constexpr (std::is_arithmetic_v<T> || std::is_same_v<T, std::string>) {
+    if constexpr (std::is_arithmetic_v<T> || std::is_same_v<T, std::string> ||
+                  std::is_base_of_v<Eigen::MatrixBase<T>, T>) {
       return pybind11::cast(v);
     } else if constexpr (HasFieldNames<T>::value) {
       return pybind11::str(FieldNames<T>::Name(v));

@@ -368,11 +368,8 @@ void BindEstimation(py::module_& m) {
         HiddenMarkerOptions o;
         o.hide_every = hide_every;
         o.drop_every = drop_every;
-        HiddenMarkerScore score;
-        {
-          py::gil_scoped_release release;
-          score = ScoreByHiddenMarkers(s, ParseTrackingMode(mode), o);
-        }
+        const HiddenMarkerScore score =
+            WithoutGil([&] { return ScoreByHiddenMarkers(s, ParseTrackingMode(mode), o); });
         return ToDict(score);
       },
       py::arg("session"), py::arg("mode") = "tight", py::arg("hide_every") = 5,
@@ -395,11 +392,8 @@ void BindEstimation(py::module_& m) {
                                     : OcclusionTestOptions::Kind::kSingleMarker;
         o.window_s = window_s;
         o.period_s = period_s;
-        OcclusionTestScore score;
-        {
-          py::gil_scoped_release release;
-          score = ScoreByOcclusionWindows(s, ParseTrackingMode(mode), o);
-        }
+        const OcclusionTestScore score =
+            WithoutGil([&] { return ScoreByOcclusionWindows(s, ParseTrackingMode(mode), o); });
         return ToDict(score);
       },
       py::arg("session"), py::arg("mode") = "tight", py::arg("kind") = "blackout",

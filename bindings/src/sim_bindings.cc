@@ -191,11 +191,8 @@ void BindSim(py::module_& m) {
         std::istringstream words(names);
         for (std::string name; words >> name;) overrides.motion_bank.push_back(name);
         overrides.ApplyTo(&o.scenario);
-        sim::MotionCompensationRun run;
-        {
-          py::gil_scoped_release release;
-          run = sim::RunMotionCompensation(o, ParseCompensationMode(mode));
-        }
+        const sim::MotionCompensationRun run =
+            WithoutGil([&] { return sim::RunMotionCompensation(o, ParseCompensationMode(mode)); });
         const sim::MotionCompensationSummary& s = run.summary;
         py::dict d = ToDict(s);
         const size_t n = run.samples.size();
@@ -249,11 +246,7 @@ void BindSim(py::module_& m) {
         if (seed >= 0) sc.seed = static_cast<uint64_t>(seed);
         sc.bumped_samples = bumped_samples;
         sc.moving_joints = moving_joints;
-        sim::CalibrationData data;
-        {
-          py::gil_scoped_release release;
-          data = sim::SimulateCalibration(sc);
-        }
+        const sim::CalibrationData data = WithoutGil([&] { return sim::SimulateCalibration(sc); });
         py::dict d;
         d["session"] = data.session;
         d["W_T_B"] = Eigen::Matrix4d(data.W_T_B.matrix());

@@ -128,5 +128,59 @@ TEST(YamlFields, AScenarioRefusesACompensatorModeAndNamesTheLine) {
   EXPECT_NE(why.find(path + ":3: compensator.mode"), std::string::npos) << why;
 }
 
+// A list of maps with texts and integer lists, as a scenario's occlusions have.
+struct Phase {
+  double start_s = 0.0;
+  std::vector<int> visible;
+  std::string label;
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("start_s", &start_s);
+    a->Visit("visible", &visible);
+    a->Visit("label", &label);
+  }
+  bool IsValid(std::string* why) const {
+    if (visible.size() <= 3) return true;
+    *why = "at most 3 markers";
+    return false;
+  }
+};
+struct Plan {
+  std::vector<Phase> phases;
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("phases", &phases);
+  }
+};
+
+TEST(YamlFields, AListOfMapsIsWrittenReadBackAndCheckedItemByItem) {
+  Plan plan;
+  plan.phases = {{1.5, {0, 2}, "two seen"}, {3.0, {}, "blackout"}};
+  YAML::Emitter e;
+  e << YAML::BeginMap;
+  YamlFieldWriter w(&e);
+  plan.Serialize(&w);
+  e << YAML::EndMap;
+  const std::string path = TempFile("plan.yaml");
+  std::ofstream(path) << e.c_str() << "\n";
+  Plan back;
+  back.phases = {{9.0, {1}, "old"}};  // replaced, not appended to
+  YamlFieldReader::ReadFields(Reader(path), LoadFile(path), "plan", &back);
+  ASSERT_EQ(back.phases.size(), 2u);
+  for (size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(back.phases[i].start_s, plan.phases[i].start_s);
+    EXPECT_EQ(back.phases[i].visible, plan.phases[i].visible);
+    EXPECT_EQ(back.phases[i].label, plan.phases[i].label);
+  }
+  std::ofstream(path) << "phases:\n  - {start_s: 1}\n  - {visible: [0, 1, 2, 3]}\n";
+  const std::string why = testing::InvalidArgumentMessage(
+      [&] { YamlFieldReader::ReadFields(Reader(path), LoadFile(path), "plan", &back); });
+  EXPECT_NE(why.find(path + ":3: phases[]: at most 3 markers"), std::string::npos) << why;
+  std::ofstream(path) << "phases:\n  - {visible: [0, 1.5]}\n";
+  const std::string integer = testing::InvalidArgumentMessage(
+      [&] { YamlFieldReader::ReadFields(Reader(path), LoadFile(path), "plan", &back); });
+  EXPECT_NE(integer.find(path + ":2: visible: an integer"), std::string::npos) << integer;
+}
+
 }  // namespace
 }  // namespace mocomp::io

@@ -4,12 +4,26 @@
 #include <cmath>
 #include <deque>
 #include <memory>
+#include <string>
 
 #include "mocomp/core/check.h"
 #include "mocomp/core/se3.h"
 #include "mocomp/sim/trace_motion.h"
 
 namespace mocomp::sim {
+
+bool OcclusionPhase::IsValid(std::string* why) const {
+  for (int m : visible) {
+    if (m < 0 || m >= OtsFrame::kMaxMarkers) {
+      if (why) {
+        *why = "visible: marker indices in [0, " + std::to_string(OtsFrame::kMaxMarkers - 1) +
+               "] expected, not " + std::to_string(m);
+      }
+      return false;
+    }
+  }
+  return true;
+}
 
 TrackingScenario TrackingScenario::Default() {
   TrackingScenario s;

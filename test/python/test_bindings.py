@@ -267,6 +267,8 @@ def test_calibration_recovers_the_simulated_registration():
     r = calib.SolveRobotWorldHandEye(data["session"])
     assert r["converged"]
     assert sorted(r["outlier_samples"]) == sorted(data["bumped"])
+    assert [s["sample"] for s in r["samples"] if s["outlier"]] == r["outlier_samples"]
+    assert r["correlation"].shape == (12, 12) and np.allclose(np.diag(r["correlation"]), 1.0)
     d = core.Inverse(r["W_T_B"]) @ data["W_T_B"]
     assert np.linalg.norm(d[:3, 3]) < 0.2e-3  # reported sigma is about 0.03 mm
     # Pose pairs from the same truth, noise-free: AX = ZB holds exactly at the solution.
@@ -282,8 +284,9 @@ def test_calibration_recovers_the_simulated_registration():
     assert abs(np.linalg.norm(xt["weakest_direction"]) - 1.0) < 1e-9
     assert xt["weakest_sigma_mm"] >= xt["across_sigma_mm"] >= 0.0
     assert pp["condition_number"] >= 1.0
+    assert pp["pairs"] == len(A) and pp["outlier_pairs"] == [] and pp["residual_rms_mm"] < 1e-6
     cv = calib.CrossValidateAxZb(A, B, folds=3)
-    assert cv["pairs"] == len(A) and cv["rms_translation_mm"] < 1e-3  # exact pairs
+    assert cv["pairs"] == len(A) and cv["rms_mm"] < 1e-3  # exact pairs
 
 
 def test_suggested_poses_come_from_the_candidates_with_falling_sigmas():
@@ -425,13 +428,14 @@ def test_time_offset_and_kinematics_from_python():
     B = np.stack([hand(t) for t in tB])
     A = np.stack([Z @ hand(t + 0.021) @ core.Inverse(X) for t in tA])
     r = calib.SolveAxZbWithTimeOffset(tA, A, tB, B)
-    assert abs(r["offset_s"] - 0.021) < 2e-4
-    assert len(r["window_offsets_s"]) == 10 and r["sigma_offset_windows_s"] > 0.0
+    assert abs(r["time_offset_s"] - 0.021) < 2e-4
+    assert len(r["window_time_offsets_s"]) == 10 and r["sigma_time_offset_windows_s"] > 0.0
     np.testing.assert_allclose(r["X"], X, atol=1e-4)
     data = sim.SimulateCalibration(num_samples=40, seed=1)
     k = calib.SolveRobotWorldHandEye(data["session"], estimate_kinematics=True)
-    assert k["dh_correction"].shape == (28,)
-    assert "joint 7 d" in k["fixed_kinematic_parameters"]
+    assert [j["joint"] for j in k["kinematic_corrections"]] == list(range(1, 8))
+    assert "joint 7 d" in k["kinematic_held_fixed"]
+    assert k["kinematic_corrections"][6]["sigma"]["dd_mm"] == 0.0  # held fixed
 
 
 def test_the_version_is_cmakes_project_version():

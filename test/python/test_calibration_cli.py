@@ -15,6 +15,17 @@ def test_simulated_calibration_meets_the_contracts(mocomp_bin, shared_dir, tmp_p
     result = yaml.safe_load((tmp_path / "calibration.yaml").read_text())
     flagged = [s["sample"] for s in result["samples"] if s["outlier"]]
     assert flagged == [3, 23]  # the two bumped samples, nothing else
+    # Python's dict and the file come from one key list (RobotWorldHandEyeSummary::Serialize).
+    from mocomp import calib, io
+    d = calib.SolveRobotWorldHandEye(io.ReadCalibrationSession(str(tmp_path / "session")))
+    assert set(d) - {"chain"} == set(result) - {"held_out"}  # the command adds cross-validation
+    # The same session calibrated from its folder (the written session rounds the markers).
+    assert run([mocomp_bin, "calibrate", "--session", tmp_path / "session", "--out",
+                tmp_path / "again.yaml"]).returncode == 0
+    result = yaml.safe_load((tmp_path / "again.yaml").read_text())
+    assert d["residual_rms_mm"] == pytest.approx(result["residual_rms_mm"], rel=1e-6)
+    assert list(d["sigma_W_T_B"]["translation_mm"]) == pytest.approx(
+        result["sigma_W_T_B"]["translation_mm"], rel=1e-6)
 
 
 def test_calibrate_from_the_folder_with_holdout(mocomp_bin, tmp_path):

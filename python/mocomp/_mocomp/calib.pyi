@@ -39,7 +39,7 @@ class SmootherResult:
         ...
 def CalibrateTarget(session: mocomp._mocomp.core.TrackingSession, estimate_geometry: bool = False, estimate_latency: bool = True) -> dict:
     """
-    The target platform from a hand-moved session: O_T_U (or the marker geometry, O from markers 0, 1, 2), gravity W_g and the OTS latency, each with its 1-sigma.
+    The target platform from a hand-moved session: O_T_U (or the marker geometry, O from markers 0, 1, 2; bodies.target.markers), gravity W_g and the OTS latency, each with its 1-sigma, as the YAML of `mocomp calibrate --target-session`.
     """
 def ClosedFormRobotWorldHandEye(session: CalibrationSession, method: str = 'shah') -> typing.Any:
     """
@@ -51,7 +51,7 @@ def CrossCheckEkf(ekf: mocomp._mocomp.core.TrackingEstimate, smoother: SmootherR
     """
 def CrossValidateAxZb(A: numpy.ndarray, B: numpy.ndarray, folds: int = 5, sigma_m: float = 0.001, sigma_rad: float = 0.001) -> dict:
     """
-    k-fold cross-validation of SolveAxZb with contiguous folds: the pair RMS (mm, deg) of pairs predicted by X and Z fitted without them.
+    k-fold cross-validation of SolveAxZb with contiguous folds: the pair RMS (rms_mm, rms_deg) of pairs predicted by X and Z fitted without them.
     """
 def CrossValidateRobotWorldHandEye(session: CalibrationSession, folds: int = 5, estimate_kinematics: bool = False) -> dict:
     """
@@ -67,15 +67,15 @@ def SmoothSession(session: mocomp._mocomp.core.TrackingSession, window_s: float 
     """
 def SolveAxZb(A: numpy.ndarray, B: numpy.ndarray, sigma_m: float = 0.001, sigma_rad: float = 0.001) -> dict:
     """
-    Pose-pair calibration A_i X = Z B_i (A, B: N x 4 x 4). Returns X, Z, residuals, the indices of outlier pairs, warnings, condition_number (of the correlations of X and Z) and X_translation / Z_translation (the least determined direction and its sigma, mm).
+    Pose-pair calibration A_i X = Z B_i (A, B: N x 4 x 4). Returns the keys of the YAML of `mocomp calibrate --a-poses` as a dict: X, Z, their sigmas, residuals (mm, deg), outlier_pairs, warnings, condition_number (of the correlations of X and Z), X_translation / Z_translation (the least determined direction and its sigma, mm), the rotation spreads.
     """
 def SolveAxZbWithTimeOffset(t_A: numpy.ndarray, A: numpy.ndarray, t_B: numpy.ndarray, B: numpy.ndarray, bootstrap: int = 0) -> dict:
     """
-    A_i X = Z B(t_i + offset) for two unsynchronised pose streams (times in s, poses N x 4 x 4): the offset (s) with its sigmas (the cost's curvature, 10 time windows and, with bootstrap=N replicates, a block bootstrap over those windows), X, Z and the residuals.
+    A_i X = Z B(t_i + offset) for two unsynchronised pose streams (times in s, poses N x 4 x 4): SolveAxZb's keys and the offset's, as the YAML of `mocomp calibrate`: time_offset_s with its sigmas (the cost's curvature, 10 time windows and, with bootstrap=N replicates, a block bootstrap over those windows).
     """
 def SolveRobotWorldHandEye(session: CalibrationSession, opencv_start: bool = True, huber_sigmas: float = 3.0, outlier_sigmas: float = 5.0, estimate_kinematics: bool = False) -> dict:
     """
-    W_T_B and H_T_M from the marker points (one Ceres problem, robust, weighted by the tracker's noise). Returns a dict: poses (4 x 4), sigmas [x, y, z (m), rx, ry, rz (rad)], the 12 x 12 correlation, residuals (mm), outlier samples and warnings; with estimate_kinematics the DH and joint-offset corrections [da, dalpha, dd, dtheta] per joint (m, rad), their sigmas, the names of those held fixed and the corrected chain. ValueError on bad input.
+    W_T_B and H_T_M from the marker points (one Ceres problem, robust, weighted by the tracker's noise). Returns the keys of calibration.yaml as a dict: poses (4 x 4), sigmas {translation_mm, rotation_deg}, the 12 x 12 correlation, residuals (mm), samples and outlier_samples, warnings; with estimate_kinematics the corrections per joint (kinematic_corrections: da_mm, dalpha_deg, dd_mm, dtheta_deg and their sigma) and those held fixed; and the corrected chain. ValueError on bad input.
     """
 def SuggestPoses(session: CalibrationSession, W_T_B: numpy.ndarray, H_T_M: numpy.ndarray, candidates: numpy.ndarray, count: int = 5) -> dict:
     """

@@ -50,71 +50,54 @@ MotionCompensationOptions LoadScenarioYaml(const std::string& path,
   MotionCompensationScenario& sc = o.scenario;
   if (const YAML::Node d = root["description"]) sc.description = d.as<std::string>();
   if (const YAML::Node n = root["scenario"]) {
-    r.OnlyKeys(n, "scenario",
-               {"duration_s", "settle_s", "ramp_in_s", "seed", "motion", "hand_held", "trace",
-                "occlusions", "blackout", "jump", "faults", "O_T_M_des"});
-    r.Get(n, "duration_s", &sc.duration_s);
-    r.Get(n, "settle_s", &sc.settle_s);
-    r.Get(n, "ramp_in_s", &sc.ramp_in_s);
+    std::string motion = "hand-held", trace_file;
+    double trace_from_s = 0.0, trace_scale = 1.0;
+    io::YamlFieldReader::Read(r, n, "scenario",
+                              [&](auto* a) {
+                                a->Visit("duration_s", &sc.duration_s);
+                                a->Visit("settle_s", &sc.settle_s);
+                                a->Visit("ramp_in_s", &sc.ramp_in_s);
+                                a->Visit("motion", &motion);
+                                a->Visit("hand_held", &sc.target.hand_held);
+                                auto trace = FieldGroup{[&](auto* t) {
+                                  t->Visit("file", &trace_file);
+                                  t->Visit("start_s", &trace_from_s);
+                                  t->Visit("scale", &trace_scale);
+                                }};
+                                a->Visit("trace", &trace);
+                                a->Visit("occlusions", &sc.target.phases);
+                                auto blackout = FieldGroup{[&](auto* b) {
+                                  b->Visit("start_s", &sc.blackout_start_s);
+                                  b->Visit("duration_s", &sc.blackout_duration_s);
+                                }};
+                                a->Visit("blackout", &blackout);
+                                auto jump = FieldGroup{[&](auto* j) {
+                                  j->Visit("start_s", &sc.jump_start_s);
+                                  j->Visit("duration_s", &sc.jump_duration_s);
+                                  j->Visit("offset_m", &sc.jump_m);
+                                }};
+                                a->Visit("jump", &jump);
+                              },
+                              {"seed", "faults", "O_T_M_des"});
     if (const YAML::Node s = n["seed"]) sc.seed = static_cast<uint64_t>(r.Number(s, "seed"));
-    std::string motion = "hand-held";
-    if (const YAML::Node m = n["motion"]) motion = m.as<std::string>();
     if (motion != "hand-held" && motion != "breathing-trace") {
       r.Fail(n["motion"], "motion: hand-held or breathing-trace expected, not '" + motion + "'");
-    }
-    if (const YAML::Node h = n["hand_held"]) {
-      io::YamlFieldReader::ReadFields(r, h, "hand_held", &sc.target.hand_held);
     }
     if (motion == "breathing-trace") {
       const YAML::Node t = n["trace"];
       if (!t) r.Fail(n, "motion: breathing-trace needs trace: {file: ...}");
-      r.OnlyKeys(t, "trace", {"file", "start_s", "scale"});
-      if (!t["file"]) r.Fail(t, "trace.file is needed");
-      std::filesystem::path file(t["file"].as<std::string>());
+      if (trace_file.empty()) r.Fail(t, "trace.file is needed");
+      std::filesystem::path file(trace_file);
       if (file.is_relative()) file = std::filesystem::path(path).parent_path() / file;
-      double from_s = 0.0, scale = 1.0;
-      r.Get(t, "start_s", &from_s);
-      r.Get(t, "scale", &scale);
       const io::Trace trace = io::ReadRespiratoryTrace(file.lexically_normal().string());
       sc.target.trace_t_s.clear();
       sc.target.trace_W_displacement_m.clear();
       for (size_t i = 0; i < trace.t_s.size(); ++i) {
-        if (trace.t_s[i] < trace.t_s.front() + from_s) continue;
+        if (trace.t_s[i] < trace.t_s.front() + trace_from_s) continue;
         sc.target.trace_t_s.push_back(trace.t_s[i]);
-        sc.target.trace_W_displacement_m.push_back(scale * trace.p_m[i]);
+        sc.target.trace_W_displacement_m.push_back(trace_scale * trace.p_m[i]);
       }
       if (sc.target.trace_t_s.size() < 4) r.Fail(t, "trace.start_s leaves fewer than 4 samples");
-    }
-    if (const YAML::Node occ = n["occlusions"]) {
-      if (!occ.IsSequence())
-        r.Fail(occ, "occlusions: a list of {start_s, end_s, visible} expected");
-      sc.target.phases.clear();
-      for (const auto& p : occ) {
-        r.OnlyKeys(p, "occlusions[]", {"start_s", "end_s", "visible"});
-        OcclusionPhase phase;
-        r.Get(p, "start_s", &phase.start_s);
-        r.Get(p, "end_s", &phase.end_s);
-        if (p["visible"]) {
-          if (!p["visible"].IsSequence())
-            r.Fail(p["visible"], "visible: a list of markers expected");
-          for (const YAML::Node& v : p["visible"])
-            phase.visible.push_back(r.Integer(v, "visible", 0, OtsFrame::kMaxMarkers - 1));
-        }
-        sc.target.phases.push_back(phase);
-      }
-    }
-    if (const YAML::Node b = n["blackout"]) {
-      io::YamlFieldReader::Read(r, b, "blackout", [&sc](auto* a) {
-        a->Visit("start_s", &sc.blackout_start_s);
-        a->Visit("duration_s", &sc.blackout_duration_s);
-      });
-    }
-    if (const YAML::Node j = n["jump"]) {
-      io::YamlFieldReader::Read(r, j, "jump", [&sc](auto* a) {
-        a->Visit("start_s", &sc.jump_start_s);
-        a->Visit("duration_s", &sc.jump_duration_s);
-        a->Visit("offset_m", &sc.jump_m);
-      });
     }
     if (const YAML::Node faults = n["faults"]) {
       if (!faults.IsSequence()) r.Fail(faults, "faults: a list expected");

@@ -157,6 +157,34 @@ TEST(ScenarioConfig, HandHeldJumpAndFaultsReadWithUnitsAndFileLineErrors) {
       << bad;
 }
 
+TEST(ScenarioConfig, ReadsOcclusionsAndTheTraceFromTheirFieldLists) {
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "mocomp_scenario_occlusions.yaml").string();
+  std::ofstream(path) << "scenario:\n"
+                         "  occlusions:\n"
+                         "    - {start_s: 1, end_s: 2, visible: [0, 2]}\n"
+                         "    - {start_s: 3, end_s: 3.5}\n";
+  const MotionCompensationScenario sc = LoadMotionCompensationScenario(path).scenario;
+  ASSERT_EQ(sc.target.phases.size(), 2u);
+  EXPECT_EQ(sc.target.phases[0].visible, (std::vector<int>{0, 2}));
+  EXPECT_EQ(sc.target.phases[1].start_s, 3.0);
+  EXPECT_TRUE(sc.target.phases[1].visible.empty());  // a total blackout
+
+  std::ofstream(path) << "scenario:\n  occlusions:\n    - {start_s: 1, end_s: 2, visible: [16]}\n";
+  const std::string marker = LoadErrorOf(path);
+  EXPECT_NE(marker.find(path + ":3: occlusions[]: visible: marker indices in [0, 15]"),
+            std::string::npos)
+      << marker;
+  std::ofstream(path) << "scenario:\n  occlusions:\n    - {start_s: 1, stop_s: 2}\n";
+  const std::string key = LoadErrorOf(path);
+  EXPECT_NE(key.find(path + ":3: unknown key 'stop_s' in occlusions[]"), std::string::npos) << key;
+  std::ofstream(path) << "scenario:\n  motion: breathing-trace\n  trace: {start_s: 2}\n";
+  EXPECT_NE(LoadErrorOf(path).find(path + ":3: trace.file is needed"), std::string::npos);
+  std::ofstream(path) << "scenario:\n  trace: {file: a.csv, offset_s: 2}\n";
+  const std::string trace = LoadErrorOf(path);
+  EXPECT_NE(trace.find(path + ":2: unknown key 'offset_s' in trace"), std::string::npos) << trace;
+}
+
 TEST(RespiratoryTrace, TakesTimeFromTheFrameCounterAndStopsAtTheTerminator) {
   const std::string path = (std::filesystem::temp_directory_path() / "mocomp_trace.csv").string();
   std::ofstream(path) << "\"Frame\";\"Timestamp\";\"x\";\"y\";\"z\"\n0;0;-490,7;4,1;64,7\n"

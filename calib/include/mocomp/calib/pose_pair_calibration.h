@@ -5,7 +5,9 @@
 #include <string>
 #include <vector>
 
+#include "mocomp/calib/pose_sigma_fields.h"
 #include "mocomp/calib/rotation_spread.h"
+#include "mocomp/core/fields.h"
 #include "mocomp/core/frames.h"
 
 namespace mocomp::calib {
@@ -45,6 +47,13 @@ struct TranslationObservability {
   Eigen::Vector3d weakest_direction = Eigen::Vector3d::Constant(std::nan(""));
   double weakest_sigma_m = std::nan("");  // 1-sigma along it
   double across_sigma_m = std::nan("");   // the larger of the two 1-sigmas across it
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("weakest_direction", &weakest_direction);
+    a->Visit("weakest_sigma_mm", &weakest_sigma_m, kMmPerM);
+    a->Visit("across_sigma_mm", &across_sigma_m, kMmPerM);
+  }
 };
 
 // The error of X and Z on pairs the fit did not see (CrossValidateAxZb): what to expect of new
@@ -53,6 +62,14 @@ struct HeldOutError {
   int folds = 0;
   int pairs = 0;  // predicted
   double rms_translation_m = std::nan(""), rms_rotation_rad = std::nan("");
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("folds", &folds);
+    a->Visit("pairs", &pairs);
+    a->Visit("rms_mm", &rms_translation_m, kMmPerM);
+    a->Visit("rms_deg", &rms_rotation_rad, kDegPerRad);
+  }
 };
 
 struct PosePairSummary {
@@ -83,6 +100,43 @@ struct PosePairSummary {
   // Filled by the caller from CrossValidateAxZb (SolveAxZb does not: it is k more solves).
   HeldOutError held_out;
   std::vector<std::string> warnings;
+
+  // The result's keys (the YAML of `mocomp calibrate --a-poses`, and the dict of Python's
+  // calib.SolveAxZb), in mm and deg. Written, not read.
+  template <class Archive>
+  void Serialize(Archive* a) {
+    std::string relation = "A_i X = Z B_i";
+    a->Visit("relation", &relation);
+    a->Visit("X", &X);
+    a->Visit("Z", &Z);
+    PoseSigmaFields sigma_of_X{&sigma_X}, sigma_of_Z{&sigma_Z};
+    a->Visit("sigma_X", &sigma_of_X);
+    a->Visit("sigma_Z", &sigma_of_Z);
+    // The least determined direction of each translation (a motion the poses lack).
+    a->Visit("X_translation", &X_translation);
+    a->Visit("Z_translation", &Z_translation);
+    a->Visit("condition_number", &condition_number);
+    // Pairs predicted by a fit that did not see them (k contiguous folds).
+    a->Visit("held_out", &held_out);
+    a->Visit("residual_rms_mm", &rms_translation_m, kMmPerM);
+    a->Visit("residual_rms_deg", &rms_rotation_rad, kDegPerRad);
+    int num_pairs = static_cast<int>(pair_translation_m.size());
+    a->Visit("pairs", &num_pairs);
+    a->Visit("outlier_pairs", &outliers);
+    // Each outlier's whitened residual norm: how far it stands out, at the scale below.
+    std::vector<double> normalised;
+    for (int i : outliers) normalised.push_back(pair_normalised[static_cast<size_t>(i)]);
+    a->Visit("outlier_normalised_residuals", &normalised);
+    a->Visit("pair_sigma_mm", &sigma_m, kMmPerM);
+    a->Visit("pair_sigma_deg", &sigma_rad, kDegPerRad);
+    a->Visit("scale_iterations", &scale_iterations);
+    // How well the poses excite rotation: X and Z are observable only through it.
+    a->Visit("a_rotations", &a_spread);
+    a->Visit("b_rotations", &b_spread);
+    a->Visit("warnings", &warnings);
+    a->Visit("start", &start);
+    a->Visit("converged", &converged);
+  }
 };
 
 // Throws std::invalid_argument for fewer than 3 pairs, A and B of different sizes, or

@@ -7,7 +7,9 @@
 
 #include <Eigen/Core>
 
+#include "mocomp/calib/pose_sigma_fields.h"
 #include "mocomp/core/calibration_sample.h"
+#include "mocomp/core/fields.h"
 #include "mocomp/core/frames.h"
 #include "mocomp/core/point_set_fit.h"
 #include "mocomp/core/serial_chain.h"
@@ -53,6 +55,54 @@ struct MarkerHeldOutError {
   int samples = 0;
   int markers = 0;
   double rms_m = std::nan("");
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("folds", &folds);
+    a->Visit("samples", &samples);
+    a->Visit("markers", &markers);
+    a->Visit("rms_mm", &rms_m, kMmPerM);
+  }
+};
+
+// One joint's corrections of a, alpha, d and the joint offset (m, rad).
+struct DhCorrection {
+  double da_m = 0.0, dalpha_rad = 0.0, dd_m = 0.0, dtheta_rad = 0.0;
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("da_mm", &da_m, kMmPerM);
+    a->Visit("dalpha_deg", &dalpha_rad, kDegPerRad);
+    a->Visit("dd_mm", &dd_m, kMmPerM);
+    a->Visit("dtheta_deg", &dtheta_rad, kDegPerRad);
+  }
+};
+
+// A joint's corrections and their 1-sigma, as the result lists them (joints from 1).
+struct JointCorrection {
+  int joint = 0;
+  DhCorrection value, sigma;
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("joint", &joint);
+    value.Serialize(a);
+    a->Visit("sigma", &sigma);
+  }
+};
+
+// A sample's marker residual RMS and whether it was flagged an outlier.
+struct SampleResidual {
+  int sample = 0;
+  double rms_m = 0.0;
+  bool outlier = false;
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("sample", &sample);
+    a->Visit("rms_mm", &rms_m, kMmPerM);
+    a->Visit("outlier", &outlier);
+  }
 };
 
 struct RobotWorldHandEyeSummary {
@@ -87,6 +137,45 @@ struct RobotWorldHandEyeSummary {
   std::vector<std::string> fixed_kinematic_parameters;
   // Filled by the caller (CrossValidateRobotWorldHandEye), e.g. `mocomp calibrate`.
   MarkerHeldOutError held_out;
+
+  // dh_correction and sigma_dh_correction per joint; empty without estimate_kinematics.
+  std::vector<JointCorrection> JointCorrections() const;
+  std::vector<SampleResidual> SampleResiduals() const;
+
+  // The result's keys (calibration.yaml, and the dict of Python's calib.SolveRobotWorldHandEye),
+  // in mm and deg. Written, not read.
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("W_T_B", &W_T_B);
+    a->Visit("H_T_M", &H_T_M);
+    PoseSigmaFields sigma_B{&sigma_W_T_B}, sigma_M{&sigma_H_T_M};
+    a->Visit("sigma_W_T_B", &sigma_B);
+    a->Visit("sigma_H_T_M", &sigma_M);
+    std::string order =
+        "W_T_B rotation xyz, W_T_B translation xyz, H_T_M rotation xyz, H_T_M translation xyz";
+    a->Visit("correlation_order", &order);
+    a->Visit("correlation", &correlation);
+    if (dh_correction.size() > 0) {
+      std::vector<JointCorrection> joints = JointCorrections();
+      a->Visit("kinematic_corrections", &joints);
+      a->Visit("kinematic_held_fixed", &fixed_kinematic_parameters);
+    }
+    a->Visit("residual_rms_mm", &rms_residual_m, kMmPerM);
+    a->Visit("residual_max_mm", &max_residual_m, kMmPerM);
+    // The factor on the session's marker noise that the residuals gave (robust scale).
+    a->Visit("noise_scale", &noise_scale);
+    a->Visit("scale_iterations", &scale_iterations);
+    // Measured markers predicted by a fit that did not see their samples (contiguous folds).
+    if (held_out.folds > 0) a->Visit("held_out", &held_out);
+    std::vector<SampleResidual> samples = SampleResiduals();
+    a->Visit("samples", &samples);
+    a->Visit("outlier_samples", &outlier_samples);
+    a->Visit("start", &start);
+    a->Visit("converged", &converged);
+    a->Visit("iterations", &iterations);
+    a->Visit("message", &message);
+    a->Visit("warnings", &warnings);
+  }
 };
 
 // Solves one Ceres problem for W_T_B and H_T_M on the marker points of all samples, weighted by

@@ -1,11 +1,14 @@
 #ifndef MOCOMP_CALIB_ROTATION_SPREAD_H_
 #define MOCOMP_CALIB_ROTATION_SPREAD_H_
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "mocomp/core/fields.h"
 #include "mocomp/core/frames.h"
 
 namespace mocomp::calib {
@@ -24,6 +27,19 @@ struct RotationSpread {
   Eigen::Vector3d weakest_axis = Eigen::Vector3d::UnitZ();
   // A sentence per problem, naming the missing motion; empty when the rotations are good.
   std::vector<std::string> warnings;
+
+  // In deg, with the RMS angles about the weakest and the strongest axis (the warnings go with
+  // the calibration's own).
+  template <class Archive>
+  void Serialize(Archive* a) {
+    double weakest_rms_rad = std::sqrt(std::max(0.0, axis_excitation[0]));
+    double strongest_rms_rad = std::sqrt(std::max(0.0, axis_excitation[2]));
+    a->Visit("max_relative_deg", &max_angle_rad, kDegPerRad);
+    a->Visit("median_relative_deg", &median_angle_rad, kDegPerRad);
+    a->Visit("weakest_axis", &weakest_axis);
+    a->Visit("weakest_rms_deg", &weakest_rms_rad, kDegPerRad);
+    a->Visit("strongest_rms_deg", &strongest_rms_rad, kDegPerRad);
+  }
 };
 
 struct RotationSpreadOptions {

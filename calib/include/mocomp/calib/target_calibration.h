@@ -6,6 +6,8 @@
 
 #include <Eigen/Core>
 
+#include "mocomp/calib/pose_sigma_fields.h"
+#include "mocomp/core/fields.h"
 #include "mocomp/core/frames.h"
 #include "mocomp/core/point_set_fit.h"
 #include "mocomp/core/tracking_session.h"
@@ -48,6 +50,30 @@ struct TargetCalibrationSummary {
   int states = 0;
   std::vector<std::string> warnings;
   std::string message;
+
+  // The result's keys (the YAML of `mocomp calibrate --target-session`, and the dict of Python's
+  // calib.CalibrateTarget): the geometry as a session's `bodies:` has it, sigmas in mm, deg and
+  // ms. Written, not read.
+  template <class Archive>
+  void Serialize(Archive* a) {
+    auto body = FieldGroup{[this](auto* b) { b->Visit("markers", &target.markers); }};
+    auto bodies = FieldGroup{[&body](auto* b) { b->Visit("target", &body); }};
+    a->Visit("bodies", &bodies);
+    a->Visit("O_T_U", &O_T_U);
+    a->Visit("W_g", &W_g);
+    a->Visit("latency_s", &latency_s);
+    PoseSigmaFields sigma_U{&sigma_O_T_U};
+    a->Visit("sigma_O_T_U", &sigma_U);
+    a->Visit("sigma_markers_mm", &sigma_markers_m, kMmPerM);
+    a->Visit("sigma_W_g", &sigma_W_g);
+    a->Visit("sigma_latency_ms", &sigma_latency_s, kMsPerS);
+    a->Visit("marker_rms_mm", &marker_rms_m, kMmPerM);
+    a->Visit("markers_gated", &markers_gated);
+    a->Visit("states", &states);
+    a->Visit("converged", &converged);
+    a->Visit("message", &message);
+    a->Visit("warnings", &warnings);
+  }
 };
 
 // One Ceres problem over the session (the smoother's states, IMU preintegration, every marker)

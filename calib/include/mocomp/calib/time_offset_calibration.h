@@ -63,6 +63,23 @@ struct TimeOffsetSummary {
   PosePairSummary without_offset;  // X, Z with the streams taken as synchronised
   int num_pairs = 0;
   double sigma_m = 0.0, sigma_rad = 0.0;  // the re-estimated weights (per axis)
+
+  // The calibration's keys at offset_s, then the offset's (s). Written, not read.
+  template <class Archive>
+  void Serialize(Archive* a) {
+    calibration.Serialize(a);
+    a->Visit("time_offset_s", &offset_s);
+    a->Visit("sigma_time_offset_s", &sigma_offset_s);
+    // The same over disjoint time windows (consecutive pairs are not independent).
+    a->Visit("sigma_time_offset_windows_s", &sigma_offset_windows_s);
+    a->Visit("window_time_offsets_s", &window_offsets_s);
+    if (!bootstrap_offsets_s.empty()) {
+      a->Visit("sigma_time_offset_bootstrap_s", &sigma_offset_bootstrap_s);
+      a->Visit("bootstrap_time_offsets_s", &bootstrap_offsets_s);
+    }
+    a->Visit("time_offset_from_speeds_s", &correlation_offset_s);
+    a->Visit("without_offset_residual_rms_mm", &without_offset.rms_translation_m, kMmPerM);
+  }
 };
 
 // Hand-eye calibration of two unsynchronised pose streams: A_i X = Z B(t_i + offset), with

@@ -15,9 +15,11 @@
 // config file, a summary.json and a Python dict cannot disagree on it.
 //
 // An archive's Visit(name, &field) takes a double (with an optional factor from the stored unit
-// to the shown one: shown = factor * stored), an int, an int64_t, a bool, an Eigen::Vector3d, a
-// std::vector<Eigen::Vector3d>, a struct with a Serialize of its own (a nested map), an enum or
-// value with FieldNames<> (written as its name), or a std::vector of such a value.
+// to the shown one: shown = factor * stored), an int, an int64_t, a bool, a std::string, an
+// Eigen::Vector3d, a std::vector of doubles or of Eigen::Vector3d (both with a factor too), a
+// struct with a Serialize of its own (a nested map), an enum or value with FieldNames<> (written
+// as its name), or a std::vector of such values, of ints or of strings. The writers also take a
+// Pose and an Eigen matrix (results: a calibration's poses and correlations).
 
 #include <string>
 #include <type_traits>
@@ -59,6 +61,20 @@ struct FieldKeyList {
     keys.emplace_back(name);
   }
 };
+
+// A nested map of fields that are no struct of their own (a result's presentation), e.g.
+//   auto bodies = FieldGroup{[&](auto* b) { b->Visit("target", &target); }};
+//   a->Visit("bodies", &bodies);
+template <class Describe>
+struct FieldGroup {
+  Describe describe;
+  template <class Archive>
+  void Serialize(Archive* a) {
+    describe(a);
+  }
+};
+template <class Describe>
+FieldGroup(Describe) -> FieldGroup<Describe>;
 
 // Unit factors for Visit(name, &field, factor).
 inline constexpr double kMmPerM = 1e3;

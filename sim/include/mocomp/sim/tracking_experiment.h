@@ -20,6 +20,16 @@ struct OcclusionPhase {
   double start_s = 0.0;
   double end_s = 0.0;
   std::vector<int> visible;
+
+  // A scenario's `occlusions: [{start_s, end_s, visible: [markers]}, ...]`.
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("start_s", &start_s);
+    a->Visit("end_s", &end_s);
+    a->Visit("visible", &visible);
+  }
+  // The visible markers are indices of a frame's markers (0 .. OtsFrame::kMaxMarkers - 1).
+  bool IsValid(std::string* why) const;
 };
 
 // A simulated target-tracking session (paper IV): the target platform with 4 markers and an
