@@ -1,6 +1,7 @@
 #include "mocomp/sim/ots_model.h"
 
 #include "mocomp/core/check.h"
+#include "mocomp/core/random_vector.h"
 
 namespace mocomp::sim {
 
@@ -41,8 +42,9 @@ Eigen::Vector3d OtsModel::SampleNoise(const Eigen::Vector3d& W_p) {
   const Eigen::Vector3d u = LineOfSight(W_p);
   const Eigen::Vector3d e1 = u.unitOrthogonal();
   const Eigen::Vector3d e2 = u.cross(e1);
-  return options_.noise_along_m * n01(rng_) * u +
-         options_.noise_lateral_m * (n01(rng_) * e1 + n01(rng_) * e2);
+  // [along, lateral 1, lateral 2], drawn in the order GCC drew the three operands before.
+  const Eigen::Vector3d z = DrawVector<3>(n01, rng_);
+  return options_.noise_along_m * z[0] * u + options_.noise_lateral_m * (z[1] * e1 + z[2] * e2);
 }
 
 void OtsModel::Observe(const MarkerBody& body, const Pose& W_T_body,

@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "mocomp/core/random_vector.h"
 #include "mocomp/core/se3.h"
 
 namespace mocomp::testing {
@@ -49,7 +50,7 @@ TrackingSession AnalyticSession(double duration_s, double hide_from_s, double hi
   std::mt19937_64 rng(7);
   std::normal_distribution<double> n(0.0, 1.0);
   const auto noise = [&](double sigma) {
-    return Eigen::Vector3d(sigma * n(rng), sigma * n(rng), sigma * n(rng));
+    return Eigen::Vector3d(sigma * DrawVector<3>(n, rng));
   };
   TrackingSession s;
   s.filter.target = body;
