@@ -4,6 +4,7 @@
 #include "mocomp/core/process_noise_scale.h"
 
 #include <cmath>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -107,7 +108,9 @@ TEST(ProcessNoiseScale, IgnoresFramesWithoutMarkersOrTimeAndStaysAtOneWhenOff) {
 // A jerk prior 100 times too stiff for a 2 Hz swing: with the scale the filter's gains open
 // within the swing and its lag shrinks; at rest the scale comes back to 1. The first 0.25 s of
 // the swing are left out of the comparison: the scale needs a few frames to rise, and
-// there both filters lag alike.
+// there both filters lag alike. The scale follows each frame's NIS within 0.05 s, so it comes in
+// bursts (one second into the swing it was anywhere from 1.2 to 38 over 40 noise seeds): the
+// claim is on its mean over the swing, and it holds for each of five noise realisations.
 TEST(ProcessNoiseScale, OpensAStiffPriorsGainsDuringASwingAndClosesThemAtRest) {
   const SwingMotion m;
   const double t_stop = m.t_start + m.periods * 2.0 * M_PI / m.omega;  // 4 s
@@ -118,31 +121,39 @@ TEST(ProcessNoiseScale, OpensAStiffPriorsGainsDuringASwingAndClosesThemAtRest) {
   OtsImuEkfOptions adaptive = stiff;
   adaptive.process_noise = {/*time_constant_s=*/0.05, /*max_scale=*/100.0, /*nis_deadband=*/0.5};
   struct Run {
-    double rms_error_m = 0.0, scale_in_swing = 0.0, scale_at_rest = 0.0;
+    double rms_error_m = 0.0, mean_scale_in_swing = 0.0, scale_at_rest = 0.0;
   };
-  auto run = [&](const OtsImuEkfOptions& o) {
+  auto run = [&](const OtsImuEkfOptions& o, uint64_t seed) {
     OtsImuEkf ekf(o);
     Run r;
     double sum_sq = 0.0;
     int n = 0;
-    Feed(m, t_stop + 4.0, &ekf, [&](double t) {
-      if (t >= m.t_start + 0.25 && t < t_stop) {
-        sum_sq += (ekf.W_T_O().translation() - m.W_T_O(t).translation()).squaredNorm();
-        ++n;
-      }
-      if (std::abs(t - (m.t_start + 1.0)) < 1e-9) r.scale_in_swing = ekf.process_noise_scale();
-      if (std::abs(t - (t_stop + 4.0)) < 1e-9) r.scale_at_rest = ekf.process_noise_scale();
-    });
+    Feed(
+        m, t_stop + 4.0, &ekf,
+        [&](double t) {
+          if (t >= m.t_start + 0.25 && t < t_stop) {
+            sum_sq += (ekf.W_T_O().translation() - m.W_T_O(t).translation()).squaredNorm();
+            r.mean_scale_in_swing += ekf.process_noise_scale();
+            ++n;
+          }
+          if (std::abs(t - (t_stop + 4.0)) < 1e-9) r.scale_at_rest = ekf.process_noise_scale();
+        },
+        seed);
     r.rms_error_m = std::sqrt(sum_sq / n);
+    r.mean_scale_in_swing /= n;
     return r;
   };
-  const Run s = run(stiff), a = run(adaptive);
-  EXPECT_DOUBLE_EQ(s.scale_in_swing, 1.0);
-  EXPECT_GT(a.scale_in_swing, 3.0);
-  EXPECT_LT(a.scale_at_rest, 1.5);
-  // Measured: 1.10 against 1.45 mm RMS, the scale 7.0 one second into the swing, 1 at rest.
-  EXPECT_LT(a.rms_error_m, 0.85 * s.rms_error_m)
-      << "stiff " << s.rms_error_m << " m, adaptive " << a.rms_error_m << " m";
+  // Measured over seeds 1-40: adaptive / stiff RMS 0.74-0.84 (1.10-1.21 against 1.38-1.49 mm),
+  // the mean scale in the swing 4.7-12.1, 1.00 at rest.
+  for (uint64_t seed = 1; seed <= 5; ++seed) {
+    SCOPED_TRACE("noise seed " + std::to_string(seed));
+    const Run s = run(stiff, seed), a = run(adaptive, seed);
+    EXPECT_DOUBLE_EQ(s.mean_scale_in_swing, 1.0);
+    EXPECT_GT(a.mean_scale_in_swing, 3.0);
+    EXPECT_LT(a.scale_at_rest, 1.5);
+    EXPECT_LT(a.rms_error_m, 0.85 * s.rms_error_m)
+        << "stiff " << s.rms_error_m << " m, adaptive " << a.rms_error_m << " m";
+  }
 }
 
 // With the IMU as the input and a motion the IMU measures exactly, the innovations match their

@@ -5,10 +5,12 @@
 #define MOCOMP_CORE_TEST_SWING_MOTION_H_
 
 #include <cmath>
+#include <cstdint>
 #include <random>
 #include <vector>
 
 #include "mocomp/core/ots_imu_ekf.h"
+#include "mocomp/core/random_vector.h"
 #include "mocomp_testing.h"
 
 namespace mocomp::testing {
@@ -49,10 +51,10 @@ inline OtsImuEkfOptions BankOptions(const std::vector<MotionPrior>& bank) {
 }
 
 // Feeds the motion at 500 Hz IMU and 60 Hz frames (0.1 mm marker noise, 0.02 m/s^2 accelerometer
-// noise) from 0 to t1, calling step(t) after each IMU sample.
+// noise, drawn from `seed`) from 0 to t1, calling step(t) after each IMU sample.
 template <class Step>
-void Feed(const SwingMotion& m, double t1, OtsImuEkf* ekf, Step step) {
-  std::mt19937_64 rng(7);
+void Feed(const SwingMotion& m, double t1, OtsImuEkf* ekf, Step step, uint64_t seed = 7) {
+  std::mt19937_64 rng(seed);
   std::normal_distribution<double> n(0.0, 1.0);
   const MarkerBody body = AnalyticTarget();
   std::vector<OtsFrame> queue;
@@ -63,14 +65,13 @@ void Feed(const SwingMotion& m, double t1, OtsImuEkf* ekf, Step step) {
       OtsFrame f;
       f.t_rx_s = next_frame + kLatency;
       for (int j = 0; j < 4; ++j) {
-        const Eigen::Vector3d noise(n(rng), n(rng), n(rng));
-        f.Add({j, m.W_T_O(next_frame) * body.markers[j] + 1e-4 * noise, 1.0});
+        f.Add({j, m.W_T_O(next_frame) * body.markers[j] + 1e-4 * DrawVector<3>(n, rng), 1.0});
       }
       queue.push_back(f);
       next_frame += kFrameDt;
     }
     ImuSample s = m.Imu(t);
-    s.U_a += 0.02 * Eigen::Vector3d(n(rng), n(rng), n(rng));
+    s.U_a += 0.02 * DrawVector<3>(n, rng);
     ekf->AddImu(s);
     while (!queue.empty() && queue.front().t_rx_s <= t + 1e-12) {
       ekf->AddOtsFrame(queue.front());
