@@ -10,17 +10,17 @@ std::vector<Matrix15d> ChainMarginalCovariances(std::vector<Matrix15d> D,
   std::vector<Matrix15d> out(std::min(count, n));
   if (n == 0) return out;
   std::vector<Matrix15d> D_inv(n);
-  for (size_t k = 0; k < n; ++k) {
-    if (k > 0) D[k] -= B[k - 1].transpose() * D_inv[k - 1] * B[k - 1];
+  for (size_t k = n; k-- > 0;) {
+    if (k + 1 < n) D[k] -= B[k] * D_inv[k + 1] * B[k].transpose();
     D_inv[k] = D[k].ldlt().solve(Matrix15d::Identity());
   }
-  Matrix15d S = D_inv[n - 1];
-  for (size_t k = n; k-- > 0;) {
-    if (k + 1 < n) {
-      const Matrix15d G = D_inv[k] * B[k];
+  Matrix15d S = D_inv[0];
+  for (size_t k = 0; k < out.size(); ++k) {
+    if (k > 0) {
+      const Matrix15d G = D_inv[k] * B[k - 1].transpose();
       S = D_inv[k] + G * S * G.transpose();
     }
-    if (k < out.size()) out[k] = 0.5 * (S + S.transpose());
+    out[k] = 0.5 * (S + S.transpose());
   }
   return out;
 }
