@@ -162,9 +162,8 @@ void BindCalib(py::module_& m) {
       py::arg("t_A"), py::arg("A"), py::arg("t_B"), py::arg("B"), py::arg("bootstrap") = 0,
       "A_i X = Z B(t_i + offset) for two unsynchronised pose streams (times in s, poses N x 4 x "
       "4): SolveAxZb's keys and the offset's, as the YAML of `mocomp calibrate`: time_offset_s "
-      "with "
-      "its sigmas (the cost's curvature, 10 time windows and, with bootstrap=N replicates, a block "
-      "bootstrap over those windows).");
+      "with its sigmas (the cost's curvature, 10 time windows and, with bootstrap=N replicates, "
+      "a block bootstrap over those windows).");
 
   m.def(
       "CalibrateTarget",
@@ -226,8 +225,7 @@ void BindCalib(py::module_& m) {
       py::arg("A"), py::arg("B"), py::arg("folds") = 5, py::arg("sigma_m") = 1e-3,
       py::arg("sigma_rad") = 1e-3,
       "k-fold cross-validation of SolveAxZb with contiguous folds: the pair RMS (rms_mm, rms_deg) "
-      "of "
-      "pairs predicted by X and Z fitted without them.");
+      "of pairs predicted by X and Z fitted without them.");
 
   m.def(
       "CrossValidateRobotWorldHandEye",

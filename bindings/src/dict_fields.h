@@ -14,6 +14,7 @@
 #include <pybind11/stl.h>
 #include <Eigen/Core>
 
+#include "bindings.h"
 #include "mocomp/core/fields.h"
 #include "mocomp/core/frames.h"
 
@@ -33,14 +34,12 @@ class DictFieldWriter {
   }
   // Numbers and points as numpy arrays (N, N x 3), a pose as its 4 x 4 matrix.
   void Visit(const char* name, std::vector<double>* v, double factor = 1.0) {
-    d_[name] = Eigen::VectorXd(factor * Eigen::Map<const Eigen::VectorXd>(
-                                            v->data(), static_cast<Eigen::Index>(v->size())));
+    d_[name] = Eigen::VectorXd(factor * ToVector(*v));
   }
   void Visit(const char* name, std::vector<Eigen::Vector3d>* v, double factor = 1.0) {
-    Eigen::MatrixX3d rows(static_cast<Eigen::Index>(v->size()), 3);
-    for (size_t i = 0; i < v->size(); ++i)
-      rows.row(static_cast<Eigen::Index>(i)) = factor * (*v)[i].transpose();
-    d_[name] = rows;
+    std::vector<Eigen::Vector3d> shown = *v;
+    for (Eigen::Vector3d& p : shown) p *= factor;
+    d_[name] = VectorsToArray(shown);
   }
   void Visit(const char* name, Pose* v) { d_[name] = Eigen::Matrix4d(v->matrix()); }
   template <class T>

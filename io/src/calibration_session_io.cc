@@ -126,7 +126,7 @@ void WriteCalibrationSession(const std::string& dir, const CalibrationSession& p
   e << YAML::EndSeq << YAML::EndMap << YAML::EndMap;
   YamlFieldWriter::WriteFields(&e, "ots", p.ots);
   e << YAML::EndMap;
-  std::ofstream(dir + "/config.yaml") << e.c_str() << "\n";
+  WriteYamlFile(dir + "/config.yaml", e);
   std::vector<JointVector> q;
   for (const CalibrationSample& sample : p.samples) q.push_back(sample.q);
   WriteJointConfigurations(dir + "/samples.csv", q);

@@ -154,12 +154,6 @@ void EmitSessionConfig(YAML::Emitter& e, const OtsImuEkfOptions& o) {
   EmitPose(e, o.O_T_U);
 }
 
-void WriteYaml(const std::string& path, const YAML::Emitter& e) {
-  std::ofstream f(path);
-  f << e.c_str() << "\n";
-  MOCOMP_THROW_UNLESS(f.good(), path << ": writing failed");
-}
-
 }  // namespace
 
 void WriteSessionConfig(const std::string& path, const OtsImuEkfOptions& filter,
@@ -172,7 +166,7 @@ void WriteSessionConfig(const std::string& path, const OtsImuEkfOptions& filter,
     EmitPose(e, compensator->O_T_M_des);
   }
   e << YAML::EndMap;
-  WriteYaml(path, e);
+  WriteYamlFile(path, e);
 }
 
 void WriteSession(const std::string& dir, const TrackingSession& s) {

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
+#include <string>
 
 namespace mocomp::sim {
 namespace {
@@ -31,10 +33,16 @@ bool ParseSensorFaultKind(const std::string& name, SensorFaultKind* kind) {
   return false;
 }
 
-// The names of kNames, in its order.
 const char* SensorFaultKindNames() {
-  return "imu-dropout, imu-clock-jump, imu-nan, ots-duplicate, ots-out-of-order, ots-late, "
-         "ots-nan, marker-swap or reflection";
+  static const std::string names = [] {
+    std::string list;
+    const size_t n = std::size(kNames);
+    for (size_t i = 0; i < n; ++i) {
+      list += (i == 0 ? "" : i + 1 < n ? ", " : " or ") + std::string(kNames[i].second);
+    }
+    return list;
+  }();
+  return names.c_str();
 }
 
 const char* SensorFaultKindName(SensorFaultKind kind) {

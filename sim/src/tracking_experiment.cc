@@ -13,6 +13,10 @@
 namespace mocomp::sim {
 
 bool OcclusionPhase::IsValid(std::string* why) const {
+  if (!(end_s > start_s)) {
+    if (why) *why = "an occlusion phase must end after it starts";
+    return false;
+  }
   for (int m : visible) {
     if (m < 0 || m >= OtsFrame::kMaxMarkers) {
       if (why) {
@@ -56,7 +60,7 @@ bool TrackingScenario::IsValid(std::string* why) const {
   }
   if (!(std::abs(W_g.norm() - 9.81) < 0.1)) return fail("|W_g| must be about 9.81 m/s^2");
   for (const OcclusionPhase& p : phases) {
-    if (!(p.end_s > p.start_s)) return fail("an occlusion phase must end after it starts");
+    if (!p.IsValid(why)) return false;
     for (int j : p.visible) {
       if (j < 0 || j >= static_cast<int>(target.markers.size())) {
         return fail("an occlusion phase names a marker the target does not have");

@@ -1,18 +1,15 @@
 #include "mocomp/calib/io/calibration_io.h"
 
-#include <fstream>
 #include <optional>
 
 #include <yaml-cpp/yaml.h>
 
-#include "mocomp/core/check.h"
 #include "mocomp/io/yaml_fields.h"
 
 namespace mocomp::calib {
 namespace {
 
-// Writes the fields that describe(archive) visits as one YAML map to path; throws when writing
-// fails.
+// Writes the fields that describe(archive) visits as one YAML map to path.
 template <class Describe>
 void WriteResultYaml(const std::string& path, Describe describe) {
   YAML::Emitter e;
@@ -21,9 +18,7 @@ void WriteResultYaml(const std::string& path, Describe describe) {
   io::YamlFieldWriter w(&e);
   describe(&w);
   e << YAML::EndMap;
-  std::ofstream f(path);
-  f << e.c_str() << "\n";
-  MOCOMP_THROW_UNLESS(f.good(), path << ": writing failed");
+  io::WriteYamlFile(path, e);
 }
 
 }  // namespace

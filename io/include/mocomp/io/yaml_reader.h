@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <initializer_list>
 #include <set>
 #include <sstream>
@@ -173,6 +174,14 @@ inline void EmitPose(YAML::Emitter& e, const Pose& T) {
   EmitVector(e, T.translation());
   e << YAML::Key << "rotation_xyzw" << YAML::Value << YAML::Flow
     << std::vector<double>{q.x(), q.y(), q.z(), q.w()} << YAML::EndMap;
+}
+
+// Writes an emitted document to path; throws std::invalid_argument naming the file when writing
+// fails (nothing is lost silently).
+inline void WriteYamlFile(const std::string& path, const YAML::Emitter& e) {
+  std::ofstream f(path);
+  f << e.c_str() << "\n";
+  MOCOMP_THROW_UNLESS(f.good(), path << ": writing failed");
 }
 
 // Runs f(), the reading of a YAML document named `name`: an exception of yaml-cpp's for a node of

@@ -28,7 +28,8 @@ struct OcclusionPhase {
     a->Visit("end_s", &end_s);
     a->Visit("visible", &visible);
   }
-  // The visible markers are indices of a frame's markers (0 .. OtsFrame::kMaxMarkers - 1).
+  // It ends after it starts, and the visible markers are indices of a frame's markers
+  // (0 .. OtsFrame::kMaxMarkers - 1; TrackingScenario checks them against its target).
   bool IsValid(std::string* why) const;
 };
 
