@@ -8,10 +8,7 @@ namespace mocomp::calib {
 std::vector<JointCorrection> RobotWorldHandEyeSummary::JointCorrections() const {
   std::vector<JointCorrection> joints;
   for (Eigen::Index i = 0; 4 * i + 3 < dh_correction.size(); ++i) {
-    const auto c = dh_correction.segment<4>(4 * i);
-    const auto sd = sigma_dh_correction.size() == dh_correction.size()
-                        ? Eigen::Vector4d(sigma_dh_correction.segment<4>(4 * i))
-                        : Eigen::Vector4d::Constant(std::nan(""));
+    const auto c = dh_correction.segment<4>(4 * i), sd = sigma_dh_correction.segment<4>(4 * i);
     joints.push_back(
         {static_cast<int>(i) + 1, {c[0], c[1], c[2], c[3]}, {sd[0], sd[1], sd[2], sd[3]}});
   }

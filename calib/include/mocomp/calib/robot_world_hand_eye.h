@@ -138,7 +138,8 @@ struct RobotWorldHandEyeSummary {
   // Filled by the caller (CrossValidateRobotWorldHandEye), e.g. `mocomp calibrate`.
   MarkerHeldOutError held_out;
 
-  // dh_correction and sigma_dh_correction per joint; empty without estimate_kinematics.
+  // dh_correction and sigma_dh_correction (always of one size) per joint; empty without
+  // estimate_kinematics.
   std::vector<JointCorrection> JointCorrections() const;
   std::vector<SampleResidual> SampleResiduals() const;
 
