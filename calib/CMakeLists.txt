@@ -8,6 +8,7 @@ mocomp_add_library(calib
     src/quaternion_manifold.cc
     src/rotation_spread.cc
     src/chain_covariance.cc
+    src/state_normal_equations.cc
     src/cross_validation.cc
     src/tangent_covariance.cc
     src/robot_world_hand_eye.cc

@@ -172,6 +172,8 @@ class ImuFactor : public ceres::SizedCostFunction<9, 7, 3, 6, 7, 3> {
     out = r_.W * r;
     if (!jacobians) return true;
 
+    // W * J coefficient by coefficient: Eigen sends fixed products this size through its blocked
+    // GEMM, 5 times slower here, and this factor is evaluated at every iteration of every step.
     const Eigen::Matrix3d Jr_inv = RightJacobianInverseSo3(r.head<3>());
     const Eigen::Matrix3d R_iT = R_i.transpose();
     if (jacobians[0]) {  // pose_i [dp, dtheta]
@@ -180,14 +182,14 @@ class ImuFactor : public ceres::SizedCostFunction<9, 7, 3, 6, 7, 3> {
       J.block<3, 3>(3, 3) = Hat(u);
       J.block<3, 3>(6, 0) = -R_iT;
       J.block<3, 3>(6, 3) = Hat(w);
-      TangentToAmbient<9>(pose_i, r_.W * J, jacobians[0]);
+      TangentToAmbient<9>(pose_i, r_.W.lazyProduct(J), jacobians[0]);
     }
     if (jacobians[1]) {  // v_i
       Eigen::Matrix<double, 9, 3> J = Eigen::Matrix<double, 9, 3>::Zero();
       J.block<3, 3>(3, 0) = -R_iT;
       J.block<3, 3>(6, 0) = -R_iT * T;
       Eigen::Map<Eigen::Matrix<double, 9, 3, Eigen::RowMajor>> J_out(jacobians[1]);
-      J_out = r_.W * J;
+      J_out = r_.W.lazyProduct(J);
     }
     if (jacobians[2]) {  // [b_a, b_w] of i
       Eigen::Matrix<double, 9, 6> J = Eigen::Matrix<double, 9, 6>::Zero();
@@ -197,19 +199,19 @@ class ImuFactor : public ceres::SizedCostFunction<9, 7, 3, 6, 7, 3> {
       J.block<3, 3>(6, 0) = -r_.J_dp_dba;
       J.block<3, 3>(6, 3) = -r_.J_dp_dbw;
       Eigen::Map<Eigen::Matrix<double, 9, 6, Eigen::RowMajor>> J_out(jacobians[2]);
-      J_out = r_.W * J;
+      J_out = r_.W.lazyProduct(J);
     }
     if (jacobians[3]) {  // pose_j
       Eigen::Matrix<double, 9, 6> J = Eigen::Matrix<double, 9, 6>::Zero();
       J.block<3, 3>(0, 3) = Jr_inv;
       J.block<3, 3>(6, 0) = R_iT;
-      TangentToAmbient<9>(pose_j, r_.W * J, jacobians[3]);
+      TangentToAmbient<9>(pose_j, r_.W.lazyProduct(J), jacobians[3]);
     }
     if (jacobians[4]) {  // v_j
       Eigen::Matrix<double, 9, 3> J = Eigen::Matrix<double, 9, 3>::Zero();
       J.block<3, 3>(3, 0) = R_iT;
       Eigen::Map<Eigen::Matrix<double, 9, 3, Eigen::RowMajor>> J_out(jacobians[4]);
-      J_out = r_.W * J;
+      J_out = r_.W.lazyProduct(J);
     }
     return true;
   }

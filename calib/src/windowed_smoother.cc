@@ -17,6 +17,7 @@
 #include "mocomp/core/point_set_fit.h"
 #include "mocomp/core/se3.h"
 #include "mocomp/offline/tracking_replay.h"
+#include "state_normal_equations.h"
 
 namespace mocomp::calib {
 
@@ -57,43 +58,6 @@ struct State {
   int markers_used = 0;
 };
 
-using Matrix30d = Eigen::Matrix<double, 30, 30>;
-using Vector30d = Eigen::Matrix<double, 30, 1>;
-
-// Adds J^T J and J^T r of one residual block (robustified, in the tangent spaces) to the normal
-// equations of the states a (columns 0-14: pose, velocity, bias) and b (15-29).
-void AddNormalEquations(const ceres::Problem& problem, ceres::ResidualBlockId id, const State& a,
-                        const State* b, Matrix30d* H, Vector30d* g) {
-  auto column = [&](const double* p) {
-    if (p == a.blocks.pose) return 0;
-    if (p == a.blocks.velocity) return 6;
-    if (p == a.blocks.bias) return 9;
-    if (b && p == b->blocks.pose) return 15;
-    if (b && p == b->blocks.velocity) return 21;
-    return 24;  // b's bias: a residual block touches only a and b
-  };
-  std::vector<double*> params;
-  problem.GetParameterBlocksForResidualBlock(id, &params);
-  const int m = problem.GetCostFunctionForResidualBlock(id)->num_residuals();
-  Eigen::VectorXd r(m);
-  std::vector<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> J;
-  std::vector<double*> jac;
-  J.reserve(params.size());
-  for (double* p : params) {
-    J.emplace_back(m, problem.ParameterBlockTangentSize(p));
-    jac.push_back(J.back().data());
-  }
-  double cost;
-  if (!problem.EvaluateResidualBlock(id, true, &cost, r.data(), jac.data())) return;
-  for (size_t i = 0; i < params.size(); ++i) {
-    const int ci = column(params[i]);
-    g->segment(ci, J[i].cols()) += J[i].transpose() * r;
-    for (size_t k = 0; k < params.size(); ++k) {
-      H->block(ci, column(params[k]), J[i].cols(), J[k].cols()) += J[i].transpose() * J[k];
-    }
-  }
-}
-
 }  // namespace
 
 struct WindowedSmoother::Impl {
@@ -130,9 +94,9 @@ struct WindowedSmoother::Impl {
     if (options.marginalize) {
       Matrix30d H = Matrix30d::Zero();
       Vector30d g = Vector30d::Zero();
-      for (auto id : s0.markers) AddNormalEquations(*problem, id, s0, &s1, &H, &g);
+      for (auto id : s0.markers) AddNormalEquations(*problem, id, s0.blocks, &s1.blocks, &H, &g);
       for (auto id : {s0.prior, s0.imu_to_next, s0.walk_to_next}) {
-        if (id) AddNormalEquations(*problem, id, s0, &s1, &H, &g);
+        if (id) AddNormalEquations(*problem, id, s0.blocks, &s1.blocks, &H, &g);
       }
       const Matrix15d Hmm =
           0.5 * (H.topLeftCorner<15, 15>() + H.topLeftCorner<15, 15>().transpose());
@@ -209,9 +173,12 @@ struct WindowedSmoother::Impl {
     return removed;
   }
 
-  void Solve(int max_iterations, WindowedSmootherSummary* summary) {
+  // The batch (and the final solve) solves again without the gated markers. A step of the
+  // window does not: the next step's solve is that re-solve, and a state leaves the window only
+  // after tens of them, so solving twice at one step only doubled the worst step's cost.
+  void Solve(int max_iterations, bool resolve_after_gate, WindowedSmootherSummary* summary) {
     if (states.empty()) return;
-    if (SolveOnce(max_iterations, summary) && GateMarkers(summary)) {
+    if (SolveOnce(max_iterations, summary) && GateMarkers(summary) && resolve_after_gate) {
       SolveOnce(max_iterations, summary);
     }
   }
@@ -228,10 +195,11 @@ struct WindowedSmoother::Impl {
       const State* next = k + 1 < n ? states[k + 1].get() : nullptr;
       Matrix30d H = Matrix30d::Zero();
       Vector30d g = Vector30d::Zero();
-      for (auto id : s.markers) AddNormalEquations(*problem, id, s, next, &H, &g);
-      if (s.prior) AddNormalEquations(*problem, s.prior, s, next, &H, &g);
+      const SmootherStateBlocks* b = next ? &next->blocks : nullptr;
+      for (auto id : s.markers) AddNormalEquations(*problem, id, s.blocks, b, &H, &g);
+      if (s.prior) AddNormalEquations(*problem, s.prior, s.blocks, b, &H, &g);
       for (auto id : {s.imu_to_next, s.walk_to_next}) {
-        if (id && next) AddNormalEquations(*problem, id, s, next, &H, &g);
+        if (id && next) AddNormalEquations(*problem, id, s.blocks, b, &H, &g);
       }
       D[k] += H.topLeftCorner<15, 15>();
       if (next) {
@@ -404,14 +372,14 @@ bool WindowedSmoother::InsertFrame(const OtsFrame& frame, const EkfState* initia
       m.MarginalizeOldest(&summary_);
     }
     if (t - m.last_solve_t >= m.options.solve_every_s) {
-      m.Solve(m.options.max_iterations_per_step, &summary_);
+      m.Solve(m.options.max_iterations_per_step, false, &summary_);
       m.last_solve_t = t;
     }
   }
   return true;
 }
 
-void WindowedSmoother::Solve() { impl_->Solve(impl_->options.max_iterations, &summary_); }
+void WindowedSmoother::Solve() { impl_->Solve(impl_->options.max_iterations, true, &summary_); }
 
 std::vector<SmoothedState> WindowedSmoother::WindowStates() const {
   std::vector<SmoothedState> out;
@@ -423,7 +391,7 @@ std::vector<SmoothedState> WindowedSmoother::Finish() {
   Impl& m = *impl_;
   summary_.frames_skipped += static_cast<int64_t>(m.pending.size());  // the IMU never got there
   m.pending.clear();
-  m.Solve(m.options.max_iterations, &summary_);
+  m.Solve(m.options.max_iterations, true, &summary_);
   std::vector<SmoothedState> out = m.finished;
   std::vector<Matrix6d> P;
   if (m.options.compute_covariance && !m.states.empty()) P = m.PoseCovariances(m.states.size());

@@ -88,6 +88,26 @@ TEST(WindowedSmoother, MarginalisationKeepsWhatTheLeavingStatesKnew) {
   EXPECT_GT(without_m, 1e-5);
 }
 
+// The covariance a state leaves the window with is the batch's, but for what the second after
+// the window knows: never smaller, and close (one second of future holds nearly all of it;
+// measured 1.00-1.26 times the batch's trace).
+TEST(WindowedSmoother, LeavingStatesCarryTheBatchsCovarianceButForTheFuture) {
+  const TrackingSession session = ShortSession(4, 4.0);
+  const SmootherResult batch = SmoothSession(session, Tight());
+  const SmootherResult w = SmoothSession(session, Tight(1.0));
+  ASSERT_EQ(w.states.size(), batch.states.size());
+  double lowest = std::numeric_limits<double>::infinity(), highest = 0.0;
+  for (size_t k = 0; k < w.states.size(); ++k) {
+    if (w.states[k].t_s > batch.states.back().t_s - 1.0) break;  // still in the last window
+    const double ratio = w.states[k].P_pose.trace() / batch.states[k].P_pose.trace();
+    lowest = std::min(lowest, ratio);
+    highest = std::max(highest, ratio);
+  }
+  printf("window / batch covariance trace: %.4f to %.4f\n", lowest, highest);
+  EXPECT_GT(lowest, 1.0 - 1e-6);
+  EXPECT_LT(highest, 1.5);
+}
+
 TEST(WindowedSmoother, WindowCoveringTheSessionEqualsTheBatch) {
   const TrackingSession session = ShortSession(3, 4.0);
   const SmootherResult batch = SmoothSession(session, Tight());

@@ -29,8 +29,9 @@ struct WindowedSmootherOptions {
   // solve (0: at every frame).
   double solve_every_s = 0.0;
   // Markers: Huber loss beyond this many sigmas; after a solve, markers whose squared whitened
-  // residual exceeds gate_chi2 (3 dof; 16.27 keeps 99.9 % of good ones) are removed and the
-  // problem is solved again (reflections that look like markers).
+  // residual exceeds gate_chi2 (3 dof; 16.27 keeps 99.9 % of good ones) are removed
+  // (reflections that look like markers) and the problem is solved again: at once in a batch,
+  // at the next step in a window.
   double huber_sigma = 3.0;
   double gate_chi2 = 16.27;
   // Iterations of the batch and the final solve, and of each solve of the window as it moves
