@@ -15,6 +15,14 @@ bool DelayedStateBuffer::InsertAfter(int k, const EkfBufferEntry& e) {
   return true;
 }
 
+EkfBufferEntry& DelayedStateBuffer::Append() {
+  if (size_ == capacity_) {
+    head_ = (head_ + 1) % capacity_;
+    --size_;
+  }
+  return At(size_++);
+}
+
 int DelayedStateBuffer::FindIndex(double t) const {
   int lo = 0, hi = size_ - 1;
   if (size_ == 0 || t < At(0).t_s) return -1;

@@ -148,13 +148,17 @@ bool OtsImuEkf::AddImu(const ImuSample& s) {
     return false;
   }
   ++counters_.imu_samples;
-  Entry e;
+  Entry& e = buffer_.Append();
   e.t_s = s.t_s;
   e.U_w = s.U_w;
   e.U_a = s.U_a;
   e.imu_sample = true;
-  if (initialised_) Propagate(buffer_.At(buffer_.size() - 1), &e);
-  buffer_.InsertAfter(buffer_.size() - 1, e);
+  if (initialised_) {
+    Propagate(buffer_.At(buffer_.size() - 2), &e);  // writes all of x and P
+  } else {
+    e.x = EkfState();
+    e.P.setZero();
+  }
   ProcessPending();
   return true;
 }

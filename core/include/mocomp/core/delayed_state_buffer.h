@@ -35,6 +35,11 @@ class DelayedStateBuffer {
   // Inserts e after index k (k = size() - 1: appends), keeping the order; when full the oldest
   // entry goes first. False when the place itself was the oldest and is gone.
   bool InsertAfter(int k, const EkfBufferEntry& e);
+  // Appends an entry, to be filled in place, and returns it (it keeps what the ring slot held
+  // before): an entry is 4 kB and the IMU step appends one at every sample, so building it
+  // aside and copying it in was a tenth of that step. When full the oldest entry goes first;
+  // the entry before the new one stays valid when the capacity is at least 2.
+  EkfBufferEntry& Append();
 
  private:
   std::vector<EkfBufferEntry> ring_;
