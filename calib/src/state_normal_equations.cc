@@ -1,5 +1,6 @@
 #include "state_normal_equations.h"
 
+#include <stdexcept>
 #include <tuple>
 #include <utility>
 #include <vector>
@@ -18,20 +19,24 @@ struct BlockJacobians {
   double r[kMaxResiduals];
 };
 
-// J^T J and J^T r with the block's whole Jacobian as one fixed M x N matrix: the window's
-// covariance pass runs this for every residual of the window at every step, and the blocks are
-// too small for Eigen's GEMM (dynamic sizes cost the pass a third of its time).
+// J^T J and J^T r with the block's whole Jacobian as one M x N matrix, fixed for the smoother's
+// four factors: the window's covariance pass runs this for every residual of the window at
+// every step, and the blocks are too small for Eigen's GEMM (dynamic sizes cost the pass a third
+// of its time). M = N = Eigen::Dynamic serves any other block, up to BlockJacobians' bounds.
 template <int M, int N>
-void AccumulateFixed(const BlockJacobians& b, Matrix30d* H, Vector30d* g) {
-  Eigen::Matrix<double, M, N> J;
+void Accumulate(const BlockJacobians& b, Matrix30d* H, Vector30d* g) {
+  constexpr int kMaxM = M == Eigen::Dynamic ? BlockJacobians::kMaxResiduals : M;
+  constexpr int kMaxN = N == Eigen::Dynamic ? 30 : N;
+  Eigen::Matrix<double, M, N, Eigen::ColMajor, kMaxM, kMaxN> J(b.m, b.width);
   for (size_t i = 0, c = 0; i < b.blocks; c += b.size[i++]) {
-    for (int row = 0; row < M; ++row) {
+    for (int row = 0; row < J.rows(); ++row) {  // a constant for the fixed sizes
       for (int k = 0; k < b.size[i]; ++k) J(row, c + k) = b.J[i][row * b.size[i] + k];
     }
   }
-  const Eigen::Matrix<double, N, N> JtJ = J.transpose().lazyProduct(J);
-  const Eigen::Matrix<double, N, 1> Jtr =
-      J.transpose().lazyProduct(Eigen::Map<const Eigen::Matrix<double, M, 1>>(b.r));
+  const Eigen::Matrix<double, N, N, Eigen::ColMajor, kMaxN, kMaxN> JtJ =
+      J.transpose().lazyProduct(J);
+  const Eigen::Matrix<double, N, 1, Eigen::ColMajor, kMaxN, 1> Jtr =
+      J.transpose().lazyProduct(Eigen::Map<const Eigen::Matrix<double, M, 1>>(b.r, b.m));
   for (size_t i = 0, ci = 0; i < b.blocks; ci += b.size[i++]) {
     g->segment(b.column[i], b.size[i]) += Jtr.segment(ci, b.size[i]);
     for (size_t k = 0, ck = 0; k < b.blocks; ck += b.size[k++]) {
@@ -61,7 +66,9 @@ void AddNormalEquations(const ceres::Problem& problem, ceres::ResidualBlockId id
   BlockJacobians J;
   J.m = problem.GetCostFunctionForResidualBlock(id)->num_residuals();
   J.blocks = params.size();
-  if (J.blocks > BlockJacobians::kMaxBlocks || J.m > BlockJacobians::kMaxResiduals) return;
+  if (J.blocks > BlockJacobians::kMaxBlocks || J.m > BlockJacobians::kMaxResiduals) {
+    throw std::logic_error("AddNormalEquations: a residual block larger than the smoother's");
+  }
   double* jac[BlockJacobians::kMaxBlocks];
   for (size_t i = 0; i < J.blocks; ++i) {
     std::tie(J.column[i], J.size[i]) = column(params[i]);
@@ -71,21 +78,11 @@ void AddNormalEquations(const ceres::Problem& problem, ceres::ResidualBlockId id
   double cost;
   if (!problem.EvaluateResidualBlock(id, true, &cost, J.r, jac)) return;
   // The smoother's four factors: marker, bias walk, IMU, state prior.
-  if (J.m == 3 && J.width == 6) return AccumulateFixed<3, 6>(J, H, g);
-  if (J.m == 6 && J.width == 12) return AccumulateFixed<6, 12>(J, H, g);
-  if (J.m == 9 && J.width == 24) return AccumulateFixed<9, 24>(J, H, g);
-  if (J.m == 15 && J.width == 15) return AccumulateFixed<15, 15>(J, H, g);
-  using RowMajorMap =
-      Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>;
-  const Eigen::Map<const Eigen::VectorXd> r(J.r, J.m);
-  for (size_t i = 0; i < J.blocks; ++i) {
-    const RowMajorMap J_i(J.J[i], J.m, J.size[i]);
-    g->segment(J.column[i], J.size[i]) += J_i.transpose() * r;
-    for (size_t k = 0; k < J.blocks; ++k) {
-      H->block(J.column[i], J.column[k], J.size[i], J.size[k]) +=
-          J_i.transpose() * RowMajorMap(J.J[k], J.m, J.size[k]);
-    }
-  }
+  if (J.m == 3 && J.width == 6) return Accumulate<3, 6>(J, H, g);
+  if (J.m == 6 && J.width == 12) return Accumulate<6, 12>(J, H, g);
+  if (J.m == 9 && J.width == 24) return Accumulate<9, 24>(J, H, g);
+  if (J.m == 15 && J.width == 15) return Accumulate<15, 15>(J, H, g);
+  Accumulate<Eigen::Dynamic, Eigen::Dynamic>(J, H, g);
 }
 
 }  // namespace mocomp::calib

@@ -97,13 +97,16 @@ TEST(WindowedSmoother, LeavingStatesCarryTheBatchsCovarianceButForTheFuture) {
   const SmootherResult w = SmoothSession(session, Tight(1.0));
   ASSERT_EQ(w.states.size(), batch.states.size());
   double lowest = std::numeric_limits<double>::infinity(), highest = 0.0;
-  for (size_t k = 0; k < w.states.size(); ++k) {
+  size_t compared = 0;
+  for (size_t k = 0; k < w.states.size(); ++k, ++compared) {
     if (w.states[k].t_s > batch.states.back().t_s - 1.0) break;  // still in the last window
     const double ratio = w.states[k].P_pose.trace() / batch.states[k].P_pose.trace();
     lowest = std::min(lowest, ratio);
     highest = std::max(highest, ratio);
   }
-  printf("window / batch covariance trace: %.4f to %.4f\n", lowest, highest);
+  printf("window / batch covariance trace over %zu states: %.4f to %.4f\n", compared, lowest,
+         highest);
+  EXPECT_GT(compared, 150u);  // the 3 s before the last window, at 60 Hz
   EXPECT_GT(lowest, 1.0 - 1e-6);
   EXPECT_LT(highest, 1.5);
 }
