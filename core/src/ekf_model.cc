@@ -23,36 +23,66 @@ struct Transition {
   int chain_order;
 };
 
-// Y = X F^T for the block structure of F. X and Y must differ. F P F^T of a symmetric P is
-// formed as (P F^T)^T F^T: two passes over column blocks, which are contiguous in Eigen's
-// column-major storage (row blocks, of F X, are strided).
-void RightMultiplyByTransposed(const Transition& f, const Matrix21d& X, Matrix21d* Y) {
-  const auto col = [&X](int k) { return X.middleCols<3>(k); };
-  Y->middleCols<3>(kTh) = col(kTh) * f.F_th_th.transpose() + col(kBw) * f.F_th_bw.transpose();
-  Y->middleCols<6>(kBa) = X.middleCols<6>(kBa);
+// The number of error states a model estimates: the IMU-input model leaves the acceleration
+// and the jerk (the last six) out, the acceleration state the jerk (the last three). Their rows
+// and columns of P stay zero.
+int ActiveStates(int chain_order) { return chain_order == 0 ? 15 : chain_order == 3 ? 18 : 21; }
+
+// Y = X F^T for the block structure of F, on the first N rows and columns (the active states;
+// F neither reads nor writes the others, so only X's top-left N x N block is used). X and Y
+// must differ. F P F^T of a symmetric P is formed as (P F^T)^T F^T: two passes over column
+// blocks, which are contiguous in Eigen's column-major storage (row blocks, of F X, are
+// strided). The 3 x 3 products are lazy: Eigen would send an N x 3 by 3 x 3 product through
+// its general matrix product, several times slower at this size.
+template <int N>
+void RightMultiplyActive(const Transition& f, const Matrix21d& X, Matrix21d* Y) {
+  const auto col = [&X](int k) { return X.block<N, 3>(0, k); };
+  const auto out = [Y](int k) { return Y->block<N, 3>(0, k); };
+  out(kTh) =
+      col(kTh).lazyProduct(f.F_th_th.transpose()) + col(kBw).lazyProduct(f.F_th_bw.transpose());
+  Y->block<N, 6>(0, kBa) = X.block<N, 6>(0, kBa);
   const double dt = f.dt, c2 = dt * dt * kInverseFactorial[2],
                c3 = dt * dt * dt * kInverseFactorial[3];
-  switch (f.chain_order) {
-    case 4:  // column r of the chain: the sum over c >= r of dt^(c-r) / (c-r)! times column c
-      Y->middleCols<3>(kP) = col(kP) + dt * col(kV) + c2 * col(kA) + c3 * col(kJ);
-      Y->middleCols<3>(kV) = col(kV) + dt * col(kA) + c2 * col(kJ);
-      Y->middleCols<3>(kA) = col(kA) + dt * col(kJ);
-      Y->middleCols<3>(kJ) = col(kJ);
-      return;
-    case 3:
-      Y->middleCols<3>(kP) = col(kP) + dt * col(kV) + c2 * col(kA);
-      Y->middleCols<3>(kV) = col(kV) + dt * col(kA);
-      Y->middleCols<3>(kA) = col(kA);
-      Y->middleCols<3>(kJ).setZero();
-      return;
-    default:
-      break;
+  if constexpr (N == 21) {  // column r of the chain: the sum over c >= r of dt^(c-r) / (c-r)! col c
+    out(kP) = col(kP) + dt * col(kV) + c2 * col(kA) + c3 * col(kJ);
+    out(kV) = col(kV) + dt * col(kA) + c2 * col(kJ);
+    out(kA) = col(kA) + dt * col(kJ);
+    out(kJ) = col(kJ);
+  } else if constexpr (N == 18) {
+    out(kP) = col(kP) + dt * col(kV) + c2 * col(kA);
+    out(kV) = col(kV) + dt * col(kA);
+    out(kA) = col(kA);
+  } else {
+    out(kP) = col(kP) + dt * col(kV) + col(kTh).lazyProduct(f.F_p_th.transpose()) +
+              col(kBa).lazyProduct(f.F_p_ba.transpose()) +
+              col(kBw).lazyProduct(f.F_p_bw.transpose());
+    out(kV) = col(kV) + col(kTh).lazyProduct(f.F_v_th.transpose()) +
+              col(kBa).lazyProduct(f.F_v_ba.transpose()) +
+              col(kBw).lazyProduct(f.F_v_bw.transpose());
   }
-  Y->middleCols<3>(kP) = col(kP) + dt * col(kV) + col(kTh) * f.F_p_th.transpose() +
-                         col(kBa) * f.F_p_ba.transpose() + col(kBw) * f.F_p_bw.transpose();
-  Y->middleCols<3>(kV) = col(kV) + col(kTh) * f.F_v_th.transpose() +
-                         col(kBa) * f.F_v_ba.transpose() + col(kBw) * f.F_v_bw.transpose();
-  Y->middleCols<6>(kA).setZero();  // outputs, not estimated states
+  // The inactive states' rows and columns.
+  Y->bottomRows<21 - N>().setZero();
+  Y->topRightCorner<N, 21 - N>().setZero();
+}
+
+void RightMultiplyByTransposed(const Transition& f, const Matrix21d& X, Matrix21d* Y) {
+  switch (ActiveStates(f.chain_order)) {
+    case 15:
+      return RightMultiplyActive<15>(f, X, Y);
+    case 18:
+      return RightMultiplyActive<18>(f, X, Y);
+    default:
+      return RightMultiplyActive<21>(f, X, Y);
+  }
+}
+
+// P1 = F P0 F^T on the active states.
+template <int N>
+void PropagateCovariance(const Transition& f, const Matrix21d& P0, Matrix21d* P1) {
+  Matrix21d B, Bt;
+  RightMultiplyActive<N>(f, P0, &B);                               // P F^T
+  Bt.topLeftCorner<N, N>() = B.topLeftCorner<N, N>().transpose();  // F P: all the next pass reads
+  RightMultiplyActive<N>(f, Bt, P1);                               // F P F^T
 }
 
 void PropagateWithTransition(const EkfState& x0, const Eigen::Vector3d& U_w_mean,
@@ -204,10 +234,16 @@ void PropagateWithCovariance(const EkfState& x0, const Matrix21d& P0,
                              const EkfProcessNoise& noise, EkfState* x1, Matrix21d* P1) {
   Transition f;
   PropagateWithTransition(x0, U_w_mean, U_a_mean, dt, W_g, model, x1, &f);
-  Matrix21d B;
-  RightMultiplyByTransposed(f, P0, &B);  // P F^T
-  const Matrix21d Bt = B.transpose();    // F P
-  RightMultiplyByTransposed(f, Bt, P1);  // F P F^T
+  switch (ActiveStates(f.chain_order)) {
+    case 15:
+      PropagateCovariance<15>(f, P0, P1);
+      break;
+    case 18:
+      PropagateCovariance<18>(f, P0, P1);
+      break;
+    default:
+      PropagateCovariance<21>(f, P0, P1);
+  }
 
   const double qg = noise.gyro_noise_density * noise.gyro_noise_density;
   const double qba = noise.accel_bias_walk * noise.accel_bias_walk;

@@ -13,6 +13,28 @@ namespace {
 
 using ekf::kA, ekf::kBa, ekf::kJ, ekf::kP, ekf::kTh;
 
+// The Kalman update of the accelerometer's sample on the first N error states (the others' rows
+// and columns of P are zero). H = [0, H_th, 0, I, 0, H_a, 0]: only three column blocks are used;
+// the products are lazy (Eigen's general product is several times slower at 3 x 3 depth).
+template <int N>
+void FuseSpecificForce(const Eigen::Vector3d& r, const Eigen::Matrix<double, 3, 21>& H,
+                       double r_var, EkfBufferEntry* e) {
+  const Eigen::Matrix3d H_th = H.block<3, 3>(0, kTh), H_a = H.block<3, 3>(0, kA);
+  const auto P = e->P.topLeftCorner<N, N>();
+  const Eigen::Matrix<double, N, 3> PHt =
+      P.template middleCols<3>(kTh).lazyProduct(H_th.transpose()) + P.template middleCols<3>(kBa) +
+      P.template middleCols<3>(kA).lazyProduct(H_a.transpose());
+  Eigen::Matrix3d S = H_th * PHt.template middleRows<3>(kTh) + PHt.template middleRows<3>(kBa) +
+                      H_a * PHt.template middleRows<3>(kA);
+  S.diagonal().array() += r_var;
+  const Eigen::Matrix<double, N, 3> K = PHt * S.inverse();
+  Vector21d dx = Vector21d::Zero();
+  dx.head<N>() = K * r;
+  e->x = BoxPlus(e->x, dx);
+  e->P.topLeftCorner<N, N>().noalias() -= K.lazyProduct(PHt.transpose());
+  MirrorLowerTriangle(&e->P);
+}
+
 }  // namespace
 
 Vector15d OtsImuEkfOptions::InitialSigmas() const {
@@ -123,21 +145,15 @@ void OtsImuEkf::Propagate(const Entry& from, Entry* to) const {
 void OtsImuEkf::FuseAccelerometer(Entry* e) const {
   Eigen::Matrix<double, 3, 21> H;
   const Eigen::Vector3d r = e->U_a - PredictSpecificForce(e->x, options_.W_g, &H);
-  // H = [0, H_th, 0, I, 0, H_a, 0]: only three column blocks are used.
-  const Eigen::Matrix3d H_th = H.block<3, 3>(0, kTh), H_a = H.block<3, 3>(0, kA);
-  const Eigen::Matrix<double, 21, 3> PHt = e->P.middleCols<3>(kTh) * H_th.transpose() +
-                                           e->P.middleCols<3>(kBa) +
-                                           e->P.middleCols<3>(kA) * H_a.transpose();
   // The white noise of one sample: the density over the accelerometer's bandwidth.
   const double r_var =
       options_.imu.accel_noise_density * options_.imu.accel_noise_density * options_.imu.rate_hz;
-  Eigen::Matrix3d S =
-      H_th * PHt.middleRows<3>(kTh) + PHt.middleRows<3>(kBa) + H_a * PHt.middleRows<3>(kA);
-  S.diagonal().array() += r_var;
-  const Eigen::Matrix<double, 21, 3> K = PHt * S.inverse();
-  e->x = BoxPlus(e->x, K * r);
-  e->P.noalias() -= K.lazyProduct(PHt.transpose());
-  MirrorLowerTriangle(&e->P);
+  // Without a jerk state its rows and columns of P are zero: the update leaves them so.
+  if (options_.acceleration_model == AccelerationModel::kStateWithJerkPrior) {
+    FuseSpecificForce<18>(r, H, r_var, e);
+  } else {
+    FuseSpecificForce<21>(r, H, r_var, e);
+  }
 }
 
 bool OtsImuEkf::AddImu(const ImuSample& s) {
