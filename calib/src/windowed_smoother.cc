@@ -173,13 +173,20 @@ struct WindowedSmoother::Impl {
     return removed;
   }
 
-  // The batch (and the final solve) solves again without the gated markers. A step of the
-  // window does not: the next step's solve is that re-solve, and a state leaves the window only
-  // after tens of them, so solving twice at one step only doubled the worst step's cost.
-  void Solve(int max_iterations, bool resolve_after_gate, WindowedSmootherSummary* summary) {
+  // The batch (and the final solve) solves again without the gated markers.
+  void Solve(int max_iterations, WindowedSmootherSummary* summary) {
     if (states.empty()) return;
-    if (SolveOnce(max_iterations, summary) && GateMarkers(summary) && resolve_after_gate) {
+    if (SolveOnce(max_iterations, summary) && GateMarkers(summary)) {
       SolveOnce(max_iterations, summary);
+    }
+  }
+
+  // A step of the window: a bounded solve. It does not solve again after the gate: the next
+  // step's solve is that re-solve, and a state leaves the window only after tens of them, so
+  // solving twice at one step only doubled the worst step's cost.
+  void SolveStep(WindowedSmootherSummary* summary) {
+    if (!states.empty() && SolveOnce(options.max_iterations_per_step, summary)) {
+      GateMarkers(summary);
     }
   }
 
@@ -372,14 +379,14 @@ bool WindowedSmoother::InsertFrame(const OtsFrame& frame, const EkfState* initia
       m.MarginalizeOldest(&summary_);
     }
     if (t - m.last_solve_t >= m.options.solve_every_s) {
-      m.Solve(m.options.max_iterations_per_step, false, &summary_);
+      m.SolveStep(&summary_);
       m.last_solve_t = t;
     }
   }
   return true;
 }
 
-void WindowedSmoother::Solve() { impl_->Solve(impl_->options.max_iterations, true, &summary_); }
+void WindowedSmoother::Solve() { impl_->Solve(impl_->options.max_iterations, &summary_); }
 
 std::vector<SmoothedState> WindowedSmoother::WindowStates() const {
   std::vector<SmoothedState> out;
@@ -391,7 +398,7 @@ std::vector<SmoothedState> WindowedSmoother::Finish() {
   Impl& m = *impl_;
   summary_.frames_skipped += static_cast<int64_t>(m.pending.size());  // the IMU never got there
   m.pending.clear();
-  m.Solve(m.options.max_iterations, true, &summary_);
+  m.Solve(m.options.max_iterations, &summary_);
   std::vector<SmoothedState> out = m.finished;
   std::vector<Matrix6d> P;
   if (m.options.compute_covariance && !m.states.empty()) P = m.PoseCovariances(m.states.size());

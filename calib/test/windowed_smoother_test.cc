@@ -46,6 +46,66 @@ double LargestDifference_m(const std::vector<SmoothedState>& a, const std::vecto
   return worst;
 }
 
+// Feeds a session to a 1 s window; the frame at `bad_frame` (if any) starts from `bad_guess`.
+std::vector<SmoothedState> RunWindow(const TrackingSession& session, WindowedSmootherOptions o,
+                                     size_t bad_frame, const EkfState* bad_guess,
+                                     WindowedSmootherSummary* summary) {
+  WindowedSmoother smoother(session.filter, o);
+  size_t i = 0;
+  for (size_t j = 0; j < session.ots.size(); ++j) {
+    while (i < session.imu.size() && session.imu[i].t_s <= session.ots[j].t_rx_s) {
+      smoother.AddImu(session.imu[i++]);
+    }
+    smoother.AddFrame(session.ots[j], j == bad_frame ? bad_guess : nullptr);
+  }
+  std::vector<SmoothedState> out = smoother.Finish();
+  *summary = smoother.summary();
+  return out;
+}
+
+// One iteration per step (the default) against six: each state is solved again at every frame
+// it spends in the window, so it leaves converged. Measured 0.0019 mm apart at most, against
+// the smoother's 0.09 mm error.
+TEST(WindowedSmoother, OneIterationAStepLeavesTheStatesThatSixDo) {
+  const TrackingSession session = ShortSession(8, 6.0);
+  WindowedSmootherOptions o;
+  o.window_s = 1.0;
+  ASSERT_EQ(o.max_iterations_per_step, 1);
+  WindowedSmootherSummary one_summary, six_summary;
+  const std::vector<SmoothedState> one = RunWindow(session, o, 0, nullptr, &one_summary);
+  o.max_iterations_per_step = 6;
+  const std::vector<SmoothedState> six = RunWindow(session, o, 0, nullptr, &six_summary);
+  ASSERT_EQ(one.size(), six.size());
+  const double d = LargestDifference_m(one, six, 0.0);
+  printf("1 against 6 iterations a step: %.2g mm apart, %lld against %lld iterations\n", 1e3 * d,
+         static_cast<long long>(one_summary.iterations),
+         static_cast<long long>(six_summary.iterations));
+  EXPECT_LT(d, 0.01e-3);
+  EXPECT_LT(one_summary.iterations, six_summary.iterations);
+}
+
+// A frame that starts 1 m and 180 degrees away (a wrong guess from outside) is pulled back by
+// the steps that follow before its state leaves: its markers may be gated on the way, nothing
+// more (measured 0.045 and 0.077 mm from the clean run at the two frames).
+TEST(WindowedSmoother, AWrongGuessIsPulledBackBeforeItsStateLeaves) {
+  const TrackingSession session = ShortSession(8, 6.0);
+  WindowedSmootherOptions o;
+  o.window_s = 1.0;
+  WindowedSmootherSummary clean_summary, bad_summary;
+  const std::vector<SmoothedState> clean = RunWindow(session, o, 0, nullptr, &clean_summary);
+  for (size_t frame : {60u, 200u}) {
+    EkfState guess = clean[frame].x;
+    guess.W_q_U = guess.W_q_U * Eigen::Quaterniond(Eigen::AngleAxisd(
+                                    M_PI, Eigen::Vector3d(1.0, 2.0, 3.0).normalized()));
+    guess.W_p_U += Eigen::Vector3d(1.0, -1.0, 0.0);
+    guess.W_v_U += Eigen::Vector3d(0.0, 0.0, 10.0);
+    const std::vector<SmoothedState> bad = RunWindow(session, o, frame, &guess, &bad_summary);
+    ASSERT_EQ(bad.size(), clean.size());
+    EXPECT_EQ(bad_summary.failed_solves, 0);
+    EXPECT_LT(LargestDifference_m(bad, clean, 0.0), 0.2e-3) << "frame " << frame;
+  }
+}
+
 TEST(WindowedSmoother, BatchIsMoreAccurateThanTheEkfAndConsistent) {
   const TrackingSession session = ShortSession(1);
   const TrackingEvaluation ekf =

@@ -34,11 +34,14 @@ struct WindowedSmootherOptions {
   // at the next step in a window.
   double huber_sigma = 3.0;
   double gate_chi2 = 16.27;
-  // Iterations of the batch and the final solve, and of each solve of the window as it moves
-  // (bounded, so that a step has a bounded cost; the next step continues from where it
-  // stopped).
+  // Iterations of the batch and the final solve.
   int max_iterations = 30;
-  int max_iterations_per_step = 6;
+  // Iterations of each solve of the window as it moves. One Gauss-Newton step per frame
+  // suffices: a state is solved again at every frame it spends in the window (60 in a 1 s
+  // window at 60 Hz) and leaves it converged, as in iSAM2, which relinearises once per update.
+  // Six gave the same states to 2 micrometres at 1.5 times the cost. A step whose iteration
+  // fails (the cost would rise) leaves the states where they were, for the next frame's.
+  int max_iterations_per_step = 1;
   // Ceres stops when the cost changes by less than this fraction.
   double function_tolerance = 1e-6;
   int num_threads = 1;
