@@ -18,7 +18,9 @@ constexpr double kInverseFactorial[8] = {1.0,      1.0,       1.0 / 2,   1.0 / 6
 // the position and velocity depend on the attitude and the biases through the specific force;
 // with the acceleration as a state they depend on the chain's higher derivatives alone.
 struct Transition {
-  Eigen::Matrix3d F_p_th, F_p_ba, F_p_bw, F_v_th, F_v_ba, F_v_bw, F_th_th, F_th_bw;
+  // The position's blocks are the velocity's times dt / 2 (the specific force at the
+  // mid-interval attitude, integrated once and twice), so they are not kept.
+  Eigen::Matrix3d F_v_th, F_v_ba, F_v_bw, F_th_th, F_th_bw;
   double dt;
   int chain_order;
 };
@@ -53,12 +55,12 @@ void RightMultiplyActive(const Transition& f, const Matrix21d& X, Matrix21d* Y) 
     out(kV) = col(kV) + dt * col(kA);
     out(kA) = col(kA);
   } else {
-    out(kP) = col(kP) + dt * col(kV) + col(kTh).lazyProduct(f.F_p_th.transpose()) +
-              col(kBa).lazyProduct(f.F_p_ba.transpose()) +
-              col(kBw).lazyProduct(f.F_p_bw.transpose());
-    out(kV) = col(kV) + col(kTh).lazyProduct(f.F_v_th.transpose()) +
-              col(kBa).lazyProduct(f.F_v_ba.transpose()) +
-              col(kBw).lazyProduct(f.F_v_bw.transpose());
+    // The velocity's change through the attitude and the biases, and half of it over dt.
+    const Eigen::Matrix<double, N, 3> dv = col(kTh).lazyProduct(f.F_v_th.transpose()) +
+                                           col(kBa).lazyProduct(f.F_v_ba.transpose()) +
+                                           col(kBw).lazyProduct(f.F_v_bw.transpose());
+    out(kP) = col(kP) + dt * col(kV) + (0.5 * dt) * dv;
+    out(kV) = col(kV) + dv;
   }
   // The inactive states' rows and columns.
   Y->bottomRows<21 - N>().setZero();
@@ -122,10 +124,7 @@ void PropagateWithTransition(const EkfState& x0, const Eigen::Vector3d& U_w_mean
   const Eigen::Matrix3d F_mid = ExpSo3(-0.5 * phi);  // dtheta0 seen at the mid attitude
   f->F_v_th = -Rmid_a * F_mid * dt;
   f->F_v_ba = -R_mid * dt;
-  f->F_p_th = 0.5 * f->F_v_th * dt;
-  f->F_p_ba = 0.5 * f->F_v_ba * dt;
   f->F_v_bw = Rmid_a * RightJacobianSo3(0.5 * phi) * (0.5 * dt * dt);
-  f->F_p_bw = 0.5 * f->F_v_bw * dt;
 }
 
 }  // namespace

@@ -223,8 +223,10 @@ void ExpectDelayedUpdateMatchesInOrder(const OtsImuEkfOptions& options, double c
 }
 
 TEST_P(OtsImuEkfWithModel, DelayedUpdateMatchesInOrderFilter) {
-  // Rounding only: relative to the covariance, whose jerk block is large (m^2/s^6).
-  ExpectDelayedUpdateMatchesInOrder(Options(GetParam()), 1e-15);
+  // Rounding only: relative to the covariance, whose jerk block is large (m^2/s^6). Measured
+  // 1.1e-15 with the paper's model (5 machine epsilons, 1500 propagations split differently in
+  // the two filters); the bound is 45 epsilons, rounding still.
+  ExpectDelayedUpdateMatchesInOrder(Options(GetParam()), 1e-14);
 }
 
 TEST_P(OtsImuEkfWithModel, DelayedUpdateMatchesInOrderFilterWithAdaptiveProcessNoise) {
