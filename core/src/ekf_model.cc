@@ -1,5 +1,7 @@
 #include "mocomp/core/ekf_model.h"
 
+#include <type_traits>
+
 #include "mocomp/core/quaternion_exp.h"
 #include "mocomp/core/se3.h"
 
@@ -67,15 +69,23 @@ void RightMultiplyActive(const Transition& f, const Matrix21d& X, Matrix21d* Y) 
   Y->topRightCorner<N, 21 - N>().setZero();
 }
 
-void RightMultiplyByTransposed(const Transition& f, const Matrix21d& X, Matrix21d* Y) {
-  switch (ActiveStates(f.chain_order)) {
+// Calls fn(std::integral_constant<int, N>()) with N = ActiveStates(chain_order), so that the
+// sizes are fixed at compile time.
+template <class Fn>
+void WithActiveStates(int chain_order, Fn&& fn) {
+  switch (ActiveStates(chain_order)) {
     case 15:
-      return RightMultiplyActive<15>(f, X, Y);
+      return fn(std::integral_constant<int, 15>());
     case 18:
-      return RightMultiplyActive<18>(f, X, Y);
+      return fn(std::integral_constant<int, 18>());
     default:
-      return RightMultiplyActive<21>(f, X, Y);
+      return fn(std::integral_constant<int, 21>());
   }
+}
+
+void RightMultiplyByTransposed(const Transition& f, const Matrix21d& X, Matrix21d* Y) {
+  WithActiveStates(f.chain_order,
+                   [&](auto n) { RightMultiplyActive<decltype(n)::value>(f, X, Y); });
 }
 
 // P1 = F P0 F^T on the active states.
@@ -233,16 +243,8 @@ void PropagateWithCovariance(const EkfState& x0, const Matrix21d& P0,
                              const EkfProcessNoise& noise, EkfState* x1, Matrix21d* P1) {
   Transition f;
   PropagateWithTransition(x0, U_w_mean, U_a_mean, dt, W_g, model, x1, &f);
-  switch (ActiveStates(f.chain_order)) {
-    case 15:
-      PropagateCovariance<15>(f, P0, P1);
-      break;
-    case 18:
-      PropagateCovariance<18>(f, P0, P1);
-      break;
-    default:
-      PropagateCovariance<21>(f, P0, P1);
-  }
+  WithActiveStates(f.chain_order,
+                   [&](auto n) { PropagateCovariance<decltype(n)::value>(f, P0, P1); });
 
   const double qg = noise.gyro_noise_density * noise.gyro_noise_density;
   const double qba = noise.accel_bias_walk * noise.accel_bias_walk;
