@@ -296,19 +296,23 @@ void BindCalib(py::module_& m) {
   m.def(
       "SmoothSession",
       [](const TrackingSession& session, double window_s, bool marginalize, double solve_every_s,
-         bool compute_covariance) {
+         bool compute_covariance, int max_iterations_per_step) {
         calib::WindowedSmootherOptions o;
         if (window_s > 0.0) o.window_s = window_s;
         o.marginalize = marginalize;
         o.solve_every_s = solve_every_s;
         o.compute_covariance = compute_covariance;
+        o.max_iterations_per_step = max_iterations_per_step;
         py::gil_scoped_release release;
         return calib::SmoothSession(session, o);
       },
       py::arg("session"), py::arg("window_s") = 0.0, py::arg("marginalize") = true,
       py::arg("solve_every_s") = 0.0, py::arg("compute_covariance") = true,
+      py::arg("max_iterations_per_step") = calib::WindowedSmootherOptions().max_iterations_per_step,
       "The windowed smoother over a session: a batch (window_s <= 0) or a fixed-lag window of "
-      "window_s seconds, marginalising the states that leave (marginalize=False drops them).");
+      "window_s seconds, marginalising the states that leave (marginalize=False drops them), "
+      "each step of the window solved with up to max_iterations_per_step iterations. Raises "
+      "ValueError for invalid options.");
 
   m.def(
       "CrossCheckEkf",

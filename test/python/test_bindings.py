@@ -71,6 +71,13 @@ def test_evaluation_and_smoother_and_cross_check(short_session):
     assert split == pytest.approx(e_ekf["rms_mm"] ** 2, rel=1e-9)
     assert e_ekf["rms_along_mm"] > e_ekf["rms_across_mm"]
     assert smoothed.summary["failed_solves"] == 0
+    # A window's step takes one iteration by default (Ceres counts its first evaluation too: 2
+    # a step; the final solve and its re-solve after the gate up to 31 each; 2 iterations a step
+    # give 935 here, 1 gives 719); an invalid count is a clear error.
+    window = calib.SmoothSession(s, window_s=0.5, compute_covariance=False)
+    assert window.summary["iterations"] <= 2 * window.summary["solves"] + 2 * 31
+    with pytest.raises(ValueError, match="max_iterations_per_step"):
+        calib.SmoothSession(s, window_s=0.5, max_iterations_per_step=0)
     cc = mceval.cross_check(s, ekf=ekf)
     assert not cc["flagged"], cc["message"]
     assert cc["nd2"].shape == cc["t_s"].shape

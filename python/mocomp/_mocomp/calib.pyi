@@ -61,9 +61,9 @@ def MarkerPredictionRms(session: CalibrationSession, W_T_B: numpy.ndarray, H_T_M
     """
     RMS marker prediction error (m) of a registration on the session's samples.
     """
-def SmoothSession(session: mocomp._mocomp.core.TrackingSession, window_s: float = 0.0, marginalize: bool = True, solve_every_s: float = 0.0, compute_covariance: bool = True) -> SmootherResult:
+def SmoothSession(session: mocomp._mocomp.core.TrackingSession, window_s: float = 0.0, marginalize: bool = True, solve_every_s: float = 0.0, compute_covariance: bool = True, max_iterations_per_step: int = 1) -> SmootherResult:
     """
-    The windowed smoother over a session: a batch (window_s <= 0) or a fixed-lag window of window_s seconds, marginalising the states that leave (marginalize=False drops them).
+    The windowed smoother over a session: a batch (window_s <= 0) or a fixed-lag window of window_s seconds, marginalising the states that leave (marginalize=False drops them), each step of the window solved with up to max_iterations_per_step iterations. Raises ValueError for invalid options.
     """
 def SolveAxZb(A: numpy.ndarray, B: numpy.ndarray, sigma_m: float = 0.001, sigma_rad: float = 0.001) -> dict:
     """
