@@ -325,17 +325,22 @@ void BindCore(py::module_& m) {
       "A moving point predicted horizon_s ahead from its samples so far (respiratory motion; "
       "causal: each prediction from the samples up to its time). Methods: hold, "
       "constant-velocity, nlms, rls, blend (RLS and hold weighted by their recent errors).")
-      .def(py::init([](const std::string& method, double horizon_s, int order) {
-             MotionPredictorOptions o;
-             MOCOMP_THROW_UNLESS(
-                 ParsePredictionMethod(method, &o.method),
-                 "unknown method '" << method << "' (" << PredictionMethodNames() << ")");
-             o.horizon_s = horizon_s;
-             o.order = order;
-             return MotionPredictor(o);
-           }),
-           py::arg("method") = "blend", py::arg("horizon_s") = 0.1,
-           py::arg("order") = MotionPredictorOptions().order)
+      .def(
+          py::init([](const std::string& method, double horizon_s, int order, bool rls_cross_axis) {
+            MotionPredictorOptions o;
+            MOCOMP_THROW_UNLESS(
+                ParsePredictionMethod(method, &o.method),
+                "unknown method '" << method << "' (" << PredictionMethodNames() << ")");
+            o.horizon_s = horizon_s;
+            o.order = order;
+            o.rls_cross_axis = rls_cross_axis;
+            return MotionPredictor(o);
+          }),
+          py::arg("method") = "blend", py::arg("horizon_s") = 0.1,
+          py::arg("order") = MotionPredictorOptions().order,
+          py::arg("rls_cross_axis") = MotionPredictorOptions().rls_cross_axis,
+          "rls_cross_axis: RLS (and the blend's) regress each axis on the steps of all three "
+          "axes (False: on its own only).")
       .def("Add", &MotionPredictor::Add, py::arg("t_s"), py::arg("W_p_m"),
            "Takes a sample (s, m); False for a non-finite one or one not later than the last.")
       .def("Predict", &MotionPredictor::Predict,

@@ -56,17 +56,28 @@ bool MotionPredictorOptions::IsValid(std::string* why) const {
 
 MotionPredictor::MotionPredictor(const MotionPredictorOptions& options) : options_(options) {
   ThrowUnlessValid(options_, "MotionPredictorOptions");
+  const int n = CrossAxis() ? 3 * options_.order : options_.order;
   for (int a = 0; a < 3; ++a) {
-    w_[a] = Weights::Zero(options_.order);
-    P_[a] = Covariance::Identity(options_.order, options_.order) *
-            (options_.rls_max_trace / options_.order);
+    w_[a] = Weights::Zero(n);
+    P_[a] = Covariance::Identity(n, n) * (options_.rls_max_trace / n);
   }
 }
 
-MotionPredictor::Weights MotionPredictor::Features(int64_t k, int axis) const {
-  Weights x(options_.order);
+bool MotionPredictor::CrossAxis() const {
+  return options_.rls_cross_axis && options_.method != PredictionMethod::kNlms;
+}
+
+MotionPredictor::Weights MotionPredictor::Features(int64_t k, int axis, bool cross_axis) const {
+  if (!cross_axis) {
+    Weights x(options_.order);
+    for (int m = 0; m < options_.order; ++m) {
+      x[m] = At(k - m).p_mm[axis] - At(k - m - 1).p_mm[axis];
+    }
+    return x;
+  }
+  Weights x(3 * options_.order);
   for (int m = 0; m < options_.order; ++m) {
-    x[m] = At(k - m).p_mm[axis] - At(k - m - 1).p_mm[axis];
+    x.segment<3>(3 * m) = At(k - m).p_mm - At(k - m - 1).p_mm;
   }
   return x;
 }
@@ -74,7 +85,9 @@ MotionPredictor::Weights MotionPredictor::Features(int64_t k, int axis) const {
 Eigen::Vector3d MotionPredictor::Linear(int64_t k) const {
   Eigen::Vector3d p = At(k).p_mm;
   if (k < options_.order) return p;  // not enough steps yet: hold
-  for (int a = 0; a < 3; ++a) p[a] += w_[a].dot(Features(k, a));
+  const bool cross = CrossAxis();
+  const Weights shared = cross ? Features(k, 0, true) : Weights();
+  for (int a = 0; a < 3; ++a) p[a] += w_[a].dot(cross ? shared : Features(k, a, false));
   return p;
 }
 
@@ -97,19 +110,27 @@ void MotionPredictor::Learn(int64_t j, const Eigen::Vector3d& target_mm) {
   }
   if (j < options_.order) return;
   const Eigen::Vector3d d = target_mm - s.p_mm;
-  for (int a = 0; a < 3; ++a) {
-    const Weights x = Features(j, a);
-    const double e = d[a] - w_[a].dot(x);
-    if (options_.method == PredictionMethod::kNlms) {
-      w_[a] += options_.nlms_step * e * x / (1e-6 + x.squaredNorm());
-      continue;
-    }
-    const Weights Px = P_[a] * x;
+  // One RLS update of the weights of `axes` (all three share the input x and the covariance P).
+  const auto rls = [this, &d](const Weights& x, Covariance* P, int first_axis, int axes) {
+    const Weights Px = *P * x;
     const Weights g = Px / (options_.rls_forgetting + x.dot(Px));
-    w_[a] += g * e;
-    P_[a] = (P_[a] - g * Px.transpose()) / options_.rls_forgetting;
-    const double trace = P_[a].trace();
-    if (trace > options_.rls_max_trace) P_[a] *= options_.rls_max_trace / trace;
+    for (int a = first_axis; a < first_axis + axes; ++a) w_[a] += g * (d[a] - w_[a].dot(x));
+    *P = (*P - g * Px.transpose()) / options_.rls_forgetting;
+    const double trace = P->trace();
+    if (trace > options_.rls_max_trace) *P *= options_.rls_max_trace / trace;
+  };
+  if (CrossAxis()) {
+    rls(Features(j, 0, true), &P_[0], 0, 3);
+    return;
+  }
+  for (int a = 0; a < 3; ++a) {
+    const Weights x = Features(j, a, false);
+    if (options_.method == PredictionMethod::kNlms) {
+      const double e = d[a] - w_[a].dot(x);
+      w_[a] += options_.nlms_step * e * x / (1e-6 + x.squaredNorm());
+    } else {
+      rls(x, &P_[a], a, 1);
+    }
   }
 }
 

@@ -1,6 +1,7 @@
 #include "mocomp/core/motion_predictor.h"
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <vector>
 
@@ -71,6 +72,30 @@ TEST(MotionPredictor, RlsPredictsAPeriodicMotionFarBetterThanHolding) {
     // holding's squared error goes (measured 0.1 %, RLS and blend alike).
     EXPECT_LT(e_rls, 0.01 * e_hold) << PredictionMethodName(method);
   }
+}
+
+// Axes that move together, each sample with its own noise (0.1 mm per axis): regressing each
+// axis on the steps of all three averages the noise the per-axis regression predicts from.
+TEST(MotionPredictor, RlsAcrossTheAxesBeatsRlsPerAxisOnNoisyBreathing) {
+  const double dt = 0.1, horizon = 0.2;
+  const std::vector<Eigen::Vector3d> p = Breathing(1500, dt);
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0.0, 1e-4);
+  std::vector<Eigen::Vector3d> q(p.size());
+  for (size_t k = 0; k < p.size(); ++k) q[k] = p[k] + DrawVector<3>(noise, rng);
+  double e[2] = {0.0, 0.0};
+  for (bool cross : {false, true}) {
+    MotionPredictorOptions o = With(PredictionMethod::kRls, horizon);
+    o.rls_cross_axis = cross;
+    MotionPredictor rls(o);
+    for (int k = 0; k + 2 < 1500; ++k) {
+      rls.Add(k * dt, q[k]);
+      if (k >= 500) e[cross] += (rls.Predict() - p[k + 2]).squaredNorm();  // against the truth
+    }
+  }
+  printf("RMS against the noise-free motion: per axis %.4f mm, across the axes %.4f mm\n",
+         1e3 * std::sqrt(e[0] / 998), 1e3 * std::sqrt(e[1] / 998));
+  EXPECT_LT(e[1], 0.5 * e[0]);  // measured 0.30 (0.18 against 0.33 mm RMS)
 }
 
 TEST(MotionPredictor, ConstantVelocityExtrapolatesARampExactly) {

@@ -17,6 +17,7 @@ void AddPredictCommand(CLI::App& app) {
     std::string trace, out, method = "blend";
     double horizon_s = 0.1;
     int order = MotionPredictorOptions().order;
+    bool per_axis = false;
   };
   auto a = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
@@ -36,12 +37,16 @@ void AddPredictCommand(CLI::App& app) {
   cmd->add_option("--order", a->order, "Past steps the linear predictors see")
       ->check(CLI::Range(1, MotionPredictorOptions::kMaxOrder))
       ->capture_default_str();
+  cmd->add_flag("--rls-per-axis", a->per_axis,
+                "RLS (and the blend's) regress each axis on its own steps only, not on those of "
+                "all three axes");
   cmd->callback([a]() {
     const io::Trace trace = io::ReadRespiratoryTrace(a->trace);
     MotionPredictorOptions o;
     ParsePredictionMethod(a->method, &o.method);
     o.horizon_s = a->horizon_s;
     o.order = a->order;
+    o.rls_cross_axis = !a->per_axis;
     MotionPredictor predictor(o);
     const std::filesystem::path out(a->out);
     if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());

@@ -280,8 +280,10 @@ class MotionPredictor:
         """
         Feeds the samples in order; row k is the prediction for t_s[k] + horizon_s from the samples up to k (a refused sample repeats the previous prediction).
         """
-    def __init__(self, method: str = 'blend', horizon_s: float = 0.1, order: int = 12) -> None:
-        ...
+    def __init__(self, method: str = 'blend', horizon_s: float = 0.1, order: int = 12, rls_cross_axis: bool = True) -> None:
+        """
+        rls_cross_axis: RLS (and the blend's) regress each axis on the steps of all three axes (False: on its own only).
+        """
     @property
     def samples(self) -> int:
         """

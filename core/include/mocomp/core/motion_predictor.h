@@ -14,7 +14,7 @@ enum class PredictionMethod {
   kHold,              // the last sample
   kConstantVelocity,  // the last two samples, extrapolated
   kNlms,              // normalised LMS on the last `order` steps, per axis
-  kRls,               // recursive least squares on the same, per axis, with forgetting
+  kRls,               // recursive least squares on the same, with forgetting
   kBlend,             // RLS and hold, weighted by how well each predicted lately
 };
 // "hold", "constant-velocity", "nlms", "rls", "blend"; false for another name.
@@ -28,6 +28,12 @@ struct MotionPredictorOptions {
   // The linear predictors regress the motion from the newest sample to horizon_s later on the
   // last `order` steps between samples (direct prediction: one model per horizon).
   int order = 12;
+  // RLS (and the blend's) regress each axis on the steps of all three axes, not on its own
+  // alone: breathing moves the axes together, so the others' steps are more samples of the same
+  // motion, each with its own noise (100 ms ahead on the 21 traces: 0.230 mm median RMS
+  // against 0.245; 200 ms 0.407 against 0.480). One covariance serves the three axes, whose
+  // inputs are the same. nLMS stays per axis.
+  bool rls_cross_axis = true;
   double rls_forgetting = 0.999;
   // Bound of the trace of each axis's RLS covariance (1/mm^2): a trace that hardly moves (the
   // recordings' 0.1 mm steps) leaves directions unexcited, whose covariance would grow under
@@ -64,10 +70,10 @@ class MotionPredictor {
 
  private:
   static constexpr int kCapacity = 128;  // samples kept: order + those within the horizon
-  using Weights = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, MotionPredictorOptions::kMaxOrder>;
+  static constexpr int kMaxFeatures = 3 * MotionPredictorOptions::kMaxOrder;
+  using Weights = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxFeatures>;
   using Covariance =
-      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, MotionPredictorOptions::kMaxOrder,
-                    MotionPredictorOptions::kMaxOrder>;
+      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxFeatures, kMaxFeatures>;
   struct Sample {
     double t_s = 0.0;
     Eigen::Vector3d p_mm = Eigen::Vector3d::Zero();
@@ -76,8 +82,10 @@ class MotionPredictor {
 
   const Sample& At(int64_t k) const { return ring_[static_cast<size_t>(k % kCapacity)]; }
   Sample& At(int64_t k) { return ring_[static_cast<size_t>(k % kCapacity)]; }
-  // The steps before sample k on one axis: p_k - p_{k-1}, ..., p_{k-order+1} - p_{k-order}.
-  Weights Features(int64_t k, int axis) const;
+  // The steps before sample k on one axis: p_k - p_{k-1}, ..., p_{k-order+1} - p_{k-order};
+  // with cross_axis those of the three axes, lag by lag (the same for every axis).
+  Weights Features(int64_t k, int axis, bool cross_axis) const;
+  bool CrossAxis() const;                   // RLS with options_.rls_cross_axis
   Eigen::Vector3d Linear(int64_t k) const;  // the linear predictor's position from sample k
   void Learn(int64_t j, const Eigen::Vector3d& target_mm);
 
@@ -86,7 +94,7 @@ class MotionPredictor {
   int64_t count_ = 0;
   int64_t next_to_learn_ = 0;
   std::array<Weights, 3> w_;
-  std::array<Covariance, 3> P_;
+  std::array<Covariance, 3> P_;  // per axis; across axes P_[0] alone
   double mse_rls_ = 0.0, mse_hold_ = 0.0;
   bool scored_ = false;
   double rls_weight_ = 0.0;
