@@ -25,17 +25,13 @@ struct Transition {
   Eigen::Matrix3d F_v_th, F_v_ba, F_v_bw, F_th_th, F_th_bw;
   double dt;
   int chain_order;
+  int active_states;  // ActiveStates of the model
 };
 
-// The number of error states a model estimates: the IMU-input model leaves the acceleration
-// and the jerk (the last six) out, the acceleration state the jerk (the last three). Their rows
-// and columns of P stay zero.
-int ActiveStates(int chain_order) { return chain_order == 0 ? 15 : chain_order == 3 ? 18 : 21; }
-
-// Y = X F^T for the block structure of F, on the first N rows and columns (the active states;
-// F neither reads nor writes the others, so only X's top-left N x N block is used). X and Y
-// must differ. F P F^T of a symmetric P is formed as (P F^T)^T F^T: two passes over column
-// blocks, which are contiguous in Eigen's column-major storage (row blocks, of F X, are
+// Y = X F^T for the block structure of F, on the first N rows and columns (the active states,
+// which F does not mix with the others): it reads only X's top-left N x N block and writes only
+// Y's. X and Y must differ. F P F^T of a symmetric P is formed as (P F^T)^T F^T: two passes over
+// column blocks, which are contiguous in Eigen's column-major storage (row blocks, of F X, are
 // strided). The 3 x 3 products are lazy: Eigen would send an N x 3 by 3 x 3 product through
 // its general matrix product, several times slower at this size.
 template <int N>
@@ -64,16 +60,21 @@ void RightMultiplyActive(const Transition& f, const Matrix21d& X, Matrix21d* Y) 
     out(kP) = col(kP) + dt * col(kV) + (0.5 * dt) * dv;
     out(kV) = col(kV) + dv;
   }
-  // The inactive states' rows and columns.
+}
+
+// The inactive states' rows and columns of a result (RightMultiplyActive leaves them as they
+// were).
+template <int N>
+void ZeroInactive(Matrix21d* Y) {
   Y->bottomRows<21 - N>().setZero();
   Y->topRightCorner<N, 21 - N>().setZero();
 }
 
-// Calls fn(std::integral_constant<int, N>()) with N = ActiveStates(chain_order), so that the
-// sizes are fixed at compile time.
+// Calls fn(std::integral_constant<int, N>()) with N = active_states, so that the sizes are
+// fixed at compile time.
 template <class Fn>
-void WithActiveStates(int chain_order, Fn&& fn) {
-  switch (ActiveStates(chain_order)) {
+void WithActiveStates(int active_states, Fn&& fn) {
+  switch (active_states) {
     case 15:
       return fn(std::integral_constant<int, 15>());
     case 18:
@@ -84,8 +85,10 @@ void WithActiveStates(int chain_order, Fn&& fn) {
 }
 
 void RightMultiplyByTransposed(const Transition& f, const Matrix21d& X, Matrix21d* Y) {
-  WithActiveStates(f.chain_order,
-                   [&](auto n) { RightMultiplyActive<decltype(n)::value>(f, X, Y); });
+  WithActiveStates(f.active_states, [&](auto n) {
+    RightMultiplyActive<decltype(n)::value>(f, X, Y);
+    ZeroInactive<decltype(n)::value>(Y);
+  });
 }
 
 // P1 = F P0 F^T on the active states.
@@ -95,6 +98,7 @@ void PropagateCovariance(const Transition& f, const Matrix21d& P0, Matrix21d* P1
   RightMultiplyActive<N>(f, P0, &B);                               // P F^T
   Bt.topLeftCorner<N, N>() = B.topLeftCorner<N, N>().transpose();  // F P: all the next pass reads
   RightMultiplyActive<N>(f, Bt, P1);                               // F P F^T
+  ZeroInactive<N>(P1);
 }
 
 void PropagateWithTransition(const EkfState& x0, const Eigen::Vector3d& U_w_mean,
@@ -109,6 +113,7 @@ void PropagateWithTransition(const EkfState& x0, const Eigen::Vector3d& U_w_mean
   f->F_th_th = ExpSo3(-phi);
   f->F_th_bw = -RightJacobianSo3(phi) * dt;
   f->chain_order = ChainOrder(model);
+  f->active_states = ActiveStates(model);
   if (f->chain_order > 0) {
     // Without a jerk state the jerk is zero.
     const Eigen::Vector3d j = f->chain_order == 4 ? x0.W_j_U : Eigen::Vector3d::Zero();
@@ -148,6 +153,11 @@ int ChainOrder(AccelerationModel model) {
     default:
       return 0;
   }
+}
+
+int ActiveStates(AccelerationModel model) {
+  const int order = ChainOrder(model);
+  return order == 0 ? 15 : order == 3 ? 18 : 21;
 }
 
 const char* AccelerationModelName(AccelerationModel model) {
@@ -243,7 +253,7 @@ void PropagateWithCovariance(const EkfState& x0, const Matrix21d& P0,
                              const EkfProcessNoise& noise, EkfState* x1, Matrix21d* P1) {
   Transition f;
   PropagateWithTransition(x0, U_w_mean, U_a_mean, dt, W_g, model, x1, &f);
-  WithActiveStates(f.chain_order,
+  WithActiveStates(f.active_states,
                    [&](auto n) { PropagateCovariance<decltype(n)::value>(f, P0, P1); });
 
   const double qg = noise.gyro_noise_density * noise.gyro_noise_density;

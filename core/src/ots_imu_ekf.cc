@@ -149,7 +149,7 @@ void OtsImuEkf::FuseAccelerometer(Entry* e) const {
   const double r_var =
       options_.imu.accel_noise_density * options_.imu.accel_noise_density * options_.imu.rate_hz;
   // Without a jerk state its rows and columns of P are zero: the update leaves them so.
-  if (options_.acceleration_model == AccelerationModel::kStateWithJerkPrior) {
+  if (ActiveStates(options_.acceleration_model) == 18) {
     FuseSpecificForce<18>(r, H, r_var, e);
   } else {
     FuseSpecificForce<21>(r, H, r_var, e);

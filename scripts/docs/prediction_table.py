@@ -33,16 +33,19 @@ def read_trace(path):
     return np.asarray(t), 1e3 * np.asarray(p_m)
 
 
-def score(t, p, pred_csv, horizon_s):
+def score_rows(t, p, rows):
+    """RMS and max (mm) of predictions `rows` (t_s, x, y, z mm; one per sample) on the last 70 %,
+    against a cubic spline through the samples."""
     from scipy.interpolate import CubicSpline
 
-    d = np.loadtxt(pred_csv, delimiter=",", skiprows=1)
-    spline = CubicSpline(t, p)
-    first = int(0.3 * len(t))
-    rows = d[first:]
+    rows = rows[int(0.3 * len(t)):]
     rows = rows[rows[:, 0] <= t[-1]]  # the truth is known up to the last sample
-    e = np.linalg.norm(rows[:, 1:4] - spline(rows[:, 0]), axis=1)
+    e = np.linalg.norm(rows[:, 1:4] - CubicSpline(t, p)(rows[:, 0]), axis=1)
     return float(np.sqrt(np.mean(e ** 2))), float(e.max())
+
+
+def score(t, p, pred_csv, horizon_s):
+    return score_rows(t, p, np.loadtxt(pred_csv, delimiter=",", skiprows=1))
 
 
 def best_linear_in_hindsight(t, p, horizon_s, order, cross_axis):
@@ -59,13 +62,7 @@ def best_linear_in_hindsight(t, p, horizon_s, order, cross_axis):
         X = lags.reshape(len(ks), -1) if cross_axis else lags[:, :, axis]
         w, *_ = np.linalg.lstsq(X, p[ks + ahead, axis] - p[ks, axis], rcond=None)
         pred[ks, axis] = p[ks, axis] + X @ w
-    from scipy.interpolate import CubicSpline
-
-    first = int(0.3 * len(t))
-    tp = (t + horizon_s)[first:]
-    keep = tp <= t[-1]
-    e = np.linalg.norm(pred[first:][keep] - CubicSpline(t, p)(tp[keep]), axis=1)
-    return float(np.sqrt(np.mean(e ** 2)))
+    return score_rows(t, p, np.column_stack([t + horizon_s, pred]))[0]
 
 
 def main():

@@ -96,6 +96,11 @@ inline constexpr int kP = 0, kTh = 3, kV = 6, kBa = 9, kBw = 12, kA = 15, kJ = 1
 // white-snap prior.
 int ChainOrder(AccelerationModel model);
 
+// The number of error states a model estimates, the first of the 21: the IMU-input model leaves
+// the acceleration and the jerk out (15), the acceleration state the jerk (18). The others' rows
+// and columns of P stay zero.
+int ActiveStates(AccelerationModel model);
+
 // The white-noise densities of the process (the filter's options, see OtsImuEkfOptions).
 struct EkfProcessNoise {
   double gyro_noise_density = 0.0;   // rad/s/sqrt(Hz)
