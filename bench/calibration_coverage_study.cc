@@ -5,7 +5,8 @@
 // calibration scenario), the kinematic corrections of the distributed error model (80 samples of
 // an arm with 0.5 mm / 0.05 deg DH errors; the corrections the data determine), and the target
 // platform's O_T_U, gravity and latency (12 s of the hand-held target from a setup off by 1.4 cm,
-// 5.5 deg, 2 deg and 15 ms, as in the TargetCalibration tests), and the time offset of two
+// 5.5 deg, 2 deg and 15 ms, as in the TargetCalibration tests; the sigmas of its default
+// bootstrap and, beside them, the covariance's), and the time offset of two
 // unsynchronised pose streams (sim::SimulatePoseStreams, 37 ms, 0.5 mm / 2 mrad noise) with its
 // sigma from the cost's curvature and the one over 10 time windows.
 //
@@ -76,6 +77,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   Coverage W_T_B, H_T_M, dh, O_T_U, W_g, latency, offset, offset_windows;
+  Coverage O_T_U_covariance, W_g_covariance, latency_curvature;
   for (int seed = 1; seed <= seeds; ++seed) {
     sim::CalibrationScenario sc;
     sc.bumped_samples = 0;
@@ -115,6 +117,9 @@ int main(int argc, char** argv) {
     O_T_U.Add(e, r.sigma_O_T_U);
     W_g.Add(r.W_g - truth.W_g, r.sigma_W_g);
     latency.Add(r.latency_s - truth.ots.latency_s, r.sigma_latency_s);
+    O_T_U_covariance.Add(e, r.covariance_sigma_O_T_U);
+    W_g_covariance.Add(r.W_g - truth.W_g, r.covariance_sigma_W_g);
+    latency_curvature.Add(r.latency_s - truth.ots.latency_s, r.curvature_sigma_latency_s);
     if (seed % 10 == 0)
       std::fprintf(stderr, "target platform: %d of %d seeds\n", seed, target_seeds);
   }
@@ -132,9 +137,12 @@ int main(int argc, char** argv) {
   H_T_M.Print("H_T_M (marker calibration)", seeds);
   dh.Print("kinematic corrections (those determined)", seeds);
   if (target_seeds > 0) {
-    O_T_U.Print("target platform O_T_U", target_seeds);
-    W_g.Print("target platform W_g", target_seeds);
-    latency.Print("target platform latency", target_seeds);
+    O_T_U.Print("target platform O_T_U, bootstrap", target_seeds);
+    W_g.Print("target platform W_g, bootstrap", target_seeds);
+    latency.Print("target platform latency, bootstrap", target_seeds);
+    O_T_U_covariance.Print("target platform O_T_U, covariance", target_seeds);
+    W_g_covariance.Print("target platform W_g, covariance", target_seeds);
+    latency_curvature.Print("target platform latency, the cost's curvature", target_seeds);
   }
   if (offset_seeds > 0) {
     offset.Print("time offset, sigma from the curvature", offset_seeds);

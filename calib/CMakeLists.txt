@@ -15,9 +15,11 @@ mocomp_add_library(calib
     src/robot_world_hand_eye_summary.cc
     src/smoother_factors.cc
     src/target_calibration.cc
+    src/target_bootstrap.cc
+    src/target_calibration_problem.cc
     src/time_offset_calibration.cc
     src/tracking_cross_check.cc
     src/windowed_smoother.cc
   PUBLIC_DEPS mocomp::core mocomp::offline Ceres::ceres  # the residuals' public headers are Ceres cost functions
-  PRIVATE_DEPS ${OpenCV_LIBS})
+  PRIVATE_DEPS ${OpenCV_LIBS} Threads::Threads)
 add_subdirectory(io)

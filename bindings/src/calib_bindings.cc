@@ -167,18 +167,24 @@ void BindCalib(py::module_& m) {
 
   m.def(
       "CalibrateTarget",
-      [](const TrackingSession& session, bool estimate_geometry, bool estimate_latency) {
+      [](const TrackingSession& session, bool estimate_geometry, bool estimate_latency,
+         int bootstrap) {
         calib::TargetCalibrationOptions o;
         o.estimate_geometry = estimate_geometry;
         o.estimate_latency = estimate_latency;
+        o.bootstrap_replicates = bootstrap;
         const calib::TargetCalibrationSummary r =
             WithoutGil([&] { return calib::CalibrateTarget(session, o); });
         return ToDict(r);
       },
       py::arg("session"), py::arg("estimate_geometry") = false, py::arg("estimate_latency") = true,
+      py::arg("bootstrap") = calib::TargetCalibrationOptions{}.bootstrap_replicates,
       "The target platform from a hand-moved session: O_T_U (or the marker geometry, O from "
       "markers 0, 1, 2; bodies.target.markers), gravity W_g and the OTS latency, each with its "
-      "1-sigma, as the YAML of `mocomp calibrate --target-session`.");
+      "1-sigma, as the YAML of `mocomp calibrate --target-session`. The sigmas come from a "
+      "parametric bootstrap of `bootstrap` replicates (sigma_method 'bootstrap'; three solves "
+      "each), or with bootstrap=0 from the covariance, which is too small for this problem "
+      "(covariance_sigma_* are kept beside them). ValueError for bootstrap < 0.");
 
   m.def(
       "ClosedFormRobotWorldHandEye",

@@ -1,7 +1,11 @@
 #include "mocomp/calib/target_calibration.h"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <iomanip>
+#include <sstream>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -18,11 +22,14 @@ struct Case {
   OtsImuEkfOptions truth;   // the simulator's
 };
 
-Case MakeCase(uint64_t seed) {
+Case MakeCase(uint64_t seed, double duration_s = 12.0, double noise_scale = 1.0) {
   sim::TrackingScenario sc = sim::TrackingScenario::Default();
-  sc.duration_s = 12.0;
+  sc.duration_s = duration_s;
   sc.phases.clear();
   sc.seed = seed;
+  sc.ots.centroid_noise_px *= noise_scale;
+  sc.imu.gyro_noise_density *= noise_scale;
+  sc.imu.accel_noise_density *= noise_scale;
   Case c;
   c.session = sim::SimulateTrackingSession(sc);
   c.truth = c.session.filter;
@@ -41,9 +48,17 @@ void ExpectWithinSigmas(const Eigen::VectorXd& error, const Eigen::VectorXd& sig
   }
 }
 
+// The solve and the covariance's sigmas; the bootstrap has its own tests below.
+TargetCalibrationOptions WithoutBootstrap() {
+  TargetCalibrationOptions o;
+  o.bootstrap_replicates = 0;
+  return o;
+}
+
 TEST(TargetCalibration, RecoversImuPoseGravityAndLatencyFromAWrongSetup) {
   const Case c = MakeCase(1);
-  const TargetCalibrationSummary s = CalibrateTarget(c.session);
+  const TargetCalibrationSummary s = CalibrateTarget(c.session, WithoutBootstrap());
+  EXPECT_EQ(s.sigma_method, "covariance");
   ASSERT_TRUE(s.converged) << s.message;
   // O_T_U: translation in O and the rotation error (a small rotation vector).
   Vector6d e;
@@ -76,7 +91,7 @@ TEST(TargetCalibration, EstimatesAnUnknownMarkerGeometry) {
   // A start geometry 2 mm off per marker.
   for (Eigen::Vector3d& m : c.session.filter.target.markers)
     m += Eigen::Vector3d(2e-3, -1e-3, 1.5e-3);
-  TargetCalibrationOptions o;
+  TargetCalibrationOptions o = WithoutBootstrap();
   o.estimate_geometry = true;
   o.estimate_latency = false;
   const TargetCalibrationSummary s = CalibrateTarget(c.session, o);
@@ -105,10 +120,81 @@ TEST(TargetCalibration, EstimatesAnUnknownMarkerGeometry) {
   ExpectWithinSigmas(e, s.sigma_O_T_U, "O_T_U");
 }
 
+std::string Text(const Eigen::VectorXd& v) {
+  std::ostringstream out;
+  out << std::setprecision(3) << v.transpose();
+  return out.str();
+}
+
+// The bootstrap's sigma over the covariance's, per component of O_T_U, W_g and the latency.
+Eigen::VectorXd SigmaRatios(const TargetCalibrationSummary& s) {
+  Eigen::VectorXd r(10);
+  r.head<6>() = s.sigma_O_T_U.cwiseQuotient(s.covariance_sigma_O_T_U);
+  r.segment<3>(6) = s.sigma_W_g.cwiseQuotient(s.covariance_sigma_W_g);
+  r[9] = s.sigma_latency_s / s.curvature_sigma_latency_s;
+  return r;
+}
+
+TEST(TargetCalibration, TheBootstrapAgreesWithTheCovarianceWhereTheProblemIsLinear) {
+  // A tenth of the noise: the problem is linear over its errors, so the replicates' spread must
+  // be the covariance's (the check that the bootstrap's noise is the densities' and not more).
+  Case c = MakeCase(4, 6.0, 0.1);
+  TargetCalibrationOptions o;
+  o.bootstrap_replicates = 10;
+  const TargetCalibrationSummary s = CalibrateTarget(c.session, o);
+  ASSERT_TRUE(s.converged) << s.message;
+  ASSERT_EQ(s.sigma_method, "bootstrap");
+  EXPECT_EQ(s.bootstrap_replicates, 10);
+  const Eigen::VectorXd r = SigmaRatios(s);
+  printf("bootstrap / covariance sigma, 0.1 x noise: %s\n", Text(r).c_str());
+  // A sigma from 10 replicates is within +-22 % (one sd) of its value: each ratio within a
+  // factor of 2 (3 sd), their geometric mean within 20 %.
+  for (Eigen::Index k = 0; k < r.size(); ++k) {
+    EXPECT_GT(r[k], 0.5) << k;
+    EXPECT_LT(r[k], 2.0) << k;
+  }
+  EXPECT_NEAR(r.array().log().mean(), 0.0, std::log(1.2));
+}
+
+TEST(TargetCalibration, TheBootstrapWidensTheLeverArmsSigmaAtTheSimulatedNoise) {
+  Case c = MakeCase(4, 6.0);
+  TargetCalibrationOptions o;
+  o.bootstrap_replicates = 10;
+  const TargetCalibrationSummary s = CalibrateTarget(c.session, o);
+  ASSERT_TRUE(s.converged) << s.message;
+  const Eigen::VectorXd r = SigmaRatios(s);
+  printf("bootstrap / covariance sigma, nominal noise: %s\n", Text(r).c_str());
+  // The covariance misses the problem's curvature in the lever arm and gravity (coverage 63 /
+  // 89 % and 60 / 84 % over 30 seeds, docs/calibration.md): the replicates spread wider.
+  EXPECT_GT(r.head<3>().array().log().mean(), std::log(1.2));
+}
+
+TEST(TargetCalibration, TheBootstrapIsReproducibleAndFollowsItsSeed) {
+  Case c = MakeCase(5, 3.0);
+  c.session.filter.ots.latency_s = c.truth.ots.latency_s;
+  TargetCalibrationOptions o;
+  o.estimate_latency = false;  // the linear test above covers the latency's replicates
+  o.bootstrap_replicates = 2;
+  const TargetCalibrationSummary a = CalibrateTarget(c.session, o);
+  const TargetCalibrationSummary b = CalibrateTarget(c.session, o);
+  ASSERT_EQ(a.sigma_method, "bootstrap");
+  EXPECT_EQ(a.sigma_O_T_U, b.sigma_O_T_U);
+  EXPECT_EQ(a.sigma_W_g, b.sigma_W_g);
+  EXPECT_TRUE(std::isnan(a.sigma_latency_s));  // the latency was not estimated
+  o.bootstrap_seed = 2;
+  const TargetCalibrationSummary other = CalibrateTarget(c.session, o);
+  EXPECT_NE(other.sigma_O_T_U, a.sigma_O_T_U);
+}
+
 TEST(TargetCalibration, TooFewFramesIsAClearError) {
   Case c = MakeCase(3);
   c.session.ots.resize(5);
   EXPECT_THROW(CalibrateTarget(c.session), std::invalid_argument);
+  TargetCalibrationOptions o;
+  o.bootstrap_replicates = -1;
+  std::string why;
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_NE(why.find("bootstrap_replicates"), std::string::npos) << why;
 }
 
 }  // namespace

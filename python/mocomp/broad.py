@@ -110,15 +110,17 @@ def excerpt(session, t0_s, t1_s):
     return e
 
 
-def calibrate(session, duration_s=30.0):
+def calibrate(session, duration_s=30.0, bootstrap=0):
     """Calibrates the setup (calib.CalibrateTarget: O_T_U, gravity, latency) on the first
     duration_s of the movement phase and returns (the session with it, the calibration, the
     offset of the tracker's clock behind the IMU's in s). The latency takes up that offset, so
-    the truth, the tracker's own pose, is moved onto the IMU's clock by it."""
+    the truth, the tracker's own pose, is moved onto the IMU's clock by it. The calibration's
+    sigmas are the covariance's unless bootstrap=N replicates are asked for (minutes on 30 s)."""
     if len(session.truth_t_s) == 0:
         raise ValueError("broad.calibrate: the session has no movement phase (no truth)")
     start = float(session.truth_t_s[0])
-    result = calib.CalibrateTarget(excerpt(session, start, start + duration_s))
+    result = calib.CalibrateTarget(excerpt(session, start, start + duration_s),
+                                   bootstrap=bootstrap)
     c = copy.copy(session)
     o = copy.copy(session.filter)
     clock_offset_s = o.ots.latency_s - result["latency_s"]

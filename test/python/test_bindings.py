@@ -296,6 +296,22 @@ def test_calibration_recovers_the_simulated_registration():
     assert cv["pairs"] == len(A) and cv["rms_mm"] < 1e-3  # exact pairs
 
 
+
+def test_target_calibration_says_where_its_sigmas_come_from():
+    sc = sim.TrackingScenario.Default()
+    sc.duration_s, sc.phases, sc.seed = 3.0, [], 5
+    session = sim.SimulateTrackingSession(sc)
+    r = calib.CalibrateTarget(session, estimate_latency=False, bootstrap=2)
+    assert r["converged"] and r["sigma_method"] == "bootstrap" and r["bootstrap_replicates"] == 2
+    # The covariance's sigmas are kept beside the bootstrap's, in the same units.
+    boot, cov = r["sigma_O_T_U"]["translation_mm"], r["covariance_sigma_O_T_U"]["translation_mm"]
+    assert np.all(boot > 0) and np.all(cov > 0) and not np.allclose(boot, cov)
+    r0 = calib.CalibrateTarget(session, estimate_latency=False, bootstrap=0)
+    assert r0["sigma_method"] == "covariance" and r0["bootstrap_replicates"] == 0
+    np.testing.assert_array_equal(r0["sigma_O_T_U"]["translation_mm"], cov)
+    with pytest.raises(ValueError, match="bootstrap_replicates"):
+        calib.CalibrateTarget(session, estimate_latency=False, bootstrap=-1)
+
 def test_suggested_poses_come_from_the_candidates_with_falling_sigmas():
     data = sim.SimulateCalibration(num_samples=6, seed=3, bumped_samples=0)
     r = calib.SolveRobotWorldHandEye(data["session"])

@@ -157,8 +157,9 @@ def test_diodem_convert_calibrate_estimate_and_score_without_truth(mocomp_bin, s
     raw, cal = tmp_path / "raw", tmp_path / "calibrated"
     r = convert_diodem(mocomp_bin, shared_dir, 1, raw)
     assert "filled by the tracker (left out) 880" in r.stdout
+    # The covariance's sigmas (--bootstrap 0): the bootstrap is tested on the simulator.
     r = run([mocomp_bin, "calibrate", "--target-session", raw, "--unknown-geometry", "--out",
-             tmp_path / "target.yaml", "--write-session", cal])
+             tmp_path / "target.yaml", "--write-session", cal, "--bootstrap", "0"])
     assert r.returncode == 0, r.stderr
     t = yaml.safe_load((tmp_path / "target.yaml").read_text())
     # Measured: the markers lag the IMU by 16.1 ms; the IMU sits 12 cm from marker 1; the
@@ -278,7 +279,7 @@ def test_a_diodem_excerpt_shifted_ahead_of_the_imu_calibrates_to_a_negative_late
     for name, session in (("original", raw), ("ahead", ahead)):
         cal = tmp_path / f"cal_{name}"
         r = run([mocomp_bin, "calibrate", "--target-session", session, "--unknown-geometry",
-                 "--out", tmp_path / f"{name}.yaml", "--write-session", cal])
+                 "--out", tmp_path / f"{name}.yaml", "--write-session", cal, "--bootstrap", "0"])
         assert r.returncode == 0, r.stderr
         scores[name] = yaml.safe_load((tmp_path / f"{name}.yaml").read_text())
         r = run([mocomp_bin, "evaluate", "--session", cal, "--hidden-markers", "--out", cal,
@@ -303,7 +304,7 @@ def test_a_diodem_impact_between_imu_samples_is_tracked_through(mocomp_bin, shar
     copy_session(raw, excerpt, lambda name, f: f if int(f[0]) < 10_000_000_000 else None)
     cal = tmp_path / "cal"
     r = run([mocomp_bin, "calibrate", "--target-session", excerpt, "--unknown-geometry",
-             "--out", tmp_path / "cal.yaml", "--write-session", cal])
+             "--out", tmp_path / "cal.yaml", "--write-session", cal, "--bootstrap", "0"])
     assert r.returncode == 0, r.stderr
     scores = {}
     for name, inflation in (("inflated", None), ("gated", 1)):
@@ -352,3 +353,34 @@ def test_python_scores_equal_evaluation_json_key_for_key(tracking_run, mocomp_bi
     assert len(occlusion["windows"]) == len(j["occlusion_test"]["windows"])
     with pytest.raises(ValueError, match="blackout or single-marker"):
         core.ScoreByOcclusionWindows(session, kind="dark")
+
+
+def test_target_calibration_sigmas_come_from_a_bootstrap_by_default(tracking_run, mocomp_bin,
+                                                                   tmp_path):
+    """The first 3 s of the simulated session: `calibrate --target-session` reports the
+    bootstrap's sigmas with the covariance's beside them; --bootstrap 0 the covariance's."""
+    out, _ = tracking_run
+    excerpt = tmp_path / "excerpt"
+    copy_session(out / "session", excerpt, lambda name, f: f if int(f[0]) < 3_000_000_000 else None)
+    results = {}
+    for n in ("2", "0"):
+        r = run([mocomp_bin, "calibrate", "--target-session", excerpt, "--no-latency",
+                 "--bootstrap", n, "--out", tmp_path / f"b{n}.yaml"])
+        assert r.returncode == 0, r.stderr
+        results[n] = yaml.safe_load((tmp_path / f"b{n}.yaml").read_text())
+    assert "sigmas from the bootstrap (2 replicates)" in run(
+        [mocomp_bin, "calibrate", "--target-session", excerpt, "--no-latency", "--bootstrap", "2",
+         "--out", tmp_path / "again.yaml"]).stdout
+    b, c = results["2"], results["0"]
+    assert b["sigma_method"] == "bootstrap" and b["bootstrap_replicates"] == 2
+    assert c["sigma_method"] == "covariance" and c["bootstrap_replicates"] == 0
+    assert b["covariance_sigma_O_T_U"] == c["sigma_O_T_U"]
+    assert b["sigma_O_T_U"] != c["sigma_O_T_U"]
+    for bad, message in ((["--bootstrap", "1"], "0 or 2 or more replicates"),
+                         (["--bootstrap", "-3"], "--bootstrap")):
+        r = run([mocomp_bin, "calibrate", "--target-session", excerpt, "--out",
+                 tmp_path / "x.yaml"] + bad)
+        assert r.returncode != 0 and message in r.stderr, r.stderr
+    r = run([mocomp_bin, "calibrate", "--session", excerpt, "--bootstrap", "5", "--out",
+             tmp_path / "x.yaml"])
+    assert r.returncode != 0 and "--bootstrap needs --time-offset or --target-session" in r.stderr

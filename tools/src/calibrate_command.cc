@@ -303,12 +303,9 @@ void CalibratePosePairs(const std::string& tabb, const std::string& a_path,
 
 // The target platform from a hand-moved tracking session; optionally the session again with
 // the calibrated setup.
-void CalibrateTargetSession(const std::string& dir, bool unknown_geometry, bool latency,
+void CalibrateTargetSession(const std::string& dir, const calib::TargetCalibrationOptions& o,
                             const std::string& out_path, const std::string& write_session) {
   TrackingSession s = io::ReadSession(dir, /*read_truth=*/false);
-  calib::TargetCalibrationOptions o;
-  o.estimate_geometry = unknown_geometry;
-  o.estimate_latency = latency;
   const calib::TargetCalibrationSummary r = calib::CalibrateTarget(s, o);
   const Eigen::Vector3d t = r.O_T_U.translation();
   std::cout << std::fixed << std::setprecision(4) << "mocomp calibrate (target platform, "
@@ -317,8 +314,12 @@ void CalibrateTargetSession(const std::string& dir, bool unknown_geometry, bool 
             << 1e3 * r.sigma_O_T_U.head<3>().transpose() << " mm; rotation sigma "
             << kDeg * r.sigma_O_T_U.tail<3>().transpose() << " deg\n  W_g [" << r.W_g.transpose()
             << "] m/s^2, sigma " << r.sigma_W_g.transpose() << "\n  latency " << 1e3 * r.latency_s
-            << " ms, sigma " << 1e3 * r.sigma_latency_s << " ms\n  marker residual RMS "
-            << 1e3 * r.marker_rms_m << " mm, " << r.markers_gated << " markers gated as outliers\n";
+            << " ms, sigma " << 1e3 * r.sigma_latency_s << " ms\n  sigmas from the "
+            << (r.sigma_method == "bootstrap"
+                    ? "bootstrap (" + std::to_string(r.bootstrap_replicates) + " replicates)"
+                    : std::string("covariance (too small for this problem: --bootstrap N)"))
+            << "\n  marker residual RMS " << 1e3 * r.marker_rms_m << " mm, " << r.markers_gated
+            << " markers gated as outliers\n";
   for (const auto& w : r.warnings) std::cout << "  warning: " << w << "\n";
   const std::filesystem::path out(out_path);
   if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
@@ -361,11 +362,14 @@ void AddCalibrateCommand(CLI::App& app) {
   cmd->add_flag("--time-offset", a->time_offset,
                 "The streams are not synchronised: estimate the offset of B against A too")
       ->needs(a_poses);
-  cmd->add_option("--bootstrap", a->bootstrap,
-                  "--time-offset: also a block bootstrap of the offset over its 10 time windows "
-                  "with N replicates (each costs one refinement)")
-      ->check(CLI::Range(2, 10000))
-      ->needs("--time-offset");
+  auto* bootstrap =
+      cmd->add_option(
+             "--bootstrap", a->bootstrap,
+             "--time-offset: also a block bootstrap of the offset over its 10 time windows with "
+             "N replicates (each costs one refinement); --target-session: the sigmas from a "
+             "parametric bootstrap of N replicates (three solves each; default 20, 0: from the "
+             "covariance, which is too small for this problem)")
+          ->check(CLI::Range(0, 10000));
   auto* target =
       cmd->add_option("--target-session", a->target_session,
                       "A tracking session with the target moved by hand: calibrate O_T_U, "
@@ -423,10 +427,17 @@ void AddCalibrateCommand(CLI::App& app) {
   cmd->add_option("--suggest-out", a->suggest.out,
                   "--suggest: write the suggestions (samples.csv format)")
       ->needs(suggest);
-  cmd->callback([a]() {
+  cmd->callback([a, bootstrap]() {
+    MOCOMP_THROW_UNLESS(bootstrap->count() == 0 || a->time_offset || !a->target_session.empty(),
+                        "calibrate: --bootstrap needs --time-offset or --target-session");
+    MOCOMP_THROW_UNLESS(a->bootstrap != 1,
+                        "calibrate: --bootstrap takes 0 or 2 or more replicates");
     if (!a->target_session.empty()) {
-      CalibrateTargetSession(a->target_session, a->unknown_geometry, !a->no_latency, a->out,
-                             a->write_session);
+      calib::TargetCalibrationOptions o;
+      o.estimate_geometry = a->unknown_geometry;
+      o.estimate_latency = !a->no_latency;
+      if (bootstrap->count() > 0) o.bootstrap_replicates = a->bootstrap;
+      CalibrateTargetSession(a->target_session, o, a->out, a->write_session);
       return;
     }
     if (a->session.empty()) {

@@ -1,6 +1,7 @@
 #ifndef MOCOMP_CALIB_TARGET_CALIBRATION_H_
 #define MOCOMP_CALIB_TARGET_CALIBRATION_H_
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,14 @@ struct TargetCalibrationOptions {
   // (Kabsch), unless the session's O_T_U is to be trusted as the start.
   bool rotation_from_rates = true;
   int max_iterations = 50;
+  // The sigmas from a parametric bootstrap of this many replicates (0: from the covariance and
+  // the cost's curvature only). The covariance's are too small for this problem: over 30
+  // simulated seeds 63 / 89 % of O_T_U's errors fell inside 1 / 2 of them and 60 / 84 % of
+  // gravity's, against 67 / 92 % and 69 / 93 % inside the bootstrap's; the latency's hold with
+  // neither (60 / 80 and 57 / 77 %; docs/calibration.md). Each replicate costs three solves,
+  // spread over the machine's cores.
+  int bootstrap_replicates = 20;
+  uint64_t bootstrap_seed = 1;
 
   bool IsValid(std::string* why) const;
 };
@@ -45,6 +54,14 @@ struct TargetCalibrationSummary {
   std::vector<Eigen::Vector3d> sigma_markers_m;
   Eigen::Vector3d sigma_W_g = Eigen::Vector3d::Constant(std::nan(""));
   double sigma_latency_s = std::nan("");
+  // Where the sigmas above come from: "bootstrap" (the replicates' RMS about the solution) or
+  // "covariance" (ceres::Covariance at the solution, the latency's from the cost's curvature).
+  std::string sigma_method = "covariance";
+  int bootstrap_replicates = 0;  // those that converged
+  // The covariance's sigmas, kept beside the bootstrap's for comparison (same units).
+  Vector6d covariance_sigma_O_T_U = Vector6d::Constant(std::nan(""));
+  Eigen::Vector3d covariance_sigma_W_g = Eigen::Vector3d::Constant(std::nan(""));
+  double curvature_sigma_latency_s = std::nan("");
   double marker_rms_m = 0.0;  // marker residuals at the solution, outliers left out
   int markers_gated = 0;      // outliers (reflections) left out
   int states = 0;
@@ -67,6 +84,12 @@ struct TargetCalibrationSummary {
     a->Visit("sigma_markers_mm", &sigma_markers_m, kMmPerM);
     a->Visit("sigma_W_g", &sigma_W_g);
     a->Visit("sigma_latency_ms", &sigma_latency_s, kMsPerS);
+    a->Visit("sigma_method", &sigma_method);
+    a->Visit("bootstrap_replicates", &bootstrap_replicates);
+    PoseSigmaFields covariance_sigma_U{&covariance_sigma_O_T_U};
+    a->Visit("covariance_sigma_O_T_U", &covariance_sigma_U);
+    a->Visit("covariance_sigma_W_g", &covariance_sigma_W_g);
+    a->Visit("curvature_sigma_latency_ms", &curvature_sigma_latency_s, kMsPerS);
     a->Visit("marker_rms_mm", &marker_rms_m, kMmPerM);
     a->Visit("markers_gated", &markers_gated);
     a->Visit("states", &states);
@@ -80,7 +103,8 @@ struct TargetCalibrationSummary {
 // with the target's parameters as unknowns, started from the session's setup (and the rotation
 // from the rates); the latency by a search on the problem's cost, refined by the vertex of the
 // parabola through the cost at the search's result and 2 ms either side. Standard deviations from
-// the problem's covariance (ceres::Covariance) and, for the latency, from the cost's curvature.
+// a parametric bootstrap (options.bootstrap_replicates), or from the problem's covariance
+// (ceres::Covariance) and, for the latency, the cost's curvature.
 // Throws std::invalid_argument for invalid options or a session without usable frames.
 TargetCalibrationSummary CalibrateTarget(const TrackingSession& session,
                                          const TargetCalibrationOptions& options = {});
