@@ -184,7 +184,7 @@ void BindCalib(py::module_& m) {
       "1-sigma, as the YAML of `mocomp calibrate --target-session`. The sigmas come from a "
       "parametric bootstrap of `bootstrap` replicates (sigma_method 'bootstrap'; three solves "
       "each), or with bootstrap=0 from the covariance, which is too small for this problem "
-      "(covariance_sigma_* are kept beside them). ValueError for bootstrap < 0.");
+      "(covariance_sigma_* are kept beside them). ValueError for bootstrap 1 or below 0.");
 
   m.def(
       "ClosedFormRobotWorldHandEye",

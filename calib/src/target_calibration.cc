@@ -24,11 +24,11 @@ using internal::Params;
 
 bool TargetCalibrationOptions::IsValid(std::string* why) const {
   const bool ok = latency_search_s > 0.0 && latency_tolerance_s > 0.0 && max_iterations > 0 &&
-                  bootstrap_replicates >= 0;
+                  (bootstrap_replicates == 0 || bootstrap_replicates >= 2);
   if (!ok && why) {
     *why =
         "latency_search_s, latency_tolerance_s and max_iterations must be positive, "
-        "bootstrap_replicates >= 0";
+        "bootstrap_replicates 0 or at least 2";
   }
   return ok;
 }

@@ -191,10 +191,12 @@ TEST(TargetCalibration, TooFewFramesIsAClearError) {
   c.session.ots.resize(5);
   EXPECT_THROW(CalibrateTarget(c.session), std::invalid_argument);
   TargetCalibrationOptions o;
-  o.bootstrap_replicates = -1;
   std::string why;
-  EXPECT_FALSE(o.IsValid(&why));
-  EXPECT_NE(why.find("bootstrap_replicates"), std::string::npos) << why;
+  for (int bad : {-1, 1}) {  // one replicate has no spread
+    o.bootstrap_replicates = bad;
+    EXPECT_FALSE(o.IsValid(&why)) << bad;
+    EXPECT_NE(why.find("bootstrap_replicates"), std::string::npos) << why;
+  }
 }
 
 }  // namespace

@@ -309,8 +309,9 @@ def test_target_calibration_says_where_its_sigmas_come_from():
     r0 = calib.CalibrateTarget(session, estimate_latency=False, bootstrap=0)
     assert r0["sigma_method"] == "covariance" and r0["bootstrap_replicates"] == 0
     np.testing.assert_array_equal(r0["sigma_O_T_U"]["translation_mm"], cov)
-    with pytest.raises(ValueError, match="bootstrap_replicates"):
-        calib.CalibrateTarget(session, estimate_latency=False, bootstrap=-1)
+    for bad in (-1, 1):
+        with pytest.raises(ValueError, match="bootstrap_replicates 0 or at least 2"):
+            calib.CalibrateTarget(session, estimate_latency=False, bootstrap=bad)
 
 def test_suggested_poses_come_from_the_candidates_with_falling_sigmas():
     data = sim.SimulateCalibration(num_samples=6, seed=3, bumped_samples=0)

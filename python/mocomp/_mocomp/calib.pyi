@@ -39,7 +39,7 @@ class SmootherResult:
         ...
 def CalibrateTarget(session: mocomp._mocomp.core.TrackingSession, estimate_geometry: bool = False, estimate_latency: bool = True, bootstrap: int = 20) -> dict:
     """
-    The target platform from a hand-moved session: O_T_U (or the marker geometry, O from markers 0, 1, 2; bodies.target.markers), gravity W_g and the OTS latency, each with its 1-sigma, as the YAML of `mocomp calibrate --target-session`. The sigmas come from a parametric bootstrap of `bootstrap` replicates (sigma_method 'bootstrap'; three solves each), or with bootstrap=0 from the covariance, which is too small for this problem (covariance_sigma_* are kept beside them). ValueError for bootstrap < 0.
+    The target platform from a hand-moved session: O_T_U (or the marker geometry, O from markers 0, 1, 2; bodies.target.markers), gravity W_g and the OTS latency, each with its 1-sigma, as the YAML of `mocomp calibrate --target-session`. The sigmas come from a parametric bootstrap of `bootstrap` replicates (sigma_method 'bootstrap'; three solves each), or with bootstrap=0 from the covariance, which is too small for this problem (covariance_sigma_* are kept beside them). ValueError for bootstrap 1 or below 0.
     """
 def ClosedFormRobotWorldHandEye(session: CalibrationSession, method: str = 'shah') -> typing.Any:
     """

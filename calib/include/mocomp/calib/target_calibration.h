@@ -30,9 +30,9 @@ struct TargetCalibrationOptions {
   // (Kabsch), unless the session's O_T_U is to be trusted as the start.
   bool rotation_from_rates = true;
   int max_iterations = 50;
-  // The sigmas from a parametric bootstrap of this many replicates (0: from the covariance and
-  // the cost's curvature only). The covariance's are too small for this problem: over 30
-  // simulated seeds 63 / 89 % of O_T_U's errors fell inside 1 / 2 of them and 60 / 84 % of
+  // The sigmas from a parametric bootstrap of this many replicates, 0 or at least 2 (0: from the
+  // covariance and the cost's curvature only). The covariance's are too small for this problem:
+  // over 30 simulated seeds 63 / 89 % of O_T_U's errors fell inside 1 / 2 of them and 60 / 84 % of
   // gravity's, against 67 / 92 % and 69 / 93 % inside the bootstrap's; the latency's hold with
   // neither (60 / 80 and 57 / 77 %; docs/calibration.md). Each replicate costs three solves,
   // spread over the machine's cores.
