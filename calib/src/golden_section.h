@@ -33,6 +33,23 @@ double GoldenSectionMinimum(F f, double lo, double hi, double tolerance) {
   return 0.5 * (lo + hi);
 }
 
+// The parabola through a cost at x - h, x and x + h (c_minus, c0, c_plus): its curvature
+// (d2c/dx2; its inverse square root is the sigma of x when the cost is chi^2 / 2) and the step
+// from x to its vertex, held within +-h. The step is 0 where the curvature is not positive.
+struct Parabola {
+  double curvature = 0.0;
+  double vertex_step = 0.0;
+};
+inline Parabola ParabolaThroughThree(double c_minus, double c0, double c_plus, double h) {
+  Parabola p;
+  p.curvature = (c_plus - 2.0 * c0 + c_minus) / (h * h);
+  if (p.curvature > 0.0) {
+    const double step = -(c_plus - c_minus) / (2.0 * h * p.curvature);
+    p.vertex_step = step < -h ? -h : (step > h ? h : step);
+  }
+  return p;
+}
+
 }  // namespace mocomp::calib
 
 #endif  // MOCOMP_CALIB_SRC_GOLDEN_SECTION_H_

@@ -1,5 +1,7 @@
 #include "target_bootstrap.h"
 
+#include "golden_section.h"
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -21,7 +23,10 @@ bool Replicate(const TrackingSession& s, const TargetCalibrationOptions& o,
   std::seed_seq seq{static_cast<uint64_t>(o.bootstrap_seed), static_cast<uint64_t>(b)};
   std::mt19937_64 rng(seq);
   std::normal_distribution<double> n(0.0, 1.0);
-  TrackingSession sb = s;
+  // The problem reads only the setup and the IMU samples of a session; the frames come apart.
+  TrackingSession sb;
+  sb.filter = s.filter;
+  sb.imu = s.imu;
   const double sqrt_rate = std::sqrt(s.filter.imu.rate_hz);
   for (ImuSample& m : sb.imu) {
     m.U_w += s.filter.imu.gyro_noise_density * sqrt_rate * DrawVector<3>(n, rng);
@@ -50,9 +55,9 @@ bool Replicate(const TrackingSession& s, const TargetCalibrationOptions& o,
   if (o.estimate_latency) {
     const double cp = problem.Solve(sol.latency_s + h, p, &tmp, nullptr, false, nullptr);
     const double cm = problem.Solve(sol.latency_s - h, p, &tmp, nullptr, false, nullptr);
-    const double curvature = (cp - 2.0 * c0 + cm) / (h * h);
-    if (!(curvature > 0.0)) return false;
-    (*d)[dim + 3] = -std::clamp((cp - cm) / (2.0 * h * curvature), -h, h);
+    const Parabola parabola = ParabolaThroughThree(cm, c0, cp, h);
+    if (!(parabola.curvature > 0.0)) return false;
+    (*d)[dim + 3] = parabola.vertex_step;
   }
   return d->allFinite();
 }

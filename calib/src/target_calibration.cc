@@ -172,9 +172,10 @@ TargetCalibrationSummary CalibrateTarget(const TrackingSession& session,
     const double c0 = problem.Solve(latency, best, &best, nullptr, false, nullptr);
     const double cp = problem.Solve(latency + h, best, &tmp, nullptr, false, nullptr);
     const double cm = problem.Solve(latency - h, best, &tmp, nullptr, false, nullptr);
-    const double curvature = (cp - 2.0 * c0 + cm) / (h * h);
-    sum.sigma_latency_s = curvature > 0 ? std::sqrt(1.0 / curvature) : std::nan("");
-    if (curvature > 0) latency -= std::clamp((cp - cm) / (2.0 * h * curvature), -h, h);
+    const Parabola parabola = ParabolaThroughThree(cm, c0, cp, h);
+    sum.sigma_latency_s =
+        parabola.curvature > 0 ? std::sqrt(1.0 / parabola.curvature) : std::nan("");
+    latency += parabola.vertex_step;
   }
   std::vector<SmoothedState> states;
   problem.Solve(latency, best, &best, &states, true, &sum);
