@@ -162,6 +162,10 @@ TargetCalibrationSummary CalibrateTarget(const TrackingSession& session,
       sum.warnings.push_back(
           "the latency is at the edge of its search range: widen latency_search_s");
     }
+    // The first gate dropped the markers that disagree with the session's latency, which may be
+    // far off: left out, they would pull every later solve back towards it. Gate again here.
+    problem.ClearGate();
+    problem.Solve(latency, best, &best, nullptr, false, nullptr, /*gate=*/true);
   }
   const double h = 2e-3;  // the latency's step either side of the minimum (s)
   if (o.estimate_latency) {

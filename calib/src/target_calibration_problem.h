@@ -43,13 +43,17 @@ class CalibrationProblem {
       : s_(s),
         o_(o),
         frames_(std::move(frames)),
-        init_(std::move(init)),
-        init_latency_(init_latency),
+        start_(std::move(init)),
+        start_latency_(init_latency),
         noise_(s.filter.ots.noise_lateral_m, s.filter.ots.noise_along_m, s.filter.ots.W_cameras) {}
 
-  // Solves at a latency, from `start`; returns the final cost and the solution in *out.
+  // Solves at a latency, from `start` and the last converged solve's states (moved along their
+  // velocity to the new latency); returns the final cost and the solution in *out.
   double Solve(double latency, const Params& start, Params* out, std::vector<SmoothedState>* states,
                bool covariance, TargetCalibrationSummary* sum, bool gate = false);
+
+  // Puts every marker back, for a gate at a better latency.
+  void ClearGate();
 
   const Eigen::MatrixXd& covariance() const { return cov_; }
   const std::vector<Frame>& frames() const { return frames_; }
@@ -58,8 +62,9 @@ class CalibrationProblem {
   const TrackingSession& s_;
   const TargetCalibrationOptions& o_;
   std::vector<Frame> frames_;
-  std::vector<SmoothedState> init_;
-  double init_latency_;
+  // The states the next solve starts from (the last converged solve's) and their latency.
+  std::vector<SmoothedState> start_;
+  double start_latency_;
   MarkerNoiseModel noise_;
   Eigen::MatrixXd cov_;
 };
