@@ -40,6 +40,11 @@ struct Coverage {
   void Add(const Eigen::VectorXd& error, const Eigen::VectorXd& sigma) {
     for (Eigen::Index k = 0; k < error.size(); ++k) Add(error[k], sigma[k]);
   }
+  std::string Shares() const {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.1f / %.1f %%", 100.0 * inside1 / n, 100.0 * inside2 / n);
+    return text;
+  }
   void Print(const char* block, int seeds) const {
     std::printf("| %s | %d | %d | %.1f %% | %.1f %% |\n", block, seeds, n, 100.0 * inside1 / n,
                 100.0 * inside2 / n);
@@ -120,8 +125,13 @@ int main(int argc, char** argv) {
     O_T_U_covariance.Add(e, r.covariance_sigma_O_T_U);
     W_g_covariance.Add(r.W_g - truth.W_g, r.covariance_sigma_W_g);
     latency_curvature.Add(r.latency_s - truth.ots.latency_s, r.curvature_sigma_latency_s);
-    if (seed % 10 == 0)
-      std::fprintf(stderr, "target platform: %d of %d seeds\n", seed, target_seeds);
+    // A line per seed, so that a long run that is stopped still says what it found.
+    std::fprintf(stderr,
+                 "target platform seed %d: latency %+.3f ms, sigma %.3f (curvature %.3f); within "
+                 "1 / 2 sigma so far: O_T_U %s, W_g %s, latency %s\n",
+                 seed, 1e3 * (r.latency_s - truth.ots.latency_s), 1e3 * r.sigma_latency_s,
+                 1e3 * r.curvature_sigma_latency_s, O_T_U.Shares().c_str(), W_g.Shares().c_str(),
+                 latency.Shares().c_str());
   }
   for (int seed = 1; seed <= offset_seeds; ++seed) {
     const sim::PoseStreams s =

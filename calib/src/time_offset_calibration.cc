@@ -212,7 +212,7 @@ TimeOffsetSummary SolveAxZbWithTimeOffset(const std::vector<StampedPose>& A,
   // cost at the minimum per degree of freedom (6 per pair, 12 for X and Z, 1 for the offset).
   const double h = 2e-3;
   const double curvature =
-      (prof.Cost(r.offset_s + h) - 2.0 * c0 + prof.Cost(r.offset_s - h)) / (h * h);
+      ParabolaThroughThree(prof.Cost(r.offset_s - h), c0, prof.Cost(r.offset_s + h), h).curvature;
   const double dof = 6.0 * r.num_pairs - 13.0;
   const double s2 = dof > 0 ? 2.0 * c0 / dof : 1.0;
   r.sigma_offset_s = curvature > 0 ? std::sqrt(s2 / curvature) : std::nan("");
