@@ -22,7 +22,8 @@ export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:${AS
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:${UBSAN_OPTIONS:-}"
 # Left out: the statistical tests that repeat a solve over many seeds (the same code paths as the
 # single-seed tests beside them, and the longest tests under ASan: 7 minutes for one of them), and
-# the target bootstrap at the nominal noise (the code path of its linear test, three times slower).
-repeats='ReportedSigmasMatch|SigmasCoverTheirErrors|TheBootstrapWidens'
+# the target bootstrap at the nominal noise (the code path of its linear test, three times slower)
+# and the target's second gate with a quiet IMU (the code path of its first test).
+repeats='ReportedSigmasMatch|SigmasCoverTheirErrors|TheBootstrapWidens|TheGateIsSetAgain'
 ctest --test-dir "$build" --output-on-failure -j 2 -E "readme_target_graph|io_links_core_only|$repeats"
 MOCOMP_FUZZ_BUILD_DIR="$build" bash "$here/scripts/fuzz.sh" "${MOCOMP_FUZZ_SECONDS:-20}"

@@ -22,14 +22,15 @@ struct Case {
   OtsImuEkfOptions truth;   // the simulator's
 };
 
-Case MakeCase(uint64_t seed, double duration_s = 12.0, double noise_scale = 1.0) {
+Case MakeCase(uint64_t seed, double duration_s = 12.0, double noise_scale = 1.0,
+              double imu_noise_scale = 1.0) {
   sim::TrackingScenario sc = sim::TrackingScenario::Default();
   sc.duration_s = duration_s;
   sc.phases.clear();
   sc.seed = seed;
   sc.ots.centroid_noise_px *= noise_scale;
-  sc.imu.gyro_noise_density *= noise_scale;
-  sc.imu.accel_noise_density *= noise_scale;
+  sc.imu.gyro_noise_density *= noise_scale * imu_noise_scale;
+  sc.imu.accel_noise_density *= noise_scale * imu_noise_scale;
   Case c;
   c.session = sim::SimulateTrackingSession(sc);
   c.truth = c.session.filter;
@@ -83,6 +84,21 @@ TEST(TargetCalibration, RecoversImuPoseGravityAndLatencyFromAWrongSetup) {
   // reflections (0.2 % of the markers) are gated out.
   EXPECT_LT(s.marker_rms_m, 0.35e-3);
   EXPECT_GT(s.markers_gated, 0);
+}
+
+TEST(TargetCalibration, TheGateIsSetAgainAtTheLatencyFound) {
+  // With a quiet IMU (its white noise at a tenth) hundreds of markers disagree with the start's
+  // latency, 15 ms off. Gated there and kept out of the search, they pulled the latency towards
+  // the start: 1.82 ms early with 593 gated, where a start at the true latency gives 0.31 ms and
+  // 7 gated. Gated again at the latency found, the result is the true start's.
+  const Case c = MakeCase(1, 12.0, 1.0, 0.1);
+  const TargetCalibrationSummary s = CalibrateTarget(c.session, WithoutBootstrap());
+  ASSERT_TRUE(s.converged) << s.message;
+  printf("latency %.3f ms off (sigma %.3f); %d markers gated\n",
+         1e3 * (s.latency_s - c.truth.ots.latency_s), 1e3 * s.sigma_latency_s, s.markers_gated);
+  // Measured 0.32 ms early and 8 gated (0.2 % of the markers are simulated reflections).
+  EXPECT_LT(s.markers_gated, 30);
+  EXPECT_NEAR(s.latency_s, c.truth.ots.latency_s, 0.6e-3);
 }
 
 TEST(TargetCalibration, EstimatesAnUnknownMarkerGeometry) {
