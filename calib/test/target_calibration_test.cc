@@ -180,8 +180,9 @@ TEST(TargetCalibration, TheBootstrapWidensTheLeverArmsSigmaAtTheSimulatedNoise) 
   ASSERT_TRUE(s.converged) << s.message;
   const Eigen::VectorXd r = SigmaRatios(s);
   printf("bootstrap / covariance sigma, nominal noise: %s\n", Text(r).c_str());
-  // The covariance misses the problem's curvature in the lever arm and gravity (coverage 63 /
-  // 89 % and 60 / 84 % over 30 seeds, docs/calibration.md): the replicates spread wider.
+  // The covariance misses the problem's curvature in the lever arm (on this 6 s session; over
+  // 100 seeds of 12 s both kinds of sigma cover their errors, docs/calibration.md): the
+  // replicates spread wider.
   EXPECT_GT(r.head<3>().array().log().mean(), std::log(1.2));
 }
 

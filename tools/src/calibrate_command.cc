@@ -317,7 +317,7 @@ void CalibrateTargetSession(const std::string& dir, const calib::TargetCalibrati
             << " ms, sigma " << 1e3 * r.sigma_latency_s << " ms\n  sigmas from the "
             << (r.sigma_method == "bootstrap"
                     ? "bootstrap (" + std::to_string(r.bootstrap_replicates) + " replicates)"
-                    : std::string("covariance (too small for this problem: --bootstrap N)"))
+                    : std::string("covariance (the problem as linear: --bootstrap N)"))
             << "\n  marker residual RMS " << 1e3 * r.marker_rms_m << " mm, " << r.markers_gated
             << " markers gated as outliers\n";
   for (const auto& w : r.warnings) std::cout << "  warning: " << w << "\n";
@@ -368,7 +368,7 @@ void AddCalibrateCommand(CLI::App& app) {
              "--time-offset: also a block bootstrap of the offset over its 10 time windows with "
              "N replicates (each costs one refinement); --target-session: the sigmas from a "
              "parametric bootstrap of N replicates (three solves each; default 20, 0: from the "
-             "covariance, which is too small for this problem)")
+             "covariance, which takes the problem as linear near the solution)")
           ->check(CLI::Range(0, 10000));
   auto* target =
       cmd->add_option("--target-session", a->target_session,

@@ -31,11 +31,12 @@ struct TargetCalibrationOptions {
   bool rotation_from_rates = true;
   int max_iterations = 50;
   // The sigmas from a parametric bootstrap of this many replicates, 0 or at least 2 (0: from the
-  // covariance and the cost's curvature only). The covariance's are too small for this problem:
-  // over 30 simulated seeds 63 / 89 % of O_T_U's errors fell inside 1 / 2 of them and 60 / 84 % of
-  // gravity's, against 67 / 92 % and 69 / 93 % inside the bootstrap's; the latency's hold with
-  // neither (60 / 80 and 57 / 77 %; docs/calibration.md). Each replicate costs three solves,
-  // spread over the machine's cores.
+  // covariance and the cost's curvature only). Over 100 simulated seeds 71 / 95 % of O_T_U's
+  // errors fell inside 1 / 2 of the bootstrap's sigmas, 73 / 96 % of gravity's and 70 / 96 % of
+  // the latency's (the covariance's: 69 / 94, 66 / 93 and 67 / 95 %; docs/calibration.md). The
+  // bootstrap does not rest on the problem being linear, which it is not quite at the simulated
+  // noise (the lever arm's sigma 1.3-1.7 times the covariance's). Each replicate costs three
+  // solves, spread over the machine's cores.
   int bootstrap_replicates = 20;
   uint64_t bootstrap_seed = 1;
 
