@@ -105,9 +105,9 @@ struct TargetCalibrationSummary {
 // from the rates); outliers gated at the session's latency; the latency by a search on the
 // problem's cost, then the outliers gated again there (a start far off gates the markers that
 // disagree with it), refined by the vertex of the parabola through the cost at the search's
-// result and 2 ms either side. Standard deviations from
-// a parametric bootstrap (options.bootstrap_replicates), or from the problem's covariance
-// (ceres::Covariance) and, for the latency, the cost's curvature.
+// result and 2 ms either side. Standard deviations from a parametric bootstrap
+// (options.bootstrap_replicates), or from the problem's covariance (ceres::Covariance) and, for
+// the latency, the cost's curvature.
 // Throws std::invalid_argument for invalid options or a session without usable frames.
 TargetCalibrationSummary CalibrateTarget(const TrackingSession& session,
                                          const TargetCalibrationOptions& options = {});
