@@ -186,6 +186,36 @@ TEST(TargetCalibration, TheBootstrapWidensTheLeverArmsSigmaAtTheSimulatedNoise) 
   EXPECT_GT(r.head<3>().array().log().mean(), std::log(1.2));
 }
 
+TEST(TargetCalibration, TheBootstrapSigmasCoverTheirErrorsOverSeeds) {
+  // The coverage study's first three seeds (build/bench/calibration_coverage_study: over its 100
+  // seeds 70-73 % and 95-96 % of the errors fall inside 1 and 2 sigma), ten values a seed:
+  // O_T_U's translation and rotation, gravity and the latency.
+  int n = 0, inside1 = 0, inside2 = 0;
+  for (uint64_t seed = 1; seed <= 3; ++seed) {
+    const Case c = MakeCase(seed);
+    const TargetCalibrationSummary s = CalibrateTarget(c.session);
+    ASSERT_TRUE(s.converged) << s.message;
+    ASSERT_EQ(s.sigma_method, "bootstrap");
+    Eigen::VectorXd e(10), sigma(10);
+    e.head<3>() = s.O_T_U.translation() - c.truth.O_T_U.translation();
+    e.segment<3>(3) = LogSo3(c.truth.O_T_U.linear().transpose() * s.O_T_U.linear());
+    e.segment<3>(6) = s.W_g - c.truth.W_g;
+    e[9] = s.latency_s - c.truth.ots.latency_s;
+    sigma << s.sigma_O_T_U, s.sigma_W_g, s.sigma_latency_s;
+    const Eigen::ArrayXd z = e.cwiseAbs().cwiseQuotient(sigma).array();
+    printf("seed %d: errors over sigmas %s\n", static_cast<int>(seed), Text(z.matrix()).c_str());
+    n += static_cast<int>(z.size());
+    inside1 += static_cast<int>((z < 1.0).count());
+    inside2 += static_cast<int>((z < 2.0).count());
+  }
+  printf("inside 1 / 2 sigma: %d / %d of %d\n", inside1, inside2, n);
+  // 30 values: one binomial sigma is 8.5 points at 68 % and 4 at 95 %. Sigmas half the true
+  // spread would put about 38 and 68 % inside, twice it 95 and 100 %. Measured 70.0 / 86.7 %.
+  EXPECT_GT(inside1, 0.45 * n);
+  EXPECT_LT(inside1, 0.9 * n);
+  EXPECT_GE(inside2, 0.8 * n);
+}
+
 TEST(TargetCalibration, TheBootstrapIsReproducibleAndFollowsItsSeed) {
   Case c = MakeCase(5, 3.0);
   c.session.filter.ots.latency_s = c.truth.ots.latency_s;
