@@ -149,6 +149,7 @@ TargetCalibrationSummary CalibrateTarget(const TrackingSession& session,
   double latency = lat0;
   // A first solve at the session's latency, which also gates the outliers out.
   problem.Solve(lat0, p0, &best, nullptr, false, nullptr, /*gate=*/true);
+  const double h = 2e-3;  // the latency's step either side of the minimum (s)
   if (o.estimate_latency) {
     // Golden section on the cost, each solve starting from the last solution.
     auto cost = [&](double lat) {
@@ -165,15 +166,11 @@ TargetCalibrationSummary CalibrateTarget(const TrackingSession& session,
     // The first gate dropped the markers that disagree with the session's latency, which may be
     // far off: left out, they would pull every later solve back towards it. Gate again here.
     problem.ClearGate();
-    problem.Solve(latency, best, &best, nullptr, false, nullptr, /*gate=*/true);
-  }
-  const double h = 2e-3;  // the latency's step either side of the minimum (s)
-  if (o.estimate_latency) {
+    const double c0 = problem.Solve(latency, best, &best, nullptr, false, nullptr, /*gate=*/true);
     // The cost near its minimum is a parabola in the latency: three solves h apart give its
     // curvature (the sigma) and its vertex, which refines the search's bracket (its tolerance
     // is of the order of the sigma itself).
     Params tmp;
-    const double c0 = problem.Solve(latency, best, &best, nullptr, false, nullptr);
     const double cp = problem.Solve(latency + h, best, &tmp, nullptr, false, nullptr);
     const double cm = problem.Solve(latency - h, best, &tmp, nullptr, false, nullptr);
     const Parabola parabola = ParabolaThroughThree(cm, c0, cp, h);
