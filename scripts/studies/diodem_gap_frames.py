@@ -18,7 +18,10 @@ For each group it prints the markers' RMS and max error, the RMS of the filter's
 for a marker (per axis, from the pose covariance through the marker's lever arm), the mean NEES
 of the marker errors (3 per marker if the covariance is right) and, for the gap ends, what the
 accelerometer's noise density q alone allows over a gap of T seconds (dead reckoning of white
-noise on the acceleration: q T^1.5 / sqrt(3) per axis).
+noise on the acceleration: q T^1.5 / sqrt(3) per axis). Last, the occlusion tests with all
+markers hidden for 0.2 s and all but one for 2 s (`mocomp evaluate --hidden-markers --blackout
+0.2`, `--single-marker 2`, default filter): the RMS, the four worst windows with the longest gap
+the recording itself has around each, and the RMS of the other windows.
 
 Run: .venv/bin/python scripts/studies/diodem_gap_frames.py [--segments 1 2 3 4 5]
 (about 45 s a segment; needs build/tools/mocomp and ../shared/data/real/diodem_ring);
@@ -27,6 +30,7 @@ Run: .venv/bin/python scripts/studies/diodem_gap_frames.py [--segments 1 2 3 4 5
 
 import argparse
 import copy
+import json
 import math
 import pathlib
 import subprocess
@@ -57,6 +61,23 @@ def calibrated_session(mocomp, data, segment, work):
     run([mocomp, "calibrate", "--target-session", raw, "--unknown-geometry", "--write-session",
          cal, "--bootstrap", "0", "--out", work / f"cal{segment}.yaml"])
     return io.ReadSession(str(cal), read_truth=False)
+
+
+def occlusion_windows(mocomp, cal, out, option, seconds, frame_t_rx):
+    """`mocomp evaluate --hidden-markers OPTION SECONDS` on cal: the RMS over all windows, the
+    four worst windows (start s, RMS mm, the longest gap of the recording itself from 1 s
+    before the window to its end, s) and the RMS of the other windows (mm)."""
+    run([mocomp, "evaluate", "--session", cal, "--hidden-markers", option, seconds, "--out", out,
+         "--no-plots"])
+    test = json.loads((out / "evaluation.json").read_text())["occlusion_test"]
+    w = sorted(test["windows"], key=lambda x: -x["rms_mm"])
+    rest = w[4:]
+    rest_rms = math.sqrt(sum(x["rms_mm"]**2 * x["n"] for x in rest) / sum(x["n"] for x in rest))
+
+    def own_gap(x):
+        t = frame_t_rx[(frame_t_rx >= x["start_s"] - 1.0) & (frame_t_rx <= x["end_s"] + 0.5)]
+        return np.diff(t).max() if len(t) > 1 else float("nan")
+    return test["rms_mm"], [(x["start_s"], x["rms_mm"], own_gap(x)) for x in w[:4]], rest_rms
 
 
 def hat(v):
@@ -128,9 +149,18 @@ def main():
           "NEES (3) | accelerometer alone mm | ordinary RMS (max) mm | filter's sigma mm | "
           "NEES (3) |")
     print("|---|---|---|---|---|---|---|---|---|---|")
+    occlusion = {"--blackout 0.2": [], "--single-marker 2": []}
     with tempfile.TemporaryDirectory() as tmp:
         for segment in a.segments:
             s = calibrated_session(a.mocomp, data, segment, pathlib.Path(tmp))
+            for test, rows in occlusion.items():
+                if a.motion_bank:
+                    break
+                option, seconds = test.split()
+                rows.append((segment, occlusion_windows(
+                    a.mocomp, pathlib.Path(tmp) / f"cal{segment}",
+                    pathlib.Path(tmp) / f"occlusion{segment}", option, seconds,
+                    np.unique(np.array(s.ots)[:, 0]))))
             if a.motion_bank:
                 o = s.filter
                 o.motion_bank = a.motion_bank
@@ -149,7 +179,15 @@ def main():
             print(f"| {segment} | {len(ends)} | {T:.3f} | {g[0]:.2f} ({g[1]:.1f}) | {g[2]:.2f} | "
                   f"{g[3]:.1f} | {alone:.1f} per axis | {n[0]:.2f} ({n[1]:.1f}) | {n[2]:.2f} | "
                   f"{n[3]:.1f} |", flush=True)
-
+    for test, rows in occlusion.items():
+        if not rows:
+            continue
+        print(f"\n| segment | {test}: RMS mm | worst four windows: start, RMS mm (the "
+              "recording's own longest gap around it) | the other windows, RMS mm |")
+        print("|---|---|---|---|")
+        for segment, (rms, worst, rest) in rows:
+            w = ", ".join(f"{t:.0f} s: {r:.1f} (gap {g:.2f} s)" for t, r, g in worst)
+            print(f"| {segment} | {rms:.2f} | {w} | {rest:.2f} |")
 
 if __name__ == "__main__":
     main()
