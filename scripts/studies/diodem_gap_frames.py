@@ -25,7 +25,8 @@ the recording itself has around each, and the RMS of the other windows.
 
 Run: .venv/bin/python scripts/studies/diodem_gap_frames.py [--segments 1 2 3 4 5]
 (about 45 s a segment; needs build/tools/mocomp and ../shared/data/real/diodem_ring);
---motion-bank imu-input acceleration-state:30 replays with that bank of priors instead.
+--motion-bank imu-input acceleration-state:30 replays with that bank of priors instead, --set
+imu.accel_noise_density=0.015 with that setting (both without the occlusion tests).
 """
 
 import argparse
@@ -141,6 +142,9 @@ def main():
     p.add_argument("--motion-bank", nargs="+", default=[],
                    help="replay with this bank of priors instead of the calibrated session's "
                         "filter (e.g. imu-input acceleration-state:30)")
+    p.add_argument("--set", nargs="+", default=[], metavar="KEY=VALUE",
+                   help="replay with a filter setting changed, e.g. imu.accel_noise_density=0.015 "
+                        "or process_noise_time_constant_s=0 (OtsImuEkfOptions' names)")
     a = p.parse_args()
     data = pathlib.Path(a.data)
     if not data.is_dir():
@@ -154,17 +158,25 @@ def main():
         for segment in a.segments:
             s = calibrated_session(a.mocomp, data, segment, pathlib.Path(tmp))
             for test, rows in occlusion.items():
-                if a.motion_bank:
+                if a.motion_bank or a.set:
                     break
                 option, seconds = test.split()
                 rows.append((segment, occlusion_windows(
                     a.mocomp, pathlib.Path(tmp) / f"cal{segment}",
                     pathlib.Path(tmp) / f"occlusion{segment}", option, seconds,
                     np.unique(np.array(s.ots)[:, 0]))))
+            o = s.filter
             if a.motion_bank:
-                o = s.filter
                 o.motion_bank = a.motion_bank
-                s.filter = o
+            for setting in a.set:
+                key, value = setting.split("=")
+                if key.startswith("imu."):
+                    imu = o.imu
+                    setattr(imu, key[4:], float(value))
+                    o.imu = imu
+                else:
+                    setattr(o, key, float(value))
+            s.filter = o
             t = np.unique(np.array(s.ots)[:, 0])
             gap = np.diff(t)
             ends = np.where((gap > MIN_GAP_S) & (t[1:] > STARTUP_S))[0] + 1
