@@ -24,7 +24,7 @@ markers hidden for 0.2 s and all but one for 2 s (`mocomp evaluate --hidden-mark
 the recording itself has around each, and the RMS of the other windows.
 
 Run: .venv/bin/python scripts/studies/diodem_gap_frames.py [--segments 1 2 3 4 5]
-(about 45 s a segment; needs build/tools/mocomp and ../shared/data/real/diodem_ring);
+(about a minute a segment; needs build/tools/mocomp and ../shared/data/real/diodem_ring);
 --motion-bank imu-input acceleration-state:30 replays with that bank of priors instead, --set
 imu.accel_noise_density=0.015 with that setting (both without the occlusion tests).
 """
