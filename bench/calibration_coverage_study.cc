@@ -115,10 +115,7 @@ int main(int argc, char** argv) {
     s.filter.W_g = ExpSo3({0.03, -0.02, 0.0}) * s.filter.W_g;
     s.filter.ots.latency_s = 0.015;
     const calib::TargetCalibrationSummary r = calib::CalibrateTarget(s);
-    // O_T_U's rotation sigma is of the perturbation on the right (about U's axes).
-    Vector6d e;
-    e.head<3>() = r.O_T_U.translation() - truth.O_T_U.translation();
-    e.tail<3>() = LogSo3(truth.O_T_U.linear().transpose() * r.O_T_U.linear());
+    const Vector6d e = PoseError(r.O_T_U, truth.O_T_U);
     O_T_U.Add(e, r.sigma_O_T_U);
     W_g.Add(r.W_g - truth.W_g, r.sigma_W_g);
     latency.Add(r.latency_s - truth.ots.latency_s, r.sigma_latency_s);

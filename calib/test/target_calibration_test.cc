@@ -49,6 +49,14 @@ void ExpectWithinSigmas(const Eigen::VectorXd& error, const Eigen::VectorXd& sig
   }
 }
 
+// Translation, then the rotation error of the frame itself (the sigmas' right perturbation).
+Vector6d PoseError(const Pose& estimate, const Pose& truth) {
+  Vector6d e;
+  e.head<3>() = estimate.translation() - truth.translation();
+  e.tail<3>() = LogSo3(truth.linear().transpose() * estimate.linear());
+  return e;
+}
+
 // The solve and the covariance's sigmas; the bootstrap has its own tests below.
 TargetCalibrationOptions WithoutBootstrap() {
   TargetCalibrationOptions o;
@@ -62,9 +70,7 @@ TEST(TargetCalibration, RecoversImuPoseGravityAndLatencyFromAWrongSetup) {
   EXPECT_EQ(s.sigma_method, "covariance");
   ASSERT_TRUE(s.converged) << s.message;
   // O_T_U: translation in O and the rotation error (a small rotation vector).
-  Vector6d e;
-  e.head<3>() = s.O_T_U.translation() - c.truth.O_T_U.translation();
-  e.tail<3>() = LogSo3(c.truth.O_T_U.linear().transpose() * s.O_T_U.linear());
+  const Vector6d e = PoseError(s.O_T_U, c.truth.O_T_U);
   const PoseDistance d = Distance(s.O_T_U, c.truth.O_T_U);
   printf(
       "O_T_U off by %.2f mm, %.3f deg (sigma %.2f, %.2f, %.2f mm; %.3f, %.3f, %.3f deg); W_g "
@@ -130,10 +136,7 @@ TEST(TargetCalibration, EstimatesAnUnknownMarkerGeometry) {
   const Pose Op_T_U = Op_T_O * c.truth.O_T_U;
   const PoseDistance d = Distance(s.O_T_U, Op_T_U);
   printf("O'_T_U off by %.2f mm, %.3f deg\n", 1e3 * d.translation_m, d.rotation_rad * 180 / M_PI);
-  Vector6d e;
-  e.head<3>() = s.O_T_U.translation() - Op_T_U.translation();
-  e.tail<3>() = LogSo3(Op_T_U.linear().transpose() * s.O_T_U.linear());
-  ExpectWithinSigmas(e, s.sigma_O_T_U, "O_T_U");
+  ExpectWithinSigmas(PoseError(s.O_T_U, Op_T_U), s.sigma_O_T_U, "O_T_U");
 }
 
 std::string Text(const Eigen::VectorXd& v) {
@@ -197,8 +200,7 @@ TEST(TargetCalibration, TheBootstrapSigmasCoverTheirErrorsOverSeeds) {
     ASSERT_TRUE(s.converged) << s.message;
     ASSERT_EQ(s.sigma_method, "bootstrap");
     Eigen::VectorXd e(10), sigma(10);
-    e.head<3>() = s.O_T_U.translation() - c.truth.O_T_U.translation();
-    e.segment<3>(3) = LogSo3(c.truth.O_T_U.linear().transpose() * s.O_T_U.linear());
+    e.head<6>() = PoseError(s.O_T_U, c.truth.O_T_U);
     e.segment<3>(6) = s.W_g - c.truth.W_g;
     e[9] = s.latency_s - c.truth.ots.latency_s;
     sigma << s.sigma_O_T_U, s.sigma_W_g, s.sigma_latency_s;
