@@ -98,10 +98,8 @@ TEST(PosePairCalibration, TheSigmasOfXAndZCoverTheirErrors) {
     ASSERT_TRUE(s.converged);
     for (const auto& [estimate, truth, sigma] :
          {std::tuple<Pose, Pose, Vector6d>{s.X, X, s.sigma_X}, {s.Z, Z, s.sigma_Z}}) {
-      Vector6d err;
-      err.head<3>() = estimate.translation() - truth.translation();
       // The sigmas are of the right perturbation: R_estimate = R_true Exp(dtheta).
-      err.tail<3>() = LogSo3(truth.linear().transpose() * estimate.linear());
+      const Vector6d err = testing::PoseError(estimate, truth);
       for (int k = 0; k < 6; ++k) {
         ASSERT_TRUE(std::isfinite(sigma[k]) && sigma[k] > 0.0);
         const double z = std::abs(err[k]) / sigma[k];

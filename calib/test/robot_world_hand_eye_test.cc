@@ -126,14 +126,8 @@ TEST(RobotWorldHandEye, ReportedSigmasMatchTheMonteCarloSpread) {
     const RobotWorldHandEyeSummary r = SolveRobotWorldHandEye(s);
     ASSERT_TRUE(r.converged);
     // Errors in the parameterisation of the sigmas: translation, then the right perturbation.
-    auto error = [](const Pose& est, const Pose& tru) {
-      Vector6d e;
-      e.head<3>() = est.translation() - tru.translation();
-      e.tail<3>() = LogSo3(tru.linear().transpose() * est.linear());
-      return e;
-    };
-    err_B.push_back(error(r.W_T_B, truth.W_T_B));
-    err_M.push_back(error(r.H_T_M, truth.H_T_M));
+    err_B.push_back(testing::PoseError(r.W_T_B, truth.W_T_B));
+    err_M.push_back(testing::PoseError(r.H_T_M, truth.H_T_M));
     sig_B.push_back(r.sigma_W_T_B);
     sig_M.push_back(r.sigma_H_T_M);
   }

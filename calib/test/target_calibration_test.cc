@@ -11,9 +11,12 @@
 
 #include "mocomp/core/se3.h"
 #include "mocomp/sim/tracking_experiment.h"
+#include "mocomp_testing.h"
 
 namespace mocomp::calib {
 namespace {
+
+using testing::PoseError;
 
 // 12 s of the hand-held target, all markers seen, and a setup that is wrong in every part the
 // calibration estimates.
@@ -47,14 +50,6 @@ void ExpectWithinSigmas(const Eigen::VectorXd& error, const Eigen::VectorXd& sig
   for (Eigen::Index k = 0; k < error.size(); ++k) {
     EXPECT_LT(std::abs(error[k]), 3.0 * sigma[k]) << what << " component " << k;
   }
-}
-
-// Translation, then the rotation error of the frame itself (the sigmas' right perturbation).
-Vector6d PoseError(const Pose& estimate, const Pose& truth) {
-  Vector6d e;
-  e.head<3>() = estimate.translation() - truth.translation();
-  e.tail<3>() = LogSo3(truth.linear().transpose() * estimate.linear());
-  return e;
 }
 
 // The solve and the covariance's sigmas; the bootstrap has its own tests below.

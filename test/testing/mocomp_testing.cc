@@ -92,6 +92,13 @@ TrackingSession AnalyticSession(double duration_s, double hide_from_s, double hi
          << B.matrix();
 }
 
+Vector6d PoseError(const Pose& estimate, const Pose& truth) {
+  Vector6d e;
+  e.head<3>() = estimate.translation() - truth.translation();
+  e.tail<3>() = LogSo3(truth.linear().transpose() * estimate.linear());
+  return e;
+}
+
 Pose RandomPose(std::mt19937_64* rng, double scale_m) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   const Eigen::Quaterniond q = Eigen::Quaterniond(u(*rng), u(*rng), u(*rng), u(*rng)).normalized();

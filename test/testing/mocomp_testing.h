@@ -18,6 +18,10 @@ namespace mocomp::testing {
 // Passes when A and B differ by at most tol_m in translation and tol_rad in rotation.
 ::testing::AssertionResult IsNearPose(const Pose& A, const Pose& B, double tol_m, double tol_rad);
 
+// The error of estimate against truth in the parameterisation of the calibrations' sigmas:
+// translation (m), then the rotation of the frame itself, R_estimate = R_truth Exp(dtheta) (rad).
+Vector6d PoseError(const Pose& estimate, const Pose& truth);
+
 // A random pose with translation in [-scale_m, scale_m]^3 and any rotation.
 Pose RandomPose(std::mt19937_64* rng, double scale_m = 1.0);
 
