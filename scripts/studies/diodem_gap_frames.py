@@ -39,11 +39,11 @@ import sys
 import tempfile
 
 import numpy as np
-from scipy.spatial.transform import Rotation
 
 here = pathlib.Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(here / "python"))
 from mocomp import core, io  # noqa: E402
+from mocomp.eval import nees_consistency  # noqa: E402
 
 STARTUP_S = 2.0
 MIN_GAP_S = 0.1
@@ -81,10 +81,6 @@ def occlusion_windows(mocomp, cal, out, option, seconds, frame_t_rx):
     return test["rms_mm"], [(x["start_s"], x["rms_mm"], own_gap(x)) for x in w[:4]], rest_rms
 
 
-def hat(v):
-    return np.array([[0, -v[2], v[1]], [v[2], 0, -v[0]], [-v[1], v[0], 0]])
-
-
 def predict_left_out(session, left_out_t_rx):
     """Replays session without the frames received at left_out_t_rx; for each of them the marker
     errors (m, K x 3), their covariances from the estimate (K x 3 x 3) and the capture time."""
@@ -103,13 +99,12 @@ def predict_left_out(session, left_out_t_rx):
         i = np.searchsorted(est.t_s, t_cap)
         if i == 0 or i >= len(est.t_s):
             continue
-        # The pose interpolated between the two outputs around t_cap (rotation on SO(3)); the
-        # nearer one's covariance.
+        # The pose interpolated on SE(3) between the two outputs around t_cap; the nearer one's
+        # covariance.
         w = (t_cap - est.t_s[i - 1]) / (est.t_s[i] - est.t_s[i - 1])
         k = i if w > 0.5 else i - 1
-        R0, R1 = est.W_T_O[i - 1][:3, :3], est.W_T_O[i][:3, :3]
-        W_R_O = R0 @ Rotation.from_rotvec(w * Rotation.from_matrix(R0.T @ R1).as_rotvec()).as_matrix()
-        W_p_O = (1 - w) * est.W_T_O[i - 1][:3, 3] + w * est.W_T_O[i][:3, 3]
+        W_T_O = core.Interpolate(est.W_T_O[i - 1], est.W_T_O[i], w)
+        W_R_O, W_p_O = W_T_O[:3, :3], W_T_O[:3, 3]
         W_R_U = W_R_O @ O_T_U[:3, :3]
         P = est.P_pose[k]
         errs, covs = [], []
@@ -118,7 +113,7 @@ def predict_left_out(session, left_out_t_rx):
             e = W_R_O @ O_p + W_p_O - r[2:5]
             # The marker in U; the attitude error is a right perturbation of W_R_U.
             U_p = O_T_U[:3, :3].T @ (O_p - O_T_U[:3, 3])
-            J = np.hstack([np.eye(3), -W_R_U @ hat(U_p)])
+            J = np.hstack([np.eye(3), -W_R_U @ core.Hat(U_p)])
             errs.append(e)
             covs.append(J @ P @ J.T)
         results.append((t_cap, np.array(errs), np.array(covs)))
@@ -129,9 +124,8 @@ def summarise(results):
     e = np.concatenate([r[1] for r in results])
     c = np.concatenate([r[2] for r in results])
     norms = np.linalg.norm(e, axis=1) * 1e3
-    nees = [ei @ np.linalg.solve(ci, ei) for ei, ci in zip(e, c)]
-    sigma = np.sqrt(np.mean([np.trace(ci) / 3 for ci in c])) * 1e3
-    return np.sqrt(np.mean(norms**2)), norms.max(), sigma, float(np.mean(nees))
+    sigma = np.sqrt(np.mean(np.trace(c, axis1=1, axis2=2) / 3)) * 1e3
+    return np.sqrt(np.mean(norms**2)), norms.max(), sigma, nees_consistency(e, c)["mean"]
 
 
 def main():
@@ -157,14 +151,13 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         for segment in a.segments:
             s = calibrated_session(a.mocomp, data, segment, pathlib.Path(tmp))
-            for test, rows in occlusion.items():
-                if a.motion_bank or a.set:
-                    break
-                option, seconds = test.split()
-                rows.append((segment, occlusion_windows(
-                    a.mocomp, pathlib.Path(tmp) / f"cal{segment}",
-                    pathlib.Path(tmp) / f"occlusion{segment}", option, seconds,
-                    np.unique(np.array(s.ots)[:, 0]))))
+            t = np.unique(np.array(s.ots)[:, 0])
+            if not (a.motion_bank or a.set):
+                for test, rows in occlusion.items():
+                    option, seconds = test.split()
+                    rows.append((segment, occlusion_windows(
+                        a.mocomp, pathlib.Path(tmp) / f"cal{segment}",
+                        pathlib.Path(tmp) / f"occlusion{segment}", option, seconds, t)))
             o = s.filter
             if a.motion_bank:
                 o.motion_bank = a.motion_bank
@@ -177,7 +170,6 @@ def main():
                 else:
                     setattr(o, key, float(value))
             s.filter = o
-            t = np.unique(np.array(s.ots)[:, 0])
             gap = np.diff(t)
             ends = np.where((gap > MIN_GAP_S) & (t[1:] > STARTUP_S))[0] + 1
             ordinary = np.where((np.abs(gap - 1 / 30) < 1e-3) & (t[1:] > STARTUP_S))[0] + 1
