@@ -26,7 +26,12 @@ void BindCompensation(py::module_& m) {
       .def_readwrite("W_w_O", &TargetEstimate::W_w_O, "rad/s, in W")
       .def_readwrite("time_since_frame_s", &TargetEstimate::time_since_frame_s)
       .def_readwrite("sigma_p_m", &TargetEstimate::sigma_p_m)
-      .def_readwrite("age_s", &TargetEstimate::age_s);
+      .def_readwrite("age_s", &TargetEstimate::age_s)
+      .def_readwrite("W_p_O_at_frame", &TargetEstimate::W_p_O_at_frame,
+                     "O's origin at the newest fused frame's capture time (m, in W)")
+      .def_readwrite("frame_age_s", &TargetEstimate::frame_age_s,
+                     "how long before the estimate's time that frame was captured (s)")
+      .def_readwrite("frame_period_s", &TargetEstimate::frame_period_s, "1 / the OTS rate (s)");
   m.def("TargetEstimateFromEkf", &TargetEstimateFromEkf, py::arg("ekf"),
         "The compensator's view of the EKF's newest state.");
 
@@ -50,7 +55,12 @@ void BindCompensation(py::module_& m) {
       .def_readwrite("adaptive_velocity_gain", &MotionCompensatorOptions::adaptive_velocity_gain)
       .def_readwrite("velocity_noise_mps", &MotionCompensatorOptions::velocity_noise_mps,
                      "the prediction's velocity v is shrunk by |v|^2 / (|v|^2 + s^2) (m/s; 0: "
-                     "off)");
+                     "off)")
+      .def_readwrite("respiratory_prediction", &MotionCompensatorOptions::respiratory_prediction,
+                     "'predictive': a respiratory model (RLS on the frames' positions) predicts "
+                     "the translation, weighed online against the velocity's prediction")
+      .def_readwrite("respiratory_order", &MotionCompensatorOptions::respiratory_order)
+      .def_readwrite("respiratory_step_s", &MotionCompensatorOptions::respiratory_step_s);
 
   py::class_<MotionCompensator>(
       m, "MotionCompensator",
@@ -80,7 +90,11 @@ void BindCompensation(py::module_& m) {
           "hold_reason",
           [](const MotionCompensator& c) { return HoldReasonName(c.supervisor().reason()); })
       .def_property_readonly("holds",
-                             [](const MotionCompensator& c) { return c.supervisor().holds(); });
+                             [](const MotionCompensator& c) { return c.supervisor().holds(); })
+      .def_property_readonly("respiratory_weight", &MotionCompensator::respiratory_weight,
+                             "the respiratory model's weight in the command's translation (0 "
+                             "without it, before it has learnt, or where the velocity predicts "
+                             "better)");
 
   py::class_<PoseTrajectory>(
       m, "PoseTrajectory",

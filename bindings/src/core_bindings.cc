@@ -1,3 +1,5 @@
+#include <optional>
+
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
@@ -341,8 +343,16 @@ void BindCore(py::module_& m) {
           py::arg("rls_cross_axis") = MotionPredictorOptions().rls_cross_axis,
           "rls_cross_axis: RLS (and the blend's) regress each axis on the steps of all three "
           "axes (False: on its own only).")
-      .def("Add", &MotionPredictor::Add, py::arg("t_s"), py::arg("W_p_m"),
-           "Takes a sample (s, m); False for a non-finite one or one not later than the last.")
+      .def(
+          "Add",
+          [](MotionPredictor& self, double t_s, const Eigen::Vector3d& W_p_m,
+             std::optional<Eigen::Vector3d> W_alternative_m) {
+            return self.Add(t_s, W_p_m, W_alternative_m ? &*W_alternative_m : nullptr);
+          },
+          py::arg("t_s"), py::arg("W_p_m"), py::arg("W_alternative_m") = std::nullopt,
+          "Takes a sample (s, m); False for a non-finite one or one not later than the last. "
+          "W_alternative_m: another predictor's position for t_s + horizon_s, which 'blend' "
+          "weighs RLS against instead of holding.")
       .def("Predict", &MotionPredictor::Predict,
            "The position (m) predicted for the newest sample's time + horizon_s.")
       .def(

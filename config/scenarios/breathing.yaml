@@ -19,5 +19,11 @@ scenario:
 filter:
   acceleration_model: acceleration-state
   jerk_density: 0.1
+# The compensator predicts the chest across its whole delay (the OTS latency, the command's
+# low-pass) with a respiratory model learnt online from the filter's position at each frame,
+# weighed against the velocity's prediction (docs/breathing.md: 0.287 -> 0.260 mm RMS here, the
+# median of the 21 shared traces 0.254 -> 0.211 mm). Not the default: on hand-held motion it
+# lowers the RMS but raises the maxima, and on the fast scenario it loses.
 compensator:
   predictive_cutoff_hz: 5
+  respiratory_prediction: true

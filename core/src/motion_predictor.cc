@@ -1,5 +1,6 @@
 #include "mocomp/core/motion_predictor.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "mocomp/core/check.h"
@@ -45,6 +46,9 @@ bool MotionPredictorOptions::IsValid(std::string* why) const {
   };
   if (!(horizon_s >= 0.0 && horizon_s < 10.0)) return fail("horizon_s must be in [0, 10) s");
   if (order < 1 || order > kMaxOrder) return fail("order must be in [1, 24]");
+  if (stride < 1 || order * stride > kMaxSpan) {
+    return fail("stride must be >= 1 and order * stride <= 192");
+  }
   if (!(rls_forgetting > 0.9 && rls_forgetting <= 1.0)) {
     return fail("rls_forgetting must be in (0.9, 1]");
   }
@@ -68,23 +72,24 @@ bool MotionPredictor::CrossAxis() const {
 }
 
 MotionPredictor::Weights MotionPredictor::Features(int64_t k, int axis, bool cross_axis) const {
+  const int st = options_.stride;
   if (!cross_axis) {
     Weights x(options_.order);
     for (int m = 0; m < options_.order; ++m) {
-      x[m] = At(k - m).p_mm[axis] - At(k - m - 1).p_mm[axis];
+      x[m] = At(k - m * st).p_mm[axis] - At(k - (m + 1) * st).p_mm[axis];
     }
     return x;
   }
   Weights x(3 * options_.order);
   for (int m = 0; m < options_.order; ++m) {
-    x.segment<3>(3 * m) = At(k - m).p_mm - At(k - m - 1).p_mm;
+    x.segment<3>(3 * m) = At(k - m * st).p_mm - At(k - (m + 1) * st).p_mm;
   }
   return x;
 }
 
 Eigen::Vector3d MotionPredictor::Linear(int64_t k) const {
   Eigen::Vector3d p = At(k).p_mm;
-  if (k < options_.order) return p;  // not enough steps yet: hold
+  if (k < LinearSpan()) return p;  // not enough steps yet: hold
   const bool cross = CrossAxis();
   const Weights shared = cross ? Features(k, 0, true) : Weights();
   for (int a = 0; a < 3; ++a) p[a] += w_[a].dot(cross ? shared : Features(k, a, false));
@@ -93,22 +98,39 @@ Eigen::Vector3d MotionPredictor::Linear(int64_t k) const {
 
 void MotionPredictor::Learn(int64_t j, const Eigen::Vector3d& target_mm) {
   const Sample& s = At(j);
-  if (options_.method == PredictionMethod::kBlend && j >= options_.order) {
-    // Score the two candidates on the prediction they made at j.
-    const double a = 1.0 - std::exp(-(s.t_s - At(j - 1).t_s) / options_.blend_time_constant_s);
-    const double e_rls = (s.linear_mm - target_mm).squaredNorm();
-    const double e_hold = (s.p_mm - target_mm).squaredNorm();
-    if (!scored_) {
-      mse_rls_ = e_rls;
-      mse_hold_ = e_hold;
-      scored_ = true;
-    } else {
-      mse_rls_ += a * (e_rls - mse_rls_);
-      mse_hold_ += a * (e_hold - mse_hold_);
+  if (options_.method == PredictionMethod::kBlend && j >= LinearSpan()) {
+    // Score the two candidates on the prediction they made at j: their recent squared errors
+    // and, for the least-squares weight, the running means of (target - alt) . (rls - alt) and
+    // |rls - alt|^2, over the time constant and over a tenth of it.
+    const double dt_s = s.t_s - At(j - 1).t_s;
+    const double a = 1.0 - std::exp(-dt_s / options_.blend_time_constant_s);
+    const double a_fast = 1.0 - std::exp(-dt_s / (0.1 * options_.blend_time_constant_s));
+    const Eigen::Vector3d spread = s.linear_mm - s.alternative_mm;
+    const double e[4] = {(s.linear_mm - target_mm).squaredNorm(),
+                         (s.alternative_mm - target_mm).squaredNorm(),
+                         (target_mm - s.alternative_mm).dot(spread), spread.squaredNorm()};
+    if (!scored_) first_scored_t_s_ = s.t_s;
+    for (int i = 0; i < 4; ++i) {
+      blend_means_[i] = scored_ ? blend_means_[i] + a * (e[i] - blend_means_[i]) : e[i];
+      fast_means_[i] = scored_ ? fast_means_[i] + a_fast * (e[i] - fast_means_[i]) : e[i];
     }
-    rls_weight_ = mse_hold_ / (mse_rls_ + mse_hold_ + 1e-12);
+    scored_ = true;
+    const auto least_squares = [](const std::array<double, 4>& m) {
+      return std::min(1.0, std::max(0.0, m[2] / (m[3] + 1e-12)));
+    };
+    if (s.t_s - first_scored_t_s_ < options_.blend_time_constant_s) {
+      // A few scores are no measure: RLS gets no weight before one time constant of them.
+      rls_weight_ = 0.0;
+    } else if (options_.blend_least_squares) {
+      // Trusted slowly, distrusted fast: where the motion changes (a hand-held target that
+      // starts to move) RLS, trained on what came before, errs at once, and the weight of the
+      // last 2 s took a tenth of a second to let go of it (1.9 mm off).
+      rls_weight_ = std::min(least_squares(blend_means_), least_squares(fast_means_));
+    } else {
+      rls_weight_ = blend_means_[1] / (blend_means_[0] + blend_means_[1] + 1e-12);
+    }
   }
-  if (j < options_.order) return;
+  if (j < LinearSpan()) return;
   const Eigen::Vector3d d = target_mm - s.p_mm;
   // One RLS update of the weights of `axes` (all three share the input x and the covariance P).
   const auto rls = [this, &d](const Weights& x, Covariance* P, int first_axis, int axes) {
@@ -134,12 +156,15 @@ void MotionPredictor::Learn(int64_t j, const Eigen::Vector3d& target_mm) {
   }
 }
 
-bool MotionPredictor::Add(double t_s, const Eigen::Vector3d& W_p_m) {
+bool MotionPredictor::Add(double t_s, const Eigen::Vector3d& W_p_m,
+                          const Eigen::Vector3d* W_alternative_m) {
   if (!std::isfinite(t_s) || !W_p_m.allFinite()) return false;
+  if (W_alternative_m && !W_alternative_m->allFinite()) return false;
   if (count_ > 0 && !(t_s > At(count_ - 1).t_s)) return false;
   Sample& s = At(count_);
   s.t_s = t_s;
   s.p_mm = kMm * W_p_m;
+  s.alternative_mm = W_alternative_m ? Eigen::Vector3d(kMm * *W_alternative_m) : s.p_mm;
   ++count_;
   const bool linear = options_.method == PredictionMethod::kNlms ||
                       options_.method == PredictionMethod::kRls ||
@@ -148,7 +173,7 @@ bool MotionPredictor::Add(double t_s, const Eigen::Vector3d& W_p_m) {
     // The past predictions whose time has come: their truth from the two samples around it.
     while (next_to_learn_ < count_ - 1 && At(next_to_learn_).t_s + options_.horizon_s <= t_s) {
       const int64_t j = next_to_learn_++;
-      if (count_ - 1 - j + options_.order + 1 >= kCapacity) continue;  // fell out of the ring
+      if (count_ - 1 - j + LinearSpan() + 1 >= kCapacity) continue;  // fell out of the ring
       const double t = At(j).t_s + options_.horizon_s;
       int64_t i = j + 1;
       while (At(i).t_s < t) ++i;  // At(i - 1).t_s < t <= At(i).t_s
@@ -158,6 +183,8 @@ bool MotionPredictor::Add(double t_s, const Eigen::Vector3d& W_p_m) {
       Learn(j, a.p_mm + std::min(1.0, std::max(0.0, u)) * (b.p_mm - a.p_mm));
     }
     s.linear_mm = Linear(count_ - 1);
+  } else {
+    s.linear_mm = s.p_mm;
   }
   return true;
 }
@@ -178,9 +205,14 @@ Eigen::Vector3d MotionPredictor::Predict() const {
     case PredictionMethod::kRls:
       return s.linear_mm / kMm;
     case PredictionMethod::kBlend:
-      return (rls_weight_ * s.linear_mm + (1.0 - rls_weight_) * s.p_mm) / kMm;
+      return (rls_weight_ * s.linear_mm + (1.0 - rls_weight_) * s.alternative_mm) / kMm;
   }
   return s.p_mm / kMm;
+}
+
+Eigen::Vector3d MotionPredictor::LinearPrediction() const {
+  if (count_ == 0) return Eigen::Vector3d::Zero();
+  return At(count_ - 1).linear_mm / kMm;
 }
 
 }  // namespace mocomp

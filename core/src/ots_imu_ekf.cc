@@ -123,6 +123,19 @@ const Matrix21d& OtsImuEkf::covariance() const {
 
 Pose OtsImuEkf::W_T_O() const { return ImuPose(state()) * U_T_O_; }
 
+Eigen::Vector3d OtsImuEkf::W_p_O_AtLastFrame() const {
+  if (!bank_.empty()) {
+    Eigen::Vector3d W_p = Eigen::Vector3d::Zero();
+    for (size_t k = 0; k < bank_.size(); ++k) {
+      W_p += bank_weights_[k] * bank_[k].W_p_O_AtLastFrame();
+    }
+    return W_p;
+  }
+  const int k = initialised_ ? buffer_.FindIndex(last_fused_t_) : -1;
+  if (k < 0 || std::abs(buffer_.At(k).t_s - last_fused_t_) > 1e-9) return W_T_O().translation();
+  return (ImuPose(buffer_.At(k).x) * U_T_O_).translation();
+}
+
 Eigen::Vector3d OtsImuEkf::AngularRate() const {
   return std::isfinite(time_s()) ? Eigen::Vector3d(Newest().U_w - state().U_b_w)
                                  : Eigen::Vector3d::Zero();

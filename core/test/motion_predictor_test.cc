@@ -48,7 +48,9 @@ TEST(MotionPredictor, APredictionDependsOnlyOnTheSamplesUpToItsTime) {
         a.Add(k * dt, p[k]);
         b.Add(k * dt, q);
         // Bit for bit up to the cut; the perturbation shows after it.
-        if (k <= cut) ASSERT_EQ(a.Predict(), b.Predict()) << PredictionMethodName(method) << k;
+        if (k <= cut) {
+          ASSERT_EQ(a.Predict(), b.Predict()) << PredictionMethodName(method) << k;
+        }
       }
       EXPECT_NE(a.Predict(), b.Predict()) << PredictionMethodName(method);
     }
@@ -98,6 +100,77 @@ TEST(MotionPredictor, RlsAcrossTheAxesBeatsRlsPerAxisOnNoisyBreathing) {
   EXPECT_LT(e[1], 0.5 * e[0]);  // measured 0.30 (0.18 against 0.33 mm RMS)
 }
 
+// A tracker's 60 Hz frames, 0.1 mm of noise each: the steps between neighbouring frames are
+// mostly noise, and 12 of them see only 0.2 s of the cycle; steps six frames apart see 1.2 s.
+TEST(MotionPredictor, StridedStepsPredictAFastSampledMotionBetter) {
+  const double dt = 1.0 / 60.0;
+  const int n = 60 * 90, ahead = 4;  // 0.067 s: the OTS latency and the command's delay
+  const std::vector<Eigen::Vector3d> p = Breathing(n, dt);
+  std::mt19937 rng(11);
+  std::normal_distribution<double> noise(0.0, 1e-4);
+  std::vector<Eigen::Vector3d> q(p.size());
+  for (size_t k = 0; k < p.size(); ++k) q[k] = p[k] + DrawVector<3>(noise, rng);
+  double e[2] = {0.0, 0.0};
+  for (int strided : {0, 1}) {
+    MotionPredictorOptions o = With(PredictionMethod::kRls, ahead * dt);
+    o.stride = strided ? 6 : 1;
+    MotionPredictor rls(o);
+    for (int k = 0; k + ahead < n; ++k) {
+      rls.Add(k * dt, q[k]);
+      if (k >= n / 3) e[strided] += (rls.Predict() - p[k + ahead]).squaredNorm();
+    }
+  }
+  printf("RMS against the noise-free motion: steps of one frame %.4f mm, of six %.4f mm\n",
+         1e3 * std::sqrt(e[0] / (n - n / 3 - ahead)), 1e3 * std::sqrt(e[1] / (n - n / 3 - ahead)));
+  EXPECT_LT(e[1], 0.8 * e[0]);  // measured 0.67 (0.120 against 0.146 mm)
+}
+
+// kBlend weighs RLS against the alternative it is given: with the least-squares weight an
+// alternative that knows the future takes the whole weight, though the samples it is scored on
+// are noisy (the ratio of the two squared errors is pulled towards 1/2 by the noise both see
+// alike: 0.35 here).
+TEST(MotionPredictor, TheBlendGivesTheWeightToTheBetterOfRlsAndTheAlternative) {
+  const double dt = 0.1, horizon = 0.2;
+  const std::vector<Eigen::Vector3d> p = Breathing(800, dt);
+  std::mt19937 rng(5);
+  std::normal_distribution<double> noise(0.0, 3e-4);
+  MotionPredictorOptions o = With(PredictionMethod::kBlend, horizon);
+  o.blend_least_squares = true;
+  MotionPredictor knows(o), holds(o), ratio(With(PredictionMethod::kBlend, horizon));
+  double mean_weight_knows = 0.0, mean_weight_holds = 0.0, mean_weight_ratio = 0.0;
+  for (int k = 0; k + 2 < 800; ++k) {
+    const Eigen::Vector3d q = p[k] + DrawVector<3>(noise, rng);
+    knows.Add(k * dt, q, &p[k + 2]);  // the truth at k * dt + horizon
+    holds.Add(k * dt, q, &p[k]);      // the last noise-free position
+    ratio.Add(k * dt, q, &p[k + 2]);
+    if (k < 300) continue;
+    mean_weight_knows += knows.rls_weight() / 498;
+    mean_weight_holds += holds.rls_weight() / 498;
+    mean_weight_ratio += ratio.rls_weight() / 498;
+  }
+  printf("RLS's mean weight against the truth %.3f (by the error ratio %.3f), against holding "
+         "%.3f\n", mean_weight_knows, mean_weight_ratio, mean_weight_holds);
+  EXPECT_GT(mean_weight_ratio, 0.2);
+  EXPECT_LT(mean_weight_knows, 0.1);
+  EXPECT_GT(mean_weight_holds, 0.75);  // measured 0.85: the faster fit, noisier, is the smaller
+  EXPECT_LT((knows.Predict() - p[799]).norm(), 2e-4);
+}
+
+// The first scores are a handful of errors: the blend holds until it has one time constant
+// (2 s) of them. The first prediction RLS makes (from 12 steps: 1.2 s) is scored 0.2 s later.
+TEST(MotionPredictor, TheBlendGivesRlsNoWeightBeforeOneTimeConstantOfScores) {
+  const double dt = 0.1;
+  const std::vector<Eigen::Vector3d> p = Breathing(100, dt);
+  MotionPredictor blend(With(PredictionMethod::kBlend, 0.2));
+  for (int k = 0; k < 100; ++k) {
+    blend.Add(k * dt, p[k]);
+    if (k * dt < 1.2 + 0.2 + 2.0 - 1e-9) {
+      ASSERT_EQ(blend.rls_weight(), 0.0) << k;
+    }
+  }
+  EXPECT_GT(blend.rls_weight(), 0.9);
+}
+
 TEST(MotionPredictor, ConstantVelocityExtrapolatesARampExactly) {
   MotionPredictor cv(With(PredictionMethod::kConstantVelocity, 0.05));
   const Eigen::Vector3d v(0.01, -0.02, 0.005);  // m/s
@@ -126,6 +199,9 @@ TEST(MotionPredictorOptions, RejectsWhatCannotWork) {
   o = MotionPredictorOptions();
   o.rls_forgetting = 1.1;
   EXPECT_THROW(MotionPredictor{o}, std::invalid_argument);
+  o = MotionPredictorOptions();
+  o.stride = 17;  // 12 x 17 steps: beyond the samples kept
+  EXPECT_FALSE(o.IsValid(nullptr));
 }
 
 }  // namespace

@@ -138,9 +138,9 @@ def main():
               "The 100 ms goal (0.20 mm) is below all of them, and the online RLS is within 5 %",
               "of the fixed weights of its order in hindsight: more of the same form is unlikely",
               "to reach it.",
-              "", "Not reached: the goals below. The compensator does not use a predictor yet",
-              "(issue 19, items 1-2: a harmonic or adaptive model inside the main job's breathing",
-              "scenario)."]
+              "", "Not reached: the goals below. The compensator uses RLS of this kind as an option",
+              "(item 1, shipped in the breathing scenario: [breathing.md](breathing.md)); the EKF",
+              "does not (item 2)."]
     lines += ["", "Goals (issue 19): median RMS " + " / ".join(
         f"{GOALS[h]:.2f}" for h in HORIZONS_MS) + " mm at " + " / ".join(
         str(h) for h in HORIZONS_MS) + " ms, every trace at or below hold in RMS and max.", "",

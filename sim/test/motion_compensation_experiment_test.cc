@@ -83,6 +83,23 @@ TEST(MotionCompensation, ShrinkingASlowVelocityHelpsOnBreathingMotion) {
   EXPECT_LT(shrunk.summary.tool_error_mm.rms, 0.97 * full.summary.tool_error_mm.rms);
 }
 
+// The respiratory model needs a few cycles to learn (and gives way to the velocity until then):
+// 20 s of the simulator's breathing, against the velocity's prediction alone.
+TEST(MotionCompensation, RespiratoryPredictionHelpsOnBreathingMotion) {
+  MotionCompensationOptions o = Short();
+  o.scenario.duration_s = 20.0;
+  o.scenario.target.breathing = true;
+  o.scenario.target.phases = {};
+  const MotionCompensationRun velocity = RunMotionCompensation(o, CompensationMode::kPredictive);
+  o.compensator.respiratory_prediction = true;
+  const MotionCompensationRun model = RunMotionCompensation(o, CompensationMode::kPredictive);
+  std::printf("breathing, predictive: RMS %.3f mm with the velocity, %.3f mm with the model\n",
+              velocity.summary.tool_error_mm.rms, model.summary.tool_error_mm.rms);
+  EXPECT_LT(model.summary.tool_error_mm.rms, 0.7 * velocity.summary.tool_error_mm.rms);  // 0.51
+  EXPECT_LE(model.summary.tool_error_mm.max, velocity.summary.tool_error_mm.max);
+  ExpectBoundedCommand(model.summary, o.compensator);
+}
+
 TEST(MotionCompensation, DesiredRelativeTrajectoryIsFollowedWithoutLag) {
   MotionCompensationOptions o = Short();
   const MotionCompensationRun constant = RunMotionCompensation(o, CompensationMode::kPredictive);

@@ -268,9 +268,9 @@ class MotionPredictor:
     """
     A moving point predicted horizon_s ahead from its samples so far (respiratory motion; causal: each prediction from the samples up to its time). Methods: hold, constant-velocity, nlms, rls, blend (RLS and hold weighted by their recent errors).
     """
-    def Add(self, t_s: float, W_p_m: numpy.ndarray) -> bool:
+    def Add(self, t_s: float, W_p_m: numpy.ndarray, W_alternative_m: numpy.ndarray | None = None) -> bool:
         """
-        Takes a sample (s, m); False for a non-finite one or one not later than the last.
+        Takes a sample (s, m); False for a non-finite one or one not later than the last. W_alternative_m: another predictor's position for t_s + horizon_s, which 'blend' weighs RLS against instead of holding.
         """
     def Predict(self) -> numpy.ndarray:
         """
@@ -636,6 +636,14 @@ class TargetEstimate:
     def __init__(self) -> None:
         ...
     @property
+    def W_p_O_at_frame(self) -> numpy.ndarray:
+        """
+        O's origin at the newest fused frame's capture time (m, in W)
+        """
+    @W_p_O_at_frame.setter
+    def W_p_O_at_frame(self, arg0: numpy.ndarray) -> None:
+        ...
+    @property
     def W_v_O(self) -> numpy.ndarray:
         """
         m/s
@@ -651,6 +659,22 @@ class TargetEstimate:
     @W_w_O.setter
     def W_w_O(self, arg0: numpy.ndarray) -> None:
         ...
+    @property
+    def frame_age_s(self) -> float:
+        """
+        how long before the estimate's time that frame was captured (s)
+        """
+    @frame_age_s.setter
+    def frame_age_s(self, arg0: float) -> None:
+        ...
+    @property
+    def frame_period_s(self) -> float:
+        """
+        1 / the OTS rate (s)
+        """
+    @frame_period_s.setter
+    def frame_period_s(self, arg0: float) -> None:
+        ...
 class MotionCompensatorOptions:
     """
     The compensator: mode ('paper': 10 Hz command low-pass; 'predictive': two poles and a prediction across their delay and the arm's), cutoffs (Hz), arm delay (s), and whether 'predictive' predicts with the motion-adaptive velocity (AdaptiveVelocityFilter, times adaptive_velocity_gain) or the EKF's.
@@ -660,6 +684,8 @@ class MotionCompensatorOptions:
     arm_delay_s: float
     command_cutoff_hz: float
     predictive_cutoff_hz: float
+    respiratory_order: int
+    respiratory_step_s: float
     def __init__(self) -> None:
         ...
     @property
@@ -669,6 +695,14 @@ class MotionCompensatorOptions:
         """
     @mode.setter
     def mode(self, arg1: str) -> None:
+        ...
+    @property
+    def respiratory_prediction(self) -> bool:
+        """
+        'predictive': a respiratory model (RLS on the frames' positions) predicts the translation, weighed online against the velocity's prediction
+        """
+    @respiratory_prediction.setter
+    def respiratory_prediction(self, arg0: bool) -> None:
         ...
     @property
     def velocity_noise_mps(self) -> float:
@@ -705,6 +739,11 @@ class MotionCompensator:
     def prediction_horizon_s(self) -> float:
         """
         How far ahead 'predictive' predicts the target (s); 0 for 'paper'. Pass a desired relative trajectory this far ahead.
+        """
+    @property
+    def respiratory_weight(self) -> float:
+        """
+        the respiratory model's weight in the command's translation (0 without it, before it has learnt, or where the velocity predicts better)
         """
 class PoseTrajectory:
     """

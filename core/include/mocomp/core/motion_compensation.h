@@ -8,6 +8,7 @@
 #include "mocomp/core/adaptive_velocity_filter.h"
 #include "mocomp/core/fields.h"
 #include "mocomp/core/frames.h"
+#include "mocomp/core/motion_predictor.h"
 #include "mocomp/core/ots_imu_ekf.h"
 #include "mocomp/core/safety_supervisor.h"
 #include "mocomp/core/se3_lowpass.h"
@@ -52,6 +53,16 @@ struct MotionCompensatorOptions {
   // without, 0.292, 0.287, 0.285 mm with 3, 6, 10 mm/s; hand-held motion moves at 100 mm/s and
   // does not notice, though its maximum rises from 1.16 to 1.19 and 1.25 mm). 0: off.
   double velocity_noise_mps = 0.006;
+  // kPredictive: a respiratory model predicts the translation across the whole delay, from
+  // the OTS latency to the arm, instead of the estimate's velocity (issue 19): recursive least
+  // squares on the motion's own past (MotionPredictor), fed with the filter's position at each
+  // fused frame, weighed online against the velocity's prediction by their recent errors, so
+  // that where the motion is not periodic the velocity's prediction takes over.
+  bool respiratory_prediction = false;
+  // Its regression: on this many steps between frames respiratory_step_s apart (order 12 of
+  // 0.1 s steps sees the last 1.2 s: the respiratory traces' study, docs/prediction.md).
+  int respiratory_order = 12;
+  double respiratory_step_s = 0.1;
   AdaptiveVelocityFilterOptions velocity_filter;
   SafetySupervisorOptions supervisor;
 
@@ -67,6 +78,9 @@ struct MotionCompensatorOptions {
     a->Visit("adaptive_velocity", &adaptive_velocity);
     a->Visit("adaptive_velocity_gain", &adaptive_velocity_gain);
     a->Visit("velocity_noise_mps", &velocity_noise_mps);
+    a->Visit("respiratory_prediction", &respiratory_prediction);
+    a->Visit("respiratory_order", &respiratory_order);
+    a->Visit("respiratory_step_s", &respiratory_step_s);
   }
 };
 
@@ -90,6 +104,13 @@ struct TargetEstimate {
   double time_since_frame_s = 0.0;
   double sigma_p_m = 0.0;
   double age_s = 0.0;  // how old the estimate is at the robot cycle (kPredictive predicts it away)
+  // O's origin at the newest fused frame's capture time as the filter holds it (m, in W), how
+  // long before the estimate's own time that frame was captured (s: the OTS latency and the
+  // frames missed since) and the tracker's frame period (s): the respiratory model learns from
+  // these, which are not predicted across the latency.
+  Eigen::Vector3d W_p_O_at_frame = Eigen::Vector3d::Zero();
+  double frame_age_s = 0.0;
+  double frame_period_s = 0.0;
 };
 
 // Paper V.B: turns the target estimate into the command of the robot's marker body, through
@@ -112,6 +133,9 @@ class MotionCompensator {
 
   const SafetySupervisor& supervisor() const { return supervisor_; }
   const AdaptiveVelocityFilter& velocity_filter() const { return velocity_filter_; }
+  // With respiratory_prediction: the weight of the respiratory model's prediction in the
+  // command's (0 before it has learnt, or where it predicts worse than the velocity).
+  double respiratory_weight() const { return respiratory_weight_; }
   // The desired pose before the low-pass and the supervisor.
   const Pose& desired() const { return desired_; }
 
@@ -121,9 +145,20 @@ class MotionCompensator {
   Se3LowPassCascade lowpass_;
   SafetySupervisor supervisor_;
   AdaptiveVelocityFilter velocity_filter_;
-  bool velocity_filter_running_ = false;
+  bool estimate_running_ = false;
   Eigen::Vector3d last_W_p_now_ = Eigen::Vector3d::Zero();
   Pose desired_ = Pose::Identity();
+  // The translation predicted for now + ahead_s from the velocity's prediction W_p_velocity,
+  // weighed against the respiratory model; feeds the model each newly fused frame.
+  Eigen::Vector3d PredictRespiratory(const TargetEstimate& target, const Eigen::Vector3d& W_p_now,
+                                     const Eigen::Vector3d& W_v, double ahead_s);
+  double time_s_ = 0.0;  // since Reset
+  // The respiratory model, set up at the first fused frame (its horizon follows the latency).
+  MotionPredictor respiratory_;
+  bool respiratory_started_ = false;
+  double respiratory_horizon_s_ = 0.0;
+  double last_frame_t_s_ = -1e300;
+  double respiratory_weight_ = 0.0;
 };
 
 // The compensator's view of the EKF's newest state.

@@ -28,6 +28,11 @@ struct MotionPredictorOptions {
   // The linear predictors regress the motion from the newest sample to horizon_s later on the
   // last `order` steps between samples (direct prediction: one model per horizon).
   int order = 12;
+  // The steps span this many samples each (p_k - p_{k-stride}, ...): a predictor fed at a
+  // tracker's 60 Hz regresses on 10 Hz steps with 6, seeing 1.2 s of the motion with order 12
+  // instead of 0.2 s of noise-dominated steps, and learning from every sample. order * stride
+  // must stay within kMaxSpan.
+  int stride = 1;
   // RLS (and the blend's) regress each axis on the steps of all three axes, not on its own
   // alone: breathing moves the axes together, so the others' steps are more samples of the same
   // motion, each with its own noise (100 ms ahead on the 21 traces: 0.230 mm median RMS
@@ -41,10 +46,19 @@ struct MotionPredictorOptions {
   // without the bound).
   double rls_max_trace = 10.0;
   double nlms_step = 0.1;
-  // kBlend: running means of the squared errors of RLS and of hold, over about this long (s).
+  // kBlend: the weight of RLS follows the errors of about this long (s).
   double blend_time_constant_s = 2.0;
+  // kBlend's weight of RLS: false, the ratio of the two candidates' recent squared errors
+  // (mse_alt / (mse_rls + mse_alt): cautious, it keeps a share of holding wherever RLS errs,
+  // which removed most of RLS's losses to hold on the traces); true, the least-squares weight
+  // of target - alt = w (rls - alt), clamped to [0, 1], which a noisy target does not bias,
+  // the smaller of its fits over blend_time_constant_s and over a tenth of it. The motion
+  // compensator's is true: it learns from the filter's estimate at each frame, whose noise
+  // inflates both squared errors alike and pulls their ratio towards 1/2.
+  bool blend_least_squares = false;
 
   static constexpr int kMaxOrder = 24;
+  static constexpr int kMaxSpan = 192;  // order * stride
   bool IsValid(std::string* why) const;
 };
 
@@ -60,16 +74,24 @@ class MotionPredictor {
   explicit MotionPredictor(const MotionPredictorOptions& options = {});
 
   // Takes a sample; false (and ignored) for a non-finite one or one not later than the last.
-  bool Add(double t_s, const Eigen::Vector3d& W_p_m);
+  // W_alternative_m, when given, is another predictor's position for t_s + horizon_s: kBlend
+  // then weighs RLS against it instead of against holding (a motion compensator's own
+  // prediction, which it falls back to where the motion is not periodic).
+  bool Add(double t_s, const Eigen::Vector3d& W_p_m,
+           const Eigen::Vector3d* W_alternative_m = nullptr);
   // The position (m) predicted for the newest sample's time + horizon_s; before the first sample
-  // the origin, before `order` + 1 samples the last one.
+  // the origin, before order * stride + 1 samples the last one (or the alternative).
   Eigen::Vector3d Predict() const;
-  // kBlend: the weight of RLS (0: hold only).
+  // The linear predictor's (nLMS or RLS) part of it alone; the last sample until it has steps.
+  Eigen::Vector3d LinearPrediction() const;
+  // Whether the linear predictor has had the order * stride steps it regresses on.
+  bool has_linear() const { return count_ > LinearSpan(); }
+  // kBlend: the weight of RLS (0: hold, or the alternative, only).
   double rls_weight() const { return rls_weight_; }
   int64_t samples() const { return count_; }
 
  private:
-  static constexpr int kCapacity = 128;  // samples kept: order + those within the horizon
+  static constexpr int kCapacity = 256;  // samples kept: order * stride + those within the horizon
   static constexpr int kMaxFeatures = 3 * MotionPredictorOptions::kMaxOrder;
   using Weights = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxFeatures>;
   using Covariance =
@@ -78,11 +100,14 @@ class MotionPredictor {
     double t_s = 0.0;
     Eigen::Vector3d p_mm = Eigen::Vector3d::Zero();
     Eigen::Vector3d linear_mm = Eigen::Vector3d::Zero();  // what nLMS or RLS predicted from here
+    Eigen::Vector3d alternative_mm = Eigen::Vector3d::Zero();  // kBlend's other candidate
   };
+  int LinearSpan() const { return options_.order * options_.stride; }
 
   const Sample& At(int64_t k) const { return ring_[static_cast<size_t>(k % kCapacity)]; }
   Sample& At(int64_t k) { return ring_[static_cast<size_t>(k % kCapacity)]; }
-  // The steps before sample k on one axis: p_k - p_{k-1}, ..., p_{k-order+1} - p_{k-order};
+  // The steps before sample k on one axis: p_k - p_{k-s}, ..., p_{k-(order-1)s} - p_{k-order s}
+  // with s the stride;
   // with cross_axis those of the three axes, lag by lag (the same for every axis).
   Weights Features(int64_t k, int axis, bool cross_axis) const;
   bool CrossAxis() const;                   // RLS with options_.rls_cross_axis
@@ -95,8 +120,11 @@ class MotionPredictor {
   int64_t next_to_learn_ = 0;
   std::array<Weights, 3> w_;
   std::array<Covariance, 3> P_;  // per axis; across axes P_[0] alone
-  double mse_rls_ = 0.0, mse_hold_ = 0.0;
+  // kBlend's running means (mm^2) over blend_time_constant_s and over a tenth of it: RLS's and
+  // the alternative's squared errors, and the two sums of the least-squares weight.
+  std::array<double, 4> blend_means_{}, fast_means_{};
   bool scored_ = false;
+  double first_scored_t_s_ = 0.0;
   double rls_weight_ = 0.0;
 };
 

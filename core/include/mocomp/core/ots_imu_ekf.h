@@ -165,6 +165,11 @@ class OtsImuEkf {
   const Matrix21d& covariance() const;
   // The latency-compensated target pose W_T_O = W_T_U * U_T_O at time_s().
   Pose W_T_O() const;
+  // The position of O's origin (m, in W) at last_fused_time_s() as the filter held it after
+  // fusing that frame: not predicted across the latency (a respiratory model learns from it).
+  // With a bank the members' mixture. The newest position while not initialised or when that
+  // time has left the buffer.
+  Eigen::Vector3d W_p_O_AtLastFrame() const;
   // The NIS of the last fused frame (sum over its markers) and its degrees of freedom.
   double last_nis() const { return last_nis_; }
   int last_nis_dof() const { return last_nis_dof_; }
