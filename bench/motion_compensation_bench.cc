@@ -1,6 +1,7 @@
 // The real-time factor of the main job: one full default motion-compensation run (33 s
 // simulated: 3 s at rest, 30 s of hand-held motion) in each mode, on one core; and one 3 kHz
-// step of the compensator (predictive, with and without the adaptive velocity).
+// step of the compensator (predictive, with and without the adaptive velocity, and with the
+// respiratory model).
 //
 //   build/bench/motion_compensation_bench
 #include <benchmark/benchmark.h>
@@ -30,25 +31,35 @@ BENCHMARK(BM_DefaultMotionCompensationRun)
     ->Unit(benchmark::kSecond)
     ->Iterations(2);
 
+// Arg 0: the EKF's velocity, 1: the adaptive velocity, 2: and the respiratory model, which
+// learns at each of the 60 Hz frames (one step in 50).
 void BM_CompensatorStep(benchmark::State& state) {
   MotionCompensatorOptions o;
   o.adaptive_velocity = state.range(0) != 0;
+  o.respiratory_prediction = state.range(0) == 2;
   MotionCompensator compensator(o);
   compensator.Reset(Pose::Identity());
   TargetEstimate target;
   target.initialised = true;
   target.W_v_O = Eigen::Vector3d(0.05, 0.0, 0.0);
+  target.frame_period_s = 1.0 / 60.0;
   const Pose O_T_M_des = Pose::Identity();
-  const double dt = 1.0 / 3000.0;
+  const double dt = 1.0 / 3000.0, latency_s = 0.03;
   double t = 0.0;
   for (auto _ : state) {
     t += dt;
+    const double period_s = target.frame_period_s;
+    const double frame_t = period_s * std::floor((t - latency_s) / period_s);
     target.W_T_O.translation() = Eigen::Vector3d(0.05 * std::sin(t), 0.0, 0.0);
+    target.W_p_O_at_frame = Eigen::Vector3d(0.05 * std::sin(frame_t), 0.0, 0.0);
+    target.frame_age_s = t - frame_t;
     benchmark::DoNotOptimize(compensator.Step(dt, target, O_T_M_des).translation().x());
   }
-  state.SetLabel(o.adaptive_velocity ? "adaptive velocity" : "EKF velocity");
+  state.SetLabel(o.respiratory_prediction ? "respiratory model"
+                 : o.adaptive_velocity    ? "adaptive velocity"
+                                          : "EKF velocity");
 }
-BENCHMARK(BM_CompensatorStep)->Arg(0)->Arg(1);
+BENCHMARK(BM_CompensatorStep)->Arg(0)->Arg(1)->Arg(2);
 
 }  // namespace
 }  // namespace mocomp

@@ -49,6 +49,8 @@ def test_main_job_runs_both_modes_and_writes_the_contract_files(mocomp_bin, shar
     assert 50 <= s["paper"]["motion_range_mm"] <= 200
     # The settings that produced the figures are part of the summary.
     assert s["compensator"]["adaptive_velocity_gain"] == 0.95
+    assert s["compensator"]["respiratory_prediction"] is False  # the main job's is off
+    assert "mode" not in s["compensator"]  # both modes ran
     assert s["observer"]["lowpass_poles"] == 2
     for name in ("paper.csv", "predictive.csv", "fig6_paper.png", "fig6_predictive.png"):
         assert (out / name).stat().st_size > 0, name

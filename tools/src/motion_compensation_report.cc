@@ -47,12 +47,9 @@ void RunMotionCompensationCommand(const sim::MotionCompensationOptions& base, ui
   summary["scenario"] = base.scenario.description;
   // The compensator's settings, so that a summary says what produced it.
   const MotionCompensatorOptions& c = base.compensator;
-  summary["compensator"] = {{"command_cutoff_hz", c.command_cutoff_hz},
-                            {"predictive_cutoff_hz", c.predictive_cutoff_hz},
-                            {"arm_delay_s", c.arm_delay_s},
-                            {"adaptive_velocity", c.adaptive_velocity},
-                            {"adaptive_velocity_gain", c.adaptive_velocity_gain},
-                            {"velocity_noise_mps", c.velocity_noise_mps}};
+  // Its `compensator:` keys, but the mode: both modes ran.
+  summary["compensator"] = ToJson(c);
+  summary["compensator"].erase("mode");
   // The EKF's model of the target's motion.
   summary["filter"] = FilterModelJson(base.scenario.target);
   summary["sensors"] = TargetSensorsJson(base.scenario.Target());
@@ -80,7 +77,10 @@ void RunMotionCompensationCommand(const sim::MotionCompensationOptions& base, ui
       << sc.duration_s << " s, motion range " << stats.Cell("paper.motion_range_mm", 0)
       << " mm and " << stats.Cell("paper.motion_range_deg", 1) << " deg, seeds " << seed << ".."
       << seed + num_seeds - 1 << (num_seeds > 1 ? ", median (worst)" : "") << "\n";
-  out << "EKF motion model: " << FilterModelText(sc.target) << "\n";
+  out << "EKF motion model: " << FilterModelText(sc.target) << "; the predictive mode predicts "
+      << (c.respiratory_prediction ? "with a respiratory model and the velocity"
+                                   : "with the velocity")
+      << "\n";
   out << "target sensors: " << TargetSensorsText(sc.Target()) << "\n";
   out << "virtual-tool error against the true target (and against the OTS, as in the paper)\n\n";
   out << std::left << std::setw(12) << "mode" << std::setw(18) << "RMS mm" << std::setw(18)

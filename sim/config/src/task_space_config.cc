@@ -133,12 +133,7 @@ TaskSpaceExperimentOptions Apply(const Reader& r, const YAML::Node& root,
 
 TaskSpaceExperimentOptions ParseTaskSpaceConfig(const std::string& text, const std::string& name,
                                                 const TaskSpaceExperimentOptions& defaults) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw std::invalid_argument(name + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
-  }
+  const YAML::Node root = io::ParseYaml(text, name);
   return io::WithYamlErrors(name, [&] { return Apply(Reader(name), root, defaults); });
 }
 

@@ -54,10 +54,12 @@ struct MotionCompensatorOptions {
   // does not notice, though its maximum rises from 1.16 to 1.19 and 1.25 mm). 0: off.
   double velocity_noise_mps = 0.006;
   // kPredictive: a respiratory model predicts the translation across the whole delay, from
-  // the OTS latency to the arm, instead of the estimate's velocity (issue 19): recursive least
-  // squares on the motion's own past (MotionPredictor), fed with the filter's position at each
-  // fused frame, weighed online against the velocity's prediction by their recent errors, so
-  // that where the motion is not periodic the velocity's prediction takes over.
+  // the OTS latency to the arm (issue 19): recursive least squares on the motion's own past
+  // (MotionPredictor), fed with the filter's position at each fused frame and blended with the
+  // velocity's prediction by the weight that fitted the frames since best, so that where the
+  // motion does not repeat the velocity's prediction takes over (docs/breathing.md: breathing
+  // 0.254 -> 0.211 mm median RMS on 21 traces, hand-held 0.404 -> 0.308 mm; off by default,
+  // since the fast scenario loses, 0.511 -> 0.526 mm).
   bool respiratory_prediction = false;
   // Its regression: on this many steps between frames respiratory_step_s apart (order 12 of
   // 0.1 s steps sees the last 1.2 s: the respiratory traces' study, docs/prediction.md).

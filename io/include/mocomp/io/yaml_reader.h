@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
+#include <map>
 #include <set>
 #include <sstream>
 #include <string>
@@ -198,14 +199,47 @@ auto WithYamlErrors(const std::string& name, F&& f) -> decltype(f()) {
   }
 }
 
-// Loads a YAML file; a missing file or a syntax error names the file (and line).
+// Throws std::invalid_argument "NAME:LINE: key 'k' is given twice (first on line L)" for a map
+// that has a key twice: yaml-cpp keeps both and a lookup finds the first, so the second setting
+// would be ignored without a word.
+inline void CheckNoRepeatedKeys(const YAML::Node& node, const std::string& name) {
+  if (node.IsSequence()) {
+    for (const YAML::Node& child : node) CheckNoRepeatedKeys(child, name);
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::map<std::string, int> first_line;
+  for (const auto& kv : node) {
+    if (kv.first.IsScalar()) {
+      const int line = kv.first.Mark().line + 1;
+      const auto [it, fresh] = first_line.emplace(kv.first.Scalar(), line);
+      MOCOMP_THROW_UNLESS(fresh, name << ":" << line << ": key '" << kv.first.Scalar()
+                                      << "' is given twice (first on line " << it->second << ")");
+    }
+    CheckNoRepeatedKeys(kv.second, name);
+  }
+}
+
+// Parses a YAML document named `name`; a syntax error or a repeated key names it and the line.
+inline YAML::Node ParseYaml(const std::string& text, const std::string& name) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw std::invalid_argument(name + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+  CheckNoRepeatedKeys(root, name);
+  return root;
+}
+
+// Loads a YAML file; a missing file, a syntax error or a repeated key names the file (and line).
 inline YAML::Node LoadFile(const std::string& path) {
   MOCOMP_THROW_UNLESS(IsFile(path), path << ": no such file");
-  try {
-    return YAML::LoadFile(path);
-  } catch (const YAML::ParserException& e) {
-    throw std::invalid_argument(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
-  }
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  MOCOMP_THROW_UNLESS(!in.bad(), path << ": reading failed");
+  return ParseYaml(text.str(), path);
 }
 
 }  // namespace mocomp::io
