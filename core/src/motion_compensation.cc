@@ -79,6 +79,9 @@ Eigen::Vector3d MotionCompensator::PredictRespiratory(const TargetEstimate& targ
       o.order = options_.respiratory_order;
       o.stride = std::max(1, static_cast<int>(std::lround(options_.respiratory_step_s / period_s)));
       o.stride = std::min(o.stride, MotionPredictorOptions::kMaxSpan / o.order);
+      // A horizon the predictor refuses (a frame age that is not finite, or seconds long)
+      // leaves the velocity to predict: Step does not throw.
+      if (!o.IsValid(nullptr)) return W_p_velocity;
       respiratory_ = MotionPredictor(o);
       respiratory_horizon_s_ = o.horizon_s;
       respiratory_started_ = true;

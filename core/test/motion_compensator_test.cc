@@ -109,6 +109,25 @@ TEST(MotionCompensator, RespiratoryPredictionFallsBackToTheVelocityWhenFramesSto
   EXPECT_LT((with.desired().translation() - without.desired().translation()).norm(), 1e-15);
 }
 
+// Real-time code does not throw: a frame age no predictor takes (20 s, NaN) leaves the velocity
+// to predict.
+TEST(MotionCompensator, RespiratoryPredictionIgnoresAFrameAgeItCannotUse) {
+  for (double age_s : {20.0, std::nan("")}) {
+    MotionCompensator with(Breathing(true)), without(Breathing(false));
+    with.Reset(Pose::Identity());
+    without.Reset(Pose::Identity());
+    FakeFilter a, b;
+    for (double t = kCycleS; t < 1.0; t += kCycleS) {
+      TargetEstimate ea = a.At(t), eb = b.At(t);
+      ea.frame_age_s = eb.frame_age_s = age_s;
+      ASSERT_NO_THROW(with.Step(kCycleS, ea, Pose::Identity()));
+      without.Step(kCycleS, eb, Pose::Identity());
+      ASSERT_EQ(with.respiratory_weight(), 0.0);
+      ASSERT_EQ(with.desired().translation(), without.desired().translation());
+    }
+  }
+}
+
 TEST(MotionCompensatorOptions, RejectsARespiratoryModelThatCannotWork) {
   MotionCompensatorOptions o;
   o.respiratory_order = 0;

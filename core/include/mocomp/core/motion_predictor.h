@@ -15,7 +15,7 @@ enum class PredictionMethod {
   kConstantVelocity,  // the last two samples, extrapolated
   kNlms,              // normalised LMS on the last `order` steps, per axis
   kRls,               // recursive least squares on the same, with forgetting
-  kBlend,             // RLS and hold, weighted by how well each predicted lately
+  kBlend,             // RLS and hold (or a given alternative), weighted by their recent errors
 };
 // "hold", "constant-velocity", "nlms", "rls", "blend"; false for another name.
 bool ParsePredictionMethod(const std::string& name, PredictionMethod* method);
@@ -106,9 +106,9 @@ class MotionPredictor {
 
   const Sample& At(int64_t k) const { return ring_[static_cast<size_t>(k % kCapacity)]; }
   Sample& At(int64_t k) { return ring_[static_cast<size_t>(k % kCapacity)]; }
-  // The steps before sample k on one axis: p_k - p_{k-s}, ..., p_{k-(order-1)s} - p_{k-order s}
-  // with s the stride;
-  // with cross_axis those of the three axes, lag by lag (the same for every axis).
+  // The steps before sample k on one axis, s the stride: p_k - p_{k-s}, ...,
+  // p_{k-(order-1)s} - p_{k-order s}; with cross_axis those of the three axes, lag by lag (the
+  // same for every axis).
   Weights Features(int64_t k, int axis, bool cross_axis) const;
   bool CrossAxis() const;                   // RLS with options_.rls_cross_axis
   Eigen::Vector3d Linear(int64_t k) const;  // the linear predictor's position from sample k
