@@ -89,6 +89,11 @@ def test_a_bad_grid_names_the_file_and_the_problem(tmp_path, short):
     grid.write_text("scenarios: [short.yaml]\nparameters: {compensator.no_such_key: [1]}\n")
     with pytest.raises(ValueError, match=r"scenario_.*\.yaml:\d+: unknown key 'no_such_key'"):
         sweep.run_sweep(grid, tmp_path / "out", workers=1, progress=False)
+    # A key given twice: PyYAML would keep the second without a word.
+    grid.write_text("scenarios: [short.yaml]\nseeds: [1]\nseeds: [2]\n")
+    with pytest.raises(ValueError,
+                       match=r"grid.yaml:3: key 'seeds' is given twice \(first on line 2\)"):
+        sweep.read_grid(grid)
 
 
 def test_the_example_grid_is_the_sensitivity_study():

@@ -61,11 +61,39 @@ def _fail(path, what):
     raise ValueError(f"{path}: {what}")
 
 
+class _RepeatedKey(Exception):
+    pass
+
+
+class _StrictLoader(yaml.SafeLoader):
+    """SafeLoader that refuses a key given twice in a map (PyYAML keeps the last without a
+    word), as mocomp's C++ reader does."""
+
+    def construct_mapping(self, node, deep=False):
+        first = {}
+        for key_node, _ in node.value:
+            key = self.construct_object(key_node, deep=True)
+            line = key_node.start_mark.line + 1
+            if key in first:
+                raise _RepeatedKey(
+                    f"{line}: key '{key}' is given twice (first on line {first[key]})")
+            first[key] = line
+        return super().construct_mapping(node, deep)
+
+
+def _load_yaml(path):
+    """The YAML file's document; ValueError "PATH:LINE: ..." for a key given twice."""
+    try:
+        return yaml.load(pathlib.Path(path).read_text(), Loader=_StrictLoader)
+    except _RepeatedKey as e:
+        raise ValueError(f"{path}:{e}") from None
+
+
 def read_grid(path):
     """The runs of a grid file, in order; ValueError naming the file and the problem."""
     path = pathlib.Path(path)
     try:
-        grid = yaml.safe_load(path.read_text())
+        grid = _load_yaml(path)
     except (OSError, yaml.YAMLError) as e:
         raise ValueError(f"{path}: {e}") from None
     if not isinstance(grid, dict):
@@ -132,7 +160,7 @@ def _scenario_file(run, workdir):
     keys = [(n, v) for n, v in run.parameters if "." in n]
     if not keys:
         return run.scenario
-    tree = yaml.safe_load(pathlib.Path(run.scenario).read_text()) if run.scenario else {}
+    tree = _load_yaml(run.scenario) if run.scenario else {}
     tree = copy.deepcopy(tree or {})
     trace = tree.get("scenario", {}).get("trace", {})
     if run.scenario and isinstance(trace, dict) and "file" in trace:
