@@ -235,11 +235,7 @@ inline YAML::Node ParseYaml(const std::string& text, const std::string& name) {
 // Loads a YAML file; a missing file, a syntax error or a repeated key names the file (and line).
 inline YAML::Node LoadFile(const std::string& path) {
   MOCOMP_THROW_UNLESS(IsFile(path), path << ": no such file");
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  MOCOMP_THROW_UNLESS(!in.bad(), path << ": reading failed");
-  return ParseYaml(text.str(), path);
+  return ParseYaml(ReadWholeFile(path), path);
 }
 
 }  // namespace mocomp::io
