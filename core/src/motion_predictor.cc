@@ -112,11 +112,13 @@ void MotionPredictor::Learn(int64_t j, const Eigen::Vector3d& target_mm) {
     if (!scored_) first_scored_t_s_ = s.t_s;
     for (int i = 0; i < 4; ++i) {
       blend_means_[i] = scored_ ? blend_means_[i] + a * (e[i] - blend_means_[i]) : e[i];
-      fast_means_[i] = scored_ ? fast_means_[i] + a_fast * (e[i] - fast_means_[i]) : e[i];
+    }
+    for (int i = 0; i < 2; ++i) {
+      fast_sums_[i] = scored_ ? fast_sums_[i] + a_fast * (e[2 + i] - fast_sums_[i]) : e[2 + i];
     }
     scored_ = true;
-    const auto least_squares = [](const std::array<double, 4>& m) {
-      return std::min(1.0, std::max(0.0, m[2] / (m[3] + 1e-12)));
+    const auto least_squares = [](double cross_mm2, double spread_mm2) {
+      return std::min(1.0, std::max(0.0, cross_mm2 / (spread_mm2 + 1e-12)));
     };
     if (s.t_s - first_scored_t_s_ < options_.blend_time_constant_s) {
       // A few scores are no measure: RLS gets no weight before one time constant of them.
@@ -125,7 +127,8 @@ void MotionPredictor::Learn(int64_t j, const Eigen::Vector3d& target_mm) {
       // Trusted slowly, distrusted fast: where the motion changes (a hand-held target that
       // starts to move) RLS, trained on what came before, errs at once, and the weight of the
       // last 2 s took a tenth of a second to let go of it (1.9 mm off).
-      rls_weight_ = std::min(least_squares(blend_means_), least_squares(fast_means_));
+      rls_weight_ = std::min(least_squares(blend_means_[2], blend_means_[3]),
+                             least_squares(fast_sums_[0], fast_sums_[1]));
     } else {
       rls_weight_ = blend_means_[1] / (blend_means_[0] + blend_means_[1] + 1e-12);
     }

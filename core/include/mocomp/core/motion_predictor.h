@@ -120,9 +120,11 @@ class MotionPredictor {
   int64_t next_to_learn_ = 0;
   std::array<Weights, 3> w_;
   std::array<Covariance, 3> P_;  // per axis; across axes P_[0] alone
-  // kBlend's running means (mm^2) over blend_time_constant_s and over a tenth of it: RLS's and
-  // the alternative's squared errors, and the two sums of the least-squares weight.
-  std::array<double, 4> blend_means_{}, fast_means_{};
+  // kBlend's running means (mm^2) over blend_time_constant_s: RLS's and the alternative's
+  // squared errors, and the two sums of the least-squares weight; and those two sums over a
+  // tenth of the time constant.
+  std::array<double, 4> blend_means_{};
+  std::array<double, 2> fast_sums_{};
   bool scored_ = false;
   double first_scored_t_s_ = 0.0;
   double rls_weight_ = 0.0;
