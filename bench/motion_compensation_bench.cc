@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "mocomp/core/motion_compensation.h"
+#include "mocomp/core/motion_predictor.h"
 #include "mocomp/sim/motion_compensation_experiment.h"
 
 namespace mocomp {
@@ -60,6 +61,28 @@ void BM_CompensatorStep(benchmark::State& state) {
                                           : "EKF velocity");
 }
 BENCHMARK(BM_CompensatorStep)->Arg(0)->Arg(1)->Arg(2);
+
+// One sample of a 10 Hz respiratory trace into `mocomp predict`'s predictor, 100 ms ahead,
+// after 200 s of samples (the analogues' library full: 1024 states of 36 steps searched).
+void BM_MotionPredictorAdd(benchmark::State& state) {
+  const char* names[] = {"rls", "analog", "rls-analog"};
+  MotionPredictorOptions o;
+  ParsePredictionMethod(names[state.range(0)], &o.method);
+  MotionPredictor predictor(o);
+  const auto at = [](double t) {
+    return Eigen::Vector3d(5e-3 * std::sin(1.6 * t) + 1e-3 * std::sin(3.3 * t), 0.0,
+                           2e-3 * std::cos(1.6 * t));
+  };
+  double t = 0.0;
+  for (; t < 200.0; t += 0.1) predictor.Add(t, at(t));
+  for (auto _ : state) {
+    t += 0.1;
+    predictor.Add(t, at(t));
+    benchmark::DoNotOptimize(predictor.Predict().x());
+  }
+  state.SetLabel(names[state.range(0)]);
+}
+BENCHMARK(BM_MotionPredictorAdd)->Arg(0)->Arg(1)->Arg(2);
 
 }  // namespace
 }  // namespace mocomp

@@ -2,6 +2,7 @@
 mocomp_add_library(core
   SOURCES
     src/adaptive_velocity_filter.cc
+    src/analog_forecaster.cc
     src/arm_model.cc
     src/delayed_state_buffer.cc
     src/differential_ik.cc

@@ -326,7 +326,9 @@ void BindCore(py::module_& m) {
       m, "MotionPredictor",
       "A moving point predicted horizon_s ahead from its samples so far (respiratory motion; "
       "causal: each prediction from the samples up to its time). Methods: hold, "
-      "constant-velocity, nlms, rls, blend (RLS and hold weighted by their recent errors).")
+      "constant-velocity, nlms, rls, blend (RLS and hold weighted by their recent errors), analog "
+      "(the method of analogues: the displacement that followed the most similar past states), "
+      "rls-analog (the mean of RLS and the analogues).")
       .def(
           py::init([](const std::string& method, double horizon_s, int order, bool rls_cross_axis) {
             MotionPredictorOptions o;

@@ -16,7 +16,13 @@ constexpr struct {
                 {"constant-velocity", PredictionMethod::kConstantVelocity},
                 {"nlms", PredictionMethod::kNlms},
                 {"rls", PredictionMethod::kRls},
-                {"blend", PredictionMethod::kBlend}};
+                {"blend", PredictionMethod::kBlend},
+                {"analog", PredictionMethod::kAnalog},
+                {"rls-analog", PredictionMethod::kRlsAnalog}};
+
+bool UsesAnalogues(PredictionMethod m) {
+  return m == PredictionMethod::kAnalog || m == PredictionMethod::kRlsAnalog;
+}
 
 }  // namespace
 
@@ -37,7 +43,9 @@ const char* PredictionMethodName(PredictionMethod method) {
   return "?";
 }
 
-const char* PredictionMethodNames() { return "hold, constant-velocity, nlms, rls or blend"; }
+const char* PredictionMethodNames() {
+  return "hold, constant-velocity, nlms, rls, blend, analog or rls-analog";
+}
 
 bool MotionPredictorOptions::IsValid(std::string* why) const {
   auto fail = [why](const char* m) {
@@ -55,7 +63,7 @@ bool MotionPredictorOptions::IsValid(std::string* why) const {
   if (!(rls_max_trace > 0.0)) return fail("rls_max_trace must be positive");
   if (!(nlms_step > 0.0 && nlms_step < 2.0)) return fail("nlms_step must be in (0, 2)");
   if (!(blend_time_constant_s > 0.0)) return fail("blend_time_constant_s must be positive");
-  return true;
+  return NestedIsValid(analog, "analog", why);
 }
 
 MotionPredictor::MotionPredictor(const MotionPredictorOptions& options) : options_(options) {
@@ -65,6 +73,7 @@ MotionPredictor::MotionPredictor(const MotionPredictorOptions& options) : option
     w_[a] = Weights::Zero(n);
     P_[a] = Covariance::Identity(n, n) * (options_.rls_max_trace / n);
   }
+  if (UsesAnalogues(options_.method)) analog_.emplace(options_.analog, 3 * options_.order);
 }
 
 bool MotionPredictor::CrossAxis() const {
@@ -88,12 +97,20 @@ MotionPredictor::Weights MotionPredictor::Features(int64_t k, int axis, bool cro
 }
 
 Eigen::Vector3d MotionPredictor::Linear(int64_t k) const {
-  Eigen::Vector3d p = At(k).p_mm;
+  const Eigen::Vector3d p = At(k).p_mm;
   if (k < LinearSpan()) return p;  // not enough steps yet: hold
   const bool cross = CrossAxis();
-  const Weights shared = cross ? Features(k, 0, true) : Weights();
-  for (int a = 0; a < 3; ++a) p[a] += w_[a].dot(cross ? shared : Features(k, a, false));
-  return p;
+  // The steps of all three axes: RLS's input across the axes, and the analogues' state.
+  const Weights shared = cross || analog_ ? Features(k, 0, true) : Weights();
+  Eigen::Vector3d rls_mm = Eigen::Vector3d::Zero();
+  if (options_.method != PredictionMethod::kAnalog) {
+    for (int a = 0; a < 3; ++a) rls_mm[a] = w_[a].dot(cross ? shared : Features(k, a, false));
+  }
+  Eigen::Vector3d analog_mm;
+  // Until the analogues have their neighbours, RLS alone (kAnalog: hold).
+  if (!analog_ || !analog_->Forecast(shared, &analog_mm)) return p + rls_mm;
+  if (options_.method == PredictionMethod::kAnalog) return p + analog_mm;
+  return p + 0.5 * (rls_mm + analog_mm);
 }
 
 void MotionPredictor::Learn(int64_t j, const Eigen::Vector3d& target_mm) {
@@ -135,6 +152,10 @@ void MotionPredictor::Learn(int64_t j, const Eigen::Vector3d& target_mm) {
   }
   if (j < LinearSpan()) return;
   const Eigen::Vector3d d = target_mm - s.p_mm;
+  if (analog_) {
+    analog_->Learn(Features(j, 0, true), d);
+    if (options_.method == PredictionMethod::kAnalog) return;
+  }
   // One RLS update of the weights of `axes` (all three share the input x and the covariance P).
   const auto rls = [this, &d](const Weights& x, Covariance* P, int first_axis, int axes) {
     const Weights Px = *P * x;
@@ -169,9 +190,8 @@ bool MotionPredictor::Add(double t_s, const Eigen::Vector3d& W_p_m,
   s.p_mm = kMm * W_p_m;
   s.alternative_mm = W_alternative_m ? Eigen::Vector3d(kMm * *W_alternative_m) : s.p_mm;
   ++count_;
-  const bool linear = options_.method == PredictionMethod::kNlms ||
-                      options_.method == PredictionMethod::kRls ||
-                      options_.method == PredictionMethod::kBlend;
+  const bool linear = options_.method != PredictionMethod::kHold &&
+                      options_.method != PredictionMethod::kConstantVelocity;
   if (linear) {
     // The past predictions whose time has come: their truth from the two samples around it.
     while (next_to_learn_ < count_ - 1 && At(next_to_learn_).t_s + options_.horizon_s <= t_s) {
@@ -206,6 +226,8 @@ Eigen::Vector3d MotionPredictor::Predict() const {
     }
     case PredictionMethod::kNlms:
     case PredictionMethod::kRls:
+    case PredictionMethod::kAnalog:
+    case PredictionMethod::kRlsAnalog:
       return s.linear_mm / kMm;
     case PredictionMethod::kBlend:
       return (rls_weight_ * s.linear_mm + (1.0 - rls_weight_) * s.alternative_mm) / kMm;

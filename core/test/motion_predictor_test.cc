@@ -32,7 +32,8 @@ MotionPredictorOptions With(PredictionMethod method, double horizon_s) {
 
 const PredictionMethod kAll[] = {PredictionMethod::kHold, PredictionMethod::kConstantVelocity,
                                  PredictionMethod::kNlms, PredictionMethod::kRls,
-                                 PredictionMethod::kBlend};
+                                 PredictionMethod::kBlend,  PredictionMethod::kAnalog,
+                                 PredictionMethod::kRlsAnalog};
 
 TEST(MotionPredictor, APredictionDependsOnlyOnTheSamplesUpToItsTime) {
   const double dt = 0.1;
@@ -98,6 +99,48 @@ TEST(MotionPredictor, RlsAcrossTheAxesBeatsRlsPerAxisOnNoisyBreathing) {
   printf("RMS against the noise-free motion: per axis %.4f mm, across the axes %.4f mm\n",
          1e3 * std::sqrt(e[0] / 998), 1e3 * std::sqrt(e[1] / 998));
   EXPECT_LT(e[1], 0.5 * e[0]);  // measured 0.30 (0.18 against 0.33 mm RMS)
+}
+
+// Lujan's breathing model, z = -b cos^6(pi t / T): a long pause at the end of the exhale and a
+// sharp inhale, many harmonics; each cycle a little longer or shorter and larger or smaller, and
+// 0.1 mm of noise per sample. A linear regression of 12 steps cannot follow its shape; the
+// analogues have seen the same stretch of shape before. (On the real traces the mean of the two
+// is better than either; on this clean a shape the analogues alone are.)
+TEST(MotionPredictor, AnaloguesFollowNonSinusoidalBreathingBetterThanRls) {
+  const double dt = 0.1, horizon = 0.2;
+  const int n = 2400, ahead = 2;
+  std::mt19937 rng(5);
+  std::normal_distribution<double> noise(0.0, 1e-4);
+  std::uniform_real_distribution<double> cycle(0.9, 1.1);
+  std::vector<Eigen::Vector3d> p(n), q(n);
+  double phase = 0.0, period_s = 4.0, amplitude = 1.0;
+  for (int k = 0; k < n; ++k) {
+    phase += dt / period_s;
+    if (phase >= 1.0) {  // a new cycle
+      phase -= 1.0;
+      period_s = 4.0 * cycle(rng);
+      amplitude = cycle(rng);
+    }
+    const double c = std::pow(std::cos(M_PI * phase), 6);
+    p[k] = -1e-3 * amplitude * Eigen::Vector3d(8.0 * c, 2.0 * c, 1.0 * c);
+    q[k] = p[k] + DrawVector<3>(noise, rng);
+  }
+  const PredictionMethod methods[] = {PredictionMethod::kRls, PredictionMethod::kAnalog,
+                                      PredictionMethod::kRlsAnalog};
+  double e[3] = {0.0, 0.0, 0.0};
+  for (int m = 0; m < 3; ++m) {
+    MotionPredictor predictor(With(methods[m], horizon));
+    for (int k = 0; k + ahead < n; ++k) {
+      predictor.Add(k * dt, q[k]);
+      if (k >= n / 2) e[m] += (predictor.Predict() - p[k + ahead]).squaredNorm();
+    }
+  }
+  const double count = n - n / 2 - ahead;
+  printf("RMS against the noise-free motion: RLS %.4f mm, analogues %.4f mm, both %.4f mm\n",
+         1e3 * std::sqrt(e[0] / count), 1e3 * std::sqrt(e[1] / count),
+         1e3 * std::sqrt(e[2] / count));
+  EXPECT_LT(e[1], 0.7 * e[0]);  // measured 0.48 (0.306 against 0.443 mm)
+  EXPECT_LT(e[2], 0.8 * e[0]);  // measured 0.58 (0.337 mm)
 }
 
 // A tracker's 60 Hz frames, 0.1 mm of noise each: the steps between neighbouring frames are

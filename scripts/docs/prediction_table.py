@@ -18,7 +18,8 @@ import numpy as np
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "python"))
-METHODS = ["hold", "constant-velocity", "nlms", "rls", "rls-per-axis", "blend"]
+METHODS = ["hold", "constant-velocity", "nlms", "rls", "rls-per-axis", "blend", "analog",
+           "rls-analog"]
 ARGS = {m: ["--method", m] for m in METHODS}
 ARGS["rls-per-axis"] = ["--method", "rls", "--rls-per-axis"]
 HORIZONS_MS = [50, 100, 200]
@@ -63,6 +64,24 @@ def best_linear_in_hindsight(t, p, horizon_s, order, cross_axis):
         w, *_ = np.linalg.lstsq(X, p[ks + ahead, axis] - p[ks, axis], rcond=None)
         pred[ks, axis] = p[ks, axis] + X @ w
     return score_rows(t, p, np.column_stack([t + horizon_s, pred]))[0]
+
+
+def goals_text(res):
+    """Which of issue 19's goals the best method meets, from the figures."""
+    met, missed = [], []
+    for h in HORIZONS_MS:
+        best = min((m for m in METHODS if m != "hold"),
+                   key=lambda m: np.median([x[0] for x in res[(m, h)]]))
+        median = np.median([x[0] for x in res[(best, h)]])
+        (met if median <= GOALS[h] else missed).append(
+            f"{h} ms {median:.3f} mm ({best}; goal {GOALS[h]:.2f})")
+    clean = [m for m in METHODS if m != "hold" and all(
+        x[0] <= y[0] + 1e-9 and x[1] <= y[1] + 1e-9
+        for h in HORIZONS_MS for x, y in zip(res[(m, h)], res[("hold", h)]))]
+    return (f"Median goals met: {', '.join(met) or 'none'}. "
+            f"Not met: {', '.join(missed) or 'none'}. "
+            f"Methods at or below hold on every trace, in RMS and max: "
+            f"{', '.join(clean) or 'none (the counts in the table)'}.")
 
 
 def main():
@@ -138,7 +157,23 @@ def main():
               "The 100 ms goal (0.20 mm) is below all of them, and the online RLS is within 5 %",
               "of the fixed weights of its order in hindsight: more of the same form is unlikely",
               "to reach it.",
-              "", "Not reached: the goals below. The compensator uses RLS of this kind as an option",
+              "",
+              "`analog` is the method of analogues (core's `AnalogForecaster`): the displacement",
+              "that followed the 8 past states nearest to the present one, weighted by their",
+              "inverse squared distance, the state being the same 12 steps of all three axes that",
+              "RLS regresses on, from a library of the last 1024 (about 100 s at 10 Hz). It is not",
+              "linear in the steps, so it follows a stretch of a cycle's shape it has seen before",
+              "where a regression of 12 steps cannot",
+              "(`MotionPredictor.AnaloguesFollowNonSinusoidalBreathingBetterThanRls`).",
+              "`rls-analog` is the plain mean",
+              "of the two: they err differently enough that the mean beats both. The 8 neighbours",
+              "and the library were not tuned: in a prototype on these traces 4 to 16 neighbours",
+              "and 5 to 15 steps gave medians within 0.005 mm of each other at 100 ms, a library",
+              "of 60 s 0.002 mm more than 120 s; weighing the two by their recent errors (the",
+              "least-squares weight over 2, 5 or 10 s) instead of the plain mean gained nothing.",
+              "It costs about 20 us a sample on a loaded machine against 5 us for RLS",
+              "(bench `BM_MotionPredictorAdd`).",
+              "", goals_text(res), "The compensator uses RLS of this kind as an option",
               "(item 1, shipped in the breathing scenario: [breathing.md](breathing.md)); the EKF",
               "does not (item 2)."]
     lines += ["", "Goals (issue 19): median RMS " + " / ".join(
@@ -160,9 +195,9 @@ def main():
     figs = pathlib.Path(a.out).parent / "figures"
     figs.mkdir(exist_ok=True)
     for h in HORIZONS_MS:
-        fig, ax = plt.subplots(figsize=(6.4, 3.6))
+        fig, ax = plt.subplots(figsize=(8.0, 3.6))
         ax.boxplot([[x[0] for x in res[(m, h)]] for m in METHODS])
-        ax.set_xticks(range(1, len(METHODS) + 1), METHODS)
+        ax.set_xticks(range(1, len(METHODS) + 1), METHODS, fontsize=7)
         ax.axhline(GOALS[h], color="gray", ls="--", lw=1, label=f"goal: median {GOALS[h]} mm")
         ax.set_ylabel("RMS error over a trace, mm")
         ax.set_title(f"{h} ms ahead, {len(traces)} respiratory traces")

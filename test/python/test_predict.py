@@ -5,6 +5,7 @@ import pytest
 
 from conftest import run
 from mocomp import core
+from mocomp import io as mocomp_io
 
 
 def write_trace(path, seconds=60.0):
@@ -21,12 +22,14 @@ def write_trace(path, seconds=60.0):
     return frames / 60.0, xyz
 
 
-def test_predict_writes_one_row_per_sample_for_its_time_plus_the_horizon(mocomp_bin, tmp_path):
+@pytest.mark.parametrize("method", ["rls", "rls-analog"])
+def test_predict_writes_one_row_per_sample_for_its_time_plus_the_horizon(mocomp_bin, tmp_path,
+                                                                         method):
     trace = tmp_path / "trace.csv"
     t, xyz = write_trace(trace)
     out = tmp_path / "pred.csv"
     r = run([mocomp_bin, "predict", "--trace", trace, "--horizon", "0.2", "--out", out,
-             "--method", "rls"])
+             "--method", method])
     assert r.returncode == 0, r.stderr
     assert out.read_text().splitlines()[0] == "t_s,x_mm,y_mm,z_mm"
     d = np.loadtxt(out, delimiter=",", skiprows=1)
@@ -39,7 +42,11 @@ def test_predict_writes_one_row_per_sample_for_its_time_plus_the_horizon(mocomp_
     assert np.sqrt(np.mean(e_rls ** 2)) < 0.3 * np.sqrt(np.mean(e_hold ** 2))
 
     # The same predictor from Python, numpy in and out.
-    p = core.MotionPredictor("rls", 0.2).PredictTrace(t, xyz / 1e3)
+    # The same samples as the CLI's, bit for bit: the analogues pick their neighbours among
+    # states that the recordings' 0.1 mm steps often place at equal distances, so one ulp of a
+    # sample (mm / 1e3 against mm * 1e-3) may pick another of them.
+    t_read, p_read_m = mocomp_io.ReadRespiratoryTrace(str(trace))
+    p = core.MotionPredictor(method, 0.2).PredictTrace(np.asarray(t_read), np.asarray(p_read_m))
     assert np.allclose(1e3 * p, d[:, 1:], atol=1e-6)
 
 

@@ -32,7 +32,8 @@ void AddPredictCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--out", a->out, "The predictions as CSV: t_s,x_mm,y_mm,z_mm")->required();
   cmd->add_option("--method", a->method, PredictionMethodNames())
-      ->check(CLI::IsMember({"hold", "constant-velocity", "nlms", "rls", "blend"}))
+      ->check(CLI::IsMember(
+          {"hold", "constant-velocity", "nlms", "rls", "blend", "analog", "rls-analog"}))
       ->capture_default_str();
   cmd->add_option("--order", a->order, "Past steps the linear predictors see")
       ->check(CLI::Range(1, MotionPredictorOptions::kMaxOrder))

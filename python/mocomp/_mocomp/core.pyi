@@ -266,7 +266,7 @@ class DifferentialIk:
         """
 class MotionPredictor:
     """
-    A moving point predicted horizon_s ahead from its samples so far (respiratory motion; causal: each prediction from the samples up to its time). Methods: hold, constant-velocity, nlms, rls, blend (RLS and hold weighted by their recent errors).
+    A moving point predicted horizon_s ahead from its samples so far (respiratory motion; causal: each prediction from the samples up to its time). Methods: hold, constant-velocity, nlms, rls, blend (RLS and hold weighted by their recent errors), analog (the method of analogues: the displacement that followed the most similar past states), rls-analog (the mean of RLS and the analogues).
     """
     def Add(self, t_s: float, W_p_m: numpy.ndarray, W_alternative_m: numpy.ndarray | None = None) -> bool:
         """

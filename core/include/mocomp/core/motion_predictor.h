@@ -3,9 +3,12 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include <Eigen/Core>
+
+#include "mocomp/core/analog_forecaster.h"
 
 namespace mocomp {
 
@@ -16,8 +19,11 @@ enum class PredictionMethod {
   kNlms,              // normalised LMS on the last `order` steps, per axis
   kRls,               // recursive least squares on the same, with forgetting
   kBlend,             // RLS and hold (or a given alternative), weighted by their recent errors
+  kAnalog,            // the method of analogues on the same steps (AnalogForecaster)
+  kRlsAnalog,         // the mean of RLS's and the analogues' predictions
 };
-// "hold", "constant-velocity", "nlms", "rls", "blend"; false for another name.
+// "hold", "constant-velocity", "nlms", "rls", "blend", "analog", "rls-analog"; false for another
+// name.
 bool ParsePredictionMethod(const std::string& name, PredictionMethod* method);
 const char* PredictionMethodName(PredictionMethod method);
 const char* PredictionMethodNames();  // for error messages
@@ -56,6 +62,9 @@ struct MotionPredictorOptions {
   // compensator's is true: it learns from the filter's estimate at each frame, whose noise
   // inflates both squared errors alike and pulls their ratio towards 1/2.
   bool blend_least_squares = false;
+  // kAnalog and kRlsAnalog: the analogues' neighbours and library (their state is the steps
+  // RLS regresses on, of all three axes).
+  AnalogForecasterOptions analog;
 
   static constexpr int kMaxOrder = 24;
   static constexpr int kMaxSpan = 192;  // order * stride
@@ -82,9 +91,10 @@ class MotionPredictor {
   // The position (m) predicted for the newest sample's time + horizon_s; before the first sample
   // the origin, before order * stride + 1 samples the last one (or the alternative).
   Eigen::Vector3d Predict() const;
-  // The linear predictor's (nLMS or RLS) part of it alone; the last sample until it has steps.
+  // The learnt predictor's (nLMS, RLS, the analogues or RLS and the analogues) part of it alone;
+  // the last sample until it has steps.
   Eigen::Vector3d LinearPrediction() const;
-  // Whether the linear predictor has had the order * stride steps it regresses on.
+  // Whether the learnt predictor has had the order * stride steps it regresses on.
   bool has_linear() const { return count_ > LinearSpan(); }
   // kBlend: the weight of RLS (0: hold, or the alternative, only).
   double rls_weight() const { return rls_weight_; }
@@ -99,7 +109,7 @@ class MotionPredictor {
   struct Sample {
     double t_s = 0.0;
     Eigen::Vector3d p_mm = Eigen::Vector3d::Zero();
-    Eigen::Vector3d linear_mm = Eigen::Vector3d::Zero();  // what nLMS or RLS predicted from here
+    Eigen::Vector3d linear_mm = Eigen::Vector3d::Zero();  // what the learnt one predicted here
     Eigen::Vector3d alternative_mm = Eigen::Vector3d::Zero();  // kBlend's other candidate
   };
   int LinearSpan() const { return options_.order * options_.stride; }
@@ -111,7 +121,7 @@ class MotionPredictor {
   // same for every axis).
   Weights Features(int64_t k, int axis, bool cross_axis) const;
   bool CrossAxis() const;                   // RLS with options_.rls_cross_axis
-  Eigen::Vector3d Linear(int64_t k) const;  // the linear predictor's position from sample k
+  Eigen::Vector3d Linear(int64_t k) const;  // the learnt predictor's position from sample k
   void Learn(int64_t j, const Eigen::Vector3d& target_mm);
 
   MotionPredictorOptions options_;
@@ -120,6 +130,7 @@ class MotionPredictor {
   int64_t next_to_learn_ = 0;
   std::array<Weights, 3> w_;
   std::array<Covariance, 3> P_;  // per axis; across axes P_[0] alone
+  std::optional<AnalogForecaster> analog_;  // kAnalog and kRlsAnalog only
   // kBlend's running means (mm^2) over blend_time_constant_s: RLS's and the alternative's
   // squared errors, and the two sums of the least-squares weight; and those two sums over a
   // tenth of the time constant.
