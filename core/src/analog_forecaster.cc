@@ -35,7 +35,8 @@ AnalogForecaster::AnalogForecaster(const AnalogForecasterOptions& options, int d
   displacements_ = Eigen::Matrix3Xd::Zero(3, options_.library_size);
 }
 
-void AnalogForecaster::Learn(const Eigen::VectorXd& x, const Eigen::Vector3d& displacement_mm) {
+void AnalogForecaster::Learn(const Eigen::Ref<const Eigen::VectorXd>& x,
+                             const Eigen::Vector3d& displacement_mm) {
   if (x.size() != states_.rows() || !x.allFinite() || !displacement_mm.allFinite()) return;
   states_.col(next_) = x;
   displacements_.col(next_) = displacement_mm;
@@ -43,7 +44,8 @@ void AnalogForecaster::Learn(const Eigen::VectorXd& x, const Eigen::Vector3d& di
   if (size_ < options_.library_size) ++size_;
 }
 
-bool AnalogForecaster::Forecast(const Eigen::VectorXd& x, Eigen::Vector3d* displacement_mm) const {
+bool AnalogForecaster::Forecast(const Eigen::Ref<const Eigen::VectorXd>& x,
+                                Eigen::Vector3d* displacement_mm) const {
   const int k = options_.neighbours;
   if (size_ < k || x.size() != states_.rows() || !x.allFinite()) return false;
   // The k nearest so far, sorted by squared distance (an insertion into a short list: k is a

@@ -24,7 +24,8 @@ struct AnalogForecasterOptions {
 // RLS of the same steps, and the two err differently enough that their mean beats both
 // (docs/prediction.md). The state is a feature vector of fixed dimension (MotionPredictor's
 // steps, mm) and the displacement is in mm. Real-time: the library is allocated at
-// construction, nothing after; no throw after construction.
+// construction, nothing after (a state is read in place: Eigen::Ref); no throw after
+// construction.
 class AnalogForecaster {
  public:
   // Throws std::invalid_argument for invalid options or a dimension below 1.
@@ -32,10 +33,10 @@ class AnalogForecaster {
 
   // Adds a past state x and the displacement that followed it (its truth, once known).
   // Ignored for a non-finite one or one of another dimension.
-  void Learn(const Eigen::VectorXd& x, const Eigen::Vector3d& displacement_mm);
+  void Learn(const Eigen::Ref<const Eigen::VectorXd>& x, const Eigen::Vector3d& displacement_mm);
   // The displacement forecast to follow state x; false (and *displacement_mm untouched) before
   // `neighbours` states have been learnt, or for a state of another dimension.
-  bool Forecast(const Eigen::VectorXd& x, Eigen::Vector3d* displacement_mm) const;
+  bool Forecast(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Vector3d* displacement_mm) const;
   int size() const { return size_; }
 
  private:
