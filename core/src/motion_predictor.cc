@@ -152,8 +152,11 @@ void MotionPredictor::Learn(int64_t j, const Eigen::Vector3d& target_mm) {
   }
   if (j < LinearSpan()) return;
   const Eigen::Vector3d d = target_mm - s.p_mm;
+  // The steps of all three axes, as in Linear: RLS's input across the axes, the analogues' state.
+  const bool cross = CrossAxis();
+  const Weights shared = cross || analog_ ? Features(j, 0, true) : Weights();
   if (analog_) {
-    analog_->Learn(Features(j, 0, true), d);
+    analog_->Learn(shared, d);
     if (options_.method == PredictionMethod::kAnalog) return;
   }
   // One RLS update of the weights of `axes` (all three share the input x and the covariance P).
@@ -165,8 +168,8 @@ void MotionPredictor::Learn(int64_t j, const Eigen::Vector3d& target_mm) {
     const double trace = P->trace();
     if (trace > options_.rls_max_trace) *P *= options_.rls_max_trace / trace;
   };
-  if (CrossAxis()) {
-    rls(Features(j, 0, true), &P_[0], 0, 3);
+  if (cross) {
+    rls(shared, &P_[0], 0, 3);
     return;
   }
   for (int a = 0; a < 3; ++a) {

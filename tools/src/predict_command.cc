@@ -32,8 +32,14 @@ void AddPredictCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--out", a->out, "The predictions as CSV: t_s,x_mm,y_mm,z_mm")->required();
   cmd->add_option("--method", a->method, PredictionMethodNames())
-      ->check(CLI::IsMember(
-          {"hold", "constant-velocity", "nlms", "rls", "blend", "analog", "rls-analog"}))
+      ->check(CLI::Validator(
+          [](std::string& name) {
+            PredictionMethod m;
+            return ParsePredictionMethod(name, &m)
+                       ? std::string()
+                       : name + " is not one of " + PredictionMethodNames();
+          },
+          "METHOD"))
       ->capture_default_str();
   cmd->add_option("--order", a->order, "Past steps the linear predictors see")
       ->check(CLI::Range(1, MotionPredictorOptions::kMaxOrder))

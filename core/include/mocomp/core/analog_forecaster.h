@@ -8,7 +8,7 @@
 namespace mocomp {
 
 struct AnalogForecasterOptions {
-  // The forecast is the distance-weighted mean of the displacements that followed the this many
+  // The forecast is the distance-weighted mean of the displacements that followed this many
   // past states nearest to the present one.
   int neighbours = 8;
   // How many past states are kept (the oldest is replaced first): 1024 is 100 s of a 10 Hz
