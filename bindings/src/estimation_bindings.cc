@@ -333,10 +333,13 @@ void BindEstimation(py::module_& m) {
       .def_property_readonly("process_noise_scale", &OtsImuEkf::process_noise_scale,
                              "the factor on the process noise's covariance (1 with "
                              "process_noise_time_constant_s 0)")
-      .def_property_readonly("marker_noise_scale", &OtsImuEkf::marker_noise_scale,
-                             "the factor on the markers' noise covariance, from the residuals "
-                             "of each frame's own rigid fit (1 with "
+      .def_property_readonly("marker_noise_scale_lateral", &OtsImuEkf::marker_noise_scale_lateral,
+                             "the factor on the markers' noise variance across the line of "
+                             "sight, from the residuals of each frame's own rigid fit (1 with "
                              "process_noise_time_constant_s 0)")
+      .def_property_readonly("marker_noise_scale_along", &OtsImuEkf::marker_noise_scale_along,
+                             "the same along the line of sight (without camera centres the "
+                             "two are one factor on the whole)")
       .def_property_readonly("counters", [](const OtsImuEkf& f) { return ToDict(f.counters()); });
 
   m.def(

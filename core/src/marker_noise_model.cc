@@ -13,13 +13,21 @@ MarkerNoiseModel::MarkerNoiseModel(double sigma_lateral_m, double sigma_along_m,
   has_cameras_ = true;
 }
 
-Eigen::Matrix3d MarkerNoiseModel::Covariance(const Eigen::Vector3d& W_p) const {
-  if (!has_cameras_) return sa2_ * Eigen::Matrix3d::Identity();
-  Eigen::Vector3d u = W_p - W_camera_center_;
-  const double n = u.norm();
-  if (!(n > 1e-9)) return sa2_ * Eigen::Matrix3d::Identity();
-  u /= n;
-  return sl2_ * Eigen::Matrix3d::Identity() + (sa2_ - sl2_) * u * u.transpose();
+bool MarkerNoiseModel::LineOfSight(const Eigen::Vector3d& W_p, Eigen::Vector3d* W_u) const {
+  if (!has_cameras_) return false;
+  const Eigen::Vector3d d = W_p - W_camera_center_;
+  const double n = d.norm();
+  if (!(n > 1e-9)) return false;
+  *W_u = d / n;
+  return true;
+}
+
+Eigen::Matrix3d MarkerNoiseModel::Covariance(const Eigen::Vector3d& W_p, double lateral_scale,
+                                             double along_scale) const {
+  Eigen::Vector3d u;
+  if (!LineOfSight(W_p, &u)) return along_scale * sa2_ * Eigen::Matrix3d::Identity();
+  const Eigen::Matrix3d uu = u * u.transpose();
+  return lateral_scale * sl2_ * (Eigen::Matrix3d::Identity() - uu) + along_scale * sa2_ * uu;
 }
 
 Eigen::Matrix3d MarkerNoiseModel::Whitening(const Eigen::Vector3d& W_p) const {

@@ -35,8 +35,8 @@ double Drive(double ratio, double deadband) {
 
 }  // namespace
 
-void ProcessNoiseScale::AddFrame(double t_s, double capped_nis_sum, int dof, double fit_chi2,
-                                 int fit_dof) {
+void ProcessNoiseScale::AddFrame(double t_s, double capped_nis_sum, int dof,
+                                 const MarkerFitResidual& fit) {
   if (!(options_.time_constant_s > 0.0) || dof <= 0 || !std::isfinite(capped_nis_sum) ||
       !std::isfinite(t_s)) {
     return;
@@ -58,15 +58,19 @@ void ProcessNoiseScale::AddFrame(double t_s, double capped_nis_sum, int dof, dou
   const double deadband = options_.nis_deadband * std::sqrt(12.0 / dof);
   scale_ = std::clamp(std::exp(std::log(scale_) + gain * Drive(nis_per_dof, deadband)), 1.0,
                       options_.max_scale);
-  if (fit_dof > 0 && std::isfinite(fit_chi2)) {
-    const double marker_gain =
-        std::min(1.0, dt_s / (kMarkerNoiseSlowdown * options_.time_constant_s));
-    // No deadband: averaged over ten time constants the scatter is small, and a band would
-    // leave the markers' noise short of its level by as much.
-    marker_noise_scale_ =
-        std::clamp(std::exp(std::log(marker_noise_scale_) +
-                            marker_gain * Drive(fit_chi2 / fit_dof, /*deadband=*/0.0)),
-                   1.0, options_.max_scale);
+  const double slow_gain = std::min(1.0, dt_s / (kMarkerNoiseSlowdown * options_.time_constant_s));
+  const double chi2[2] = {fit.chi2_lateral, fit.chi2_along};
+  const double fit_dof[2] = {fit.dof_lateral, fit.dof_along};
+  for (int d = 0; d < 2; ++d) {
+    if (!(fit_dof[d] > 0.0) || !std::isfinite(chi2[d]) || !(chi2[d] >= 0.0)) continue;
+    // The ratio is of the residual under the factor now: the factor times it is this frame's
+    // estimate of the noise's variance over the configured one, and the factor their running
+    // mean. No deadband: averaged over ten time constants the scatter is small, and a band
+    // would leave the markers' noise short of its level by as much.
+    const double gain = std::max(slow_gain, 1.0 / ++marker_fits_[d]);
+    double& s = marker_noise_scale_[d];
+    s = std::clamp(s + gain * (s * chi2[d] / fit_dof[d] - s), 1.0, options_.max_scale);
+    marker_fits_[d] = std::min(marker_fits_[d], 1 << 20);
   }
 }
 

@@ -312,22 +312,46 @@ TEST_P(OtsImuEkfWithModel, OneOrTwoMarkersStillConstrainTheStateWithAdaptiveNois
   ExpectOneOrTwoMarkersConstrainTheState(AdaptiveOptions(GetParam()));
 }
 
-TEST_P(OtsImuEkfWithModel, MarkersNoisierThanConfiguredRaiseTheMarkersFactorNotTheMotions) {
+TEST_P(OtsImuEkfWithModel, MarkersNoisierThanConfiguredRaiseTheMarkersFactorsNotTheMotions) {
   // 0.2 mm in every direction against the model's 0.1 mm across the line of sight and 0.3 mm
-  // along it: 4 times the variance in two directions, 0.44 in the third. With the NIS alone
-  // the process noise took this up, 10 to 90 times.
+  // along it: 4 times the variance across, 0.44 times along. With the NIS alone the process
+  // noise took this up, 10 to 90 times; with one factor on the markers' whole covariance, which
+  // cannot match both directions, it still did on 3, 10 and 15 of 40 seeds (the three models;
+  // its mean over 1-3 s up to 6.9, 37 and 62). Over seeds 1-40 now: the lateral factor 3.0-4.3,
+  // the along one 1.00-1.03 (its floor), the motion's mean over 1-3 s at most 1.11.
   const Motion m;
-  std::mt19937_64 rng(9);
-  const OtsImuEkfOptions o = AdaptiveOptions(GetParam());
-  OtsImuEkf ekf(o);
-  Feed(&ekf, m, 0.0, 3.0, 0.030, kAll, &rng, 2e-4);
-  EXPECT_GT(ekf.marker_noise_scale(), 1.8);
-  EXPECT_LT(ekf.marker_noise_scale(), 4.0);
-  EXPECT_LT(ekf.process_noise_scale(), 2.0);
-  // With exact markers neither moves.
-  OtsImuEkf exact(o);
+  for (int seed = 1; seed <= 10; ++seed) {
+    std::mt19937_64 rng(seed);
+    for (bool isotropic_model : {false, true}) {
+      OtsImuEkfOptions o = AdaptiveOptions(GetParam());
+      // The same noise against a model of its own shape (0.1 mm everywhere): both factors 4.
+      if (isotropic_model) o.ots.noise_along_m = o.ots.noise_lateral_m;
+      OtsImuEkf ekf(o);
+      double sum = 0.0;
+      int count = 0;
+      Feed(&ekf, m, 0.0, 3.0, 0.030, kAll, &rng, 2e-4, 0.0, [&](double t) {
+        if (t < 1.0) return;
+        sum += ekf.process_noise_scale();
+        ++count;
+      });
+      SCOPED_TRACE(::testing::Message() << "seed " << seed << ", isotropic " << isotropic_model);
+      EXPECT_GT(ekf.marker_noise_scale_lateral(), 2.5);
+      EXPECT_LT(ekf.marker_noise_scale_lateral(), 5.5);
+      if (isotropic_model) {
+        EXPECT_GT(ekf.marker_noise_scale_along(), 2.5);
+        EXPECT_LT(ekf.marker_noise_scale_along(), 5.5);
+      } else {
+        EXPECT_LT(ekf.marker_noise_scale_along(), 1.2);
+        EXPECT_LT(sum / count, 1.5);
+      }
+      EXPECT_LT(ekf.process_noise_scale(), 1.6);
+    }
+  }
+  // With exact markers nothing moves.
+  OtsImuEkf exact(AdaptiveOptions(GetParam()));
   Feed(&exact, m, 0.0, 3.0, 0.030, kAll);
-  EXPECT_DOUBLE_EQ(exact.marker_noise_scale(), 1.0);
+  EXPECT_DOUBLE_EQ(exact.marker_noise_scale_lateral(), 1.0);
+  EXPECT_DOUBLE_EQ(exact.marker_noise_scale_along(), 1.0);
   EXPECT_DOUBLE_EQ(exact.process_noise_scale(), 1.0);
 }
 

@@ -66,20 +66,50 @@ TEST(ProcessNoiseScale, AFrameOfFewerMarkersGetsADeadbandAsWideAsItsScatter) {
   EXPECT_NEAR(one.scale(), std::exp(2.0), 1e-9);
 }
 
-TEST(ProcessNoiseScale, TheRigidFitsResidualMovesTheMarkersFactorTenTimesSlower) {
+// A frame's fit residual when the markers' variance is `lateral` and `along` times the configured
+// one and the factors are those of `scale` now: the residual's expectation under them.
+MarkerFitResidual Fit(const ProcessNoiseScale& scale, double lateral, double along) {
+  const double dof_lateral = 5.0, dof_along = 1.0;  // four markers facing the cameras
+  return {lateral / scale.marker_noise_scale_lateral() * dof_lateral, dof_lateral,
+          along / scale.marker_noise_scale_along() * dof_along, dof_along};
+}
+
+TEST(ProcessNoiseScale, TheMarkersFactorsLearnTheNoiseAcrossAndAlongTheLineOfSightApart) {
   ProcessNoiseScale scale({/*time_constant_s=*/0.1, /*max_scale=*/100.0, /*nis_deadband=*/0.5});
   double t = 0.0;
-  // Innovations that match (NIS 1 per dof) with fits twice as far off as the markers' noise
-  // says: only the markers' factor rises, by (2 - 1) per ten time constants, for 1 s: e^1.
-  for (int k = 0; k <= 30; ++k, t += k30HzDt) scale.AddFrame(t, 12.0, 12, 2.0 * 6.0, 6);
+  // Innovations that match (NIS 1 per dof), markers four times as noisy across the line of
+  // sight as configured and half as noisy along it: the lateral factor is the fits' mean from
+  // the first fit on, the along one stays at its floor of 1, the motion's factor at 1.
+  for (int k = 0; k <= 3; ++k, t += k30HzDt) scale.AddFrame(t, 12.0, 12, Fit(scale, 4.0, 0.5));
   EXPECT_DOUBLE_EQ(scale.scale(), 1.0);
-  EXPECT_NEAR(scale.marker_noise_scale(), std::exp(1.0), 1e-9);
-  // Fits that match bring it back down, not below 1; frames without a fit move nothing.
-  const double before = scale.marker_noise_scale();
+  EXPECT_NEAR(scale.marker_noise_scale_lateral(), 4.0, 1e-12);
+  EXPECT_DOUBLE_EQ(scale.marker_noise_scale_along(), 1.0);
+}
+
+TEST(ProcessNoiseScale, TheMarkersFactorsAverageTheFirstFitsThenFollowTenTimesSlower) {
+  ProcessNoiseScale scale({/*time_constant_s=*/0.1, /*max_scale=*/100.0, /*nis_deadband=*/0.5});
+  double t = 0.0;
+  const auto frame = [&](double lateral) {  // NIS that match, a fit of `lateral` times R's
+    scale.AddFrame(t, 12.0, 12, Fit(scale, lateral, 1.0));
+    t += k30HzDt;
+  };
+  // The first frame only starts the clock; then fits of 2, 4 and 6 times the variance: their
+  // mean.
+  for (double lateral : {2.0, 2.0, 4.0, 6.0}) frame(lateral);
+  EXPECT_NEAR(scale.marker_noise_scale_lateral(), 4.0, 1e-12);
+  // After ten time constants' worth of frames (30 at 30 Hz), a noise that doubles: the factor
+  // follows it as a first-order lag of ten time constants, 1 - 1/30 of the way left per frame.
+  for (int k = 0; k < 40; ++k) frame(4.0);
+  for (int k = 0; k < 30; ++k) frame(8.0);
+  EXPECT_NEAR(scale.marker_noise_scale_lateral(), 8.0 - 4.0 * std::pow(1.0 - 1.0 / 30.0, 30),
+              1e-9);
+  EXPECT_DOUBLE_EQ(scale.scale(), 1.0);
+  // Frames without a fit move nothing; fits that match bring it back down, not below 1.
+  const double before = scale.marker_noise_scale_lateral();
   for (int k = 0; k < 30; ++k, t += k30HzDt) scale.AddFrame(t, 12.0, 12);
-  EXPECT_DOUBLE_EQ(scale.marker_noise_scale(), before);
-  for (int k = 0; k < 300; ++k, t += k30HzDt) scale.AddFrame(t, 12.0, 12, 0.5 * 6.0, 6);
-  EXPECT_DOUBLE_EQ(scale.marker_noise_scale(), 1.0);
+  EXPECT_DOUBLE_EQ(scale.marker_noise_scale_lateral(), before);
+  for (int k = 0; k < 600; ++k) frame(0.5);
+  EXPECT_DOUBLE_EQ(scale.marker_noise_scale_lateral(), 1.0);
 }
 
 TEST(ProcessNoiseScale, IgnoresFramesWithoutMarkersOrTimeAndStaysAtOneWhenOff) {

@@ -180,8 +180,9 @@ def test_the_process_noise_scale_is_an_option_that_stays_at_one_when_off(short_s
     ekf = core.OtsImuEkf(options)
     feed(ekf, short_session, until_s=1.0)
     assert 1.0 < ekf.process_noise_scale <= options.process_noise_max_scale
-    # The simulator's markers are as noisy as it says: their factor stays near 1.
-    assert 1.0 <= ekf.marker_noise_scale < 1.5
+    # The simulator's markers are as noisy as it says: their factors stay near 1.
+    assert 1.0 <= ekf.marker_noise_scale_lateral < 1.5
+    assert 1.0 <= ekf.marker_noise_scale_along < 1.5
     # Recordings get it by default.
     assert io.RecordingFilterOptions().process_noise_time_constant_s == 0.05
     options.process_noise_max_scale = 0.5

@@ -609,9 +609,14 @@ class OtsImuEkf:
     def last_nis_dof(self) -> int:
         ...
     @property
-    def marker_noise_scale(self) -> float:
+    def marker_noise_scale_along(self) -> float:
         """
-        the factor on the markers' noise covariance, from the residuals of each frame's own rigid fit (1 with process_noise_time_constant_s 0)
+        the same along the line of sight (without camera centres the two are one factor on the whole)
+        """
+    @property
+    def marker_noise_scale_lateral(self) -> float:
+        """
+        the factor on the markers' noise variance across the line of sight, from the residuals of each frame's own rigid fit (1 with process_noise_time_constant_s 0)
         """
     @property
     def process_noise_scale(self) -> float:

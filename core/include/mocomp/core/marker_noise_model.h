@@ -19,7 +19,14 @@ class MarkerNoiseModel {
                    const std::vector<Eigen::Vector3d>& W_cameras);
 
   // Covariance (m^2) of a marker seen at W_p.
-  Eigen::Matrix3d Covariance(const Eigen::Vector3d& W_p) const;
+  Eigen::Matrix3d Covariance(const Eigen::Vector3d& W_p) const { return Covariance(W_p, 1, 1); }
+  // The same with its variances across and along the line of sight scaled by lateral_scale and
+  // along_scale; without camera centres along_scale's in every direction.
+  Eigen::Matrix3d Covariance(const Eigen::Vector3d& W_p, double lateral_scale,
+                             double along_scale) const;
+  // The unit vector from the cameras' mean centre to W_p in *W_u; false without camera centres
+  // (or at the centre), where the noise is the same in every direction.
+  bool LineOfSight(const Eigen::Vector3d& W_p, Eigen::Vector3d* W_u) const;
   // A whitening S of that covariance, S^T S = Covariance^-1 (1/m): S e is a residual in sigmas.
   Eigen::Matrix3d Whitening(const Eigen::Vector3d& W_p) const;
 

@@ -176,8 +176,10 @@ class OtsImuEkf {
   double last_fused_time_s() const { return last_fused_t_; }
   // The factor on the motion's process-noise covariance (1 with process_noise off).
   double process_noise_scale() const { return noise_scale_.scale(); }
-  // The factor on the markers' noise covariance (1 with process_noise off).
-  double marker_noise_scale() const { return noise_scale_.marker_noise_scale(); }
+  // The factors on the markers' noise covariance across and along the line of sight (1 with
+  // process_noise off; without camera centres the two are one factor on the whole).
+  double marker_noise_scale_lateral() const { return noise_scale_.marker_noise_scale_lateral(); }
+  double marker_noise_scale_along() const { return noise_scale_.marker_noise_scale_along(); }
   const OtsImuEkfCounters& counters() const { return counters_; }
   const OtsImuEkfOptions& options() const { return options_; }
 
@@ -232,12 +234,12 @@ class OtsImuEkf {
     double nis = 0.0;
   };
   MarkerInnovation Innovate(const Entry& e, const MarkerObservation& o) const;
-  // The marker noise's covariance at W_p, scaled by the noise scale's marker factor.
+  // The marker noise's covariance at W_p, scaled by the noise scale's marker factors.
   Eigen::Matrix3d MarkerNoiseCovariance(const Eigen::Vector3d& W_p) const;
-  // The weighted squared residual of the rigid fit to the frame's markers listed in
-  // markers[0..n) (R^-1 norms) in *chi2; returns its degrees of freedom, 0 when n < 3 or the fit
-  // fails (ProcessNoiseScale::AddFrame's fit_chi2).
-  int RigidFitChi2(const OtsFrame& frame, const int* markers, int n, double* chi2) const;
+  // The residual of the rigid fit to the frame's markers listed in markers[0..n) across and
+  // along the lines of sight (ProcessNoiseScale::AddFrame's fit); dof 0 when n < 3 or the fit
+  // fails.
+  MarkerFitResidual RigidFitResidual(const OtsFrame& frame, const int* markers, int n) const;
   // One marker's term of FrameLogLikelihood, without the constant 3 log(2 pi).
   static double MarkerLogLikelihood(const MarkerInnovation& in, double gate_chi2);
   // More than half of the frame's usable markers outside the gate of the state e (false when

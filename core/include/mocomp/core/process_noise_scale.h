@@ -13,7 +13,9 @@ namespace mocomp {
 // densities when they do. With the IMU as the prediction's input the scale moves the gains
 // only, never the prediction through a gap, which the IMU alone makes. A second factor, on the
 // markers' noise, comes from each frame's own rigid fit, so that markers noisier than
-// configured are not taken for a motion model too stiff.
+// configured are not taken for a motion model too stiff; it is two factors, across and along
+// the lines of sight, since a tracker's noise can have another shape than configured and one
+// factor cannot match both (the motion's factor took up the rest).
 struct ProcessNoiseScaleOptions {
   // How fast the scale follows the innovations (s); 0 (the default here, and the simulator's)
   // turns the adaptation off. Recordings get 0.05 (io::RecordingFilterOptions), the setting
@@ -33,6 +35,18 @@ struct ProcessNoiseScaleOptions {
   bool enabled() const { return time_constant_s > 0.0; }
 };
 
+// The weighted squared residual of a frame's own rigid fit to its fused markers (R^-1 norms, R
+// the markers' noise as scaled now), split into its parts across and along the markers' lines
+// of sight, with the expectation of each when R is right: the degrees of freedom the fit leaves
+// in that direction (they sum to 3 n - 6 for n markers). Without camera centres R is the same
+// in every direction and both parts are the whole residual. dof 0: no fit.
+struct MarkerFitResidual {
+  double chi2_lateral = 0.0;
+  double dof_lateral = 0.0;
+  double chi2_along = 0.0;
+  double dof_along = 0.0;
+};
+
 class ProcessNoiseScale {
  public:
   explicit ProcessNoiseScale(const ProcessNoiseScaleOptions& options = {});
@@ -43,24 +57,27 @@ class ProcessNoiseScale {
   // frame that is wrong says nothing about the motion model. The first frame, frames without
   // markers and frames not after the one before change nothing.
   //
-  // fit_chi2 and fit_dof: the weighted squared residual of the frame's own rigid fit to the
-  // markers fused (R^-1 norms, R the marker noise as scaled now) and its degrees of freedom,
-  // 3 n - 6 for n >= 3 markers (0: none). Its expectation is fit_dof when R is right, whatever
-  // the motion model: the NIS alone cannot tell markers noisier than configured from a motion
-  // model too stiff, and would take the first for the second.
-  void AddFrame(double t_s, double capped_nis_sum, int dof, double fit_chi2 = 0.0, int fit_dof = 0);
+  // fit: the frame's own rigid fit. Its expectation is its dof when R is right, whatever the
+  // motion model: the NIS alone cannot tell markers noisier than configured from a motion model
+  // too stiff, and would take the first for the second.
+  void AddFrame(double t_s, double capped_nis_sum, int dof, const MarkerFitResidual& fit = {});
   // The factor on the process noise's covariance, in [1, max_scale].
   double scale() const { return scale_; }
-  // The factor on the markers' noise covariance, in [1, max_scale]. It follows
-  // kMarkerNoiseSlowdown times slower than scale(): the markers' noise is the tracker's and
-  // changes slowly, the motion's can change within a frame.
-  double marker_noise_scale() const { return marker_noise_scale_; }
+  // The factors on the markers' noise covariance across and along the line of sight, in [1,
+  // max_scale]: the running mean of the fits' variance ratios, over the frames seen while they
+  // are fewer than kMarkerNoiseSlowdown time constants' worth (the noise configured is a guess,
+  // not a measurement), then over kMarkerNoiseSlowdown time constants: kMarkerNoiseSlowdown
+  // times slower than scale(), as the markers' noise is the tracker's and changes slowly, the
+  // motion's within a frame.
+  double marker_noise_scale_lateral() const { return marker_noise_scale_[0]; }
+  double marker_noise_scale_along() const { return marker_noise_scale_[1]; }
   static constexpr double kMarkerNoiseSlowdown = 10.0;
 
  private:
   ProcessNoiseScaleOptions options_;
   double scale_ = 1.0;
-  double marker_noise_scale_ = 1.0;
+  double marker_noise_scale_[2] = {1.0, 1.0};  // lateral, along
+  int marker_fits_[2] = {0, 0};
   double last_t_s_ = std::nan("");
 };
 
