@@ -9,6 +9,7 @@ mocomp_add_library(core
     src/displacement_observer.cc
     src/ekf_model.cc
     src/marker_noise_model.cc
+    src/rigid_fit_residual.cc
     src/imu_rate_compensator.cc
     src/imu_setup.cc
     src/motion_compensation.cc

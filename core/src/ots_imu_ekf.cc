@@ -277,59 +277,6 @@ Eigen::Matrix3d OtsImuEkf::MarkerNoiseCovariance(const Eigen::Vector3d& W_p) con
                            noise_scale_.marker_noise_scale_along());
 }
 
-MarkerFitResidual OtsImuEkf::RigidFitResidual(const OtsFrame& frame, const int* markers,
-                                              int n) const {
-  MarkerFitResidual out;
-  if (n < 3) return out;
-  std::array<MarkerObservation, OtsFrame::kMaxMarkers> fused;
-  for (int i = 0; i < n; ++i) fused[i] = frame.markers[markers[i]];
-  const PointSetFitResult fit =
-      FitPointSet(options_.target, fused.data(), n, options_.ots.quality_min);
-  if (!fit.ok) return out;
-  // The unweighted fit, then one Gauss-Newton step in the markers' weights W = R^-1, with
-  // J_e_xi = [-I, [p]x] for W_T_O perturbed on the left by xi = [dt; dtheta]: at the weighted
-  // optimum the residual is r = e + J xi, xi = -A^-1 b, and its covariance R - J A^-1 J^T.
-  std::array<Eigen::Matrix<double, 3, 6>, OtsFrame::kMaxMarkers> J;
-  std::array<Eigen::Vector3d, OtsFrame::kMaxMarkers> e;
-  std::array<Eigen::Matrix3d, OtsFrame::kMaxMarkers> R, W;
-  Eigen::Matrix<double, 6, 6> A = Eigen::Matrix<double, 6, 6>::Zero();
-  Eigen::Matrix<double, 6, 1> b = Eigen::Matrix<double, 6, 1>::Zero();
-  for (int i = 0; i < n; ++i) {
-    const Eigen::Vector3d W_p_rot =
-        fit.W_T_body.rotation() * options_.target.markers[fused[i].marker];
-    e[i] = fused[i].W_p - (W_p_rot + fit.W_T_body.translation());
-    R[i] = MarkerNoiseCovariance(fused[i].W_p);
-    W[i] = R[i].inverse();
-    J[i] << -Eigen::Matrix3d::Identity(), Hat(W_p_rot);
-    A.noalias() += J[i].transpose() * W[i] * J[i];
-    b.noalias() += J[i].transpose() * (W[i] * e[i]);
-  }
-  const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(A);
-  const Eigen::Matrix<double, 6, 1> xi = -ldlt.solve(b);
-  const Eigen::Matrix<double, 6, 6> A_inv = ldlt.solve(Eigen::Matrix<double, 6, 6>::Identity());
-  double chi2 = 0.0, chi2_along = 0.0, dof_along = 0.0;
-  bool split = true;
-  for (int i = 0; i < n; ++i) {
-    const Eigen::Vector3d r = e[i] + J[i] * xi;
-    chi2 += r.dot(W[i] * r);
-    Eigen::Vector3d u;
-    if (!split || !noise_.LineOfSight(fused[i].W_p, &u)) {
-      split = false;
-      continue;
-    }
-    // Along u the weight is u u^T / (u^T R u) (R's eigenvector), across it the rest of W; each
-    // part's expectation is its rank less what the fit's six parameters take of it.
-    const double along_variance = u.dot(R[i] * u);
-    const double along = u.dot(r);
-    chi2_along += along * along / along_variance;
-    dof_along += 1.0 - (J[i] * A_inv * J[i].transpose()).cwiseProduct(u * u.transpose()).sum() /
-                           along_variance;
-  }
-  const double dof = 3.0 * n - 6.0;
-  if (!split) return {std::max(0.0, chi2), dof, std::max(0.0, chi2), dof};
-  return {std::max(0.0, chi2 - chi2_along), dof - dof_along, chi2_along, dof_along};
-}
-
 bool OtsImuEkf::MostMarkersOutsideTheGate(const OtsFrame& frame, const Entry& e,
                                           int* usable_markers, double* capped_nis_sum) const {
   int usable = 0, outside = 0;
@@ -443,8 +390,13 @@ FrameResult OtsImuEkf::Fuse(const OtsFrame& frame, double t_phys) {
   // A frame gated as a whole says the frame is wrong, not the motion model: it moves the noise
   // scales no more than it moves the state. The new scales drive the re-propagation from here.
   if (!frame_outside && options_.process_noise.enabled()) {
-    noise_scale_.AddFrame(t_phys, capped_nis_sum, 3 * usable,
-                          RigidFitResidual(frame, fused.data(), used));
+    std::array<MarkerObservation, OtsFrame::kMaxMarkers> fused_markers;
+    for (int i = 0; i < used; ++i) fused_markers[i] = frame.markers[fused[i]];
+    noise_scale_.AddFrame(
+        t_phys, capped_nis_sum, 3 * usable,
+        RigidFitResidual(options_.target, fused_markers.data(), used, options_.ots.quality_min,
+                         noise_, noise_scale_.marker_noise_scale_lateral(),
+                         noise_scale_.marker_noise_scale_along()));
     ScaleProcessNoise();
   }
   if (used == 0) {

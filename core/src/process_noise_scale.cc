@@ -67,9 +67,9 @@ void ProcessNoiseScale::AddFrame(double t_s, double capped_nis_sum, int dof,
     // estimate of the noise's variance over the configured one, and the factor their running
     // mean. No deadband: averaged over ten time constants the scatter is small, and a band
     // would leave the markers' noise short of its level by as much.
-    const double gain = std::max(slow_gain, 1.0 / ++marker_fits_[d]);
+    const double marker_gain = std::max(slow_gain, 1.0 / ++marker_fits_[d]);
     double& s = marker_noise_scale_[d];
-    s = std::clamp(s + gain * (s * chi2[d] / fit_dof[d] - s), 1.0, options_.max_scale);
+    s = std::clamp(s + marker_gain * (s * chi2[d] / fit_dof[d] - s), 1.0, options_.max_scale);
     marker_fits_[d] = std::min(marker_fits_[d], 1 << 20);
   }
 }

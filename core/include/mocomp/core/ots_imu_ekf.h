@@ -236,10 +236,6 @@ class OtsImuEkf {
   MarkerInnovation Innovate(const Entry& e, const MarkerObservation& o) const;
   // The marker noise's covariance at W_p, scaled by the noise scale's marker factors.
   Eigen::Matrix3d MarkerNoiseCovariance(const Eigen::Vector3d& W_p) const;
-  // The residual of the rigid fit to the frame's markers listed in markers[0..n) across and
-  // along the lines of sight (ProcessNoiseScale::AddFrame's fit); dof 0 when n < 3 or the fit
-  // fails.
-  MarkerFitResidual RigidFitResidual(const OtsFrame& frame, const int* markers, int n) const;
   // One marker's term of FrameLogLikelihood, without the constant 3 log(2 pi).
   static double MarkerLogLikelihood(const MarkerInnovation& in, double gate_chi2);
   // More than half of the frame's usable markers outside the gate of the state e (false when

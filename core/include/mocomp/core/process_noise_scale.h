@@ -4,6 +4,8 @@
 #include <cmath>
 #include <string>
 
+#include "mocomp/core/rigid_fit_residual.h"
+
 namespace mocomp {
 
 // Covariance matching of the process noise (Mehra 1972; Akhlaghi et al. 2017): a filter whose
@@ -35,18 +37,6 @@ struct ProcessNoiseScaleOptions {
   bool enabled() const { return time_constant_s > 0.0; }
 };
 
-// The weighted squared residual of a frame's own rigid fit to its fused markers (R^-1 norms, R
-// the markers' noise as scaled now), split into its parts across and along the markers' lines
-// of sight, with the expectation of each when R is right: the degrees of freedom the fit leaves
-// in that direction (they sum to 3 n - 6 for n markers). Without camera centres R is the same
-// in every direction and both parts are the whole residual. dof 0: no fit.
-struct MarkerFitResidual {
-  double chi2_lateral = 0.0;
-  double dof_lateral = 0.0;
-  double chi2_along = 0.0;
-  double dof_along = 0.0;
-};
-
 class ProcessNoiseScale {
  public:
   explicit ProcessNoiseScale(const ProcessNoiseScaleOptions& options = {});
@@ -57,9 +47,10 @@ class ProcessNoiseScale {
   // frame that is wrong says nothing about the motion model. The first frame, frames without
   // markers and frames not after the one before change nothing.
   //
-  // fit: the frame's own rigid fit. Its expectation is its dof when R is right, whatever the
-  // motion model: the NIS alone cannot tell markers noisier than configured from a motion model
-  // too stiff, and would take the first for the second.
+  // fit: the frame's own rigid fit to the markers fused (RigidFitResidual). Its expectation is
+  // its dof when R is right, whatever the motion model: the NIS alone cannot tell markers
+  // noisier than configured from a motion model too stiff, and would take the first for the
+  // second.
   void AddFrame(double t_s, double capped_nis_sum, int dof, const MarkerFitResidual& fit = {});
   // The factor on the process noise's covariance, in [1, max_scale].
   double scale() const { return scale_; }
