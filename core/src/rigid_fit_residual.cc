@@ -37,27 +37,30 @@ MarkerFitResidual RigidFitResidual(const MarkerBody& body, const MarkerObservati
   }
   const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(A);
   const Eigen::Matrix<double, 6, 1> xi = -ldlt.solve(b);
-  const Eigen::Matrix<double, 6, 6> A_inv = ldlt.solve(Eigen::Matrix<double, 6, 6>::Identity());
-  double chi2 = 0.0, chi2_along = 0.0, dof_along = 0.0;
-  bool split = true;
+  std::array<Eigen::Vector3d, OtsFrame::kMaxMarkers> r;
+  double chi2 = 0.0;
   for (int i = 0; i < n; ++i) {
-    const Eigen::Vector3d r = e[i] + J[i] * xi;
-    chi2 += r.dot(W[i] * r);
+    r[i] = e[i] + J[i] * xi;
+    chi2 += r[i].dot(W[i] * r[i]);
+  }
+  const double dof = 3.0 * n - 6.0;
+  const MarkerFitResidual whole{std::max(0.0, chi2), dof, std::max(0.0, chi2), dof};
+  // Without cameras (the recordings' converters give none) there is no line of sight to split
+  // along, and no need for A^-1.
+  if (!noise.has_cameras()) return whole;
+  const Eigen::Matrix<double, 6, 6> A_inv = ldlt.solve(Eigen::Matrix<double, 6, 6>::Identity());
+  double chi2_along = 0.0, dof_along = 0.0;
+  for (int i = 0; i < n; ++i) {
     Eigen::Vector3d u;
-    if (!split || !noise.LineOfSight(markers[i].W_p, &u)) {
-      split = false;
-      continue;
-    }
+    if (!noise.LineOfSight(markers[i].W_p, &u)) return whole;  // a marker at the cameras' centre
     // Along u the weight is u u^T / (u^T R u) (R's eigenvector), across it the rest of W; each
     // part's expectation is its rank less what the fit's six parameters take of it.
     const double along_variance = u.dot(R[i] * u);
-    const double along = u.dot(r);
+    const double along = u.dot(r[i]);
     chi2_along += along * along / along_variance;
     dof_along += 1.0 - (J[i] * A_inv * J[i].transpose()).cwiseProduct(u * u.transpose()).sum() /
                            along_variance;
   }
-  const double dof = 3.0 * n - 6.0;
-  if (!split) return {std::max(0.0, chi2), dof, std::max(0.0, chi2), dof};
   return {std::max(0.0, chi2 - chi2_along), dof - dof_along, chi2_along, dof_along};
 }
 

@@ -27,6 +27,8 @@ class MarkerNoiseModel {
   // The unit vector from the cameras' mean centre to W_p in *W_u; false without camera centres
   // (or at the centre), where the noise is the same in every direction.
   bool LineOfSight(const Eigen::Vector3d& W_p, Eigen::Vector3d* W_u) const;
+  // Whether camera centres were given, so that the noise has a line of sight.
+  bool has_cameras() const { return has_cameras_; }
   // A whitening S of that covariance, S^T S = Covariance^-1 (1/m): S e is a residual in sigmas.
   Eigen::Matrix3d Whitening(const Eigen::Vector3d& W_p) const;
 
