@@ -15,10 +15,14 @@ scenario:
 # suit the real chest's irregular motion: 0.282 mm at best), and the prediction horizon is shorter:
 # a command cutoff of 5 Hz (32 ms instead of 40 ms), because the velocity of a 4-8 mm/s motion
 # is known only to a few mm/s and the prediction carries that noise (README). 6 Hz gains a
-# little more but lets the EKF's steps drive the command into the 5 m/s^2 bound.
+# little more but lets the EKF's steps drive the command into the 5 m/s^2 bound. The process
+# noise is matched to the innovations as on recordings (0.05 s, their default): it opens the
+# stiff prior on irregular breathing (the worst of the 21 shared traces 0.506 -> 0.452 mm
+# predictive, 0.428 -> 0.387 mm paper mode) and moves the other traces' RMS by 0.002 mm or less.
 filter:
   acceleration_model: acceleration-state
   jerk_density: 0.1
+  process_noise_time_constant_s: 0.05
 # The compensator predicts the chest across its whole delay (the OTS latency, the command's
 # low-pass) with a respiratory model learnt online from the filter's position at each frame,
 # weighed against the velocity's prediction (docs/breathing.md: 0.287 -> 0.260 mm RMS here, the
