@@ -15,7 +15,8 @@ hidden marker to far below the tracker's noise, a score with the frame's other m
 rank estimators on this recording.
 
 Run: .venv/bin/python scripts/studies/diodem_rigid_markers.py [--segments 1 2 3 4 5]
-(about a minute a segment, most of it the calibration; needs build/tools/mocomp and ../shared/data/real/diodem_ring).
+(about a minute a segment, most of it the calibration; needs build/tools/mocomp and
+../shared/data/real/diodem_ring).
 """
 
 import argparse
