@@ -11,6 +11,7 @@
 #include "mocomp/core/imu_setup.h"
 #include "mocomp/core/motion_predictor.h"
 #include "mocomp/core/ots_setup.h"
+#include "mocomp/core/point_set_fit.h"
 #include "mocomp/core/se3.h"
 #include "mocomp/core/serial_chain.h"
 
@@ -143,6 +144,37 @@ void BindCore(py::module_& m) {
       },
       py::arg("theta"), py::arg("tau"), py::arg("stiffness"),
       "Link-side joint position q = theta - K^-1 tau (rad), paper eq. (8).");
+
+  m.def(
+      "FitPointSet",
+      [](const Eigen::MatrixX3d& O_p_markers, const Eigen::VectorXi& indices,
+         const Eigen::MatrixX3d& W_p) {
+        MOCOMP_THROW_UNLESS(indices.size() == W_p.rows(),
+                            "FitPointSet: one index per observed position expected, got "
+                                << indices.size() << " and " << W_p.rows());
+        MarkerBody body;
+        for (Eigen::Index i = 0; i < O_p_markers.rows(); ++i) {
+          body.markers.push_back(O_p_markers.row(i).transpose());
+        }
+        std::vector<MarkerObservation> obs(static_cast<size_t>(W_p.rows()));
+        for (size_t i = 0; i < obs.size(); ++i) {
+          obs[i].marker = indices(static_cast<Eigen::Index>(i));
+          obs[i].W_p = W_p.row(static_cast<Eigen::Index>(i)).transpose();
+        }
+        const PointSetFitResult fit =
+            FitPointSet(body, obs.data(), static_cast<int>(obs.size()));
+        py::dict out;
+        out["ok"] = fit.ok;
+        out["num_used"] = fit.num_used;
+        out["rms_residual_m"] = fit.rms_residual_m;
+        out["W_T_body"] = ToMatrix(fit.W_T_body);
+        return out;
+      },
+      py::arg("O_p_markers"), py::arg("indices"), py::arg("W_p"),
+      "Least-squares rigid fit (Kabsch/Horn) of a body's marker geometry (N x 3, m, in its own "
+      "frame) to observed positions W_p (M x 3, m, in W) of its markers `indices` (M): a dict "
+      "with ok (3 or more usable, non-collinear markers), num_used, rms_residual_m and W_T_body "
+      "(4 x 4). Indices out of range and non-finite positions are skipped.");
 
   py::class_<DhJoint>(m, "DhJoint", "One joint: DH = Rz(q + theta_offset) Tz(d) Tx(a) Rx(alpha).")
       .def(py::init<>())

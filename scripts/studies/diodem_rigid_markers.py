@@ -8,7 +8,7 @@ that on every segment of trial 1: it converts and calibrates the recording as a 
 (the same steps as diodem_gap_frames.py), hides markers by the score's rule (one marker of
 every fifth frame, in turn, after 2 s; the score counts the 2 s from the filter's start, so a
 marker or two differ) and predicts each from a point-set fit
-(Kabsch, SVD) of its frame's other markers to the calibrated geometry, with no filter at all.
+(core.FitPointSet) of its frame's other markers to the calibrated geometry, with no filter at all.
 
 The DIODEM markers are the tracker's rigid-body output, not detections: if the fit places the
 hidden marker to far below the tracker's noise, a score with the frame's other markers cannot
@@ -26,6 +26,8 @@ import tempfile
 
 import numpy as np
 
+from mocomp import core
+
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 from diodem_gap_frames import STARTUP_S, calibrated_session, here  # noqa: E402
 
@@ -34,13 +36,10 @@ HIDE_EVERY = 5  # HiddenMarkerOptions::hide_every, the command's default
 
 def fit_and_predict(O_m, seen, hidden):
     """The marker `hidden` predicted from a rigid fit of the markers `seen` ((index, W_p) rows)."""
-    A = np.array([O_m[int(j)] for j, _ in seen])
-    B = np.array([p for _, p in seen])
-    a0, b0 = A.mean(0), B.mean(0)
-    U, _, Vt = np.linalg.svd((A - a0).T @ (B - b0))
-    D = np.diag([1.0, 1.0, np.sign(np.linalg.det(Vt.T @ U.T))])
-    W_R_O = Vt.T @ D @ U.T
-    return W_R_O @ (O_m[hidden] - a0) + b0
+    fit = core.FitPointSet(O_m, np.array([int(j) for j, _ in seen]),
+                           np.array([p for _, p in seen]))
+    W_T_O = fit["W_T_body"]
+    return W_T_O[:3, :3] @ O_m[hidden] + W_T_O[:3, 3]
 
 
 def hidden_marker_errors(session):

@@ -35,6 +35,26 @@ def test_bad_pose_is_a_value_error_with_the_reason():
         core.Inverse(bad)
 
 
+def test_fit_point_set_recovers_the_pose_from_three_of_four_markers():
+    rng = np.random.default_rng(3)
+    W_T_O = random_pose(rng)
+    O_p = np.array([[0.05, 0, 0], [-0.03, 0.06, 0], [-0.04, -0.05, 0.01], [0, 0.01, 0.07]])
+    W_p = (W_T_O[:3, :3] @ O_p.T).T + W_T_O[:3, 3]
+    fit = core.FitPointSet(O_p, np.array([3, 0, 2]), W_p[[3, 0, 2]])
+    assert fit["ok"] and fit["num_used"] == 3
+    np.testing.assert_allclose(fit["W_T_body"], W_T_O, atol=1e-12)
+    assert fit["rms_residual_m"] < 1e-12
+    # Two markers, or collinear ones, do not fix a pose; nor does a non-finite position count.
+    assert not core.FitPointSet(O_p, np.array([0, 1]), W_p[:2])["ok"]
+    line = np.array([[0, 0, 0], [0.01, 0, 0], [0.02, 0, 0]])
+    assert not core.FitPointSet(line, np.array([0, 1, 2]), line)["ok"]
+    W_p_nan = W_p.copy()
+    W_p_nan[1] = np.nan
+    assert core.FitPointSet(O_p, np.arange(4), W_p_nan)["num_used"] == 3
+    with pytest.raises(ValueError, match="one index per observed position"):
+        core.FitPointSet(O_p, np.array([0, 1]), W_p)
+
+
 def test_serial_chain_jacobian_matches_finite_differences():
     deg = np.pi / 180
     joints = [core.DhJoint(d_m=d, alpha_rad=a * deg, q_min_rad=-3, q_max_rad=3)

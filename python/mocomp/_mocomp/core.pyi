@@ -4,7 +4,7 @@ mocomp::core (Eigen only, real-time code)
 from __future__ import annotations
 import numpy
 import typing
-__all__: list[str] = ['AdaptiveVelocityFilter', 'AdaptiveVelocityFilterOptions', 'Adjoint', 'ChiSquareQuantile', 'DhJoint', 'DifferentialIk', 'DifferentialIkOptions', 'DisplacementObserver', 'DisplacementObserverOptions', 'EkfState', 'EvaluateTracking', 'ExpSe3', 'ExpSo3', 'Hat', 'ImuSetup', 'Interpolate', 'Inverse', 'LinkPosition', 'LogSe3', 'LogSo3', 'MotionCompensator', 'MotionCompensatorOptions', 'MotionPredictor', 'OtsImuEkf', 'OtsImuEkfOptions', 'OtsSetup', 'OtsStream', 'PoseTrajectory', 'ReplayTracking', 'ScoreByHiddenMarkers', 'ScoreByOcclusionWindows', 'SerialChain', 'TargetEstimate', 'TargetEstimateFromEkf', 'TrackingEstimate', 'TrackingSession']
+__all__: list[str] = ['AdaptiveVelocityFilter', 'AdaptiveVelocityFilterOptions', 'Adjoint', 'ChiSquareQuantile', 'DhJoint', 'DifferentialIk', 'DifferentialIkOptions', 'DisplacementObserver', 'DisplacementObserverOptions', 'EkfState', 'EvaluateTracking', 'ExpSe3', 'ExpSo3', 'FitPointSet', 'Hat', 'ImuSetup', 'Interpolate', 'Inverse', 'LinkPosition', 'LogSe3', 'LogSo3', 'MotionCompensator', 'MotionCompensatorOptions', 'MotionPredictor', 'OtsImuEkf', 'OtsImuEkfOptions', 'OtsSetup', 'OtsStream', 'PoseTrajectory', 'ReplayTracking', 'ScoreByHiddenMarkers', 'ScoreByOcclusionWindows', 'SerialChain', 'TargetEstimate', 'TargetEstimateFromEkf', 'TrackingEstimate', 'TrackingSession']
 class DhJoint:
     """
     One joint: DH = Rz(q + theta_offset) Tz(d) Tx(a) Rx(alpha).
@@ -815,6 +815,10 @@ def ExpSe3(xi: numpy.ndarray) -> numpy.ndarray:
 def ExpSo3(phi: numpy.ndarray) -> numpy.ndarray:
     """
     Rotation matrix of a rotation vector (rad).
+    """
+def FitPointSet(O_p_markers: numpy.ndarray, indices: numpy.ndarray, W_p: numpy.ndarray) -> dict:
+    """
+    Least-squares rigid fit (Kabsch/Horn) of a body's marker geometry (N x 3, m, in its own frame) to observed positions W_p (M x 3, m, in W) of its markers `indices` (M): a dict with ok (3 or more usable, non-collinear markers), num_used, rms_residual_m and W_T_body (4 x 4). Indices out of range and non-finite positions are skipped.
     """
 def Hat(w: numpy.ndarray) -> numpy.ndarray:
     """
