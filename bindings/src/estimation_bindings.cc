@@ -133,6 +133,9 @@ void BindTrackingTypes(py::module_& m) {
           "model ([] : the one model), e.g. ['imu-input', 'acceleration-state:30']")
       .def_readwrite("bank_switch_probability", &OtsImuEkfOptions::bank_switch_probability,
                      "the probability per frame that the motion changes to another prior")
+      .def_readwrite("bank_coast_after_s", &OtsImuEkfOptions::bank_coast_after_s,
+                     "a bank's output is its first prior alone once no frame has been fused "
+                     "for this long (s; 0: the mixture throughout)")
       .def_property(
           "process_noise_time_constant_s",
           [](const OtsImuEkfOptions& o) { return o.process_noise.time_constant_s; },

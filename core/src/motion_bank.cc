@@ -42,8 +42,13 @@ void AddFrameCounters(const OtsImuEkfCounters& after, const OtsImuEkfCounters& b
   sum->frames_inflated += after.frames_inflated - before.frames_inflated;
 }
 
-int Heaviest(const std::vector<double>& w) {
-  return static_cast<int>(std::max_element(w.begin(), w.end()) - w.begin());
+int Heaviest(const double* w, int n) { return static_cast<int>(std::max_element(w, w + n) - w); }
+
+// The weights of the bank's output: its weights, or all on the first prior while coasting.
+std::array<double, kMaxMotionBank> OutputWeights(const std::vector<double>& w, bool coasting) {
+  std::array<double, kMaxMotionBank> out{};
+  for (size_t k = 0; k < w.size(); ++k) out[k] = coasting ? (k == 0 ? 1.0 : 0.0) : w[k];
+  return out;
 }
 
 // One frame's Bayes step: predicted through the switching (stay with 1 - p, else any prior
@@ -115,7 +120,7 @@ FrameResult OtsImuEkf::BankAddOtsFrame(const OtsFrame& frame) {
     weighed = weighed && std::isfinite(log_likelihood[k]);
   }
   if (weighed) Weigh(log_likelihood.data(), options_.bank_switch_probability, &bank_weights_);
-  const int out = Heaviest(bank_weights_);
+  const int out = Heaviest(bank_weights_.data(), n);
   const OtsImuEkf& member = bank_[out];
   AddFrameCounters(member.counters(), before[out], &counters_);
   last_nis_ = member.last_nis_;
@@ -126,9 +131,15 @@ FrameResult OtsImuEkf::BankAddOtsFrame(const OtsFrame& frame) {
   return result[out];
 }
 
+bool OtsImuEkf::BankCoasting() const {
+  return options_.bank_coast_after_s > 0.0 &&
+         bank_.front().Newest().t_s - last_fused_t_ > options_.bank_coast_after_s;
+}
+
 void OtsImuEkf::Mix() {
-  const std::vector<double>& w = bank_weights_;
-  const OtsImuEkf& heaviest = bank_[Heaviest(w)];
+  const int n = static_cast<int>(bank_.size());
+  const std::array<double, kMaxMotionBank> w = OutputWeights(bank_weights_, BankCoasting());
+  const OtsImuEkf& heaviest = bank_[Heaviest(w.data(), n)];
   const Entry& newest = heaviest.Newest();
   mixed_.t_s = newest.t_s;
   mixed_.imu_sample = newest.imu_sample;
@@ -144,7 +155,6 @@ void OtsImuEkf::Mix() {
   // tangent space of the heaviest member's: P = sum_k w_k (P_k + d_k d_k^T).
   const Eigen::Matrix3d R_ref = newest.x.W_q_U.toRotationMatrix();
   Vector21d mean = Vector21d::Zero();
-  const int n = static_cast<int>(bank_.size());
   for (int k = 0; k < n; ++k) {
     const EkfState& x = bank_[k].Newest().x;
     mixed_dx_[k] << x.W_p_U, LogSo3(R_ref.transpose() * x.W_q_U.toRotationMatrix()), x.W_v_U,
@@ -165,9 +175,10 @@ void OtsImuEkf::Mix() {
 
 void OtsImuEkf::MixCovariance() const {
   mixed_.P.setZero();
+  const std::array<double, kMaxMotionBank> w = OutputWeights(bank_weights_, BankCoasting());
   for (size_t k = 0; k < bank_.size(); ++k) {
     const Vector21d& d = mixed_dx_[k];
-    mixed_.P += bank_weights_[k] * (bank_[k].Newest().P + d * d.transpose());
+    mixed_.P += w[k] * (bank_[k].Newest().P + d * d.transpose());
   }
   mixed_covariance_stale_ = false;
 }

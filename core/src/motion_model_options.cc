@@ -33,6 +33,9 @@ bool MotionModelOptions::IsValid(std::string* why) const {
   if (!(bank_switch_probability > 0.0 && bank_switch_probability < 1.0)) {
     return fail("bank_switch_probability must be in (0, 1)");
   }
+  if (!(bank_coast_after_s >= 0.0) || !std::isfinite(bank_coast_after_s)) {
+    return fail("bank_coast_after_s must be >= 0 and finite");
+  }
   return true;
 }
 

@@ -104,6 +104,57 @@ TEST(MotionBank, MovesToTheLoosePriorWithinAFifthOfASecondOfAMotionChangeAndBack
   EXPECT_LT(max_error_m, 0.5 * max_error_alone_m);
 }
 
+// A stiff prior holds most of the weight at rest (0.77 here); a gap in the frames as the swing
+// starts leaves it coasting on a motion it does not allow. The bank then outputs its first prior
+// (the paper's model, which follows the IMU) alone, and is that filter exactly while no frame
+// comes.
+TEST(MotionBank, CoastsOnItsFirstPriorThroughAGapInTheFrames) {
+  const SwingMotion m;
+  const double gap_start = m.t_start - 0.1, gap_end = m.t_start + 0.4;
+  const std::vector<MotionPrior> priors = {{AccelerationModel::kImuInput, 0.0},
+                                           {AccelerationModel::kStateWithJerkPrior, 0.5}};
+  OtsImuEkf first(BankOptions({})), coasting(BankOptions(priors));
+  OtsImuEkfOptions o = BankOptions(priors);
+  o.bank_coast_after_s = 0.0;
+  OtsImuEkf mixing(o);
+  std::vector<Pose> first_poses;
+  Feed(m, gap_end, &first, [&](double) { first_poses.push_back(first.W_T_O()); }, 7, gap_start,
+       gap_end);
+  // The last frame is captured before gap_start, so the bank coasts from gap_start + 0.1 s on
+  // at the latest.
+  const double coast_from = gap_start + 0.1 + 1e-6;
+  size_t i = 0;
+  double max_difference_m = 0.0, coasting_error_m = 0.0, stiff_weight_at_gap = 0.0;
+  Feed(
+      m, gap_end,
+      &coasting,
+      [&](double t) {
+        if (std::abs(t - gap_start) < 1e-9) stiff_weight_at_gap = coasting.bank_weights()[1];
+        if (t > coast_from) {
+          max_difference_m = std::max(
+              max_difference_m, (coasting.W_T_O().matrix() - first_poses[i].matrix()).norm());
+          coasting_error_m = std::max(
+              coasting_error_m, (coasting.W_T_O().translation() - m.W_T_O(t).translation()).norm());
+        }
+        ++i;
+      },
+      7, gap_start, gap_end);
+  double mixing_error_m = 0.0;
+  Feed(
+      m, gap_end, &mixing,
+      [&](double t) {
+        if (t > coast_from) {
+          mixing_error_m = std::max(
+              mixing_error_m, (mixing.W_T_O().translation() - m.W_T_O(t).translation()).norm());
+        }
+      },
+      7, gap_start, gap_end);
+  EXPECT_GT(stiff_weight_at_gap, 0.5);
+  EXPECT_LT(max_difference_m, 1e-12);
+  // 2.4 against 9.1 mm over the gap.
+  EXPECT_LT(coasting_error_m, 0.5 * mixing_error_m);
+}
+
 TEST(MotionBank, InvalidBanksAreRefused) {
   OtsImuEkfOptions o = BankOptions(std::vector<MotionPrior>(9));
   std::string why;
@@ -115,6 +166,10 @@ TEST(MotionBank, InvalidBanksAreRefused) {
   o = BankOptions({});
   o.bank_switch_probability = 1.0;
   EXPECT_FALSE(o.IsValid(&why));
+  o = BankOptions({});
+  o.bank_coast_after_s = -0.1;
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_NE(why.find("bank_coast_after_s"), std::string::npos) << why;
 }
 
 }  // namespace

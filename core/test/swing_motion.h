@@ -51,9 +51,11 @@ inline OtsImuEkfOptions BankOptions(const std::vector<MotionPrior>& bank) {
 }
 
 // Feeds the motion at 500 Hz IMU and 60 Hz frames (0.1 mm marker noise, 0.02 m/s^2 accelerometer
-// noise, drawn from `seed`) from 0 to t1, calling step(t) after each IMU sample.
+// noise, drawn from `seed`) from 0 to t1, calling step(t) after each IMU sample; frames captured
+// in [gap_start_s, gap_end_s) are not sent.
 template <class Step>
-void Feed(const SwingMotion& m, double t1, OtsImuEkf* ekf, Step step, uint64_t seed = 7) {
+void Feed(const SwingMotion& m, double t1, OtsImuEkf* ekf, Step step, uint64_t seed = 7,
+          double gap_start_s = 0.0, double gap_end_s = 0.0) {
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> n(0.0, 1.0);
   const MarkerBody body = AnalyticTarget();
@@ -67,7 +69,7 @@ void Feed(const SwingMotion& m, double t1, OtsImuEkf* ekf, Step step, uint64_t s
       for (int j = 0; j < 4; ++j) {
         f.Add({j, m.W_T_O(next_frame) * body.markers[j] + 1e-4 * DrawVector<3>(n, rng), 1.0});
       }
-      queue.push_back(f);
+      if (next_frame < gap_start_s || next_frame >= gap_end_s) queue.push_back(f);
       next_frame += kFrameDt;
     }
     ImuSample s = m.Imu(t);

@@ -341,6 +341,14 @@ class OtsImuEkfOptions:
     def acceleration_model(self, arg1: str) -> None:
         ...
     @property
+    def bank_coast_after_s(self) -> float:
+        """
+        a bank's output is its first prior alone once no frame has been fused for this long (s; 0: the mixture throughout)
+        """
+    @bank_coast_after_s.setter
+    def bank_coast_after_s(self, arg0: float) -> None:
+        ...
+    @property
     def bank_switch_probability(self) -> float:
         """
         the probability per frame that the motion changes to another prior

@@ -55,6 +55,12 @@ struct MotionModelOptions {
   // evenly): the weights' memory, about 1 / (rate * p) frames; it keeps each weight above
   // p / size, so that no prior is locked out.
   double bank_switch_probability = 0.05;
+  // While no frame has been fused for this long (s, from the newest fused frame's capture time
+  // to the newest IMU sample), the bank's output is its first prior's filter alone, not the
+  // mixture: the weights say how well each prior predicts the next frame, 17-33 ms ahead, not
+  // how it coasts through a gap, where a stiff prior that held the weight at rest drifts
+  // (docs/tracking.md). List first the prior to coast on; 0 keeps the mixture throughout.
+  double bank_coast_after_s = 0.1;
   // Covariance matching of the motion's process noise (ProcessNoiseScale): the gyro's and the
   // accelerometer's noise densities (with kImuInput) or the gyro's and the prior's (jerk,
   // snap) are scaled by the square root of a factor that follows the frames' NIS, so that the
@@ -72,6 +78,7 @@ struct MotionModelOptions {
     a->Visit("snap_density", &snap_density);
     a->Visit("motion_bank", &motion_bank);
     a->Visit("bank_switch_probability", &bank_switch_probability);
+    a->Visit("bank_coast_after_s", &bank_coast_after_s);
     a->Visit("process_noise_time_constant_s", &process_noise.time_constant_s);
     a->Visit("process_noise_max_scale", &process_noise.max_scale);
     a->Visit("process_noise_nis_deadband", &process_noise.nis_deadband);

@@ -204,6 +204,8 @@ class OtsImuEkf {
   bool BankAddImu(const ImuSample& sample);
   FrameResult BankAddOtsFrame(const OtsFrame& frame);
   void Mix();
+  // No frame fused for bank_coast_after_s: the output is the first prior's filter alone.
+  bool BankCoasting() const;
   // The mixture's covariance, formed when asked for (most steps only need the pose).
   void MixCovariance() const;
   // The log-likelihood of the frame's usable markers under the prior e, fused one after the
