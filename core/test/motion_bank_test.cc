@@ -126,8 +126,7 @@ TEST(MotionBank, CoastsOnItsFirstPriorThroughAGapInTheFrames) {
   size_t i = 0;
   double max_difference_m = 0.0, coasting_error_m = 0.0, stiff_weight_at_gap = 0.0;
   Feed(
-      m, gap_end,
-      &coasting,
+      m, gap_end, &coasting,
       [&](double t) {
         if (std::abs(t - gap_start) < 1e-9) stiff_weight_at_gap = coasting.bank_weights()[1];
         if (t > coast_from) {
