@@ -147,19 +147,17 @@ void BindCore(py::module_& m) {
 
   m.def(
       "FitPointSet",
-      [](const Eigen::MatrixX3d& O_p_markers, const Eigen::VectorXi& indices,
-         const Eigen::MatrixX3d& W_p) {
-        MOCOMP_THROW_UNLESS(indices.size() == W_p.rows(),
+      [](const Eigen::MatrixXd& O_p_markers, const Eigen::VectorXi& indices,
+         const Eigen::MatrixXd& W_p) {
+        MarkerBody body{RowsToVectors(O_p_markers, "O_p_markers")};
+        const std::vector<Eigen::Vector3d> W_p_rows = RowsToVectors(W_p, "W_p");
+        MOCOMP_THROW_UNLESS(static_cast<size_t>(indices.size()) == W_p_rows.size(),
                             "FitPointSet: one index per observed position expected, got "
-                                << indices.size() << " and " << W_p.rows());
-        MarkerBody body;
-        for (Eigen::Index i = 0; i < O_p_markers.rows(); ++i) {
-          body.markers.push_back(O_p_markers.row(i).transpose());
-        }
-        std::vector<MarkerObservation> obs(static_cast<size_t>(W_p.rows()));
+                                << indices.size() << " and " << W_p_rows.size());
+        std::vector<MarkerObservation> obs(W_p_rows.size());
         for (size_t i = 0; i < obs.size(); ++i) {
           obs[i].marker = indices(static_cast<Eigen::Index>(i));
-          obs[i].W_p = W_p.row(static_cast<Eigen::Index>(i)).transpose();
+          obs[i].W_p = W_p_rows[i];
         }
         const PointSetFitResult fit =
             FitPointSet(body, obs.data(), static_cast<int>(obs.size()));

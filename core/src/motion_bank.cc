@@ -138,7 +138,8 @@ bool OtsImuEkf::BankCoasting() const {
 
 void OtsImuEkf::Mix() {
   const int n = static_cast<int>(bank_.size());
-  const std::array<double, kMaxMotionBank> w = OutputWeights(bank_weights_, BankCoasting());
+  mixed_weights_ = OutputWeights(bank_weights_, BankCoasting());
+  const std::array<double, kMaxMotionBank>& w = mixed_weights_;
   const OtsImuEkf& heaviest = bank_[Heaviest(w.data(), n)];
   const Entry& newest = heaviest.Newest();
   mixed_.t_s = newest.t_s;
@@ -175,10 +176,9 @@ void OtsImuEkf::Mix() {
 
 void OtsImuEkf::MixCovariance() const {
   mixed_.P.setZero();
-  const std::array<double, kMaxMotionBank> w = OutputWeights(bank_weights_, BankCoasting());
   for (size_t k = 0; k < bank_.size(); ++k) {
     const Vector21d& d = mixed_dx_[k];
-    mixed_.P += w[k] * (bank_[k].Newest().P + d * d.transpose());
+    mixed_.P += mixed_weights_[k] * (bank_[k].Newest().P + d * d.transpose());
   }
   mixed_covariance_stale_ = false;
 }

@@ -274,6 +274,9 @@ class OtsImuEkf {
   mutable Entry mixed_;
   mutable bool mixed_covariance_stale_ = false;
   std::array<Vector21d, kMaxMotionBank> mixed_dx_;  // each member's state minus the mixture's
+  // The weights the mixture was formed with (the bank's, or all on the first prior while
+  // coasting); its covariance, formed later, takes the same.
+  std::array<double, kMaxMotionBank> mixed_weights_{};
   bool in_bank_ = false;
   double last_log_likelihood_ = 0.0;
 };
