@@ -87,7 +87,7 @@ def main():
             default = run(a.mocomp, args + DEFAULT_FLAGS, seeds, pathlib.Path(tmp) / f"{i}_def")
             (te, tt), (de, dt) = figures(tuned), figures(default)
             rows.append((f"{name}, seeds 1-{seeds}", model(tuned), cell(te), cell(de),
-                         above(de, te), cell(tt), cell(dt), above(dt, tt) if tt else "-"))
+                         above(de, te), cell(tt), cell(dt), above(dt, tt)))
             print(f"{name}: done", file=sys.stderr)
     head = ("experiment", "tuned prior", "EKF, tuned", "EKF, default", "default vs tuned",
             "tool, tuned", "tool, default", "default vs tuned")
